@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.20)
+project(phongd VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PHONGD_BUILD_TESTS "Build phongd's tests" ON)
+option(PHONGD_BUILD_BENCH "Build phongd's benchmarks" ON)
+set(PHONGD_HTTPLIB_DIR "${PROJECT_SOURCE_DIR}/.deps/cpp-httplib" CACHE PATH
+    "Folder holding a current cpp-httplib's httplib.h (scripts/setup.sh fetches it)")
+
+# Warnings every phongd target builds with.
+add_library(phongd_warnings INTERFACE)
+target_compile_options(phongd_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# OpenImageIO through pkg-config: bookworm's CMake package of it names an
+# OpenCV include folder and Python modules that its -dev package does not bring.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+
+# cpp-httplib, header-only. Versions before 0.41 fail request-smuggling, range
+# and header-flood attacks, so an older header is refused outright.
+set(PHONGD_HTTPLIB_MIN_VERSION 0.41.0)
+if(NOT EXISTS "${PHONGD_HTTPLIB_DIR}/httplib.h")
+  message(FATAL_ERROR "cpp-httplib not found in ${PHONGD_HTTPLIB_DIR}: run scripts/setup.sh")
+endif()
+file(STRINGS "${PHONGD_HTTPLIB_DIR}/httplib.h" _httplib_version_line
+     REGEX "^#define CPPHTTPLIB_VERSION \"[0-9.]+\"")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" PHONGD_HTTPLIB_VERSION "${_httplib_version_line}")
+if(PHONGD_HTTPLIB_VERSION VERSION_LESS PHONGD_HTTPLIB_MIN_VERSION)
+  message(FATAL_ERROR "cpp-httplib ${PHONGD_HTTPLIB_VERSION} is too old: phongd needs "
+                      "${PHONGD_HTTPLIB_MIN_VERSION} or newer (run scripts/setup.sh)")
+endif()
+message(STATUS "cpp-httplib ${PHONGD_HTTPLIB_VERSION} from ${PHONGD_HTTPLIB_DIR}")
+add_library(phongd_httplib INTERFACE)
+target_include_directories(phongd_httplib SYSTEM INTERFACE "${PHONGD_HTTPLIB_DIR}")
+target_link_libraries(phongd_httplib INTERFACE Threads::Threads)
+
+add_subdirectory(api)
+add_subdirectory(shaders)
+add_subdirectory(renderer)
+add_subdirectory(server)
+
+if(PHONGD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PHONGD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

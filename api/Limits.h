@@ -1,0 +1,22 @@
+#pragma once
+// Limits on what one scene may ask for. The service sets them from flags; the
+// parser and the renderer enforce them, each where the quantity is known.
+#include <cstddef>
+
+namespace phongd {
+
+struct Limits {
+    int maxWidth = 4096;
+    int maxHeight = 4096;
+    long long maxPixels = 16'777'216;  // 16.8 MP, width × height
+    int maxObjects = 256;
+    long long maxTriangles = 4'000'000;  // after tessellation, over the whole scene
+    long long maxMeshVertices = 1'000'000;  // per inline mesh
+    int maxLights = 16;                     // the shaders' MAX_LIGHTS
+    int maxSamples = 8;                     // MSAA
+    int maxTessellationLevel = 512;
+    int maxJsonDepth = 64;
+    std::size_t maxErrors = 50;  // validation problems reported per scene
+};
+
+}  // namespace phongd

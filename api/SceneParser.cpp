@@ -1,0 +1,512 @@
+#include "SceneParser.h"
+
+#include "FieldReader.h"
+
+#include <glm/gtc/matrix_access.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace phongd {
+
+using nlohmann::json;
+
+const char* toString(ShadingMethod method) {
+    switch (method) {
+    case ShadingMethod::Flat: return "flat";
+    case ShadingMethod::Gouraud: return "gouraud";
+    case ShadingMethod::Phong: return "phong";
+    }
+    return "?";
+}
+
+const char* toString(SpecularModel model) {
+    return model == SpecularModel::Blinn ? "blinn" : "phong";
+}
+
+namespace {
+
+// Reflectances (ka, kd, ks, Od, Os) live in [0, 1]; intensities only need to be ≥ 0.
+const Range kReflectance = Range::unit();
+const Range kIntensity = Range::atLeast(0.0);
+
+void locate(std::string_view text, std::size_t byte, SyntaxError& error) {
+    error.byte = byte;
+    error.line = 1;
+    error.column = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++error.line;
+            error.column = 1;
+        } else {
+            ++error.column;
+        }
+    }
+}
+
+// Nesting is checked before parsing, so a hostile document of a million '['
+// costs one linear scan and never reaches a recursive structure.
+std::optional<SyntaxError> checkDepth(std::string_view text, int maxDepth) {
+    int depth = 0;
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') ++i;
+            else if (c == '"') inString = false;
+            continue;
+        }
+        if (c == '"') inString = true;
+        else if (c == '[' || c == '{') {
+            if (++depth > maxDepth) {
+                SyntaxError error;
+                error.message = "nesting deeper than " + std::to_string(maxDepth) + " levels";
+                locate(text, i, error);
+                return error;
+            }
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return std::nullopt;
+}
+
+TessellationLevel readTessellation(FieldReader& reader, const char* key, const Limits& limits,
+                                   TessellationLevel fallback) {
+    const json* value = reader.field(key);
+    if (!value) return fallback;
+    if (value->is_string() && value->get_ref<const std::string&>() == "auto") return std::nullopt;
+    if (value->is_number()) {
+        const double level = value->get<double>();
+        if (std::floor(level) == level && level >= 1 && level <= limits.maxTessellationLevel) {
+            return static_cast<int>(level);
+        }
+    }
+    reader.problems().add(reader.pointerOf(key), "must be \"auto\" or an integer in [1, " +
+                                                     std::to_string(limits.maxTessellationLevel) + "]");
+    return fallback;
+}
+
+std::optional<ShadingMethod> readShading(FieldReader& reader) {
+    if (!reader.has("shading")) {
+        reader.field("shading");
+        return std::nullopt;
+    }
+    return static_cast<ShadingMethod>(reader.choice("shading", {"flat", "gouraud", "phong"}, 2));
+}
+
+void readImage(FieldReader reader, Scene& scene, const Limits& limits) {
+    ImageOptions& image = scene.image;
+    image.width = reader.integer("width", image.width, 1, limits.maxWidth);
+    image.height = reader.integer("height", image.height, 1, limits.maxHeight);
+    if (static_cast<long long>(image.width) * image.height > limits.maxPixels) {
+        reader.problems().add(reader.pointerOf("height"),
+                              "width × height must be <= " + std::to_string(limits.maxPixels) + " pixels");
+    }
+    image.background = reader.color("background", image.background, kIntensity);
+    image.samples = reader.integer("samples", image.samples, 1, limits.maxSamples);
+    if (image.samples != 1 && image.samples != 2 && image.samples != 4 && image.samples != 8) {
+        reader.problems().add(reader.pointerOf("samples"), "must be 1, 2, 4 or 8");
+    }
+    image.format = static_cast<ImageFormat>(reader.choice("format", {"png", "png16", "exr"}, 0));
+    image.encoding = static_cast<Encoding>(reader.choice("encoding", {"linear", "srgb"}, 0));
+    if (image.format == ImageFormat::Exr && image.encoding != Encoding::Linear) {
+        reader.problems().add(reader.pointerOf("encoding"),
+                              "EXR stores linear intensity: encoding must be \"linear\"");
+    }
+    reader.finish();
+}
+
+void readCamera(FieldReader reader, Camera& camera) {
+    camera.projection =
+        static_cast<Projection>(reader.choice("projection", {"perspective", "orthographic"}, 0));
+    camera.position = reader.vec3("position", camera.position);
+    camera.target = reader.vec3("target", camera.target);
+    camera.up = reader.vec3("up", camera.up);
+    camera.fovY = reader.number("fov_y", camera.fovY, {0.0, 180.0, true, true});
+    camera.height = reader.number("height", camera.height, Range::above(0.0));
+    camera.nearPlane = reader.number("near", camera.nearPlane, Range::above(0.0));
+    camera.farPlane = reader.number("far", camera.farPlane, Range::above(0.0));
+    if (camera.farPlane <= camera.nearPlane) {
+        reader.problems().add(reader.pointerOf("far"), "must be greater than near");
+    }
+    // A look-at camera needs a basis: a view direction and an up not parallel to it.
+    const glm::dvec3 view = camera.target - camera.position;
+    const double viewLength = glm::length(view);
+    if (viewLength == 0.0) {
+        reader.problems().add(reader.pointerOf("target"), "must differ from position");
+    } else if (glm::length(glm::cross(view / viewLength, camera.up)) <= 1e-9 * glm::length(camera.up)) {
+        reader.problems().add(reader.pointerOf("up"), "must not be zero or parallel to the view direction");
+    }
+    reader.finish();
+}
+
+Attenuation readAttenuation(FieldReader& reader) {
+    Attenuation attenuation;
+    const json* value = reader.field("attenuation");
+    if (!value) return attenuation;
+    const std::string pointer = reader.pointerOf("attenuation");
+    if (!value->is_array() || value->size() != 3) {
+        reader.problems().add(pointer, "must be an array of 3 numbers [a0, a1, a2]");
+        return attenuation;
+    }
+    double coefficients[3] = {1.0, 0.0, 0.0};
+    for (int i = 0; i < 3; ++i) {
+        const json& c = (*value)[i];
+        if (!c.is_number() || !std::isfinite(c.get<double>()) || c.get<double>() < 0.0 ||
+            c.get<double>() > double(std::numeric_limits<float>::max())) {
+            reader.problems().add(pointer + "/" + std::to_string(i), "must be a finite number >= 0");
+        } else {
+            coefficients[i] = c.get<double>();
+        }
+    }
+    return {coefficients[0], coefficients[1], coefficients[2]};
+}
+
+std::optional<Light> readLight(FieldReader reader) {
+    const int type = reader.choice("type", {"point", "directional"}, -1);
+    if (!reader.has("type")) reader.problems().add(reader.pointerOf("type"), "is required");
+    std::optional<Light> light;
+    if (type == 0) {
+        PointLight point;
+        point.position = reader.vec3("position", point.position);
+        point.intensity = reader.color("intensity", point.intensity, kIntensity);
+        point.attenuation = readAttenuation(reader);
+        light = point;
+    } else if (type == 1) {
+        DirectionalLight directional;
+        directional.direction = reader.vec3("direction", directional.direction);
+        if (glm::length(directional.direction) == 0.0) {
+            reader.problems().add(reader.pointerOf("direction"), "must not be zero");
+        }
+        directional.intensity = reader.color("intensity", directional.intensity, kIntensity);
+        light = directional;
+    } else {
+        return std::nullopt;  // no type: its other fields cannot be checked
+    }
+    reader.finish();
+    return light;
+}
+
+Material readMaterial(FieldReader reader) {
+    Material material;
+    material.color = reader.color("color", material.color, kReflectance);
+    material.ka = reader.number("ka", material.ka, kReflectance);
+    material.kd = reader.number("kd", material.kd, kReflectance);
+    material.ks = reader.number("ks", material.ks, kReflectance);
+    material.shininess = reader.number("shininess", material.shininess, Range::atLeast(0.0));
+    material.specularColor = reader.color("specular_color", material.specularColor, kReflectance);
+    reader.finish();
+    return material;
+}
+
+// "transform": {"translate", "rotate" (degrees about x, then y, then z), "scale"}
+// or {"matrix": 16 numbers, row by row}. The result maps object to world space.
+glm::dmat4 readTransform(FieldReader reader) {
+    glm::dmat4 worldFromObject(1.0);
+    if (reader.has("matrix")) {
+        const json* value = reader.field("matrix");
+        const std::string pointer = reader.pointerOf("matrix");
+        if (reader.has("translate") || reader.has("rotate") || reader.has("scale")) {
+            reader.problems().add(pointer, "cannot be combined with translate, rotate or scale");
+        }
+        if (!value->is_array() || value->size() != 16) {
+            reader.problems().add(pointer, "must be an array of 16 numbers, row by row");
+        } else {
+            bool numbers = true;
+            for (int i = 0; i < 16; ++i) {
+                const json& m = (*value)[i];
+                if (!m.is_number() || !std::isfinite(m.get<double>())) {
+                    reader.problems().add(pointer + "/" + std::to_string(i), "must be a finite number");
+                    numbers = false;
+                } else {
+                    worldFromObject[i % 4][i / 4] = m.get<double>();  // glm is column-major
+                }
+            }
+            if (numbers) {
+                const glm::dvec4 lastRow = glm::row(worldFromObject, 3);
+                if (lastRow != glm::dvec4(0.0, 0.0, 0.0, 1.0)) {
+                    reader.problems().add(pointer, "must be affine: its last row must be [0, 0, 0, 1]");
+                } else if (std::fabs(glm::determinant(glm::dmat3(worldFromObject))) < 1e-12) {
+                    reader.problems().add(pointer, "must be invertible");
+                }
+            }
+        }
+        reader.finish();
+        return worldFromObject;
+    }
+    const glm::dvec3 translate = reader.vec3("translate", glm::dvec3(0.0));
+    const glm::dvec3 rotate = reader.vec3("rotate", glm::dvec3(0.0));
+    glm::dvec3 scale(1.0);
+    if (reader.has("scale") && reader.field("scale")->is_number()) {
+        scale = glm::dvec3(reader.number("scale", 1.0, Range::any()));
+    } else {
+        scale = reader.vec3("scale", scale);
+    }
+    if (scale.x == 0.0 || scale.y == 0.0 || scale.z == 0.0) {
+        reader.problems().add(reader.pointerOf("scale"), "must not be zero in any axis");
+    }
+    worldFromObject = glm::translate(worldFromObject, translate);
+    worldFromObject = glm::rotate(worldFromObject, glm::radians(rotate.z), glm::dvec3(0, 0, 1));
+    worldFromObject = glm::rotate(worldFromObject, glm::radians(rotate.y), glm::dvec3(0, 1, 0));
+    worldFromObject = glm::rotate(worldFromObject, glm::radians(rotate.x), glm::dvec3(1, 0, 0));
+    worldFromObject = glm::scale(worldFromObject, scale);
+    reader.finish();
+    return worldFromObject;
+}
+
+// Reads a flat array of numbers. Builds a pointer string only for a bad element,
+// so a mesh of a million floats costs no million strings.
+template <typename T>
+bool readNumberArray(FieldReader& reader, const char* key, std::vector<T>& out, std::size_t maxCount,
+                     bool integers) {
+    const json* value = reader.field(key);
+    if (!value) return true;
+    const std::string pointer = reader.pointerOf(key);
+    if (!value->is_array()) {
+        reader.problems().add(pointer, "must be an array of numbers");
+        return false;
+    }
+    if (value->size() > maxCount) {
+        reader.problems().add(pointer, "must have at most " + std::to_string(maxCount) + " elements");
+        return false;
+    }
+    out.reserve(value->size());
+    bool ok = true;
+    for (std::size_t i = 0; i < value->size(); ++i) {
+        const json& element = (*value)[i];
+        const bool valid = integers ? element.is_number_unsigned() || (element.is_number_integer() &&
+                                                                      element.get<long long>() >= 0)
+                                    : element.is_number() && std::isfinite(element.get<double>()) &&
+                                          std::fabs(element.get<double>()) <= double(std::numeric_limits<float>::max());
+        if (!valid) {
+            reader.problems().add(pointer + "/" + std::to_string(i),
+                                  integers ? "must be an integer >= 0" : "must be finite as a 32-bit float");
+            ok = false;
+            continue;
+        }
+        out.push_back(integers ? static_cast<T>(element.get<unsigned long long>())
+                               : static_cast<T>(element.get<double>()));
+    }
+    return ok;
+}
+
+TriangleMesh readMesh(FieldReader& reader, const Limits& limits) {
+    TriangleMesh mesh;
+    const std::size_t maxFloats = static_cast<std::size_t>(limits.maxMeshVertices) * 3;
+    const std::size_t maxIndices = static_cast<std::size_t>(limits.maxTriangles) * 3;
+    if (!reader.has("positions")) reader.problems().add(reader.pointerOf("positions"), "is required");
+    bool ok = readNumberArray(reader, "positions", mesh.positions, maxFloats, false);
+    ok = readNumberArray(reader, "normals", mesh.normals, maxFloats, false) && ok;
+    ok = readNumberArray(reader, "indices", mesh.indices, maxIndices, true) && ok;
+    if (!ok) return mesh;
+
+    const std::size_t vertexCount = mesh.positions.size() / 3;
+    if (mesh.positions.size() % 3 != 0) {
+        reader.problems().add(reader.pointerOf("positions"), "length must be a multiple of 3 (x, y, z)");
+    } else if (vertexCount < 3) {
+        reader.problems().add(reader.pointerOf("positions"), "must hold at least 3 vertices");
+    }
+    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) {
+        reader.problems().add(reader.pointerOf("normals"), "must have as many elements as positions");
+    }
+    if (reader.has("indices")) {
+        if (mesh.indices.size() % 3 != 0 || mesh.indices.empty()) {
+            reader.problems().add(reader.pointerOf("indices"), "length must be a non-zero multiple of 3");
+        }
+        for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
+            if (mesh.indices[i] >= vertexCount) {
+                reader.problems().add(reader.pointerOf("indices") + "/" + std::to_string(i),
+                                      "must be < the vertex count " + std::to_string(vertexCount));
+            }
+        }
+    } else if (vertexCount % 3 != 0) {
+        reader.problems().add(reader.pointerOf("positions"),
+                              "without indices, must hold whole triangles (a multiple of 9 numbers)");
+    } else {
+        mesh.indices.resize(vertexCount);
+        for (std::size_t i = 0; i < vertexCount; ++i) mesh.indices[i] = static_cast<std::uint32_t>(i);
+    }
+    return mesh;
+}
+
+std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
+    const int type = reader.choice("type", {"sphere", "plane", "box", "cylinder", "torus", "mesh"}, -1);
+    if (!reader.has("type")) reader.problems().add(reader.pointerOf("type"), "is required");
+    if (type < 0) return std::nullopt;
+
+    Object object;
+    const Range positive = Range::above(0.0);
+    switch (type) {
+    case 0: {
+        Sphere sphere;
+        sphere.center = reader.vec3("center", sphere.center);
+        sphere.radius = reader.number("radius", sphere.radius, positive);
+        object.shape = sphere;
+        break;
+    }
+    case 1: {
+        Plane plane;
+        plane.center = reader.vec3("center", plane.center);
+        plane.normal = reader.vec3("normal", plane.normal);
+        if (glm::length(plane.normal) == 0.0) {
+            reader.problems().add(reader.pointerOf("normal"), "must not be zero");
+        }
+        plane.size = reader.vec2("size", plane.size, positive);
+        object.shape = plane;
+        break;
+    }
+    case 2: {
+        Box box;
+        box.center = reader.vec3("center", box.center);
+        box.size = reader.color("size", box.size, positive);
+        object.shape = box;
+        break;
+    }
+    case 3: {
+        Cylinder cylinder;
+        cylinder.center = reader.vec3("center", cylinder.center);
+        cylinder.radius = reader.number("radius", cylinder.radius, positive);
+        cylinder.height = reader.number("height", cylinder.height, positive);
+        object.shape = cylinder;
+        break;
+    }
+    case 4: {
+        Torus torus;
+        torus.center = reader.vec3("center", torus.center);
+        torus.majorRadius = reader.number("major_radius", torus.majorRadius, positive);
+        torus.minorRadius = reader.number("minor_radius", torus.minorRadius, positive);
+        if (torus.minorRadius >= torus.majorRadius) {
+            reader.problems().add(reader.pointerOf("minor_radius"), "must be less than major_radius");
+        }
+        object.shape = torus;
+        break;
+    }
+    default:
+        object.shape = readMesh(reader, limits);
+        break;
+    }
+
+    if (const json* material = reader.field("material")) {
+        if (material->is_object()) object.material = readMaterial({*material, reader.pointerOf("material"), reader.problems()});
+        else reader.problems().add(reader.pointerOf("material"), "must be an object");
+    }
+    if (const json* transform = reader.field("transform")) {
+        if (transform->is_object()) object.worldFromObject = readTransform({*transform, reader.pointerOf("transform"), reader.problems()});
+        else reader.problems().add(reader.pointerOf("transform"), "must be an object");
+    }
+    object.shading = readShading(reader);
+    if (reader.has("tessellation")) object.tessellation = readTessellation(reader, "tessellation", limits, std::nullopt);
+    reader.finish();
+    return object;
+}
+
+void readRender(FieldReader reader, RenderOptions& render, const Limits& limits) {
+    if (auto shading = readShading(reader)) render.shading = *shading;
+    render.specular = static_cast<SpecularModel>(reader.choice("specular", {"phong", "blinn"}, 0));
+    render.twoSided = reader.boolean("two_sided", render.twoSided);
+    render.tessellation = readTessellation(reader, "tessellation", limits, render.tessellation);
+    render.maxError = reader.number("max_error", render.maxError, Range::above(0.0));
+    reader.finish();
+}
+
+// Reads an optional member that must be an object, reporting it if it is not.
+template <typename Read>
+void readSection(FieldReader& root, const char* key, Read read) {
+    const json* section = root.field(key);
+    if (!section) return;
+    if (!section->is_object()) {
+        root.problems().add(root.pointerOf(key), "must be an object");
+        return;
+    }
+    read(FieldReader(*section, root.pointerOf(key), root.problems()));
+}
+
+void readScene(const json& document, Scene& scene, const Limits& limits, Problems& problems) {
+    if (!document.is_object()) {
+        problems.add("", "a scene must be a JSON object");
+        return;
+    }
+    FieldReader root(document, "", problems);
+    readSection(root, "image", [&](FieldReader r) { readImage(std::move(r), scene, limits); });
+    readSection(root, "camera", [&](FieldReader r) { readCamera(std::move(r), scene.camera); });
+    scene.ambient = root.color("ambient", scene.ambient, kIntensity);
+
+    if (const json* lights = root.field("lights")) {
+        scene.lights.clear();
+        if (!lights->is_array()) {
+            problems.add("/lights", "must be an array");
+        } else if (lights->size() > static_cast<std::size_t>(limits.maxLights)) {
+            problems.add("/lights", "must have at most " + std::to_string(limits.maxLights) + " lights");
+        } else {
+            for (std::size_t i = 0; i < lights->size(); ++i) {
+                const std::string pointer = "/lights/" + std::to_string(i);
+                if (!(*lights)[i].is_object()) {
+                    problems.add(pointer, "must be an object");
+                } else if (auto light = readLight({(*lights)[i], pointer, problems})) {
+                    scene.lights.push_back(*light);
+                }
+            }
+        }
+    }
+
+    const json* objects = root.field("objects");
+    if (!objects) {
+        problems.add("/objects", "is required");
+    } else if (!objects->is_array()) {
+        problems.add("/objects", "must be an array");
+    } else if (objects->size() > static_cast<std::size_t>(limits.maxObjects)) {
+        problems.add("/objects", "must have at most " + std::to_string(limits.maxObjects) + " objects");
+    } else {
+        for (std::size_t i = 0; i < objects->size(); ++i) {
+            const std::string pointer = "/objects/" + std::to_string(i);
+            if (!(*objects)[i].is_object()) {
+                problems.add(pointer, "must be an object");
+            } else if (auto object = readObject({(*objects)[i], pointer, problems}, limits)) {
+                scene.objects.push_back(std::move(*object));
+            }
+        }
+    }
+    readSection(root, "render", [&](FieldReader r) { readRender(std::move(r), scene.render, limits); });
+    root.finish();
+}
+
+}  // namespace
+
+ParseResult parseScene(std::string_view text, const Limits& limits) {
+    ParseResult result;
+    if (auto tooDeep = checkDepth(text, limits.maxJsonDepth)) {
+        result.syntax = std::move(tooDeep);
+        return result;
+    }
+    json document;
+    try {
+        document = json::parse(text.begin(), text.end());
+    } catch (const json::parse_error& error) {
+        SyntaxError syntax;
+        // nlohmann's message reads "[json.exception.parse_error.101] parse error at line 1,
+        // column 5: syntax error while parsing value - ..."; the position is reported
+        // in fields of its own, so keep only the words after it.
+        const std::string message = error.what();
+        const auto cut = message.find(": ", message.find("parse error"));
+        syntax.message = cut == std::string::npos ? "malformed JSON" : message.substr(cut + 2);
+        locate(text, error.byte > 0 ? error.byte - 1 : 0, syntax);
+        result.syntax = std::move(syntax);
+        return result;
+    }
+
+    Problems problems(limits.maxErrors);
+    Scene scene;
+    readScene(document, scene, limits, problems);
+    if (problems.empty()) {
+        result.scene = std::move(scene);
+    } else {
+        result.problems = problems.list();
+        result.problemsTruncated = problems.truncated();
+    }
+    return result;
+}
+
+}  // namespace phongd

@@ -1,0 +1,39 @@
+#pragma once
+// Scene JSON (DESIGN.md §3) → Scene. Parses first, then validates every field,
+// collecting all problems (up to Limits::maxErrors) instead of stopping at one.
+#include "Limits.h"
+#include "Problems.h"
+#include "Scene.h"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace phongd {
+
+// The text is not JSON (or nests deeper than Limits::maxJsonDepth).
+struct SyntaxError {
+    std::string message;
+    std::size_t byte = 0;  // 0-based offset of the offending byte
+    std::size_t line = 1;  // 1-based
+    std::size_t column = 1;  // 1-based, in bytes
+};
+
+struct ParseResult {
+    std::optional<Scene> scene;         // set exactly when the scene is valid
+    std::optional<SyntaxError> syntax;  // malformed JSON
+    std::vector<FieldProblem> problems; // valid JSON, invalid scene
+    bool problemsTruncated = false;
+
+    bool ok() const { return scene.has_value(); }
+};
+
+ParseResult parseScene(std::string_view text, const Limits& limits);
+
+// "phong", "blinn", … as they are written in the JSON.
+const char* toString(ShadingMethod method);
+const char* toString(SpecularModel model);
+
+}  // namespace phongd

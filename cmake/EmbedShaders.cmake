@@ -1,0 +1,15 @@
+# Writes OUTPUT, a C++ source defining phongd::shaders::<name> (a std::string_view)
+# for every GLSL file in SOURCES. Run at build time, so editing a .glsl file
+# rebuilds the binary that embeds it.
+string(REPLACE "|" ";" SOURCES "${SOURCES}")
+set(_body "// Generated from shaders/*.glsl by cmake/EmbedShaders.cmake. Do not edit.\n")
+string(APPEND _body "#include \"ShaderSources.h\"\n\nnamespace phongd::shaders {\n")
+foreach(_source IN LISTS SOURCES)
+  get_filename_component(_name "${_source}" NAME)
+  string(MAKE_C_IDENTIFIER "${_name}" _identifier)
+  file(READ "${_source}" _text)
+  string(APPEND _body "const std::string_view ${_identifier} = R\"glsl(${_text})glsl\";\n")
+endforeach()
+string(APPEND _body "}  // namespace phongd::shaders\n")
+file(WRITE "${OUTPUT}.tmp" "${_body}")
+file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)

@@ -1,0 +1,21 @@
+# Contexts, GL objects, tessellation, the GL renderer, image encoding.
+add_library(phongd_renderer STATIC
+  context/ContextFactory.cpp
+  context/EglContext.cpp
+  context/OsMesaContext.cpp
+  GLFunctions.cpp
+  GLObjects.cpp
+  GLRenderer.cpp
+  GpuMesh.cpp
+  ImageEncoder.cpp
+  RenderTarget.cpp
+  SurfaceProgram.cpp
+  Tessellation.cpp
+  ViewTransform.cpp)
+target_include_directories(phongd_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Only the backends' own libraries are linked: every gl* call goes through the
+# table of GLFunctions, so neither libGL nor libOpenGL is needed.
+target_link_libraries(phongd_renderer
+  PUBLIC phongd::api
+  PRIVATE phongd::shaders PkgConfig::EGL PkgConfig::OSMESA PkgConfig::OIIO phongd_warnings)
+add_library(phongd::renderer ALIAS phongd_renderer)

@@ -1,0 +1,72 @@
+#pragma once
+// Renders a Scene with OpenGL: flat, Gouraud or Phong shading of DESIGN.md §1–2.
+//
+// Thread: a GLRenderer makes its context on the thread that constructs it and
+// must be used and destroyed on that thread only (a render worker owns one).
+// It keeps, across frames: the context, one program per variant (all compiled
+// and warmed at construction, since llvmpipe JIT-compiles at first draw), the
+// meshes of tessellated primitives, and the framebuffers of the last size.
+#include "Image.h"
+#include "Limits.h"
+#include "Scene.h"
+#include "SurfaceProgram.h"
+#include "context/GLContext.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace phongd {
+
+class GpuMesh;
+class RenderTarget;
+
+struct FrameTimings {
+    double drawMs = 0.0;      // uniforms, draws, until GL has finished
+    double readbackMs = 0.0;  // resolve and glReadPixels
+};
+
+struct GLInfo {
+    std::string backend;  // GLContext::description()
+    std::string vendor;
+    std::string renderer;
+    std::string version;
+    int maxSamples = 1;
+};
+
+// What the caller needs back: 8-bit where the output is an 8-bit linear PNG
+// (GL does the round(255·I)), float otherwise.
+enum class Readback { ForOutput, Float };
+
+class GLRenderer {
+public:
+    // Throws ContextError when no context can be made, RenderError when the
+    // programs do not build.
+    GLRenderer(const ContextOptions& options, const Limits& limits);
+    ~GLRenderer();
+    GLRenderer(const GLRenderer&) = delete;
+    GLRenderer& operator=(const GLRenderer&) = delete;
+
+    // Throws RenderError: Scene (over a limit: pointer and detail), OutOfMemory, Internal.
+    Image render(const Scene& scene, Readback readback = Readback::ForOutput, FrameTimings* timings = nullptr);
+
+    const GLInfo& info() const { return m_info; }
+
+private:
+    struct PreparedObject;
+
+    SurfaceProgram& program(ProgramVariant variant);
+    const GpuMesh& primitiveMesh(const Object& object, int level, bool flat);
+    void warmUp();
+
+    std::unique_ptr<GLContext> m_context;
+    std::unique_ptr<GLFunctions> m_gl;
+    Limits m_limits;
+    GLInfo m_info;
+    std::map<ProgramVariant, std::unique_ptr<SurfaceProgram>> m_programs;
+    std::map<std::string, std::unique_ptr<GpuMesh>> m_primitiveMeshes;
+    std::unique_ptr<RenderTarget> m_target;
+};
+
+}  // namespace phongd

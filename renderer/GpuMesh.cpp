@@ -1,0 +1,39 @@
+#include "GpuMesh.h"
+
+namespace phongd {
+
+namespace {
+
+void uploadAttribute(const GLFunctions& gl, const GLBuffer& buffer, GLuint location,
+                     const std::vector<float>& data) {
+    gl.BindBuffer(GL_ARRAY_BUFFER, buffer.id());
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+                  GL_STATIC_DRAW);
+    gl.EnableVertexAttribArray(location);
+    gl.VertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+}
+
+}  // namespace
+
+GpuMesh::GpuMesh(const GLFunctions& gl, const MeshData& mesh)
+    : m_gl(gl), m_vertexArray(gl), m_positions(gl), m_normals(gl), m_indices(gl), m_indexCount(mesh.indices.size()) {
+    gl.BindVertexArray(m_vertexArray.id());
+    uploadAttribute(gl, m_positions, 0, mesh.positions);
+    uploadAttribute(gl, m_normals, 1, mesh.normals);
+    if (!mesh.faceCenters.empty()) {
+        m_faceCenters = GLBuffer(gl);
+        uploadAttribute(gl, m_faceCenters, 2, mesh.faceCenters);
+    }
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_indices.id());
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                  mesh.indices.data(), GL_STATIC_DRAW);
+    gl.BindVertexArray(0);
+    checkGLError(gl, "uploading a mesh");  // a large inline mesh can exhaust memory
+}
+
+void GpuMesh::draw() const {
+    m_gl.BindVertexArray(m_vertexArray.id());
+    m_gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(m_indexCount), GL_UNSIGNED_INT, nullptr);
+}
+
+}  // namespace phongd

@@ -1,0 +1,79 @@
+#include "SurfaceProgram.h"
+
+#include "RenderError.h"
+#include "ShaderSources.h"
+
+#include <string>
+#include <vector>
+
+namespace phongd {
+
+namespace {
+
+std::string preamble(ProgramVariant variant, int maxLights) {
+    std::string text = "#version 330 core\n";
+    switch (variant.shading) {
+    case ShadingMethod::Flat: text += "#define SHADING_FLAT 1\n#define SHADED_QUALIFIER flat\n"; break;
+    case ShadingMethod::Gouraud: text += "#define SHADING_GOURAUD 1\n#define SHADED_QUALIFIER smooth\n"; break;
+    case ShadingMethod::Phong: text += "#define SHADING_PHONG 1\n"; break;
+    }
+    if (variant.specular == SpecularModel::Blinn) text += "#define SPECULAR_BLINN 1\n";
+    text += "#define MAX_LIGHTS " + std::to_string(maxLights) + "\n";
+    return text;
+}
+
+GLShaderObject compile(const GLFunctions& gl, GLenum stage, const std::string& preambleText,
+                       std::string_view stageSource) {
+    GLShaderObject shader(gl, stage);
+    // "#line 0 n" restarts numbering per file, so driver logs point into the .glsl files.
+    const std::string lighting = "#line 0 1\n" + std::string(shaders::lighting_glsl);
+    const std::string body = "#line 0 2\n" + std::string(stageSource);
+    const char* parts[] = {preambleText.c_str(), lighting.c_str(), body.c_str()};
+    gl.ShaderSource(shader.id(), 3, parts, nullptr);
+    gl.CompileShader(shader.id());
+    GLint ok = GL_FALSE;
+    gl.GetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        GLint length = 0;
+        gl.GetShaderiv(shader.id(), GL_INFO_LOG_LENGTH, &length);
+        std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)));
+        gl.GetShaderInfoLog(shader.id(), length, nullptr, log.data());
+        throw RenderError(RenderError::Kind::Internal,
+                          std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                              " shader does not compile: " + log.data());
+    }
+    return shader;
+}
+
+}  // namespace
+
+SurfaceProgram::SurfaceProgram(const GLFunctions& gl, ProgramVariant variant, int maxLights)
+    : m_variant(variant), m_program(gl) {
+    const std::string header = preamble(variant, maxLights);
+    GLShaderObject vertex = compile(gl, GL_VERTEX_SHADER, header, shaders::surface_vert);
+    GLShaderObject fragment = compile(gl, GL_FRAGMENT_SHADER, header, shaders::surface_frag);
+    gl.AttachShader(m_program.id(), vertex.id());
+    gl.AttachShader(m_program.id(), fragment.id());
+    gl.LinkProgram(m_program.id());
+    GLint ok = GL_FALSE;
+    gl.GetProgramiv(m_program.id(), GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        GLint length = 0;
+        gl.GetProgramiv(m_program.id(), GL_INFO_LOG_LENGTH, &length);
+        std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)));
+        gl.GetProgramInfoLog(m_program.id(), length, nullptr, log.data());
+        throw RenderError(RenderError::Kind::Internal, std::string("program does not link: ") + log.data());
+    }
+
+    auto at = [&](const char* name) { return gl.GetUniformLocation(m_program.id(), name); };
+    m_uniforms = {
+        at("u_worldFromObject"), at("u_worldNormalFromObject"), at("u_clipFromWorld"),
+        at("u_lightCount"), at("u_lightType"), at("u_lightPosition"), at("u_lightIntensity"),
+        at("u_lightAttenuation"),
+        at("u_ambient"), at("u_eyePosition"), at("u_towardViewer"), at("u_orthographic"), at("u_twoSided"),
+        at("u_color"), at("u_specularColor"), at("u_ka"), at("u_kd"), at("u_ks"), at("u_shininess"),
+    };
+    PHONGD_GL_CHECK(gl, "SurfaceProgram");
+}
+
+}  // namespace phongd

@@ -1,0 +1,42 @@
+#pragma once
+// The surface shader program of one variant (method × specular model), built
+// from shaders/*.glsl with the variant's #defines injected, and the locations
+// of its uniforms, looked up once at link time.
+#include "GLObjects.h"
+#include "Scene.h"
+
+namespace phongd {
+
+struct ProgramVariant {
+    ShadingMethod shading = ShadingMethod::Phong;
+    SpecularModel specular = SpecularModel::Phong;
+
+    bool operator<(const ProgramVariant& other) const {
+        return shading != other.shading ? shading < other.shading : specular < other.specular;
+    }
+};
+
+struct SurfaceUniforms {
+    GLint worldFromObject, worldNormalFromObject, clipFromWorld;
+    GLint lightCount, lightType, lightPosition, lightIntensity, lightAttenuation;
+    GLint ambient, eyePosition, towardViewer, orthographic, twoSided;
+    GLint color, specularColor, ka, kd, ks, shininess;
+};
+
+class SurfaceProgram {
+public:
+    // Compiles and links on the current context; throws RenderError with the
+    // driver's log when either fails (a bug in phongd, never the client's).
+    SurfaceProgram(const GLFunctions& gl, ProgramVariant variant, int maxLights);
+
+    GLuint id() const { return m_program.id(); }
+    const SurfaceUniforms& uniforms() const { return m_uniforms; }
+    ProgramVariant variant() const { return m_variant; }
+
+private:
+    ProgramVariant m_variant;
+    GLProgramObject m_program;
+    SurfaceUniforms m_uniforms{};
+};
+
+}  // namespace phongd

@@ -1,0 +1,45 @@
+#pragma once
+// Triangle meshes for every shape of the scene: the primitives tessellated at a
+// level, inline meshes as given (normals computed when missing), and the
+// "flat" form in which each triangle carries its own face normal.
+#include "Scene.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace phongd {
+
+struct MeshData {
+    std::vector<float> positions;    // x, y, z per vertex
+    std::vector<float> normals;      // x, y, z per vertex, unit (or zero where degenerate)
+    std::vector<float> faceCenters;  // flat meshes only: the triangle's centroid per vertex
+    std::vector<std::uint32_t> indices;
+
+    std::size_t vertexCount() const { return positions.size() / 3; }
+    std::size_t triangleCount() const { return indices.size() / 3; }
+};
+
+// The primitive in a canonical unit form; unitToShape() places it. Level ≥ 1;
+// an inline mesh ignores it.
+MeshData tessellate(const Shape& shape, int level);
+
+// Maps the canonical form of tessellate() to the shape's own frame (centre,
+// radius, size, the plane's normal).
+glm::dmat4 shapeFromUnit(const Shape& shape);
+
+// What tessellate() will produce, without producing it: for limits.
+long long triangleCount(const Shape& shape, int level);
+
+// Each triangle with its own three vertices, the face normal and the centroid.
+MeshData flatten(const MeshData& mesh);
+
+// Area-weighted vertex normals: each triangle adds its unnormalised cross
+// product (twice its area) to its corners.
+std::vector<float> areaWeightedNormals(const std::vector<float>& positions,
+                                       const std::vector<std::uint32_t>& indices);
+
+// The level "auto" picks for an object: the coarsest whose curved silhouettes
+// stay within half a pixel of the true surface, from the object's projected size.
+int autoTessellationLevel(const Object& object, const Camera& camera, int imageHeight, int maxLevel);
+
+}  // namespace phongd

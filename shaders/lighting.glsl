@@ -1,0 +1,92 @@
+// The illumination equation of DESIGN.md §1, once. Flat and Gouraud shading
+// call illuminate() in the vertex stage, Phong shading in the fragment stage.
+//
+// Injected by the program that includes this file:
+//   MAX_LIGHTS       size of the light arrays
+//   SPECULAR_BLINN   S = max(N·H, 0)^n instead of max(R·V, 0)^n
+
+#define LIGHT_POINT 0
+#define LIGHT_DIRECTIONAL 1
+
+uniform int u_lightCount;
+uniform int u_lightType[MAX_LIGHTS];
+// Point: the light's world position. Directional: L itself (unit, toward the light).
+uniform vec3 u_lightPosition[MAX_LIGHTS];
+uniform vec3 u_lightIntensity[MAX_LIGHTS];    // Il
+uniform vec3 u_lightAttenuation[MAX_LIGHTS];  // a0, a1, a2 of f_rad
+
+uniform vec3 u_ambient;         // Ia
+uniform vec3 u_eyePosition;     // the camera, for perspective
+uniform vec3 u_towardViewer;    // −(view direction): V for orthographic
+uniform bool u_orthographic;
+uniform bool u_twoSided;
+
+uniform vec3 u_color;           // Od
+uniform vec3 u_specularColor;   // Os
+uniform float u_ka;
+uniform float u_kd;
+uniform float u_ks;
+uniform float u_shininess;      // n
+
+// A unit vector, or fallback where v is zero (a degenerate normal, a light or
+// camera exactly on the surface): never the NaN that normalize(0) gives.
+vec3 safeNormalize(vec3 v, vec3 fallback) {
+    float lengthSquared = dot(v, v);
+    return lengthSquared > 1e-30 ? v * inversesqrt(lengthSquared) : fallback;
+}
+
+// x^n for x ≥ 0, with x^0 = 1 for every x, 0^0 included. GLSL's pow(0, n) is
+// undefined, so zero is answered here.
+float specularPower(float x, float n) {
+    if (n == 0.0) return 1.0;
+    return x > 0.0 ? pow(x, n) : 0.0;
+}
+
+// V: from the surface point toward the viewer.
+vec3 towardViewer(vec3 P) {
+    return u_orthographic ? u_towardViewer : safeNormalize(u_eyePosition - P, u_towardViewer);
+}
+
+// I at world point P with unit normal N, seen along unit V.
+vec3 illuminate(vec3 P, vec3 N, vec3 V) {
+    // Ambient: ka · Ia · Od.
+    vec3 I = u_ka * u_ambient * u_color;
+
+    for (int i = 0; i < u_lightCount; ++i) {
+        vec3 L;
+        float fRad = 1.0;  // f_rad = 1 for directional light
+        if (u_lightType[i] == LIGHT_DIRECTIONAL) {
+            L = u_lightPosition[i];
+        } else {
+            vec3 toLight = u_lightPosition[i] - P;
+            float d = length(toLight);
+            // A light exactly on the surface counts as straight above it.
+            L = safeNormalize(toLight, N);
+            // f_rad(d) = min(1, 1 / (a0 + a1·d + a2·d²)); the coefficients are
+            // ≥ 0, so a denominator ≤ 1 (zero included) gives 1 without a division.
+            vec3 a = u_lightAttenuation[i];
+            float denominator = a.x + a.y * d + a.z * d * d;
+            fRad = denominator > 1.0 ? 1.0 / denominator : 1.0;
+        }
+
+        float NdotL = dot(N, L);
+        // N·L ≤ 0: max(N·L, 0) = 0 and S = 0, no highlight through the back.
+        if (NdotL <= 0.0) continue;
+
+        // Diffuse (Lambert): kd · Od · N·L.
+        vec3 diffuse = u_kd * u_color * NdotL;
+
+#ifdef SPECULAR_BLINN
+        // Blinn: S = max(N·H, 0)^n, H = normalize(L + V); a zero L + V gives N·H = 0.
+        vec3 H = safeNormalize(L + V, vec3(0.0));
+        float S = specularPower(max(dot(N, H), 0.0), u_shininess);
+#else
+        // Phong: S = max(R·V, 0)^n, R = 2(N·L)N − L.
+        vec3 R = 2.0 * NdotL * N - L;
+        float S = specularPower(max(dot(R, V), 0.0), u_shininess);
+#endif
+        // f_rad · f_ang · Il · [kd·Od·max(N·L, 0) + ks·Os·S], f_ang = 1 here.
+        I += fRad * u_lightIntensity[i] * (diffuse + u_ks * u_specularColor * S);
+    }
+    return I;
+}
