@@ -75,7 +75,8 @@ GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits)
 }
 
 GLRenderer::~GLRenderer() {
-    // GL objects go before the context that owns them.
+    // GL objects go before the context that owns them, deleted with it current.
+    m_context->makeCurrent();
     m_target.reset();
     m_primitiveMeshes.clear();
     m_programs.clear();
@@ -118,6 +119,7 @@ const GpuMesh& GLRenderer::primitiveMesh(const Object& object, int level, bool f
 Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* timings) {
     const GLFunctions& gl = *m_gl;
     const Clock::time_point drawStart = Clock::now();
+    m_context->makeCurrent();  // cheap when it already is; another renderer may have been
     const ImageOptions& options = scene.image;
     if (options.samples > m_info.maxSamples) {
         throw RenderError(RenderError::Kind::Scene, "too many samples", "/image/samples");

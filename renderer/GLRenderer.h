@@ -3,6 +3,7 @@
 //
 // Thread: a GLRenderer makes its context on the thread that constructs it and
 // must be used and destroyed on that thread only (a render worker owns one).
+// Several renderers may share a thread: each makes its context current first.
 // It keeps, across frames: the context, one program per variant (all compiled
 // and warmed at construction, since llvmpipe JIT-compiles at first draw), the
 // meshes of tessellated primitives, and the framebuffers of the last size.

@@ -1,0 +1,19 @@
+# Test names say what they need: anything with "GL" in its name needs an
+# OpenGL context (ctest -R GL runs those, ctest -E GL the rest).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(phongd_unit_tests
+  SceneParserTest.cpp
+  TessellationTest.cpp
+  ImageEncoderTest.cpp)
+target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
+target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(phongd_gl_tests
+  ClosedFormGLTest.cpp
+  BackendAgreementGLTest.cpp)
+target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
+target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

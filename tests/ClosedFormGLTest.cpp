@@ -1,0 +1,310 @@
+// Scenes whose pixels are computed by hand from DESIGN.md §1, rendered on
+// every backend and every method the scene allows.
+#include "GLTestSupport.h"
+#include "RenderError.h"
+#include "TestSupport.h"
+
+#include <glm/gtc/constants.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace phongd {
+namespace {
+
+using test::rendererFor;
+using test::sceneFrom;
+
+// Per channel, for every pick: the output is 8-bit, so 1/255 is one step, and
+// a driver's float arithmetic (fused multiply-add, its own pow) may push a
+// value that sits near a rounding boundary onto the next step. Anything more
+// than one step is a wrong equation, not rounding.
+constexpr double kPickTolerance = 1.0 / 255.0;
+
+struct Rgb {
+    double r, g, b;
+};
+
+void expectPixel(const Image& image, int x, int row, Rgb expected, const std::string& what) {
+    EXPECT_NEAR(image.at(x, row, 0), expected.r, kPickTolerance) << what << " red at (" << x << ", " << row << ")";
+    EXPECT_NEAR(image.at(x, row, 1), expected.g, kPickTolerance) << what << " green at (" << x << ", " << row << ")";
+    EXPECT_NEAR(image.at(x, row, 2), expected.b, kPickTolerance) << what << " blue at (" << x << ", " << row << ")";
+}
+
+bool isBackground(const Image& image, int x, int row) {
+    return image.at(x, row, 0) == 0.0f && image.at(x, row, 1) == 0.0f && image.at(x, row, 2) == 0.0f;
+}
+
+const char* const kMethods[] = {"flat", "gouraud", "phong"};
+
+class ClosedFormGLTest : public testing::TestWithParam<Backend> {
+protected:
+    Image render(const std::string& json) {
+        return rendererFor(GetParam()).render(sceneFrom(json), Readback::Float);
+    }
+};
+
+// I = ka · Ia · Od on every pixel the sphere covers, whatever the method.
+TEST_P(ClosedFormGLTest, AmbientOnlyIsExactEverywhereOnTheObject) {
+    const double ka = 0.4;
+    const Rgb Ia{1.0, 1.0, 0.8}, Od{1.0, 0.5, 0.25};
+    const Rgb expected{ka * Ia.r * Od.r, ka * Ia.g * Od.g, ka * Ia.b * Od.b};
+    for (const char* method : kMethods) {
+        const Image image = render(std::string(R"({"image": {"width": 64, "height": 64},
+            "ambient": [1, 1, 0.8], "lights": [],
+            "objects": [{"type": "sphere", "material": {"color": [1, 0.5, 0.25], "ka": 0.4}}],
+            "render": {"shading": ")") + method + R"("}})");
+        int covered = 0;
+        for (int row = 0; row < 64; ++row) {
+            for (int x = 0; x < 64; ++x) {
+                if (isBackground(image, x, row)) continue;
+                ++covered;
+                expectPixel(image, x, row, expected, method);
+            }
+        }
+        // The silhouette of a unit sphere seen from 3 units away subtends
+        // asin(1/3): a disk of radius tan(asin(1/3)) / tan(22.5°) · 32 pixels.
+        const double radius = (1.0 / std::sqrt(8.0)) / std::tan(glm::radians(22.5)) * 32.0;
+        EXPECT_NEAR(covered, glm::pi<double>() * radius * radius, 0.03 * glm::pi<double>() * radius * radius) << method;
+    }
+}
+
+// An orthographic view of a plane facing the camera under a directional light
+// at θ = 60° from the normal: N·L = cos θ everywhere, V = N, so
+//   Phong: R·V = cos θ           → S = cos^n θ
+//   Blinn: N·H = cos(θ/2)        → S = cos^n(θ/2)
+std::string tiltedLightPlane(const char* method, const char* specular, double shininess) {
+    std::ostringstream json;
+    json << R"({"image": {"width": 32, "height": 32},
+        "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 2},
+        "ambient": 0.5,
+        "lights": [{"type": "directional", "direction": [)" << -std::sin(glm::radians(60.0)) << ", 0, "
+         << -std::cos(glm::radians(60.0)) << R"(], "intensity": [1, 0.8, 0.6]}],
+        "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 4,
+                     "material": {"color": 1, "ka": 0.2, "kd": 0.5, "ks": 0.3, "shininess": )"
+         << shininess << R"(}}],
+        "render": {"shading": ")" << method << R"(", "specular": ")" << specular << R"(", "tessellation": 2}})";
+    return json.str();
+}
+
+TEST_P(ClosedFormGLTest, DirectionalLightOnAPlaneFollowsTheFormulas) {
+    const double theta = glm::radians(60.0), n = 2.0, ka = 0.2, Ia = 0.5, kd = 0.5, ks = 0.3;
+    const double Il[3] = {1.0, 0.8, 0.6};
+    const double phongS = std::pow(std::cos(theta), n);        // 0.25
+    const double blinnS = std::pow(std::cos(theta / 2.0), n);  // 0.75
+    for (const char* method : kMethods) {
+        const Image phong = render(tiltedLightPlane(method, "phong", n));
+        const Image blinn = render(tiltedLightPlane(method, "blinn", n));
+        auto expected = [&](double S) {
+            auto channel = [&](int c) { return ka * Ia + Il[c] * (kd * std::cos(theta) + ks * S); };
+            return Rgb{channel(0), channel(1), channel(2)};
+        };
+        for (auto [x, row] : {std::pair{0, 0}, {16, 16}, {31, 31}, {5, 27}}) {
+            expectPixel(phong, x, row, expected(phongS), std::string(method) + "/phong");
+            expectPixel(blinn, x, row, expected(blinnS), std::string(method) + "/blinn");
+            // The two highlights differ by exactly ks · Il · (cos^n(θ/2) − cos^n θ).
+            EXPECT_NEAR(blinn.at(x, row, 0) - phong.at(x, row, 0), ks * Il[0] * (blinnS - phongS), kPickTolerance);
+        }
+    }
+}
+
+// Point light straight above the plane's centre at height h: at distance d,
+// N·L = h/d and f_rad = min(1, 1 / (a0 + a1·d + a2·d²)).
+TEST_P(ClosedFormGLTest, PointLightAttenuatesWithDistance) {
+    const double h = 1.0;
+    const Attenuation cases[] = {{0.0, 0.0, 1.0}, {1.0, 1.0, 0.0}, {0.25, 0.0, 0.0}, {1.0, 0.0, 0.0}};
+    for (const Attenuation& a : cases) {
+        std::ostringstream json;
+        json << R"({"image": {"width": 64, "height": 64},
+            "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 4},
+            "lights": [{"type": "point", "position": [0, 0, )" << h << R"(], "intensity": 1,
+                        "attenuation": [)" << a.constant << ", " << a.linear << ", " << a.quadratic << R"(]}],
+            "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 8,
+                         "material": {"ka": 0, "kd": 1, "ks": 0}}],
+            "render": {"shading": "phong"}})";
+        const Image image = render(json.str());
+        for (auto [x, row] : {std::pair{32, 32}, {40, 32}, {0, 0}, {63, 10}, {20, 50}}) {
+            // The pixel centre in world units: 64 pixels span [-2, 2].
+            const double wx = (x + 0.5) / 64.0 * 4.0 - 2.0;
+            const double wy = 2.0 - (row + 0.5) / 64.0 * 4.0;
+            const double d = std::sqrt(wx * wx + wy * wy + h * h);
+            const double fRad = std::min(1.0, 1.0 / (a.constant + a.linear * d + a.quadratic * d * d));
+            const double I = fRad * (h / d);
+            std::ostringstream what;
+            what << "attenuation [" << a.constant << ", " << a.linear << ", " << a.quadratic << "]";
+            expectPixel(image, x, row, {I, I, I}, what.str());
+        }
+    }
+}
+
+// The light at the eye, looking at the sphere's centre: N = L = V = R = H, so
+// the centre pixel is ka·Ia + kd + ks exactly. 65 pixels: one centre lies on
+// the axis, and level 32 puts a vertex exactly there for Gouraud.
+TEST_P(ClosedFormGLTest, SphereCentreWithTheLightAtTheEye) {
+    const double ka = 0.1, kd = 0.5, ks = 0.25;
+    for (const char* method : {"gouraud", "phong"}) {
+        for (const char* specular : {"phong", "blinn"}) {
+            const Image image = render(std::string(R"({"image": {"width": 65, "height": 65},
+                "lights": [{"type": "point", "position": [0, 0, 3]}],
+                "objects": [{"type": "sphere", "material": {"ka": 0.1, "kd": 0.5, "ks": 0.25}}],
+                "render": {"tessellation": 32, "shading": ")") + method + R"(", "specular": ")" + specular + R"("}})");
+            const double I = ka * 1.0 + kd + ks;
+            expectPixel(image, 32, 32, {I, I, I}, std::string(method) + "/" + specular);
+        }
+    }
+}
+
+// Seen from behind, two-sided lighting flips N toward the viewer; without it
+// the back is lit only by the ambient term.
+TEST_P(ClosedFormGLTest, TwoSidedLightingLightsTheBack) {
+    for (const char* method : kMethods) {
+        for (bool twoSided : {true, false}) {
+            const Image image = render(std::string(R"({"image": {"width": 16, "height": 16},
+                "camera": {"projection": "orthographic", "position": [0, 0, -5], "height": 2},
+                "lights": [{"type": "directional", "direction": [0, 0, 1]}],
+                "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 4,
+                             "material": {"ka": 0.2, "kd": 0.6, "ks": 0}}],
+                "render": {"shading": ")") + method + R"(", "two_sided": )" + (twoSided ? "true" : "false") + "}}");
+            const double I = twoSided ? 0.2 + 0.6 : 0.2;
+            expectPixel(image, 8, 8, {I, I, I}, std::string(method) + (twoSided ? " two-sided" : " one-sided"));
+        }
+    }
+}
+
+// Stability: x^0 = 1 for every x ≥ 0, including 0^0. The view is tilted so
+// that R·V < 0 while N·L > 0: max(R·V, 0) = 0, and 0^0 must give S = 1.
+TEST_P(ClosedFormGLTest, ZeroToTheZeroIsOne) {
+    for (double n : {0.0, 2.0}) {
+        std::ostringstream json;
+        json << R"({"image": {"width": 16, "height": 16},
+            "camera": {"projection": "orthographic", "position": [0, -5, 5], "height": 1},
+            "ambient": 1,
+            "lights": [{"type": "directional", "direction": [0, 0.8, -0.6]}],
+            "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 4,
+                         "material": {"ka": 0.1, "kd": 0.5, "ks": 0.3, "shininess": )" << n << R"(}}]})";
+        const Image image = render(json.str());
+        // L = (0, −0.8, 0.6): N·L = 0.6; R = (0, 0.8, 0.6); V = (0, −1, 1)/√2: R·V < 0.
+        const double S = n == 0.0 ? 1.0 : 0.0;
+        const double I = 0.1 + 0.5 * 0.6 + 0.3 * S;
+        expectPixel(image, 8, 8, {I, I, I}, "shininess " + std::to_string(n));
+    }
+}
+
+// Stability: a light exactly in the surface's plane, and on it, gives no NaN.
+// Away from it the light grazes (N·L = 0) and only the ambient term is left;
+// where the light sits exactly on a lit point, DESIGN.md §1's convention
+// (L = N, as if straight above) applies: Gouraud's level-2 plane has a vertex
+// there, lit with ka + kd + ks = 1.3, clamped to 1.
+TEST_P(ClosedFormGLTest, LightOnTheSurfaceGivesNoNaN) {
+    for (const char* method : kMethods) {
+        const Image image = render(std::string(R"({"image": {"width": 33, "height": 33},
+            "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 2},
+            "lights": [{"type": "point", "position": [0, 0, 0]}],
+            "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 4, "tessellation": 2,
+                         "material": {"ka": 0.1, "kd": 0.7, "ks": 0.5}}],
+            "render": {"shading": ")") + method + R"("}})");
+        for (float value : image.floats) ASSERT_TRUE(std::isfinite(value)) << method;
+        if (std::string(method) == "gouraud") {
+            expectPixel(image, 16, 16, {1.0, 1.0, 1.0}, method);  // the vertex under the light
+        } else {
+            expectPixel(image, 2, 2, {0.1, 0.1, 0.1}, method);
+            expectPixel(image, 30, 16, {0.1, 0.1, 0.1}, method);
+        }
+    }
+}
+
+// Stability: zero normals (a degenerate input) face the viewer instead of
+// turning into NaN; flat shading uses the face's own normal anyway.
+TEST_P(ClosedFormGLTest, ZeroNormalsFaceTheViewer) {
+    const char* scene = R"({"image": {"width": 16, "height": 16},
+        "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 2},
+        "lights": [{"type": "directional", "direction": [0, -0.6, -0.8]}],
+        "objects": [{"type": "mesh", "positions": [-2, -2, 0, 2, -2, 0, 0, 2, 0],
+                     "normals": %NORMALS%, "material": {"ka": 0.1, "kd": 0.5, "ks": 0}}],
+        "render": {"shading": "%METHOD%"}})";
+    auto withNormals = [&](const std::string& normals, const std::string& method) {
+        std::string json = scene;
+        json.replace(json.find("%NORMALS%"), 9, normals);
+        json.replace(json.find("%METHOD%"), 8, method);
+        return json;
+    };
+    for (const char* method : kMethods) {
+        const Image image = render(withNormals("[0, 0, 0, 0, 0, 0, 0, 0, 0]", method));
+        for (float value : image.floats) ASSERT_TRUE(std::isfinite(value)) << method;
+        // N = V = (0, 0, 1), L = (0, 0.6, 0.8): I = ka + kd · 0.8.
+        expectPixel(image, 8, 10, {0.1 + 0.5 * 0.8, 0.1 + 0.5 * 0.8, 0.1 + 0.5 * 0.8}, method);
+    }
+}
+
+// The 8-bit path lets GL quantise; it must agree with round(255·I) of the float path.
+TEST_P(ClosedFormGLTest, EightBitReadbackIsRoundedFloat) {
+    const Scene scene = sceneFrom(R"({"image": {"width": 48, "height": 48}, "objects": [{"type": "sphere"}]})");
+    GLRenderer& renderer = rendererFor(GetParam());
+    const Image bytes = renderer.render(scene, Readback::ForOutput);
+    const Image floats = renderer.render(scene, Readback::Float);
+    ASSERT_EQ(bytes.pixels, Image::Pixels::Rgba8);
+    int lit = 0;
+    for (std::size_t i = 0; i < bytes.bytes.size(); ++i) {
+        EXPECT_NEAR(bytes.bytes[i], std::round(255.0 * floats.floats[i]), 1.0) << "value " << i;
+        if (i % 4 == 0 && bytes.bytes[i] > 0) ++lit;
+    }
+    EXPECT_GT(lit, 400);
+}
+
+// MSAA averages coverage at silhouettes and leaves interiors alone.
+TEST_P(ClosedFormGLTest, MultisamplingSmoothsOnlyEdges) {
+    GLRenderer& renderer = rendererFor(GetParam());
+    const char* base = R"({"image": {"width": 64, "height": 64, "samples": %S%}, "lights": [],
+        "objects": [{"type": "sphere", "material": {"ka": 1, "color": 1}}]})";
+    auto scene = [&](int samples) {
+        std::string json = base;
+        json.replace(json.find("%S%"), 3, std::to_string(samples));
+        return sceneFrom(json);
+    };
+    const Image single = renderer.render(scene(1), Readback::Float);
+    for (int samples : {2, 4, 8}) {
+        if (samples > renderer.info().maxSamples) {
+            EXPECT_THROW(renderer.render(scene(samples), Readback::Float), RenderError);
+            continue;
+        }
+        const Image multi = renderer.render(scene(samples), Readback::Float);
+        int partial = 0;
+        for (int row = 0; row < 64; ++row) {
+            for (int x = 0; x < 64; ++x) {
+                const float v = multi.at(x, row, 0);
+                if (v > 0.0f && v < 1.0f) ++partial;
+            }
+        }
+        EXPECT_GT(partial, 50) << samples << " samples";  // the silhouette ring
+        EXPECT_EQ(multi.at(32, 32, 0), single.at(32, 32, 0));
+        EXPECT_EQ(multi.at(1, 1, 0), 0.0f);
+    }
+}
+
+TEST_P(ClosedFormGLTest, TooManyTrianglesIsASceneError) {
+    Limits limits;
+    limits.maxTriangles = 1000;
+    ContextOptions options;
+    options.backend = GetParam();
+    GLRenderer small(options, limits);
+    const Scene scene = sceneFrom(R"({"image": {"width": 8, "height": 8},
+        "objects": [{"type": "box"}, {"type": "sphere", "tessellation": 100}]})");
+    try {
+        small.render(scene);
+        FAIL() << "expected a RenderError";
+    } catch (const RenderError& error) {
+        EXPECT_EQ(error.kind(), RenderError::Kind::Scene);
+        EXPECT_EQ(error.pointer(), "/objects/1");
+    }
+    // And the renderer still works afterwards.
+    const Image image = small.render(sceneFrom(R"({"image": {"width": 8, "height": 8},
+        "objects": [{"type": "sphere", "tessellation": 8}]})"));
+    EXPECT_GT(image.bytes[(4 * 8 + 4) * 4], 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, ClosedFormGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
+                         test::backendName);
+
+}  // namespace
+}  // namespace phongd

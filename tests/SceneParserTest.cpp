@@ -1,0 +1,283 @@
+// Scene JSON → Scene: defaults, and every class of error with its JSON Pointer.
+#include "SceneParser.h"
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace phongd {
+namespace {
+
+using test::pointersOf;
+
+ParseResult parse(const std::string& json, const Limits& limits = Limits{}) { return parseScene(json, limits); }
+
+// True when some problem sits at exactly this pointer and mentions `words`.
+bool hasProblem(const ParseResult& result, const std::string& pointer, const std::string& words = "") {
+    for (const FieldProblem& problem : result.problems) {
+        if (problem.pointer == pointer && problem.detail.find(words) != std::string::npos) return true;
+    }
+    return false;
+}
+
+TEST(SceneParser, MinimalSceneTakesEveryDefault) {
+    ParseResult result = parse(R"({"objects": [{"type": "sphere"}]})");
+    ASSERT_TRUE(result.ok()) << pointersOf(result);
+    const Scene& scene = *result.scene;
+    EXPECT_EQ(scene.image.width, 512);
+    EXPECT_EQ(scene.image.height, 512);
+    EXPECT_EQ(scene.image.samples, 1);
+    EXPECT_EQ(scene.image.format, ImageFormat::Png);
+    EXPECT_EQ(scene.image.encoding, Encoding::Linear);
+    EXPECT_EQ(scene.camera.position, glm::dvec3(0, 0, 3));
+    EXPECT_DOUBLE_EQ(scene.camera.fovY, 45.0);
+    EXPECT_EQ(scene.ambient, glm::dvec3(1.0));
+    ASSERT_EQ(scene.lights.size(), 1u);
+    EXPECT_EQ(std::get<PointLight>(scene.lights[0]).position, glm::dvec3(2, 2, 2));
+    ASSERT_EQ(scene.objects.size(), 1u);
+    const Material& m = scene.objects[0].material;
+    EXPECT_DOUBLE_EQ(m.ka, 0.1);
+    EXPECT_DOUBLE_EQ(m.kd, 0.7);
+    EXPECT_DOUBLE_EQ(m.ks, 0.5);
+    EXPECT_DOUBLE_EQ(m.shininess, 32.0);
+    EXPECT_EQ(scene.render.shading, ShadingMethod::Phong);
+    EXPECT_EQ(scene.render.specular, SpecularModel::Phong);
+    EXPECT_TRUE(scene.render.twoSided);
+    EXPECT_FALSE(scene.render.tessellation.has_value());  // auto
+}
+
+TEST(SceneParser, ColoursAreGreyNumbersOrTriples) {
+    ParseResult result = parse(R"({"ambient": [0.1, 0.2, 0.3],
+        "objects": [{"type": "sphere", "material": {"color": 0.5, "specular_color": [1, 0, 0]}}]})");
+    ASSERT_TRUE(result.ok()) << pointersOf(result);
+    EXPECT_EQ(result.scene->ambient, glm::dvec3(0.1, 0.2, 0.3));
+    EXPECT_EQ(result.scene->objects[0].material.color, glm::dvec3(0.5));
+    EXPECT_EQ(result.scene->objects[0].material.specularColor, glm::dvec3(1, 0, 0));
+}
+
+TEST(SceneParser, MalformedJsonReportsByteLineAndColumn) {
+    ParseResult result = parse("{\n  \"objects\": [\n    {\"type\": sphere}\n  ]\n}");
+    ASSERT_TRUE(result.syntax.has_value());
+    EXPECT_FALSE(result.ok());
+    EXPECT_EQ(result.syntax->line, 3u);
+    EXPECT_EQ(result.syntax->column, 14u);  // the 's' of the bare word
+    EXPECT_EQ(result.syntax->byte, 30u);
+    EXPECT_NE(result.syntax->message.find("syntax error"), std::string::npos) << result.syntax->message;
+}
+
+TEST(SceneParser, EmptyBodyIsMalformed) {
+    ParseResult result = parse("");
+    ASSERT_TRUE(result.syntax.has_value());
+}
+
+TEST(SceneParser, NestingDeeperThanTheLimitIsRejectedBeforeParsing) {
+    Limits limits;
+    limits.maxJsonDepth = 8;
+    const std::string deep = std::string(9, '[') + std::string(9, ']');
+    ParseResult result = parse(deep, limits);
+    ASSERT_TRUE(result.syntax.has_value());
+    EXPECT_EQ(result.syntax->byte, 8u);  // the ninth '['
+    EXPECT_NE(result.syntax->message.find("nesting"), std::string::npos);
+    // Brackets inside strings do not count.
+    ParseResult inString = parse(R"({"objects": [], "x": "[[[[[[[[[[[[[["})", limits);
+    EXPECT_FALSE(inString.syntax.has_value());
+}
+
+TEST(SceneParser, RootMustBeAnObject) {
+    ParseResult result = parse("[1, 2]");
+    EXPECT_TRUE(hasProblem(result, "", "JSON object"));
+}
+
+TEST(SceneParser, ObjectsAreRequired) {
+    ParseResult result = parse("{}");
+    EXPECT_TRUE(hasProblem(result, "/objects", "required")) << pointersOf(result);
+}
+
+TEST(SceneParser, UnknownFieldsAreErrorsAtEveryLevel) {
+    ParseResult result = parse(R"({"objets": [], "objects": [{"type": "sphere", "radious": 2,
+        "material": {"shine": 3}}], "image": {"widht": 3}})");
+    EXPECT_TRUE(hasProblem(result, "/objets", "unknown field")) << pointersOf(result);
+    EXPECT_TRUE(hasProblem(result, "/objects/0/radious", "unknown field"));
+    EXPECT_TRUE(hasProblem(result, "/objects/0/material/shine", "unknown field"));
+    EXPECT_TRUE(hasProblem(result, "/image/widht", "unknown field"));
+}
+
+TEST(SceneParser, PointerTokensAreEscaped) {
+    ParseResult result = parse(R"({"objects": [], "a/b~c": 1})");
+    EXPECT_TRUE(hasProblem(result, "/a~1b~0c", "unknown field")) << pointersOf(result);
+}
+
+TEST(SceneParser, WrongTypesNameTheField) {
+    ParseResult result = parse(R"({"objects": [{"type": "sphere", "radius": "big",
+        "center": [0, "x", 0]}], "image": {"width": 1.5}, "render": {"two_sided": 1}})");
+    EXPECT_TRUE(hasProblem(result, "/objects/0/radius", "must be a number")) << pointersOf(result);
+    EXPECT_TRUE(hasProblem(result, "/objects/0/center/1", "must be a number"));
+    EXPECT_TRUE(hasProblem(result, "/image/width", "integer"));
+    EXPECT_TRUE(hasProblem(result, "/render/two_sided", "true or false"));
+}
+
+TEST(SceneParser, OutOfRangeValuesNameTheFieldAndTheRange) {
+    ParseResult result = parse(R"({"image": {"width": 0, "height": 5000},
+        "objects": [{"type": "sphere", "radius": 0,
+                     "material": {"ka": 1.5, "kd": -0.1, "shininess": -1, "color": [1, 2, 0]}}]})");
+    EXPECT_TRUE(hasProblem(result, "/image/width", "[1, 4096]")) << pointersOf(result);
+    EXPECT_TRUE(hasProblem(result, "/image/height", "[1, 4096]"));
+    EXPECT_TRUE(hasProblem(result, "/objects/0/radius", "> 0"));
+    EXPECT_TRUE(hasProblem(result, "/objects/0/material/ka", "[0, 1]"));
+    EXPECT_TRUE(hasProblem(result, "/objects/0/material/kd", "[0, 1]"));
+    EXPECT_TRUE(hasProblem(result, "/objects/0/material/shininess", ">= 0"));
+    EXPECT_TRUE(hasProblem(result, "/objects/0/material/color/1", "[0, 1]"));
+}
+
+TEST(SceneParser, TotalPixelsAreLimited) {
+    Limits limits;
+    limits.maxPixels = 100 * 100;
+    ParseResult result = parse(R"({"image": {"width": 101, "height": 100}, "objects": []})", limits);
+    EXPECT_TRUE(hasProblem(result, "/image/height", "10000 pixels")) << pointersOf(result);
+}
+
+TEST(SceneParser, NumbersMustBeFiniteAsFloat) {
+    ParseResult result = parse(R"({"objects": [{"type": "sphere", "center": [1e39, 0, 0]}]})");
+    EXPECT_TRUE(hasProblem(result, "/objects/0/center/0", "32-bit float")) << pointersOf(result);
+}
+
+TEST(SceneParser, EnumerationsListTheirChoices) {
+    ParseResult result = parse(R"({"objects": [{"type": "teapot"}], "render": {"shading": "toon"},
+        "image": {"format": "gif", "samples": 3}})");
+    EXPECT_TRUE(hasProblem(result, "/objects/0/type", "\"sphere\"")) << pointersOf(result);
+    EXPECT_TRUE(hasProblem(result, "/render/shading", "\"gouraud\""));
+    EXPECT_TRUE(hasProblem(result, "/image/format", "\"png16\""));
+    EXPECT_TRUE(hasProblem(result, "/image/samples", "1, 2, 4 or 8"));
+}
+
+TEST(SceneParser, TypeIsRequiredForObjectsAndLights) {
+    ParseResult result = parse(R"({"objects": [{"radius": 1}], "lights": [{"intensity": 1}]})");
+    EXPECT_TRUE(hasProblem(result, "/objects/0/type", "required")) << pointersOf(result);
+    EXPECT_TRUE(hasProblem(result, "/lights/0/type", "required"));
+}
+
+TEST(SceneParser, CameraMustFormABasis) {
+    ParseResult same = parse(R"({"objects": [], "camera": {"position": [1, 2, 3], "target": [1, 2, 3]}})");
+    EXPECT_TRUE(hasProblem(same, "/camera/target", "differ")) << pointersOf(same);
+    ParseResult parallel = parse(R"({"objects": [], "camera": {"position": [0, 5, 0], "target": [0, 0, 0]}})");
+    EXPECT_TRUE(hasProblem(parallel, "/camera/up", "parallel")) << pointersOf(parallel);
+    ParseResult planes = parse(R"({"objects": [], "camera": {"near": 10, "far": 1, "fov_y": 180}})");
+    EXPECT_TRUE(hasProblem(planes, "/camera/far", "near")) << pointersOf(planes);
+    EXPECT_TRUE(hasProblem(planes, "/camera/fov_y", "(0, 180)"));
+}
+
+TEST(SceneParser, LightsAreValidated) {
+    ParseResult result = parse(R"({"objects": [], "lights": [
+        {"type": "directional", "direction": [0, 0, 0]},
+        {"type": "point", "intensity": -1, "attenuation": [1, -2, 0]},
+        {"type": "point", "attenuation": [1, 0]}]})");
+    EXPECT_TRUE(hasProblem(result, "/lights/0/direction", "zero")) << pointersOf(result);
+    EXPECT_TRUE(hasProblem(result, "/lights/1/intensity", ">= 0"));
+    EXPECT_TRUE(hasProblem(result, "/lights/1/attenuation/1", ">= 0"));
+    EXPECT_TRUE(hasProblem(result, "/lights/2/attenuation", "3 numbers"));
+}
+
+TEST(SceneParser, TooManyLightsOrObjects) {
+    Limits limits;
+    limits.maxLights = 2;
+    limits.maxObjects = 1;
+    ParseResult result = parse(R"({"lights": [{"type": "point"}, {"type": "point"}, {"type": "point"}],
+        "objects": [{"type": "sphere"}, {"type": "box"}]})", limits);
+    EXPECT_TRUE(hasProblem(result, "/lights", "at most 2")) << pointersOf(result);
+    EXPECT_TRUE(hasProblem(result, "/objects", "at most 1"));
+}
+
+TEST(SceneParser, MeshesAreValidated) {
+    ParseResult result = parse(R"({"objects": [
+        {"type": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1]},
+        {"type": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0], "indices": [0, 1, 3]},
+        {"type": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0], "normals": [0, 0, 1]},
+        {"type": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0], "indices": [0, -1, 2]},
+        {"type": "mesh"}]})");
+    EXPECT_TRUE(hasProblem(result, "/objects/0/positions", "multiple of 3")) << pointersOf(result);
+    EXPECT_TRUE(hasProblem(result, "/objects/1/indices/2", "vertex count 3"));
+    EXPECT_TRUE(hasProblem(result, "/objects/2/normals", "as many"));
+    EXPECT_TRUE(hasProblem(result, "/objects/3/indices/1", "integer >= 0"));
+    EXPECT_TRUE(hasProblem(result, "/objects/4/positions", "required"));
+}
+
+TEST(SceneParser, MeshesOverTheVertexLimitAreRejected) {
+    Limits limits;
+    limits.maxMeshVertices = 2;
+    ParseResult result = parse(R"({"objects": [{"type": "mesh", "positions": [0,0,0, 1,0,0, 0,1,0]}]})", limits);
+    EXPECT_TRUE(hasProblem(result, "/objects/0/positions", "at most 6")) << pointersOf(result);
+}
+
+TEST(SceneParser, MeshWithoutIndicesIsATriangleList) {
+    ParseResult result = parse(R"({"objects": [{"type": "mesh", "positions": [0,0,0, 1,0,0, 0,1,0]}]})");
+    ASSERT_TRUE(result.ok()) << pointersOf(result);
+    const auto& mesh = std::get<TriangleMesh>(result.scene->objects[0].shape);
+    EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
+TEST(SceneParser, TransformsAreValidated) {
+    ParseResult result = parse(R"({"objects": [
+        {"type": "sphere", "transform": {"scale": [1, 0, 1]}},
+        {"type": "sphere", "transform": {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,1,1]}},
+        {"type": "sphere", "transform": {"matrix": [1,0,0,0, 0,1,0,0, 0,0,0,0, 0,0,0,1]}},
+        {"type": "sphere", "transform": {"matrix": [1,0,0], "translate": [1, 2, 3]}}]})");
+    EXPECT_TRUE(hasProblem(result, "/objects/0/transform/scale", "zero")) << pointersOf(result);
+    EXPECT_TRUE(hasProblem(result, "/objects/1/transform/matrix", "affine"));
+    EXPECT_TRUE(hasProblem(result, "/objects/2/transform/matrix", "invertible"));
+    EXPECT_TRUE(hasProblem(result, "/objects/3/transform/matrix", "cannot be combined"));
+}
+
+TEST(SceneParser, TransformMatrixIsReadRowByRow) {
+    ParseResult result = parse(R"({"objects": [{"type": "sphere",
+        "transform": {"matrix": [1,0,0,5, 0,1,0,6, 0,0,1,7, 0,0,0,1]}}]})");
+    ASSERT_TRUE(result.ok()) << pointersOf(result);
+    const glm::dvec4 moved = result.scene->objects[0].worldFromObject * glm::dvec4(0, 0, 0, 1);
+    EXPECT_EQ(moved, glm::dvec4(5, 6, 7, 1));
+}
+
+TEST(SceneParser, TranslateRotateScaleCompose) {
+    ParseResult result = parse(R"({"objects": [{"type": "sphere",
+        "transform": {"translate": [1, 0, 0], "rotate": [0, 0, 90], "scale": 2}}]})");
+    ASSERT_TRUE(result.ok()) << pointersOf(result);
+    // x̂ scaled by 2 → (2,0,0), turned 90° about z → (0,2,0), moved by +x → (1,2,0).
+    const glm::dvec4 p = result.scene->objects[0].worldFromObject * glm::dvec4(1, 0, 0, 1);
+    EXPECT_NEAR(p.x, 1.0, 1e-12);
+    EXPECT_NEAR(p.y, 2.0, 1e-12);
+    EXPECT_NEAR(p.z, 0.0, 1e-12);
+}
+
+TEST(SceneParser, ExrIsAlwaysLinear) {
+    ParseResult result = parse(R"({"objects": [], "image": {"format": "exr", "encoding": "srgb"}})");
+    EXPECT_TRUE(hasProblem(result, "/image/encoding", "linear")) << pointersOf(result);
+}
+
+TEST(SceneParser, TessellationIsAutoOrALevel) {
+    ParseResult good = parse(R"({"objects": [{"type": "sphere", "tessellation": 12}],
+        "render": {"tessellation": "auto"}})");
+    ASSERT_TRUE(good.ok()) << pointersOf(good);
+    EXPECT_EQ(good.scene->objects[0].tessellation, std::optional<TessellationLevel>(12));
+    ParseResult bad = parse(R"({"objects": [{"type": "sphere", "tessellation": 0}],
+        "render": {"tessellation": "fine"}})");
+    EXPECT_TRUE(hasProblem(bad, "/objects/0/tessellation", "auto")) << pointersOf(bad);
+    EXPECT_TRUE(hasProblem(bad, "/render/tessellation", "auto"));
+}
+
+TEST(SceneParser, ProblemsAreCappedAndTheCapIsReported) {
+    Limits limits;
+    limits.maxErrors = 3;
+    ParseResult result = parse(R"({"a": 1, "b": 2, "c": 3, "d": 4, "e": 5, "objects": []})", limits);
+    EXPECT_EQ(result.problems.size(), 3u);
+    EXPECT_TRUE(result.problemsTruncated);
+}
+
+TEST(SceneParser, EveryProblemIsCollectedNotJustTheFirst) {
+    ParseResult result = parse(R"({"objects": [{"type": "sphere", "radius": -1},
+                                               {"type": "box", "size": [1, 0, 1]}],
+                                   "camera": {"fov_y": -3}})");
+    EXPECT_EQ(result.problems.size(), 3u) << pointersOf(result);
+    EXPECT_TRUE(hasProblem(result, "/objects/1/size/1", "> 0"));
+}
+
+}  // namespace
+}  // namespace phongd

@@ -1,0 +1,124 @@
+// Tessellation: counts, normals, winding, flat meshes, auto levels. No GL.
+#include "Tessellation.h"
+
+#include <glm/gtc/constants.hpp>
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace phongd {
+namespace {
+
+glm::dvec3 vertexAt(const std::vector<float>& data, std::uint32_t index) {
+    return {data[3 * index], data[3 * index + 1], data[3 * index + 2]};
+}
+
+std::vector<Shape> primitives() {
+    return {Sphere{}, Plane{}, Box{}, Cylinder{}, Torus{}};
+}
+
+TEST(Tessellation, TriangleCountPredictsTheMesh) {
+    for (const Shape& shape : primitives()) {
+        for (int level : {1, 2, 3, 8, 31}) {
+            const MeshData mesh = tessellate(shape, level);
+            EXPECT_EQ(static_cast<long long>(mesh.triangleCount()), triangleCount(shape, level))
+                << "shape " << shape.index() << " level " << level;
+            EXPECT_EQ(mesh.normals.size(), mesh.positions.size());
+        }
+    }
+}
+
+TEST(Tessellation, TrianglesWindCounterClockwiseAroundTheirNormals) {
+    // The front face, and so two-sided lighting, depends on it.
+    for (const Shape& shape : primitives()) {
+        const MeshData mesh = tessellate(shape, 6);
+        for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+            const std::uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1], c = mesh.indices[3 * t + 2];
+            const glm::dvec3 face = glm::cross(vertexAt(mesh.positions, b) - vertexAt(mesh.positions, a),
+                                               vertexAt(mesh.positions, c) - vertexAt(mesh.positions, a));
+            const glm::dvec3 normal = vertexAt(mesh.normals, a) + vertexAt(mesh.normals, b) + vertexAt(mesh.normals, c);
+            ASSERT_GT(glm::dot(face, normal), 0.0) << "shape " << shape.index() << " triangle " << t;
+        }
+    }
+}
+
+TEST(Tessellation, SphereVerticesLieOnTheUnitSphereWithRadialNormals) {
+    const MeshData mesh = tessellate(Sphere{}, 10);
+    for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v) {
+        const glm::dvec3 p = vertexAt(mesh.positions, v);
+        EXPECT_NEAR(glm::length(p), 1.0, 1e-6);
+        EXPECT_NEAR(glm::length(vertexAt(mesh.normals, v) - p), 0.0, 1e-6);
+    }
+}
+
+TEST(Tessellation, TorusVerticesLieOnTheTorus) {
+    const Torus torus{{0, 0, 0}, 2.0, 0.5};
+    const MeshData mesh = tessellate(torus, 7);  // unit form: major 1, minor 0.25
+    for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v) {
+        const glm::dvec3 p = vertexAt(mesh.positions, v);
+        const double ring = std::sqrt(p.x * p.x + p.z * p.z) - 1.0;
+        EXPECT_NEAR(std::sqrt(ring * ring + p.y * p.y), 0.25, 1e-6);
+    }
+}
+
+TEST(Tessellation, PlaneFrameFacesTheGivenNormal) {
+    Plane plane;
+    plane.normal = {0, 0, 5};
+    plane.size = {4, 2};
+    plane.center = {1, 1, 1};
+    const glm::dmat4 m = shapeFromUnit(plane);
+    const glm::dvec3 up = glm::normalize(glm::dvec3(glm::transpose(glm::inverse(glm::dmat3(m))) * glm::dvec3(0, 1, 0)));
+    EXPECT_NEAR(up.z, 1.0, 1e-12);
+    EXPECT_EQ(glm::dvec3(m * glm::dvec4(0, 0, 0, 1)), glm::dvec3(1, 1, 1));
+    EXPECT_NEAR(glm::length(glm::dvec3(m[0])), 4.0, 1e-12);  // the unit square's x edge
+    EXPECT_NEAR(glm::length(glm::dvec3(m[2])), 2.0, 1e-12);  // and its z edge
+}
+
+TEST(Tessellation, AreaWeightedNormalsFavourTheLargerFace) {
+    // Two triangles sharing vertex 0: a big one facing +z, a small one facing +x.
+    const std::vector<float> positions = {0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 0.1f, 0, 0, 0, 0.1f};
+    const std::vector<std::uint32_t> indices = {0, 1, 2, 0, 3, 4};
+    const std::vector<float> normals = areaWeightedNormals(positions, indices);
+    const glm::dvec3 shared = vertexAt(normals, 0);
+    EXPECT_NEAR(glm::length(shared), 1.0, 1e-6);
+    // cross products: (0,0,4) and (0.01,0,0): the weights are the areas.
+    EXPECT_NEAR(shared.z / shared.x, 4.0 / 0.01, 1e-2);
+    EXPECT_NEAR(vertexAt(normals, 1).z, 1.0, 1e-6);
+}
+
+TEST(Tessellation, DegenerateTrianglesGetZeroNormalsNotNaN) {
+    const std::vector<float> positions = {0, 0, 0, 1, 1, 1, 2, 2, 2};
+    const std::vector<float> normals = areaWeightedNormals(positions, {0, 1, 2});
+    for (float n : normals) EXPECT_EQ(n, 0.0f);
+    TriangleMesh mesh{positions, {}, {0, 1, 2}};
+    const MeshData flat = flatten(tessellate(mesh, 1));
+    for (float n : flat.normals) EXPECT_EQ(n, 0.0f);
+}
+
+TEST(Tessellation, FlattenGivesEachTriangleItsFaceNormalAndCentroid) {
+    TriangleMesh mesh{{0, 0, 0, 3, 0, 0, 0, 3, 0}, {1, 0, 0, 1, 0, 0, 1, 0, 0}, {0, 1, 2}};
+    const MeshData flat = flatten(tessellate(mesh, 1));
+    ASSERT_EQ(flat.vertexCount(), 3u);
+    for (std::uint32_t v = 0; v < 3; ++v) {
+        EXPECT_EQ(vertexAt(flat.normals, v), glm::dvec3(0, 0, 1));  // the face, not the given normals
+        EXPECT_EQ(vertexAt(flat.faceCenters, v), glm::dvec3(1, 1, 0));
+    }
+}
+
+TEST(Tessellation, AutoLevelGrowsWithProjectedSize) {
+    Camera camera;
+    Object small{Sphere{{0, 0, 0}, 0.1}, glm::dmat4(1.0), {}, {}, {}};
+    Object large{Sphere{{0, 0, 0}, 1.0}, glm::dmat4(1.0), {}, {}, {}};
+    const int smallLevel = autoTessellationLevel(small, camera, 512, 512);
+    const int largeLevel = autoTessellationLevel(large, camera, 512, 512);
+    EXPECT_LT(smallLevel, largeLevel);
+    EXPECT_GT(autoTessellationLevel(large, camera, 2048, 512), largeLevel);
+    // The textbook sphere spans ~220 px of radius: a chord of 2·level segments
+    // must stray less than half a pixel: r·(1 − cos(π / (2·level))) ≤ ½.
+    const double radiusPixels = 512.0 / (2.0 * 2.0 * std::tan(glm::radians(22.5)));  // nearest depth 2
+    EXPECT_LE(radiusPixels * (1.0 - std::cos(glm::pi<double>() / (2.0 * largeLevel))), 0.5);
+    EXPECT_GT(radiusPixels * (1.0 - std::cos(glm::pi<double>() / (2.0 * (largeLevel - 1)))), 0.5);
+}
+
+}  // namespace
+}  // namespace phongd

@@ -1,0 +1,28 @@
+#pragma once
+// Helpers shared by phongd's tests.
+#include "SceneParser.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace phongd::test {
+
+// Parses a scene that the test expects to be valid; fails the test otherwise.
+inline Scene sceneFrom(const std::string& json) {
+    ParseResult result = parseScene(json, Limits{});
+    std::string why;
+    if (result.syntax) why = "syntax: " + result.syntax->message;
+    for (const FieldProblem& problem : result.problems) why += problem.pointer + ": " + problem.detail + "; ";
+    EXPECT_TRUE(result.ok()) << why;
+    return result.ok() ? *result.scene : Scene{};
+}
+
+// The pointers of a parse result's problems, joined, for readable assertions.
+inline std::string pointersOf(const ParseResult& result) {
+    std::string text;
+    for (const FieldProblem& problem : result.problems) text += problem.pointer + " (" + problem.detail + ")\n";
+    return text;
+}
+
+}  // namespace phongd::test
