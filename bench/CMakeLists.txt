@@ -1,0 +1,7 @@
+# Google Benchmark of the steady-state frame, stage by stage, on each backend.
+# Run: build/bench/phongd_render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
+find_package(benchmark REQUIRED)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+add_executable(phongd_render_bench RenderBench.cpp)
+target_link_libraries(phongd_render_bench PRIVATE phongd::renderer benchmark::benchmark PkgConfig::LIBPNG
+                      phongd_warnings)

@@ -3,6 +3,7 @@ add_library(phongd_renderer STATIC
   context/ContextFactory.cpp
   context/EglContext.cpp
   context/OsMesaContext.cpp
+  FrameMemory.cpp
   GLFunctions.cpp
   GLObjects.cpp
   GLRenderer.cpp

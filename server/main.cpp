@@ -1,4 +1,5 @@
 // phongd: `render` one scene to a file, or `serve` scenes over HTTP.
+#include "FrameMemory.h"
 #include "RenderCommand.h"
 
 #include <CLI/CLI.hpp>
@@ -7,6 +8,7 @@
 #include <map>
 
 int main(int argc, char** argv) {
+    phongd::retainFreedFrameMemory();
     CLI::App app{"phongd: a headless shading service (Phong illumination, flat/Gouraud/Phong shading)"};
     app.require_subcommand(1);
 
