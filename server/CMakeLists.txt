@@ -1,4 +1,18 @@
-# The phongd executable: the CLI and the HTTP service.
-add_executable(phongd main.cpp RenderCommand.cpp)
-target_link_libraries(phongd PRIVATE phongd::renderer CLI11::CLI11 phongd_warnings)
+# The HTTP service (phongd_server) and the phongd executable (CLI + service).
+add_library(phongd_server STATIC
+  HttpService.cpp
+  Log.cpp
+  Problem.cpp
+  RenderCommand.cpp
+  RenderQueue.cpp
+  ServeCommand.cpp)
+target_include_directories(phongd_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(phongd_server PRIVATE PHONGD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(phongd_server
+  PUBLIC phongd::renderer spdlog::spdlog
+  PRIVATE phongd_httplib phongd_warnings)
+add_library(phongd::server ALIAS phongd_server)
+
+add_executable(phongd main.cpp)
+target_link_libraries(phongd PRIVATE phongd::server CLI11::CLI11 phongd_warnings)
 set_target_properties(phongd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

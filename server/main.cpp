@@ -1,6 +1,7 @@
 // phongd: `render` one scene to a file, or `serve` scenes over HTTP.
 #include "FrameMemory.h"
 #include "RenderCommand.h"
+#include "ServeCommand.h"
 
 #include <CLI/CLI.hpp>
 
@@ -28,9 +29,60 @@ int main(int argc, char** argv) {
         ->envname("PHONGD_EGL_DEVICE");
     renderCommand->add_flag("-v,--verbose", render.verbose, "print the backend and the stage timings");
 
+    phongd::ServiceConfig serve;
+    int serveEglDevice = -1;
+    CLI::App* serveCommand = app.add_subcommand("serve", "serve scenes over HTTP (DESIGN.md §4)");
+    serveCommand->add_option("--host", serve.host, "address to listen on")->envname("PHONGD_HOST")
+        ->capture_default_str();
+    serveCommand->add_option("--port", serve.port, "port to listen on (0: any free port)")->envname("PHONGD_PORT")
+        ->check(CLI::Range(0, 65535))->capture_default_str();
+    serveCommand->add_option("--backend", serve.context.backend, "auto (EGL, then OSMesa), egl or osmesa")
+        ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
+        ->envname("PHONGD_BACKEND");
+    serveCommand->add_option("--egl-device", serveEglDevice, "index of the EGL device (default: the first)")
+        ->envname("PHONGD_EGL_DEVICE");
+    serveCommand->add_option("--workers", serve.workers, "render workers, one GL context each (0: one per CPU)")
+        ->envname("PHONGD_WORKERS")->check(CLI::Range(0, 64))->capture_default_str();
+    serveCommand->add_option("--queue", serve.queueCapacity, "scenes that may wait for a worker; beyond: 503")
+        ->envname("PHONGD_QUEUE")->check(CLI::Range(1, 10000))->capture_default_str();
+    serveCommand->add_option("--http-threads", serve.httpThreads, "threads reading requests and encoding images")
+        ->envname("PHONGD_HTTP_THREADS")->check(CLI::Range(1, 1024))->capture_default_str();
+    serveCommand->add_option("--max-body-bytes", serve.maxBodyBytes, "largest request body")
+        ->envname("PHONGD_MAX_BODY_BYTES")->capture_default_str();
+    serveCommand->add_option("--max-json-depth", serve.limits.maxJsonDepth, "deepest JSON nesting")
+        ->envname("PHONGD_MAX_JSON_DEPTH")->check(CLI::Range(2, 10000))->capture_default_str();
+    serveCommand->add_option("--max-width", serve.limits.maxWidth, "widest image")
+        ->envname("PHONGD_MAX_WIDTH")->check(CLI::Range(1, 32768))->capture_default_str();
+    serveCommand->add_option("--max-height", serve.limits.maxHeight, "tallest image")
+        ->envname("PHONGD_MAX_HEIGHT")->check(CLI::Range(1, 32768))->capture_default_str();
+    serveCommand->add_option("--max-pixels", serve.limits.maxPixels, "largest width × height")
+        ->envname("PHONGD_MAX_PIXELS")->capture_default_str();
+    serveCommand->add_option("--max-objects", serve.limits.maxObjects, "most objects in a scene")
+        ->envname("PHONGD_MAX_OBJECTS")->capture_default_str();
+    serveCommand->add_option("--max-triangles", serve.limits.maxTriangles, "most triangles after tessellation")
+        ->envname("PHONGD_MAX_TRIANGLES")->capture_default_str();
+    serveCommand->add_option("--max-mesh-vertices", serve.limits.maxMeshVertices, "most vertices of one mesh")
+        ->envname("PHONGD_MAX_MESH_VERTICES")->capture_default_str();
+    serveCommand->add_option("--max-lights", serve.limits.maxLights, "most lights in a scene")
+        ->envname("PHONGD_MAX_LIGHTS")->check(CLI::Range(1, 64))->capture_default_str();
+    serveCommand->add_option("--max-samples", serve.limits.maxSamples, "most MSAA samples per pixel")
+        ->envname("PHONGD_MAX_SAMPLES")->check(CLI::IsMember({1, 2, 4, 8}))->capture_default_str();
+    serveCommand->add_option("--read-timeout", serve.readTimeoutSeconds, "seconds to read a request")
+        ->envname("PHONGD_READ_TIMEOUT")->check(CLI::Range(1, 3600))->capture_default_str();
+    serveCommand->add_option("--write-timeout", serve.writeTimeoutSeconds, "seconds to write an answer")
+        ->envname("PHONGD_WRITE_TIMEOUT")->check(CLI::Range(1, 3600))->capture_default_str();
+    serveCommand->add_option("--keep-alive-timeout", serve.keepAliveTimeoutSeconds, "idle seconds a connection stays")
+        ->envname("PHONGD_KEEP_ALIVE_TIMEOUT")->check(CLI::Range(0, 3600))->capture_default_str();
+    serveCommand->add_option("--keep-alive-max", serve.keepAliveMaxRequests, "requests per connection")
+        ->envname("PHONGD_KEEP_ALIVE_MAX")->check(CLI::Range(1, 1000000))->capture_default_str();
+    serveCommand->add_option("--deadline-ms", serve.renderDeadlineMs, "a render's deadline from arrival; 504 past it")
+        ->envname("PHONGD_DEADLINE_MS")->check(CLI::Range(1, 3600000))->capture_default_str();
+
     CLI11_PARSE(app, argc, argv);
 
     if (eglDevice >= 0) render.context.eglDevice = eglDevice;
+    if (serveEglDevice >= 0) serve.context.eglDevice = serveEglDevice;
     if (*renderCommand) return phongd::runRenderCommand(render);
+    if (*serveCommand) return phongd::runServeCommand(serve);
     return EXIT_FAILURE;
 }

@@ -1,8 +1,7 @@
 // Image encoding through OpenImageIO: decoded again and checked pixel by pixel.
+#include "DecodedImage.h"
 #include "ImageEncoder.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,20 +24,9 @@ Image floatFrame(float value) {
     return image;
 }
 
-struct Decoded {
-    OIIO::ImageSpec spec;
-    std::vector<float> pixels;  // rows top-down
-};
-
-Decoded decode(const EncodedImage& encoded, const char* extension) {
-    OIIO::Filesystem::IOMemReader reader(encoded.bytes.data(), encoded.bytes.size());
-    auto input = OIIO::ImageInput::open(std::string("frame.") + extension, nullptr, &reader);
-    EXPECT_TRUE(input) << OIIO::geterror();
-    Decoded decoded;
-    if (!input) return decoded;
-    decoded.spec = input->spec();
-    decoded.pixels.resize(decoded.spec.image_pixels() * decoded.spec.nchannels);
-    EXPECT_TRUE(input->read_image(0, 0, 0, decoded.spec.nchannels, OIIO::TypeDesc::FLOAT, decoded.pixels.data()));
+test::DecodedImage decode(const EncodedImage& encoded, const char* extension) {
+    test::DecodedImage decoded = test::decodeImage(encoded.bytes.data(), encoded.bytes.size(), extension);
+    EXPECT_TRUE(decoded.ok) << OIIO::geterror();
     return decoded;
 }
 
@@ -48,7 +36,7 @@ TEST(ImageEncoder, PngIsRgbTopRowFirst) {
     EXPECT_EQ(encoded.contentType, "image/png");
     ASSERT_GE(encoded.bytes.size(), 8u);
     EXPECT_EQ(encoded.bytes[1], 'P');
-    const Decoded d = decode(encoded, "png");
+    const test::DecodedImage d = decode(encoded, "png");
     ASSERT_EQ(d.spec.width, 3);
     ASSERT_EQ(d.spec.height, 2);
     ASSERT_EQ(d.spec.nchannels, 3);  // opaque: no alpha channel
@@ -65,7 +53,7 @@ TEST(ImageEncoder, EightBitFramesAreWrittenAsTheyAre) {
     image.width = 1;
     image.height = 1;
     image.bytes = {10, 20, 30, 255};
-    const Decoded d = decode(encodeImage(image, ImageOptions{}), "png");
+    const test::DecodedImage d = decode(encodeImage(image, ImageOptions{}), "png");
     ASSERT_EQ(d.pixels.size(), 3u);
     EXPECT_FLOAT_EQ(d.pixels[0] * 255.0f, 10.0f);
     EXPECT_FLOAT_EQ(d.pixels[1] * 255.0f, 20.0f);
@@ -75,7 +63,7 @@ TEST(ImageEncoder, EightBitFramesAreWrittenAsTheyAre) {
 TEST(ImageEncoder, SrgbUsesTheExactTransferCurve) {
     ImageOptions options;
     options.encoding = Encoding::Srgb;
-    const Decoded d = decode(encodeImage(floatFrame(0.5f), options), "png");
+    const test::DecodedImage d = decode(encodeImage(floatFrame(0.5f), options), "png");
     // 1.055 · 0.5^(1/2.4) − 0.055 = 0.735357 → round(255 · 0.735357) = 188.
     EXPECT_FLOAT_EQ(d.pixels[2] * 255.0f, 188.0f);
     EXPECT_NEAR(srgbFromLinear(0.002), 12.92 * 0.002, 1e-15);  // the linear toe
@@ -85,7 +73,7 @@ TEST(ImageEncoder, SrgbUsesTheExactTransferCurve) {
 TEST(ImageEncoder, Png16KeepsSixteenBits) {
     ImageOptions options;
     options.format = ImageFormat::Png16;
-    const Decoded d = decode(encodeImage(floatFrame(0.3f), options), "png");
+    const test::DecodedImage d = decode(encodeImage(floatFrame(0.3f), options), "png");
     EXPECT_EQ(d.spec.format, OIIO::TypeDesc::UINT16);
     EXPECT_NEAR(d.pixels[2] * 65535.0f, std::round(0.3f * 65535.0f), 0.01);
 }
@@ -95,7 +83,7 @@ TEST(ImageEncoder, ExrKeepsFloats) {
     options.format = ImageFormat::Exr;
     const EncodedImage encoded = encodeImage(floatFrame(0.123456f), options);
     EXPECT_EQ(encoded.contentType, "image/x-exr");
-    const Decoded d = decode(encoded, "exr");
+    const test::DecodedImage d = decode(encoded, "exr");
     EXPECT_EQ(d.spec.format, OIIO::TypeDesc::FLOAT);
     EXPECT_FLOAT_EQ(d.pixels[2], 0.123456f);
 }

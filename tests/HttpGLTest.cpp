@@ -1,0 +1,382 @@
+// The real `phongd serve`, on a free loopback port, driven with curl and raw
+// sockets: answers, errors with their pointers, and the attacks that older
+// cpp-httplib releases fell to. After every bad request the server must still
+// render correctly.
+#include "DecodedImage.h"
+#include "ServerProcess.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+namespace phongd {
+namespace {
+
+using nlohmann::json;
+using test::HttpAnswer;
+using test::ServerProcess;
+
+const char* const kTextbookSphere = R"({
+  "image": {"width": 512, "height": 512, "background": 0},
+  "camera": {"position": [0, 0, 3], "target": [0, 0, 0], "fov_y": 45},
+  "ambient": 1,
+  "lights": [{"type": "point", "position": [2, 2, 2], "intensity": 1}],
+  "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1,
+               "material": {"color": 1, "ka": 0.1, "kd": 0.7, "ks": 0.5, "shininess": 32}}]})";
+
+// Orthographic plane, directional light at 60° (see ClosedFormGLTest): every
+// pixel is ka·Ia + Il·(kd·cos 60° + ks·cos² 60°) = 0.1 + 0.25 + 0.075 = 0.425.
+const char* const kClosedFormPlane = R"({
+  "image": {"width": 32, "height": 32%FORMAT%},
+  "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 2},
+  "ambient": 0.5,
+  "lights": [{"type": "directional", "direction": [-0.8660254037844386, 0, -0.5]}],
+  "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 4,
+               "material": {"ka": 0.2, "kd": 0.5, "ks": 0.3, "shininess": 2}}]})";
+constexpr double kClosedFormValue = 0.2 * 0.5 + 0.5 * 0.5 + 0.3 * 0.25;
+
+std::string closedFormPlane(const std::string& imageExtra) {
+    std::string scene = kClosedFormPlane;
+    scene.replace(scene.find("%FORMAT%"), 8, imageExtra);
+    return scene;
+}
+
+json problemOf(const HttpAnswer& answer) {
+    EXPECT_EQ(answer.header("content-type"), "application/problem+json") << answer.body;
+    json body = json::parse(answer.body, nullptr, false);
+    EXPECT_FALSE(body.is_discarded()) << answer.body;
+    if (body.is_discarded()) return json::object();
+    EXPECT_EQ(body.value("status", 0), answer.status);
+    EXPECT_TRUE(body.contains("title"));
+    EXPECT_TRUE(body.contains("type"));
+    return body;
+}
+
+bool hasPointer(const json& problem, const std::string& pointer) {
+    for (const json& e : problem.value("errors", json::array())) {
+        if (e.value("pointer", "") == pointer) return true;
+    }
+    return false;
+}
+
+class HttpApiGLTest : public testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        server = new ServerProcess({"--workers", "2", "--max-body-bytes", "1048576", "--max-triangles", "200000"});
+    }
+    static void TearDownTestSuite() {
+        delete server;
+        server = nullptr;
+    }
+
+    // The server is up and renders the closed-form scene correctly: what every
+    // bad request must leave unchanged.
+    static void expectStillRendersCorrectly() {
+        ASSERT_TRUE(server->alive());
+        const HttpAnswer answer = server->render(closedFormPlane(""));
+        ASSERT_EQ(answer.status, 200) << answer.body;
+        const test::DecodedImage image = test::decodeImage(answer.body.data(), answer.body.size(), "png");
+        ASSERT_TRUE(image.ok);
+        EXPECT_NEAR(image.at(16, 16, 0), kClosedFormValue, 1.0 / 255.0);
+    }
+
+    static ServerProcess* server;
+};
+
+ServerProcess* HttpApiGLTest::server = nullptr;
+
+TEST_F(HttpApiGLTest, RendersTheTextbookSphereAsPng) {
+    const HttpAnswer answer = server->render(kTextbookSphere);
+    ASSERT_EQ(answer.status, 200) << answer.body;
+    EXPECT_EQ(answer.header("content-type"), "image/png");
+    ASSERT_GE(answer.body.size(), 8u);
+    EXPECT_EQ(answer.body.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    const test::DecodedImage image = test::decodeImage(answer.body.data(), answer.body.size(), "png");
+    ASSERT_TRUE(image.ok);
+    EXPECT_EQ(image.spec.width, 512);
+    EXPECT_EQ(image.spec.height, 512);
+    EXPECT_EQ(image.at(0, 0, 0), 0.0f);      // background
+    EXPECT_GT(image.at(256, 256, 0), 0.3f);  // the lit sphere
+    const std::string timing = answer.header("server-timing");
+    for (const char* stage : {"parse;dur=", "render;dur=", "encode;dur="}) {
+        EXPECT_NE(timing.find(stage), std::string::npos) << timing;
+    }
+    EXPECT_FALSE(answer.header("x-request-id").empty());
+}
+
+TEST_F(HttpApiGLTest, ClosedFormPixelComesBackExactly) {
+    const HttpAnswer answer = server->render(closedFormPlane(""));
+    ASSERT_EQ(answer.status, 200) << answer.body;
+    const test::DecodedImage image = test::decodeImage(answer.body.data(), answer.body.size(), "png");
+    ASSERT_TRUE(image.ok);
+    // One 8-bit step: the value is quantised to 1/255 on the way out.
+    for (auto [x, row] : {std::pair{0, 0}, {16, 16}, {31, 7}}) {
+        EXPECT_NEAR(image.at(x, row, 0), kClosedFormValue, 1.0 / 255.0);
+    }
+}
+
+TEST_F(HttpApiGLTest, ExrCarriesLinearFloats) {
+    const HttpAnswer answer = server->render(closedFormPlane(R"(, "format": "exr")"));
+    ASSERT_EQ(answer.status, 200) << answer.body;
+    EXPECT_EQ(answer.header("content-type"), "image/x-exr");
+    const test::DecodedImage image = test::decodeImage(answer.body.data(), answer.body.size(), "exr");
+    ASSERT_TRUE(image.ok);
+    EXPECT_EQ(image.spec.format, OIIO::TypeDesc::FLOAT);
+    // Float all the way: far tighter than an 8-bit step (float shader arithmetic).
+    EXPECT_NEAR(image.at(16, 16, 0), kClosedFormValue, 1e-5);
+}
+
+TEST_F(HttpApiGLTest, Png16CarriesSixteenBits) {
+    const HttpAnswer answer = server->render(closedFormPlane(R"(, "format": "png16")"));
+    ASSERT_EQ(answer.status, 200) << answer.body;
+    const test::DecodedImage image = test::decodeImage(answer.body.data(), answer.body.size(), "png");
+    ASSERT_TRUE(image.ok);
+    EXPECT_EQ(image.spec.format, OIIO::TypeDesc::UINT16);
+    EXPECT_NEAR(image.at(16, 16, 0), kClosedFormValue, 1.0 / 65535.0 + 1e-5);
+}
+
+TEST_F(HttpApiGLTest, MalformedJsonIs400WithPosition) {
+    const HttpAnswer answer = server->render("{\"objects\": [\n  {\"type\": }]}");
+    EXPECT_EQ(answer.status, 400);
+    const json problem = problemOf(answer);
+    EXPECT_EQ(problem.value("line", 0), 2);
+    EXPECT_EQ(problem.value("column", 0), 12);
+    EXPECT_TRUE(problem.contains("byte"));
+    expectStillRendersCorrectly();
+}
+
+TEST_F(HttpApiGLTest, InvalidSceneIs422WithEveryPointer) {
+    const HttpAnswer answer = server->render(R"({"objects": [{"type": "sphere", "radius": -1}],
+        "image": {"width": 0}, "lights": [{"type": "spot"}], "colour": 1})");
+    EXPECT_EQ(answer.status, 422);
+    const json problem = problemOf(answer);
+    EXPECT_TRUE(hasPointer(problem, "/objects/0/radius")) << problem.dump();
+    EXPECT_TRUE(hasPointer(problem, "/image/width"));
+    EXPECT_TRUE(hasPointer(problem, "/lights/0/type"));
+    EXPECT_TRUE(hasPointer(problem, "/colour"));
+    expectStillRendersCorrectly();
+}
+
+TEST_F(HttpApiGLTest, LimitsOfTheRendererAre422WithPointers) {
+    const HttpAnswer triangles = server->render(R"({"image": {"width": 8, "height": 8},
+        "objects": [{"type": "sphere", "tessellation": 400}]})");
+    EXPECT_EQ(triangles.status, 422);
+    EXPECT_TRUE(hasPointer(problemOf(triangles), "/objects/0")) << triangles.body;
+
+    const HttpAnswer tooWide = server->render(R"({"image": {"width": 5000}, "objects": []})");
+    EXPECT_EQ(tooWide.status, 422);
+    EXPECT_TRUE(hasPointer(problemOf(tooWide), "/image/width")) << tooWide.body;
+    expectStillRendersCorrectly();
+}
+
+TEST_F(HttpApiGLTest, WrongContentTypeIs415) {
+    const HttpAnswer answer = server->curl({"-X", "POST", "-H", "Content-Type: text/plain", "--data", "{}",
+                                            server->url("/v1/render")});
+    EXPECT_EQ(answer.status, 415);
+    problemOf(answer);
+}
+
+TEST_F(HttpApiGLTest, BodyOverTheLimitIs413) {
+    const std::string big = R"({"objects": [], "pad": ")" + std::string(2 * 1024 * 1024, 'x') + "\"}";
+    const HttpAnswer answer = server->render(big);
+    EXPECT_EQ(answer.status, 413);
+    problemOf(answer);
+    expectStillRendersCorrectly();
+}
+
+TEST_F(HttpApiGLTest, PostWithoutContentLengthIs411) {
+    const HttpAnswer answer = server->raw("POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                                          "Connection: close\r\n\r\n");
+    EXPECT_EQ(answer.status, 411);
+    problemOf(answer);
+}
+
+TEST_F(HttpApiGLTest, UnknownRouteIs404Problem) {
+    const HttpAnswer answer = server->curl({server->url("/v2/render")});
+    EXPECT_EQ(answer.status, 404);
+    problemOf(answer);
+}
+
+TEST_F(HttpApiGLTest, HealthReadyAndInfo) {
+    EXPECT_EQ(server->curl({server->url("/v1/health")}).status, 200);
+    EXPECT_EQ(server->curl({server->url("/v1/ready")}).status, 200);
+    const HttpAnswer info = server->curl({server->url("/v1/info")});
+    ASSERT_EQ(info.status, 200);
+    const json body = json::parse(info.body);
+    EXPECT_EQ(body.value("name", ""), "phongd");
+    EXPECT_FALSE(body.value("backend", "").empty());
+    EXPECT_FALSE(body["gl"].value("renderer", "").empty());
+    EXPECT_EQ(body["limits"].value("max_body_bytes", 0), 1048576);
+    EXPECT_EQ(body["limits"].value("max_triangles", 0), 200000);
+}
+
+// --- Attacks that cpp-httplib 0.11.4 (Debian bookworm) accepted ---
+
+TEST_F(HttpApiGLTest, ChunkedBodyPastTheLimitIsRefusedUnread) {
+    std::string request = "POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                          "Transfer-Encoding: chunked\r\nConnection: close\r\n\r\n";
+    const std::string chunk(64 * 1024, ' ');
+    char size[16];
+    std::snprintf(size, sizeof size, "%zx\r\n", chunk.size());
+    for (int i = 0; i < 80; ++i) request += size + chunk + "\r\n";  // 5 MiB
+    request += "0\r\n\r\n";
+    const HttpAnswer answer = server->raw(request);
+    EXPECT_EQ(answer.status, 411);
+    expectStillRendersCorrectly();
+}
+
+TEST_F(HttpApiGLTest, ManyRangesDoNotAmplifyTheAnswer) {
+    const HttpAnswer plain = server->render(kTextbookSphere);
+    ASSERT_EQ(plain.status, 200);
+    std::string ranges = "bytes=0-";
+    for (int i = 1; i < 500; ++i) ranges += ",0-";
+    const std::string scene = kTextbookSphere;
+    const std::string request = "POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                                "Range: " + ranges + "\r\nContent-Length: " + std::to_string(scene.size()) +
+                                "\r\nConnection: close\r\n\r\n" + scene;
+    std::size_t received = 0;
+    const HttpAnswer answer = server->raw(request, 10000, &received);
+    // 0.11.4 sent the body back 500 times; now overlapping ranges are refused
+    // (416) or merged. Either way, no more than the body and its headers.
+    EXPECT_NE(answer.status, 0);
+    EXPECT_LE(received, plain.body.size() + 4096) << "status " << answer.status;
+    expectStillRendersCorrectly();
+}
+
+TEST_F(HttpApiGLTest, TwentyThousandHeadersAreRefused) {
+    std::string request = "GET /v1/health HTTP/1.1\r\nHost: x\r\nConnection: close\r\n";
+    for (int i = 0; i < 20000; ++i) request += "X-Flood-" + std::to_string(i) + ": 1\r\n";
+    request += "\r\n";
+    const HttpAnswer answer = server->raw(request);
+    EXPECT_NE(answer.status, 200);
+    EXPECT_TRUE(answer.status == 0 || answer.status >= 400) << answer.status;
+    expectStillRendersCorrectly();
+}
+
+TEST_F(HttpApiGLTest, ContentLengthWithTransferEncodingIsRefused) {
+    const std::string scene = closedFormPlane("");
+    const std::string request = "POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                                "Content-Length: " + std::to_string(scene.size()) +
+                                "\r\nTransfer-Encoding: chunked\r\nConnection: close\r\n\r\n" + scene;
+    const HttpAnswer answer = server->raw(request);
+    EXPECT_EQ(answer.status, 400);
+    expectStillRendersCorrectly();
+}
+
+TEST_F(HttpApiGLTest, TwoContentLengthsAreRefused) {
+    const std::string scene = closedFormPlane("");
+    const std::string request = "POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                                "Content-Length: " + std::to_string(scene.size()) +
+                                "\r\nContent-Length: 5\r\nConnection: close\r\n\r\n" + scene;
+    const HttpAnswer answer = server->raw(request);
+    EXPECT_EQ(answer.status, 400);
+    expectStillRendersCorrectly();
+}
+
+TEST_F(HttpApiGLTest, CompressedBodiesAre415) {
+    const HttpAnswer answer = server->curl({"-X", "POST", "-H", "Content-Type: application/json", "-H",
+                                            "Content-Encoding: gzip", "--data", "{}", server->url("/v1/render")});
+    EXPECT_EQ(answer.status, 415);
+    problemOf(answer);
+}
+
+TEST_F(HttpApiGLTest, NoInternalTextReachesTheClient) {
+    // Every answer of this suite so far went through the same paths; here the
+    // ones most likely to leak: a parse error and a renderer limit.
+    for (const HttpAnswer& answer : {server->render("{"), server->render(R"({"image": {"width": 8, "height": 8},
+                                        "objects": [{"type": "sphere", "tessellation": 400}]})")}) {
+        EXPECT_FALSE(answer.hasHeader("exception_what"));
+        EXPECT_EQ(answer.body.find("/work"), std::string::npos);
+        EXPECT_EQ(answer.body.find(".cpp"), std::string::npos);
+        EXPECT_EQ(answer.body.find("json.exception"), std::string::npos) << answer.body;
+    }
+}
+
+TEST_F(HttpApiGLTest, ClientsCannotSpoofTheirAddress) {
+    const std::string request = "GET /v1/health HTTP/1.1\r\nHost: x\r\nREMOTE_ADDR: 6.6.6.6\r\n"
+                                "X-Request-Id: spoof-check-1\r\nConnection: close\r\n\r\n";
+    EXPECT_EQ(server->raw(request).status, 200);
+    const std::string log = server->log();
+    const auto line = log.find("\"id\":\"spoof-check-1\"");
+    ASSERT_NE(line, std::string::npos) << log;
+    const std::string entry = log.substr(log.rfind('\n', line) + 1, log.find('\n', line) - log.rfind('\n', line));
+    EXPECT_NE(entry.find("\"peer\":\"127.0.0.1\""), std::string::npos) << entry;
+    EXPECT_EQ(entry.find("6.6.6.6"), std::string::npos) << entry;
+}
+
+TEST_F(HttpApiGLTest, EveryRequestIsOneStructuredLogLine) {
+    server->curl({"-H", "X-Request-Id: log-check-7", server->url("/v1/health")});
+    const std::string log = server->log();
+    const auto at = log.find("\"id\":\"log-check-7\"");
+    ASSERT_NE(at, std::string::npos);
+    const auto begin = log.rfind('\n', at) + 1;
+    const json line = json::parse(log.substr(begin, log.find('\n', at) - begin));
+    EXPECT_EQ(line.value("method", ""), "GET");
+    EXPECT_EQ(line.value("path", ""), "/v1/health");
+    EXPECT_EQ(line.value("status", 0), 200);
+    EXPECT_TRUE(line.contains("bytes"));
+    EXPECT_TRUE(line.contains("ms"));
+}
+
+// --- Load: 8 clients in parallel, and memory over many requests ---
+
+class HttpConcurrencyGLTest : public testing::Test {};
+
+TEST_F(HttpConcurrencyGLTest, EightClientsGetCorrectImagesOr503) {
+    ServerProcess server({"--workers", "2", "--queue", "2"});
+    std::atomic<int> ok{0}, busy{0}, wrong{0};
+    const auto stop = std::chrono::steady_clock::now() + std::chrono::seconds(4);
+    std::vector<std::thread> clients;
+    for (int c = 0; c < 8; ++c) {
+        clients.emplace_back([&] {
+            for (int i = 0; i < 40 && std::chrono::steady_clock::now() < stop; ++i) {
+                const HttpAnswer answer = server.render(closedFormPlane(""));
+                if (answer.status == 503) {
+                    if (answer.header("retry-after").empty()) ++wrong;
+                    ++busy;
+                    continue;
+                }
+                const test::DecodedImage image = test::decodeImage(answer.body.data(), answer.body.size(), "png");
+                if (answer.status == 200 && image.ok && std::fabs(image.at(16, 16, 0) - kClosedFormValue) <= 1.0 / 255.0) {
+                    ++ok;
+                } else {
+                    ++wrong;
+                }
+            }
+        });
+    }
+    for (std::thread& t : clients) t.join();
+    EXPECT_EQ(wrong.load(), 0);
+    EXPECT_GT(ok.load(), 8);
+    RecordProperty("rendered", ok.load());
+    RecordProperty("busy_503", busy.load());
+    EXPECT_TRUE(server.alive());
+}
+
+TEST_F(HttpConcurrencyGLTest, ResidentMemoryStopsGrowingAfterWarmUp) {
+    ServerProcess server({"--workers", "2"});
+    auto burst = [&](int count) {
+        for (int i = 0; i < count; ++i) ASSERT_EQ(server.render(kTextbookSphere).status, 200);
+    };
+    burst(60);
+    const long warm = server.residentKiB();
+    burst(240);
+    const long after = server.residentKiB();
+    // A leak of one image per request would add 240 × 1 MiB; allocator noise
+    // and thread stacks stay within a few MiB.
+    EXPECT_LT(after - warm, 8 * 1024) << "warm " << warm << " KiB, after " << after << " KiB";
+}
+
+TEST(HttpDeadlineGLTest, RenderPastTheDeadlineIs504) {
+    ServerProcess server({"--workers", "1", "--deadline-ms", "1"});
+    const HttpAnswer answer = server.render(kTextbookSphere);
+    EXPECT_EQ(answer.status, 504);
+    problemOf(answer);
+    EXPECT_EQ(server.curl({server.url("/v1/health")}).status, 200);
+}
+
+}  // namespace
+}  // namespace phongd

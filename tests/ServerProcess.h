@@ -1,0 +1,51 @@
+#pragma once
+// Starts the real `phongd serve` on a free loopback port for a test, and talks
+// to it: with curl (as a user would) and with raw bytes on a socket (for the
+// requests curl will not send).
+#include <map>
+#include <string>
+#include <vector>
+
+namespace phongd::test {
+
+struct HttpAnswer {
+    int status = 0;
+    std::map<std::string, std::string> headers;  // names lower-cased; repeated names: the last
+    std::string body;
+    bool hasHeader(const std::string& lowerName) const { return headers.count(lowerName) != 0; }
+    std::string header(const std::string& lowerName) const {
+        auto it = headers.find(lowerName);
+        return it == headers.end() ? "" : it->second;
+    }
+};
+
+class ServerProcess {
+public:
+    // Extra flags for `phongd serve`; --host 127.0.0.1 --port 0 are added.
+    explicit ServerProcess(std::vector<std::string> flags = {});
+    ~ServerProcess();  // SIGTERM, then waits for the process
+    ServerProcess(const ServerProcess&) = delete;
+    ServerProcess& operator=(const ServerProcess&) = delete;
+
+    int port() const { return m_port; }
+    std::string url(const std::string& path) const;
+    bool alive() const;
+    std::string log() const;  // everything the server wrote on stderr so far
+    // Resident memory of the server process, from /proc, in KiB.
+    long residentKiB() const;
+
+    // curl with these arguments (the URL among them); body and headers captured.
+    HttpAnswer curl(const std::vector<std::string>& arguments) const;
+    // POST a scene (JSON text) to /v1/render with curl.
+    HttpAnswer render(const std::string& sceneJson, const std::string& path = "/v1/render") const;
+    // Sends bytes as they are and reads until the server closes or timeoutMs passes.
+    HttpAnswer raw(const std::string& bytes, int timeoutMs = 5000, std::size_t* bytesReceived = nullptr) const;
+
+private:
+    int m_pid = -1;
+    int m_port = 0;
+    std::string m_logPath;
+    std::string m_scratch;  // a folder for curl's files
+};
+
+}  // namespace phongd::test
