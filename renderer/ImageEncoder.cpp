@@ -11,9 +11,10 @@ namespace phongd {
 
 namespace {
 
-// PNG settings, chosen for speed: zlib level 1 and the Sub filter (libpng's
-// adaptive filter choice costs about 5× as much on a rendered frame for a file
-// about a third smaller), RGB only since every pixel is opaque.
+// PNG settings, chosen for speed: zlib level 1 and the Sub filter. On the
+// textbook frame that is 2.1 ms for 37.5 kB, where libpng's adaptive filter
+// takes 5.5 ms for 38.7 kB (docs/scene-format.md has the table). RGB only,
+// since every pixel is opaque.
 constexpr int kPngCompressionLevel = 1;
 constexpr int kPngFilterSub = 0x10;  // PNG_FILTER_SUB
 
