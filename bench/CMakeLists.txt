@@ -5,3 +5,6 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_executable(phongd_render_bench RenderBench.cpp)
 target_link_libraries(phongd_render_bench PRIVATE phongd::renderer benchmark::benchmark PkgConfig::LIBPNG
                       phongd_warnings)
+
+add_executable(phongd_worker_bench WorkerLoopBench.cpp)
+target_link_libraries(phongd_worker_bench PRIVATE phongd::renderer benchmark::benchmark phongd_warnings)

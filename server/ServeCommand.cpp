@@ -16,10 +16,14 @@ int runServeCommand(ServiceConfig config) {
     initLogging();
     const int cpus = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (config.workers <= 0) config.workers = cpus;
-    // llvmpipe's own rasterizer threads share the CPUs with the workers: on two
-    // cores, two single-threaded workers beat one two-threaded worker once PNG
-    // encoding is counted. A value the operator set is left alone.
-    const std::string llvmpipeThreads = std::to_string(std::max(1, cpus / config.workers));
+    // llvmpipe's rasterizer threads: measured with bench/WorkerLoopBench.cpp on
+    // two cores (Mesa 22.3), the textbook frame with PNG encode runs at 144/s
+    // with two workers × LP_NUM_THREADS=2, 123/s with one worker × 2, and only
+    // 90/s with two workers × 1: the workers' contexts do not rasterize in
+    // parallel on their own, as if they shared one rasterizer. So llvmpipe gets
+    // every CPU, and the workers overlap encoding with drawing. A value the
+    // operator set is left alone.
+    const std::string llvmpipeThreads = std::to_string(cpus);
     setenv("LP_NUM_THREADS", llvmpipeThreads.c_str(), 0);
 
     // SIGINT and SIGTERM are taken by one thread with sigwait, blocked in all
