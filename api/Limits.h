@@ -15,6 +15,7 @@ struct Limits {
     int maxLights = 16;                     // the shaders' MAX_LIGHTS
     int maxSamples = 8;                     // MSAA
     int maxTessellationLevel = 512;
+    int maxReferenceSamples = 16;  // per axis: 256 rays per pixel
     int maxJsonDepth = 64;
     std::size_t maxErrors = 50;  // validation problems reported per scene
 };

@@ -16,7 +16,8 @@ using Color = glm::dvec3;  // a colour or an intensity, per channel, linear
 enum class ImageFormat { Png, Png16, Exr };
 enum class Encoding { Linear, Srgb };
 enum class Projection { Perspective, Orthographic };
-enum class ShadingMethod { Flat, Gouraud, Phong };
+// Reference: the exact ray caster, for the whole scene (render.shading only).
+enum class ShadingMethod { Flat, Gouraud, Phong, Reference };
 enum class SpecularModel { Phong, Blinn };
 
 struct ImageOptions {
@@ -117,6 +118,7 @@ struct RenderOptions {
     bool twoSided = true;
     TessellationLevel tessellation;  // auto
     double maxError = 0.5 / 255.0;   // intensity units
+    int referenceSamples = 1;        // N: the reference renderer's N×N rays per pixel
 };
 
 struct Scene {

@@ -18,6 +18,7 @@ const char* toString(ShadingMethod method) {
     case ShadingMethod::Flat: return "flat";
     case ShadingMethod::Gouraud: return "gouraud";
     case ShadingMethod::Phong: return "phong";
+    case ShadingMethod::Reference: return "reference";
     }
     return "?";
 }
@@ -89,9 +90,17 @@ TessellationLevel readTessellation(FieldReader& reader, const char* key, const L
     return fallback;
 }
 
-std::optional<ShadingMethod> readShading(FieldReader& reader) {
+// An object's own method. "reference" renders a whole scene, so it is only
+// accepted in /render/shading.
+std::optional<ShadingMethod> readObjectShading(FieldReader& reader) {
     if (!reader.has("shading")) {
         reader.field("shading");
+        return std::nullopt;
+    }
+    const json* value = reader.field("shading");
+    if (value->is_string() && value->get_ref<const std::string&>() == "reference") {
+        reader.problems().add(reader.pointerOf("shading"),
+                              "\"reference\" renders the whole scene: set it in /render/shading");
         return std::nullopt;
     }
     return static_cast<ShadingMethod>(reader.choice("shading", {"flat", "gouraud", "phong"}, 2));
@@ -397,14 +406,16 @@ std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
         if (transform->is_object()) object.worldFromObject = readTransform({*transform, reader.pointerOf("transform"), reader.problems()});
         else reader.problems().add(reader.pointerOf("transform"), "must be an object");
     }
-    object.shading = readShading(reader);
+    object.shading = readObjectShading(reader);
     if (reader.has("tessellation")) object.tessellation = readTessellation(reader, "tessellation", limits, std::nullopt);
     reader.finish();
     return object;
 }
 
 void readRender(FieldReader reader, RenderOptions& render, const Limits& limits) {
-    if (auto shading = readShading(reader)) render.shading = *shading;
+    render.shading = static_cast<ShadingMethod>(
+        reader.choice("shading", {"flat", "gouraud", "phong", "reference"}, static_cast<int>(render.shading)));
+    render.referenceSamples = reader.integer("reference_samples", render.referenceSamples, 1, limits.maxReferenceSamples);
     render.specular = static_cast<SpecularModel>(reader.choice("specular", {"phong", "blinn"}, 0));
     render.twoSided = reader.boolean("two_sided", render.twoSided);
     render.tessellation = readTessellation(reader, "tessellation", limits, render.tessellation);

@@ -8,8 +8,13 @@ add_library(phongd_renderer STATIC
   GLObjects.cpp
   GLRenderer.cpp
   GpuMesh.cpp
+  ImageCompare.cpp
   ImageEncoder.cpp
+  reference/Illumination.cpp
+  reference/RayGeometry.cpp
+  reference/ReferenceRenderer.cpp
   RenderTarget.cpp
+  SceneComparison.cpp
   SurfaceProgram.cpp
   Tessellation.cpp
   ViewTransform.cpp)

@@ -121,6 +121,9 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     const Clock::time_point drawStart = Clock::now();
     m_context->makeCurrent();  // cheap when it already is; another renderer may have been
     const ImageOptions& options = scene.image;
+    if (scene.render.shading == ShadingMethod::Reference) {
+        throw RenderError(RenderError::Kind::Internal, "GLRenderer asked for the reference method");
+    }
     if (options.samples > m_info.maxSamples) {
         throw RenderError(RenderError::Kind::Scene, "too many samples", "/image/samples");
     }

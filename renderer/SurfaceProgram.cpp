@@ -16,6 +16,8 @@ std::string preamble(ProgramVariant variant, int maxLights) {
     case ShadingMethod::Flat: text += "#define SHADING_FLAT 1\n#define SHADED_QUALIFIER flat\n"; break;
     case ShadingMethod::Gouraud: text += "#define SHADING_GOURAUD 1\n#define SHADED_QUALIFIER smooth\n"; break;
     case ShadingMethod::Phong: text += "#define SHADING_PHONG 1\n"; break;
+    case ShadingMethod::Reference:
+        throw RenderError(RenderError::Kind::Internal, "the reference method has no GL program");
     }
     if (variant.specular == SpecularModel::Blinn) text += "#define SPECULAR_BLINN 1\n";
     text += "#define MAX_LIGHTS " + std::to_string(maxLights) + "\n";

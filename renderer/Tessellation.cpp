@@ -312,16 +312,21 @@ int autoTessellationLevel(const Object& object, const Camera& camera, int imageH
         pixelsPerUnit = imageHeight / (2.0 * depth * std::tan(glm::radians(camera.fovY) / 2.0));
     }
 
+    // An object around the camera, or right in front of it, can look almost
+    // arbitrarily large from its nearest point; none needs finer steps than a
+    // curve several times the image's height would.
+    const double maxPixels = 4.0 * imageHeight;
+
     // The curve that must stay within half a pixel: the tube for a torus.
     double curveRadius = scale;
     if (auto torus = std::get_if<Torus>(&object.shape)) curveRadius = scale * torus->minorRadius / torus->majorRadius;
-    const double radiusPixels = std::max(curveRadius * pixelsPerUnit, 1.0);
+    const double radiusPixels = std::clamp(curveRadius * pixelsPerUnit, 1.0, maxPixels);
 
     int level;
     if (std::holds_alternative<Plane>(object.shape) || std::holds_alternative<Box>(object.shape)) {
         // Flat faces are exact at any level; cells of about 32 pixels give
         // per-vertex (Gouraud) lighting somewhere to vary.
-        level = static_cast<int>(std::ceil(2.0 * scale * pixelsPerUnit / 32.0));
+        level = static_cast<int>(std::ceil(std::min(2.0 * scale * pixelsPerUnit, maxPixels) / 32.0));
     } else {
         // A chord of k segments on a circle of r pixels strays r·(1 − cos(π/k))
         // from it; k = π / acos(1 − ½/r) keeps that at half a pixel.

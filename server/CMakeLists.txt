@@ -1,5 +1,8 @@
 # The HTTP service (phongd_server) and the phongd executable (CLI + service).
 add_library(phongd_server STATIC
+  CliSupport.cpp
+  CompareCommand.cpp
+  ComparisonJson.cpp
   HttpService.cpp
   Log.cpp
   Problem.cpp

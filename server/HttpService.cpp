@@ -1,10 +1,12 @@
 #include "HttpService.h"
 
+#include "ComparisonJson.h"
 #include "ImageEncoder.h"
 #include "Log.h"
 #include "Problem.h"
 #include "SceneParser.h"
 
+#include <OpenImageIO/strutil.h>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
@@ -80,8 +82,19 @@ json limitsJson(const ServiceConfig& config) {
 struct HttpService::Impl {
     Impl(const ServiceConfig& c, RenderQueue& q) : config(c), queue(q) {}
 
+    // What a job's request leaves for its answer.
+    struct JobContext {
+        double parseMs = 0.0;
+        ImageOptions image;
+    };
+
     void install();
+    // Parses, checks, queues and waits; answers every failure itself (and
+    // returns nullopt), so the callers only write a success.
+    std::optional<RenderOutcome> execute(const httplib::Request& req, httplib::Response& res, JobKind kind,
+                                         JobContext& context);
     void render(const httplib::Request& req, httplib::Response& res);
+    void compare(const httplib::Request& req, httplib::Response& res);
     httplib::Server::HandlerResponse checkRequest(const httplib::Request& req, httplib::Response& res);
     void logRequest(const httplib::Request& req, const httplib::Response& res);
 
@@ -150,16 +163,17 @@ void HttpService::Impl::logRequest(const httplib::Request& req, const httplib::R
     logEvent(res.status >= 500 ? LogLevel::Warning : LogLevel::Info, std::move(fields));
 }
 
-void HttpService::Impl::render(const httplib::Request& req, httplib::Response& res) {
+std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& req, httplib::Response& res,
+                                                       JobKind kind, JobContext& context) {
     const SteadyClock::time_point arrival = SteadyClock::now();
     const SteadyClock::time_point deadline = t_requestStart + std::chrono::milliseconds(config.renderDeadlineMs);
     if (!isJsonContentType(req.get_header_value("Content-Type"))) {
         answer(res, problem(415, "the body must be a scene as application/json"));
-        return;
+        return std::nullopt;
     }
 
     ParseResult parsed = parseScene(req.body, config.limits);
-    const SteadyClock::time_point parsed_at = SteadyClock::now();
+    context.parseMs = millisecondsBetween(arrival, SteadyClock::now());
     if (parsed.syntax) {
         Problem p = problem(400, "malformed JSON: " + parsed.syntax->message, "urn:phongd:problem:malformed-json");
         p.hasPosition = true;
@@ -167,7 +181,7 @@ void HttpService::Impl::render(const httplib::Request& req, httplib::Response& r
         p.line = parsed.syntax->line;
         p.column = parsed.syntax->column;
         answer(res, p);
-        return;
+        return std::nullopt;
     }
     if (!parsed.ok()) {
         Problem p = problem(422, parsed.problemsTruncated ? "the scene is not valid (more problems not shown)"
@@ -175,64 +189,96 @@ void HttpService::Impl::render(const httplib::Request& req, httplib::Response& r
                             "urn:phongd:problem:invalid-scene");
         p.errors = std::move(parsed.problems);
         answer(res, p);
-        return;
+        return std::nullopt;
+    }
+    if (kind == JobKind::Compare && parsed.scene->render.shading == ShadingMethod::Reference) {
+        Problem p = problem(422, "compare measures a GL method against the reference", "urn:phongd:problem:invalid-scene");
+        p.errors.push_back({"/render/shading", "must be \"flat\", \"gouraud\" or \"phong\" to compare"});
+        answer(res, p);
+        return std::nullopt;
     }
 
-    const ImageOptions imageOptions = parsed.scene->image;
-    auto submitted = queue.submit(std::move(*parsed.scene), deadline);
+    context.image = parsed.scene->image;
+    auto submitted = queue.submit(std::move(*parsed.scene), deadline, kind);
     if (!submitted) {
         res.set_header("Retry-After", "1");
         answer(res, problem(503, "every render worker is busy and the queue is full", "urn:phongd:problem:busy"));
-        return;
+        return std::nullopt;
     }
     if (submitted->wait_until(deadline) != std::future_status::ready) {
         answer(res, problem(504, "the render did not finish within " + std::to_string(config.renderDeadlineMs) + " ms",
                             "urn:phongd:problem:deadline"));
-        return;
+        return std::nullopt;
     }
     RenderOutcome outcome = submitted->get();
     switch (outcome.status) {
-    case RenderOutcome::Status::Rendered: break;
+    case RenderOutcome::Status::Rendered: return outcome;
     case RenderOutcome::Status::SceneError: {
         Problem p = problem(422, "the scene is over a limit of this service", "urn:phongd:problem:invalid-scene");
         p.errors.push_back({outcome.pointer, outcome.detail});
         answer(res, p);
-        return;
+        return std::nullopt;
     }
     case RenderOutcome::Status::OutOfMemory:
         logEvent(LogLevel::Warning, {{"msg", "render out of memory"}, {"detail", outcome.detail}});
         res.set_header("Retry-After", "5");
         answer(res, problem(503, "the renderer is out of memory; retry later or ask for a smaller image"));
-        return;
+        return std::nullopt;
     case RenderOutcome::Status::Expired:
         answer(res, problem(504, "the render did not start within " + std::to_string(config.renderDeadlineMs) + " ms",
                             "urn:phongd:problem:deadline"));
-        return;
+        return std::nullopt;
     case RenderOutcome::Status::Failed:
         logEvent(LogLevel::Error, {{"msg", "render failed"}, {"detail", outcome.detail}});
         answer(res, problem(500, "the render failed"));
-        return;
+        return std::nullopt;
     }
+    return std::nullopt;
+}
+
+void HttpService::Impl::render(const httplib::Request& req, httplib::Response& res) {
+    JobContext context;
+    std::optional<RenderOutcome> outcome = execute(req, res, JobKind::Render, context);
+    if (!outcome) return;
 
     // Encoding runs here, on the HTTP thread, while the worker draws the next frame.
     const SteadyClock::time_point encodeStart = SteadyClock::now();
     EncodedImage encoded;
     try {
-        encoded = encodeImage(outcome.image, imageOptions);
+        encoded = encodeImage(outcome->image, context.image);
     } catch (const std::exception& error) {
         logEvent(LogLevel::Error, {{"msg", "encode failed"}, {"detail", error.what()}});
         answer(res, problem(500, "the image could not be encoded"));
         return;
     }
-    const SteadyClock::time_point encodeEnd = SteadyClock::now();
     char timing[200];
     std::snprintf(timing, sizeof timing, "parse;dur=%.3f, queue;dur=%.3f, render;dur=%.3f, encode;dur=%.3f",
-                  millisecondsBetween(arrival, parsed_at), outcome.queuedMs,
-                  outcome.timings.drawMs + outcome.timings.readbackMs, millisecondsBetween(encodeStart, encodeEnd));
+                  context.parseMs, outcome->queuedMs, outcome->timings.drawMs + outcome->timings.readbackMs,
+                  millisecondsBetween(encodeStart, SteadyClock::now()));
     res.set_header("Server-Timing", timing);
     res.set_header("Cache-Control", "no-store");
     res.status = 200;
     res.set_content(reinterpret_cast<const char*>(encoded.bytes.data()), encoded.bytes.size(), encoded.contentType);
+}
+
+void HttpService::Impl::compare(const httplib::Request& req, httplib::Response& res) {
+    JobContext context;
+    std::optional<RenderOutcome> outcome = execute(req, res, JobKind::Compare, context);
+    if (!outcome) return;
+    const Comparison& comparison = *outcome->comparison;
+    json body = comparisonJson(comparison);
+    const std::string heatmap = req.get_param_value("heatmap");
+    if (heatmap == "1" || heatmap == "true") {
+        const std::vector<std::uint8_t> png = heatmapPng(comparison);
+        body["heatmap_png_base64"] =
+            OIIO::Strutil::base64_encode(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    }
+    char timing[200];
+    std::snprintf(timing, sizeof timing, "parse;dur=%.3f, queue;dur=%.3f, render;dur=%.3f, reference;dur=%.3f",
+                  context.parseMs, outcome->queuedMs, comparison.methodMs, comparison.referenceMs);
+    res.set_header("Server-Timing", timing);
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(body.dump(), "application/json");
 }
 
 void HttpService::Impl::install() {
@@ -270,6 +316,7 @@ void HttpService::Impl::install() {
     server.set_logger([this](const httplib::Request& req, const httplib::Response& res) { logRequest(req, res); });
 
     server.Post("/v1/render", [this](const httplib::Request& req, httplib::Response& res) { render(req, res); });
+    server.Post("/v1/compare", [this](const httplib::Request& req, httplib::Response& res) { compare(req, res); });
     server.Get("/v1/health", [](const httplib::Request&, httplib::Response& res) {
         res.set_content(R"({"status":"ok"})", "application/json");
     });

@@ -57,14 +57,15 @@ std::optional<GLInfo> RenderQueue::info() const {
     return m_info;
 }
 
-std::optional<std::future<RenderOutcome>> RenderQueue::submit(Scene scene, SteadyClock::time_point deadline) {
+std::optional<std::future<RenderOutcome>> RenderQueue::submit(Scene scene, SteadyClock::time_point deadline,
+                                                              JobKind kind) {
     std::future<RenderOutcome> future;
     {
         std::lock_guard<std::mutex> lock(m_mutex);
         if (m_stopping || m_started == 0 || m_jobs.size() >= static_cast<std::size_t>(m_config.queueCapacity)) {
             return std::nullopt;
         }
-        m_jobs.push_back(Job{std::move(scene), SteadyClock::now(), deadline, {}});
+        m_jobs.push_back(Job{std::move(scene), kind, SteadyClock::now(), deadline, {}});
         future = m_jobs.back().promise.get_future();
     }
     m_jobAvailable.notify_one();
@@ -72,9 +73,9 @@ std::optional<std::future<RenderOutcome>> RenderQueue::submit(Scene scene, Stead
 }
 
 void RenderQueue::work(int index) {
-    std::unique_ptr<GLRenderer> renderer;
+    std::unique_ptr<SceneRenderer> renderer;
     try {
-        renderer = std::make_unique<GLRenderer>(m_config.context, m_config.limits);
+        renderer = std::make_unique<SceneRenderer>(m_config.context, m_config.limits);
     } catch (const std::exception& error) {
         logEvent(LogLevel::Error, {{"msg", "render worker failed to start"}, {"worker", index}, {"error", error.what()}});
         std::lock_guard<std::mutex> lock(m_mutex);
@@ -102,7 +103,7 @@ void RenderQueue::work(int index) {
     }
 }
 
-RenderOutcome RenderQueue::run(GLRenderer& renderer, Job& job) {
+RenderOutcome RenderQueue::run(SceneRenderer& renderer, Job& job) {
     RenderOutcome outcome;
     const SteadyClock::time_point start = SteadyClock::now();
     outcome.queuedMs = millisecondsBetween(job.submitted, start);
@@ -111,7 +112,11 @@ RenderOutcome RenderQueue::run(GLRenderer& renderer, Job& job) {
         return outcome;
     }
     try {
-        outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings);
+        if (job.kind == JobKind::Compare) {
+            outcome.comparison = compareWithReference(renderer.gl(), job.scene);
+        } else {
+            outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings);
+        }
         outcome.status = RenderOutcome::Status::Rendered;
     } catch (const RenderError& error) {
         outcome.detail = error.what();

@@ -1,11 +1,12 @@
 #pragma once
 // The render workers and the bounded queue in front of them.
 //
-// Threads: each worker is a thread that owns one GLRenderer (one context, its
+// Threads: each worker is a thread that owns one SceneRenderer (one context, its
 // programs warmed at start) for its whole life; no other thread touches GL.
 // submit() may be called from any thread (the HTTP threads); it never blocks:
 // a full queue answers at once, so the caller can say 503.
-#include "GLRenderer.h"
+#include "SceneComparison.h"
+#include "SceneRenderer.h"
 #include "ServiceConfig.h"
 
 #include <chrono>
@@ -22,11 +23,17 @@ namespace phongd {
 
 using SteadyClock = std::chrono::steady_clock;
 
+enum class JobKind {
+    Render,   // the scene with its method (a GL method or the reference)
+    Compare,  // the scene's GL method and the reference, and their difference
+};
+
 struct RenderOutcome {
     enum class Status { Rendered, SceneError, OutOfMemory, Failed, Expired };
 
     Status status = Status::Failed;
-    Image image;
+    Image image;                          // Render
+    std::optional<Comparison> comparison;  // Compare
     FrameTimings timings;
     double queuedMs = 0.0;
     std::string pointer;  // SceneError: the field
@@ -46,7 +53,8 @@ public:
 
     // nullopt when the queue is full. A job still queued at its deadline is
     // dropped unrendered (Status::Expired).
-    std::optional<std::future<RenderOutcome>> submit(Scene scene, SteadyClock::time_point deadline);
+    std::optional<std::future<RenderOutcome>> submit(Scene scene, SteadyClock::time_point deadline,
+                                                     JobKind kind = JobKind::Render);
 
     bool ready() const;           // every worker is up and has rendered its probe frames
     std::size_t depth() const;    // jobs waiting
@@ -56,13 +64,14 @@ public:
 private:
     struct Job {
         Scene scene;
+        JobKind kind = JobKind::Render;
         SteadyClock::time_point submitted;
         SteadyClock::time_point deadline;
         std::promise<RenderOutcome> promise;
     };
 
     void work(int index);
-    RenderOutcome run(GLRenderer& renderer, Job& job);
+    RenderOutcome run(SceneRenderer& renderer, Job& job);
 
     ServiceConfig m_config;
     mutable std::mutex m_mutex;

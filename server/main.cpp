@@ -1,4 +1,5 @@
 // phongd: `render` one scene to a file, or `serve` scenes over HTTP.
+#include "CompareCommand.h"
 #include "FrameMemory.h"
 #include "RenderCommand.h"
 #include "ServeCommand.h"
@@ -28,6 +29,18 @@ int main(int argc, char** argv) {
     renderCommand->add_option("--egl-device", eglDevice, "index of the EGL device to use (default: the first)")
         ->envname("PHONGD_EGL_DEVICE");
     renderCommand->add_flag("-v,--verbose", render.verbose, "print the backend and the stage timings");
+
+    phongd::CompareCommandOptions compare;
+    int compareEglDevice = -1;
+    CLI::App* compareCommand =
+        app.add_subcommand("compare", "render SCENE.json with its method and with the reference; print the error as JSON");
+    compareCommand->add_option("scene", compare.scenePath, "scene JSON file, or - for standard input")->required();
+    compareCommand->add_option("--heatmap", compare.heatmapPath, "also write the error heat map to this PNG file");
+    compareCommand->add_option("--backend", compare.context.backend, "auto (EGL, then OSMesa), egl or osmesa")
+        ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
+        ->envname("PHONGD_BACKEND");
+    compareCommand->add_option("--egl-device", compareEglDevice, "index of the EGL device (default: the first)")
+        ->envname("PHONGD_EGL_DEVICE");
 
     phongd::ServiceConfig serve;
     int serveEglDevice = -1;
@@ -82,7 +95,9 @@ int main(int argc, char** argv) {
 
     if (eglDevice >= 0) render.context.eglDevice = eglDevice;
     if (serveEglDevice >= 0) serve.context.eglDevice = serveEglDevice;
+    if (compareEglDevice >= 0) compare.context.eglDevice = compareEglDevice;
     if (*renderCommand) return phongd::runRenderCommand(render);
+    if (*compareCommand) return phongd::runCompareCommand(compare);
     if (*serveCommand) return phongd::runServeCommand(serve);
     return EXIT_FAILURE;
 }

@@ -6,16 +6,19 @@ include(GoogleTest)
 add_executable(phongd_unit_tests
   SceneParserTest.cpp
   TessellationTest.cpp
-  ImageEncoderTest.cpp)
+  ImageEncoderTest.cpp
+  ReferenceRendererTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(phongd_gl_tests
   ClosedFormGLTest.cpp
-  BackendAgreementGLTest.cpp)
+  BackendAgreementGLTest.cpp
+  GoldenGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # The real server, started per suite and driven with curl and raw sockets.

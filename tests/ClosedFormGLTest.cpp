@@ -1,8 +1,10 @@
 // Scenes whose pixels are computed by hand from DESIGN.md §1, rendered on
-// every backend and every method the scene allows.
+// every backend and every method the scene allows, and by the reference ray
+// caster: an independent check of both (GL/… needs a context, Reference/… not).
 #include "GLTestSupport.h"
 #include "RenderError.h"
 #include "TestSupport.h"
+#include "reference/ReferenceRenderer.h"
 
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
@@ -38,15 +40,26 @@ bool isBackground(const Image& image, int x, int row) {
 
 const char* const kMethods[] = {"flat", "gouraud", "phong"};
 
-class ClosedFormGLTest : public testing::TestWithParam<Backend> {
+// The parameter names a GL backend ("egl", "osmesa") or "reference".
+class ClosedFormTest : public testing::TestWithParam<std::string> {
 protected:
     Image render(const std::string& json) {
-        return rendererFor(GetParam()).render(sceneFrom(json), Readback::Float);
+        Scene scene = sceneFrom(json);
+        if (GetParam() == "reference") {
+            // The reference has one method, the exact one: every method's
+            // closed form must come out of it too.
+            scene.render.shading = ShadingMethod::Reference;
+            return renderReference(scene).image;
+        }
+        return rendererFor(*parseBackend(GetParam())).render(scene, Readback::Float);
     }
 };
 
+// GL-only behaviour: readback paths, multisampling, the renderer's limits.
+class ClosedFormGLTest : public testing::TestWithParam<Backend> {};
+
 // I = ka · Ia · Od on every pixel the sphere covers, whatever the method.
-TEST_P(ClosedFormGLTest, AmbientOnlyIsExactEverywhereOnTheObject) {
+TEST_P(ClosedFormTest, AmbientOnlyIsExactEverywhereOnTheObject) {
     const double ka = 0.4;
     const Rgb Ia{1.0, 1.0, 0.8}, Od{1.0, 0.5, 0.25};
     const Rgb expected{ka * Ia.r * Od.r, ka * Ia.g * Od.g, ka * Ia.b * Od.b};
@@ -88,7 +101,7 @@ std::string tiltedLightPlane(const char* method, const char* specular, double sh
     return json.str();
 }
 
-TEST_P(ClosedFormGLTest, DirectionalLightOnAPlaneFollowsTheFormulas) {
+TEST_P(ClosedFormTest, DirectionalLightOnAPlaneFollowsTheFormulas) {
     const double theta = glm::radians(60.0), n = 2.0, ka = 0.2, Ia = 0.5, kd = 0.5, ks = 0.3;
     const double Il[3] = {1.0, 0.8, 0.6};
     const double phongS = std::pow(std::cos(theta), n);        // 0.25
@@ -111,7 +124,7 @@ TEST_P(ClosedFormGLTest, DirectionalLightOnAPlaneFollowsTheFormulas) {
 
 // Point light straight above the plane's centre at height h: at distance d,
 // N·L = h/d and f_rad = min(1, 1 / (a0 + a1·d + a2·d²)).
-TEST_P(ClosedFormGLTest, PointLightAttenuatesWithDistance) {
+TEST_P(ClosedFormTest, PointLightAttenuatesWithDistance) {
     const double h = 1.0;
     const Attenuation cases[] = {{0.0, 0.0, 1.0}, {1.0, 1.0, 0.0}, {0.25, 0.0, 0.0}, {1.0, 0.0, 0.0}};
     for (const Attenuation& a : cases) {
@@ -141,7 +154,7 @@ TEST_P(ClosedFormGLTest, PointLightAttenuatesWithDistance) {
 // The light at the eye, looking at the sphere's centre: N = L = V = R = H, so
 // the centre pixel is ka·Ia + kd + ks exactly. 65 pixels: one centre lies on
 // the axis, and level 32 puts a vertex exactly there for Gouraud.
-TEST_P(ClosedFormGLTest, SphereCentreWithTheLightAtTheEye) {
+TEST_P(ClosedFormTest, SphereCentreWithTheLightAtTheEye) {
     const double ka = 0.1, kd = 0.5, ks = 0.25;
     for (const char* method : {"gouraud", "phong"}) {
         for (const char* specular : {"phong", "blinn"}) {
@@ -157,7 +170,7 @@ TEST_P(ClosedFormGLTest, SphereCentreWithTheLightAtTheEye) {
 
 // Seen from behind, two-sided lighting flips N toward the viewer; without it
 // the back is lit only by the ambient term.
-TEST_P(ClosedFormGLTest, TwoSidedLightingLightsTheBack) {
+TEST_P(ClosedFormTest, TwoSidedLightingLightsTheBack) {
     for (const char* method : kMethods) {
         for (bool twoSided : {true, false}) {
             const Image image = render(std::string(R"({"image": {"width": 16, "height": 16},
@@ -174,7 +187,7 @@ TEST_P(ClosedFormGLTest, TwoSidedLightingLightsTheBack) {
 
 // Stability: x^0 = 1 for every x ≥ 0, including 0^0. The view is tilted so
 // that R·V < 0 while N·L > 0: max(R·V, 0) = 0, and 0^0 must give S = 1.
-TEST_P(ClosedFormGLTest, ZeroToTheZeroIsOne) {
+TEST_P(ClosedFormTest, ZeroToTheZeroIsOne) {
     for (double n : {0.0, 2.0}) {
         std::ostringstream json;
         json << R"({"image": {"width": 16, "height": 16},
@@ -196,7 +209,7 @@ TEST_P(ClosedFormGLTest, ZeroToTheZeroIsOne) {
 // where the light sits exactly on a lit point, DESIGN.md §1's convention
 // (L = N, as if straight above) applies: Gouraud's level-2 plane has a vertex
 // there, lit with ka + kd + ks = 1.3, clamped to 1.
-TEST_P(ClosedFormGLTest, LightOnTheSurfaceGivesNoNaN) {
+TEST_P(ClosedFormTest, LightOnTheSurfaceGivesNoNaN) {
     for (const char* method : kMethods) {
         const Image image = render(std::string(R"({"image": {"width": 33, "height": 33},
             "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 2},
@@ -216,7 +229,7 @@ TEST_P(ClosedFormGLTest, LightOnTheSurfaceGivesNoNaN) {
 
 // Stability: zero normals (a degenerate input) face the viewer instead of
 // turning into NaN; flat shading uses the face's own normal anyway.
-TEST_P(ClosedFormGLTest, ZeroNormalsFaceTheViewer) {
+TEST_P(ClosedFormTest, ZeroNormalsFaceTheViewer) {
     const char* scene = R"({"image": {"width": 16, "height": 16},
         "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 2},
         "lights": [{"type": "directional", "direction": [0, -0.6, -0.8]}],
@@ -303,6 +316,10 @@ TEST_P(ClosedFormGLTest, TooManyTrianglesIsASceneError) {
     EXPECT_GT(image.bytes[(4 * 8 + 4) * 4], 0);
 }
 
+INSTANTIATE_TEST_SUITE_P(GL, ClosedFormTest, testing::Values("egl", "osmesa"),
+                         [](const testing::TestParamInfo<std::string>& p) { return p.param; });
+INSTANTIATE_TEST_SUITE_P(Reference, ClosedFormTest, testing::Values("reference"),
+                         [](const testing::TestParamInfo<std::string>& p) { return p.param; });
 INSTANTIATE_TEST_SUITE_P(Backends, ClosedFormGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
                          test::backendName);
 

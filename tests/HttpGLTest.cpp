@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <cmath>
 #include <thread>
 
@@ -53,6 +56,21 @@ json problemOf(const HttpAnswer& answer) {
     EXPECT_TRUE(body.contains("title"));
     EXPECT_TRUE(body.contains("type"));
     return body;
+}
+
+// Decoded by coreutils' base64, as a client's shell would.
+std::string base64Decoded(const std::string& text) {
+    char folder[] = "/tmp/phongd-b64-XXXXXX";
+    if (!mkdtemp(folder)) return "";
+    const std::string in = std::string(folder) + "/in", out = std::string(folder) + "/out";
+    std::ofstream(in) << text;
+    std::string bytes;
+    if (std::system(("base64 -d " + in + " > " + out).c_str()) == 0) {
+        std::ifstream file(out, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+    }
+    std::system(("rm -rf " + std::string(folder)).c_str());
+    return bytes;
 }
 
 bool hasPointer(const json& problem, const std::string& pointer) {
@@ -211,6 +229,56 @@ TEST_F(HttpApiGLTest, HealthReadyAndInfo) {
     EXPECT_FALSE(body["gl"].value("renderer", "").empty());
     EXPECT_EQ(body["limits"].value("max_body_bytes", 0), 1048576);
     EXPECT_EQ(body["limits"].value("max_triangles", 0), 200000);
+}
+
+TEST_F(HttpApiGLTest, CompareAnswersTheErrorAgainstTheReference) {
+    std::string scene = kTextbookSphere;
+    scene.insert(scene.rfind('}'), R"(, "render": {"shading": "gouraud", "tessellation": 8})");
+    const HttpAnswer answer = server->curl({"-X", "POST", "-H", "Content-Type: application/json", "--data-binary",
+                                            scene, server->url("/v1/compare?heatmap=1")});
+    ASSERT_EQ(answer.status, 200) << answer.body;
+    EXPECT_EQ(answer.header("content-type"), "application/json");
+    const json body = json::parse(answer.body);
+    EXPECT_EQ(body.value("method", ""), "gouraud");
+    for (const char* part : {"all", "interior"}) {
+        const json& m = body[part];
+        for (const char* key : {"max_error", "mean_error", "rms_error", "psnr_db", "fraction_over_1_255",
+                                "fraction_over_4_255", "worst_pixel", "pixels"}) {
+            EXPECT_TRUE(m.contains(key)) << part << "." << key;
+        }
+    }
+    // A level-8 Gouraud sphere loses its highlight: clearly wrong inside, and
+    // the interior leaves out the silhouette, so it has fewer pixels.
+    EXPECT_GT(body["interior"].value("max_error", 0.0), 0.1);
+    EXPECT_LT(body["interior"].value("pixels", 0), body["all"].value("pixels", 0));
+    EXPECT_GT(body["time_ms"].value("reference", 0.0), 0.0);
+    const std::string png = base64Decoded(body.value("heatmap_png_base64", ""));
+    const test::DecodedImage heatmap = test::decodeImage(png.data(), png.size(), "png");
+    ASSERT_TRUE(heatmap.ok);
+    EXPECT_EQ(heatmap.spec.width, 512);
+}
+
+TEST_F(HttpApiGLTest, CompareNeedsAGLMethod) {
+    const HttpAnswer answer = server->curl({"-X", "POST", "-H", "Content-Type: application/json", "--data",
+                                            R"({"objects": [{"type": "sphere"}], "render": {"shading": "reference"}})",
+                                            server->url("/v1/compare")});
+    EXPECT_EQ(answer.status, 422);
+    EXPECT_TRUE(hasPointer(problemOf(answer), "/render/shading")) << answer.body;
+}
+
+TEST_F(HttpApiGLTest, ReferenceIsAMethodOfRenderToo) {
+    const HttpAnswer answer = server->render(R"({
+        "image": {"width": 32, "height": 32},
+        "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 2},
+        "ambient": 0.5,
+        "lights": [{"type": "directional", "direction": [-0.8660254037844386, 0, -0.5]}],
+        "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 4,
+                     "material": {"ka": 0.2, "kd": 0.5, "ks": 0.3, "shininess": 2}}],
+        "render": {"shading": "reference"}})");
+    ASSERT_EQ(answer.status, 200) << answer.body;
+    const test::DecodedImage image = test::decodeImage(answer.body.data(), answer.body.size(), "png");
+    ASSERT_TRUE(image.ok);
+    EXPECT_NEAR(image.at(16, 16, 0), kClosedFormValue, 1.0 / 255.0);
 }
 
 // --- Attacks that cpp-httplib 0.11.4 (Debian bookworm) accepted ---

@@ -281,3 +281,24 @@ TEST(SceneParser, EveryProblemIsCollectedNotJustTheFirst) {
 
 }  // namespace
 }  // namespace phongd
+
+namespace phongd {
+namespace {
+
+TEST(SceneParserReference, ReferenceIsAWholeSceneMethod) {
+    ParseResult good = parseScene(R"({"objects": [{"type": "sphere"}],
+        "render": {"shading": "reference", "reference_samples": 4}})", Limits{});
+    ASSERT_TRUE(good.ok()) << test::pointersOf(good);
+    EXPECT_EQ(good.scene->render.shading, ShadingMethod::Reference);
+    EXPECT_EQ(good.scene->render.referenceSamples, 4);
+
+    ParseResult perObject = parseScene(R"({"objects": [{"type": "sphere", "shading": "reference"}],
+        "render": {"reference_samples": 17}})", Limits{});
+    ASSERT_FALSE(perObject.ok());
+    const std::string pointers = test::pointersOf(perObject);
+    EXPECT_NE(pointers.find("/objects/0/shading (\"reference\" renders the whole scene"), std::string::npos) << pointers;
+    EXPECT_NE(pointers.find("/render/reference_samples ("), std::string::npos) << pointers;
+}
+
+}  // namespace
+}  // namespace phongd

@@ -1,0 +1,20 @@
+#include "SceneComparison.h"
+
+namespace phongd {
+
+Comparison compareWithReference(GLRenderer& renderer, const Scene& scene) {
+    Comparison comparison;
+    comparison.method = scene.render.shading;
+    FrameTimings timings;
+    comparison.methodImage = renderer.render(scene, Readback::Float, &timings);
+    comparison.methodMs = timings.drawMs + timings.readbackMs;
+    ReferenceFrame reference = renderReference(scene);
+    comparison.referenceMs = reference.renderMs;
+    const std::vector<bool> silhouette = reference.silhouetteMask();
+    comparison.all = compareImages(comparison.methodImage, reference.image);
+    comparison.interior = compareImages(comparison.methodImage, reference.image, &silhouette);
+    comparison.referenceImage = std::move(reference.image);
+    return comparison;
+}
+
+}  // namespace phongd

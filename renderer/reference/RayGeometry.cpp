@@ -1,0 +1,344 @@
+#include "RayGeometry.h"
+
+#include "Tessellation.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace phongd::reference {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// A hit in the primitive's unit frame: ray parameter and unit-frame normal.
+struct UnitHit {
+    double t;
+    glm::dvec3 normal;
+};
+
+// Roots of a·t² + b·t + c in increasing order, in a numerically stable form.
+bool solveQuadratic(double a, double b, double c, double& t0, double& t1) {
+    if (a == 0.0) return false;
+    const double discriminant = b * b - 4.0 * a * c;
+    if (discriminant < 0.0) return false;
+    const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
+    t0 = q / a;
+    t1 = q != 0.0 ? c / q : t0;
+    if (t0 > t1) std::swap(t0, t1);
+    return true;
+}
+
+std::optional<UnitHit> unitSphere(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax) {
+    double t0, t1;
+    if (!solveQuadratic(glm::dot(d, d), 2.0 * glm::dot(o, d), glm::dot(o, o) - 1.0, t0, t1)) return std::nullopt;
+    for (double t : {t0, t1}) {
+        if (t > tMin && t < tMax) return UnitHit{t, o + t * d};
+    }
+    return std::nullopt;
+}
+
+std::optional<UnitHit> unitPlane(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax) {
+    if (d.y == 0.0) return std::nullopt;
+    const double t = -o.y / d.y;
+    if (!(t > tMin && t < tMax)) return std::nullopt;
+    const glm::dvec3 p = o + t * d;
+    if (std::fabs(p.x) > 0.5 || std::fabs(p.z) > 0.5) return std::nullopt;
+    return UnitHit{t, {0.0, 1.0, 0.0}};
+}
+
+std::optional<UnitHit> unitBox(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax) {
+    double nearT = -kInfinity, farT = kInfinity;
+    int nearAxis = 0, farAxis = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        if (d[axis] == 0.0) {
+            if (std::fabs(o[axis]) > 0.5) return std::nullopt;
+            continue;
+        }
+        double a = (-0.5 - o[axis]) / d[axis];
+        double b = (0.5 - o[axis]) / d[axis];
+        if (a > b) std::swap(a, b);
+        if (a > nearT) {
+            nearT = a;
+            nearAxis = axis;
+        }
+        if (b < farT) {
+            farT = b;
+            farAxis = axis;
+        }
+    }
+    if (nearT > farT) return std::nullopt;
+    auto faceNormal = [&](double t, int axis) {
+        glm::dvec3 n(0.0);
+        n[axis] = (o + t * d)[axis] > 0.0 ? 1.0 : -1.0;
+        return n;
+    };
+    if (nearT > tMin && nearT < tMax) return UnitHit{nearT, faceNormal(nearT, nearAxis)};
+    if (farT > tMin && farT < tMax) return UnitHit{farT, faceNormal(farT, farAxis)};
+    return std::nullopt;
+}
+
+std::optional<UnitHit> unitCylinder(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax) {
+    std::optional<UnitHit> best;
+    auto consider = [&](double t, const glm::dvec3& n) {
+        if (t > tMin && t < tMax && (!best || t < best->t)) best = UnitHit{t, n};
+    };
+    double t0, t1;
+    if (solveQuadratic(d.x * d.x + d.z * d.z, 2.0 * (o.x * d.x + o.z * d.z), o.x * o.x + o.z * o.z - 1.0, t0, t1)) {
+        for (double t : {t0, t1}) {
+            const glm::dvec3 p = o + t * d;
+            if (std::fabs(p.y) <= 0.5) consider(t, {p.x, 0.0, p.z});
+        }
+    }
+    if (d.y != 0.0) {
+        for (double y : {0.5, -0.5}) {
+            const double t = (y - o.y) / d.y;
+            const glm::dvec3 p = o + t * d;
+            if (p.x * p.x + p.z * p.z <= 1.0) consider(t, {0.0, y > 0.0 ? 1.0 : -1.0, 0.0});
+        }
+    }
+    return best;
+}
+
+// Torus about y, major radius 1, tube radius r: f(p) = (|p|² + 1 − r²)² − 4(x² + z²).
+// The quartic in t is found by bracketing sign changes along the ray inside the
+// bounding sphere, then bisection to double precision.
+std::optional<UnitHit> unitTorus(const glm::dvec3& o, const glm::dvec3& d, double r, double tMin, double tMax) {
+    const double bound = 1.0 + r;
+    double s0, s1;
+    if (!solveQuadratic(glm::dot(d, d), 2.0 * glm::dot(o, d), glm::dot(o, o) - bound * bound, s0, s1)) {
+        return std::nullopt;
+    }
+    const double start = std::max(s0, tMin), end = std::min(s1, tMax);
+    if (!(start < end)) return std::nullopt;
+    auto f = [&](double t) {
+        const glm::dvec3 p = o + t * d;
+        const double k = glm::dot(p, p) + 1.0 - r * r;
+        return k * k - 4.0 * (p.x * p.x + p.z * p.z);
+    };
+    // Steps short enough that the tube (diameter 2r) is never crossed twice in
+    // one step: a grazing ray whose entry and exit are closer than a step can
+    // still be missed, which only happens within a sliver at the silhouette.
+    const double length = (end - start) * glm::length(d);
+    const int steps = std::clamp(static_cast<int>(std::ceil(length / (r * 0.05))), 16, 4096);
+    const double step = (end - start) / steps;
+    double a = start, fa = f(a);
+    for (int i = 1; i <= steps; ++i) {
+        const double b = start + i * step;
+        const double fb = f(b);
+        if ((fa > 0.0) != (fb > 0.0)) {
+            double lo = a, hi = b, flo = fa;
+            for (int k = 0; k < 80 && hi - lo > 1e-15 * std::max(1.0, std::fabs(hi)); ++k) {
+                const double mid = 0.5 * (lo + hi);
+                const double fm = f(mid);
+                if ((fm > 0.0) == (flo > 0.0)) {
+                    lo = mid;
+                    flo = fm;
+                } else {
+                    hi = mid;
+                }
+            }
+            const double t = 0.5 * (lo + hi);
+            const glm::dvec3 p = o + t * d;
+            const double k = glm::dot(p, p) + 1.0 - r * r;
+            const glm::dvec3 gradient = 4.0 * k * p - 8.0 * glm::dvec3(p.x, 0.0, p.z);
+            return UnitHit{t, gradient};
+        }
+        a = b;
+        fa = fb;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+// --- Triangle meshes -------------------------------------------------------
+
+class MeshBvh {
+public:
+    explicit MeshBvh(const TriangleMesh& source) {
+        m_positions.reserve(source.positions.size() / 3);
+        for (std::size_t i = 0; i + 2 < source.positions.size(); i += 3) {
+            m_positions.emplace_back(source.positions[i], source.positions[i + 1], source.positions[i + 2]);
+        }
+        const std::vector<float> normals =
+            source.normals.empty() ? areaWeightedNormals(source.positions, source.indices) : source.normals;
+        for (std::size_t i = 0; i + 2 < normals.size(); i += 3) m_normals.emplace_back(normals[i], normals[i + 1], normals[i + 2]);
+        m_indices = source.indices;
+        const std::size_t triangles = m_indices.size() / 3;
+        m_order.resize(triangles);
+        std::iota(m_order.begin(), m_order.end(), 0u);
+        m_centroids.resize(triangles);
+        for (std::size_t t = 0; t < triangles; ++t) {
+            m_centroids[t] = (vertex(t, 0) + vertex(t, 1) + vertex(t, 2)) / 3.0;
+        }
+        if (triangles > 0) {
+            m_nodes.emplace_back();
+            build(0, 0, static_cast<std::uint32_t>(triangles));
+        }
+    }
+
+    std::optional<UnitHit> intersect(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax,
+                                     glm::dvec3& shadingNormal) const {
+        if (m_nodes.empty()) return std::nullopt;
+        std::optional<UnitHit> best;
+        const glm::dvec3 inverse(1.0 / d.x, 1.0 / d.y, 1.0 / d.z);
+        std::array<std::uint32_t, 128> stack;
+        std::size_t depth = 0;
+        stack[depth++] = 0;
+        while (depth > 0) {
+            const Node& node = m_nodes[stack[--depth]];
+            if (!hitsBox(node, o, inverse, tMin, best ? best->t : tMax)) continue;
+            if (node.count > 0) {
+                for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+                    triangle(m_order[i], o, d, tMin, best ? best->t : tMax, best, shadingNormal);
+                }
+            } else if (depth + 2 <= stack.size()) {
+                stack[depth++] = node.first;
+                stack[depth++] = node.first + 1;
+            }
+        }
+        return best;
+    }
+
+private:
+    struct Node {
+        glm::dvec3 lo{0.0}, hi{0.0};
+        std::uint32_t first = 0;  // leaf: first index into m_order; inner: left child (right = first + 1)
+        std::uint32_t count = 0;  // triangles in a leaf, 0 for an inner node
+    };
+
+    glm::dvec3 vertex(std::size_t t, int corner) const { return m_positions[m_indices[3 * t + corner]]; }
+
+    // Median split on the longest axis of the centroids: simple, and enough
+    // for 100k triangles in seconds. An inner node's children are adjacent.
+    void build(std::uint32_t node, std::uint32_t first, std::uint32_t count) {
+        glm::dvec3 lo(kInfinity), hi(-kInfinity), clo(kInfinity), chi(-kInfinity);
+        for (std::uint32_t i = first; i < first + count; ++i) {
+            for (int c = 0; c < 3; ++c) {
+                lo = glm::min(lo, vertex(m_order[i], c));
+                hi = glm::max(hi, vertex(m_order[i], c));
+            }
+            clo = glm::min(clo, m_centroids[m_order[i]]);
+            chi = glm::max(chi, m_centroids[m_order[i]]);
+        }
+        m_nodes[node].lo = lo;
+        m_nodes[node].hi = hi;
+        const glm::dvec3 extent = chi - clo;
+        if (count <= 4 || (extent.x == 0.0 && extent.y == 0.0 && extent.z == 0.0)) {
+            m_nodes[node].first = first;
+            m_nodes[node].count = count;
+            return;
+        }
+        const int axis = extent.x > extent.y ? (extent.x > extent.z ? 0 : 2) : (extent.y > extent.z ? 1 : 2);
+        const std::uint32_t half = count / 2;
+        std::nth_element(m_order.begin() + first, m_order.begin() + first + half, m_order.begin() + first + count,
+                         [&](std::uint32_t a, std::uint32_t b) { return m_centroids[a][axis] < m_centroids[b][axis]; });
+        const auto left = static_cast<std::uint32_t>(m_nodes.size());
+        m_nodes.emplace_back();
+        m_nodes.emplace_back();
+        m_nodes[node].first = left;
+        m_nodes[node].count = 0;
+        build(left, first, half);
+        build(left + 1, first + half, count - half);
+    }
+
+    static bool hitsBox(const Node& node, const glm::dvec3& o, const glm::dvec3& inverse, double tMin, double tMax) {
+        for (int axis = 0; axis < 3; ++axis) {
+            double a = (node.lo[axis] - o[axis]) * inverse[axis];
+            double b = (node.hi[axis] - o[axis]) * inverse[axis];
+            if (a > b) std::swap(a, b);
+            if (std::isnan(a) || std::isnan(b)) continue;  // ray in the slab's plane
+            tMin = std::max(tMin, a);
+            tMax = std::min(tMax, b);
+            if (tMin > tMax) return false;
+        }
+        return true;
+    }
+
+    // Möller–Trumbore, with the shading normal interpolated barycentrically.
+    void triangle(std::uint32_t t, const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax,
+                  std::optional<UnitHit>& best, glm::dvec3& shadingNormal) const {
+        const glm::dvec3 a = vertex(t, 0), b = vertex(t, 1), c = vertex(t, 2);
+        const glm::dvec3 e1 = b - a, e2 = c - a;
+        const glm::dvec3 p = glm::cross(d, e2);
+        const double det = glm::dot(e1, p);
+        if (det == 0.0) return;
+        const double inverseDet = 1.0 / det;
+        const glm::dvec3 s = o - a;
+        const double u = glm::dot(s, p) * inverseDet;
+        if (u < 0.0 || u > 1.0) return;
+        const glm::dvec3 q = glm::cross(s, e1);
+        const double v = glm::dot(d, q) * inverseDet;
+        if (v < 0.0 || u + v > 1.0) return;
+        const double hitT = glm::dot(e2, q) * inverseDet;
+        if (!(hitT > tMin && hitT < tMax)) return;
+        best = UnitHit{hitT, glm::cross(e1, e2)};
+        shadingNormal = (1.0 - u - v) * m_normals[m_indices[3 * t]] + u * m_normals[m_indices[3 * t + 1]] +
+                        v * m_normals[m_indices[3 * t + 2]];
+    }
+
+    std::vector<glm::dvec3> m_positions;
+    std::vector<glm::dvec3> m_normals;
+    std::vector<std::uint32_t> m_indices;
+    std::vector<std::uint32_t> m_order;
+    std::vector<glm::dvec3> m_centroids;
+    std::vector<Node> m_nodes;
+};
+
+// --- The scene -------------------------------------------------------------
+
+RayGeometry::RayGeometry(const Scene& scene) {
+    m_objects.reserve(scene.objects.size());
+    for (const Object& object : scene.objects) {
+        const glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
+        Placed placed{&object, glm::inverse(worldFromUnit), glm::transpose(glm::inverse(glm::dmat3(worldFromUnit))),
+                      nullptr};
+        if (auto mesh = std::get_if<TriangleMesh>(&object.shape)) placed.mesh = std::make_unique<MeshBvh>(*mesh);
+        m_objects.push_back(std::move(placed));
+    }
+}
+
+RayGeometry::~RayGeometry() = default;
+
+std::optional<Hit> RayGeometry::intersect(const Ray& ray, double tMin, double tMax) const {
+    std::optional<Hit> best;
+    for (std::size_t i = 0; i < m_objects.size(); ++i) {
+        const Placed& placed = m_objects[i];
+        // Into the unit frame: p = o + t·d maps to o' + t·d', with the same t.
+        const glm::dvec3 o(placed.unitFromWorld * glm::dvec4(ray.origin, 1.0));
+        const glm::dvec3 d(glm::dmat3(placed.unitFromWorld) * ray.direction);
+        const double limit = best ? best->t : tMax;
+        std::optional<UnitHit> hit;
+        glm::dvec3 shading(0.0);
+        const Shape& shape = placed.object->shape;
+        if (std::holds_alternative<Sphere>(shape)) hit = unitSphere(o, d, tMin, limit);
+        else if (std::holds_alternative<Plane>(shape)) hit = unitPlane(o, d, tMin, limit);
+        else if (std::holds_alternative<Box>(shape)) hit = unitBox(o, d, tMin, limit);
+        else if (std::holds_alternative<Cylinder>(shape)) hit = unitCylinder(o, d, tMin, limit);
+        else if (auto torus = std::get_if<Torus>(&shape)) hit = unitTorus(o, d, torus->minorRadius / torus->majorRadius, tMin, limit);
+        else hit = placed.mesh->intersect(o, d, tMin, limit, shading);
+        if (!hit) continue;
+
+        Hit world;
+        world.t = hit->t;
+        world.object = static_cast<int>(i);
+        world.position = ray.origin + hit->t * ray.direction;
+        const glm::dvec3 geometric = placed.worldNormalFromUnit * hit->normal;
+        world.geometricNormal = glm::normalize(geometric);
+        if (placed.mesh) {
+            const glm::dvec3 n = placed.worldNormalFromUnit * shading;
+            const double length = glm::length(n);
+            world.normal = length > 0.0 ? n / length : glm::dvec3(0.0);
+        } else {
+            world.normal = world.geometricNormal;  // analytic: the exact normal
+        }
+        best = world;
+    }
+    return best;
+}
+
+}  // namespace phongd::reference

@@ -1,0 +1,48 @@
+#pragma once
+// Exact ray intersection with the scene's true surfaces: analytic sphere,
+// plane, box, cylinder and torus (not their tessellations), and triangle
+// meshes through a bounding volume hierarchy.
+#include "Scene.h"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace phongd::reference {
+
+struct Ray {
+    glm::dvec3 origin;
+    glm::dvec3 direction;  // unit
+};
+
+struct Hit {
+    double t = 0.0;
+    int object = -1;
+    glm::dvec3 position{0.0};
+    glm::dvec3 normal{0.0};           // shading normal, world, unit (zero: degenerate mesh normals)
+    glm::dvec3 geometricNormal{0.0};  // the surface's own orientation, world, unit: decides facing
+};
+
+class MeshBvh;
+
+class RayGeometry {
+public:
+    explicit RayGeometry(const Scene& scene);
+    ~RayGeometry();
+    RayGeometry(const RayGeometry&) = delete;
+    RayGeometry& operator=(const RayGeometry&) = delete;
+
+    // The nearest hit with t in (tMin, tMax). Safe to call from many threads.
+    std::optional<Hit> intersect(const Ray& ray, double tMin, double tMax) const;
+
+private:
+    struct Placed {
+        const Object* object;
+        glm::dmat4 unitFromWorld;
+        glm::dmat3 worldNormalFromUnit;
+        std::unique_ptr<MeshBvh> mesh;  // meshes only
+    };
+    std::vector<Placed> m_objects;
+};
+
+}  // namespace phongd::reference

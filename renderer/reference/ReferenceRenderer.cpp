@@ -1,0 +1,152 @@
+#include "ReferenceRenderer.h"
+
+#include "Illumination.h"
+#include "RayGeometry.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <thread>
+
+namespace phongd {
+
+namespace {
+
+using reference::Hit;
+using reference::Ray;
+
+// The camera as rays: the basis of glm::lookAt and the extent of the
+// projections the GL path uses, so both sample the same pixel centres.
+struct RayCamera {
+    glm::dvec3 eye, forward, right, up;
+    double halfWidth, halfHeight;  // at distance 1 (perspective) or in world units (orthographic)
+    bool orthographic;
+    double nearPlane, farPlane;
+
+    RayCamera(const Camera& camera, int width, int height) {
+        eye = camera.position;
+        forward = glm::normalize(camera.target - camera.position);
+        right = glm::normalize(glm::cross(forward, camera.up));
+        up = glm::cross(right, forward);
+        orthographic = camera.projection == Projection::Orthographic;
+        const double aspect = double(width) / double(height);
+        halfHeight = orthographic ? camera.height / 2.0 : std::tan(glm::radians(camera.fovY) / 2.0);
+        halfWidth = halfHeight * aspect;
+        nearPlane = camera.nearPlane;
+        farPlane = camera.farPlane;
+    }
+
+    // (x, y) in normalised device coordinates, [-1, 1], y up.
+    Ray ray(double x, double y) const {
+        if (orthographic) return {eye + x * halfWidth * right + y * halfHeight * up, forward};
+        return {eye, glm::normalize(forward + x * halfWidth * right + y * halfHeight * up)};
+    }
+
+    // GL clips at the near and far planes, which are planes of constant view
+    // depth: the ray's t range that lies between them.
+    void clip(const Ray& r, double& tMin, double& tMax) const {
+        const double depthPerT = glm::dot(r.direction, forward);
+        tMin = nearPlane / depthPerT;
+        tMax = farPlane / depthPerT;
+    }
+};
+
+glm::dvec3 shade(const Scene& scene, const RayCamera& camera, const Hit& hit) {
+    const glm::dvec3 V = camera.orthographic ? -camera.forward : glm::normalize(camera.eye - hit.position);
+    // A zero (degenerate) mesh normal faces the viewer, as on the GL path.
+    glm::dvec3 N = glm::length(hit.normal) > 0.0 ? hit.normal : V;
+    // Seen from its back: two-sided lighting flips N.
+    if (scene.render.twoSided && glm::dot(hit.geometricNormal, V) < 0.0) N = -N;
+    return reference::illuminate(scene, scene.objects[static_cast<std::size_t>(hit.object)].material, hit.position, N, V);
+}
+
+}  // namespace
+
+std::vector<bool> ReferenceFrame::silhouetteMask() const {
+    const int w = image.width, h = image.height;
+    std::vector<bool> mask(static_cast<std::size_t>(w) * h, false);
+    for (int row = 0; row < h; ++row) {
+        for (int x = 0; x < w; ++x) {
+            const std::size_t here = static_cast<std::size_t>(row) * w + x;
+            const float creaseCosine = 0.9063f;  // cos 25°
+            // Background pixels are no surface's interior.
+            bool edge = objectAtCentre[here] < 0;
+            for (int dy = -1; dy <= 1 && !edge; ++dy) {
+                for (int dx = -1; dx <= 1 && !edge; ++dx) {
+                    const int nx = x + dx, ny = row + dy;
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                    const std::size_t there = static_cast<std::size_t>(ny) * w + nx;
+                    edge = objectAtCentre[there] != objectAtCentre[here] ||
+                           glm::dot(normalAtCentre[there], normalAtCentre[here]) < creaseCosine;
+                }
+            }
+            mask[static_cast<std::size_t>(row) * w + x] = edge;
+        }
+    }
+    return mask;
+}
+
+ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threads) {
+    const auto start = std::chrono::steady_clock::now();
+    const int w = scene.image.width, h = scene.image.height;
+    const int n = samplesPerAxis > 0 ? samplesPerAxis : std::max(scene.render.referenceSamples, 1);
+    const RayCamera camera(scene.camera, w, h);
+    const reference::RayGeometry geometry(scene);
+
+    ReferenceFrame frame;
+    frame.image.width = w;
+    frame.image.height = h;
+    frame.image.pixels = Image::Pixels::RgbaFloat;
+    frame.image.floats.assign(static_cast<std::size_t>(w) * h * 4, 1.0f);
+    frame.objectAtCentre.assign(static_cast<std::size_t>(w) * h, -1);
+    frame.normalAtCentre.assign(static_cast<std::size_t>(w) * h, glm::vec3(0.0f));
+
+    auto trace = [&](double px, double py) {
+        const Ray ray = camera.ray(2.0 * px / w - 1.0, 1.0 - 2.0 * py / h);
+        double tMin, tMax;
+        camera.clip(ray, tMin, tMax);
+        return geometry.intersect(ray, tMin, tMax);
+    };
+    // Clamped per sample, as a multisampled framebuffer stores them.
+    auto sample = [&](const std::optional<Hit>& hit) {
+        return hit ? glm::clamp(shade(scene, camera, *hit), 0.0, 1.0) : glm::clamp(scene.image.background, 0.0, 1.0);
+    };
+    auto renderRow = [&](int row) {
+        for (int x = 0; x < w; ++x) {
+            // Pixel (x, row) is centred on (x + ½, row + ½).
+            const auto centre = trace(x + 0.5, row + 0.5);
+            frame.objectAtCentre[static_cast<std::size_t>(row) * w + x] = centre ? centre->object : -1;
+            if (centre) frame.normalAtCentre[static_cast<std::size_t>(row) * w + x] = glm::vec3(centre->geometricNormal);
+            glm::dvec3 I;
+            if (n == 1) {
+                I = sample(centre);
+            } else {
+                glm::dvec3 sum(0.0);
+                for (int sy = 0; sy < n; ++sy) {
+                    for (int sx = 0; sx < n; ++sx) sum += sample(trace(x + (sx + 0.5) / n, row + (sy + 0.5) / n));
+                }
+                I = sum / double(n * n);
+            }
+            float* pixel = &frame.image.floats[(static_cast<std::size_t>(h - 1 - row) * w + x) * 4];
+            pixel[0] = float(I.r);
+            pixel[1] = float(I.g);
+            pixel[2] = float(I.b);
+        }
+    };
+
+    const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::atomic<int> nextRow{0};
+    auto work = [&] {
+        for (int row = nextRow++; row < h; row = nextRow++) renderRow(row);
+    };
+    std::vector<std::thread> pool;
+    for (int i = 1; i < workers; ++i) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    frame.renderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return frame;
+}
+
+}  // namespace phongd

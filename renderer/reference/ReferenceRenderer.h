@@ -1,0 +1,30 @@
+#pragma once
+// The oracle (DESIGN.md §2): a CPU ray caster in double precision. The same
+// camera and pixel centres as the GL path, exact geometry for the analytic
+// primitives, exact lighting (§1), N×N supersampling, spread over the cores.
+// Needs no GL context; safe to call from any thread.
+#include "Image.h"
+#include "Scene.h"
+
+#include <vector>
+
+namespace phongd {
+
+struct ReferenceFrame {
+    Image image;                   // RgbaFloat, rows bottom-up like a GL readback, clamped to [0, 1]
+    std::vector<int> objectAtCentre;  // per pixel, rows top-down: the object hit at the centre, −1 for none
+    std::vector<glm::vec3> normalAtCentre;  // per pixel, rows top-down: the surface's normal there (zero: none)
+    double renderMs = 0.0;
+
+    // True where the pixel sees no object at its centre, or one of its 8
+    // neighbours sees another object (or the background), or a surface turned
+    // more than 25° from this one (a crease: a box's edge, a cylinder's rim):
+    // coverage, not shading, decides there. The rest is the surfaces' interior.
+    std::vector<bool> silhouetteMask() const;
+};
+
+// samplesPerAxis N gives N×N stratified rays per pixel (scene.render.referenceSamples
+// when 0); threads 0 uses every core.
+ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis = 0, int threads = 0);
+
+}  // namespace phongd

@@ -1,0 +1,61 @@
+#include "CliSupport.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+
+namespace phongd {
+
+std::optional<Scene> loadScene(const std::string& path, const Limits& limits, int& exitCode) {
+    std::string text;
+    if (path == "-") {
+        text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    } else {
+        std::ifstream file(path, std::ios::binary);
+        if (!file) {
+            std::cerr << "phongd: cannot read " << path << "\n";
+            exitCode = 1;
+            return std::nullopt;
+        }
+        text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+    }
+    ParseResult parsed = parseScene(text, limits);
+    if (parsed.syntax) {
+        std::cerr << "phongd: " << path << ":" << parsed.syntax->line << ":" << parsed.syntax->column << ": "
+                  << parsed.syntax->message << "\n";
+        exitCode = 2;
+        return std::nullopt;
+    }
+    if (!parsed.ok()) {
+        for (const FieldProblem& problem : parsed.problems) {
+            std::cerr << "phongd: " << path << ": " << (problem.pointer.empty() ? "/" : problem.pointer) << ": "
+                      << problem.detail << "\n";
+        }
+        if (parsed.problemsTruncated) std::cerr << "phongd: (more problems not shown)\n";
+        exitCode = 2;
+        return std::nullopt;
+    }
+    exitCode = 0;
+    return std::move(parsed.scene);
+}
+
+bool writeOutput(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+    if (path == "-") {
+        std::cout.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+        return bool(std::cout.flush());
+    }
+    const std::string partial = path + ".partial";
+    {
+        std::ofstream file(partial, std::ios::binary | std::ios::trunc);
+        if (!file) return false;
+        file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+        if (!file.flush()) {
+            std::remove(partial.c_str());
+            return false;
+        }
+    }
+    return std::rename(partial.c_str(), path.c_str()) == 0;
+}
+
+}  // namespace phongd

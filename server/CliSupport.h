@@ -1,0 +1,22 @@
+#pragma once
+// What the command-line subcommands share: reading a scene, reporting its
+// problems, writing a file whole or not at all.
+#include "SceneParser.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phongd {
+
+// Reads and parses the scene at path ("-": standard input). On failure prints
+// the problems (SCENE: /pointer: detail) on stderr and returns nullopt;
+// exitCode is then 1 (unreadable) or 2 (not a valid scene).
+std::optional<Scene> loadScene(const std::string& path, const Limits& limits, int& exitCode);
+
+// Writes bytes to path ("-": standard output) through a temporary file and a
+// rename, so a failure leaves no partial file.
+bool writeOutput(const std::string& path, const std::vector<std::uint8_t>& bytes);
+
+}  // namespace phongd

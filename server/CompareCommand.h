@@ -1,0 +1,19 @@
+#pragma once
+// `phongd compare SCENE.json [--heatmap MAP.png]`: the scene's method against
+// the reference renderer, as JSON on standard output.
+#include "context/GLContext.h"
+
+#include <string>
+
+namespace phongd {
+
+struct CompareCommandOptions {
+    std::string scenePath;  // "-" reads standard input
+    std::string heatmapPath;  // empty: none
+    ContextOptions context;
+};
+
+// 0 compared, 2 invalid scene, 1 any other failure.
+int runCompareCommand(const CompareCommandOptions& options);
+
+}  // namespace phongd

@@ -1,0 +1,130 @@
+// The reference ray caster on its own: exact geometry, supersampling, the
+// interior mask. No GL.
+#include "ImageCompare.h"
+#include "TestSupport.h"
+#include "reference/RayGeometry.h"
+#include "reference/ReferenceRenderer.h"
+
+#include <glm/gtc/constants.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace phongd {
+namespace {
+
+using test::sceneFrom;
+
+TEST(ReferenceGeometry, EveryPrimitiveIsHitOnItsTrueSurface) {
+    const Scene scene = sceneFrom(R"({"objects": [
+        {"type": "sphere", "center": [0, 0, 0], "radius": 2},
+        {"type": "box", "center": [10, 0, 0], "size": [2, 4, 6]},
+        {"type": "cylinder", "center": [20, 0, 0], "radius": 1.5, "height": 3},
+        {"type": "torus", "center": [30, 0, 0], "major_radius": 2, "minor_radius": 0.5},
+        {"type": "plane", "center": [40, 0, 0], "normal": [0, 1, 0], "size": 4}]})");
+    const reference::RayGeometry geometry(scene);
+    struct Case {
+        glm::dvec3 origin;
+        double expectedY;  // the ray runs straight down the y axis
+        glm::dvec3 normal;
+    };
+    const Case cases[] = {
+        {{0, 10, 0}, 2.0, {0, 1, 0}},        // sphere top
+        {{10, 10, 0}, 2.0, {0, 1, 0}},       // box top face
+        {{20, 10, 1.0}, 1.5, {0, 1, 0}},     // cylinder cap
+        {{32, 10, 0}, 0.5, {0, 1, 0}},       // torus tube top, on its ring
+        {{32.3, 10, 0}, std::sqrt(0.25 - 0.09), glm::normalize(glm::dvec3(0.3, std::sqrt(0.25 - 0.09), 0))},
+        {{41, 10, 1}, 0.0, {0, 1, 0}},       // plane
+    };
+    for (const Case& c : cases) {
+        const auto hit = geometry.intersect({c.origin, {0, -1, 0}}, 0.0, 100.0);
+        ASSERT_TRUE(hit.has_value()) << c.origin.x;
+        EXPECT_NEAR(hit->position.y, c.expectedY, 1e-9) << c.origin.x;
+        EXPECT_NEAR(glm::length(hit->normal - c.normal), 0.0, 1e-6) << c.origin.x;
+    }
+    // Through the torus hole, beside the plane: nothing.
+    EXPECT_FALSE(geometry.intersect({{30, 10, 0}, {0, -1, 0}}, 0.0, 100.0).has_value());
+    EXPECT_FALSE(geometry.intersect({{43, 10, 0}, {0, -1, 0}}, 0.0, 100.0).has_value());
+}
+
+TEST(ReferenceGeometry, MeshesInterpolateTheirNormals) {
+    // One triangle whose corner normals lean apart: at its centroid the normal
+    // is their normalised mean, not the face normal.
+    const Scene scene = sceneFrom(R"({"objects": [{"type": "mesh",
+        "positions": [-1, 0, -1, 1, 0, -1, 0, 0, 1],
+        "normals": [-0.6, 0.8, 0, 0.6, 0.8, 0, 0, 0.8, 0.6]}]})");
+    const reference::RayGeometry geometry(scene);
+    const auto hit = geometry.intersect({{0, 5, -1.0 / 3.0}, {0, -1, 0}}, 0.0, 100.0);
+    ASSERT_TRUE(hit.has_value());
+    const glm::dvec3 expected = glm::normalize(glm::dvec3(0.0, 0.8, 0.2));
+    EXPECT_NEAR(glm::length(hit->normal - expected), 0.0, 1e-6);
+    EXPECT_NEAR(glm::length(glm::abs(hit->geometricNormal) - glm::dvec3(0, 1, 0)), 0.0, 1e-9);
+}
+
+TEST(ReferenceRenderer, SupersamplingAveragesCoverageAtEdges) {
+    Scene scene = sceneFrom(R"({"image": {"width": 48, "height": 48}, "lights": [],
+        "objects": [{"type": "sphere", "material": {"ka": 1, "color": 1}}]})");
+    const ReferenceFrame one = renderReference(scene, 1);
+    const ReferenceFrame four = renderReference(scene, 4);
+    int partial = 0;
+    for (int row = 0; row < 48; ++row) {
+        for (int x = 0; x < 48; ++x) {
+            const float v = four.image.at(x, row, 0);
+            if (v > 0.0f && v < 1.0f) ++partial;
+            EXPECT_TRUE(one.image.at(x, row, 0) == 0.0f || one.image.at(x, row, 0) == 1.0f);
+        }
+    }
+    EXPECT_GT(partial, 40);
+    // The covered area agrees with the disk of radius tan(asin(1/3)) / tan(22.5°) · 24.
+    double coverage = 0.0;
+    for (int row = 0; row < 48; ++row) {
+        for (int x = 0; x < 48; ++x) coverage += four.image.at(x, row, 0);
+    }
+    const double radius = (1.0 / std::sqrt(8.0)) / std::tan(glm::radians(22.5)) * 24.0;
+    EXPECT_NEAR(coverage, glm::pi<double>() * radius * radius, 0.01 * glm::pi<double>() * radius * radius);
+}
+
+TEST(ReferenceRenderer, InteriorMaskLeavesOutBackgroundSilhouettesAndCreases) {
+    const Scene scene = sceneFrom(R"({"image": {"width": 64, "height": 64},
+        "camera": {"position": [2, 2, 3]}, "objects": [{"type": "box", "size": 1.2}]})");
+    const ReferenceFrame frame = renderReference(scene);
+    const std::vector<bool> mask = frame.silhouetteMask();
+    int interior = 0, excludedOnObject = 0;
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        if (frame.objectAtCentre[i] < 0) EXPECT_TRUE(mask[i]);
+        else if (mask[i]) ++excludedOnObject;
+        else ++interior;
+    }
+    EXPECT_GT(interior, 600);
+    // The outline and the three visible edges between faces, about a pixel or two wide.
+    EXPECT_GT(excludedOnObject, 100);
+    EXPECT_LT(excludedOnObject, interior);
+}
+
+TEST(ImageCompare, MetricsFollowTheirDefinitions) {
+    Image a, b;
+    a.width = b.width = 4;
+    a.height = b.height = 1;
+    a.pixels = b.pixels = Image::Pixels::RgbaFloat;
+    a.floats.assign(16, 0.5f);
+    b.floats.assign(16, 0.5f);
+    a.floats[0] = 0.5f + 2.0f / 255.0f;  // pixel 0, red and green: over 1/255, not over 4/255
+    a.floats[1] = 0.5f + 2.0f / 255.0f;
+    a.floats[4 * 3 + 1] = 0.6f;          // pixel 3, green: 0.1 off
+    const CompareMetrics m = compareImages(a, b);
+    EXPECT_NEAR(m.maxError, 0.1, 1e-6);
+    EXPECT_NEAR(m.meanError, (4.0 / 255.0 + 0.1) / 12.0, 1e-6);  // over 4 pixels × 3 channels
+    EXPECT_NEAR(m.rmsError, std::sqrt((2.0 * std::pow(2.0 / 255.0, 2) + 0.01) / 12.0), 1e-6);
+    EXPECT_NEAR(m.psnr, 20.0 * std::log10(1.0 / m.rmsError), 1e-9);
+    EXPECT_DOUBLE_EQ(m.fractionOver1, 0.5);
+    EXPECT_DOUBLE_EQ(m.fractionOver4, 0.25);
+    EXPECT_EQ(m.worstX, 3);
+    const std::vector<bool> skipWorst = {false, false, false, true};
+    const CompareMetrics without = compareImages(a, b, &skipWorst);
+    EXPECT_EQ(without.pixels, 3);
+    EXPECT_NEAR(without.maxError, 2.0 / 255.0, 1e-6);
+    EXPECT_NEAR(without.meanError, (4.0 / 255.0) / 9.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace phongd
