@@ -5,7 +5,9 @@
 #include "RenderError.h"
 #include "SceneComparison.h"
 
+#include <algorithm>
 #include <iostream>
+#include <vector>
 
 namespace phongd {
 
@@ -21,8 +23,20 @@ int runCompareCommand(const CompareCommandOptions& options) {
     }
     try {
         GLRenderer renderer(options.context, limits);
-        const Comparison comparison = compareWithReference(renderer, *scene);
-        std::cout << comparisonJson(comparison).dump(2) << "\n";
+        Comparison comparison = compareWithReference(renderer, *scene);
+        if (options.repeat > 1) {
+            std::vector<double> times;
+            for (int i = 0; i < options.repeat; ++i) {
+                FrameTimings timings;
+                renderer.render(*scene, Readback::Float, &timings);
+                times.push_back(timings.drawMs + timings.readbackMs);
+            }
+            std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
+            comparison.methodMs = times[times.size() / 2];
+        }
+        nlohmann::json answer = comparisonJson(comparison);
+        answer["time_ms"]["method_runs"] = std::max(options.repeat, 1);
+        std::cout << answer.dump(2) << "\n";
         if (!options.heatmapPath.empty() && !writeOutput(options.heatmapPath, heatmapPng(comparison))) {
             std::cerr << "phongd: cannot write " << options.heatmapPath << "\n";
             return 1;

@@ -10,6 +10,7 @@ namespace phongd {
 struct CompareCommandOptions {
     std::string scenePath;  // "-" reads standard input
     std::string heatmapPath;  // empty: none
+    int repeat = 1;           // > 1: time_ms.method is the median of this many renders
     ContextOptions context;
 };
 

@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
         app.add_subcommand("compare", "render SCENE.json with its method and with the reference; print the error as JSON");
     compareCommand->add_option("scene", compare.scenePath, "scene JSON file, or - for standard input")->required();
     compareCommand->add_option("--heatmap", compare.heatmapPath, "also write the error heat map to this PNG file");
+    compareCommand->add_option("--repeat", compare.repeat, "render the method this many times; report the median time")
+        ->check(CLI::Range(1, 1000));
     compareCommand->add_option("--backend", compare.context.backend, "auto (EGL, then OSMesa), egl or osmesa")
         ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
         ->envname("PHONGD_BACKEND");
