@@ -14,6 +14,8 @@ struct Limits {
     long long maxMeshVertices = 1'000'000;  // per inline mesh
     int maxLights = 16;                     // the shaders' MAX_LIGHTS
     int maxSamples = 8;                     // MSAA
+    int maxAreaLightSamples = 256;          // points of one area light on the GL path
+    int maxAreaSamplesTotal = 1024;         // over all area lights: the shaders' MAX_AREA_SAMPLES
     int maxTessellationLevel = 512;
     int maxReferenceSamples = 16;  // per axis: 256 rays per pixel
     int maxJsonDepth = 64;

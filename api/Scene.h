@@ -58,7 +58,35 @@ struct DirectionalLight {
     Color intensity{1.0};
 };
 
-using Light = std::variant<PointLight, DirectionalLight>;
+// Warn's spot light: a point light whose f_ang is 0 outside the cone of half
+// angle `cutoff` about `direction`, (cos α)^exponent inside.
+struct SpotLight {
+    glm::dvec3 position{2.0, 2.0, 2.0};
+    glm::dvec3 direction{-1.0, -1.0, -1.0};  // the cone's axis, from the light
+    double cutoff = 30.0;                    // degrees, (0, 90]
+    double exponent = 10.0;                  // e ≥ 0
+    Color intensity{1.0};
+    Attenuation attenuation;
+};
+
+// A distributed light: the limit of points spread uniformly over a rectangle
+// (corners center ± u/2 ± v/2, emitting toward u × v) or a disk (emitting
+// toward normal), each of intensity Il/M, attenuated by f_rad(d) and weighted
+// by the emitter's cosine. The GL path uses `samples` of those points.
+struct AreaLight {
+    enum class Shape { Rect, Disk };
+    Shape shape = Shape::Rect;
+    glm::dvec3 center{0.0, 2.0, 0.0};
+    glm::dvec3 u{1.0, 0.0, 0.0};         // rect
+    glm::dvec3 v{0.0, 0.0, 1.0};         // rect: u × v = −y, facing down
+    glm::dvec3 normal{0.0, -1.0, 0.0};   // disk
+    double radius = 0.5;                 // disk
+    Color intensity{1.0};
+    Attenuation attenuation;
+    int samples = 16;
+};
+
+using Light = std::variant<PointLight, DirectionalLight, SpotLight, AreaLight>;
 
 struct Material {
     Color color{1.0};          // Od

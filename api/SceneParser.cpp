@@ -174,25 +174,64 @@ Attenuation readAttenuation(FieldReader& reader) {
     return {coefficients[0], coefficients[1], coefficients[2]};
 }
 
-std::optional<Light> readLight(FieldReader reader) {
-    const int type = reader.choice("type", {"point", "directional"}, -1);
+glm::dvec3 readDirection(FieldReader& reader, const char* key, glm::dvec3 fallback) {
+    const glm::dvec3 direction = reader.vec3(key, fallback);
+    if (glm::length(direction) == 0.0) reader.problems().add(reader.pointerOf(key), "must not be zero");
+    return direction;
+}
+
+std::optional<Light> readLight(FieldReader reader, const Limits& limits) {
+    const int type = reader.choice("type", {"point", "directional", "spot", "area"}, -1);
     if (!reader.has("type")) reader.problems().add(reader.pointerOf("type"), "is required");
     std::optional<Light> light;
-    if (type == 0) {
+    switch (type) {
+    case 0: {
         PointLight point;
         point.position = reader.vec3("position", point.position);
         point.intensity = reader.color("intensity", point.intensity, kIntensity);
         point.attenuation = readAttenuation(reader);
         light = point;
-    } else if (type == 1) {
+        break;
+    }
+    case 1: {
         DirectionalLight directional;
-        directional.direction = reader.vec3("direction", directional.direction);
-        if (glm::length(directional.direction) == 0.0) {
-            reader.problems().add(reader.pointerOf("direction"), "must not be zero");
-        }
+        directional.direction = readDirection(reader, "direction", directional.direction);
         directional.intensity = reader.color("intensity", directional.intensity, kIntensity);
         light = directional;
-    } else {
+        break;
+    }
+    case 2: {
+        SpotLight spot;
+        spot.position = reader.vec3("position", spot.position);
+        spot.direction = readDirection(reader, "direction", spot.direction);
+        spot.cutoff = reader.number("cutoff", spot.cutoff, {0.0, 90.0, true, false});
+        spot.exponent = reader.number("exponent", spot.exponent, Range::atLeast(0.0));
+        spot.intensity = reader.color("intensity", spot.intensity, kIntensity);
+        spot.attenuation = readAttenuation(reader);
+        light = spot;
+        break;
+    }
+    case 3: {
+        AreaLight area;
+        area.shape = static_cast<AreaLight::Shape>(reader.choice("shape", {"rect", "disk"}, 0));
+        area.center = reader.vec3("center", area.center);
+        if (area.shape == AreaLight::Shape::Rect) {
+            area.u = reader.vec3("u", area.u);
+            area.v = reader.vec3("v", area.v);
+            if (glm::length(glm::cross(area.u, area.v)) == 0.0) {
+                reader.problems().add(reader.pointerOf("v"), "u and v must be non-zero and not parallel");
+            }
+        } else {
+            area.normal = readDirection(reader, "normal", area.normal);
+            area.radius = reader.number("radius", area.radius, Range::above(0.0));
+        }
+        area.intensity = reader.color("intensity", area.intensity, kIntensity);
+        area.attenuation = readAttenuation(reader);
+        area.samples = reader.integer("samples", area.samples, 1, limits.maxAreaLightSamples);
+        light = area;
+        break;
+    }
+    default:
         return std::nullopt;  // no type: its other fields cannot be checked
     }
     reader.finish();
@@ -359,10 +398,7 @@ std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
     case 1: {
         Plane plane;
         plane.center = reader.vec3("center", plane.center);
-        plane.normal = reader.vec3("normal", plane.normal);
-        if (glm::length(plane.normal) == 0.0) {
-            reader.problems().add(reader.pointerOf("normal"), "must not be zero");
-        }
+        plane.normal = readDirection(reader, "normal", plane.normal);
         plane.size = reader.vec2("size", plane.size, positive);
         object.shape = plane;
         break;
@@ -452,12 +488,22 @@ void readScene(const json& document, Scene& scene, const Limits& limits, Problem
         } else if (lights->size() > static_cast<std::size_t>(limits.maxLights)) {
             problems.add("/lights", "must have at most " + std::to_string(limits.maxLights) + " lights");
         } else {
+            int areaSamples = 0;
             for (std::size_t i = 0; i < lights->size(); ++i) {
                 const std::string pointer = "/lights/" + std::to_string(i);
                 if (!(*lights)[i].is_object()) {
                     problems.add(pointer, "must be an object");
-                } else if (auto light = readLight({(*lights)[i], pointer, problems})) {
+                } else if (auto light = readLight({(*lights)[i], pointer, problems}, limits)) {
                     scene.lights.push_back(*light);
+                    // The area lights' points share one uniform block in the shaders.
+                    if (auto area = std::get_if<AreaLight>(&*light)) {
+                        areaSamples += area->samples;
+                        if (areaSamples > limits.maxAreaSamplesTotal) {
+                            problems.add(pointer + "/samples", "the area lights of a scene may use at most " +
+                                                                   std::to_string(limits.maxAreaSamplesTotal) +
+                                                                   " samples in all");
+                        }
+                    }
                 }
             }
         }

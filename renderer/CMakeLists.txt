@@ -1,5 +1,6 @@
 # Contexts, GL objects, tessellation, the GL renderer, image encoding.
 add_library(phongd_renderer STATIC
+  AreaLightSampling.cpp
   context/ContextFactory.cpp
   context/EglContext.cpp
   context/OsMesaContext.cpp

@@ -29,6 +29,8 @@ class GLContext;
     X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                     \
     X(PFNGLBINDBUFFERPROC, BindBuffer)                                           \
     X(PFNGLBUFFERDATAPROC, BufferData)                                           \
+    X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                                     \
+    X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                                   \
     X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                 \
     X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                           \
     X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                 \
@@ -52,6 +54,9 @@ class GLContext;
     X(PFNGLUNIFORM1IPROC, Uniform1i)                                             \
     X(PFNGLUNIFORM1FPROC, Uniform1f)                                             \
     X(PFNGLUNIFORM3FVPROC, Uniform3fv)                                           \
+    X(PFNGLUNIFORM4FVPROC, Uniform4fv)                                           \
+    X(PFNGLGETUNIFORMBLOCKINDEXPROC, GetUniformBlockIndex)                       \
+    X(PFNGLUNIFORMBLOCKBINDINGPROC, UniformBlockBinding)                         \
     X(PFNGLUNIFORM1IVPROC, Uniform1iv)                                           \
     X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                               \
     X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                               \

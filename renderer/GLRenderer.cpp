@@ -1,5 +1,6 @@
 #include "GLRenderer.h"
 
+#include "AreaLightSampling.h"
 #include "GLFunctions.h"
 #include "GpuMesh.h"
 #include "RenderError.h"
@@ -71,6 +72,12 @@ GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits)
     GLint maxSamples = 1;
     gl.GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     m_info.maxSamples = std::max(maxSamples, 1);
+    // Allocated whole once: a uniform block reads its full size whatever the
+    // scene uses, and 16 bytes a sample is std140's vec4.
+    m_areaSamples = std::make_unique<GLBuffer>(gl);
+    gl.BindBuffer(GL_UNIFORM_BUFFER, m_areaSamples->id());
+    gl.BufferData(GL_UNIFORM_BUFFER, GLsizeiptr(m_limits.maxAreaSamplesTotal) * 16, nullptr, GL_DYNAMIC_DRAW);
+    checkGLError(gl, "allocating the area light samples");
     warmUp();
 }
 
@@ -78,13 +85,14 @@ GLRenderer::~GLRenderer() {
     // GL objects go before the context that owns them, deleted with it current.
     m_context->makeCurrent();
     m_target.reset();
+    m_areaSamples.reset();
     m_primitiveMeshes.clear();
     m_programs.clear();
 }
 
 SurfaceProgram& GLRenderer::program(ProgramVariant variant) {
     auto& slot = m_programs[variant];
-    if (!slot) slot = std::make_unique<SurfaceProgram>(*m_gl, variant, m_limits.maxLights);
+    if (!slot) slot = std::make_unique<SurfaceProgram>(*m_gl, variant, m_limits.maxLights, m_limits.maxAreaSamplesTotal);
     return *slot;
 }
 
@@ -174,30 +182,61 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     const glm::mat4 clipFromWorld(view.clipFromWorld());
     const int lightCount = static_cast<int>(scene.lights.size());
     std::vector<GLint> lightTypes;
-    std::vector<glm::vec3> lightPositions, lightIntensities, lightAttenuations;
+    std::vector<glm::vec3> lightPositions, lightDirections, lightIntensities, lightAttenuations;
+    std::vector<glm::vec4> lightParameters, areaSamples;
+    auto attenuationOf = [](const Attenuation& a) {
+        return glm::vec3(float(a.constant), float(a.linear), float(a.quadratic));
+    };
     for (const Light& light : scene.lights) {
+        glm::vec3 position(0.0f), direction(0.0f), intensity(0.0f), attenuation(1.0f, 0.0f, 0.0f);
+        glm::vec4 parameters(0.0f);
         if (auto point = std::get_if<PointLight>(&light)) {
             lightTypes.push_back(0);
-            lightPositions.push_back(toFloat(point->position));
-            lightIntensities.push_back(toFloat(point->intensity));
-            const Attenuation& a = point->attenuation;
-            lightAttenuations.emplace_back(float(a.constant), float(a.linear), float(a.quadratic));
-        } else {
-            const auto& directional = std::get<DirectionalLight>(light);
+            position = toFloat(point->position);
+            intensity = toFloat(point->intensity);
+            attenuation = attenuationOf(point->attenuation);
+        } else if (auto directional = std::get_if<DirectionalLight>(&light)) {
             lightTypes.push_back(1);
-            lightPositions.push_back(toFloat(-glm::normalize(directional.direction)));  // L
-            lightIntensities.push_back(toFloat(directional.intensity));
-            lightAttenuations.emplace_back(1.0f, 0.0f, 0.0f);
+            position = toFloat(-glm::normalize(directional->direction));  // L
+            intensity = toFloat(directional->intensity);
+        } else if (auto spot = std::get_if<SpotLight>(&light)) {
+            lightTypes.push_back(2);
+            position = toFloat(spot->position);
+            direction = toFloat(glm::normalize(spot->direction));
+            intensity = toFloat(spot->intensity);
+            attenuation = attenuationOf(spot->attenuation);
+            parameters = glm::vec4(float(std::cos(glm::radians(spot->cutoff))), float(spot->exponent), 0.0f, 0.0f);
+        } else {
+            const auto& area = std::get<AreaLight>(light);
+            const std::vector<glm::dvec3> points = areaLightSamples(area);
+            lightTypes.push_back(3);
+            direction = toFloat(areaLightNormal(area));
+            intensity = toFloat(area.intensity / double(points.size()));  // Il / M
+            attenuation = attenuationOf(area.attenuation);
+            parameters = glm::vec4(0.0f, 0.0f, float(areaSamples.size()), float(points.size()));
+            for (const glm::dvec3& p : points) areaSamples.emplace_back(toFloat(p), 1.0f);
         }
+        lightPositions.push_back(position);
+        lightDirections.push_back(direction);
+        lightIntensities.push_back(intensity);
+        lightAttenuations.push_back(attenuation);
+        lightParameters.push_back(parameters);
     }
+    if (!areaSamples.empty()) {
+        gl.BindBuffer(GL_UNIFORM_BUFFER, m_areaSamples->id());
+        gl.BufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(areaSamples.size() * sizeof(glm::vec4)), areaSamples.data());
+    }
+    gl.BindBufferBase(GL_UNIFORM_BUFFER, kAreaSamplesBinding, m_areaSamples->id());
     auto setFrameUniforms = [&](const SurfaceUniforms& u) {
         gl.UniformMatrix4fv(u.clipFromWorld, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
         gl.Uniform1i(u.lightCount, lightCount);
         if (lightCount > 0) {
             gl.Uniform1iv(u.lightType, lightCount, lightTypes.data());
             gl.Uniform3fv(u.lightPosition, lightCount, glm::value_ptr(lightPositions[0]));
+            gl.Uniform3fv(u.lightDirection, lightCount, glm::value_ptr(lightDirections[0]));
             gl.Uniform3fv(u.lightIntensity, lightCount, glm::value_ptr(lightIntensities[0]));
             gl.Uniform3fv(u.lightAttenuation, lightCount, glm::value_ptr(lightAttenuations[0]));
+            gl.Uniform4fv(u.lightParameters, lightCount, glm::value_ptr(lightParameters[0]));
         }
         const glm::vec3 ambient = toFloat(scene.ambient);
         const glm::vec3 eye = toFloat(view.eye);

@@ -68,6 +68,7 @@ private:
     std::map<ProgramVariant, std::unique_ptr<SurfaceProgram>> m_programs;
     std::map<std::string, std::unique_ptr<GpuMesh>> m_primitiveMeshes;
     std::unique_ptr<RenderTarget> m_target;
+    std::unique_ptr<GLBuffer> m_areaSamples;  // the AreaSamples uniform block, full size
 };
 
 }  // namespace phongd

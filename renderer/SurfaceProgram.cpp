@@ -10,7 +10,7 @@ namespace phongd {
 
 namespace {
 
-std::string preamble(ProgramVariant variant, int maxLights) {
+std::string preamble(ProgramVariant variant, int maxLights, int maxAreaSamples) {
     std::string text = "#version 330 core\n";
     switch (variant.shading) {
     case ShadingMethod::Flat: text += "#define SHADING_FLAT 1\n#define SHADED_QUALIFIER flat\n"; break;
@@ -21,6 +21,7 @@ std::string preamble(ProgramVariant variant, int maxLights) {
     }
     if (variant.specular == SpecularModel::Blinn) text += "#define SPECULAR_BLINN 1\n";
     text += "#define MAX_LIGHTS " + std::to_string(maxLights) + "\n";
+    text += "#define MAX_AREA_SAMPLES " + std::to_string(maxAreaSamples) + "\n";
     return text;
 }
 
@@ -49,9 +50,9 @@ GLShaderObject compile(const GLFunctions& gl, GLenum stage, const std::string& p
 
 }  // namespace
 
-SurfaceProgram::SurfaceProgram(const GLFunctions& gl, ProgramVariant variant, int maxLights)
+SurfaceProgram::SurfaceProgram(const GLFunctions& gl, ProgramVariant variant, int maxLights, int maxAreaSamples)
     : m_variant(variant), m_program(gl) {
-    const std::string header = preamble(variant, maxLights);
+    const std::string header = preamble(variant, maxLights, maxAreaSamples);
     GLShaderObject vertex = compile(gl, GL_VERTEX_SHADER, header, shaders::surface_vert);
     GLShaderObject fragment = compile(gl, GL_FRAGMENT_SHADER, header, shaders::surface_frag);
     gl.AttachShader(m_program.id(), vertex.id());
@@ -70,11 +71,13 @@ SurfaceProgram::SurfaceProgram(const GLFunctions& gl, ProgramVariant variant, in
     auto at = [&](const char* name) { return gl.GetUniformLocation(m_program.id(), name); };
     m_uniforms = {
         at("u_worldFromObject"), at("u_worldNormalFromObject"), at("u_clipFromWorld"),
-        at("u_lightCount"), at("u_lightType"), at("u_lightPosition"), at("u_lightIntensity"),
-        at("u_lightAttenuation"),
+        at("u_lightCount"), at("u_lightType"), at("u_lightPosition"), at("u_lightDirection"), at("u_lightIntensity"),
+        at("u_lightAttenuation"), at("u_lightParameters"),
         at("u_ambient"), at("u_eyePosition"), at("u_towardViewer"), at("u_orthographic"), at("u_twoSided"),
         at("u_color"), at("u_specularColor"), at("u_ka"), at("u_kd"), at("u_ks"), at("u_shininess"),
     };
+    const GLuint block = gl.GetUniformBlockIndex(m_program.id(), "AreaSamples");
+    if (block != GL_INVALID_INDEX) gl.UniformBlockBinding(m_program.id(), block, kAreaSamplesBinding);
     PHONGD_GL_CHECK(gl, "SurfaceProgram");
 }
 

@@ -18,16 +18,19 @@ struct ProgramVariant {
 
 struct SurfaceUniforms {
     GLint worldFromObject, worldNormalFromObject, clipFromWorld;
-    GLint lightCount, lightType, lightPosition, lightIntensity, lightAttenuation;
+    GLint lightCount, lightType, lightPosition, lightDirection, lightIntensity, lightAttenuation, lightParameters;
     GLint ambient, eyePosition, towardViewer, orthographic, twoSided;
     GLint color, specularColor, ka, kd, ks, shininess;
 };
+
+// The binding point of the AreaSamples uniform block in every program.
+inline constexpr GLuint kAreaSamplesBinding = 0;
 
 class SurfaceProgram {
 public:
     // Compiles and links on the current context; throws RenderError with the
     // driver's log when either fails (a bug in phongd, never the client's).
-    SurfaceProgram(const GLFunctions& gl, ProgramVariant variant, int maxLights);
+    SurfaceProgram(const GLFunctions& gl, ProgramVariant variant, int maxLights, int maxAreaSamples);
 
     GLuint id() const { return m_program.id(); }
     const SurfaceUniforms& uniforms() const { return m_uniforms; }

@@ -2,18 +2,31 @@
 // call illuminate() in the vertex stage, Phong shading in the fragment stage.
 //
 // Injected by the program that includes this file:
-//   MAX_LIGHTS       size of the light arrays
-//   SPECULAR_BLINN   S = max(N·H, 0)^n instead of max(R·V, 0)^n
+//   MAX_LIGHTS        size of the light arrays
+//   MAX_AREA_SAMPLES  size of the area lights' sample block
+//   SPECULAR_BLINN    S = max(N·H, 0)^n instead of max(R·V, 0)^n
 
 #define LIGHT_POINT 0
 #define LIGHT_DIRECTIONAL 1
+#define LIGHT_SPOT 2
+#define LIGHT_AREA 3
 
 uniform int u_lightCount;
 uniform int u_lightType[MAX_LIGHTS];
-// Point: the light's world position. Directional: L itself (unit, toward the light).
+// Point, spot: the light's world position. Directional: L itself (unit, toward the light).
 uniform vec3 u_lightPosition[MAX_LIGHTS];
-uniform vec3 u_lightIntensity[MAX_LIGHTS];    // Il
+// Spot: the cone's axis (unit, away from the light). Area: the emitter normal n_e.
+uniform vec3 u_lightDirection[MAX_LIGHTS];
+// Il; for an area light, Il / M, each sample's share.
+uniform vec3 u_lightIntensity[MAX_LIGHTS];
 uniform vec3 u_lightAttenuation[MAX_LIGHTS];  // a0, a1, a2 of f_rad
+// Spot: (cos cutoff, Warn exponent e, –, –). Area: (–, –, first sample, sample count).
+uniform vec4 u_lightParameters[MAX_LIGHTS];
+
+// Every area light's sample points, world positions in xyz.
+layout(std140) uniform AreaSamples {
+    vec4 u_areaSample[MAX_AREA_SAMPLES];
+};
 
 uniform vec3 u_ambient;         // Ia
 uniform vec3 u_eyePosition;     // the camera, for perspective
@@ -47,46 +60,80 @@ vec3 towardViewer(vec3 P) {
     return u_orthographic ? u_towardViewer : safeNormalize(u_eyePosition - P, u_towardViewer);
 }
 
+// f_rad(d) = min(1, 1 / (a0 + a1·d + a2·d²)); the coefficients are ≥ 0, so a
+// denominator ≤ 1 (zero included) gives 1 without a division.
+float radialAttenuation(vec3 a, float d) {
+    float denominator = a.x + a.y * d + a.z * d * d;
+    return denominator > 1.0 ? 1.0 / denominator : 1.0;
+}
+
+// kd·Od·max(N·L, 0) + ks·Os·S: what one unit of light from direction L gives.
+vec3 reflected(vec3 N, vec3 V, vec3 L) {
+    float NdotL = dot(N, L);
+    // N·L ≤ 0: max(N·L, 0) = 0 and S = 0, no highlight through the back.
+    if (NdotL <= 0.0) return vec3(0.0);
+
+    // Diffuse (Lambert): kd · Od · N·L.
+    vec3 diffuse = u_kd * u_color * NdotL;
+#ifdef SPECULAR_BLINN
+    // Blinn: S = max(N·H, 0)^n, H = normalize(L + V); a zero L + V gives N·H = 0.
+    vec3 H = safeNormalize(L + V, vec3(0.0));
+    float S = specularPower(max(dot(N, H), 0.0), u_shininess);
+#else
+    // Phong: S = max(R·V, 0)^n, R = 2(N·L)N − L.
+    vec3 R = 2.0 * NdotL * N - L;
+    float S = specularPower(max(dot(R, V), 0.0), u_shininess);
+#endif
+    return diffuse + u_ks * u_specularColor * S;
+}
+
 // I at world point P with unit normal N, seen along unit V.
 vec3 illuminate(vec3 P, vec3 N, vec3 V) {
     // Ambient: ka · Ia · Od.
     vec3 I = u_ka * u_ambient * u_color;
 
     for (int i = 0; i < u_lightCount; ++i) {
-        vec3 L;
-        float fRad = 1.0;  // f_rad = 1 for directional light
-        if (u_lightType[i] == LIGHT_DIRECTIONAL) {
-            L = u_lightPosition[i];
-        } else {
-            vec3 toLight = u_lightPosition[i] - P;
-            float d = length(toLight);
-            // A light exactly on the surface counts as straight above it.
-            L = safeNormalize(toLight, N);
-            // f_rad(d) = min(1, 1 / (a0 + a1·d + a2·d²)); the coefficients are
-            // ≥ 0, so a denominator ≤ 1 (zero included) gives 1 without a division.
-            vec3 a = u_lightAttenuation[i];
-            float denominator = a.x + a.y * d + a.z * d * d;
-            fRad = denominator > 1.0 ? 1.0 / denominator : 1.0;
+        int type = u_lightType[i];
+        vec3 Il = u_lightIntensity[i];
+
+        if (type == LIGHT_DIRECTIONAL) {
+            // f_rad = f_ang = 1.
+            I += Il * reflected(N, V, u_lightPosition[i]);
+            continue;
         }
 
-        float NdotL = dot(N, L);
-        // N·L ≤ 0: max(N·L, 0) = 0 and S = 0, no highlight through the back.
-        if (NdotL <= 0.0) continue;
+        if (type == LIGHT_AREA) {
+            // M points of intensity Il/M each, attenuated and weighted by the
+            // emitter's cosine max(0, n_e·(−L)).
+            vec3 emitterNormal = u_lightDirection[i];
+            int first = int(u_lightParameters[i].z);
+            int count = int(u_lightParameters[i].w);
+            vec3 sum = vec3(0.0);
+            for (int s = first; s < first + count; ++s) {
+                vec3 toLight = u_areaSample[s].xyz - P;
+                vec3 L = safeNormalize(toLight, N);
+                float emitterCosine = max(dot(emitterNormal, -L), 0.0);
+                if (emitterCosine <= 0.0) continue;
+                sum += emitterCosine * radialAttenuation(u_lightAttenuation[i], length(toLight)) * reflected(N, V, L);
+            }
+            I += Il * sum;
+            continue;
+        }
 
-        // Diffuse (Lambert): kd · Od · N·L.
-        vec3 diffuse = u_kd * u_color * NdotL;
-
-#ifdef SPECULAR_BLINN
-        // Blinn: S = max(N·H, 0)^n, H = normalize(L + V); a zero L + V gives N·H = 0.
-        vec3 H = safeNormalize(L + V, vec3(0.0));
-        float S = specularPower(max(dot(N, H), 0.0), u_shininess);
-#else
-        // Phong: S = max(R·V, 0)^n, R = 2(N·L)N − L.
-        vec3 R = 2.0 * NdotL * N - L;
-        float S = specularPower(max(dot(R, V), 0.0), u_shininess);
-#endif
-        // f_rad · f_ang · Il · [kd·Od·max(N·L, 0) + ks·Os·S], f_ang = 1 here.
-        I += fRad * u_lightIntensity[i] * (diffuse + u_ks * u_specularColor * S);
+        // Point and spot lights.
+        vec3 toLight = u_lightPosition[i] - P;
+        // A light exactly on the surface counts as straight above it.
+        vec3 L = safeNormalize(toLight, N);
+        float fAng = 1.0;
+        if (type == LIGHT_SPOT) {
+            // Warn: f_ang = 0 outside the cone, (cos α)^e inside; α is the
+            // angle between the axis and the ray from the light to P.
+            float cosAlpha = dot(-L, u_lightDirection[i]);
+            if (cosAlpha < u_lightParameters[i].x) continue;
+            fAng = specularPower(cosAlpha, u_lightParameters[i].y);
+        }
+        // f_rad · f_ang · Il · [kd·Od·max(N·L, 0) + ks·Os·S]
+        I += radialAttenuation(u_lightAttenuation[i], length(toLight)) * fAng * Il * reflected(N, V, L);
     }
     return I;
 }

@@ -7,7 +7,8 @@ add_executable(phongd_unit_tests
   SceneParserTest.cpp
   TessellationTest.cpp
   ImageEncoderTest.cpp
-  ReferenceRendererTest.cpp)
+  ReferenceRendererTest.cpp
+  AreaLightTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60)

@@ -250,6 +250,61 @@ TEST_P(ClosedFormTest, ZeroNormalsFaceTheViewer) {
     }
 }
 
+// A spot light straight down onto a plane from height h: the cone meets the
+// plane in a circle of radius h·tan(cutoff). Inside, I = ka·Ia + f_ang·kd·N·L
+// with f_ang = (cos α)^e; one pixel beyond the edge, only the ambient term.
+TEST_P(ClosedFormTest, SpotConeEndsAtHTanCutoff) {
+    const double h = 2.0, cutoff = 30.0, e = 3.0, ka = 0.1, kd = 0.8;
+    const Image image = render(R"({"image": {"width": 101, "height": 101},
+        "camera": {"projection": "orthographic", "position": [0, 5, 0], "up": [0, 0, -1], "height": 4},
+        "ambient": 1,
+        "lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "cutoff": 30, "exponent": 3}],
+        "objects": [{"type": "plane", "size": 6, "material": {"ka": 0.1, "kd": 0.8, "ks": 0}}],
+        "render": {"shading": "phong"}})");
+    const double radius = h * std::tan(glm::radians(cutoff));  // 1.1547 world units
+    const double pixel = 4.0 / 101.0;
+    int inside = 0, outside = 0;
+    for (int row = 0; row < 101; ++row) {
+        for (int x = 0; x < 101; ++x) {
+            const double wx = (x + 0.5) * pixel - 2.0, wz = (row + 0.5) * pixel - 2.0;
+            const double r = std::sqrt(wx * wx + wz * wz);
+            if (std::fabs(r - radius) < pixel) continue;  // the edge pixel itself may go either way
+            const double d = std::sqrt(r * r + h * h), cosAlpha = h / d;  // cos α = N·L here
+            const double I = r < radius ? ka + std::pow(cosAlpha, e) * kd * cosAlpha : ka;
+            (r < radius ? inside : outside)++;
+            ASSERT_NEAR(image.at(x, row, 0), I, kPickTolerance) << "pixel (" << x << ", " << row << "), r = " << r;
+        }
+    }
+    EXPECT_GT(inside, 2400);  // π · ((1.1547 − 0.0396) / 0.0396)² ≈ 2490 pixels short of the edge ring
+    EXPECT_GT(outside, 5000);
+}
+
+// A rectangular area light over a plane, diffuse only, inverse-square falloff
+// with every distance ≥ 1: the closed form is Lambert's polygon formula (see
+// AreaLightTest). The reference integrates to 1e-4; the GL path sums its 256
+// Hammersley points, whose quadrature error for this smooth integrand was
+// measured at under 1/255 at these picks, so both are held to one 8-bit step.
+TEST_P(ClosedFormTest, RectangularLightFollowsLambertsFormula) {
+    const Image image = render(R"({"image": {"width": 64, "height": 64},
+        "camera": {"projection": "orthographic", "position": [0, 5, 0], "up": [0, 0, -1], "height": 4},
+        "ambient": 0,
+        "lights": [{"type": "area", "shape": "rect", "center": [0, 1.5, 0], "u": [1.5, 0, 0], "v": [0, 0, 0.5],
+                    "intensity": 1, "attenuation": [0, 0, 1], "samples": 256}],
+        "objects": [{"type": "plane", "size": 6, "material": {"ka": 0, "kd": 1, "ks": 0}}],
+        "render": {"shading": "phong"}})");
+    const std::vector<glm::dvec3> corners = {{-0.75, 1.5, -0.25}, {0.75, 1.5, -0.25}, {0.75, 1.5, 0.25}, {-0.75, 1.5, 0.25}};
+    for (auto [x, row] : {std::pair{32, 32}, {40, 30}, {50, 10}, {5, 60}, {20, 45}}) {
+        const glm::dvec3 P((x + 0.5) / 16.0 - 2.0, 0.0, (row + 0.5) / 16.0 - 2.0);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < 4; ++i) {
+            const glm::dvec3 a = glm::normalize(corners[i] - P), b = glm::normalize(corners[(i + 1) % 4] - P);
+            sum += std::acos(glm::dot(a, b)) * glm::normalize(glm::cross(a, b)).y;
+        }
+        const double I = 0.5 * std::fabs(sum) / 0.75;  // area 1.5 × 0.5
+        expectPixel(image, x, row, {I, I, I}, "rectangle light");
+    }
+}
+
 // The 8-bit path lets GL quantise; it must agree with round(255·I) of the float path.
 TEST_P(ClosedFormGLTest, EightBitReadbackIsRoundedFloat) {
     const Scene scene = sceneFrom(R"({"image": {"width": 48, "height": 48}, "objects": [{"type": "sphere"}]})");

@@ -36,6 +36,8 @@ struct Bound {
 //   surface itself a little inside it), so a narrow highlight (n = 32–64) can
 //   land a fraction of a pixel off: up to ~17/255 measured at its flank, ~1/255
 //   on average.
+// The area-light scenes (64 samples) are held to the same bounds: the GL
+// path's sampling error adds to the method's, and stays well inside them.
 // Gouraud: lighting between vertices is linear, so a highlight that falls
 //   inside a triangle is lost or smeared: the error is bounded by the
 //   highlight's height ks·Il (≤ 0.6 in the catalogue), and averages a few
@@ -58,9 +60,25 @@ const std::map<ShadingMethod, Bound> kCoarseMeshBounds = {
     {ShadingMethod::Flat, {0.7, 0.15}},
 };
 
+// A spot's cone edge is a discontinuity in the light itself: per-fragment
+// lighting finds it exactly on a flat plane, while Gouraud and flat shading
+// smear it across whole triangles, by up to the lit level itself.
+const std::map<ShadingMethod, Bound> kSpotBounds = {
+    {ShadingMethod::Phong, {4.0 / 255.0, 0.5 / 255.0}},
+    {ShadingMethod::Gouraud, {0.8, 0.08}},
+    {ShadingMethod::Flat, {0.8, 0.08}},
+};
+
 const std::string kScenes[] = {"textbook_sphere", "coloured_lights", "directional_only", "attenuation",
                                "box", "cylinder", "torus", "inline_mesh", "orthographic",
-                               "two_sided_back", "blinn", "srgb", "transformed_box"};
+                               "two_sided_back", "blinn", "srgb", "transformed_box",
+                               "spot_on_plane", "rect_over_plane", "disk_over_sphere"};
+
+const std::map<ShadingMethod, Bound>& boundsFor(const std::string& scene) {
+    if (scene == "inline_mesh") return kCoarseMeshBounds;
+    if (scene == "spot_on_plane") return kSpotBounds;
+    return kPrimitiveBounds;
+}
 
 std::string readScene(const std::string& name) {
     std::ifstream file(std::string(PHONGD_GOLDEN_DIR) + "/" + name + ".json");
@@ -77,7 +95,7 @@ TEST_P(GoldenGLTest, EveryMethodStaysWithinItsBounds) {
     Scene scene = sceneFrom(readScene(name));
     const ReferenceFrame reference = renderReference(scene);
     const std::vector<bool> mask = reference.silhouetteMask();
-    const auto& bounds = name == "inline_mesh" ? kCoarseMeshBounds : kPrimitiveBounds;
+    const auto& bounds = boundsFor(name);
     for (const auto& [method, bound] : bounds) {
         scene.render.shading = method;
         const Image image = rendererFor(backend).render(scene, Readback::Float);

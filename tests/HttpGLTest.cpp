@@ -168,7 +168,7 @@ TEST_F(HttpApiGLTest, MalformedJsonIs400WithPosition) {
 
 TEST_F(HttpApiGLTest, InvalidSceneIs422WithEveryPointer) {
     const HttpAnswer answer = server->render(R"({"objects": [{"type": "sphere", "radius": -1}],
-        "image": {"width": 0}, "lights": [{"type": "spot"}], "colour": 1})");
+        "image": {"width": 0}, "lights": [{"type": "laser"}], "colour": 1})");
     EXPECT_EQ(answer.status, 422);
     const json problem = problemOf(answer);
     EXPECT_TRUE(hasPointer(problem, "/objects/0/radius")) << problem.dump();
@@ -279,6 +279,23 @@ TEST_F(HttpApiGLTest, ReferenceIsAMethodOfRenderToo) {
     const test::DecodedImage image = test::decodeImage(answer.body.data(), answer.body.size(), "png");
     ASSERT_TRUE(image.ok);
     EXPECT_NEAR(image.at(16, 16, 0), kClosedFormValue, 1.0 / 255.0);
+}
+
+TEST_F(HttpApiGLTest, SpotAndAreaLightsRenderAndCompare) {
+    const std::string scene = R"({"image": {"width": 64, "height": 64},
+        "camera": {"position": [0, 3, 3]},
+        "lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "cutoff": 25},
+                   {"type": "area", "shape": "disk", "center": [1, 1, 0], "normal": [0, -1, 0], "radius": 0.3,
+                    "samples": 32}],
+        "objects": [{"type": "plane", "size": 4}]})";
+    const HttpAnswer rendered = server->render(scene);
+    ASSERT_EQ(rendered.status, 200) << rendered.body;
+    const HttpAnswer compared = server->render(scene, "/v1/compare");
+    ASSERT_EQ(compared.status, 200) << compared.body;
+    EXPECT_LT(json::parse(compared.body)["interior"].value("mean_error", 1.0), 2.0 / 255.0);
+    const HttpAnswer bad = server->render(R"({"objects": [], "lights": [{"type": "spot", "cutoff": 120}]})");
+    EXPECT_EQ(bad.status, 422);
+    EXPECT_TRUE(hasPointer(problemOf(bad), "/lights/0/cutoff")) << bad.body;
 }
 
 // --- Attacks that cpp-httplib 0.11.4 (Debian bookworm) accepted ---

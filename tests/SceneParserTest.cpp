@@ -302,3 +302,61 @@ TEST(SceneParserReference, ReferenceIsAWholeSceneMethod) {
 
 }  // namespace
 }  // namespace phongd
+
+namespace phongd {
+namespace {
+
+bool problemAt(const ParseResult& result, const std::string& pointer, const std::string& words) {
+    for (const FieldProblem& problem : result.problems) {
+        if (problem.pointer == pointer && problem.detail.find(words) != std::string::npos) return true;
+    }
+    return false;
+}
+
+TEST(SceneParserLights, SpotAndAreaLightsTakeTheirDefaults) {
+    ParseResult result = parseScene(R"({"objects": [], "lights": [{"type": "spot"}, {"type": "area"},
+        {"type": "area", "shape": "disk"}]})", Limits{});
+    ASSERT_TRUE(result.ok()) << test::pointersOf(result);
+    const auto& spot = std::get<SpotLight>(result.scene->lights[0]);
+    EXPECT_DOUBLE_EQ(spot.cutoff, 30.0);
+    EXPECT_DOUBLE_EQ(spot.exponent, 10.0);
+    const auto& rect = std::get<AreaLight>(result.scene->lights[1]);
+    EXPECT_EQ(rect.shape, AreaLight::Shape::Rect);
+    EXPECT_EQ(rect.samples, 16);
+    EXPECT_EQ(glm::cross(rect.u, rect.v), glm::dvec3(0, -1, 0));  // facing down
+    EXPECT_EQ(std::get<AreaLight>(result.scene->lights[2]).shape, AreaLight::Shape::Disk);
+}
+
+TEST(SceneParserLights, SpotLightsAreValidated) {
+    ParseResult result = parseScene(R"({"objects": [], "lights": [
+        {"type": "spot", "cutoff": 0, "exponent": -1, "direction": [0, 0, 0]},
+        {"type": "spot", "cutoff": 91, "attenuation": [0, 0, -1]},
+        {"type": "spot", "cutoff": 90}]})", Limits{});
+    EXPECT_TRUE(problemAt(result, "/lights/0/cutoff", "(0, 90]")) << test::pointersOf(result);
+    EXPECT_TRUE(problemAt(result, "/lights/0/exponent", ">= 0"));
+    EXPECT_TRUE(problemAt(result, "/lights/0/direction", "zero"));
+    EXPECT_TRUE(problemAt(result, "/lights/1/cutoff", "(0, 90]"));
+    EXPECT_TRUE(problemAt(result, "/lights/1/attenuation/2", ">= 0"));
+    EXPECT_EQ(result.problems.size(), 5u);  // 90° itself is allowed
+}
+
+TEST(SceneParserLights, AreaLightsAreValidated) {
+    Limits limits;
+    limits.maxAreaLightSamples = 64;
+    limits.maxAreaSamplesTotal = 100;
+    ParseResult result = parseScene(R"({"objects": [], "lights": [
+        {"type": "area", "shape": "rect", "u": [1, 0, 0], "v": [2, 0, 0], "samples": 65},
+        {"type": "area", "shape": "disk", "normal": [0, 0, 0], "radius": 0, "u": [1, 0, 0]},
+        {"type": "area", "shape": "hexagon"},
+        {"type": "area", "samples": 60}, {"type": "area", "samples": 50}]})", limits);
+    EXPECT_TRUE(problemAt(result, "/lights/0/v", "not parallel")) << test::pointersOf(result);
+    EXPECT_TRUE(problemAt(result, "/lights/0/samples", "[1, 64]"));
+    EXPECT_TRUE(problemAt(result, "/lights/1/normal", "zero"));
+    EXPECT_TRUE(problemAt(result, "/lights/1/radius", "> 0"));
+    EXPECT_TRUE(problemAt(result, "/lights/1/u", "unknown field"));  // a disk has no edges
+    EXPECT_TRUE(problemAt(result, "/lights/2/shape", "\"disk\""));
+    EXPECT_TRUE(problemAt(result, "/lights/4/samples", "at most 100 samples in all"));
+}
+
+}  // namespace
+}  // namespace phongd
