@@ -8,3 +8,7 @@ target_link_libraries(phongd_render_bench PRIVATE phongd::renderer benchmark::be
 
 add_executable(phongd_worker_bench WorkerLoopBench.cpp)
 target_link_libraries(phongd_worker_bench PRIVATE phongd::renderer benchmark::benchmark phongd_warnings)
+
+foreach(benchmark phongd_render_bench phongd_worker_bench)
+  target_compile_definitions(${benchmark} PRIVATE PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json")
+endforeach()

@@ -6,6 +6,7 @@
 #include "GLRenderer.h"
 #include "ImageEncoder.h"
 #include "SceneParser.h"
+#include "TextbookScene.h"
 
 #include <benchmark/benchmark.h>
 #include <png.h>
@@ -18,20 +19,8 @@ namespace {
 
 using namespace phongd;
 
-const char* const kTextbookSphere = R"({
-  "image": {"width": 512, "height": 512, "background": 0},
-  "camera": {"position": [0, 0, 3], "target": [0, 0, 0], "fov_y": 45},
-  "ambient": 1,
-  "lights": [{"type": "point", "position": [2, 2, 2], "intensity": 1}],
-  "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1,
-               "material": {"color": 1, "ka": 0.1, "kd": 0.7, "ks": 0.5, "shininess": 32}}]})";
-
 const Scene& textbookScene() {
-    static const Scene scene = [] {
-        ParseResult parsed = parseScene(kTextbookSphere, Limits{});
-        if (!parsed.ok()) throw std::runtime_error("the textbook scene does not parse");
-        return *parsed.scene;
-    }();
+    static const Scene scene = bench::loadTextbookScene();
     return scene;
 }
 

@@ -7,6 +7,7 @@
 #include "GLRenderer.h"
 #include "ImageEncoder.h"
 #include "SceneParser.h"
+#include "TextbookScene.h"
 
 #include <benchmark/benchmark.h>
 
@@ -19,14 +20,6 @@ namespace {
 
 using namespace phongd;
 
-const char* const kTextbookSphere = R"({
-  "image": {"width": 512, "height": 512, "background": 0},
-  "camera": {"position": [0, 0, 3], "target": [0, 0, 0], "fov_y": 45},
-  "ambient": 1,
-  "lights": [{"type": "point", "position": [2, 2, 2], "intensity": 1}],
-  "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1,
-               "material": {"color": 1, "ka": 0.1, "kd": 0.7, "ks": 0.5, "shininess": 32}}]})";
-
 void BM_WorkerLoop(benchmark::State& state) {
     // One renderer per benchmark thread, made on that thread, kept for the run
     // (never destroyed: Mesa's exit handlers run before thread_local cleanup).
@@ -36,11 +29,10 @@ void BM_WorkerLoop(benchmark::State& state) {
         if (const char* name = std::getenv("PHONGD_BACKEND")) options.backend = parseBackend(name).value_or(Backend::Auto);
         renderer = new GLRenderer(options, Limits{});
     }
-    ParseResult parsed = parseScene(kTextbookSphere, Limits{});
-    if (!parsed.ok()) throw std::runtime_error("the textbook scene does not parse");
+    const Scene scene = bench::loadTextbookScene();
     for (auto _ : state) {
-        Image image = renderer->render(*parsed.scene);
-        EncodedImage png = encodeImage(image, parsed.scene->image);
+        Image image = renderer->render(scene);
+        EncodedImage png = encodeImage(image, scene.image);
         benchmark::DoNotOptimize(png.bytes.data());
     }
     state.SetItemsProcessed(state.iterations());

@@ -1,5 +1,7 @@
 #include "CliSupport.h"
 
+#include "RenderError.h"
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -56,6 +58,21 @@ bool writeOutput(const std::string& path, const std::vector<std::uint8_t>& bytes
         }
     }
     return std::rename(partial.c_str(), path.c_str()) == 0;
+}
+
+int runReportingFailures(const std::string& scenePath, const char* what, const std::function<int()>& body) {
+    try {
+        return body();
+    } catch (const RenderError& error) {
+        if (error.kind() == RenderError::Kind::Scene) {
+            std::cerr << "phongd: " << scenePath << ": " << error.pointer() << ": " << error.what() << "\n";
+            return 2;
+        }
+        std::cerr << "phongd: " << what << " failed: " << error.what() << "\n";
+    } catch (const std::exception& error) {
+        std::cerr << "phongd: " << what << " failed: " << error.what() << "\n";
+    }
+    return 1;
 }
 
 }  // namespace phongd

@@ -4,6 +4,7 @@
 #include "SceneParser.h"
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,5 +19,10 @@ std::optional<Scene> loadScene(const std::string& path, const Limits& limits, in
 // Writes bytes to path ("-": standard output) through a temporary file and a
 // rename, so a failure leaves no partial file.
 bool writeOutput(const std::string& path, const std::vector<std::uint8_t>& bytes);
+
+// Runs body and turns what it throws into a line on stderr and an exit
+// status: 2 for a scene over a renderer limit (with its pointer), 1 for any
+// other failure of `what` ("render", "compare").
+int runReportingFailures(const std::string& scenePath, const char* what, const std::function<int()>& body);
 
 }  // namespace phongd

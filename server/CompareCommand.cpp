@@ -2,7 +2,6 @@
 
 #include "CliSupport.h"
 #include "ComparisonJson.h"
-#include "RenderError.h"
 #include "SceneComparison.h"
 
 #include <algorithm>
@@ -21,7 +20,7 @@ int runCompareCommand(const CompareCommandOptions& options) {
                   << ": /render/shading: compare needs \"flat\", \"gouraud\" or \"phong\" to compare with the reference\n";
         return 2;
     }
-    try {
+    return runReportingFailures(options.scenePath, "compare", [&] {
         GLRenderer renderer(options.context, limits);
         Comparison comparison = compareWithReference(renderer, *scene);
         if (options.repeat > 1) {
@@ -42,16 +41,7 @@ int runCompareCommand(const CompareCommandOptions& options) {
             return 1;
         }
         return 0;
-    } catch (const RenderError& error) {
-        if (error.kind() == RenderError::Kind::Scene) {
-            std::cerr << "phongd: " << options.scenePath << ": " << error.pointer() << ": " << error.what() << "\n";
-            return 2;
-        }
-        std::cerr << "phongd: compare failed: " << error.what() << "\n";
-    } catch (const std::exception& error) {
-        std::cerr << "phongd: " << error.what() << "\n";
-    }
-    return 1;
+    });
 }
 
 }  // namespace phongd

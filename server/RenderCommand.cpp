@@ -2,7 +2,6 @@
 
 #include "CliSupport.h"
 #include "ImageEncoder.h"
-#include "RenderError.h"
 #include "SceneRenderer.h"
 
 #include <chrono>
@@ -23,7 +22,7 @@ int runRenderCommand(const RenderCommandOptions& options) {
     int exitCode = 0;
     const std::optional<Scene> scene = loadScene(options.scenePath, limits, exitCode);
     if (!scene) return exitCode;
-    try {
+    return runReportingFailures(options.scenePath, "render", [&] {
         SceneRenderer renderer(options.context, limits);
         FrameTimings timings;
         const Image image = renderer.render(*scene, Readback::ForOutput, &timings);
@@ -41,16 +40,7 @@ int runRenderCommand(const RenderCommandOptions& options) {
                       << millisecondsBetween(encodeStart, encodeEnd) << " ms, " << encoded.bytes.size() << " bytes\n";
         }
         return 0;
-    } catch (const RenderError& error) {
-        if (error.kind() == RenderError::Kind::Scene) {
-            std::cerr << "phongd: " << options.scenePath << ": " << error.pointer() << ": " << error.what() << "\n";
-            return 2;
-        }
-        std::cerr << "phongd: render failed: " << error.what() << "\n";
-    } catch (const std::exception& error) {
-        std::cerr << "phongd: " << error.what() << "\n";
-    }
-    return 1;
+    });
 }
 
 }  // namespace phongd

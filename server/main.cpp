@@ -9,25 +9,33 @@
 #include <cstdlib>
 #include <map>
 
+namespace {
+
+// --backend and --egl-device, the same for every subcommand that makes a context.
+void addContextOptions(CLI::App* command, phongd::ContextOptions& context, int& eglDevice) {
+    static const std::map<std::string, phongd::Backend> backends{
+        {"auto", phongd::Backend::Auto}, {"egl", phongd::Backend::Egl}, {"osmesa", phongd::Backend::OsMesa}};
+    command->add_option("--backend", context.backend, "auto (EGL, then OSMesa), egl or osmesa")
+        ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
+        ->envname("PHONGD_BACKEND");
+    command->add_option("--egl-device", eglDevice, "index of the EGL device to use (default: the first)")
+        ->envname("PHONGD_EGL_DEVICE");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     phongd::retainFreedFrameMemory();
     CLI::App app{"phongd: a headless shading service (Phong illumination, flat/Gouraud/Phong shading)"};
     app.require_subcommand(1);
 
-    const std::map<std::string, phongd::Backend> backends{
-        {"auto", phongd::Backend::Auto}, {"egl", phongd::Backend::Egl}, {"osmesa", phongd::Backend::OsMesa}};
-
     phongd::RenderCommandOptions render;
-    int eglDevice = -1;
+    int renderEglDevice = -1;
     CLI::App* renderCommand = app.add_subcommand("render", "render SCENE.json to an image file");
     renderCommand->add_option("scene", render.scenePath, "scene JSON file, or - for standard input")->required();
     renderCommand->add_option("-o,--output", render.outputPath, "image file to write, or - for standard output")
         ->required();
-    renderCommand->add_option("--backend", render.context.backend, "auto (EGL, then OSMesa), egl or osmesa")
-        ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
-        ->envname("PHONGD_BACKEND");
-    renderCommand->add_option("--egl-device", eglDevice, "index of the EGL device to use (default: the first)")
-        ->envname("PHONGD_EGL_DEVICE");
+    addContextOptions(renderCommand, render.context, renderEglDevice);
     renderCommand->add_flag("-v,--verbose", render.verbose, "print the backend and the stage timings");
 
     phongd::CompareCommandOptions compare;
@@ -38,11 +46,7 @@ int main(int argc, char** argv) {
     compareCommand->add_option("--heatmap", compare.heatmapPath, "also write the error heat map to this PNG file");
     compareCommand->add_option("--repeat", compare.repeat, "render the method this many times; report the median time")
         ->check(CLI::Range(1, 1000));
-    compareCommand->add_option("--backend", compare.context.backend, "auto (EGL, then OSMesa), egl or osmesa")
-        ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
-        ->envname("PHONGD_BACKEND");
-    compareCommand->add_option("--egl-device", compareEglDevice, "index of the EGL device (default: the first)")
-        ->envname("PHONGD_EGL_DEVICE");
+    addContextOptions(compareCommand, compare.context, compareEglDevice);
 
     phongd::ServiceConfig serve;
     int serveEglDevice = -1;
@@ -51,11 +55,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     serveCommand->add_option("--port", serve.port, "port to listen on (0: any free port)")->envname("PHONGD_PORT")
         ->check(CLI::Range(0, 65535))->capture_default_str();
-    serveCommand->add_option("--backend", serve.context.backend, "auto (EGL, then OSMesa), egl or osmesa")
-        ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
-        ->envname("PHONGD_BACKEND");
-    serveCommand->add_option("--egl-device", serveEglDevice, "index of the EGL device (default: the first)")
-        ->envname("PHONGD_EGL_DEVICE");
+    addContextOptions(serveCommand, serve.context, serveEglDevice);
     serveCommand->add_option("--workers", serve.workers, "render workers, one GL context each (0: one per CPU)")
         ->envname("PHONGD_WORKERS")->check(CLI::Range(0, 64))->capture_default_str();
     serveCommand->add_option("--queue", serve.queueCapacity, "scenes that may wait for a worker; beyond: 503")
@@ -95,9 +95,12 @@ int main(int argc, char** argv) {
 
     CLI11_PARSE(app, argc, argv);
 
-    if (eglDevice >= 0) render.context.eglDevice = eglDevice;
-    if (serveEglDevice >= 0) serve.context.eglDevice = serveEglDevice;
-    if (compareEglDevice >= 0) compare.context.eglDevice = compareEglDevice;
+    // CLI11 has no optional<int>: -1 stands for "the first device that works".
+    for (auto [device, context] : {std::pair{renderEglDevice, &render.context},
+                                   std::pair{compareEglDevice, &compare.context},
+                                   std::pair{serveEglDevice, &serve.context}}) {
+        if (device >= 0) context->eglDevice = device;
+    }
     if (*renderCommand) return phongd::runRenderCommand(render);
     if (*compareCommand) return phongd::runCompareCommand(compare);
     if (*serveCommand) return phongd::runServeCommand(serve);

@@ -28,7 +28,8 @@ add_executable(phongd_http_tests HttpGLTest.cpp ServerProcess.cpp)
 target_link_libraries(phongd_http_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO
                       phongd_warnings)
 target_include_directories(phongd_http_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>")
+target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"
+                          PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json")
 add_dependencies(phongd_http_tests phongd)
 foreach(suite HttpApiGLTest HttpConcurrencyGLTest HttpDeadlineGLTest)
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)

@@ -22,13 +22,11 @@ using nlohmann::json;
 using test::HttpAnswer;
 using test::ServerProcess;
 
-const char* const kTextbookSphere = R"({
-  "image": {"width": 512, "height": 512, "background": 0},
-  "camera": {"position": [0, 0, 3], "target": [0, 0, 0], "fov_y": 45},
-  "ambient": 1,
-  "lights": [{"type": "point", "position": [2, 2, 2], "intensity": 1}],
-  "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1,
-               "material": {"color": 1, "ka": 0.1, "kd": 0.7, "ks": 0.5, "shininess": 32}}]})";
+// The textbook sphere of the README, docs/textbook-sphere.json.
+const std::string kTextbookSphere = [] {
+    std::ifstream file(PHONGD_TEXTBOOK_SCENE);
+    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+}();
 
 // Orthographic plane, directional light at 60° (see ClosedFormGLTest): every
 // pixel is ka·Ia + Il·(kd·cos 60° + ks·cos² 60°) = 0.1 + 0.25 + 0.075 = 0.425.
