@@ -31,11 +31,15 @@ if [ "${#missing[@]}" -gt 0 ] || [ "$need_httplib" -eq 1 ]; then
   if [ "$need_httplib" -eq 1 ]; then
     src_list=/etc/apt/sources.list.d/phongd-unstable-src.sources
     if [ ! -f "$src_list" ]; then
-      mirror=$(grep -hoE '^URIs:[[:space:]]*\S+' /etc/apt/sources.list.d/*.sources 2>/dev/null \
-                 | awk '{print $2}' | grep -v -- '-security' | head -n 1 || true)
-      if [ -z "$mirror" ]; then
-        mirror=$(grep -hE '^deb[[:space:]]' /etc/apt/sources.list 2>/dev/null \
-                   | grep -v -- '-security' | awk '{for (i=2;i<=NF;i++) if ($i ~ /^[a-z]+:\/\//) {print $i; exit}}' | head -n 1)
+      # The mirror of the stanza (or line) that serves this release's main suite.
+      codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-}")
+      mirror=$(awk -v codename="$codename" '
+          /^[[:space:]]*$/ { if (uris != "" && match_suite) { print uris; exit } uris = ""; match_suite = 0; next }
+          /^URIs:/ { uris = $2 }
+          /^Suites:/ { for (i = 2; i <= NF; i++) if ($i == codename) match_suite = 1 }
+          END { if (uris != "" && match_suite) print uris }' /etc/apt/sources.list.d/*.sources 2>/dev/null | head -n 1)
+      if [ -z "$mirror" ] && [ -f /etc/apt/sources.list ]; then
+        mirror=$(awk -v codename="$codename" '$1 == "deb" { for (i = 2; i < NF; i++) if ($i ~ /^[a-z]+:\/\// && $(i + 1) == codename) { print $i; exit } }' /etc/apt/sources.list)
       fi
       [ -n "$mirror" ] || { echo "setup: no Debian mirror found in apt's configuration" >&2; exit 1; }
       printf 'Types: deb-src\nURIs: %s\nSuites: unstable\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
