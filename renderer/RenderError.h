@@ -12,6 +12,7 @@ public:
     enum class Kind {
         Scene,        // the scene asks for more than the limits allow (422)
         OutOfMemory,  // GL could not allocate (503: retry later, or smaller)
+        Expired,      // stopped at its deadline (504)
         Internal,     // a bug or a broken driver (500)
     };
 

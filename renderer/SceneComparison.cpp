@@ -2,13 +2,14 @@
 
 namespace phongd {
 
-Comparison compareWithReference(GLRenderer& renderer, const Scene& scene) {
+Comparison compareWithReference(GLRenderer& renderer, const Scene& scene,
+                                std::optional<std::chrono::steady_clock::time_point> deadline) {
     Comparison comparison;
     comparison.method = scene.render.shading;
     FrameTimings timings;
     comparison.methodImage = renderer.render(scene, Readback::Float, &timings);
     comparison.methodMs = timings.drawMs + timings.readbackMs;
-    ReferenceFrame reference = renderReference(scene);
+    ReferenceFrame reference = renderReference(scene, 0, 0, deadline);
     comparison.referenceMs = reference.renderMs;
     const std::vector<bool> silhouette = reference.silhouetteMask();
     comparison.all = compareImages(comparison.methodImage, reference.image);

@@ -14,9 +14,11 @@ public:
     SceneRenderer(const ContextOptions& options, const Limits& limits) : m_gl(options, limits) {}
 
     // A reference frame is float; timings->drawMs is then its ray-casting time.
-    Image render(const Scene& scene, Readback readback = Readback::ForOutput, FrameTimings* timings = nullptr) {
+    // The deadline stops a reference render (a GL frame is short and runs whole).
+    Image render(const Scene& scene, Readback readback = Readback::ForOutput, FrameTimings* timings = nullptr,
+                 std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt) {
         if (scene.render.shading != ShadingMethod::Reference) return m_gl.render(scene, readback, timings);
-        ReferenceFrame frame = renderReference(scene);
+        ReferenceFrame frame = renderReference(scene, 0, 0, deadline);
         if (timings) *timings = FrameTimings{frame.renderMs, 0.0};
         return std::move(frame.image);
     }

@@ -225,7 +225,7 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
         answer(res, problem(503, "the renderer is out of memory; retry later or ask for a smaller image"));
         return std::nullopt;
     case RenderOutcome::Status::Expired:
-        answer(res, problem(504, "the render did not start within " + std::to_string(config.renderDeadlineMs) + " ms",
+        answer(res, problem(504, "the render passed its deadline of " + std::to_string(config.renderDeadlineMs) + " ms",
                             "urn:phongd:problem:deadline"));
         return std::nullopt;
     case RenderOutcome::Status::Failed:

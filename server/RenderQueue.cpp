@@ -113,9 +113,9 @@ RenderOutcome RenderQueue::run(SceneRenderer& renderer, Job& job) {
     }
     try {
         if (job.kind == JobKind::Compare) {
-            outcome.comparison = compareWithReference(renderer.gl(), job.scene);
+            outcome.comparison = compareWithReference(renderer.gl(), job.scene, job.deadline);
         } else {
-            outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings);
+            outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings, job.deadline);
         }
         outcome.status = RenderOutcome::Status::Rendered;
     } catch (const RenderError& error) {
@@ -126,6 +126,7 @@ RenderOutcome RenderQueue::run(SceneRenderer& renderer, Job& job) {
             outcome.pointer = error.pointer();
             break;
         case RenderError::Kind::OutOfMemory: outcome.status = RenderOutcome::Status::OutOfMemory; break;
+        case RenderError::Kind::Expired: outcome.status = RenderOutcome::Status::Expired; break;
         case RenderError::Kind::Internal: outcome.status = RenderOutcome::Status::Failed; break;
         }
     } catch (const std::exception& error) {

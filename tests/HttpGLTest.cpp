@@ -461,5 +461,19 @@ TEST(HttpDeadlineGLTest, RenderPastTheDeadlineIs504) {
     EXPECT_EQ(server.curl({server.url("/v1/health")}).status, 200);
 }
 
+// A reference render far longer than the deadline stops at it, and frees its
+// worker: the next request, queued for the same single worker, has its own
+// 1.5 s deadline, which a worker still ray casting would make it miss (504).
+TEST(HttpDeadlineGLTest, ALongReferenceRenderStopsAtTheDeadline) {
+    ServerProcess server({"--workers", "1", "--deadline-ms", "1500"});
+    // 512² pixels × 16² rays: about 67 million rays, tens of seconds here.
+    const HttpAnswer slow = server.render(R"({"objects": [{"type": "sphere"}],
+        "render": {"shading": "reference", "reference_samples": 16}})");
+    EXPECT_EQ(slow.status, 504);
+    problemOf(slow);
+    const HttpAnswer next = server.render(closedFormPlane(""));
+    EXPECT_EQ(next.status, 200) << next.body;
+}
+
 }  // namespace
 }  // namespace phongd

@@ -2,6 +2,7 @@
 
 #include "Illumination.h"
 #include "RayGeometry.h"
+#include "RenderError.h"
 
 #include <algorithm>
 #include <atomic>
@@ -88,7 +89,8 @@ std::vector<bool> ReferenceFrame::silhouetteMask() const {
     return mask;
 }
 
-ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threads) {
+ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threads,
+                               std::optional<std::chrono::steady_clock::time_point> deadline) {
     const auto start = std::chrono::steady_clock::now();
     const int w = scene.image.width, h = scene.image.height;
     const int n = samplesPerAxis > 0 ? samplesPerAxis : std::max(scene.render.referenceSamples, 1);
@@ -138,13 +140,21 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
 
     const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::atomic<int> nextRow{0};
+    std::atomic<bool> expired{false};
     auto work = [&] {
-        for (int row = nextRow++; row < h; row = nextRow++) renderRow(row);
+        for (int row = nextRow++; row < h; row = nextRow++) {
+            if (deadline && std::chrono::steady_clock::now() > *deadline) {
+                expired = true;
+                return;
+            }
+            renderRow(row);
+        }
     };
     std::vector<std::thread> pool;
     for (int i = 1; i < workers; ++i) pool.emplace_back(work);
     work();
     for (std::thread& t : pool) t.join();
+    if (expired) throw RenderError(RenderError::Kind::Expired, "the reference render passed its deadline");
     frame.renderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return frame;
 }

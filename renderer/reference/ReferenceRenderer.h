@@ -6,6 +6,8 @@
 #include "Image.h"
 #include "Scene.h"
 
+#include <chrono>
+#include <optional>
 #include <vector>
 
 namespace phongd {
@@ -24,7 +26,10 @@ struct ReferenceFrame {
 };
 
 // samplesPerAxis N gives N×N stratified rays per pixel (scene.render.referenceSamples
-// when 0); threads 0 uses every core.
-ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis = 0, int threads = 0);
+// when 0); threads 0 uses every core. Past `deadline` the render stops between
+// rows and throws RenderError (Kind::Expired): a large reference frame can take
+// far longer than any GL frame, and must not hold a render worker past it.
+ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis = 0, int threads = 0,
+                               std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 
 }  // namespace phongd
