@@ -36,14 +36,15 @@ struct Bound {
 //   surface itself a little inside it), so a narrow highlight (n = 32–64) can
 //   land a fraction of a pixel off: up to ~17/255 measured at its flank, ~1/255
 //   on average.
-// The area-light scenes (64 samples) are held to the same bounds: the GL
-// path's sampling error adds to the method's, and stays well inside them.
 // Gouraud: lighting between vertices is linear, so a highlight that falls
 //   inside a triangle is lost or smeared: the error is bounded by the
 //   highlight's height ks·Il (≤ 0.6 in the catalogue), and averages a few
 //   levels.
 // Flat: one intensity per face, lit at its centroid: every pixel errs by the
 //   light's variation across its face, faceting the whole surface.
+// The area-light scenes (64 samples) are held to the same bounds: the GL
+// path's sampling error (docs/lights.md: 1.6/255 at worst for 64) adds to the
+// method's, and stays well inside them.
 const std::map<ShadingMethod, Bound> kPrimitiveBounds = {
     {ShadingMethod::Phong, {26.0 / 255.0, 2.0 / 255.0}},
     {ShadingMethod::Gouraud, {0.6, 5.0 / 255.0}},
