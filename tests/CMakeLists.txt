@@ -8,9 +8,11 @@ add_executable(phongd_unit_tests
   TessellationTest.cpp
   ImageEncoderTest.cpp
   ReferenceRendererTest.cpp
-  AreaLightTest.cpp)
+  AreaLightTest.cpp
+  SceneParserFuzzTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(phongd_gl_tests
