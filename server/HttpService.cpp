@@ -56,8 +56,10 @@ std::string requestIdFor(const httplib::Request& req) {
 }
 
 // The HTTP thread that read a request's headers also runs its handler and its
-// log line, so the arrival time can travel in a thread-local.
-thread_local SteadyClock::time_point t_requestStart;
+// log line, so the arrival time can travel in a thread-local. It is cleared
+// after each log line: a request httplib refuses before routing (a malformed
+// request line, too many headers) has no start time, rather than a stale one.
+thread_local std::optional<SteadyClock::time_point> t_requestStart;
 
 bool isJsonContentType(const std::string& value) {
     const std::string type = value.substr(0, value.find(';'));
@@ -157,8 +159,9 @@ void HttpService::Impl::logRequest(const httplib::Request& req, const httplib::R
                    {"path", req.path},
                    {"status", res.status},
                    {"bytes", res.body.size()},
-                   {"ms", millisecondsBetween(t_requestStart, SteadyClock::now())},
+                   {"ms", t_requestStart ? json(millisecondsBetween(*t_requestStart, SteadyClock::now())) : json(nullptr)},
                    {"peer", req.remote_addr}};
+    t_requestStart.reset();
     if (res.has_header("Server-Timing")) fields["timing"] = res.get_header_value("Server-Timing");
     logEvent(res.status >= 500 ? LogLevel::Warning : LogLevel::Info, std::move(fields));
 }
@@ -166,7 +169,8 @@ void HttpService::Impl::logRequest(const httplib::Request& req, const httplib::R
 std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& req, httplib::Response& res,
                                                        JobKind kind, JobContext& context) {
     const SteadyClock::time_point arrival = SteadyClock::now();
-    const SteadyClock::time_point deadline = t_requestStart + std::chrono::milliseconds(config.renderDeadlineMs);
+    const SteadyClock::time_point deadline =
+        t_requestStart.value_or(arrival) + std::chrono::milliseconds(config.renderDeadlineMs);
     if (!isJsonContentType(req.get_header_value("Content-Type"))) {
         answer(res, problem(415, "the body must be a scene as application/json"));
         return std::nullopt;
