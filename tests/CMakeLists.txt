@@ -13,7 +13,7 @@ add_executable(phongd_unit_tests
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 add_executable(phongd_gl_tests
   ClosedFormGLTest.cpp
@@ -22,7 +22,7 @@ add_executable(phongd_gl_tests
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
 
 # The real server, started per suite and driven with curl and raw sockets.
 find_program(CURL_PROGRAM curl REQUIRED)
