@@ -137,12 +137,16 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     }
 
     // Resolve every object first, so a scene over the triangle limit fails
-    // before anything is drawn.
+    // before anything is drawn. Objects wholly outside the view are not drawn
+    // and not tessellated, so they count toward no limit either.
+    const ViewTransform view = makeViewTransform(scene.camera, options.width, options.height);
     std::vector<PreparedObject> prepared;
     prepared.reserve(scene.objects.size());
     long long triangles = 0;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& object = scene.objects[i];
+        const BoundingSphere bound = worldBoundingSphere(object);
+        if (!view.mayBeVisible(bound.center, bound.radius)) continue;
         const TessellationLevel forced = object.tessellation.value_or(scene.render.tessellation);
         const int level = forced ? *forced
                                  : autoTessellationLevel(object, scene.camera, options.height,
@@ -178,7 +182,6 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     // Per-frame uniforms, the same for every program.
-    const ViewTransform view = makeViewTransform(scene.camera, options.width, options.height);
     const glm::mat4 clipFromWorld(view.clipFromWorld());
     const int lightCount = static_cast<int>(scene.lights.size());
     std::vector<GLint> lightTypes;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace phongd {
 
@@ -226,6 +227,34 @@ glm::dmat4 shapeFromUnit(const Shape& shape) {
         return glm::scale(glm::translate(identity, torus->center), glm::dvec3(torus->majorRadius));
     }
     return identity;
+}
+
+BoundingSphere worldBoundingSphere(const Object& object) {
+    // In the unit frame of tessellate(): each primitive's own bound.
+    BoundingSphere unit;
+    if (std::holds_alternative<Sphere>(object.shape)) unit.radius = 1.0;
+    else if (std::holds_alternative<Plane>(object.shape)) unit.radius = std::sqrt(0.5);     // corner of [-½, ½]²
+    else if (std::holds_alternative<Box>(object.shape)) unit.radius = std::sqrt(0.75);      // corner of [-½, ½]³
+    else if (std::holds_alternative<Cylinder>(object.shape)) unit.radius = std::sqrt(1.25); // rim at y = ±½
+    else if (auto torus = std::get_if<Torus>(&object.shape)) unit.radius = 1.0 + torus->minorRadius / torus->majorRadius;
+    else {
+        const auto& mesh = std::get<TriangleMesh>(object.shape);
+        glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+        for (std::size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
+            const glm::dvec3 p(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]);
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        unit.center = (lo + hi) / 2.0;
+        unit.radius = glm::length(hi - lo) / 2.0;
+    }
+    const glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
+    const glm::dmat3 linear(worldFromUnit);
+    // No vector is stretched by more than the Frobenius norm of the linear
+    // part: exact enough for culling, and safe under any shear.
+    const double bound = std::sqrt(glm::dot(linear[0], linear[0]) + glm::dot(linear[1], linear[1]) +
+                                   glm::dot(linear[2], linear[2]));
+    return {glm::dvec3(worldFromUnit * glm::dvec4(unit.center, 1.0)), unit.radius * bound};
 }
 
 long long triangleCount(const Shape& shape, int level) {

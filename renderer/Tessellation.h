@@ -27,6 +27,13 @@ MeshData tessellate(const Shape& shape, int level);
 // radius, size, the plane's normal).
 glm::dmat4 shapeFromUnit(const Shape& shape);
 
+// A sphere in world space that holds the whole object: for culling.
+struct BoundingSphere {
+    glm::dvec3 center{0.0};
+    double radius = 0.0;
+};
+BoundingSphere worldBoundingSphere(const Object& object);
+
 // What tessellate() will produce, without producing it: for limits.
 long long triangleCount(const Shape& shape, int level);
 

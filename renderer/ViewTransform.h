@@ -13,6 +13,10 @@ struct ViewTransform {
     bool orthographic = false;
 
     glm::dmat4 clipFromWorld() const { return clipFromView * viewFromWorld; }
+
+    // False when the sphere lies wholly outside one of the six planes of the
+    // view volume: nothing of it can reach the image.
+    bool mayBeVisible(const glm::dvec3& center, double radius) const;
 };
 
 // The scene's camera must be valid (SceneParser checks it has a basis).

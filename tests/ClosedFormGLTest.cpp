@@ -371,6 +371,23 @@ TEST_P(ClosedFormGLTest, TooManyTrianglesIsASceneError) {
     EXPECT_GT(image.bytes[(4 * 8 + 4) * 4], 0);
 }
 
+// An object outside the view is neither drawn nor tessellated: a sphere far
+// behind the camera at a level that alone would break the triangle limit.
+TEST_P(ClosedFormGLTest, ObjectsOutsideTheViewAreCulled) {
+    Limits limits;
+    limits.maxTriangles = 20000;
+    ContextOptions options;
+    options.backend = GetParam();
+    GLRenderer small(options, limits);
+    const Image image = small.render(sceneFrom(R"({"image": {"width": 16, "height": 16}, "lights": [],
+        "objects": [{"type": "sphere", "tessellation": 16, "material": {"ka": 1}},
+                    {"type": "sphere", "center": [0, 0, 50], "tessellation": 400}]})"), Readback::Float);
+    EXPECT_NEAR(image.at(8, 8, 0), 1.0, kPickTolerance);  // the visible sphere, ambient only
+    // Move the big one into view and the limit applies.
+    EXPECT_THROW(small.render(sceneFrom(R"({"image": {"width": 16, "height": 16},
+        "objects": [{"type": "sphere", "tessellation": 400}]})")), RenderError);
+}
+
 INSTANTIATE_TEST_SUITE_P(GL, ClosedFormTest, testing::Values("egl", "osmesa"),
                          [](const testing::TestParamInfo<std::string>& p) { return p.param; });
 INSTANTIATE_TEST_SUITE_P(Reference, ClosedFormTest, testing::Values("reference"),

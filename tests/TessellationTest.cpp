@@ -1,5 +1,6 @@
 // Tessellation: counts, normals, winding, flat meshes, auto levels. No GL.
 #include "Tessellation.h"
+#include "ViewTransform.h"
 
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
@@ -118,6 +119,40 @@ TEST(Tessellation, AutoLevelGrowsWithProjectedSize) {
     const double radiusPixels = 512.0 / (2.0 * 2.0 * std::tan(glm::radians(22.5)));  // nearest depth 2
     EXPECT_LE(radiusPixels * (1.0 - std::cos(glm::pi<double>() / (2.0 * largeLevel))), 0.5);
     EXPECT_GT(radiusPixels * (1.0 - std::cos(glm::pi<double>() / (2.0 * (largeLevel - 1)))), 0.5);
+}
+
+}  // namespace
+}  // namespace phongd
+
+namespace phongd {
+namespace {
+
+TEST(Culling, BoundingSpheresHoldEveryVertex) {
+    const glm::dmat4 sheared = glm::dmat4(glm::dvec4(1, 0, 0, 0), glm::dvec4(0.8, 1, 0, 0), glm::dvec4(0, 0.5, 2, 0),
+                                          glm::dvec4(3, -1, 2, 1));
+    TriangleMesh mesh{{5, 5, 5, 7, 5, 5, 5, 9, 6}, {}, {0, 1, 2}};
+    for (const Shape& shape : {Shape{Sphere{{1, 2, 3}, 2.0}}, Shape{Plane{}}, Shape{Box{{0, 1, 0}, {1, 2, 3}}},
+                               Shape{Cylinder{}}, Shape{Torus{{0, 0, 0}, 1.0, 0.4}}, Shape{mesh}}) {
+        const Object object{shape, sheared, {}, {}, {}};
+        const BoundingSphere bound = worldBoundingSphere(object);
+        const glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(shape);
+        const MeshData data = tessellate(shape, 12);
+        for (std::uint32_t v = 0; v < data.vertexCount(); ++v) {
+            const glm::dvec3 p(worldFromUnit * glm::dvec4(vertexAt(data.positions, v), 1.0));
+            ASSERT_LE(glm::length(p - bound.center), bound.radius + 1e-9) << "shape " << shape.index();
+        }
+    }
+}
+
+TEST(Culling, OnlySpheresWhollyOutsideTheViewAreCulled) {
+    const ViewTransform view = makeViewTransform(Camera{}, 512, 512);  // at (0, 0, 3), looking at the origin
+    EXPECT_TRUE(view.mayBeVisible({0, 0, 0}, 1.0));
+    EXPECT_FALSE(view.mayBeVisible({0, 0, 6}, 1.0));     // behind the camera
+    EXPECT_FALSE(view.mayBeVisible({50, 0, 0}, 1.0));    // far to the side
+    EXPECT_FALSE(view.mayBeVisible({0, 0, -200}, 1.0));  // past the far plane (100)
+    // The right edge of the view at depth 3 is x = 3·tan(22.5°) = 1.243: a unit
+    // sphere centred just beyond it still reaches in.
+    EXPECT_TRUE(view.mayBeVisible({2.0, 0, 0}, 1.0));
 }
 
 }  // namespace
