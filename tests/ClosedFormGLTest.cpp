@@ -56,7 +56,17 @@ protected:
 };
 
 // GL-only behaviour: readback paths, multisampling, the renderer's limits.
-class ClosedFormGLTest : public testing::TestWithParam<Backend> {};
+class ClosedFormGLTest : public testing::TestWithParam<Backend> {
+protected:
+    // A renderer of its own, on this test's backend, with a low triangle limit.
+    std::unique_ptr<GLRenderer> rendererWithTriangleLimit(long long maxTriangles) {
+        Limits limits;
+        limits.maxTriangles = maxTriangles;
+        ContextOptions options;
+        options.backend = GetParam();
+        return std::make_unique<GLRenderer>(options, limits);
+    }
+};
 
 // I = ka · Ia · Od on every pixel the sphere covers, whatever the method.
 TEST_P(ClosedFormTest, AmbientOnlyIsExactEverywhereOnTheObject) {
@@ -351,22 +361,18 @@ TEST_P(ClosedFormGLTest, MultisamplingSmoothsOnlyEdges) {
 }
 
 TEST_P(ClosedFormGLTest, TooManyTrianglesIsASceneError) {
-    Limits limits;
-    limits.maxTriangles = 1000;
-    ContextOptions options;
-    options.backend = GetParam();
-    GLRenderer small(options, limits);
+    const std::unique_ptr<GLRenderer> small = rendererWithTriangleLimit(1000);
     const Scene scene = sceneFrom(R"({"image": {"width": 8, "height": 8},
         "objects": [{"type": "box"}, {"type": "sphere", "tessellation": 100}]})");
     try {
-        small.render(scene);
+        small->render(scene);
         FAIL() << "expected a RenderError";
     } catch (const RenderError& error) {
         EXPECT_EQ(error.kind(), RenderError::Kind::Scene);
         EXPECT_EQ(error.pointer(), "/objects/1");
     }
     // And the renderer still works afterwards.
-    const Image image = small.render(sceneFrom(R"({"image": {"width": 8, "height": 8},
+    const Image image = small->render(sceneFrom(R"({"image": {"width": 8, "height": 8},
         "objects": [{"type": "sphere", "tessellation": 8}]})"));
     EXPECT_GT(image.bytes[(4 * 8 + 4) * 4], 0);
 }
@@ -374,17 +380,13 @@ TEST_P(ClosedFormGLTest, TooManyTrianglesIsASceneError) {
 // An object outside the view is neither drawn nor tessellated: a sphere far
 // behind the camera at a level that alone would break the triangle limit.
 TEST_P(ClosedFormGLTest, ObjectsOutsideTheViewAreCulled) {
-    Limits limits;
-    limits.maxTriangles = 20000;
-    ContextOptions options;
-    options.backend = GetParam();
-    GLRenderer small(options, limits);
-    const Image image = small.render(sceneFrom(R"({"image": {"width": 16, "height": 16}, "lights": [],
+    const std::unique_ptr<GLRenderer> small = rendererWithTriangleLimit(20000);
+    const Image image = small->render(sceneFrom(R"({"image": {"width": 16, "height": 16}, "lights": [],
         "objects": [{"type": "sphere", "tessellation": 16, "material": {"ka": 1}},
                     {"type": "sphere", "center": [0, 0, 50], "tessellation": 400}]})"), Readback::Float);
     EXPECT_NEAR(image.at(8, 8, 0), 1.0, kPickTolerance);  // the visible sphere, ambient only
     // Move the big one into view and the limit applies.
-    EXPECT_THROW(small.render(sceneFrom(R"({"image": {"width": 16, "height": 16},
+    EXPECT_THROW(small->render(sceneFrom(R"({"image": {"width": 16, "height": 16},
         "objects": [{"type": "sphere", "tessellation": 400}]})")), RenderError);
 }
 
