@@ -1,5 +1,7 @@
 #include "AreaLightSampling.h"
 
+#include "Tessellation.h"
+
 #include <glm/gtc/constants.hpp>
 
 #include <cmath>
@@ -15,12 +17,6 @@ double radicalInverse(unsigned i) {
         if (i & 1u) result += digit;
     }
     return result;
-}
-
-// Any unit vector perpendicular to n.
-glm::dvec3 perpendicular(const glm::dvec3& n) {
-    const glm::dvec3 axis = std::fabs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-    return glm::normalize(glm::cross(axis, n));
 }
 
 }  // namespace

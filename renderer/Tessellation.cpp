@@ -184,13 +184,13 @@ MeshData inlineMesh(const TriangleMesh& source) {
     return mesh;
 }
 
-// Any unit vector perpendicular to n.
-glm::dvec3 perpendicular(glm::dvec3 n) {
+}  // namespace
+
+glm::dvec3 perpendicular(const glm::dvec3& n) {
+    // Cross with whichever axis is far from parallel to n.
     const glm::dvec3 axis = std::fabs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     return glm::normalize(glm::cross(axis, n));
 }
-
-}  // namespace
 
 MeshData tessellate(const Shape& shape, int level) {
     level = std::max(level, 1);

@@ -34,6 +34,11 @@ struct BoundingSphere {
 };
 BoundingSphere worldBoundingSphere(const Object& object);
 
+// Any unit vector perpendicular to the unit vector n; the same one for the
+// same n, so the frames built on it (a plane's edges, a disk light's samples)
+// are the same on every renderer.
+glm::dvec3 perpendicular(const glm::dvec3& n);
+
 // What tessellate() will produce, without producing it: for limits.
 long long triangleCount(const Shape& shape, int level);
 
