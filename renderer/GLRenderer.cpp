@@ -194,16 +194,16 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         glm::vec3 position(0.0f), direction(0.0f), intensity(0.0f), attenuation(1.0f, 0.0f, 0.0f);
         glm::vec4 parameters(0.0f);
         if (auto point = std::get_if<PointLight>(&light)) {
-            lightTypes.push_back(0);
+            lightTypes.push_back(kShaderPointLight);
             position = toFloat(point->position);
             intensity = toFloat(point->intensity);
             attenuation = attenuationOf(point->attenuation);
         } else if (auto directional = std::get_if<DirectionalLight>(&light)) {
-            lightTypes.push_back(1);
+            lightTypes.push_back(kShaderDirectionalLight);
             position = toFloat(-glm::normalize(directional->direction));  // L
             intensity = toFloat(directional->intensity);
         } else if (auto spot = std::get_if<SpotLight>(&light)) {
-            lightTypes.push_back(2);
+            lightTypes.push_back(kShaderSpotLight);
             position = toFloat(spot->position);
             direction = toFloat(glm::normalize(spot->direction));
             intensity = toFloat(spot->intensity);
@@ -212,7 +212,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         } else {
             const auto& area = std::get<AreaLight>(light);
             const std::vector<glm::dvec3> points = areaLightSamples(area);
-            lightTypes.push_back(3);
+            lightTypes.push_back(kShaderAreaLight);
             direction = toFloat(areaLightNormal(area));
             intensity = toFloat(area.intensity / double(points.size()));  // Il / M
             attenuation = attenuationOf(area.attenuation);

@@ -23,6 +23,9 @@ struct SurfaceUniforms {
     GLint color, specularColor, ka, kd, ks, shininess;
 };
 
+// u_lightType's values: LIGHT_POINT … LIGHT_AREA of shaders/lighting.glsl.
+enum ShaderLightType : GLint { kShaderPointLight = 0, kShaderDirectionalLight = 1, kShaderSpotLight = 2, kShaderAreaLight = 3 };
+
 // The binding point of the AreaSamples uniform block in every program.
 inline constexpr GLuint kAreaSamplesBinding = 0;
 
