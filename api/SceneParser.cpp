@@ -23,10 +23,6 @@ const char* toString(ShadingMethod method) {
     return "?";
 }
 
-const char* toString(SpecularModel model) {
-    return model == SpecularModel::Blinn ? "blinn" : "phong";
-}
-
 namespace {
 
 // Reflectances (ka, kd, ks, Od, Os) live in [0, 1]; intensities only need to be ≥ 0.

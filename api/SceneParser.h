@@ -32,8 +32,7 @@ struct ParseResult {
 
 ParseResult parseScene(std::string_view text, const Limits& limits);
 
-// "phong", "blinn", … as they are written in the JSON.
+// "flat", "phong", … as they are written in the JSON.
 const char* toString(ShadingMethod method);
-const char* toString(SpecularModel model);
 
 }  // namespace phongd

@@ -12,7 +12,6 @@ public:
     GpuMesh(const GLFunctions& gl, const MeshData& mesh);
 
     void draw() const;
-    std::size_t triangleCount() const { return m_indexCount / 3; }
 
 private:
     const GLFunctions& m_gl;

@@ -47,11 +47,6 @@ bool RenderQueue::ready() const {
     return m_started == workerCount();
 }
 
-std::size_t RenderQueue::depth() const {
-    std::lock_guard<std::mutex> lock(m_mutex);
-    return m_jobs.size();
-}
-
 std::optional<GLInfo> RenderQueue::info() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     return m_info;

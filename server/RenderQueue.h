@@ -57,7 +57,6 @@ public:
                                                      JobKind kind = JobKind::Render);
 
     bool ready() const;           // every worker is up and has rendered its probe frames
-    std::size_t depth() const;    // jobs waiting
     int workerCount() const { return static_cast<int>(m_threads.size()); }
     std::optional<GLInfo> info() const;  // of the first worker that started
 
