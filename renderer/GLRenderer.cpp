@@ -3,6 +3,7 @@
 #include "AreaLightSampling.h"
 #include "GLFunctions.h"
 #include "GpuMesh.h"
+#include "Milliseconds.h"
 #include "RenderError.h"
 #include "RenderTarget.h"
 #include "SurfaceProgram.h"
@@ -20,10 +21,6 @@ namespace phongd {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Framebuffers up to this many bytes stay allocated between frames; a larger
 // one is released after its frame, so one huge request does not pin memory.

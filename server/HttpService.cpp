@@ -3,6 +3,7 @@
 #include "ComparisonJson.h"
 #include "ImageEncoder.h"
 #include "Log.h"
+#include "Milliseconds.h"
 #include "Problem.h"
 #include "SceneParser.h"
 
@@ -22,10 +23,6 @@ namespace phongd {
 namespace {
 
 using nlohmann::json;
-
-double millisecondsBetween(SteadyClock::time_point a, SteadyClock::time_point b) {
-    return std::chrono::duration<double, std::milli>(b - a).count();
-}
 
 void answer(httplib::Response& res, const Problem& problem) {
     res.status = problem.status;

@@ -2,20 +2,13 @@
 
 #include "CliSupport.h"
 #include "ImageEncoder.h"
+#include "Milliseconds.h"
 #include "SceneRenderer.h"
 
 #include <chrono>
 #include <iostream>
 
 namespace phongd {
-
-namespace {
-
-double millisecondsBetween(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
-    return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-}  // namespace
 
 int runRenderCommand(const RenderCommandOptions& options) {
     const Limits limits;

@@ -1,18 +1,10 @@
 #include "RenderQueue.h"
 
+#include "Log.h"
+#include "Milliseconds.h"
 #include "RenderError.h"
 
-#include "Log.h"
-
 namespace phongd {
-
-namespace {
-
-double millisecondsBetween(SteadyClock::time_point a, SteadyClock::time_point b) {
-    return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-}  // namespace
 
 RenderQueue::RenderQueue(const ServiceConfig& config) : m_config(config) {
     const int workers = std::max(config.workers, 1);
