@@ -250,10 +250,17 @@ BoundingSphere worldBoundingSphere(const Object& object) {
     }
     const glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
     const glm::dmat3 linear(worldFromUnit);
-    // No vector is stretched by more than the Frobenius norm of the linear
-    // part: exact enough for culling, and safe under any shear.
-    const double bound = std::sqrt(glm::dot(linear[0], linear[0]) + glm::dot(linear[1], linear[1]) +
-                                   glm::dot(linear[2], linear[2]));
+    // No vector is stretched by more than the largest singular value of the
+    // linear part, the square root of the largest eigenvalue of AᵀA; by
+    // Gershgorin's theorem that eigenvalue is at most AᵀA's largest absolute
+    // row sum. Safe under any shear, and exact for a rotation times a scale
+    // (AᵀA is then diagonal), so a sphere's bound is the sphere itself.
+    const glm::dmat3 gram = glm::transpose(linear) * linear;
+    double largestRowSum = 0.0;
+    for (int row = 0; row < 3; ++row) {
+        largestRowSum = std::max(largestRowSum, std::abs(gram[0][row]) + std::abs(gram[1][row]) + std::abs(gram[2][row]));
+    }
+    const double bound = std::sqrt(largestRowSum);
     return {glm::dvec3(worldFromUnit * glm::dvec4(unit.center, 1.0)), unit.radius * bound};
 }
 
