@@ -9,6 +9,11 @@ target_link_libraries(phongd_render_bench PRIVATE phongd::renderer benchmark::be
 add_executable(phongd_worker_bench WorkerLoopBench.cpp)
 target_link_libraries(phongd_worker_bench PRIVATE phongd::renderer benchmark::benchmark phongd_warnings)
 
-foreach(benchmark phongd_render_bench phongd_worker_bench)
+# Specialised programs against the general one, per kind of scene.
+# Run: build/bench/phongd_specialisation_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
+add_executable(phongd_specialisation_bench SpecialisationBench.cpp)
+target_link_libraries(phongd_specialisation_bench PRIVATE phongd::renderer benchmark::benchmark phongd_warnings)
+
+foreach(benchmark phongd_render_bench phongd_worker_bench phongd_specialisation_bench)
   target_compile_definitions(${benchmark} PRIVATE PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json")
 endforeach()

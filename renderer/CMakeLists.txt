@@ -4,6 +4,7 @@ add_library(phongd_renderer STATIC
   context/ContextFactory.cpp
   context/EglContext.cpp
   context/OsMesaContext.cpp
+  FaceCulling.cpp
   FrameMemory.cpp
   GLFunctions.cpp
   GLObjects.cpp

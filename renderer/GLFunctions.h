@@ -21,6 +21,7 @@ class GLContext;
     X(PFNGLDISABLEPROC, Disable)                                                 \
     X(PFNGLDEPTHFUNCPROC, DepthFunc)                                             \
     X(PFNGLFRONTFACEPROC, FrontFace)                                             \
+    X(PFNGLCULLFACEPROC, CullFace)                                               \
     X(PFNGLPIXELSTOREIPROC, PixelStorei)                                         \
     X(PFNGLREADBUFFERPROC, ReadBuffer)                                           \
     X(PFNGLREADPIXELSPROC, ReadPixels)                                           \
@@ -58,6 +59,7 @@ class GLContext;
     X(PFNGLGETUNIFORMBLOCKINDEXPROC, GetUniformBlockIndex)                       \
     X(PFNGLUNIFORMBLOCKBINDINGPROC, UniformBlockBinding)                         \
     X(PFNGLUNIFORM1IVPROC, Uniform1iv)                                           \
+    X(PFNGLUNIFORM4IVPROC, Uniform4iv)                                           \
     X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                               \
     X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                               \
     X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                                 \

@@ -1,6 +1,7 @@
 #include "GLRenderer.h"
 
 #include "AreaLightSampling.h"
+#include "FaceCulling.h"
 #include "GLFunctions.h"
 #include "GpuMesh.h"
 #include "Milliseconds.h"
@@ -12,6 +13,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -35,6 +38,11 @@ std::size_t targetBytes(const RenderTargetFormat& f) {
 // ratio, so the set is unbounded in principle: past this size it starts afresh.
 constexpr std::size_t kMaxCachedMeshes = 128;
 
+// Programs kept per renderer. A scene's variants are few (its methods × the
+// two culling states × specular on or off); past this many, the program drawn
+// longest ago goes. llvmpipe's JIT code is some hundreds of kB a program.
+constexpr std::size_t kMaxCachedPrograms = 64;
+
 std::string meshKey(const Shape& shape, int level, bool flat) {
     std::string key = std::to_string(shape.index()) + ":" + std::to_string(level) + (flat ? "f" : "s");
     if (auto torus = std::get_if<Torus>(&shape)) key += ":" + std::to_string(torus->minorRadius / torus->majorRadius);
@@ -45,7 +53,8 @@ glm::vec3 toFloat(const glm::dvec3& v) { return glm::vec3(v); }
 
 }  // namespace
 
-// One object of the frame, resolved: its method, level and transforms.
+// One object of the frame, resolved: its method, level, transforms, which
+// faces are hidden, and its inline mesh (tessellated once, here).
 struct GLRenderer::PreparedObject {
     const Object* object;
     ShadingMethod shading;
@@ -53,10 +62,15 @@ struct GLRenderer::PreparedObject {
     glm::mat4 worldFromUnit;
     glm::mat3 worldNormalFromUnit;
     bool mirrored;  // negative determinant: the winding, and so the front face, flips
+    HiddenFaces hidden;
+    std::optional<MeshData> inlineMesh;
 };
 
-GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits)
-    : m_context(createContext(options)), m_gl(std::make_unique<GLFunctions>(*m_context)), m_limits(limits) {
+GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits, const GLRendererOptions& rendererOptions)
+    : m_context(createContext(options)),
+      m_gl(std::make_unique<GLFunctions>(*m_context)),
+      m_limits(limits),
+      m_options(rendererOptions) {
     const GLFunctions& gl = *m_gl;
     auto text = [&](GLenum name) {
         const GLubyte* value = gl.GetString(name);
@@ -75,7 +89,7 @@ GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits)
     gl.BindBuffer(GL_UNIFORM_BUFFER, m_areaSamples->id());
     gl.BufferData(GL_UNIFORM_BUFFER, GLsizeiptr(m_limits.maxAreaSamplesTotal) * 16, nullptr, GL_DYNAMIC_DRAW);
     checkGLError(gl, "allocating the area light samples");
-    warmUp();
+    if (m_options.warmUp) warmUp();
 }
 
 GLRenderer::~GLRenderer() {
@@ -87,23 +101,40 @@ GLRenderer::~GLRenderer() {
     m_programs.clear();
 }
 
-SurfaceProgram& GLRenderer::program(ProgramVariant variant) {
-    auto& slot = m_programs[variant];
-    if (!slot) slot = std::make_unique<SurfaceProgram>(*m_gl, variant, m_limits.maxLights, m_limits.maxAreaSamplesTotal);
-    return *slot;
+SurfaceProgram& GLRenderer::program(const ProgramVariant& variant) {
+    auto found = m_programs.find(variant);
+    if (found == m_programs.end()) {
+        if (m_programs.size() >= kMaxCachedPrograms) {
+            // The least recently drawn goes; never one this frame has bound.
+            auto oldest = std::min_element(m_programs.begin(), m_programs.end(), [](const auto& a, const auto& b) {
+                return a.second.lastFrame < b.second.lastFrame;
+            });
+            if (oldest->second.lastFrame < m_frame) m_programs.erase(oldest);
+        }
+        CachedProgram entry{std::make_unique<SurfaceProgram>(*m_gl, variant, m_limits.maxLights,
+                                                             m_limits.maxAreaSamplesTotal)};
+        found = m_programs.emplace(variant, std::move(entry)).first;
+    }
+    found->second.lastFrame = m_frame;
+    return *found->second.program;
 }
 
 void GLRenderer::warmUp() {
-    // One small frame per variant: compiling is not enough for llvmpipe, which
-    // JIT-compiles the shaders at their first draw (about 100 ms each).
+    // One small frame per variant the commonest scenes need: the default
+    // light (one point light), a perspective camera, specular on, each method,
+    // a closed object (culled, one-sided) and an open one (two-sided).
+    // Compiling is not enough for llvmpipe, which JIT-compiles the shaders at
+    // their first draw (about 100 ms each); other variants compile at first use.
     Scene scene;
     scene.image.width = 16;
     scene.image.height = 16;
-    scene.objects.push_back(Object{Sphere{}, glm::dmat4(1.0), Material{}, std::nullopt, 4});
-    for (ShadingMethod shading : {ShadingMethod::Flat, ShadingMethod::Gouraud, ShadingMethod::Phong}) {
-        for (SpecularModel specular : {SpecularModel::Phong, SpecularModel::Blinn}) {
+    Plane facingCamera;
+    facingCamera.normal = glm::dvec3(0.0, 0.0, 1.0);
+    facingCamera.size = glm::dvec2(1.0);
+    for (const Shape& shape : {Shape{Sphere{}}, Shape{facingCamera}}) {
+        scene.objects = {Object{shape, glm::dmat4(1.0), Material{}, std::nullopt, 4}};
+        for (ShadingMethod shading : {ShadingMethod::Flat, ShadingMethod::Gouraud, ShadingMethod::Phong}) {
             scene.render.shading = shading;
-            scene.render.specular = specular;
             render(scene);
         }
     }
@@ -125,6 +156,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     const GLFunctions& gl = *m_gl;
     const Clock::time_point drawStart = Clock::now();
     m_context->makeCurrent();  // cheap when it already is; another renderer may have been
+    ++m_frame;
     const ImageOptions& options = scene.image;
     if (scene.render.shading == ShadingMethod::Reference) {
         throw RenderError(RenderError::Kind::Internal, "GLRenderer asked for the reference method");
@@ -157,9 +189,16 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         }
         const glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
         const glm::dmat3 linear(worldFromUnit);
-        prepared.push_back({&object, object.shading.value_or(scene.render.shading), level,
+        PreparedObject item{&object, object.shading.value_or(scene.render.shading), level,
                             glm::mat4(worldFromUnit), glm::mat3(glm::transpose(glm::inverse(linear))),
-                            glm::determinant(linear) < 0.0});
+                            glm::determinant(linear) < 0.0, HiddenFaces::None, std::nullopt};
+        MeshClosure closure = MeshClosure::Open;
+        if (std::holds_alternative<TriangleMesh>(object.shape)) {
+            item.inlineMesh = tessellate(object.shape, 1);
+            if (m_options.specialise) closure = meshClosure(*item.inlineMesh);
+        }
+        if (m_options.specialise) item.hidden = hiddenFaces(object, closure, bound, view, scene.camera);
+        prepared.push_back(std::move(item));
     }
 
     RenderTargetFormat format{options.width, options.height, options.samples,
@@ -172,66 +211,66 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     m_target->bindForDrawing();
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
-    gl.Disable(GL_CULL_FACE);
     if (options.samples > 1) gl.Enable(GL_MULTISAMPLE);
     else gl.Disable(GL_MULTISAMPLE);
     gl.ClearColor(float(options.background.r), float(options.background.g), float(options.background.b), 1.0f);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    // Per-frame uniforms, the same for every program.
+    // Per-frame uniforms, the same for every program. The light arrays hold
+    // the lights grouped by type in ShaderLightType's order (lighting.glsl).
     const glm::mat4 clipFromWorld(view.clipFromWorld());
-    const int lightCount = static_cast<int>(scene.lights.size());
-    std::vector<GLint> lightTypes;
+    std::array<int, kShaderLightTypes> lightCounts{};
+    for (const Light& light : scene.lights) ++lightCounts[std::size_t(shaderLightType(light))];
     std::vector<glm::vec3> lightPositions, lightDirections, lightIntensities, lightAttenuations;
     std::vector<glm::vec4> lightParameters, areaSamples;
     auto attenuationOf = [](const Attenuation& a) {
         return glm::vec3(float(a.constant), float(a.linear), float(a.quadratic));
     };
-    for (const Light& light : scene.lights) {
-        glm::vec3 position(0.0f), direction(0.0f), intensity(0.0f), attenuation(1.0f, 0.0f, 0.0f);
-        glm::vec4 parameters(0.0f);
-        if (auto point = std::get_if<PointLight>(&light)) {
-            lightTypes.push_back(kShaderPointLight);
-            position = toFloat(point->position);
-            intensity = toFloat(point->intensity);
-            attenuation = attenuationOf(point->attenuation);
-        } else if (auto directional = std::get_if<DirectionalLight>(&light)) {
-            lightTypes.push_back(kShaderDirectionalLight);
-            position = toFloat(-glm::normalize(directional->direction));  // L
-            intensity = toFloat(directional->intensity);
-        } else if (auto spot = std::get_if<SpotLight>(&light)) {
-            lightTypes.push_back(kShaderSpotLight);
-            position = toFloat(spot->position);
-            direction = toFloat(glm::normalize(spot->direction));
-            intensity = toFloat(spot->intensity);
-            attenuation = attenuationOf(spot->attenuation);
-            parameters = glm::vec4(float(std::cos(glm::radians(spot->cutoff))), float(spot->exponent), 0.0f, 0.0f);
-        } else {
-            const auto& area = std::get<AreaLight>(light);
-            const std::vector<glm::dvec3> points = areaLightSamples(area);
-            lightTypes.push_back(kShaderAreaLight);
-            direction = toFloat(areaLightNormal(area));
-            intensity = toFloat(area.intensity / double(points.size()));  // Il / M
-            attenuation = attenuationOf(area.attenuation);
-            parameters = glm::vec4(0.0f, 0.0f, float(areaSamples.size()), float(points.size()));
-            for (const glm::dvec3& p : points) areaSamples.emplace_back(toFloat(p), 1.0f);
+    for (std::size_t type = 0; type < kShaderLightTypes; ++type) {
+        for (const Light& light : scene.lights) {
+            if (std::size_t(shaderLightType(light)) != type) continue;
+            glm::vec3 position(0.0f), direction(0.0f), intensity(0.0f), attenuation(1.0f, 0.0f, 0.0f);
+            glm::vec4 parameters(0.0f);
+            if (auto point = std::get_if<PointLight>(&light)) {
+                position = toFloat(point->position);
+                intensity = toFloat(point->intensity);
+                attenuation = attenuationOf(point->attenuation);
+            } else if (auto directional = std::get_if<DirectionalLight>(&light)) {
+                position = toFloat(-glm::normalize(directional->direction));  // L
+                intensity = toFloat(directional->intensity);
+            } else if (auto spot = std::get_if<SpotLight>(&light)) {
+                position = toFloat(spot->position);
+                direction = toFloat(glm::normalize(spot->direction));
+                intensity = toFloat(spot->intensity);
+                attenuation = attenuationOf(spot->attenuation);
+                parameters = glm::vec4(float(std::cos(glm::radians(spot->cutoff))), float(spot->exponent), 0.0f, 0.0f);
+            } else {
+                const auto& area = std::get<AreaLight>(light);
+                const std::vector<glm::dvec3> points = areaLightSamples(area);
+                direction = toFloat(areaLightNormal(area));
+                intensity = toFloat(area.intensity / double(points.size()));  // Il / M
+                attenuation = attenuationOf(area.attenuation);
+                parameters = glm::vec4(0.0f, 0.0f, float(areaSamples.size()), float(points.size()));
+                for (const glm::dvec3& p : points) areaSamples.emplace_back(toFloat(p), 1.0f);
+            }
+            lightPositions.push_back(position);
+            lightDirections.push_back(direction);
+            lightIntensities.push_back(intensity);
+            lightAttenuations.push_back(attenuation);
+            lightParameters.push_back(parameters);
         }
-        lightPositions.push_back(position);
-        lightDirections.push_back(direction);
-        lightIntensities.push_back(intensity);
-        lightAttenuations.push_back(attenuation);
-        lightParameters.push_back(parameters);
     }
+    const int lightCount = static_cast<int>(scene.lights.size());
+    const glm::ivec4 lightEnd(lightCounts[0], lightCounts[0] + lightCounts[1],
+                              lightCounts[0] + lightCounts[1] + lightCounts[2], lightCount);
     if (!areaSamples.empty()) {
         gl.BindBuffer(GL_UNIFORM_BUFFER, m_areaSamples->id());
         gl.BufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(areaSamples.size() * sizeof(glm::vec4)), areaSamples.data());
+        gl.BindBufferBase(GL_UNIFORM_BUFFER, kAreaSamplesBinding, m_areaSamples->id());
     }
-    gl.BindBufferBase(GL_UNIFORM_BUFFER, kAreaSamplesBinding, m_areaSamples->id());
     auto setFrameUniforms = [&](const SurfaceUniforms& u) {
         gl.UniformMatrix4fv(u.clipFromWorld, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
-        gl.Uniform1i(u.lightCount, lightCount);
         if (lightCount > 0) {
-            gl.Uniform1iv(u.lightType, lightCount, lightTypes.data());
             gl.Uniform3fv(u.lightPosition, lightCount, glm::value_ptr(lightPositions[0]));
             gl.Uniform3fv(u.lightDirection, lightCount, glm::value_ptr(lightDirections[0]));
             gl.Uniform3fv(u.lightIntensity, lightCount, glm::value_ptr(lightIntensities[0]));
@@ -244,21 +283,31 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         gl.Uniform3fv(u.ambient, 1, glm::value_ptr(ambient));
         gl.Uniform3fv(u.eyePosition, 1, glm::value_ptr(eye));
         gl.Uniform3fv(u.towardViewer, 1, glm::value_ptr(towardViewer));
+        // The general program's; a specialised one has them as constants (location -1).
+        gl.Uniform4iv(u.lightEnd, 1, glm::value_ptr(lightEnd));
         gl.Uniform1i(u.orthographic, view.orthographic ? 1 : 0);
         gl.Uniform1i(u.twoSided, scene.render.twoSided ? 1 : 0);
     };
 
-    std::map<ProgramVariant, bool> frameUniformsSet;
+    std::map<GLuint, bool> frameUniformsSet;
     for (const PreparedObject& item : prepared) {
-        const ProgramVariant variant{item.shading, scene.render.specular};
+        const Material& m = item.object->material;
+        ProgramVariant variant{item.shading, scene.render.specular, !m_options.specialise};
+        if (m_options.specialise) {
+            variant.lightCounts = lightCounts;
+            variant.specularTerm = m.ks > 0.0 && m.specularColor != Color(0.0);  // else ks·Os·S = 0 for any S
+            // With back faces culled, only front faces show, and two-sided lighting
+            // never flips their N; a mesh wound inward shows its back faces, which it does.
+            variant.twoSided = scene.render.twoSided && item.hidden != HiddenFaces::Back;
+            variant.orthographic = view.orthographic;
+        }
         SurfaceProgram& surface = program(variant);
         const SurfaceUniforms& u = surface.uniforms();
         gl.UseProgram(surface.id());
-        if (!frameUniformsSet[variant]) {
+        if (!frameUniformsSet[surface.id()]) {
             setFrameUniforms(u);
-            frameUniformsSet[variant] = true;
+            frameUniformsSet[surface.id()] = true;
         }
-        const Material& m = item.object->material;
         const glm::vec3 color = toFloat(m.color), specularColor = toFloat(m.specularColor);
         gl.UniformMatrix4fv(u.worldFromObject, 1, GL_FALSE, glm::value_ptr(item.worldFromUnit));
         gl.UniformMatrix3fv(u.worldNormalFromObject, 1, GL_FALSE, glm::value_ptr(item.worldNormalFromUnit));
@@ -269,17 +318,22 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         gl.Uniform1f(u.ks, float(m.ks));
         gl.Uniform1f(u.shininess, float(m.shininess));
         gl.FrontFace(item.mirrored ? GL_CW : GL_CCW);
+        if (item.hidden == HiddenFaces::None) {
+            gl.Disable(GL_CULL_FACE);
+        } else {
+            gl.Enable(GL_CULL_FACE);
+            gl.CullFace(item.hidden == HiddenFaces::Back ? GL_BACK : GL_FRONT);
+        }
 
         const bool flat = item.shading == ShadingMethod::Flat;
-        if (std::holds_alternative<TriangleMesh>(item.object->shape)) {
-            MeshData mesh = tessellate(item.object->shape, 1);
-            if (flat) mesh = flatten(mesh);
-            GpuMesh(gl, mesh).draw();
+        if (item.inlineMesh) {
+            GpuMesh(gl, flat ? flatten(*item.inlineMesh) : *item.inlineMesh).draw();
         } else {
             primitiveMesh(*item.object, item.level, flat).draw();
         }
         PHONGD_GL_CHECK(gl, "drawing an object");
     }
+    gl.Disable(GL_CULL_FACE);
     gl.FrontFace(GL_CCW);
     gl.Finish();
     checkGLError(gl, "drawing the frame");

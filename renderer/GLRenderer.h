@@ -4,8 +4,9 @@
 // Thread: a GLRenderer makes its context on the thread that constructs it and
 // must be used and destroyed on that thread only (a render worker owns one).
 // Several renderers may share a thread: each makes its context current first.
-// It keeps, across frames: the context, one program per variant (all compiled
-// and warmed at construction, since llvmpipe JIT-compiles at first draw), the
+// It keeps, across frames: the context, a cache of programs specialised to
+// the scenes drawn (compiled at first use; the commonest warmed at
+// construction, since llvmpipe JIT-compiles a program at its first draw), the
 // meshes of tessellated primitives, and the framebuffers of the last size.
 #include "Image.h"
 #include "Limits.h"
@@ -36,6 +37,16 @@ struct GLInfo {
     int maxSamples = 1;
 };
 
+struct GLRendererOptions {
+    // Draw one small frame with each of the commonest program variants at
+    // construction (a render worker); off for a one-frame process.
+    bool warmUp = true;
+    // Programs specialised to each scene, back faces of closed surfaces culled.
+    // Off: one general program per method for every scene, nothing culled; the
+    // baseline that specialisation is tested and measured against.
+    bool specialise = true;
+};
+
 // What the caller needs back: 8-bit where the output is an 8-bit linear PNG
 // (GL does the round(255·I)), float otherwise.
 enum class Readback { ForOutput, Float };
@@ -44,7 +55,7 @@ class GLRenderer {
 public:
     // Throws ContextError when no context can be made, RenderError when the
     // programs do not build.
-    GLRenderer(const ContextOptions& options, const Limits& limits);
+    GLRenderer(const ContextOptions& options, const Limits& limits, const GLRendererOptions& rendererOptions = {});
     ~GLRenderer();
     GLRenderer(const GLRenderer&) = delete;
     GLRenderer& operator=(const GLRenderer&) = delete;
@@ -53,19 +64,28 @@ public:
     Image render(const Scene& scene, Readback readback = Readback::ForOutput, FrameTimings* timings = nullptr);
 
     const GLInfo& info() const { return m_info; }
+    // Programs compiled so far and kept: for tests and benchmarks.
+    std::size_t cachedProgramCount() const { return m_programs.size(); }
 
 private:
     struct PreparedObject;
 
-    SurfaceProgram& program(ProgramVariant variant);
+    struct CachedProgram {
+        std::unique_ptr<SurfaceProgram> program;
+        unsigned long long lastFrame = 0;  // the frame that last drew with it
+    };
+
+    SurfaceProgram& program(const ProgramVariant& variant);
     const GpuMesh& primitiveMesh(const Object& object, int level, bool flat);
     void warmUp();
 
     std::unique_ptr<GLContext> m_context;
     std::unique_ptr<GLFunctions> m_gl;
     Limits m_limits;
+    GLRendererOptions m_options;
     GLInfo m_info;
-    std::map<ProgramVariant, std::unique_ptr<SurfaceProgram>> m_programs;
+    std::map<ProgramVariant, CachedProgram> m_programs;
+    unsigned long long m_frame = 0;
     std::map<std::string, std::unique_ptr<GpuMesh>> m_primitiveMeshes;
     std::unique_ptr<RenderTarget> m_target;
     std::unique_ptr<GLBuffer> m_areaSamples;  // the AreaSamples uniform block, full size

@@ -3,14 +3,20 @@
 #include "RenderError.h"
 #include "ShaderSources.h"
 
+#include <algorithm>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace phongd {
 
 namespace {
 
-std::string preamble(ProgramVariant variant, int maxLights, int maxAreaSamples) {
+std::string define(const char* name, int value) {
+    return std::string("#define ") + name + " " + std::to_string(value) + "\n";
+}
+
+std::string preamble(const ProgramVariant& variant, int maxLights, int maxAreaSamples) {
     std::string text = "#version 330 core\n";
     switch (variant.shading) {
     case ShadingMethod::Flat: text += "#define SHADING_FLAT 1\n#define SHADED_QUALIFIER flat\n"; break;
@@ -20,8 +26,20 @@ std::string preamble(ProgramVariant variant, int maxLights, int maxAreaSamples) 
         throw RenderError(RenderError::Kind::Internal, "the reference method has no GL program");
     }
     if (variant.specular == SpecularModel::Blinn) text += "#define SPECULAR_BLINN 1\n";
-    text += "#define MAX_LIGHTS " + std::to_string(maxLights) + "\n";
-    text += "#define MAX_AREA_SAMPLES " + std::to_string(maxAreaSamples) + "\n";
+    if (variant.general) {
+        text += "#define GENERAL_PROGRAM 1\n";
+        text += define("LIGHT_SLOTS", std::max(maxLights, 1));
+    } else {
+        text += define("POINT_LIGHTS", variant.lightCounts[std::size_t(ShaderLightType::Point)]);
+        text += define("DIRECTIONAL_LIGHTS", variant.lightCounts[std::size_t(ShaderLightType::Directional)]);
+        text += define("SPOT_LIGHTS", variant.lightCounts[std::size_t(ShaderLightType::Spot)]);
+        text += define("AREA_LIGHTS", variant.lightCounts[std::size_t(ShaderLightType::Area)]);
+        text += define("LIGHT_SLOTS", std::max(variant.lightCount(), 1));  // GLSL has no empty arrays
+        text += define("SPECULAR_TERM", variant.specularTerm ? 1 : 0);
+        text += define("TWO_SIDED", variant.twoSided ? 1 : 0);
+        text += define("ORTHOGRAPHIC", variant.orthographic ? 1 : 0);
+    }
+    text += define("MAX_AREA_SAMPLES", maxAreaSamples);
     return text;
 }
 
@@ -50,7 +68,17 @@ GLShaderObject compile(const GLFunctions& gl, GLenum stage, const std::string& p
 
 }  // namespace
 
-SurfaceProgram::SurfaceProgram(const GLFunctions& gl, ProgramVariant variant, int maxLights, int maxAreaSamples)
+ShaderLightType shaderLightType(const Light& light) {
+    struct Visitor {
+        ShaderLightType operator()(const PointLight&) const { return ShaderLightType::Point; }
+        ShaderLightType operator()(const DirectionalLight&) const { return ShaderLightType::Directional; }
+        ShaderLightType operator()(const SpotLight&) const { return ShaderLightType::Spot; }
+        ShaderLightType operator()(const AreaLight&) const { return ShaderLightType::Area; }
+    };
+    return std::visit(Visitor{}, light);
+}
+
+SurfaceProgram::SurfaceProgram(const GLFunctions& gl, const ProgramVariant& variant, int maxLights, int maxAreaSamples)
     : m_variant(variant), m_program(gl) {
     const std::string header = preamble(variant, maxLights, maxAreaSamples);
     GLShaderObject vertex = compile(gl, GL_VERTEX_SHADER, header, shaders::surface_vert);
@@ -71,10 +99,11 @@ SurfaceProgram::SurfaceProgram(const GLFunctions& gl, ProgramVariant variant, in
     auto at = [&](const char* name) { return gl.GetUniformLocation(m_program.id(), name); };
     m_uniforms = {
         at("u_worldFromObject"), at("u_worldNormalFromObject"), at("u_clipFromWorld"),
-        at("u_lightCount"), at("u_lightType"), at("u_lightPosition"), at("u_lightDirection"), at("u_lightIntensity"),
-        at("u_lightAttenuation"), at("u_lightParameters"),
-        at("u_ambient"), at("u_eyePosition"), at("u_towardViewer"), at("u_orthographic"), at("u_twoSided"),
+        at("u_lightPosition"), at("u_lightDirection"), at("u_lightIntensity"), at("u_lightAttenuation"),
+        at("u_lightParameters"),
+        at("u_ambient"), at("u_eyePosition"), at("u_towardViewer"),
         at("u_color"), at("u_specularColor"), at("u_ka"), at("u_kd"), at("u_ks"), at("u_shininess"),
+        at("u_lightEnd"), at("u_orthographic"), at("u_twoSided"),
     };
     const GLuint block = gl.GetUniformBlockIndex(m_program.id(), "AreaSamples");
     if (block != GL_INVALID_INDEX) gl.UniformBlockBinding(m_program.id(), block, kAreaSamplesBinding);

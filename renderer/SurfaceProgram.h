@@ -1,30 +1,52 @@
 #pragma once
-// The surface shader program of one variant (method × specular model), built
-// from shaders/*.glsl with the variant's #defines injected, and the locations
-// of its uniforms, looked up once at link time.
+// The surface shader program of one variant, built from shaders/*.glsl with
+// the variant's #defines injected, and the locations of its uniforms, looked
+// up once at link time.
 #include "GLObjects.h"
 #include "Scene.h"
 
+#include <array>
+#include <tuple>
+
 namespace phongd {
 
+// The light types in the order the light arrays hold them (lighting.glsl).
+enum class ShaderLightType { Point, Directional, Spot, Area };
+inline constexpr std::size_t kShaderLightTypes = 4;
+
+ShaderLightType shaderLightType(const Light& light);
+
+// What a program is compiled for. A specialised variant knows the light counts
+// by type, whether the object has a specular term, whether a back face can be
+// seen and the projection; the general variant takes all of those as uniforms
+// and draws any scene (it is what a specialised program is tested against).
 struct ProgramVariant {
     ShadingMethod shading = ShadingMethod::Phong;
     SpecularModel specular = SpecularModel::Phong;
+    bool general = false;
+    // The rest is ignored (left at its default) when general.
+    std::array<int, kShaderLightTypes> lightCounts{};  // by ShaderLightType
+    bool specularTerm = true;
+    bool twoSided = true;
+    bool orthographic = false;
 
-    bool operator<(const ProgramVariant& other) const {
-        return shading != other.shading ? shading < other.shading : specular < other.specular;
+    int lightCount() const { return lightCounts[0] + lightCounts[1] + lightCounts[2] + lightCounts[3]; }
+
+    auto key() const {
+        return std::tie(shading, specular, general, lightCounts, specularTerm, twoSided, orthographic);
     }
+    bool operator<(const ProgramVariant& other) const { return key() < other.key(); }
+    bool operator==(const ProgramVariant& other) const { return key() == other.key(); }
 };
 
 struct SurfaceUniforms {
     GLint worldFromObject, worldNormalFromObject, clipFromWorld;
-    GLint lightCount, lightType, lightPosition, lightDirection, lightIntensity, lightAttenuation, lightParameters;
-    GLint ambient, eyePosition, towardViewer, orthographic, twoSided;
+    GLint lightPosition, lightDirection, lightIntensity, lightAttenuation, lightParameters;
+    GLint ambient, eyePosition, towardViewer;
     GLint color, specularColor, ka, kd, ks, shininess;
+    // The general program's only; -1 in a specialised one.
+    GLint lightEnd, orthographic, twoSided;
 };
-
-// u_lightType's values: LIGHT_POINT … LIGHT_AREA of shaders/lighting.glsl.
-enum ShaderLightType : GLint { kShaderPointLight = 0, kShaderDirectionalLight = 1, kShaderSpotLight = 2, kShaderAreaLight = 3 };
 
 // The binding point of the AreaSamples uniform block in every program.
 inline constexpr GLuint kAreaSamplesBinding = 0;
@@ -33,11 +55,12 @@ class SurfaceProgram {
 public:
     // Compiles and links on the current context; throws RenderError with the
     // driver's log when either fails (a bug in phongd, never the client's).
-    SurfaceProgram(const GLFunctions& gl, ProgramVariant variant, int maxLights, int maxAreaSamples);
+    // maxLights sizes the general program's light arrays.
+    SurfaceProgram(const GLFunctions& gl, const ProgramVariant& variant, int maxLights, int maxAreaSamples);
 
     GLuint id() const { return m_program.id(); }
     const SurfaceUniforms& uniforms() const { return m_uniforms; }
-    ProgramVariant variant() const { return m_variant; }
+    const ProgramVariant& variant() const { return m_variant; }
 
 private:
     ProgramVariant m_variant;

@@ -1,38 +1,68 @@
 // The illumination equation of DESIGN.md §1, once. Flat and Gouraud shading
 // call illuminate() in the vertex stage, Phong shading in the fragment stage.
 //
-// Injected by the program that includes this file:
-//   MAX_LIGHTS        size of the light arrays
+// A program is specialised to its scene (SurfaceProgram.cpp injects these):
+//   POINT_LIGHTS, DIRECTIONAL_LIGHTS, SPOT_LIGHTS, AREA_LIGHTS
+//                     how many lights of each type; the light arrays hold the
+//                     point lights first, then directional, spot, area
+//   LIGHT_SLOTS       size of the light arrays (at least 1)
+//   SPECULAR_TERM     1 where the object's ks·Os can be non-zero, else 0
+//   TWO_SIDED         1 where a back face can be seen and is lit with −N
+//   ORTHOGRAPHIC      1 for an orthographic camera (V constant)
+// or it is the general program, for any scene, with those as uniforms:
+//   GENERAL_PROGRAM
+// and always:
 //   MAX_AREA_SAMPLES  size of the area lights' sample block
 //   SPECULAR_BLINN    S = max(N·H, 0)^n instead of max(R·V, 0)^n
+//
+// Why specialise: llvmpipe runs a fragment shader as masked SIMD, so a branch
+// on a light's type costs every branch for every light, and a loop over a
+// uniform count cannot be unrolled. With the counts as constants, each light
+// is straight-line code of its own type, and absent terms are not compiled.
 
-#define LIGHT_POINT 0
-#define LIGHT_DIRECTIONAL 1
-#define LIGHT_SPOT 2
-#define LIGHT_AREA 3
+#ifdef GENERAL_PROGRAM
+uniform ivec4 u_lightEnd;  // where the point, directional, spot and area ranges end
+uniform bool u_twoSided;
+uniform bool u_orthographic;
+#define POINT_END u_lightEnd.x
+#define DIRECTIONAL_END u_lightEnd.y
+#define SPOT_END u_lightEnd.z
+#define AREA_END u_lightEnd.w
+#define TWO_SIDED_LIGHTING u_twoSided
+#define ORTHOGRAPHIC_VIEW u_orthographic
+#define HAS_AREA_LIGHTS 1
+#define HAS_SPECULAR_TERM 1
+#else
+#define POINT_END POINT_LIGHTS
+#define DIRECTIONAL_END (POINT_END + DIRECTIONAL_LIGHTS)
+#define SPOT_END (DIRECTIONAL_END + SPOT_LIGHTS)
+#define AREA_END (SPOT_END + AREA_LIGHTS)
+#define TWO_SIDED_LIGHTING (TWO_SIDED != 0)
+#define ORTHOGRAPHIC_VIEW (ORTHOGRAPHIC != 0)
+#define HAS_AREA_LIGHTS (AREA_LIGHTS > 0)
+#define HAS_SPECULAR_TERM SPECULAR_TERM
+#endif
 
-uniform int u_lightCount;
-uniform int u_lightType[MAX_LIGHTS];
 // Point, spot: the light's world position. Directional: L itself (unit, toward the light).
-uniform vec3 u_lightPosition[MAX_LIGHTS];
+uniform vec3 u_lightPosition[LIGHT_SLOTS];
 // Spot: the cone's axis (unit, away from the light). Area: the emitter normal n_e.
-uniform vec3 u_lightDirection[MAX_LIGHTS];
+uniform vec3 u_lightDirection[LIGHT_SLOTS];
 // Il; for an area light, Il / M, each sample's share.
-uniform vec3 u_lightIntensity[MAX_LIGHTS];
-uniform vec3 u_lightAttenuation[MAX_LIGHTS];  // a0, a1, a2 of f_rad
+uniform vec3 u_lightIntensity[LIGHT_SLOTS];
+uniform vec3 u_lightAttenuation[LIGHT_SLOTS];  // a0, a1, a2 of f_rad
 // Spot: (cos cutoff, Warn exponent e, –, –). Area: (–, –, first sample, sample count).
-uniform vec4 u_lightParameters[MAX_LIGHTS];
+uniform vec4 u_lightParameters[LIGHT_SLOTS];
 
+#if HAS_AREA_LIGHTS
 // Every area light's sample points, world positions in xyz.
 layout(std140) uniform AreaSamples {
     vec4 u_areaSample[MAX_AREA_SAMPLES];
 };
+#endif
 
 uniform vec3 u_ambient;         // Ia
 uniform vec3 u_eyePosition;     // the camera, for perspective
 uniform vec3 u_towardViewer;    // −(view direction): V for orthographic
-uniform bool u_orthographic;
-uniform bool u_twoSided;
 
 uniform vec3 u_color;           // Od
 uniform vec3 u_specularColor;   // Os
@@ -57,7 +87,7 @@ float specularPower(float x, float n) {
 
 // V: from the surface point toward the viewer.
 vec3 towardViewer(vec3 P) {
-    return u_orthographic ? u_towardViewer : safeNormalize(u_eyePosition - P, u_towardViewer);
+    return ORTHOGRAPHIC_VIEW ? u_towardViewer : safeNormalize(u_eyePosition - P, u_towardViewer);
 }
 
 // f_rad(d) = min(1, 1 / (a0 + a1·d + a2·d²)); the coefficients are ≥ 0, so a
@@ -75,6 +105,7 @@ vec3 reflected(vec3 N, vec3 V, vec3 L) {
 
     // Diffuse (Lambert): kd · Od · N·L.
     vec3 diffuse = u_kd * u_color * NdotL;
+#if HAS_SPECULAR_TERM
 #ifdef SPECULAR_BLINN
     // Blinn: S = max(N·H, 0)^n, H = normalize(L + V); a zero L + V gives N·H = 0.
     vec3 H = safeNormalize(L + V, vec3(0.0));
@@ -85,6 +116,10 @@ vec3 reflected(vec3 N, vec3 V, vec3 L) {
     float S = specularPower(max(dot(R, V), 0.0), u_shininess);
 #endif
     return diffuse + u_ks * u_specularColor * S;
+#else
+    // ks·Os = 0: the specular term is zero for any S.
+    return diffuse;
+#endif
 }
 
 // I at world point P with unit normal N, seen along unit V.
@@ -92,48 +127,48 @@ vec3 illuminate(vec3 P, vec3 N, vec3 V) {
     // Ambient: ka · Ia · Od.
     vec3 I = u_ka * u_ambient * u_color;
 
-    for (int i = 0; i < u_lightCount; ++i) {
-        int type = u_lightType[i];
-        vec3 Il = u_lightIntensity[i];
-
-        if (type == LIGHT_DIRECTIONAL) {
-            // f_rad = f_ang = 1.
-            I += Il * reflected(N, V, u_lightPosition[i]);
-            continue;
-        }
-
-        if (type == LIGHT_AREA) {
-            // M points of intensity Il/M each, attenuated and weighted by the
-            // emitter's cosine max(0, n_e·(−L)).
-            vec3 emitterNormal = u_lightDirection[i];
-            int first = int(u_lightParameters[i].z);
-            int count = int(u_lightParameters[i].w);
-            vec3 sum = vec3(0.0);
-            for (int s = first; s < first + count; ++s) {
-                vec3 toLight = u_areaSample[s].xyz - P;
-                vec3 L = safeNormalize(toLight, N);
-                float emitterCosine = max(dot(emitterNormal, -L), 0.0);
-                if (emitterCosine <= 0.0) continue;
-                sum += emitterCosine * radialAttenuation(u_lightAttenuation[i], length(toLight)) * reflected(N, V, L);
-            }
-            I += Il * sum;
-            continue;
-        }
-
-        // Point and spot lights.
+    // Point lights: f_rad · Il · [kd·Od·max(N·L, 0) + ks·Os·S], f_ang = 1.
+    for (int i = 0; i < POINT_END; ++i) {
         vec3 toLight = u_lightPosition[i] - P;
         // A light exactly on the surface counts as straight above it.
         vec3 L = safeNormalize(toLight, N);
-        float fAng = 1.0;
-        if (type == LIGHT_SPOT) {
-            // Warn: f_ang = 0 outside the cone, (cos α)^e inside; α is the
-            // angle between the axis and the ray from the light to P.
-            float cosAlpha = dot(-L, u_lightDirection[i]);
-            if (cosAlpha < u_lightParameters[i].x) continue;
-            fAng = specularPower(cosAlpha, u_lightParameters[i].y);
-        }
-        // f_rad · f_ang · Il · [kd·Od·max(N·L, 0) + ks·Os·S]
-        I += radialAttenuation(u_lightAttenuation[i], length(toLight)) * fAng * Il * reflected(N, V, L);
+        I += radialAttenuation(u_lightAttenuation[i], length(toLight)) * u_lightIntensity[i] * reflected(N, V, L);
     }
+
+    // Directional lights: f_rad = f_ang = 1.
+    for (int i = POINT_END; i < DIRECTIONAL_END; ++i) {
+        I += u_lightIntensity[i] * reflected(N, V, u_lightPosition[i]);
+    }
+
+    // Spot lights: a point light times Warn's f_ang = 0 outside the cone,
+    // (cos α)^e inside; α is the angle between the axis and the ray from the light to P.
+    for (int i = DIRECTIONAL_END; i < SPOT_END; ++i) {
+        vec3 toLight = u_lightPosition[i] - P;
+        vec3 L = safeNormalize(toLight, N);
+        float cosAlpha = dot(-L, u_lightDirection[i]);
+        if (cosAlpha < u_lightParameters[i].x) continue;
+        float fAng = specularPower(cosAlpha, u_lightParameters[i].y);
+        I += radialAttenuation(u_lightAttenuation[i], length(toLight)) * fAng * u_lightIntensity[i] *
+             reflected(N, V, L);
+    }
+
+#if HAS_AREA_LIGHTS
+    // Area lights: M points of intensity Il/M each, attenuated and weighted by
+    // the emitter's cosine max(0, n_e·(−L)).
+    for (int i = SPOT_END; i < AREA_END; ++i) {
+        vec3 emitterNormal = u_lightDirection[i];
+        int first = int(u_lightParameters[i].z);
+        int count = int(u_lightParameters[i].w);
+        vec3 sum = vec3(0.0);
+        for (int s = first; s < first + count; ++s) {
+            vec3 toLight = u_areaSample[s].xyz - P;
+            vec3 L = safeNormalize(toLight, N);
+            float emitterCosine = max(dot(emitterNormal, -L), 0.0);
+            if (emitterCosine <= 0.0) continue;
+            sum += emitterCosine * radialAttenuation(u_lightAttenuation[i], length(toLight)) * reflected(N, V, L);
+        }
+        I += u_lightIntensity[i] * sum;
+    }
+#endif
     return I;
 }

@@ -40,6 +40,6 @@ void main() {
     vec3 V = towardViewer(P);
     vec3 N = safeNormalize(worldNormal, V);  // a zero normal faces the viewer
     v_frontColor = illuminate(P, N, V);
-    v_backColor = u_twoSided ? illuminate(P, -N, V) : v_frontColor;
+    v_backColor = TWO_SIDED_LIGHTING ? illuminate(P, -N, V) : v_frontColor;
 #endif
 }

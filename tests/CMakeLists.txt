@@ -18,7 +18,8 @@ gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 add_executable(phongd_gl_tests
   ClosedFormGLTest.cpp
   BackendAgreementGLTest.cpp
-  GoldenGLTest.cpp)
+  GoldenGLTest.cpp
+  SpecialisedProgramGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
