@@ -45,6 +45,13 @@ struct GLRendererOptions {
     // Off: one general program per method for every scene, nothing culled; the
     // baseline that specialisation is tested and measured against.
     bool specialise = true;
+
+    // A process that draws one frame: no warm-up.
+    static GLRendererOptions oneFrame() {
+        GLRendererOptions options;
+        options.warmUp = false;
+        return options;
+    }
 };
 
 // What the caller needs back: 8-bit where the output is an 8-bit linear PNG

@@ -11,7 +11,8 @@ namespace phongd {
 
 class SceneRenderer {
 public:
-    SceneRenderer(const ContextOptions& options, const Limits& limits) : m_gl(options, limits) {}
+    SceneRenderer(const ContextOptions& options, const Limits& limits, const GLRendererOptions& rendererOptions = {})
+        : m_gl(options, limits, rendererOptions) {}
 
     // A reference frame is float; timings->drawMs is then its ray-casting time.
     // The deadline stops a reference render (a GL frame is short and runs whole).

@@ -21,7 +21,7 @@ int runCompareCommand(const CompareCommandOptions& options) {
         return 2;
     }
     return runReportingFailures(options.scenePath, "compare", [&] {
-        GLRenderer renderer(options.context, limits);
+        GLRenderer renderer(options.context, limits, GLRendererOptions::oneFrame());
         Comparison comparison = compareWithReference(renderer, *scene);
         if (options.repeat > 1) {
             std::vector<double> times;

@@ -16,7 +16,8 @@ int runRenderCommand(const RenderCommandOptions& options) {
     const std::optional<Scene> scene = loadScene(options.scenePath, limits, exitCode);
     if (!scene) return exitCode;
     return runReportingFailures(options.scenePath, "render", [&] {
-        SceneRenderer renderer(options.context, limits);
+        // One frame: compile only the programs this scene needs, no warm-up.
+        SceneRenderer renderer(options.context, limits, GLRendererOptions::oneFrame());
         FrameTimings timings;
         const Image image = renderer.render(*scene, Readback::ForOutput, &timings);
         const auto encodeStart = std::chrono::steady_clock::now();
