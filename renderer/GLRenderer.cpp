@@ -220,7 +220,11 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     // the lights grouped by type in ShaderLightType's order (lighting.glsl).
     const glm::mat4 clipFromWorld(view.clipFromWorld());
     std::array<int, kShaderLightTypes> lightCounts{};
-    for (const Light& light : scene.lights) ++lightCounts[std::size_t(shaderLightType(light))];
+    bool attenuated = false;
+    for (const Light& light : scene.lights) {
+        ++lightCounts[std::size_t(shaderLightType(light))];
+        attenuated = attenuated || isAttenuated(light);
+    }
     std::vector<glm::vec3> lightPositions, lightDirections, lightIntensities, lightAttenuations;
     std::vector<glm::vec4> lightParameters, areaSamples;
     auto attenuationOf = [](const Attenuation& a) {
@@ -300,6 +304,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
             // never flips their N; a mesh wound inward shows its back faces, which it does.
             variant.twoSided = scene.render.twoSided && item.hidden != HiddenFaces::Back;
             variant.orthographic = view.orthographic;
+            variant.attenuated = attenuated;
         }
         SurfaceProgram& surface = program(variant);
         const SurfaceUniforms& u = surface.uniforms();

@@ -38,6 +38,7 @@ std::string preamble(const ProgramVariant& variant, int maxLights, int maxAreaSa
         text += define("SPECULAR_TERM", variant.specularTerm ? 1 : 0);
         text += define("TWO_SIDED", variant.twoSided ? 1 : 0);
         text += define("ORTHOGRAPHIC", variant.orthographic ? 1 : 0);
+        text += define("ATTENUATED", variant.attenuated ? 1 : 0);
     }
     text += define("MAX_AREA_SAMPLES", maxAreaSamples);
     return text;
@@ -76,6 +77,18 @@ ShaderLightType shaderLightType(const Light& light) {
         ShaderLightType operator()(const AreaLight&) const { return ShaderLightType::Area; }
     };
     return std::visit(Visitor{}, light);
+}
+
+bool isAttenuated(const Light& light) {
+    auto attenuates = [](const Attenuation& a) { return a.linear != 0.0 || a.quadratic != 0.0 || a.constant > 1.0; };
+    struct Visitor {
+        decltype(attenuates) of;
+        bool operator()(const PointLight& l) const { return of(l.attenuation); }
+        bool operator()(const DirectionalLight&) const { return false; }
+        bool operator()(const SpotLight& l) const { return of(l.attenuation); }
+        bool operator()(const AreaLight& l) const { return of(l.attenuation); }
+    };
+    return std::visit(Visitor{attenuates}, light);
 }
 
 SurfaceProgram::SurfaceProgram(const GLFunctions& gl, const ProgramVariant& variant, int maxLights, int maxAreaSamples)

@@ -16,9 +16,13 @@ inline constexpr std::size_t kShaderLightTypes = 4;
 
 ShaderLightType shaderLightType(const Light& light);
 
+// False where f_rad(d) = min(1, 1 / (a0 + a1·d + a2·d²)) is 1 for every d ≥ 0:
+// a1 = a2 = 0 and a0 ≤ 1. Directional lights are never attenuated.
+bool isAttenuated(const Light& light);
+
 // What a program is compiled for. A specialised variant knows the light counts
 // by type, whether the object has a specular term, whether a back face can be
-// seen and the projection; the general variant takes all of those as uniforms
+// seen, the projection and whether any light is attenuated; the general variant takes all of those as uniforms
 // and draws any scene (it is what a specialised program is tested against).
 struct ProgramVariant {
     ShadingMethod shading = ShadingMethod::Phong;
@@ -29,11 +33,12 @@ struct ProgramVariant {
     bool specularTerm = true;
     bool twoSided = true;
     bool orthographic = false;
+    bool attenuated = true;  // some point, spot or area light has f_rad ≠ 1 somewhere
 
     int lightCount() const { return lightCounts[0] + lightCounts[1] + lightCounts[2] + lightCounts[3]; }
 
     auto key() const {
-        return std::tie(shading, specular, general, lightCounts, specularTerm, twoSided, orthographic);
+        return std::tie(shading, specular, general, lightCounts, specularTerm, twoSided, orthographic, attenuated);
     }
     bool operator<(const ProgramVariant& other) const { return key() < other.key(); }
     bool operator==(const ProgramVariant& other) const { return key() == other.key(); }

@@ -9,6 +9,7 @@
 //   SPECULAR_TERM     1 where the object's ks·Os can be non-zero, else 0
 //   TWO_SIDED         1 where a back face can be seen and is lit with −N
 //   ORTHOGRAPHIC      1 for an orthographic camera (V constant)
+//   ATTENUATED        1 where some light has f_rad ≠ 1 (attenuation other than [1, 0, 0])
 // or it is the general program, for any scene, with those as uniforms:
 //   GENERAL_PROGRAM
 // and always:
@@ -32,6 +33,7 @@ uniform bool u_orthographic;
 #define ORTHOGRAPHIC_VIEW u_orthographic
 #define HAS_AREA_LIGHTS 1
 #define HAS_SPECULAR_TERM 1
+#define RADIAL_ATTENUATION true
 #else
 #define POINT_END POINT_LIGHTS
 #define DIRECTIONAL_END (POINT_END + DIRECTIONAL_LIGHTS)
@@ -41,6 +43,7 @@ uniform bool u_orthographic;
 #define ORTHOGRAPHIC_VIEW (ORTHOGRAPHIC != 0)
 #define HAS_AREA_LIGHTS (AREA_LIGHTS > 0)
 #define HAS_SPECULAR_TERM SPECULAR_TERM
+#define RADIAL_ATTENUATION (ATTENUATED != 0)
 #endif
 
 // Point, spot: the light's world position. Directional: L itself (unit, toward the light).
@@ -81,8 +84,9 @@ vec3 safeNormalize(vec3 v, vec3 fallback) {
 // x^n for x ≥ 0, with x^0 = 1 for every x, 0^0 included. GLSL's pow(0, n) is
 // undefined, so zero is answered here.
 float specularPower(float x, float n) {
-    if (n == 0.0) return 1.0;
-    return x > 0.0 ? pow(x, n) : 0.0;
+    // A select, not a branch: pow(x, 0) is 1 for x > 0 already, so only x = 0
+    // needs n looked at.
+    return x > 0.0 ? pow(x, n) : (n == 0.0 ? 1.0 : 0.0);
 }
 
 // V: from the surface point toward the viewer.
@@ -95,6 +99,21 @@ vec3 towardViewer(vec3 P) {
 float radialAttenuation(vec3 a, float d) {
     float denominator = a.x + a.y * d + a.z * d * d;
     return denominator > 1.0 ? 1.0 / denominator : 1.0;
+}
+
+// L and f_rad(d) of a light at `position` seen from P: one inverse square
+// root gives both the direction and the distance. A light exactly on the
+// surface counts as straight above it (L = N, d = 0).
+vec3 towardLight(vec3 position, vec3 P, vec3 N, vec3 attenuation, out float fRad) {
+    vec3 toLight = position - P;
+    float distanceSquared = dot(toLight, toLight);
+    if (!(distanceSquared > 1e-30)) {
+        fRad = RADIAL_ATTENUATION ? radialAttenuation(attenuation, 0.0) : 1.0;
+        return N;
+    }
+    float inverseDistance = inversesqrt(distanceSquared);
+    fRad = RADIAL_ATTENUATION ? radialAttenuation(attenuation, distanceSquared * inverseDistance) : 1.0;
+    return toLight * inverseDistance;
 }
 
 // kd·Od·max(N·L, 0) + ks·Os·S: what one unit of light from direction L gives.
@@ -129,10 +148,9 @@ vec3 illuminate(vec3 P, vec3 N, vec3 V) {
 
     // Point lights: f_rad · Il · [kd·Od·max(N·L, 0) + ks·Os·S], f_ang = 1.
     for (int i = 0; i < POINT_END; ++i) {
-        vec3 toLight = u_lightPosition[i] - P;
-        // A light exactly on the surface counts as straight above it.
-        vec3 L = safeNormalize(toLight, N);
-        I += radialAttenuation(u_lightAttenuation[i], length(toLight)) * u_lightIntensity[i] * reflected(N, V, L);
+        float fRad;
+        vec3 L = towardLight(u_lightPosition[i], P, N, u_lightAttenuation[i], fRad);
+        I += fRad * u_lightIntensity[i] * reflected(N, V, L);
     }
 
     // Directional lights: f_rad = f_ang = 1.
@@ -143,13 +161,12 @@ vec3 illuminate(vec3 P, vec3 N, vec3 V) {
     // Spot lights: a point light times Warn's f_ang = 0 outside the cone,
     // (cos α)^e inside; α is the angle between the axis and the ray from the light to P.
     for (int i = DIRECTIONAL_END; i < SPOT_END; ++i) {
-        vec3 toLight = u_lightPosition[i] - P;
-        vec3 L = safeNormalize(toLight, N);
+        float fRad;
+        vec3 L = towardLight(u_lightPosition[i], P, N, u_lightAttenuation[i], fRad);
         float cosAlpha = dot(-L, u_lightDirection[i]);
         if (cosAlpha < u_lightParameters[i].x) continue;
         float fAng = specularPower(cosAlpha, u_lightParameters[i].y);
-        I += radialAttenuation(u_lightAttenuation[i], length(toLight)) * fAng * u_lightIntensity[i] *
-             reflected(N, V, L);
+        I += fRad * fAng * u_lightIntensity[i] * reflected(N, V, L);
     }
 
 #if HAS_AREA_LIGHTS
@@ -161,11 +178,11 @@ vec3 illuminate(vec3 P, vec3 N, vec3 V) {
         int count = int(u_lightParameters[i].w);
         vec3 sum = vec3(0.0);
         for (int s = first; s < first + count; ++s) {
-            vec3 toLight = u_areaSample[s].xyz - P;
-            vec3 L = safeNormalize(toLight, N);
+            float fRad;
+            vec3 L = towardLight(u_areaSample[s].xyz, P, N, u_lightAttenuation[i], fRad);
             float emitterCosine = max(dot(emitterNormal, -L), 0.0);
             if (emitterCosine <= 0.0) continue;
-            sum += emitterCosine * radialAttenuation(u_lightAttenuation[i], length(toLight)) * reflected(N, V, L);
+            sum += emitterCosine * fRad * reflected(N, V, L);
         }
         I += u_lightIntensity[i] * sum;
     }
