@@ -12,6 +12,7 @@ add_library(phongd_renderer STATIC
   GpuMesh.cpp
   ImageCompare.cpp
   ImageEncoder.cpp
+  PngWriter.cpp
   reference/Illumination.cpp
   reference/RayGeometry.cpp
   reference/ReferenceRenderer.cpp
@@ -21,9 +22,13 @@ add_library(phongd_renderer STATIC
   Tessellation.cpp
   ViewTransform.cpp)
 target_include_directories(phongd_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# libdeflate compresses PNG's zlib stream (PngWriter); Debian ships its
+# pkg-config file, not a CMake package.
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # Only the backends' own libraries are linked: every gl* call goes through the
 # table of GLFunctions, so neither libGL nor libOpenGL is needed.
 target_link_libraries(phongd_renderer
   PUBLIC phongd::api
-  PRIVATE phongd::shaders PkgConfig::EGL PkgConfig::OSMESA PkgConfig::OIIO phongd_warnings)
+  PRIVATE phongd::shaders PkgConfig::EGL PkgConfig::OSMESA PkgConfig::OIIO PkgConfig::LIBDEFLATE
+          phongd_warnings)
 add_library(phongd::renderer ALIAS phongd_renderer)

@@ -1,6 +1,7 @@
 #pragma once
-// Image → file bytes in memory (PNG 8/16-bit, EXR float) through OpenImageIO,
-// with the output encoding of DESIGN.md §1 ("linear" or "srgb").
+// Image → file bytes in memory (PNG 8/16-bit through PngWriter, EXR float
+// through OpenImageIO), with the output encoding of DESIGN.md §1 ("linear" or
+// "srgb").
 #include "Image.h"
 #include "Scene.h"
 
@@ -16,7 +17,8 @@ struct EncodedImage {
 };
 
 // Safe to call from any thread; needs no GL context. Throws std::runtime_error
-// when OpenImageIO fails (which would be a bug: the formats are fixed).
+// when OpenImageIO fails (which would be a bug: the formats are fixed), and
+// what writePng throws (std::bad_alloc aside, a bug too).
 EncodedImage encodeImage(const Image& image, const ImageOptions& options);
 
 // The exact sRGB transfer curve, for a linear value in [0, 1].

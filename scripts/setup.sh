@@ -13,6 +13,7 @@ packages=(
   libegl-dev libgl-dev libosmesa6-dev libgl1-mesa-dri libegl-mesa0
   libglm-dev libopenimageio-dev openimageio-tools nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev
+  libdeflate-dev
 )
 
 missing=()
