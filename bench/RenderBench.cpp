@@ -1,10 +1,13 @@
 // The steady-state textbook frame (DESIGN.md / issue "Render core"), per stage:
 // draw, readback, encode; and the whole frame, on each backend. A plain libpng
 // encoder (zlib level 1, Sub filter) runs beside it as the baseline the PNG
-// stage is judged against.
+// stage is judged against, and BM_PngWriterSettings sweeps PngWriter's filter
+// and libdeflate level on the same frame (the figures behind PngWriter.cpp's
+// choice; its name keeps it out of --benchmark_filter=Encode).
 #include "FrameMemory.h"
 #include "GLRenderer.h"
 #include "ImageEncoder.h"
+#include "PngWriter.h"
 #include "SceneParser.h"
 #include "TextbookScene.h"
 
@@ -88,6 +91,7 @@ void BM_EncodePngLibpngBaseline(benchmark::State& state) {
     const Image image = renderer(Backend::OsMesa).render(textbookScene());
     const int w = image.width, h = image.height;
     std::vector<png_byte> rgb(std::size_t(w) * h * 3);
+    std::size_t bytes = 0;
     for (auto _ : state) {
         std::vector<unsigned char> out;
         png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -117,8 +121,26 @@ void BM_EncodePngLibpngBaseline(benchmark::State& state) {
         }
         png_write_end(png, nullptr);
         png_destroy_write_struct(&png, &info);
+        bytes = out.size();
         benchmark::DoNotOptimize(out.data());
     }
+    state.counters["png_bytes"] = double(bytes);
+}
+
+// PngWriter alone on the textbook frame, with filter range(0) (PNG's filter
+// type: 0 None, 1 Sub, 2 Up) and libdeflate level range(1).
+void BM_PngWriterSettings(benchmark::State& state) {
+    const Image image = renderer(Backend::OsMesa).render(textbookScene());
+    PngSettings settings;
+    settings.filter = static_cast<PngFilter>(state.range(0));
+    settings.level = int(state.range(1));
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        std::vector<std::uint8_t> png = writePng(image.bytes.data(), image.width, image.height, settings);
+        bytes = png.size();
+        benchmark::DoNotOptimize(png.data());
+    }
+    state.counters["png_bytes"] = double(bytes);
 }
 
 }  // namespace
@@ -127,6 +149,11 @@ BENCHMARK(BM_DrawReadback)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTi
 BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_EncodePngLibpngBaseline)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_PngWriterSettings)
+    ->ArgsProduct({{0, 1, 2}, {1, 2, 3, 4, 5, 6}})
+    ->ArgNames({"filter", "level"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
 
 int main(int argc, char** argv) {
     phongd::retainFreedFrameMemory();  // as phongd itself runs
