@@ -14,6 +14,13 @@ target_link_libraries(phongd_worker_bench PRIVATE phongd::renderer benchmark::be
 add_executable(phongd_specialisation_bench SpecialisationBench.cpp)
 target_link_libraries(phongd_specialisation_bench PRIVATE phongd::renderer benchmark::benchmark phongd_warnings)
 
-foreach(benchmark phongd_render_bench phongd_worker_bench phongd_specialisation_bench)
+# The bare hand-written GL loop of the textbook frame, the baseline of every
+# speed ratio (bench/figures.sh). Only the context, the GL entry points and the
+# tessellation come from phongd.
+add_executable(phongd_bare_loop_bench BareLoopBench.cpp)
+target_link_libraries(phongd_bare_loop_bench PRIVATE phongd::renderer benchmark::benchmark PkgConfig::LIBPNG
+                      phongd_warnings)
+
+foreach(benchmark phongd_render_bench phongd_worker_bench phongd_specialisation_bench phongd_bare_loop_bench)
   target_compile_definitions(${benchmark} PRIVATE PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json")
 endforeach()
