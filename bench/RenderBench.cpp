@@ -11,6 +11,8 @@
 #include "SceneParser.h"
 #include "TextbookScene.h"
 
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
 #include <benchmark/benchmark.h>
 #include <png.h>
 
@@ -145,8 +147,10 @@ void BM_PngWriterSettings(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_DrawReadback)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+// The CPU column of the frame's benchmarks is the process's CPU time, llvmpipe's
+// rasterizer threads included (as phongd_bare_loop_bench reports it).
+BENCHMARK(BM_DrawReadback)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_Frame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_EncodePngLibpngBaseline)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_PngWriterSettings)
