@@ -21,6 +21,7 @@
 #   build/bench/phongd_bare_loop_bench   the baseline, EGL and OSMesa
 #   build/bench/phongd_render_bench      phongd's frame by stage, PNG settings
 #   build/bench/phongd_worker_bench      workers × LP_NUM_THREADS
+#   build/bench/phongd_specialisation_bench   specialised programs against the general one
 #   build/phongd serve + wrk             HTTP load at 1, 2, 8 connections, alternated
 #                                        with the bare loop; server memory
 #   build/phongd render                  whole process, Mesa's shader cache warm and cold
@@ -95,7 +96,8 @@ if [ "$build" -eq 1 ]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
   cmake --build build -j2 > /dev/null
 fi
-for binary in build/phongd build/bench/phongd_bare_loop_bench build/bench/phongd_render_bench build/bench/phongd_worker_bench; do
+for binary in build/phongd build/bench/phongd_bare_loop_bench build/bench/phongd_render_bench build/bench/phongd_worker_bench \
+    build/bench/phongd_specialisation_bench; do
   [ -x "$binary" ] || { log "no $binary: build phongd first"; exit 1; }
 done
 
@@ -138,6 +140,7 @@ for backend in egl osmesa; do
       build/bench/phongd_bare_loop_bench
 done
 runBench "$raw/render.json" build/bench/phongd_render_bench
+runBench "$raw/specialisation.json" build/bench/phongd_specialisation_bench
 
 # ---------------------------------------------------------------- HTTP
 build/phongd serve --host 127.0.0.1 --port 0 2> "$raw/server.log" &
@@ -517,6 +520,22 @@ for workers in (1, 2):
 worker_method = (f"`build/bench/phongd_worker_bench` (render + PNG encode of the textbook sphere, frames/s over all "
                  f"workers, median of {worker_repetitions}), `LP_NUM_THREADS` and `PHONGD_BACKEND` set for each run.")
 
+# ------------------------------------------------------------ specialised programs
+special = f"{raw}/specialisation.json"
+special_table = "| scene (draw + readback) | general program | specialised | general ÷ specialised | specialised ÷ bare |\n|---|---|---|---|---|\n"
+for b in bench_entries(special, r"^specialised/"):
+    name = b["run_name"].split("/")[1]
+    general = bench_value(special, rf"^general/{re.escape(name)}(/|$)", "real_time")
+    specialised = b["real_time"]
+    versus_bare = ratio(specialised, e["bare_draw"]) if name == "textbook" else ""
+    special_table += (f"| {name.replace('_', ' ')} | {ms(general)} | {ms(specialised)} | {ratio(general, specialised)} | "
+                      f"{versus_bare} |\n")
+special_method = (f"`build/bench/phongd_specialisation_bench` (the textbook sphere and variations of it, each "
+                  f"drawn with the programs specialised to it and with the general program, nothing culled; "
+                  f"`docs/programs.md` says what differs), {gl.get('renderer', '?')} through the default "
+                  f"backend, median of {repetitions}; the textbook row is also divided by the bare loop's "
+                  f"draw + readback (EGL) of the same run.")
+
 # ------------------------------------------------------------ PNG settings
 png_table = "| filter, zlib level | encode | bytes |\n|---|---|---|\n"
 for b in bench_entries(render, r"^BM_EncodePngSettings/"):
@@ -626,6 +645,11 @@ The 12th:
 
 {cli_table}
 
+## Specialised programs
+
+{special_method}
+
+{special_table}
 ## Render workers × llvmpipe threads
 
 {worker_method}
