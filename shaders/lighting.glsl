@@ -31,6 +31,9 @@ uniform bool u_orthographic;
 #define AREA_END u_lightEnd.w
 #define TWO_SIDED_LIGHTING u_twoSided
 #define ORTHOGRAPHIC_VIEW u_orthographic
+#define HAS_POINT_LIGHTS 1
+#define HAS_DIRECTIONAL_LIGHTS 1
+#define HAS_SPOT_LIGHTS 1
 #define HAS_AREA_LIGHTS 1
 #define HAS_SPECULAR_TERM 1
 #define RADIAL_ATTENUATION true
@@ -41,6 +44,10 @@ uniform bool u_orthographic;
 #define AREA_END (SPOT_END + AREA_LIGHTS)
 #define TWO_SIDED_LIGHTING (TWO_SIDED != 0)
 #define ORTHOGRAPHIC_VIEW (ORTHOGRAPHIC != 0)
+// A loop of no iterations still costs llvmpipe its setup: types absent are not compiled.
+#define HAS_POINT_LIGHTS (POINT_LIGHTS > 0)
+#define HAS_DIRECTIONAL_LIGHTS (DIRECTIONAL_LIGHTS > 0)
+#define HAS_SPOT_LIGHTS (SPOT_LIGHTS > 0)
 #define HAS_AREA_LIGHTS (AREA_LIGHTS > 0)
 #define HAS_SPECULAR_TERM SPECULAR_TERM
 #define RADIAL_ATTENUATION (ATTENUATED != 0)
@@ -120,25 +127,24 @@ vec3 towardLight(vec3 position, vec3 P, vec3 N, vec3 attenuation, out float fRad
 vec3 reflected(vec3 N, vec3 V, vec3 L) {
     float NdotL = dot(N, L);
     // N·L ≤ 0: max(N·L, 0) = 0 and S = 0, no highlight through the back.
-    if (NdotL <= 0.0) return vec3(0.0);
-
-    // Diffuse (Lambert): kd · Od · N·L.
-    vec3 diffuse = u_kd * u_color * NdotL;
+    vec3 result = vec3(0.0);
+    if (NdotL > 0.0) {
+        // Diffuse (Lambert): kd · Od · N·L.
+        result = u_kd * u_color * NdotL;
 #if HAS_SPECULAR_TERM
 #ifdef SPECULAR_BLINN
-    // Blinn: S = max(N·H, 0)^n, H = normalize(L + V); a zero L + V gives N·H = 0.
-    vec3 H = safeNormalize(L + V, vec3(0.0));
-    float S = specularPower(max(dot(N, H), 0.0), u_shininess);
+        // Blinn: S = max(N·H, 0)^n, H = normalize(L + V); a zero L + V gives N·H = 0.
+        vec3 H = safeNormalize(L + V, vec3(0.0));
+        float S = specularPower(max(dot(N, H), 0.0), u_shininess);
 #else
-    // Phong: S = max(R·V, 0)^n, R = 2(N·L)N − L.
-    vec3 R = 2.0 * NdotL * N - L;
-    float S = specularPower(max(dot(R, V), 0.0), u_shininess);
+        // Phong: S = max(R·V, 0)^n, R = 2(N·L)N − L.
+        vec3 R = 2.0 * NdotL * N - L;
+        float S = specularPower(max(dot(R, V), 0.0), u_shininess);
 #endif
-    return diffuse + u_ks * u_specularColor * S;
-#else
-    // ks·Os = 0: the specular term is zero for any S.
-    return diffuse;
+        result += u_ks * u_specularColor * S;
 #endif
+    }
+    return result;
 }
 
 // I at world point P with unit normal N, seen along unit V.
@@ -146,18 +152,23 @@ vec3 illuminate(vec3 P, vec3 N, vec3 V) {
     // Ambient: ka · Ia · Od.
     vec3 I = u_ka * u_ambient * u_color;
 
+#if HAS_POINT_LIGHTS
     // Point lights: f_rad · Il · [kd·Od·max(N·L, 0) + ks·Os·S], f_ang = 1.
     for (int i = 0; i < POINT_END; ++i) {
         float fRad;
         vec3 L = towardLight(u_lightPosition[i], P, N, u_lightAttenuation[i], fRad);
         I += fRad * u_lightIntensity[i] * reflected(N, V, L);
     }
+#endif
 
+#if HAS_DIRECTIONAL_LIGHTS
     // Directional lights: f_rad = f_ang = 1.
     for (int i = POINT_END; i < DIRECTIONAL_END; ++i) {
         I += u_lightIntensity[i] * reflected(N, V, u_lightPosition[i]);
     }
+#endif
 
+#if HAS_SPOT_LIGHTS
     // Spot lights: a point light times Warn's f_ang = 0 outside the cone,
     // (cos α)^e inside; α is the angle between the axis and the ray from the light to P.
     for (int i = DIRECTIONAL_END; i < SPOT_END; ++i) {
@@ -168,6 +179,7 @@ vec3 illuminate(vec3 P, vec3 N, vec3 V) {
         float fAng = specularPower(cosAlpha, u_lightParameters[i].y);
         I += fRad * fAng * u_lightIntensity[i] * reflected(N, V, L);
     }
+#endif
 
 #if HAS_AREA_LIGHTS
     // Area lights: M points of intensity Il/M each, attenuated and weighted by
