@@ -40,6 +40,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -81,13 +82,15 @@ void main() {
 }
 )";
 
-// I = ka·Ia·Od + Il·(kd·Od·max(N·L, 0) + ks·Os·max(R·V, 0)^n), S = 0 where N·L ≤ 0, clamped.
-const char* const kFragmentShader = R"(#version 330 core
+// I = ka·Ia·Od + Σ Il·(kd·Od·max(N·L, 0) + ks·Os·max(R·V, 0)^n), S = 0 where N·L ≤ 0,
+// clamped. LIGHT_COUNT is put in front of it: the count a hand-written loop
+// would write as a constant.
+const char* const kFragmentShader = R"(
 in vec3 v_position;
 in vec3 v_normal;
 uniform vec3 u_eye;
-uniform vec3 u_lightPosition;
-uniform vec3 u_lightIntensity;
+uniform vec3 u_lightPosition[LIGHT_COUNT];
+uniform vec3 u_lightIntensity[LIGHT_COUNT];
 uniform vec3 u_ambient;
 uniform vec3 u_color;
 uniform vec3 u_specularColor;
@@ -99,13 +102,15 @@ out vec4 o_color;
 void main() {
     vec3 N = normalize(v_normal);
     vec3 V = normalize(u_eye - v_position);
-    vec3 L = normalize(u_lightPosition - v_position);
-    float NdotL = dot(N, L);
     vec3 I = u_ka * u_ambient * u_color;
-    if (NdotL > 0.0) {
-        vec3 R = 2.0 * NdotL * N - L;
-        float S = pow(max(dot(R, V), 0.0), u_shininess);
-        I += u_lightIntensity * (u_kd * u_color * NdotL + u_ks * u_specularColor * S);
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
+        vec3 L = normalize(u_lightPosition[i] - v_position);
+        float NdotL = dot(N, L);
+        if (NdotL > 0.0) {
+            vec3 R = 2.0 * NdotL * N - L;
+            float S = pow(max(dot(R, V), 0.0), u_shininess);
+            I += u_lightIntensity[i] * (u_kd * u_color * NdotL + u_ks * u_specularColor * S);
+        }
     }
     o_color = vec4(clamp(I, 0.0, 1.0), 1.0);
 }
@@ -138,9 +143,16 @@ void appendToVector(png_structp png, png_bytep data, png_size_t length) {
 // One context, one program, one framebuffer and one mesh, on the thread that
 // made it; never destroyed, since Mesa's exit handlers run before thread_local
 // and static destructors (as in WorkerLoopBench).
+struct BareLight {
+    glm::vec3 position;
+    glm::vec3 intensity;
+};
+
 class BareLoop {
 public:
-    BareLoop() : m_context(makeContext()), m_gl(*m_context) {
+    // The textbook's one light, or others (bench::ringOfPointLights) for the per-light cost.
+    explicit BareLoop(std::vector<BareLight> lights = {{kLightPosition, kLightIntensity}})
+        : m_context(makeContext()), m_gl(*m_context), m_lights(std::move(lights)) {
         m_context->makeCurrent();
         const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
         m_program = buildProgram();
@@ -178,8 +190,11 @@ public:
         const glm::vec3 eye(kEye);
         gl.UniformMatrix4fv(m_uniform.clipFromWorld, 1, GL_FALSE, glm::value_ptr(m_clipFromWorld));
         gl.Uniform3fv(m_uniform.eye, 1, glm::value_ptr(eye));
-        gl.Uniform3fv(m_uniform.lightPosition, 1, glm::value_ptr(kLightPosition));
-        gl.Uniform3fv(m_uniform.lightIntensity, 1, glm::value_ptr(kLightIntensity));
+        const GLsizei lightCount = GLsizei(m_lights.size());
+        for (GLsizei i = 0; i < lightCount; ++i) {
+            gl.Uniform3fv(m_uniform.lightPosition[std::size_t(i)], 1, glm::value_ptr(m_lights[std::size_t(i)].position));
+            gl.Uniform3fv(m_uniform.lightIntensity[std::size_t(i)], 1, glm::value_ptr(m_lights[std::size_t(i)].intensity));
+        }
         gl.Uniform3fv(m_uniform.ambient, 1, glm::value_ptr(kAmbient));
         gl.Uniform3fv(m_uniform.color, 1, glm::value_ptr(kColor));
         gl.Uniform3fv(m_uniform.specularColor, 1, glm::value_ptr(kSpecularColor));
@@ -232,10 +247,11 @@ public:
     const std::string& rendererName() const { return m_rendererName; }
 
 private:
-    GLuint compileShader(GLenum type, const char* source) {
+    GLuint compileShader(GLenum type, const std::string& source) {
         const GLFunctions& gl = m_gl;
         const GLuint shader = gl.CreateShader(type);
-        gl.ShaderSource(shader, 1, &source, nullptr);
+        const char* text = source.c_str();
+        gl.ShaderSource(shader, 1, &text, nullptr);
         gl.CompileShader(shader);
         GLint ok = GL_FALSE;
         gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -251,7 +267,9 @@ private:
         const GLFunctions& gl = m_gl;
         const GLuint program = gl.CreateProgram();
         const GLuint vertex = compileShader(GL_VERTEX_SHADER, kVertexShader);
-        const GLuint fragment = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
+        const GLuint fragment = compileShader(
+            GL_FRAGMENT_SHADER,
+            "#version 330 core\n#define LIGHT_COUNT " + std::to_string(m_lights.size()) + "\n" + kFragmentShader);
         gl.AttachShader(program, vertex);
         gl.AttachShader(program, fragment);
         gl.LinkProgram(program);
@@ -266,8 +284,11 @@ private:
         gl.DeleteShader(fragment);
         m_uniform.clipFromWorld = gl.GetUniformLocation(program, "u_clipFromWorld");
         m_uniform.eye = gl.GetUniformLocation(program, "u_eye");
-        m_uniform.lightPosition = gl.GetUniformLocation(program, "u_lightPosition");
-        m_uniform.lightIntensity = gl.GetUniformLocation(program, "u_lightIntensity");
+        for (std::size_t i = 0; i < m_lights.size(); ++i) {
+            const std::string index = "[" + std::to_string(i) + "]";
+            m_uniform.lightPosition.push_back(gl.GetUniformLocation(program, ("u_lightPosition" + index).c_str()));
+            m_uniform.lightIntensity.push_back(gl.GetUniformLocation(program, ("u_lightIntensity" + index).c_str()));
+        }
         m_uniform.ambient = gl.GetUniformLocation(program, "u_ambient");
         m_uniform.color = gl.GetUniformLocation(program, "u_color");
         m_uniform.specularColor = gl.GetUniformLocation(program, "u_specularColor");
@@ -325,9 +346,11 @@ private:
 
     std::unique_ptr<GLContext> m_context;
     GLFunctions m_gl;
+    std::vector<BareLight> m_lights;
     GLuint m_program = 0;
     struct {
-        GLint clipFromWorld, eye, lightPosition, lightIntensity, ambient, color, specularColor, ka, kd, ks, shininess;
+        GLint clipFromWorld, eye, ambient, color, specularColor, ka, kd, ks, shininess;
+        std::vector<GLint> lightPosition, lightIntensity;
     } m_uniform{};
     GLuint m_vertexArray = 0;
     GLsizei m_indexCount = 0;
@@ -411,6 +434,26 @@ void BM_BareDrawReadback(benchmark::State& state) {
     state.SetLabel(loop.rendererName());
 }
 
+// Draw + readback with range(0) point lights on the ring of
+// bench::ringOfPointLights, the same lights phongd_specialisation_bench's
+// point_lights_N scenes hold: the difference between counts is the cost of a light.
+void BM_BareDrawReadbackLights(benchmark::State& state) {
+    static std::map<int, BareLoop*> loops;  // never destroyed, like every context here
+    const int count = int(state.range(0));
+    BareLoop*& loop = loops[count];
+    if (!loop) {
+        std::vector<BareLight> lights;
+        for (const PointLight& light : bench::ringOfPointLights(count)) {
+            lights.push_back({glm::vec3(light.position), glm::vec3(light.intensity)});
+        }
+        loop = new BareLoop(lights);
+    }
+    for (auto _ : state) {
+        loop->drawAndRead();
+        benchmark::DoNotOptimize(loop->pixels().data());
+    }
+}
+
 }  // namespace
 
 // Process CPU time (every thread, llvmpipe's rasterizer threads included) as
@@ -424,6 +467,14 @@ BENCHMARK(BM_BareFrame)
     ->MinTime(2.0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BareDrawReadback)->UseRealTime()->MeasureProcessCPUTime()->MinTime(1.0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BareDrawReadbackLights)
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(16)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->MinTime(0.5)
+    ->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
     phongd::retainFreedFrameMemory();  // the allocator policy phongd runs with: compare code, not malloc settings

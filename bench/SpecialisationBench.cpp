@@ -34,24 +34,17 @@ GLRenderer& renderer(bool specialise) {
     return *slot;
 }
 
-// n point lights on a ring above the camera's side, sharing the one light's
-// intensity, so every frame is about as bright as the textbook's.
 Scene withPointLights(int n) {
     Scene scene = bench::loadTextbookScene();
     scene.lights.clear();
-    for (int i = 0; i < n; ++i) {
-        const double angle = 6.283185307179586 * i / n;
-        PointLight light;
-        light.position = glm::dvec3(2.8 * std::cos(angle), 2.0, 2.0 + 0.8 * std::sin(angle));
-        light.intensity = Color(1.0 / n);
-        scene.lights.push_back(light);
-    }
+    for (const PointLight& light : bench::ringOfPointLights(n)) scene.lights.push_back(light);
     return scene;
 }
 
 const std::map<std::string, std::function<Scene()>>& scenes() {
     static const std::map<std::string, std::function<Scene()>> all = {
         {"textbook", [] { return bench::loadTextbookScene(); }},
+        {"point_lights_1", [] { return withPointLights(1); }},
         {"point_lights_4", [] { return withPointLights(4); }},
         {"point_lights_16", [] { return withPointLights(16); }},
         {"directional_only",

@@ -421,11 +421,11 @@ frame_table = f"""| the textbook sphere, 512×512 | EGL | ÷ bare | OSMesa | ÷ 
 | bare loop: draw + readback | {ms(e['bare_draw'])} (CPU {ms(e['bare_draw_cpu'])}) | 1 | {ms(o['bare_draw'])} (CPU {ms(o['bare_draw_cpu'])}) | 1 |
 | phongd: draw + readback | {ms(e['draw'])} (readback {ms(e['readback'])}; CPU {ms(e['draw_cpu'])}) | {ratio(e['draw'], e['bare_draw'])} (CPU {ratio(e['draw_cpu'], e['bare_draw_cpu'])}) | {ms(o['draw'])} ({ms(o['readback'])}; CPU {ms(o['draw_cpu'])}) | {ratio(o['draw'], o['bare_draw'])} (CPU {ratio(o['draw_cpu'], o['bare_draw_cpu'])}) |
 | bare loop: whole frame (+ plain libpng) | {ms(e['bare_frame'])} (CPU {ms(e['bare_frame_cpu'])}) | 1 | {ms(o['bare_frame'])} (CPU {ms(o['bare_frame_cpu'])}) | 1 |
-| phongd: whole frame (+ OpenImageIO) | {ms(e['frame'])} (CPU {ms(e['frame_cpu'])}) | {ratio(e['frame'], e['bare_frame'])}; {ratio(e['frame'], e['bare_draw'])} of the bare draw + readback | {ms(o['frame'])} (CPU {ms(o['frame_cpu'])}) | {ratio(o['frame'], o['bare_frame'])}; {ratio(o['frame'], o['bare_draw'])} |
+| phongd: whole frame (+ its PNG writer) | {ms(e['frame'])} (CPU {ms(e['frame_cpu'])}) | {ratio(e['frame'], e['bare_frame'])}; {ratio(e['frame'], e['bare_draw'])} of the bare draw + readback | {ms(o['frame'])} (CPU {ms(o['frame_cpu'])}) | {ratio(o['frame'], o['bare_frame'])}; {ratio(o['frame'], o['bare_draw'])} |
 
 Times are wall-clock, one thread drawing; CPU is the whole process's CPU time a frame, llvmpipe's
-rasterizer threads included. PNG encode alone (zlib level 1, Sub filter, RGB): OpenImageIO
-{ms(encode)}, plain libpng {ms(libpng)} ({ratio(encode, libpng)}×)."""
+rasterizer threads included. PNG encode alone (RGB, Sub filter): phongd's writer (libdeflate level 2)
+{ms(encode)}, plain libpng (zlib level 1) {ms(libpng)} ({ratio(encode, libpng)}×)."""
 
 frame_method = (f"`build/bench/phongd_render_bench` beside `build/bench/phongd_bare_loop_bench` (the same frame by a "
                 f"hand-written GL loop: one program, one framebuffer, glReadPixels, plain libpng), "
@@ -537,13 +537,29 @@ special_method = (f"`build/bench/phongd_specialisation_bench` (the textbook sphe
                   f"draw + readback (EGL) of the same run.")
 
 # ------------------------------------------------------------ PNG settings
-png_table = "| filter, zlib level | encode | bytes |\n|---|---|---|\n"
-for b in bench_entries(render, r"^BM_EncodePngSettings/"):
-    label = b.get("label", "?").replace(", level ", ", ").replace("adaptive", "libpng's adaptive default")
-    chosen = " (chosen)" if label == "Sub, 1" else ""
-    png_table += f"| {label}{chosen} | {b['real_time']:.2f} ms | {grouped(b.get('png_bytes', 0))} |\n"
-png_method = (f"OpenImageIO's PNG writer as phongd's encoder calls it (`BM_EncodePngSettings` of "
-              f"`build/bench/phongd_render_bench`), the textbook sphere at 512×512, median of {repetitions}.")
+encode_bytes = bench_value(render, r"^BM_EncodePng(/|$)", "png_bytes")
+libpng_bytes = bench_value(render, r"^BM_EncodePngLibpngBaseline", "png_bytes")
+png_table = f"""| encoder | encode | bytes |
+|---|---|---|
+| phongd's PngWriter: libdeflate level 2, Sub (served) | {ms(encode)} | {grouped(encode_bytes or 0)} |
+| plain libpng: zlib level 1, Sub (`BM_EncodePngLibpngBaseline`) | {ms(libpng)} | {grouped(libpng_bytes or 0)} |
+
+| libdeflate level | None | Sub | Up |
+|---|---|---|---|
+"""
+sweep = {}
+for b in bench_entries(render, r"^BM_PngWriterSettings/"):
+    m = re.search(r"filter:(\d+)/level:(\d+)", b["run_name"])
+    if m:
+        sweep[(int(m.group(1)), int(m.group(2)))] = b
+for level in sorted({level for _, level in sweep}):
+    cells = []
+    for png_filter in (0, 1, 2):
+        b = sweep.get((png_filter, level))
+        cells.append("–" if b is None else f"{b['real_time']:.2f} ms, {grouped(b.get('png_bytes', 0))} B")
+    png_table += f"| {level}{' (served: Sub)' if level == 2 else ''} | " + " | ".join(cells) + " |\n"
+png_method = (f"`BM_EncodePng`, `BM_EncodePngLibpngBaseline` and the filter × level sweep `BM_PngWriterSettings` of "
+              f"`build/bench/phongd_render_bench`, the textbook sphere at 512×512, median of {repetitions}.")
 
 # ------------------------------------------------------------ the docs' tables
 accuracy_lines = open(f"{raw}/textbook-accuracy.txt").read().splitlines()
