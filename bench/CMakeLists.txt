@@ -3,9 +3,8 @@
 find_package(benchmark REQUIRED)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_executable(phongd_render_bench RenderBench.cpp)
-# OpenImageIO directly too: BM_EncodePngSettings tries PNG settings phongd's encoder does not use.
 target_link_libraries(phongd_render_bench PRIVATE phongd::renderer benchmark::benchmark PkgConfig::LIBPNG
-                      PkgConfig::OIIO phongd_warnings)
+                      phongd_warnings)
 
 add_executable(phongd_worker_bench WorkerLoopBench.cpp)
 target_link_libraries(phongd_worker_bench PRIVATE phongd::renderer benchmark::benchmark phongd_warnings)

@@ -11,8 +11,6 @@
 #include "SceneParser.h"
 #include "TextbookScene.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <benchmark/benchmark.h>
 #include <png.h>
 

@@ -1,7 +1,6 @@
 #include "ImageCompare.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "OpenImageIOPlugin.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,25 +44,22 @@ CompareMetrics compareImages(const Image& test, const Image& reference, const st
             }
         }
     }
-    const OIIO::ImageSpec spec(test.width, test.height, 3, OIIO::TypeDesc::FLOAT);
-    const OIIO::ImageBuf bufferA(spec, a.data());
-    const OIIO::ImageBuf bufferB(spec, const_cast<float*>(b.data()));
     // Warn past 1/255, fail past 4/255: one pass counts both (a failure is a warning too).
-    const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(bufferA, bufferB, 4.0f / 255.0f, 1.0f / 255.0f);
-    // r.error only says that some value failed the threshold: the counts carry that.
+    const PhongdOiioCompareResult r =
+        compareWithOpenImageIO(a.data(), b.data(), test.width, test.height, 4.0f / 255.0f, 1.0f / 255.0f);
 
     CompareMetrics m;
     m.pixels = compared;
     if (compared == 0) return m;
     const double scale = double(total) / double(compared);
-    m.maxError = r.maxerror;
-    m.meanError = r.meanerror * scale;
-    m.rmsError = std::sqrt(r.rms_error * r.rms_error * scale);
+    m.maxError = r.maxError;
+    m.meanError = r.meanError * scale;
+    m.rmsError = std::sqrt(r.rmsError * r.rmsError * scale);
     m.psnr = m.rmsError > 0.0 ? 20.0 * std::log10(1.0 / m.rmsError) : std::numeric_limits<double>::infinity();
-    m.fractionOver1 = double(r.nwarn) / double(compared);
-    m.fractionOver4 = double(r.nfail) / double(compared);
-    m.worstX = r.maxx;
-    m.worstRow = r.maxy;
+    m.fractionOver1 = double(r.warned) / double(compared);
+    m.fractionOver4 = double(r.failed) / double(compared);
+    m.worstX = r.maxX;
+    m.worstRow = r.maxY;
     return m;
 }
 

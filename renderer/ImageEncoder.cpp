@@ -2,8 +2,7 @@
 
 #include "PngWriter.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include "OpenImageIOPlugin.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,28 +24,6 @@ std::uint16_t quantize16(float value, Encoding encoding) {
     return static_cast<std::uint16_t>(std::lround(65535.0 * v));
 }
 
-// EXR stays on OpenImageIO (PNG has its own writer, PngWriter). Writes RGB
-// out of the RGBA buffer whose rows are bottom-up: negative y stride from the
-// last row, so neither the flip nor the alpha drop needs a copy here.
-std::vector<std::uint8_t> writeExr(const float* rgba, int width, int height) {
-    std::vector<unsigned char> bytes;
-    OIIO::Filesystem::IOVecOutput proxy(bytes);
-    auto output = OIIO::ImageOutput::create("exr");
-    if (!output) throw std::runtime_error("OpenImageIO has no exr writer");
-    OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::FLOAT);
-    spec.attribute("compression", "zip");
-    output->set_ioproxy(&proxy);
-    if (!output->open("frame.exr", spec)) throw std::runtime_error("OpenImageIO open: " + output->geterror());
-    const OIIO::stride_t pixelStride = 4 * sizeof(float);
-    const OIIO::stride_t rowStride = OIIO::stride_t(width) * pixelStride;
-    const float* lastRow = rgba + std::size_t(height - 1) * width * 4;
-    if (!output->write_image(OIIO::TypeDesc::FLOAT, lastRow, pixelStride, -rowStride)) {
-        throw std::runtime_error("OpenImageIO write: " + output->geterror());
-    }
-    if (!output->close()) throw std::runtime_error("OpenImageIO close: " + output->geterror());
-    return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
-}
-
 }  // namespace
 
 double srgbFromLinear(double linear) {
@@ -61,7 +38,7 @@ EncodedImage encodeImage(const Image& image, const ImageOptions& options) {
 
     if (options.format == ImageFormat::Exr) {
         if (image.pixels != Image::Pixels::RgbaFloat) throw std::runtime_error("EXR needs a float frame");
-        encoded.bytes = writeExr(image.floats.data(), w, h);
+        encoded.bytes = writeExrWithOpenImageIO(image.floats.data(), w, h);
         return encoded;
     }
     if (options.format == ImageFormat::Png16) {

@@ -4,10 +4,10 @@
 #include "ImageEncoder.h"
 #include "Log.h"
 #include "Milliseconds.h"
+#include "OpenImageIOPlugin.h"
 #include "Problem.h"
 #include "SceneParser.h"
 
-#include <OpenImageIO/strutil.h>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
@@ -272,7 +272,7 @@ void HttpService::Impl::compare(const httplib::Request& req, httplib::Response& 
     if (heatmap == "1" || heatmap == "true") {
         const std::vector<std::uint8_t> png = heatmapPng(comparison);
         body["heatmap_png_base64"] =
-            OIIO::Strutil::base64_encode(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+            base64WithOpenImageIO(png.data(), png.size());
     }
     char timing[200];
     std::snprintf(timing, sizeof timing, "parse;dur=%.3f, queue;dur=%.3f, render;dur=%.3f, reference;dur=%.3f",

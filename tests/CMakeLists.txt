@@ -10,7 +10,7 @@ add_executable(phongd_unit_tests
   ReferenceRendererTest.cpp
   AreaLightTest.cpp
   SceneParserFuzzTest.cpp)
-target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
+target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
@@ -20,7 +20,7 @@ add_executable(phongd_gl_tests
   BackendAgreementGLTest.cpp
   GoldenGLTest.cpp
   SpecialisedProgramGLTest.cpp)
-target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main phongd_warnings)
+target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
