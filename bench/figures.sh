@@ -536,6 +536,30 @@ special_method = (f"`build/bench/phongd_specialisation_bench` (the textbook sphe
                   f"backend, median of {repetitions}; the textbook row is also divided by the bare loop's "
                   f"draw + readback (EGL) of the same run.")
 
+# ------------------------------------------------------------ the cost of a light
+# The same ring of point lights on both sides (bench::ringOfPointLights).
+light_rows = {}
+for count in (1, 4, 16):
+    light_rows[count] = (bench_value(bare["egl"], rf"^BM_BareDrawReadbackLights/{count}(/|$)", "real_time"),
+                         bench_value(special, rf"^specialised/point_lights_{count}(/|$)", "real_time"),
+                         bench_value(special, rf"^general/point_lights_{count}(/|$)", "real_time"))
+
+
+def per_light(column, more):
+    low, high = light_rows[1][column], light_rows[more][column]
+    return None if low is None or high is None else (high - low) / (more - 1)
+
+
+light_table = "| point lights (draw + readback) | bare loop | phongd, specialised | ÷ bare | phongd, general |\n|---|---|---|---|---|\n"
+for count, (bare_ms, special_ms, general_ms) in light_rows.items():
+    light_table += f"| {count} | {ms(bare_ms)} | {ms(special_ms)} | {ratio(special_ms, bare_ms)} | {ms(general_ms)} |\n"
+for more in (4, 16):
+    b, p, g = per_light(0, more), per_light(1, more), per_light(2, more)
+    light_table += (f"| each light past the first, 1 → {more} | {ms(b)} | {ms(p)} | {ratio(p, b)} | {ms(g)} |\n")
+light_method = ("`BM_BareDrawReadbackLights` of `build/bench/phongd_bare_loop_bench` (EGL: the bare loop compiled for "
+                "1, 4 or 16 point lights) beside `point_lights_N` of `build/bench/phongd_specialisation_bench`: the "
+                f"same ring of N lights sharing the textbook light's intensity, median of {repetitions}.")
+
 # ------------------------------------------------------------ PNG settings
 encode_bytes = bench_value(render, r"^BM_EncodePng(/|$)", "png_bytes")
 libpng_bytes = bench_value(render, r"^BM_EncodePngLibpngBaseline", "png_bytes")
@@ -666,6 +690,11 @@ The 12th:
 {special_method}
 
 {special_table}
+### The cost of a light
+
+{light_method}
+
+{light_table}
 ## Render workers × llvmpipe threads
 
 {worker_method}
