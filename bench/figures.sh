@@ -143,22 +143,29 @@ runBench "$raw/render.json" build/bench/phongd_render_bench
 runBench "$raw/specialisation.json" build/bench/phongd_specialisation_bench
 
 # ---------------------------------------------------------------- HTTP
-build/phongd serve --host 127.0.0.1 --port 0 2> "$raw/server.log" &
-server=$!
-port=""
-for _ in $(seq 300); do
-  port=$(python3 -c '
+# startServer LOG [VAR=value …]: phongd serve on a port the kernel picks, ready;
+# sets server (its pid), port and url.
+startServer() {
+  local serverLog=$1
+  shift
+  env "$@" build/phongd serve --host 127.0.0.1 --port 0 2> "$serverLog" &
+  server=$!
+  port=""
+  for _ in $(seq 600); do
+    port=$(python3 -c '
 import json, sys
 for line in open(sys.argv[1]):
     try: event = json.loads(line)
     except ValueError: continue
-    if event.get("msg") == "listening": print(event["port"])' "$raw/server.log")
-  [ -n "$port" ] && curl -sf --max-time 2 "http://127.0.0.1:$port/v1/ready" > /dev/null && break
-  kill -0 "$server" 2> /dev/null || { log "phongd serve stopped:"; cat "$raw/server.log" >&2; exit 1; }
-  sleep 0.1
-done
-[ -n "$port" ] || { log "phongd serve did not listen in 30 s"; exit 1; }
-url="http://127.0.0.1:$port"
+    if event.get("msg") == "listening": print(event["port"])' "$serverLog")
+    [ -n "$port" ] && curl -sf --max-time 2 "http://127.0.0.1:$port/v1/ready" > /dev/null && break
+    kill -0 "$server" 2> /dev/null || { log "phongd serve stopped:"; cat "$serverLog" >&2; exit 1; }
+    sleep 0.05
+  done
+  [ -n "$port" ] || { log "phongd serve was not ready in 30 s"; exit 1; }
+  url="http://127.0.0.1:$port"
+}
+startServer "$raw/server.log"
 log "phongd serve on 127.0.0.1:$port"
 curl -sf --max-time 5 "$url/v1/info" > "$raw/info.json"
 
@@ -235,6 +242,41 @@ if [ -z "$(find "$raw/cache-cold-1" -type f 2> /dev/null | head -n 1)" ]; then
   echo "Mesa wrote nothing to MESA_SHADER_CACHE_DIR: the cold runs may have used a warm cache" > "$raw/cache-warning.txt"
   log "warning: $(cat "$raw/cache-warning.txt")"
 fi
+
+# ---------------------------------------------------------------- start-up and a new variant
+# What the warm-up buys and costs: a fresh server's time to /v1/ready, and its
+# first and second request of a scene whose programs are not among the six it
+# warms (a spot light), with Mesa's shader cache cold (fresh, empty) and warm.
+log "phongd serve start-up and a variant not warmed: shader cache cold and warm"
+python3 - "$scene" "$raw/spot.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["lights"] = [{"type": "spot", "position": [2, 2, 2], "direction": [-1, -1, -1], "cutoff": 25}]
+json.dump(s, open(sys.argv[2], "w"))
+PY
+renderDuration() {  # renderDuration HEADERS: the render;dur of a response
+  sed -n 's/.*render;dur=\([0-9.]*\).*/\1/p' "$1" | head -n 1
+}
+: > "$raw/startup.txt"
+for run in $(seq "$(( quick ? 1 : 3 ))"); do
+  for kind in cold warm; do
+    cache="$raw/cache-serve-$kind"
+    [ "$kind" = cold ] && cache="$raw/cache-serve-cold-$run"
+    if [ "$kind" = warm ] && [ "$run" -eq 1 ]; then
+      # Fill the warm cache: one unmeasured start and spot-light request.
+      startServer "$raw/startup.log" MESA_SHADER_CACHE_DIR="$cache"
+      curl -sf -o /dev/null -X POST -H 'Content-Type: application/json' --data-binary @"$raw/spot.json" "$url/v1/render"
+      stopServer
+    fi
+    began=$(date +%s%N)
+    startServer "$raw/startup.log" MESA_SHADER_CACHE_DIR="$cache"
+    readyMs=$(( ($(date +%s%N) - began) / 1000000 ))
+    curl -sf --max-time 10 -X POST -H 'Content-Type: application/json' --data-binary @"$raw/spot.json" \
+         -o /dev/null -D "$raw/startup-1.headers" "$url/v1/render"
+    stopServer
+    echo "$kind $readyMs $(renderDuration "$raw/startup-1.headers")" >> "$raw/startup.txt"
+  done
+done
 
 # ---------------------------------------------------------------- workers × llvmpipe threads
 log "phongd_worker_bench: workers × LP_NUM_THREADS, EGL and OSMesa ($workerRepetitions repetitions)"
@@ -506,6 +548,27 @@ cli_method = ("`build/phongd render docs/textbook-sphere.json -o x.png`, timed f
               "`MESA_SHADER_CACHE_DIR` per run, as the first run after installation; warm: one filled beforehand. "
               "Most of the memory is Mesa, LLVM and OpenImageIO themselves.")
 
+# ------------------------------------------------------------ start-up
+startup = {}
+for line in open(f"{raw}/startup.txt"):
+    kind, ready, first = line.split()
+    startup.setdefault(kind, []).append((float(ready), float(first)))
+
+
+def startup_row(kind):
+    runs = startup.get(kind, [])
+    return [median([r[i] for r in runs]) for i in range(2)] if runs else [None] * 2
+
+
+startup_table = "| Mesa's shader cache | start to `/v1/ready` | first spot-light request, render |\n|---|---|---|\n"
+for kind, label in (("cold", "cold (fresh, empty)"), ("warm", "warm")):
+    ready, first = startup_row(kind)
+    startup_table += f"| {label} | {ms(ready, 0)} | {ms(first, 1)} |\n"
+startup_method = (f"`phongd serve` started afresh ({info.get('workers')} workers, each warming its six programs), "
+                  f"timed from launch to the first 200 of `/v1/ready`, then one POST of the textbook sphere lit by a spot "
+                  f"light instead (a variant no worker warms: the worker compiles it then), its `Server-Timing: render`; median of "
+                  f"{len(startup.get('warm', []))}, cold and warm alternated.")
+
 # ------------------------------------------------------------ workers × llvmpipe threads
 worker_table = "| workers × `LP_NUM_THREADS` | EGL | OSMesa |\n|---|---|---|\n"
 thread_counts = sorted({0, 1, int(cpus)})
@@ -695,6 +758,11 @@ The 12th:
 {light_method}
 
 {light_table}
+## Start-up, and a program not warmed
+
+{startup_method}
+
+{startup_table}
 ## Render workers × llvmpipe threads
 
 {worker_method}
