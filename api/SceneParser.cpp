@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <type_traits>
 
 namespace phongd {
 
@@ -42,6 +44,38 @@ void locate(std::string_view text, std::size_t byte, SyntaxError& error) {
         }
     }
 }
+
+// nlohmann's own DOM builder, with the error handler replaced: json::parse
+// reports a number too large for a double (1e400, a 310-digit integer) as an
+// out_of_range exception without a position, while the SAX parser hands every
+// error, that one included, to parse_error() with its byte.
+class PositionedDomBuilder : public nlohmann::detail::json_sax_dom_parser<json> {
+public:
+    explicit PositionedDomBuilder(json& document) : json_sax_dom_parser(document, /*allow_exceptions=*/false) {}
+
+    bool parse_error(std::size_t position, const std::string& /*lastToken*/, const nlohmann::detail::exception& error) {
+        m_failed = true;
+        m_position = position;
+        // nlohmann's messages read "[json.exception.parse_error.101] parse error at
+        // line 1, column 5: syntax error while parsing value - ..." or
+        // "[json.exception.out_of_range.406] number overflow parsing '1e400'"; the
+        // position is reported in fields of its own, so keep only the words.
+        const std::string what = error.what();
+        std::size_t cut = what.find("parse error");
+        cut = cut == std::string::npos ? what.find("] ") : what.find(": ", cut);
+        m_message = cut == std::string::npos ? "malformed JSON" : what.substr(cut + 2);
+        return false;
+    }
+
+    bool failed() const { return m_failed; }
+    std::size_t position() const { return m_position; }  // 1-based, as nlohmann counts
+    const std::string& message() const { return m_message; }
+
+private:
+    bool m_failed = false;
+    std::size_t m_position = 0;
+    std::string m_message = "malformed JSON";
+};
 
 // Nesting is checked before parsing, so a hostile document of a million '['
 // costs one linear scan and never reaches a recursive structure.
@@ -262,8 +296,10 @@ glm::dmat4 readTransform(FieldReader reader) {
             bool numbers = true;
             for (int i = 0; i < 16; ++i) {
                 const json& m = (*value)[i];
-                if (!m.is_number() || !std::isfinite(m.get<double>())) {
-                    reader.problems().add(pointer + "/" + std::to_string(i), "must be a finite number");
+                // The GL path computes in float: an entry that overflows float is not usable.
+                if (!m.is_number() || !std::isfinite(m.get<double>()) ||
+                    std::fabs(m.get<double>()) > double(std::numeric_limits<float>::max())) {
+                    reader.problems().add(pointer + "/" + std::to_string(i), "must be finite as a 32-bit float");
                     numbers = false;
                 } else {
                     worldFromObject[i % 4][i / 4] = m.get<double>();  // glm is column-major
@@ -301,11 +337,12 @@ glm::dmat4 readTransform(FieldReader reader) {
     return worldFromObject;
 }
 
-// Reads a flat array of numbers. Builds a pointer string only for a bad element,
-// so a mesh of a million floats costs no million strings.
+// Reads a flat array of numbers: integers in T's range where T is integral
+// (4294967296 as a uint32 index would wrap to 0), else numbers finite as a
+// 32-bit float. Builds a pointer string only for a bad element, so a mesh of
+// a million floats costs no million strings.
 template <typename T>
-bool readNumberArray(FieldReader& reader, const char* key, std::vector<T>& out, std::size_t maxCount,
-                     bool integers) {
+bool readNumberArray(FieldReader& reader, const char* key, std::vector<T>& out, std::size_t maxCount) {
     const json* value = reader.field(key);
     if (!value) return true;
     const std::string pointer = reader.pointerOf(key);
@@ -321,18 +358,25 @@ bool readNumberArray(FieldReader& reader, const char* key, std::vector<T>& out, 
     bool ok = true;
     for (std::size_t i = 0; i < value->size(); ++i) {
         const json& element = (*value)[i];
-        const bool valid = integers ? element.is_number_unsigned() || (element.is_number_integer() &&
-                                                                      element.get<long long>() >= 0)
-                                    : element.is_number() && std::isfinite(element.get<double>()) &&
-                                          std::fabs(element.get<double>()) <= double(std::numeric_limits<float>::max());
-        if (!valid) {
-            reader.problems().add(pointer + "/" + std::to_string(i),
-                                  integers ? "must be an integer >= 0" : "must be finite as a 32-bit float");
-            ok = false;
-            continue;
+        if constexpr (std::is_integral_v<T>) {
+            const bool whole = element.is_number_unsigned() ||
+                               (element.is_number_integer() && element.get<long long>() >= 0);
+            if (!whole || element.get<unsigned long long>() > std::numeric_limits<T>::max()) {
+                reader.problems().add(pointer + "/" + std::to_string(i),
+                                      "must be an integer in [0, " + std::to_string(std::numeric_limits<T>::max()) + "]");
+                ok = false;
+                continue;
+            }
+            out.push_back(static_cast<T>(element.get<unsigned long long>()));
+        } else {
+            if (!element.is_number() || !std::isfinite(element.get<double>()) ||
+                std::fabs(element.get<double>()) > double(std::numeric_limits<float>::max())) {
+                reader.problems().add(pointer + "/" + std::to_string(i), "must be finite as a 32-bit float");
+                ok = false;
+                continue;
+            }
+            out.push_back(static_cast<T>(element.get<double>()));
         }
-        out.push_back(integers ? static_cast<T>(element.get<unsigned long long>())
-                               : static_cast<T>(element.get<double>()));
     }
     return ok;
 }
@@ -342,9 +386,9 @@ TriangleMesh readMesh(FieldReader& reader, const Limits& limits) {
     const std::size_t maxFloats = static_cast<std::size_t>(limits.maxMeshVertices) * 3;
     const std::size_t maxIndices = static_cast<std::size_t>(limits.maxTriangles) * 3;
     if (!reader.has("positions")) reader.problems().add(reader.pointerOf("positions"), "is required");
-    bool ok = readNumberArray(reader, "positions", mesh.positions, maxFloats, false);
-    ok = readNumberArray(reader, "normals", mesh.normals, maxFloats, false) && ok;
-    ok = readNumberArray(reader, "indices", mesh.indices, maxIndices, true) && ok;
+    bool ok = readNumberArray(reader, "positions", mesh.positions, maxFloats);
+    ok = readNumberArray(reader, "normals", mesh.normals, maxFloats) && ok;
+    ok = readNumberArray(reader, "indices", mesh.indices, maxIndices) && ok;
     if (!ok) return mesh;
 
     const std::size_t vertexCount = mesh.positions.size() / 3;
@@ -535,17 +579,11 @@ ParseResult parseScene(std::string_view text, const Limits& limits) {
         return result;
     }
     json document;
-    try {
-        document = json::parse(text.begin(), text.end());
-    } catch (const json::parse_error& error) {
+    PositionedDomBuilder builder(document);
+    if (!json::sax_parse(text.begin(), text.end(), &builder) || builder.failed()) {
         SyntaxError syntax;
-        // nlohmann's message reads "[json.exception.parse_error.101] parse error at line 1,
-        // column 5: syntax error while parsing value - ..."; the position is reported
-        // in fields of its own, so keep only the words after it.
-        const std::string message = error.what();
-        const auto cut = message.find(": ", message.find("parse error"));
-        syntax.message = cut == std::string::npos ? "malformed JSON" : message.substr(cut + 2);
-        locate(text, error.byte > 0 ? error.byte - 1 : 0, syntax);
+        syntax.message = builder.message();
+        locate(text, builder.position() > 0 ? builder.position() - 1 : 0, syntax);
         result.syntax = std::move(syntax);
         return result;
     }

@@ -198,7 +198,7 @@ TEST(SceneParser, MeshesAreValidated) {
     EXPECT_TRUE(hasProblem(result, "/objects/0/positions", "multiple of 3")) << pointersOf(result);
     EXPECT_TRUE(hasProblem(result, "/objects/1/indices/2", "vertex count 3"));
     EXPECT_TRUE(hasProblem(result, "/objects/2/normals", "as many"));
-    EXPECT_TRUE(hasProblem(result, "/objects/3/indices/1", "integer >= 0"));
+    EXPECT_TRUE(hasProblem(result, "/objects/3/indices/1", "integer in [0, 4294967295]"));
     EXPECT_TRUE(hasProblem(result, "/objects/4/positions", "required"));
 }
 
@@ -356,6 +356,55 @@ TEST(SceneParserLights, AreaLightsAreValidated) {
     EXPECT_TRUE(problemAt(result, "/lights/1/u", "unknown field"));  // a disk has no edges
     EXPECT_TRUE(problemAt(result, "/lights/2/shape", "\"disk\""));
     EXPECT_TRUE(problemAt(result, "/lights/4/samples", "at most 100 samples in all"));
+}
+
+}  // namespace
+}  // namespace phongd
+
+namespace phongd {
+namespace {
+
+// A number too large for a double is malformed JSON, like any other: 400 with
+// its position, not an exception escaping the parser (nlohmann's out_of_range).
+TEST(SceneParser, NumberOverflowIsMalformedWithItsPosition) {
+    const std::string huge = "1" + std::string(309, '0');  // 310 digits: past every integer and DBL_MAX
+    for (const std::string& literal : {std::string("1e400"), std::string("-2.5e999"), huge}) {
+        const std::string text = R"({"objects": [{"type": "sphere", "radius": )" + literal + "}]}";
+        ParseResult result = parseScene(text, Limits{});
+        ASSERT_TRUE(result.syntax.has_value()) << literal;
+        EXPECT_NE(result.syntax->message.find("number overflow"), std::string::npos) << result.syntax->message;
+        const std::size_t start = text.find(literal);
+        EXPECT_GE(result.syntax->byte, start) << literal;
+        EXPECT_LE(result.syntax->byte, start + literal.size()) << literal;
+        EXPECT_EQ(result.syntax->line, 1u);
+    }
+}
+
+TEST(SceneParser, MeshIndexPastThirtyTwoBitsIsRejectedNotWrapped) {
+    ParseResult result = parseScene(R"({"objects": [{"type": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0],
+                                                  "indices": [0, 1, 4294967296]}]})",
+                                    Limits{});
+    ASSERT_FALSE(result.ok());
+    ASSERT_EQ(result.problems.size(), 1u) << test::pointersOf(result);
+    EXPECT_EQ(result.problems[0].pointer, "/objects/0/indices/2");
+    EXPECT_EQ(result.problems[0].detail, "must be an integer in [0, 4294967295]");
+    // The largest index that fits is still checked against the vertex count.
+    ParseResult fits = parseScene(R"({"objects": [{"type": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0],
+                                                "indices": [0, 1, 4294967295]}]})",
+                                  Limits{});
+    ASSERT_EQ(fits.problems.size(), 1u) << test::pointersOf(fits);
+    EXPECT_EQ(fits.problems[0].pointer, "/objects/0/indices/2");
+    EXPECT_NE(fits.problems[0].detail.find("vertex count"), std::string::npos);
+}
+
+TEST(SceneParser, MatrixEntriesMustBeFiniteAsFloats) {
+    ParseResult result = parseScene(R"({"objects": [{"type": "sphere", "transform":
+        {"matrix": [1e308, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}}]})",
+                                    Limits{});
+    ASSERT_FALSE(result.ok());
+    ASSERT_EQ(result.problems.size(), 1u) << test::pointersOf(result);
+    EXPECT_EQ(result.problems[0].pointer, "/objects/0/transform/matrix/0");
+    EXPECT_EQ(result.problems[0].detail, "must be finite as a 32-bit float");
 }
 
 }  // namespace
