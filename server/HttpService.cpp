@@ -11,8 +11,11 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cstdio>
+#include <optional>
 
 #ifndef PHONGD_VERSION
 #define PHONGD_VERSION "unknown"
@@ -58,18 +61,37 @@ std::string requestIdFor(const httplib::Request& req) {
 // request line, too many headers) has no start time, rather than a stale one.
 thread_local std::optional<SteadyClock::time_point> t_requestStart;
 
+// A media type's type and subtype are case-insensitive (RFC 9110 §8.3.1), and
+// optional white space may stand around the parameters' ';'.
 bool isJsonContentType(const std::string& value) {
-    const std::string type = value.substr(0, value.find(';'));
+    std::string type = value.substr(0, value.find(';'));
+    type.erase(0, type.find_first_not_of(" \t"));
+    type.erase(type.find_last_not_of(" \t") + 1);
+    std::transform(type.begin(), type.end(), type.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     return type == "application/json";
 }
 
-json limitsJson(const ServiceConfig& config) {
+// Whether the request declares a body over the limit. Decided from
+// Content-Length alone, so a client that declares 100 MB and sends 1 byte is
+// answered at once instead of after the read timeout, and no 100 Continue
+// invites a body that would be refused.
+bool declaresBodyOver(const httplib::Request& req, std::size_t limit) {
+    const std::string length = req.get_header_value("Content-Length");
+    if (length.empty() || length.find_first_not_of("0123456789") != std::string::npos) return false;  // httplib's 400
+    if (length.size() > 19) return true;  // past any 64-bit count
+    return std::stoull(length) > limit;
+}
+
+// glMaxSamples: the driver's GL_MAX_SAMPLES where a worker has reported it:
+// the limit in force is the smaller of it and the configured one.
+json limitsJson(const ServiceConfig& config, std::optional<int> glMaxSamples) {
     const Limits& l = config.limits;
+    const int maxSamples = glMaxSamples ? std::min(l.maxSamples, *glMaxSamples) : l.maxSamples;
     return {{"max_body_bytes", config.maxBodyBytes}, {"max_json_depth", l.maxJsonDepth},
             {"max_width", l.maxWidth}, {"max_height", l.maxHeight}, {"max_pixels", l.maxPixels},
             {"max_objects", l.maxObjects}, {"max_triangles", l.maxTriangles},
             {"max_mesh_vertices", l.maxMeshVertices}, {"max_lights", l.maxLights},
-            {"max_samples", l.maxSamples}, {"max_tessellation_level", l.maxTessellationLevel},
+            {"max_samples", maxSamples}, {"max_tessellation_level", l.maxTessellationLevel},
             {"render_deadline_ms", config.renderDeadlineMs}, {"queue_capacity", config.queueCapacity},
             {"read_timeout_s", config.readTimeoutSeconds}, {"write_timeout_s", config.writeTimeoutSeconds},
             {"keep_alive_timeout_s", config.keepAliveTimeoutSeconds},
@@ -144,6 +166,10 @@ httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::
     }
     if (req.method == "POST" && lengths == 0) {
         answer(res, problem(411, "a POST must carry Content-Length"));
+        return httplib::Server::HandlerResponse::Handled;
+    }
+    if (declaresBodyOver(req, config.maxBodyBytes)) {
+        answer(res, problem(413, "the body is over the limit of " + std::to_string(config.maxBodyBytes) + " bytes"));
         return httplib::Server::HandlerResponse::Handled;
     }
     return httplib::Server::HandlerResponse::Unhandled;
@@ -295,6 +321,15 @@ void HttpService::Impl::install() {
     server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
         return checkRequest(req, res);
     });
+    // httplib answers "Expect: 100-continue" before routing: refuse there a body
+    // that checkRequest would refuse, instead of inviting it.
+    server.set_expect_100_continue_handler([this](const httplib::Request& req, httplib::Response& res) {
+        if (!declaresBodyOver(req, config.maxBodyBytes)) return 100;
+        t_requestStart = SteadyClock::now();
+        res.set_header("X-Request-Id", requestIdFor(req));
+        answer(res, problem(413, "the body is over the limit of " + std::to_string(config.maxBodyBytes) + " bytes"));
+        return 413;
+    });
     // Any error answer without a body of ours (httplib's own 400, 404, 413, 431 …)
     // becomes a problem document too.
     server.set_error_handler([](const httplib::Request&, httplib::Response& res) {
@@ -330,9 +365,10 @@ void HttpService::Impl::install() {
         }
     });
     server.Get("/v1/info", [this](const httplib::Request&, httplib::Response& res) {
+        const auto info = queue.info();
         json body = {{"name", "phongd"}, {"version", PHONGD_VERSION}, {"workers", queue.workerCount()},
-                     {"limits", limitsJson(config)}};
-        if (auto info = queue.info()) {
+                     {"limits", limitsJson(config, info ? std::optional<int>(info->maxSamples) : std::nullopt)}};
+        if (info) {
             body["backend"] = info->backend;
             body["gl"] = {{"vendor", info->vendor}, {"renderer", info->renderer}, {"version", info->version},
                           {"max_samples", info->maxSamples}};

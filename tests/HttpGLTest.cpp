@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
@@ -203,6 +204,31 @@ TEST_F(HttpApiGLTest, BodyOverTheLimitIs413) {
     expectStillRendersCorrectly();
 }
 
+// Decided from the header: before, the server waited out its read timeout for
+// the body it would refuse, then answered 400.
+TEST_F(HttpApiGLTest, DeclaredBodyOverTheLimitIs413WithoutReadingIt) {
+    const HttpAnswer answer = server->raw("POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                                          "Content-Length: 104857600\r\n\r\n{");
+    EXPECT_EQ(answer.status, 413);
+    problemOf(answer);
+    expectStillRendersCorrectly();
+}
+
+TEST_F(HttpApiGLTest, ExpectContinueIsRefusedForABodyOverTheLimit) {
+    const HttpAnswer answer = server->raw("POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                                          "Content-Length: 2000000\r\nExpect: 100-continue\r\n\r\n");
+    EXPECT_EQ(answer.status, 413) << "no 100 Continue for a body that would be refused";
+    problemOf(answer);
+    expectStillRendersCorrectly();
+}
+
+// Media types are case-insensitive, with optional white space before parameters.
+TEST_F(HttpApiGLTest, ContentTypeIsMatchedWithoutCase) {
+    const HttpAnswer answer = server->curl({"-X", "POST", "-H", "Content-Type: Application/JSON ; charset=utf-8",
+                                            "--data-binary", closedFormPlane(""), server->url("/v1/render")});
+    EXPECT_EQ(answer.status, 200) << answer.body;
+}
+
 TEST_F(HttpApiGLTest, PostWithoutContentLengthIs411) {
     const HttpAnswer answer = server->raw("POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
                                           "Connection: close\r\n\r\n");
@@ -227,6 +253,10 @@ TEST_F(HttpApiGLTest, HealthReadyAndInfo) {
     EXPECT_FALSE(body["gl"].value("renderer", "").empty());
     EXPECT_EQ(body["limits"].value("max_body_bytes", 0), 1048576);
     EXPECT_EQ(body["limits"].value("max_triangles", 0), 200000);
+    // The limit in force: the configured 8, or fewer where the driver allows fewer.
+    const int glMaxSamples = body["gl"].value("max_samples", 0);
+    ASSERT_GT(glMaxSamples, 0);
+    EXPECT_EQ(body["limits"].value("max_samples", 0), std::min(8, glMaxSamples));
 }
 
 TEST_F(HttpApiGLTest, CompareAnswersTheErrorAgainstTheReference) {
