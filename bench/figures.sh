@@ -546,7 +546,7 @@ cli_table = f"""| `phongd render` | whole process, median of {len(cli.get('warm'
 cli_method = ("`build/phongd render docs/textbook-sphere.json -o x.png`, timed from outside (`date +%s%N`, "
               "peak RSS by `/usr/bin/time`), cold and warm runs alternated; cold: a fresh, empty "
               "`MESA_SHADER_CACHE_DIR` per run, as the first run after installation; warm: one filled beforehand. "
-              "Most of the memory is Mesa, LLVM and OpenImageIO themselves.")
+              "Most of the memory is Mesa and LLVM themselves (OpenImageIO is not loaded for a PNG).")
 
 # ------------------------------------------------------------ start-up
 startup = {}
