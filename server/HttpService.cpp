@@ -82,6 +82,11 @@ bool declaresBodyOver(const httplib::Request& req, std::size_t limit) {
     return std::stoull(length) > limit;
 }
 
+// The answer to a body declared over the limit, before it is read or invited.
+void answerBodyOverLimit(httplib::Response& res, std::size_t limit) {
+    answer(res, problem(413, "the body is over the limit of " + std::to_string(limit) + " bytes"));
+}
+
 // glMaxSamples: the driver's GL_MAX_SAMPLES where a worker has reported it:
 // the limit in force is the smaller of it and the configured one.
 json limitsJson(const ServiceConfig& config, std::optional<int> glMaxSamples) {
@@ -169,7 +174,7 @@ httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::
         return httplib::Server::HandlerResponse::Handled;
     }
     if (declaresBodyOver(req, config.maxBodyBytes)) {
-        answer(res, problem(413, "the body is over the limit of " + std::to_string(config.maxBodyBytes) + " bytes"));
+        answerBodyOverLimit(res, config.maxBodyBytes);
         return httplib::Server::HandlerResponse::Handled;
     }
     return httplib::Server::HandlerResponse::Unhandled;
@@ -327,7 +332,7 @@ void HttpService::Impl::install() {
         if (!declaresBodyOver(req, config.maxBodyBytes)) return 100;
         t_requestStart = SteadyClock::now();
         res.set_header("X-Request-Id", requestIdFor(req));
-        answer(res, problem(413, "the body is over the limit of " + std::to_string(config.maxBodyBytes) + " bytes"));
+        answerBodyOverLimit(res, config.maxBodyBytes);
         return 413;
     });
     // Any error answer without a body of ours (httplib's own 400, 404, 413, 431 …)
