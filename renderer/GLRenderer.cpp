@@ -152,7 +152,8 @@ const GpuMesh& GLRenderer::primitiveMesh(const Object& object, int level, bool f
     return *slot;
 }
 
-Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* timings) {
+Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* timings, const RenderControl& control) {
+    control.throwIfStopped("the render");
     const GLFunctions& gl = *m_gl;
     const Clock::time_point drawStart = Clock::now();
     m_context->makeCurrent();  // cheap when it already is; another renderer may have been

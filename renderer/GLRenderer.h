@@ -10,6 +10,7 @@
 // meshes of tessellated primitives, and the framebuffers of the last size.
 #include "Image.h"
 #include "Limits.h"
+#include "RenderControl.h"
 #include "Scene.h"
 #include "SurfaceProgram.h"
 #include "context/GLContext.h"
@@ -67,8 +68,10 @@ public:
     GLRenderer(const GLRenderer&) = delete;
     GLRenderer& operator=(const GLRenderer&) = delete;
 
-    // Throws RenderError: Scene (over a limit: pointer and detail), OutOfMemory, Internal.
-    Image render(const Scene& scene, Readback readback = Readback::ForOutput, FrameTimings* timings = nullptr);
+    // Throws RenderError: Scene (over a limit: pointer and detail), OutOfMemory,
+    // Internal; Expired or Cancelled when the control says stop.
+    Image render(const Scene& scene, Readback readback = Readback::ForOutput, FrameTimings* timings = nullptr,
+                 const RenderControl& control = {});
 
     const GLInfo& info() const { return m_info; }
     // Programs compiled so far and kept: for tests and benchmarks.

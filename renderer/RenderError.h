@@ -13,6 +13,7 @@ public:
         Scene,        // the scene asks for more than the limits allow (422)
         OutOfMemory,  // GL could not allocate (503: retry later, or smaller)
         Expired,      // stopped at its deadline (504)
+        Cancelled,    // stopped because nobody waits for it any more
         Internal,     // a bug or a broken driver (500)
     };
 

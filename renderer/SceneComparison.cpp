@@ -3,13 +3,13 @@
 namespace phongd {
 
 Comparison compareWithReference(GLRenderer& renderer, const Scene& scene,
-                                std::optional<std::chrono::steady_clock::time_point> deadline) {
+                                const RenderControl& control) {
     Comparison comparison;
     comparison.method = scene.render.shading;
     FrameTimings timings;
-    comparison.methodImage = renderer.render(scene, Readback::Float, &timings);
+    comparison.methodImage = renderer.render(scene, Readback::Float, &timings, control);
     comparison.methodMs = timings.drawMs + timings.readbackMs;
-    ReferenceFrame reference = renderReference(scene, 0, 0, deadline);
+    ReferenceFrame reference = renderReference(scene, 0, 0, control);
     comparison.referenceMs = reference.renderMs;
     const std::vector<bool> silhouette = reference.silhouetteMask();
     comparison.all = compareImages(comparison.methodImage, reference.image);

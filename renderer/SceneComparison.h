@@ -21,6 +21,6 @@ struct Comparison {
 // scene.render.shading must be a GL method (not Reference). Thread: the GL
 // renderer's; the reference runs on every core meanwhile blocking this thread.
 Comparison compareWithReference(GLRenderer& renderer, const Scene& scene,
-                                std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+                                const RenderControl& control = {});
 
 }  // namespace phongd

@@ -15,11 +15,11 @@ public:
         : m_gl(options, limits, rendererOptions) {}
 
     // A reference frame is float; timings->drawMs is then its ray-casting time.
-    // The deadline stops a reference render (a GL frame is short and runs whole).
+    // The control stops a render at its deadline or when it is cancelled.
     Image render(const Scene& scene, Readback readback = Readback::ForOutput, FrameTimings* timings = nullptr,
-                 std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt) {
-        if (scene.render.shading != ShadingMethod::Reference) return m_gl.render(scene, readback, timings);
-        ReferenceFrame frame = renderReference(scene, 0, 0, deadline);
+                 const RenderControl& control = {}) {
+        if (scene.render.shading != ShadingMethod::Reference) return m_gl.render(scene, readback, timings, control);
+        ReferenceFrame frame = renderReference(scene, 0, 0, control);
         if (timings) *timings = FrameTimings{frame.renderMs, 0.0};
         return std::move(frame.image);
     }

@@ -98,11 +98,12 @@ RenderOutcome RenderQueue::run(SceneRenderer& renderer, Job& job) {
         outcome.status = RenderOutcome::Status::Expired;
         return outcome;
     }
+    const RenderControl control(job.deadline);
     try {
         if (job.kind == JobKind::Compare) {
-            outcome.comparison = compareWithReference(renderer.gl(), job.scene, job.deadline);
+            outcome.comparison = compareWithReference(renderer.gl(), job.scene, control);
         } else {
-            outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings, job.deadline);
+            outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings, control);
         }
         outcome.status = RenderOutcome::Status::Rendered;
     } catch (const RenderError& error) {
@@ -113,7 +114,8 @@ RenderOutcome RenderQueue::run(SceneRenderer& renderer, Job& job) {
             outcome.pointer = error.pointer();
             break;
         case RenderError::Kind::OutOfMemory: outcome.status = RenderOutcome::Status::OutOfMemory; break;
-        case RenderError::Kind::Expired: outcome.status = RenderOutcome::Status::Expired; break;
+        case RenderError::Kind::Expired:
+        case RenderError::Kind::Cancelled: outcome.status = RenderOutcome::Status::Expired; break;
         case RenderError::Kind::Internal: outcome.status = RenderOutcome::Status::Failed; break;
         }
     } catch (const std::exception& error) {

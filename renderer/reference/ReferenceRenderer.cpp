@@ -90,7 +90,7 @@ std::vector<bool> ReferenceFrame::silhouetteMask() const {
 }
 
 ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threads,
-                               std::optional<std::chrono::steady_clock::time_point> deadline) {
+                               const RenderControl& control) {
     const auto start = std::chrono::steady_clock::now();
     const int w = scene.image.width, h = scene.image.height;
     const int n = samplesPerAxis > 0 ? samplesPerAxis : std::max(scene.render.referenceSamples, 1);
@@ -140,11 +140,11 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
 
     const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::atomic<int> nextRow{0};
-    std::atomic<bool> expired{false};
+    std::atomic<bool> stopped{false};
     auto work = [&] {
         for (int row = nextRow++; row < h; row = nextRow++) {
-            if (deadline && std::chrono::steady_clock::now() > *deadline) {
-                expired = true;
+            if (control.stopRequested()) {
+                stopped = true;
                 return;
             }
             renderRow(row);
@@ -154,7 +154,7 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
     for (int i = 1; i < workers; ++i) pool.emplace_back(work);
     work();
     for (std::thread& t : pool) t.join();
-    if (expired) throw RenderError(RenderError::Kind::Expired, "the reference render passed its deadline");
+    if (stopped) control.throwIfStopped("the reference render");
     frame.renderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return frame;
 }

@@ -4,6 +4,7 @@
 // primitives, exact lighting (§1), N×N supersampling, spread over the cores.
 // Needs no GL context; safe to call from any thread.
 #include "Image.h"
+#include "RenderControl.h"
 #include "Scene.h"
 
 #include <chrono>
@@ -26,10 +27,10 @@ struct ReferenceFrame {
 };
 
 // samplesPerAxis N gives N×N stratified rays per pixel (scene.render.referenceSamples
-// when 0); threads 0 uses every core. Past `deadline` the render stops between
-// rows and throws RenderError (Kind::Expired): a large reference frame can take
+// when 0); threads 0 uses every core. Past the control's deadline, or once it
+// is cancelled, the render stops between rows and throws RenderError: a large reference frame can take
 // far longer than any GL frame, and must not hold a render worker past it.
 ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis = 0, int threads = 0,
-                               std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+                               const RenderControl& control = {});
 
 }  // namespace phongd
