@@ -17,7 +17,9 @@ enum class ImageFormat { Png, Png16, Exr };
 enum class Encoding { Linear, Srgb };
 enum class Projection { Perspective, Orthographic };
 // Reference: the exact ray caster, for the whole scene (render.shading only).
-enum class ShadingMethod { Flat, Gouraud, Phong, Reference };
+// Auto: the planner picks flat, Gouraud or Phong per object, the cheapest
+// that keeps the object within render.max_error (renderer/Planner.h).
+enum class ShadingMethod { Flat, Gouraud, Phong, Reference, Auto };
 enum class SpecularModel { Phong, Blinn };
 
 struct ImageOptions {
@@ -72,7 +74,8 @@ struct SpotLight {
 // A distributed light: the limit of points spread uniformly over a rectangle
 // (corners center ± u/2 ± v/2, emitting toward u × v) or a disk (emitting
 // toward normal), each of intensity Il/M, attenuated by f_rad(d) and weighted
-// by the emitter's cosine. The GL path uses `samples` of those points.
+// by the emitter's cosine. The GL path uses `samples` of those points;
+// "auto" (nullopt) lets the planner pick how many from render.max_error.
 struct AreaLight {
     enum class Shape { Rect, Disk };
     Shape shape = Shape::Rect;
@@ -83,7 +86,7 @@ struct AreaLight {
     double radius = 0.5;                 // disk
     Color intensity{1.0};
     Attenuation attenuation;
-    int samples = 16;
+    std::optional<int> samples;  // nullopt: "auto"
 };
 
 using Light = std::variant<PointLight, DirectionalLight, SpotLight, AreaLight>;
@@ -141,11 +144,11 @@ struct Object {
 };
 
 struct RenderOptions {
-    ShadingMethod shading = ShadingMethod::Phong;
+    ShadingMethod shading = ShadingMethod::Auto;
     SpecularModel specular = SpecularModel::Phong;
     bool twoSided = true;
     TessellationLevel tessellation;  // auto
-    double maxError = 0.5 / 255.0;   // intensity units
+    double maxError = 0.5 / 255.0;   // intensity units: the interior max error the planner aims at
     int referenceSamples = 1;        // N: the reference renderer's N×N rays per pixel
 };
 

@@ -21,6 +21,7 @@ const char* toString(ShadingMethod method) {
     case ShadingMethod::Gouraud: return "gouraud";
     case ShadingMethod::Phong: return "phong";
     case ShadingMethod::Reference: return "reference";
+    case ShadingMethod::Auto: return "auto";
     }
     return "?";
 }
@@ -133,7 +134,9 @@ std::optional<ShadingMethod> readObjectShading(FieldReader& reader) {
                               "\"reference\" renders the whole scene: set it in /render/shading");
         return std::nullopt;
     }
-    return static_cast<ShadingMethod>(reader.choice("shading", {"flat", "gouraud", "phong"}, 2));
+    constexpr ShadingMethod methods[] = {ShadingMethod::Auto, ShadingMethod::Flat, ShadingMethod::Gouraud,
+                                         ShadingMethod::Phong};
+    return methods[reader.choice("shading", {"auto", "flat", "gouraud", "phong"}, 0)];
 }
 
 void readImage(FieldReader reader, Scene& scene, const Limits& limits) {
@@ -257,7 +260,12 @@ std::optional<Light> readLight(FieldReader reader, const Limits& limits) {
         }
         area.intensity = reader.color("intensity", area.intensity, kIntensity);
         area.attenuation = readAttenuation(reader);
-        area.samples = reader.integer("samples", area.samples, 1, limits.maxAreaLightSamples);
+        if (const json* samples = reader.field("samples"); samples && samples->is_string() &&
+                                                           samples->get_ref<const std::string&>() == "auto") {
+            area.samples = std::nullopt;
+        } else if (samples) {
+            area.samples = reader.integer("samples", 16, 1, limits.maxAreaLightSamples);
+        }
         light = area;
         break;
     }
@@ -489,8 +497,9 @@ std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
 }
 
 void readRender(FieldReader reader, RenderOptions& render, const Limits& limits) {
-    render.shading = static_cast<ShadingMethod>(
-        reader.choice("shading", {"flat", "gouraud", "phong", "reference"}, static_cast<int>(render.shading)));
+    constexpr ShadingMethod methods[] = {ShadingMethod::Auto, ShadingMethod::Flat, ShadingMethod::Gouraud,
+                                         ShadingMethod::Phong, ShadingMethod::Reference};
+    render.shading = methods[reader.choice("shading", {"auto", "flat", "gouraud", "phong", "reference"}, 0)];
     render.referenceSamples = reader.integer("reference_samples", render.referenceSamples, 1, limits.maxReferenceSamples);
     render.specular = static_cast<SpecularModel>(reader.choice("specular", {"phong", "blinn"}, 0));
     render.twoSided = reader.boolean("two_sided", render.twoSided);
@@ -537,7 +546,8 @@ void readScene(const json& document, Scene& scene, const Limits& limits, Problem
                     scene.lights.push_back(*light);
                     // The area lights' points share one uniform block in the shaders.
                     if (auto area = std::get_if<AreaLight>(&*light)) {
-                        areaSamples += area->samples;
+                        // "auto" takes at least one point; the planner keeps it within the rest.
+                        areaSamples += area->samples.value_or(1);
                         if (areaSamples > limits.maxAreaSamplesTotal) {
                             problems.add(pointer + "/samples", "the area lights of a scene may use at most " +
                                                                    std::to_string(limits.maxAreaSamplesTotal) +

@@ -47,7 +47,7 @@ glm::dvec3 areaLightPoint(const AreaLight& light, double s, double t) {
 }
 
 std::vector<glm::dvec3> areaLightSamples(const AreaLight& light) {
-    const int m = std::max(light.samples, 1);
+    const int m = std::max(light.samples.value_or(kUnplannedAreaSamples), 1);
     // t is centred in its strata too: the radical inverse of 0 … M−1 falls on
     // multiples of 1/2^k (2^k ≥ M), so half of that moves it off the edge.
     unsigned strata = 1;

@@ -9,6 +9,9 @@
 
 namespace phongd {
 
+// The points of a light whose "auto" samples no planner has resolved.
+constexpr int kUnplannedAreaSamples = 16;
+
 std::vector<glm::dvec3> areaLightSamples(const AreaLight& light);
 
 // The side the light emits toward, unit: u × v for a rectangle.

@@ -4,6 +4,7 @@ add_library(phongd_renderer STATIC
   context/ContextFactory.cpp
   context/EglContext.cpp
   context/OsMesaContext.cpp
+  ErrorModel.cpp
   FaceCulling.cpp
   FrameMemory.cpp
   GLFunctions.cpp
@@ -13,6 +14,7 @@ add_library(phongd_renderer STATIC
   ImageCompare.cpp
   ImageEncoder.cpp
   OpenImageIOPlugin.cpp
+  Planner.cpp
   PngWriter.cpp
   reference/Illumination.cpp
   reference/RayGeometry.cpp

@@ -166,6 +166,9 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         throw RenderError(RenderError::Kind::Scene, "too many samples", "/image/samples");
     }
 
+    // Every "auto" becomes a method, a level, a number of samples.
+    m_lastPlan = planScene(scene, m_limits);
+
     // Resolve every object first, so a scene over the triangle limit fails
     // before anything is drawn. Objects wholly outside the view are not drawn
     // and not tessellated, so they count toward no limit either.
@@ -177,10 +180,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         const Object& object = scene.objects[i];
         const BoundingSphere bound = worldBoundingSphere(object);
         if (!view.mayBeVisible(bound.center, bound.radius)) continue;
-        const TessellationLevel forced = object.tessellation.value_or(scene.render.tessellation);
-        const int level = forced ? *forced
-                                 : autoTessellationLevel(object, scene.camera, options.height,
-                                                         m_limits.maxTessellationLevel);
+        const int level = m_lastPlan.objects[i].level;
         triangles += triangleCount(object.shape, level);
         if (triangles > m_limits.maxTriangles) {
             throw RenderError(RenderError::Kind::Scene,
@@ -190,7 +190,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         }
         const glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
         const glm::dmat3 linear(worldFromUnit);
-        PreparedObject item{&object, object.shading.value_or(scene.render.shading), level,
+        PreparedObject item{&object, m_lastPlan.objects[i].method, level,
                             glm::mat4(worldFromUnit), glm::mat3(glm::transpose(glm::inverse(linear))),
                             glm::determinant(linear) < 0.0, HiddenFaces::None, std::nullopt};
         MeshClosure closure = MeshClosure::Open;
@@ -250,7 +250,8 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
                 attenuation = attenuationOf(spot->attenuation);
                 parameters = glm::vec4(float(std::cos(glm::radians(spot->cutoff))), float(spot->exponent), 0.0f, 0.0f);
             } else {
-                const auto& area = std::get<AreaLight>(light);
+                AreaLight area = std::get<AreaLight>(light);
+                area.samples = m_lastPlan.areaSamples(std::size_t(&light - scene.lights.data()));
                 const std::vector<glm::dvec3> points = areaLightSamples(area);
                 direction = toFloat(areaLightNormal(area));
                 intensity = toFloat(area.intensity / double(points.size()));  // Il / M

@@ -1,5 +1,7 @@
 #pragma once
-// Renders a Scene with OpenGL: flat, Gouraud or Phong shading of DESIGN.md §1–2.
+// Renders a Scene with OpenGL: flat, Gouraud or Phong shading, with whatever
+// method, level and area-light samples the planner (Planner.h) chooses for
+// the scene's "auto" fields.
 //
 // Thread: a GLRenderer makes its context on the thread that constructs it and
 // must be used and destroyed on that thread only (a render worker owns one).
@@ -10,6 +12,7 @@
 // meshes of tessellated primitives, and the framebuffers of the last size.
 #include "Image.h"
 #include "Limits.h"
+#include "Planner.h"
 #include "RenderControl.h"
 #include "Scene.h"
 #include "SurfaceProgram.h"
@@ -74,6 +77,9 @@ public:
                  const RenderControl& control = {});
 
     const GLInfo& info() const { return m_info; }
+    // What the last frame drew: the planner's choices for its "auto" fields
+    // and the predicted error of every object.
+    const ScenePlan& lastPlan() const { return m_lastPlan; }
     // Programs compiled so far and kept: for tests and benchmarks.
     std::size_t cachedProgramCount() const { return m_programs.size(); }
 
@@ -96,6 +102,7 @@ private:
     GLInfo m_info;
     std::map<ProgramVariant, CachedProgram> m_programs;
     unsigned long long m_frame = 0;
+    ScenePlan m_lastPlan;
     std::map<std::string, std::unique_ptr<GpuMesh>> m_primitiveMeshes;
     std::unique_ptr<RenderTarget> m_target;
     std::unique_ptr<GLBuffer> m_areaSamples;  // the AreaSamples uniform block, full size

@@ -1,20 +1,55 @@
 #include "SceneComparison.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace phongd {
 
-Comparison compareWithReference(GLRenderer& renderer, const Scene& scene,
-                                const RenderControl& control) {
+Comparison renderMethodForComparison(GLRenderer& renderer, const Scene& scene, const RenderControl& control) {
     Comparison comparison;
     comparison.method = scene.render.shading;
     FrameTimings timings;
     comparison.methodImage = renderer.render(scene, Readback::Float, &timings, control);
     comparison.methodMs = timings.drawMs + timings.readbackMs;
-    ReferenceFrame reference = renderReference(scene, 0, 0, control);
+    comparison.plan = renderer.lastPlan();
+    return comparison;
+}
+
+void measureAgainstReference(Comparison& comparison, const ReferenceFrame& reference) {
     comparison.referenceMs = reference.renderMs;
     const std::vector<bool> silhouette = reference.silhouetteMask();
     comparison.all = compareImages(comparison.methodImage, reference.image);
     comparison.interior = compareImages(comparison.methodImage, reference.image, &silhouette);
-    comparison.referenceImage = std::move(reference.image);
+
+    // Each object's own interior max: over the pixels whose centre sees it.
+    comparison.objectInteriorMax.assign(comparison.plan.objects.size(), -1.0);
+    const int w = reference.image.width, h = reference.image.height;
+    for (int row = 0; row < h; ++row) {  // objectAtCentre's row 0 is the top; the images' the bottom
+        for (int x = 0; x < w; ++x) {
+            const std::size_t at = std::size_t(row) * w + x;
+            const int object = reference.objectAtCentre[at];
+            if (object < 0 || silhouette[at] || std::size_t(object) >= comparison.objectInteriorMax.size()) continue;
+            const std::size_t pixel = (std::size_t(h - 1 - row) * w + x) * 4;
+            double error = 0.0;
+            for (int c = 0; c < 3; ++c) {
+                error = std::max(error, double(std::abs(comparison.methodImage.floats[pixel + c] -
+                                                        reference.image.floats[pixel + c])));
+            }
+            double& worst = comparison.objectInteriorMax[std::size_t(object)];
+            worst = std::max(worst, error);
+        }
+    }
+    comparison.referenceImage = reference.image;
+}
+
+void completeComparison(Comparison& comparison, const Scene& scene, int referenceThreads,
+                        const RenderControl& control) {
+    measureAgainstReference(comparison, renderReference(scene, 0, referenceThreads, control));
+}
+
+Comparison compareWithReference(GLRenderer& renderer, const Scene& scene, const RenderControl& control) {
+    Comparison comparison = renderMethodForComparison(renderer, scene, control);
+    completeComparison(comparison, scene, 0, control);
     return comparison;
 }
 

@@ -16,11 +16,26 @@ struct Comparison {
     double referenceMs = 0.0;
     Image methodImage;         // float
     Image referenceImage;      // float
+    ScenePlan plan;            // what the GL frame drew, with its predicted errors
+    // Per scene object: the interior max error over the pixels whose centre
+    // sees it in the reference; -1 where it shows in no interior pixel.
+    std::vector<double> objectInteriorMax;
 };
 
-// scene.render.shading must be a GL method (not Reference). Thread: the GL
-// renderer's; the reference runs on every core meanwhile blocking this thread.
+// scene.render.shading must be a GL method or "auto" (not Reference). Thread:
+// the GL renderer's; the reference runs on every core meanwhile blocking this thread.
 Comparison compareWithReference(GLRenderer& renderer, const Scene& scene,
                                 const RenderControl& control = {});
+
+// The same in two halves, so that a service can keep its GL thread for the
+// short GL frame and cast the reference's rays elsewhere:
+// the GL half (methodImage, methodMs, plan), on the renderer's thread;
+Comparison renderMethodForComparison(GLRenderer& renderer, const Scene& scene, const RenderControl& control = {});
+// the reference and the metrics, on any thread, with referenceThreads threads (0: every core).
+void completeComparison(Comparison& comparison, const Scene& scene, int referenceThreads,
+                        const RenderControl& control = {});
+// The metrics against a reference frame already rendered (of the same scene
+// and size): for a caller that measures several GL frames against one.
+void measureAgainstReference(Comparison& comparison, const ReferenceFrame& reference);
 
 }  // namespace phongd

@@ -3,6 +3,8 @@ add_library(phongd_server STATIC
   CliSupport.cpp
   CompareCommand.cpp
   ComparisonJson.cpp
+  PlanCommand.cpp
+  PlanJson.cpp
   HttpService.cpp
   Log.cpp
   Problem.cpp

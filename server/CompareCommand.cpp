@@ -17,7 +17,7 @@ int runCompareCommand(const CompareCommandOptions& options) {
     if (!scene) return exitCode;
     if (scene->render.shading == ShadingMethod::Reference) {
         std::cerr << "phongd: " << options.scenePath
-                  << ": /render/shading: compare needs \"flat\", \"gouraud\" or \"phong\" to compare with the reference\n";
+                  << ": /render/shading: compare needs \"auto\", \"flat\", \"gouraud\" or \"phong\" to compare with the reference\n";
         return 2;
     }
     return runReportingFailures(options.scenePath, "compare", [&] {

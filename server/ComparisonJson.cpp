@@ -1,6 +1,7 @@
 #include "ComparisonJson.h"
 
 #include "ImageEncoder.h"
+#include "PlanJson.h"
 #include "SceneParser.h"
 
 #include <cmath>
@@ -29,7 +30,8 @@ nlohmann::json comparisonJson(const Comparison& c) {
             {"units", "linear intensity in [0, 1], before 8-bit quantisation; worst_pixel row 0 at the top"},
             {"all", metricsJson(c.all)},
             {"interior", metricsJson(c.interior)},
-            {"time_ms", {{"method", c.methodMs}, {"reference", c.referenceMs}}}};
+            {"time_ms", {{"method", c.methodMs}, {"reference", c.referenceMs}}},
+            {"plan", planJson(c.plan, c.objectInteriorMax)}};
 }
 
 std::vector<std::uint8_t> heatmapPng(const Comparison& c) {

@@ -5,6 +5,7 @@
 #include "Log.h"
 #include "Milliseconds.h"
 #include "OpenImageIOPlugin.h"
+#include "PlanJson.h"
 #include "Problem.h"
 #include "SceneParser.h"
 
@@ -225,7 +226,7 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
     }
     if (kind == JobKind::Compare && parsed.scene->render.shading == ShadingMethod::Reference) {
         Problem p = problem(422, "compare measures a GL method against the reference", "urn:phongd:problem:invalid-scene");
-        p.errors.push_back({"/render/shading", "must be \"flat\", \"gouraud\" or \"phong\" to compare"});
+        p.errors.push_back({"/render/shading", "must be \"auto\", \"flat\", \"gouraud\" or \"phong\" to compare"});
         answer(res, p);
         return std::nullopt;
     }
@@ -284,11 +285,20 @@ void HttpService::Impl::render(const httplib::Request& req, httplib::Response& r
         return;
     }
     char timing[200];
-    std::snprintf(timing, sizeof timing, "parse;dur=%.3f, queue;dur=%.3f, render;dur=%.3f, encode;dur=%.3f",
-                  context.parseMs, outcome->queuedMs, outcome->timings.drawMs + outcome->timings.readbackMs,
+    // render includes plan: the planner runs at the start of the frame.
+    std::snprintf(timing, sizeof timing,
+                  "parse;dur=%.3f, queue;dur=%.3f, plan;dur=%.3f, render;dur=%.3f, encode;dur=%.3f", context.parseMs,
+                  outcome->queuedMs, outcome->plan ? outcome->plan->planningMs : 0.0,
+                  outcome->timings.drawMs + outcome->timings.readbackMs,
                   millisecondsBetween(encodeStart, SteadyClock::now()));
     res.set_header("Server-Timing", timing);
     res.set_header("Cache-Control", "no-store");
+    if (outcome->plan) {
+        res.set_header("Phongd-Plan", outcome->plan->header());
+        if (const std::string warning = planWarning(*outcome->plan); !warning.empty()) {
+            res.set_header("Phongd-Warning", warning);
+        }
+    }
     res.status = 200;
     res.set_content(reinterpret_cast<const char*>(encoded.bytes.data()), encoded.bytes.size(), encoded.contentType);
 }

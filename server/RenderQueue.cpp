@@ -104,6 +104,7 @@ RenderOutcome RenderQueue::run(SceneRenderer& renderer, Job& job) {
             outcome.comparison = compareWithReference(renderer.gl(), job.scene, control);
         } else {
             outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings, control);
+            if (job.scene.render.shading != ShadingMethod::Reference) outcome.plan = renderer.gl().lastPlan();
         }
         outcome.status = RenderOutcome::Status::Rendered;
     } catch (const RenderError& error) {

@@ -35,6 +35,7 @@ struct RenderOutcome {
     Image image;                          // Render
     std::optional<Comparison> comparison;  // Compare
     FrameTimings timings;
+    std::optional<ScenePlan> plan;        // Render with a GL method: what the planner chose
     double queuedMs = 0.0;
     std::string pointer;  // SceneError: the field
     std::string detail;   // SceneError: for the client; otherwise for the log only

@@ -1,6 +1,7 @@
 // phongd: `render` one scene to a file, or `serve` scenes over HTTP.
 #include "CompareCommand.h"
 #include "FrameMemory.h"
+#include "PlanCommand.h"
 #include "RenderCommand.h"
 #include "ServeCommand.h"
 
@@ -48,9 +49,14 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 1000));
     addContextOptions(compareCommand, compare.context, compareEglDevice);
 
+    phongd::PlanCommandOptions plan;
+    CLI::App* planCommand = app.add_subcommand(
+        "plan", "print what \"auto\" chooses for SCENE.json (methods, levels, samples) and the predicted error");
+    planCommand->add_option("scene", plan.scenePath, "scene JSON file, or - for standard input")->required();
+
     phongd::ServiceConfig serve;
     int serveEglDevice = -1;
-    CLI::App* serveCommand = app.add_subcommand("serve", "serve scenes over HTTP (DESIGN.md §4)");
+    CLI::App* serveCommand = app.add_subcommand("serve", "serve scenes over HTTP (README.md, \"The service\")");
     serveCommand->add_option("--host", serve.host, "address to listen on")->envname("PHONGD_HOST")
         ->capture_default_str();
     serveCommand->add_option("--port", serve.port, "port to listen on (0: any free port)")->envname("PHONGD_PORT")
@@ -103,6 +109,7 @@ int main(int argc, char** argv) {
     }
     if (*renderCommand) return phongd::runRenderCommand(render);
     if (*compareCommand) return phongd::runCompareCommand(compare);
+    if (*planCommand) return phongd::runPlanCommand(plan);
     if (*serveCommand) return phongd::runServeCommand(serve);
     return EXIT_FAILURE;
 }

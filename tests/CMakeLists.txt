@@ -9,20 +9,24 @@ add_executable(phongd_unit_tests
   ImageEncoderTest.cpp
   ReferenceRendererTest.cpp
   AreaLightTest.cpp
+  PlannerTest.cpp
   SceneParserFuzzTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                     PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
 gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 add_executable(phongd_gl_tests
   ClosedFormGLTest.cpp
   BackendAgreementGLTest.cpp
+  BudgetGLTest.cpp
   GoldenGLTest.cpp
   SpecialisedProgramGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                   PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
 gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
 
 # The real server, started per suite and driven with curl and raw sockets.

@@ -41,7 +41,7 @@ TEST(SceneParser, MinimalSceneTakesEveryDefault) {
     EXPECT_DOUBLE_EQ(m.kd, 0.7);
     EXPECT_DOUBLE_EQ(m.ks, 0.5);
     EXPECT_DOUBLE_EQ(m.shininess, 32.0);
-    EXPECT_EQ(scene.render.shading, ShadingMethod::Phong);
+    EXPECT_EQ(scene.render.shading, ShadingMethod::Auto);
     EXPECT_EQ(scene.render.specular, SpecularModel::Phong);
     EXPECT_TRUE(scene.render.twoSided);
     EXPECT_FALSE(scene.render.tessellation.has_value());  // auto
@@ -322,7 +322,7 @@ TEST(SceneParserLights, SpotAndAreaLightsTakeTheirDefaults) {
     EXPECT_DOUBLE_EQ(spot.exponent, 10.0);
     const auto& rect = std::get<AreaLight>(result.scene->lights[1]);
     EXPECT_EQ(rect.shape, AreaLight::Shape::Rect);
-    EXPECT_EQ(rect.samples, 16);
+    EXPECT_FALSE(rect.samples.has_value()) << "samples default to \"auto\"";
     EXPECT_EQ(glm::cross(rect.u, rect.v), glm::dvec3(0, -1, 0));  // facing down
     EXPECT_EQ(std::get<AreaLight>(result.scene->lights[2]).shape, AreaLight::Shape::Disk);
 }
@@ -405,6 +405,47 @@ TEST(SceneParser, MatrixEntriesMustBeFiniteAsFloats) {
     ASSERT_EQ(result.problems.size(), 1u) << test::pointersOf(result);
     EXPECT_EQ(result.problems[0].pointer, "/objects/0/transform/matrix/0");
     EXPECT_EQ(result.problems[0].detail, "must be finite as a 32-bit float");
+}
+
+}  // namespace
+}  // namespace phongd
+
+namespace phongd {
+namespace {
+
+// "auto" where the planner decides: the scene's and an object's method, an
+// area light's samples; anything else there is a problem at its pointer.
+TEST(SceneParserAuto, AutoIsAcceptedWhereThePlannerDecides) {
+    const ParseResult result = parseScene(R"({
+        "lights": [{"type": "area", "samples": "auto"}, {"type": "area", "samples": 8}],
+        "objects": [{"type": "sphere", "shading": "auto"}, {"type": "box", "shading": "gouraud"}],
+        "render": {"shading": "auto"}})", Limits{});
+    ASSERT_TRUE(result.ok()) << test::pointersOf(result);
+    EXPECT_EQ(result.scene->render.shading, ShadingMethod::Auto);
+    EXPECT_EQ(result.scene->objects[0].shading, ShadingMethod::Auto);
+    EXPECT_EQ(result.scene->objects[1].shading, ShadingMethod::Gouraud);
+    EXPECT_FALSE(std::get<AreaLight>(result.scene->lights[0]).samples.has_value());
+    EXPECT_EQ(std::get<AreaLight>(result.scene->lights[1]).samples, 8);
+}
+
+TEST(SceneParserAuto, AnythingElseIsAProblemAtItsPointer) {
+    const ParseResult result = parseScene(R"({
+        "lights": [{"type": "area", "samples": "automatic"}],
+        "objects": [{"type": "sphere", "shading": "fastest"}]})", Limits{});
+    const std::string pointers = test::pointersOf(result);
+    EXPECT_NE(pointers.find("/lights/0/samples ("), std::string::npos) << pointers;
+    EXPECT_NE(pointers.find("/objects/0/shading ("), std::string::npos) << pointers;
+}
+
+// Four lights at 256 fill the shaders' 1024 points: an "auto" light beside
+// them would have none left, so the scene is refused at its samples.
+TEST(SceneParserAuto, AnAutoAreaLightNeedsAPointLeft) {
+    const ParseResult result = parseScene(R"({
+        "lights": [{"type": "area", "samples": 256}, {"type": "area", "samples": 256},
+                   {"type": "area", "samples": 256}, {"type": "area", "samples": 256},
+                   {"type": "area"}],
+        "objects": [{"type": "sphere"}]})", Limits{});
+    EXPECT_NE(test::pointersOf(result).find("/lights/4/samples ("), std::string::npos) << test::pointersOf(result);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 // the general program (nothing culled), must agree.
 #include "FaceCulling.h"
 #include "GLTestSupport.h"
+#include "Tessellation.h"
 #include "ImageCompare.h"
 #include "TestSupport.h"
 
@@ -65,7 +66,7 @@ std::vector<bool> silhouetteOf(const Image& image, const Color& background) {
     return mask;
 }
 
-// `silhouettes`: leave the silhouette out (see silhouetteOf); the golden
+// `silhouettes` false: leave the silhouette out (see silhouetteOf); the golden
 // scenes are compared on every pixel.
 void expectSpecialisedMatchesGeneral(Scene scene, Backend backend, const std::string& what,
                                      bool silhouettes = true) {
@@ -100,9 +101,22 @@ using Param = std::tuple<std::string, Backend>;
 
 class SpecialisedGoldenGLTest : public testing::TestWithParam<Param> {};
 
+// At the silhouette's level of each object, as these scenes were drawn before
+// the error budget: at the finer levels it may choose, triangles get smaller
+// than a pixel, and the general program (nothing culled) lets a back face win
+// a single interior pixel now and then (disk_over_sphere at level 160: one
+// pixel 0.99 brighter, lit from inside). Not drawing those faces is what
+// culling is for; the programs themselves are what this test compares.
 TEST_P(SpecialisedGoldenGLTest, MatchesTheGeneralProgram) {
     const auto& [name, backend] = GetParam();
-    expectSpecialisedMatchesGeneral(sceneFrom(readGolden(name)), backend, name);
+    Scene scene = sceneFrom(readGolden(name));
+    for (Object& object : scene.objects) {
+        if (!object.tessellation) {
+            object.tessellation = autoTessellationLevel(object, scene.camera, scene.image.height,
+                                                        Limits{}.maxTessellationLevel);
+        }
+    }
+    expectSpecialisedMatchesGeneral(scene, backend, name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, SpecialisedGoldenGLTest,

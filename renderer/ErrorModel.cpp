@@ -1,0 +1,318 @@
+#include "ErrorModel.h"
+
+#include "AreaLightSampling.h"
+#include "ViewTransform.h"
+
+#include <glm/gtc/constants.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace phongd {
+
+namespace {
+
+constexpr double kPi = glm::pi<double>();
+
+// The calibrated constants, one per term of the model: each is the largest
+// measured/modelled ratio of its term over the calibration sweep
+// (bench/budget_calibration.py --fit), times a margin of 1.25, so the model
+// stays an upper bound on every case of the sweep. Each term is a diffuse and
+// a specular part (ErrorTerms), since the two err in different places: the
+// diffuse term at grazing views and at the terminator, the specular term at
+// the highlight's flanks.
+struct TermConstants {
+    double diffuse;
+    double specular;
+};
+struct Calibration {
+    // Every method on a curved surface: the rasterised point lies on the
+    // chord, up to θ²/8 of the radius inside the true surface; seen at a
+    // grazing angle that turns the normal the pixel sees, by up to √(radius in pixels).
+    TermConstants chord{0.1095, 0.01499};
+    // Gouraud: intensity interpolated linearly across a triangle misses its
+    // curvature (θ²); and where max(N·L, 0) has its kink, the terminator, its slope (θ).
+    TermConstants gouraud{0.3574, 0.2383};  // diffuse: the terminator's kink; specular: the curvature
+    // Flat: one value per triangle misses the first derivative across it.
+    TermConstants flatSlope{0.8773, 0.8984};
+    // The same on planar faces, from the variation of L, V, f_rad and the
+    // spot falloff across a cell of h world units.
+    TermConstants gouraudPlanar{0.09007, 0.07185};
+    TermConstants flatPlanar{0.3721, 0.2195};
+    // Per-fragment shading of a planar face: only float rounding remains.
+    double phongPlanar = 0.05 / 255.0;
+    // Area lights: M Hammersley points against the light's integral; the
+    // error falls as M^-¾ over 4 … 256 points.
+    double areaLight = 0.0733;
+    double areaExponent = 0.75;
+};
+constexpr Calibration kCalibration;
+
+// Milliseconds of llvmpipe work (the textbook sphere at levels 16 … 256 with 1
+// and 16 lights, bench/budget_calibration.py --cost): per triangle drawn, per
+// vertex and light lit (Gouraud, flat), per pixel and light lit (Phong).
+struct CostConstants {
+    double perTriangle = 1.5e-4;
+    double perVertexLight = 1.2e-5;
+    double perPixelLight = 1.5e-5;
+    double perPixel = 2.0e-5;  // every method's rasterisation and output
+};
+constexpr CostConstants kCost;
+
+double maxChannel(const Color& c) { return std::max({c.r, c.g, c.b}); }
+
+double attenuationAt(const Attenuation& a, double d) {
+    const double denominator = a.constant + a.linear * d + a.quadratic * d * d;
+    return denominator > 0.0 ? std::min(1.0, 1.0 / denominator) : 1.0;
+}
+
+// |f'|/f where f < 1, 0 where f_rad is clamped at 1: the relative rate of change.
+double attenuationRate(const Attenuation& a, double d) {
+    const double denominator = a.constant + a.linear * d + a.quadratic * d * d;
+    if (denominator <= 1.0) return 0.0;
+    return (a.linear + 2.0 * a.quadratic * d) / denominator;
+}
+
+double largestScale(const Object& object) {
+    const glm::dmat3 linear(object.worldFromObject * shapeFromUnit(object.shape));
+    return std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+}
+
+// The nearest any point of the object may come to p: the plane's own
+// distance for a plane (its bound is loose along it), else its bound's.
+double nearestDistance(const Object& object, const BoundingSphere& bound, const glm::dvec3& p) {
+    if (auto plane = std::get_if<Plane>(&object.shape)) {
+        const glm::dmat3 normalFromObject = glm::transpose(glm::inverse(glm::dmat3(object.worldFromObject)));
+        const glm::dvec3 n = glm::normalize(normalFromObject * plane->normal);
+        const glm::dvec3 c(object.worldFromObject * glm::dvec4(plane->center, 1.0));
+        return std::max(std::abs(glm::dot(p - c, n)), 1e-3 * bound.radius);
+    }
+    return std::max(glm::length(p - bound.center) - bound.radius, 1e-3 * bound.radius);
+}
+
+// The angle between the largest and smallest vertex normals of any triangle.
+double largestMeshNormalTurn(const TriangleMesh& mesh) {
+    if (mesh.normals.size() != mesh.positions.size()) return 0.0;  // computed normals: smooth enough, see docs
+    double turn = 0.0;
+    auto normal = [&](std::uint32_t i) {
+        return glm::dvec3(mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]);
+    };
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const glm::dvec3 a = normal(mesh.indices[t]), b = normal(mesh.indices[t + 1]), c = normal(mesh.indices[t + 2]);
+        for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
+            const double lp = glm::length(p), lq = glm::length(q);
+            if (lp == 0.0 || lq == 0.0) return kPi;  // a zero normal: nothing is predictable
+            turn = std::max(turn, std::acos(std::clamp(glm::dot(p, q) / (lp * lq), -1.0, 1.0)));
+        }
+    }
+    return turn;
+}
+
+}  // namespace
+
+double normalTurn(const Shape& shape, int level) {
+    const double L = std::max(level, 1);
+    if (std::holds_alternative<Sphere>(shape)) return std::max(kPi / std::max(L, 2.0), 2.0 * kPi / std::max(2.0 * L, 3.0));
+    if (std::holds_alternative<Cylinder>(shape)) return 2.0 * kPi / std::max(2.0 * L, 3.0);
+    if (std::holds_alternative<Torus>(shape)) return std::max(2.0 * kPi / std::max(L, 3.0), 2.0 * kPi / std::max(2.0 * L, 3.0));
+    return 0.0;
+}
+
+ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLevel) {
+    ObjectAtView view;
+    if (std::holds_alternative<Plane>(object.shape) || std::holds_alternative<Box>(object.shape)) {
+        view.form = ObjectAtView::Form::Planar;
+    } else if (auto mesh = std::get_if<TriangleMesh>(&object.shape)) {
+        view.form = ObjectAtView::Form::Mesh;
+        view.meshNormalTurn = largestMeshNormalTurn(*mesh);
+    }
+    const ViewTransform transform = makeViewTransform(scene.camera, scene.image.width, scene.image.height);
+    const BoundingSphere bound = worldBoundingSphere(object);
+    view.visible = transform.mayBeVisible(bound.center, bound.radius);
+    view.worldScale = largestScale(object);
+    view.shininess = object.material.shininess;
+    view.blinn = scene.render.specular == SpecularModel::Blinn;
+    view.orthographic = scene.camera.projection == Projection::Orthographic;
+    view.silhouetteLevel = autoTessellationLevel(object, scene.camera, scene.image.height, maxLevel);
+
+    // Pixels per world unit at the nearest point, as autoTessellationLevel.
+    const double imageHeight = scene.image.height;
+    double viewDistance;
+    if (view.orthographic) {
+        view.pixelsPerUnit = imageHeight / scene.camera.height;
+        viewDistance = glm::length(bound.center - transform.eye);
+    } else {
+        const double depth = std::max(glm::dot(bound.center - transform.eye, transform.viewDirection) - bound.radius,
+                                      scene.camera.nearPlane);
+        view.pixelsPerUnit = imageHeight / (2.0 * depth * std::tan(glm::radians(scene.camera.fovY) / 2.0));
+        viewDistance = std::max(glm::length(bound.center - transform.eye) - bound.radius, scene.camera.nearPlane);
+    }
+    view.radiusPixels = std::min(bound.radius * view.pixelsPerUnit, 4.0 * imageHeight);
+    const double imagePixels = double(scene.image.width) * scene.image.height;
+    view.coveredPixels = std::min(kPi * view.radiusPixels * view.radiusPixels, imagePixels);
+
+    const Material& m = object.material;
+    const double diffuseReflectance = m.kd * maxChannel(m.color);
+    const double specularReflectance = m.ks * maxChannel(m.specularColor);
+    auto atDistance = [&](const Color& intensity, const Attenuation& attenuation, double d) {
+        LightAtObject light;
+        const double f = attenuationAt(attenuation, d);
+        light.diffuse = diffuseReflectance * maxChannel(intensity) * f;
+        light.specular = specularReflectance * maxChannel(intensity) * f;
+        light.lightRate = 1.0 / d;
+        light.viewRate = view.orthographic ? 0.0 : 1.0 / viewDistance;
+        light.attenuationRate = attenuationRate(attenuation, d);
+        return light;
+    };
+    for (const Light& light : scene.lights) {
+        if (auto point = std::get_if<PointLight>(&light)) {
+            view.lights.push_back(atDistance(point->intensity, point->attenuation,
+                                             nearestDistance(object, bound, point->position)));
+        } else if (auto directional = std::get_if<DirectionalLight>(&light)) {
+            LightAtObject at;
+            at.diffuse = diffuseReflectance * maxChannel(directional->intensity);
+            at.specular = specularReflectance * maxChannel(directional->intensity);
+            at.viewRate = view.orthographic ? 0.0 : 1.0 / viewDistance;  // L is the same everywhere
+            view.lights.push_back(at);
+        } else if (auto spot = std::get_if<SpotLight>(&light)) {
+            const double d = nearestDistance(object, bound, spot->position);
+            LightAtObject at = atDistance(spot->intensity, spot->attenuation, d);
+            // Where the cone lies against the object's bound, seen from the light.
+            const glm::dvec3 toObject = bound.center - spot->position;
+            const double centreDistance = glm::length(toObject);
+            const double axisAngle =
+                centreDistance > 0.0 ? std::acos(std::clamp(glm::dot(toObject / centreDistance, glm::normalize(spot->direction)), -1.0, 1.0)) : 0.0;
+            const double halfWidth = centreDistance > bound.radius ? std::asin(bound.radius / centreDistance) : kPi;
+            const double cutoff = glm::radians(spot->cutoff);
+            if (axisAngle - halfWidth > cutoff) continue;  // wholly outside the cone: it adds nothing
+            if (std::abs(axisAngle - cutoff) < halfWidth) {
+                at.spotEdgeJump = (at.diffuse + at.specular) * std::pow(std::cos(cutoff), spot->exponent);
+            }
+            at.spotExponent = spot->exponent;
+            view.lights.push_back(at);
+        } else {
+            const auto& area = std::get<AreaLight>(light);
+            LightAtObject at = atDistance(area.intensity, area.attenuation, nearestDistance(object, bound, area.center));
+            at.samples = area.samples.value_or(kUnplannedAreaSamples);
+            view.lights.push_back(at);
+        }
+    }
+    return view;
+}
+
+ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMethod method, int level,
+                      bool calibrated) {
+    ErrorTerms terms;
+    if (!view.visible) return terms;
+    // Uncalibrated: every constant 1, so that the sweep can fit them.
+    auto k = [calibrated](double constant) { return calibrated ? constant : 1.0; };
+    const Calibration& c = kCalibration;
+    const double n = std::max(view.shininess, 1.0);
+    // The highlight turns twice as fast as the normal for Phong's R·V, as fast
+    // for Blinn's N·H; the half-vector turns at half L's and V's rate.
+    const double normalWeight = view.blinn ? 1.0 : 2.0;
+    const double directionWeight = view.blinn ? 0.5 : 1.0;
+
+    // First and second derivatives of the lit intensity: per radian of normal
+    // turn (curved), per world unit (planar). max |d/dα cos^n α| ≈ 0.61 √n.
+    // Each size twice: the diffuse part (index 0) and the specular part (1).
+    double slopeAngle[2] = {}, curvatureAngle[2] = {}, slopeWorld[2] = {}, curvatureWorld[2] = {};
+    double edgeJump = 0.0, brightest = 0.0;
+    for (const LightAtObject& light : view.lights) {
+        const double lit = light.diffuse + light.specular;
+        brightest += lit;
+        slopeAngle[0] += light.diffuse;
+        slopeAngle[1] += 0.61 * std::sqrt(n) * normalWeight * light.specular;
+        curvatureAngle[0] += light.diffuse;
+        curvatureAngle[1] += n * normalWeight * normalWeight * light.specular;
+        // Across a planar face N·L follows L alone, the highlight L and V, the
+        // spot's falloff the direction from the light (counted with diffuse).
+        const double highlightRate = directionWeight * (light.lightRate + light.viewRate);
+        slopeWorld[0] += light.diffuse * (light.lightRate + light.attenuationRate) +
+                         lit * 0.61 * std::sqrt(light.spotExponent) * light.lightRate;
+        slopeWorld[1] += 0.61 * std::sqrt(n) * highlightRate * light.specular;
+        curvatureWorld[0] += light.diffuse * (2.0 * light.lightRate * light.lightRate +
+                                              2.0 * light.attenuationRate * light.attenuationRate) +
+                             lit * light.spotExponent * light.lightRate * light.lightRate;
+        curvatureWorld[1] += n * highlightRate * highlightRate * light.specular;
+        edgeJump += light.spotEdgeJump;
+    }
+
+    if (view.form == ObjectAtView::Form::Planar) {
+        const double cell = view.worldScale / std::max(level, 1);
+        switch (method) {
+        case ShadingMethod::Phong: terms.fixed = c.phongPlanar; break;
+        case ShadingMethod::Gouraud:
+            terms.methodDiffuse = k(c.gouraudPlanar.diffuse) * cell * cell * curvatureWorld[0];
+            terms.methodSpecular = k(c.gouraudPlanar.specular) * cell * cell * curvatureWorld[1];
+            terms.fixed = edgeJump;
+            break;
+        default:
+            terms.methodDiffuse = k(c.flatPlanar.diffuse) * cell * slopeWorld[0];
+            terms.methodSpecular = k(c.flatPlanar.specular) * cell * slopeWorld[1];
+            terms.fixed = edgeJump;
+            break;
+        }
+        return terms;
+    }
+
+    // Below the silhouette's level whole pixels change object: as wrong as lit.
+    if (view.form == ObjectAtView::Form::Curved && level < view.silhouetteLevel) {
+        terms.fixed = brightest;
+        return terms;
+    }
+    const double theta = view.form == ObjectAtView::Form::Mesh ? view.meshNormalTurn : normalTurn(object.shape, level);
+    const double grazing = std::sqrt(std::max(view.radiusPixels, 1.0));
+    terms.chordDiffuse = k(c.chord.diffuse) * theta * theta * grazing * slopeAngle[0];
+    terms.chordSpecular = k(c.chord.specular) * theta * theta * grazing * slopeAngle[1];
+    // A curved surface's triangles move the cone's edge off its true place.
+    terms.fixed = theta > 0.0 ? edgeJump : 0.0;
+    switch (method) {
+    case ShadingMethod::Phong: break;
+    case ShadingMethod::Gouraud:
+        terms.methodDiffuse = k(c.gouraud.diffuse) * theta * slopeAngle[0];
+        terms.methodSpecular = k(c.gouraud.specular) * theta * theta * curvatureAngle[1];
+        break;
+    default:
+        terms.methodDiffuse = k(c.flatSlope.diffuse) * theta * slopeAngle[0];
+        terms.methodSpecular = k(c.flatSlope.specular) * theta * slopeAngle[1];
+        break;
+    }
+    return terms;
+}
+
+double predictObjectError(const ObjectAtView& view, const Object& object, ShadingMethod method, int level) {
+    return errorTerms(view, object, method, level).total();
+}
+
+double predictObjectCostMs(const ObjectAtView& view, const Object& object, ShadingMethod method, int level) {
+    if (!view.visible) return 0.0;
+    double lightWork = 0.0;
+    for (const LightAtObject& light : view.lights) lightWork += light.samples;
+    lightWork = std::max(lightWork, 1.0);
+    const double triangles = double(triangleCount(object.shape, level));
+    // Gouraud lights each shared vertex (about half a vertex per triangle);
+    // flat lights the three of each triangle's own.
+    const double vertices = method == ShadingMethod::Flat ? 3.0 * triangles : 0.5 * triangles + 2.0;
+    double cost = kCost.perTriangle * triangles + kCost.perPixel * view.coveredPixels;
+    if (method == ShadingMethod::Phong) cost += kCost.perPixelLight * view.coveredPixels * lightWork;
+    else cost += kCost.perVertexLight * vertices * lightWork;
+    return cost;
+}
+
+double predictAreaLightError(const Scene& scene, const AreaLight& light, int samples, const Object& object) {
+    const BoundingSphere bound = worldBoundingSphere(object);
+    const double d = nearestDistance(object, bound, light.center);
+    const double extent = light.shape == AreaLight::Shape::Rect ? std::max(glm::length(light.u), glm::length(light.v))
+                                                                : 2.0 * light.radius;
+    const double spread = std::min(extent / d, 8.0);  // the light's angular size at the object, bounded
+    const Material& m = object.material;
+    const double f = attenuationAt(light.attenuation, d);
+    const double n = std::max(m.shininess, 1.0);
+    const double weight = scene.render.specular == SpecularModel::Blinn ? 1.0 : 2.0;
+    const double lit = (m.kd * maxChannel(m.color) + 0.25 * std::sqrt(n) * weight * m.ks * maxChannel(m.specularColor)) *
+                       maxChannel(light.intensity) * f;
+    return kCalibration.areaLight * lit * spread * spread / std::pow(double(std::max(samples, 1)), kCalibration.areaExponent);
+}
+
+}  // namespace phongd

@@ -1,0 +1,84 @@
+#pragma once
+// How far an object drawn with a method at a tessellation level will be from
+// the reference, and what it costs — predicted from the scene alone, without
+// rendering anything. The planner (Planner.h) searches these predictions.
+//
+// Errors are the interior max error `phongd compare` measures (linear
+// intensity, worst channel, silhouettes excluded), as upper bounds. Each term
+// is a physical size — how far the normal turns across a triangle, how fast
+// diffuse, highlight, spot falloff and attenuation vary across it — times a
+// constant calibrated against the reference (docs/error-budget.md; the sweep
+// that measures them is bench/budget_calibration.py).
+//
+// Costs are milliseconds of llvmpipe time on the machine the constants were
+// measured on; only their ratios steer the choice.
+#include "Scene.h"
+#include "Tessellation.h"
+
+#include <vector>
+
+namespace phongd {
+
+// What a light contributes at an object, bounded over the object.
+struct LightAtObject {
+    double diffuse = 0.0;   // kd·Od·Il·f_rad at the object's nearest point: the most N·L can scale
+    double specular = 0.0;  // ks·Os·Il·f_rad likewise: the highlight's height
+    double lightRate = 0.0;  // how fast L turns per world unit across the object: 1/distance (0: directional)
+    double viewRate = 0.0;   // how fast V turns: 1/distance from the eye (0: orthographic)
+    double attenuationRate = 0.0;  // |d f_rad/dd| / f_rad: the relative change of f_rad per world unit
+    double spotExponent = 0.0;     // spot lights: e of (cos α)^e
+    double spotEdgeJump = 0.0;     // the step at the cone's edge where it crosses the object, else 0
+    int samples = 1;               // points the GL path evaluates: M for an area light
+};
+
+// An object as the model sees it: its shape class, its size on screen, and
+// the lights at it.
+struct ObjectAtView {
+    enum class Form {
+        Curved,  // sphere, cylinder, torus: the normal turns across every triangle
+        Planar,  // plane, box: a constant normal per face
+        Mesh,    // inline: as given, its level ignored
+    };
+    Form form = Form::Curved;
+    bool visible = false;
+    double pixelsPerUnit = 0.0;  // at the object's nearest point
+    double radiusPixels = 0.0;   // of its bounding sphere
+    double coveredPixels = 0.0;  // an estimate of the pixels it covers
+    double worldScale = 1.0;     // largest axis scale of its unit form
+    double shininess = 1.0;
+    bool blinn = false;
+    bool orthographic = false;
+    int silhouetteLevel = 1;  // the coarsest level whose silhouette is within half a pixel
+    double meshNormalTurn = 0.0;  // Mesh: the largest angle between a triangle's vertex normals
+    std::vector<LightAtObject> lights;
+};
+
+ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLevel);
+
+// The predicted error in its parts: what the chord (a curved surface's
+// triangles lying inside it) and the method itself add, each for diffuse and
+// specular shading, and what none explains (a spot's edge, a silhouette below
+// its level, float rounding). With calibrated false every constant is 1: the
+// sizes the calibration sweep fits its constants to.
+struct ErrorTerms {
+    double chordDiffuse = 0.0, chordSpecular = 0.0;
+    double methodDiffuse = 0.0, methodSpecular = 0.0;
+    double fixed = 0.0;
+    double total() const { return chordDiffuse + chordSpecular + methodDiffuse + methodSpecular + fixed; }
+};
+ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMethod method, int level,
+                      bool calibrated = true);
+
+// Method must be Flat, Gouraud or Phong: the sum of errorTerms().
+double predictObjectError(const ObjectAtView& view, const Object& object, ShadingMethod method, int level);
+double predictObjectCostMs(const ObjectAtView& view, const Object& object, ShadingMethod method, int level);
+
+// How far M points of the area light stray from the light's integral at a
+// visible object.
+double predictAreaLightError(const Scene& scene, const AreaLight& light, int samples, const Object& object);
+
+// The largest angle (radians) the normal turns across one triangle of the
+// primitive at this level (0 for plane and box).
+double normalTurn(const Shape& shape, int level);
+
+}  // namespace phongd

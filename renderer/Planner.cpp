@@ -1,0 +1,203 @@
+#include "Planner.h"
+
+#include "ErrorModel.h"
+#include "Milliseconds.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace phongd {
+
+namespace {
+
+// Levels tried from the coarsest that keeps the silhouette up to the limit:
+// each about 19 % finer than the last (the error of a curved surface falls
+// as 1/level², so by 1.4× a step).
+std::vector<int> levelLadder(int coarsest, int finest) {
+    std::vector<int> levels;
+    for (double level = std::max(coarsest, 1); level <= finest; level *= 1.19) {
+        const int l = static_cast<int>(std::ceil(level));
+        if (levels.empty() || l > levels.back()) levels.push_back(l);
+    }
+    if (levels.empty() || levels.back() < finest) levels.push_back(std::max(finest, 1));
+    return levels;
+}
+
+// Area lights get half the budget between them when any is "auto"; the
+// objects what is left at each.
+constexpr double kAreaShare = 0.5;
+
+const char* methodName(ShadingMethod method) {
+    switch (method) {
+    case ShadingMethod::Flat: return "flat";
+    case ShadingMethod::Gouraud: return "gouraud";
+    default: return "phong";
+    }
+}
+
+}  // namespace
+
+int ScenePlan::areaSamples(std::size_t light) const {
+    for (const AreaLightPlan& area : areaLights) {
+        if (static_cast<std::size_t>(area.light) == light) return area.samples;
+    }
+    return 0;
+}
+
+std::string ScenePlan::header() const {
+    char number[64];
+    std::string text;
+    std::snprintf(number, sizeof number, "max_error=%.3g; predicted=%.3g; objects=", budget, predictedError);
+    text += number;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        if (i > 0) text += ',';
+        if (!objects[i].visible) {
+            text += '-';
+            continue;
+        }
+        std::snprintf(number, sizeof number, "%s/%d", methodName(objects[i].method), objects[i].level);
+        text += number;
+    }
+    if (!areaLights.empty()) {
+        text += "; area=";
+        for (std::size_t i = 0; i < areaLights.size(); ++i) {
+            if (i > 0) text += ',';
+            text += std::to_string(areaLights[i].samples);
+        }
+    }
+    return text;
+}
+
+ScenePlan planScene(const Scene& scene, const Limits& limits) {
+    const auto start = std::chrono::steady_clock::now();
+    ScenePlan plan;
+    plan.budget = scene.render.maxError;
+
+    std::vector<ObjectAtView> views;
+    views.reserve(scene.objects.size());
+    int visibleObjects = 0;
+    for (const Object& object : scene.objects) {
+        views.push_back(describeObject(scene, object, limits.maxTessellationLevel));
+        visibleObjects += views.back().visible ? 1 : 0;
+    }
+
+    // Area lights first: each auto one takes the fewest points that keep it
+    // within its share at every visible object, within the limits.
+    std::vector<int> autoAreaLights;
+    int fixedSamples = 0;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        if (auto area = std::get_if<AreaLight>(&scene.lights[i])) {
+            if (area->samples) fixedSamples += *area->samples;
+            else autoAreaLights.push_back(static_cast<int>(i));
+        }
+    }
+    const int sampleLimit = autoAreaLights.empty()
+                                ? 0
+                                : std::min(limits.maxAreaLightSamples,
+                                           (limits.maxAreaSamplesTotal - fixedSamples) / int(autoAreaLights.size()));
+    const double areaShare = autoAreaLights.empty() ? 0.0 : plan.budget * kAreaShare / double(autoAreaLights.size());
+    auto worstAtObjects = [&](const AreaLight& light, int samples) {
+        double worst = 0.0;
+        for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+            if (views[o].visible) worst = std::max(worst, predictAreaLightError(scene, light, samples, scene.objects[o]));
+        }
+        return worst;
+    };
+    Scene planned = scene;  // lights only: the objects' descriptions see the planned samples
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        auto area = std::get_if<AreaLight>(&planned.lights[i]);
+        if (!area) continue;
+        AreaLightPlan entry;
+        entry.light = static_cast<int>(i);
+        entry.chosen = !area->samples;
+        if (area->samples) {
+            entry.samples = *area->samples;
+        } else {
+            entry.samples = std::max(sampleLimit, 1);
+            for (int samples = 1; samples <= sampleLimit; samples *= 2) {
+                if (worstAtObjects(*area, samples) <= areaShare) {
+                    entry.samples = samples;
+                    break;
+                }
+            }
+            area->samples = entry.samples;
+        }
+        entry.predictedError = worstAtObjects(*area, entry.samples);
+        plan.areaLights.push_back(entry);
+    }
+
+    // Then each object: the cheapest method and level within what is left.
+    const long long triangleShare = limits.maxTriangles / std::max(visibleObjects, 1);
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+        const Object& object = scene.objects[o];
+        ObjectAtView view = views[o];
+        if (view.visible) view = describeObject(planned, object, limits.maxTessellationLevel);
+        ObjectPlan entry;
+        entry.visible = view.visible;
+        double areaError = 0.0;
+        for (std::size_t i = 0; i < planned.lights.size(); ++i) {
+            if (auto area = std::get_if<AreaLight>(&planned.lights[i]); area && view.visible) {
+                areaError += predictAreaLightError(planned, *area, *area->samples, object);
+            }
+        }
+
+        // What is left after the area lights; where they take it all (their
+        // samples at the limit), the object still keeps its own share rather
+        // than buying accuracy nobody would see.
+        const double objectTarget = std::max(plan.budget - areaError, plan.budget * (1.0 - kAreaShare));
+
+        const ShadingMethod given = object.shading.value_or(scene.render.shading);
+        entry.methodChosen = given == ShadingMethod::Auto;
+        std::vector<ShadingMethod> methods;
+        if (entry.methodChosen) methods = {ShadingMethod::Flat, ShadingMethod::Gouraud, ShadingMethod::Phong};
+        else methods = {given == ShadingMethod::Reference ? ShadingMethod::Phong : given};
+
+        const TessellationLevel forced = object.tessellation.value_or(scene.render.tessellation);
+        entry.levelChosen = !forced;
+        std::vector<int> levels;
+        if (forced) levels = {*forced};
+        else if (view.form == ObjectAtView::Form::Mesh || !view.visible) levels = {1};
+        else if (view.form == ObjectAtView::Form::Planar) levels = levelLadder(1, limits.maxTessellationLevel);
+        else levels = levelLadder(view.silhouetteLevel, limits.maxTessellationLevel);
+
+        bool found = false;
+        double bestCost = 0.0, bestError = 0.0;
+        for (ShadingMethod method : methods) {
+            for (int level : levels) {
+                if (!forced && level > 1 && triangleCount(object.shape, level) > triangleShare) break;
+                const double error = predictObjectError(view, object, method, level);
+                const double cost = predictObjectCostMs(view, object, method, level);
+                const bool meets = error <= objectTarget;
+                const bool bestMeets = found && bestError <= objectTarget;
+                // Prefer meeting the budget; among those the cheapest; else the most accurate.
+                const bool better = !found || (meets && (!bestMeets || cost < bestCost)) ||
+                                    (!meets && !bestMeets && error < bestError);
+                if (better) {
+                    found = true;
+                    entry.method = method;
+                    entry.level = level;
+                    bestCost = cost;
+                    bestError = error;
+                }
+                if (meets) break;  // finer levels of this method only cost more
+            }
+        }
+        entry.predictedError = bestError + areaError;
+        entry.areaLightError = areaError;
+        if (entry.visible) entry.sizes = errorTerms(view, object, entry.method, entry.level, false);
+        entry.predictedCostMs = bestCost;
+        plan.predictedCostMs += bestCost;
+        if (entry.visible && entry.predictedError > plan.predictedError) plan.predictedError = entry.predictedError;
+        if (entry.visible && entry.predictedError > plan.budget && plan.withinBudget) {
+            plan.withinBudget = false;
+            plan.overBudgetPointer = "/objects/" + std::to_string(o);
+        }
+        plan.objects.push_back(entry);
+    }
+    plan.planningMs = millisecondsBetween(start, std::chrono::steady_clock::now());
+    return plan;
+}
+
+}  // namespace phongd

@@ -1,0 +1,16 @@
+#pragma once
+// `phongd plan SCENE.json`: what the planner chooses for the scene's "auto"
+// fields, with the predicted error and cost of every object, as JSON. Makes
+// no GL context and renders nothing.
+#include <string>
+
+namespace phongd {
+
+struct PlanCommandOptions {
+    std::string scenePath;  // "-" reads standard input
+};
+
+// 0 planned, 2 invalid scene.
+int runPlanCommand(const PlanCommandOptions& options);
+
+}  // namespace phongd

@@ -1,0 +1,20 @@
+#pragma once
+// The planner's choices as JSON: `phongd plan`, and the "plan" of
+// /v1/compare and `phongd compare`.
+#include "Planner.h"
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+namespace phongd {
+
+// measured: per object, the interior max error a comparison found (-1: no
+// interior pixel), or empty when nothing was measured.
+nlohmann::json planJson(const ScenePlan& plan, const std::vector<double>& measured = {});
+
+// The line of a Phongd-Warning header, or of a "warning" field, when the plan
+// cannot meet max_error within the limits; empty when it can.
+std::string planWarning(const ScenePlan& plan);
+
+}  // namespace phongd

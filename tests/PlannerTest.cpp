@@ -1,0 +1,75 @@
+// The planner (renderer/Planner.h) without rendering: the choices it must
+// make on scenes whose answer is known, and how they follow the budget.
+#include "Planner.h"
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+
+#ifndef PHONGD_BUDGET_DIR
+#error "PHONGD_BUDGET_DIR must name tests/budget"
+#endif
+
+namespace phongd {
+namespace {
+
+using test::sceneFrom;
+
+std::string readScene(const std::string& name) {
+    std::ifstream file(std::string(PHONGD_BUDGET_DIR) + "/" + name + ".json");
+    EXPECT_TRUE(file) << name;
+    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+}
+
+// A flat face lit by a directional light and seen orthographically has one
+// colour: per-vertex shading (flat or Gouraud) at level 1 is exact, and the
+// planner must not pay for more triangles or per-fragment lighting.
+TEST(PlannerTest, FlatFaceUnderDirectionalLightIsOneCellPerVertex) {
+    Scene scene = sceneFrom(R"({
+        "camera": {"projection": "orthographic", "position": [0, 3, 0.01], "target": [0, 0, 0]},
+        "lights": [{"type": "directional", "direction": [-0.3, -1, -0.5]}],
+        "objects": [{"type": "plane", "size": 2, "material": {"ks": 0}}]})");
+    const ScenePlan plan = planScene(scene, Limits{});
+    ASSERT_EQ(plan.objects.size(), 1u);
+    EXPECT_NE(plan.objects[0].method, ShadingMethod::Phong);
+    EXPECT_EQ(plan.objects[0].level, 1);
+    EXPECT_TRUE(plan.withinBudget);
+}
+
+// A tighter budget never buys a coarser object, and a fixed method or level
+// is kept as given.
+TEST(PlannerTest, TighterBudgetsCostMoreAndFixedChoicesStay) {
+    Scene scene = sceneFrom(readScene("shiny_sphere"));
+    scene.render.maxError = 8.0 / 255.0;
+    const ScenePlan loose = planScene(scene, Limits{});
+    scene.render.maxError = 0.5 / 255.0;
+    const ScenePlan tight = planScene(scene, Limits{});
+    EXPECT_GE(tight.predictedCostMs, loose.predictedCostMs);
+    EXPECT_LE(tight.predictedError, 0.5 / 255.0);
+
+    scene.objects[0].shading = ShadingMethod::Gouraud;
+    scene.objects[0].tessellation = TessellationLevel{12};
+    const ScenePlan fixed = planScene(scene, Limits{});
+    EXPECT_EQ(fixed.objects[0].method, ShadingMethod::Gouraud);
+    EXPECT_EQ(fixed.objects[0].level, 12);
+    EXPECT_FALSE(fixed.objects[0].methodChosen);
+    EXPECT_FALSE(fixed.withinBudget) << "a coarse Gouraud sphere cannot meet 0.5/255";
+}
+
+// An area light's samples follow the budget: more for a tighter one, within
+// the per-light limit.
+TEST(PlannerTest, AreaLightSamplesFollowTheBudget) {
+    Scene scene = sceneFrom(readScene("area_rect_plane"));
+    scene.render.maxError = 8.0 / 255.0;
+    const ScenePlan loose = planScene(scene, Limits{});
+    scene.render.maxError = 0.5 / 255.0;
+    const ScenePlan tight = planScene(scene, Limits{});
+    ASSERT_EQ(loose.areaLights.size(), 1u);
+    EXPECT_LT(loose.areaLights[0].samples, tight.areaLights[0].samples);
+    EXPECT_LE(tight.areaLights[0].samples, Limits{}.maxAreaLightSamples);
+}
+
+}  // namespace
+}  // namespace phongd
