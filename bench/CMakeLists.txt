@@ -21,6 +21,13 @@ add_executable(phongd_bare_loop_bench BareLoopBench.cpp)
 target_link_libraries(phongd_bare_loop_bench PRIVATE phongd::renderer benchmark::benchmark PkgConfig::LIBPNG
                       phongd_warnings)
 
-foreach(benchmark phongd_render_bench phongd_worker_bench phongd_specialisation_bench phongd_bare_loop_bench)
+# "auto" against the cheapest fixed setting that meets the same budget, per
+# catalogue scene (tests/budget) and budget: a markdown table.
+# Run: build/bench/phongd_budget_bench [--repeats 7]
+add_executable(phongd_budget_bench BudgetBench.cpp)
+target_link_libraries(phongd_budget_bench PRIVATE phongd::renderer phongd_warnings)
+target_compile_definitions(phongd_budget_bench PRIVATE PHONGD_BUDGET_DIR="${PROJECT_SOURCE_DIR}/tests/budget")
+
+foreach(benchmark phongd_budget_bench phongd_render_bench phongd_worker_bench phongd_specialisation_bench phongd_bare_loop_bench)
   target_compile_definitions(${benchmark} PRIVATE PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json")
 endforeach()

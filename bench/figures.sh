@@ -13,6 +13,7 @@
 #                     README.md             server-timing (the curl example), workers
 #                     docs/accuracy.md      textbook-accuracy, reference-times
 #                     docs/lights.md        area-light-samples
+#                     docs/error-budget.md  budget-calibration, budget-cost
 #                     docs/scene-format.md  png-settings
 #                   (a block whose markers are missing is reported and skipped;
 #                   docs/speed.md has its figures all the same)
@@ -26,6 +27,8 @@
 #                                        with the bare loop; server memory
 #   build/phongd render                  whole process, Mesa's shader cache warm and cold
 #   bench/textbook_accuracy.sh, bench/area_light_samples.sh   the docs' tables
+#   bench/budget_calibration.py          the error model against the reference
+#   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
 #
 # Load goes to 127.0.0.1 only, on a port the kernel picks, and every run is
 # bounded in time (wrk -d SECONDS); the server is killed on exit, whatever happens.
@@ -97,7 +100,7 @@ if [ "$build" -eq 1 ]; then
   cmake --build build -j2 > /dev/null
 fi
 for binary in build/phongd build/bench/phongd_bare_loop_bench build/bench/phongd_render_bench build/bench/phongd_worker_bench \
-    build/bench/phongd_specialisation_bench; do
+    build/bench/phongd_specialisation_bench build/bench/phongd_budget_bench; do
   [ -x "$binary" ] || { log "no $binary: build phongd first"; exit 1; }
 done
 
@@ -293,6 +296,10 @@ log "bench/textbook_accuracy.sh egl, bench/area_light_samples.sh egl"
 # In a quick run they measure less (PHONGD_BENCH_QUICK): the point is that they still run.
 PHONGD_BENCH_QUICK=$quick bench/textbook_accuracy.sh egl > "$raw/textbook-accuracy.txt"
 PHONGD_BENCH_QUICK=$quick bench/area_light_samples.sh egl > "$raw/area-light-samples.txt"
+log "bench/budget_calibration.py, build/bench/phongd_budget_bench (EGL)"
+bench/budget_calibration.py --markdown > "$raw/budget-calibration.txt"
+if [ "$quick" -eq 1 ]; then budgetRepeats=1; else budgetRepeats=7; fi
+PHONGD_BACKEND=egl build/bench/phongd_budget_bench --repeats "$budgetRepeats" > "$raw/budget-cost.txt"
 
 # The reference through a BVH: a 101,760-triangle inline UV sphere (level 160
 # of the tessellation's layout, no normals given) in the textbook's place.
@@ -706,6 +713,11 @@ blocks["png-settings"] = png_table.rstrip("\n")
 blocks["textbook-accuracy"] = accuracy_table
 blocks["reference-times"] = reference_times
 blocks["area-light-samples"] = area_table
+blocks["budget-calibration"] = (f"`bench/budget_calibration.py --markdown` at {commit}:\n\n" +
+                                open(f"{raw}/budget-calibration.txt").read().rstrip("\n"))
+blocks["budget-cost"] = (f"`build/bench/phongd_budget_bench --repeats {1 if quick else 7}` at {commit}, EGL on "
+                         f"{gl.get('renderer', '?')} (ms: draw + readback, median):\n\n" +
+                         open(f"{raw}/budget-cost.txt").read().rstrip("\n"))
 
 speed = f"""# Speed figures
 
