@@ -34,9 +34,11 @@ std::size_t targetBytes(const RenderTargetFormat& f) {
     return std::size_t(f.width) * f.height * std::max(f.samples, 1) * (colorBytes + 4);
 }
 
-// The tessellated primitive meshes kept between frames. Keys include the torus
-// ratio, so the set is unbounded in principle: past this size it starts afresh.
-constexpr std::size_t kMaxCachedMeshes = 128;
+// The tessellated primitive meshes kept between frames, by the bytes of their
+// buffers: one box at level 512 is some 150 MB, so a cap by count let a worker
+// hold gigabytes. The least recently drawn go first; a frame's own meshes stay
+// until it is done, so one frame may pass the cap (up to the triangle limit).
+constexpr std::size_t kMaxCachedMeshBytes = GLRenderer::kMeshCacheBytes;
 
 // Programs kept per renderer. A scene's variants are few (its methods × the
 // two culling states × specular on or off); past this many, the program drawn
@@ -143,13 +145,31 @@ void GLRenderer::warmUp() {
 const GpuMesh& GLRenderer::primitiveMesh(const Object& object, int level, bool flat) {
     const std::string key = meshKey(object.shape, level, flat);
     auto found = m_primitiveMeshes.find(key);
-    if (found != m_primitiveMeshes.end()) return *found->second;
-    if (m_primitiveMeshes.size() >= kMaxCachedMeshes) m_primitiveMeshes.clear();
-    MeshData mesh = tessellate(object.shape, level);
-    if (flat) mesh = flatten(mesh);
-    auto& slot = m_primitiveMeshes[key];
-    slot = std::make_unique<GpuMesh>(*m_gl, mesh);
-    return *slot;
+    if (found == m_primitiveMeshes.end()) {
+        MeshData mesh = tessellate(object.shape, level);
+        if (flat) mesh = flatten(mesh);
+        CachedMesh entry{std::make_unique<GpuMesh>(*m_gl, mesh), m_frame};
+        m_meshBytes += entry.mesh->bytes();
+        found = m_primitiveMeshes.emplace(key, std::move(entry)).first;
+        trimMeshCache(m_frame);
+    }
+    found->second.lastFrame = m_frame;
+    return *found->second.mesh;
+}
+
+void GLRenderer::trimMeshCache(unsigned long long keepFrame) {
+    while (m_meshBytes > kMaxCachedMeshBytes) {
+        auto oldest = m_primitiveMeshes.end();
+        for (auto it = m_primitiveMeshes.begin(); it != m_primitiveMeshes.end(); ++it) {
+            if (it->second.lastFrame < keepFrame &&
+                (oldest == m_primitiveMeshes.end() || it->second.lastFrame < oldest->second.lastFrame)) {
+                oldest = it;
+            }
+        }
+        if (oldest == m_primitiveMeshes.end()) return;
+        m_meshBytes -= oldest->second.mesh->bytes();
+        m_primitiveMeshes.erase(oldest);
+    }
 }
 
 Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* timings, const RenderControl& control) {
@@ -157,6 +177,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     const GLFunctions& gl = *m_gl;
     const Clock::time_point drawStart = Clock::now();
     m_context->makeCurrent();  // cheap when it already is; another renderer may have been
+    trimMeshCache(m_frame + 1);  // a frame that stopped early may have left the cache over its cap
     ++m_frame;
     const ImageOptions& options = scene.image;
     if (scene.render.shading == ShadingMethod::Reference) {
@@ -364,6 +385,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     }
     checkGLError(gl, "reading the frame back");
     if (targetBytes(format) > kKeptTargetBytes) m_target.reset();
+    trimMeshCache(m_frame + 1);
     if (timings) timings->readbackMs = millisecondsSince(readStart);
     return image;
 }

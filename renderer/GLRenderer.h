@@ -82,6 +82,9 @@ public:
     const ScenePlan& lastPlan() const { return m_lastPlan; }
     // Programs compiled so far and kept: for tests and benchmarks.
     std::size_t cachedProgramCount() const { return m_programs.size(); }
+    // Bytes of the tessellated meshes kept between frames, and their cap.
+    std::size_t cachedMeshBytes() const { return m_meshBytes; }
+    static constexpr std::size_t kMeshCacheBytes = std::size_t(96) << 20;
 
 private:
     struct PreparedObject;
@@ -92,7 +95,15 @@ private:
     };
 
     SurfaceProgram& program(const ProgramVariant& variant);
+    struct CachedMesh {
+        std::unique_ptr<GpuMesh> mesh;
+        unsigned long long lastFrame = 0;
+    };
+
     const GpuMesh& primitiveMesh(const Object& object, int level, bool flat);
+    // Drops the meshes drawn longest ago, none drawn in keepFrame or later,
+    // until the cache is within its byte cap.
+    void trimMeshCache(unsigned long long keepFrame);
     void warmUp();
 
     std::unique_ptr<GLContext> m_context;
@@ -103,7 +114,8 @@ private:
     std::map<ProgramVariant, CachedProgram> m_programs;
     unsigned long long m_frame = 0;
     ScenePlan m_lastPlan;
-    std::map<std::string, std::unique_ptr<GpuMesh>> m_primitiveMeshes;
+    std::map<std::string, CachedMesh> m_primitiveMeshes;
+    std::size_t m_meshBytes = 0;
     std::unique_ptr<RenderTarget> m_target;
     std::unique_ptr<GLBuffer> m_areaSamples;  // the AreaSamples uniform block, full size
 };

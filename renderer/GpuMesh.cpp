@@ -28,6 +28,8 @@ GpuMesh::GpuMesh(const GLFunctions& gl, const MeshData& mesh)
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
                   mesh.indices.data(), GL_STATIC_DRAW);
     gl.BindVertexArray(0);
+    m_bytes = (mesh.positions.size() + mesh.normals.size() + mesh.faceCenters.size()) * sizeof(float) +
+              mesh.indices.size() * sizeof(std::uint32_t);
     checkGLError(gl, "uploading a mesh");  // a large inline mesh can exhaust memory
 }
 

@@ -12,6 +12,8 @@ public:
     GpuMesh(const GLFunctions& gl, const MeshData& mesh);
 
     void draw() const;
+    // What its buffers hold: for the renderer's mesh cache.
+    std::size_t bytes() const { return m_bytes; }
 
 private:
     const GLFunctions& m_gl;
@@ -21,6 +23,7 @@ private:
     GLBuffer m_faceCenters;
     GLBuffer m_indices;
     std::size_t m_indexCount = 0;
+    std::size_t m_bytes = 0;
 };
 
 }  // namespace phongd
