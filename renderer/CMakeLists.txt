@@ -1,6 +1,7 @@
 # Contexts, GL objects, tessellation, the GL renderer, image encoding.
 add_library(phongd_renderer STATIC
   AreaLightSampling.cpp
+  CostEstimate.cpp
   context/ContextFactory.cpp
   context/EglContext.cpp
   context/OsMesaContext.cpp

@@ -15,6 +15,7 @@ class GLContext;
     X(PFNGLGETSTRINGPROC, GetString)                                             \
     X(PFNGLGETINTEGERVPROC, GetIntegerv)                                         \
     X(PFNGLVIEWPORTPROC, Viewport)                                               \
+    X(PFNGLSCISSORPROC, Scissor)                                                 \
     X(PFNGLCLEARCOLORPROC, ClearColor)                                           \
     X(PFNGLCLEARPROC, Clear)                                                     \
     X(PFNGLENABLEPROC, Enable)                                                   \

@@ -1,6 +1,7 @@
 #include "GLRenderer.h"
 
 #include "AreaLightSampling.h"
+#include "CostEstimate.h"
 #include "FaceCulling.h"
 #include "GLFunctions.h"
 #include "GpuMesh.h"
@@ -222,6 +223,39 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         if (m_options.specialise) item.hidden = hiddenFaces(object, closure, bound, view, scene.camera);
         prepared.push_back(std::move(item));
     }
+    // A scene that clearly cannot finish by its deadline is refused before any
+    // work; the rest is drawn in chunks of about kChunkMs, the control checked
+    // between them: scissored bands of the image, each drawn in batches of triangles.
+    const CostEstimate cost = estimateCost(scene, m_limits);
+    refuseIfHopeless(cost.glMs, cost.glPointer, control, "the render");
+    const int bands = std::clamp(int(std::ceil(cost.glFragmentMs / kChunkMs)), 1, std::max(options.height / 16, 1));
+    double sinceCheckMs = 0.0;
+    auto drawChunked = [&](const GpuMesh& mesh, std::size_t objectIndex) {
+        // Each band redoes the object's vertex work and a share of its fragments.
+        const double vertexMs = cost.objectVertexMs[objectIndex];
+        const double bandMs = vertexMs + (cost.objectGlMs[objectIndex] - vertexMs) / bands;
+        const std::size_t total = mesh.triangleCount();
+        const std::size_t batch = std::max<std::size_t>(
+            bandMs > kChunkMs ? std::size_t(double(total) * kChunkMs / bandMs) : total, 4096);
+        for (int band = 0; band < bands; ++band) {
+            if (bands > 1) {
+                const int y0 = options.height * band / bands, y1 = options.height * (band + 1) / bands;
+                gl.Enable(GL_SCISSOR_TEST);
+                gl.Scissor(0, y0, options.width, y1 - y0);
+            }
+            for (std::size_t first = 0; first < total; first += batch) {
+                const std::size_t count = std::min(batch, total - first);
+                mesh.draw(first, count);
+                sinceCheckMs += bandMs * double(count) / double(std::max<std::size_t>(total, 1));
+                if (sinceCheckMs >= kChunkMs) {
+                    gl.Finish();  // llvmpipe rasterises at a flush: only then has the chunk cost its time
+                    control.chunkDone();
+                    control.throwIfStopped("the render");
+                    sinceCheckMs = 0.0;
+                }
+            }
+        }
+    };
 
     RenderTargetFormat format{options.width, options.height, options.samples,
                               readback == Readback::Float || options.format != ImageFormat::Png ||
@@ -235,6 +269,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     gl.DepthFunc(GL_LESS);
     if (options.samples > 1) gl.Enable(GL_MULTISAMPLE);
     else gl.Disable(GL_MULTISAMPLE);
+    gl.Disable(GL_SCISSOR_TEST);  // a frame stopped between bands left it on
     gl.ClearColor(float(options.background.r), float(options.background.g), float(options.background.b), 1.0f);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
@@ -354,13 +389,15 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         }
 
         const bool flat = item.shading == ShadingMethod::Flat;
+        const std::size_t objectIndex = std::size_t(item.object - scene.objects.data());
         if (item.inlineMesh) {
-            GpuMesh(gl, flat ? flatten(*item.inlineMesh) : *item.inlineMesh).draw();
+            drawChunked(GpuMesh(gl, flat ? flatten(*item.inlineMesh) : *item.inlineMesh), objectIndex);
         } else {
-            primitiveMesh(*item.object, item.level, flat).draw();
+            drawChunked(primitiveMesh(*item.object, item.level, flat), objectIndex);
         }
         PHONGD_GL_CHECK(gl, "drawing an object");
     }
+    gl.Disable(GL_SCISSOR_TEST);
     gl.Disable(GL_CULL_FACE);
     gl.FrontFace(GL_CCW);
     gl.Finish();

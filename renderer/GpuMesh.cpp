@@ -1,5 +1,7 @@
 #include "GpuMesh.h"
 
+#include <cstdint>
+
 namespace phongd {
 
 namespace {
@@ -36,6 +38,13 @@ GpuMesh::GpuMesh(const GLFunctions& gl, const MeshData& mesh)
 void GpuMesh::draw() const {
     m_gl.BindVertexArray(m_vertexArray.id());
     m_gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(m_indexCount), GL_UNSIGNED_INT, nullptr);
+}
+
+void GpuMesh::draw(std::size_t firstTriangle, std::size_t count) const {
+    m_gl.BindVertexArray(m_vertexArray.id());
+    const std::uintptr_t offset = firstTriangle * 3 * sizeof(std::uint32_t);
+    m_gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(count * 3), GL_UNSIGNED_INT,
+                      reinterpret_cast<const void*>(offset));
 }
 
 }  // namespace phongd

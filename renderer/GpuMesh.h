@@ -12,6 +12,9 @@ public:
     GpuMesh(const GLFunctions& gl, const MeshData& mesh);
 
     void draw() const;
+    // Triangles [first, first + count) of the index buffer.
+    void draw(std::size_t firstTriangle, std::size_t count) const;
+    std::size_t triangleCount() const { return m_indexCount / 3; }
     // What its buffers hold: for the renderer's mesh cache.
     std::size_t bytes() const { return m_bytes; }
 

@@ -20,6 +20,9 @@ struct RenderControl {
 
     std::optional<Clock::time_point> deadline;
     std::shared_ptr<const std::atomic<bool>> cancelled;  // null: nobody cancels
+    // Counts the bounded pieces done (GL draw chunks, reference tiles), where
+    // someone watches: tests, logs. Null: nobody counts.
+    std::shared_ptr<std::atomic<long long>> chunksDone;
 
     RenderControl() = default;
     // From a bare deadline, as the callers that only have one pass it.
@@ -27,6 +30,10 @@ struct RenderControl {
 
     bool stopRequested() const {
         return (cancelled && cancelled->load(std::memory_order_relaxed)) || (deadline && Clock::now() > *deadline);
+    }
+
+    void chunkDone() const {
+        if (chunksDone) chunksDone->fetch_add(1, std::memory_order_relaxed);
     }
 
     // Throws RenderError when the work should stop; `what` names the work for the log.

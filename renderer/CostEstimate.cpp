@@ -1,0 +1,170 @@
+#include "CostEstimate.h"
+
+#include "RenderError.h"
+#include "Tessellation.h"
+#include "ViewTransform.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+namespace phongd {
+
+namespace {
+
+// Measured on a 2-core llvmpipe machine (LLVM 15, 256-bit; docs/programs.md
+// has the scenes and how): one render worker, LP_NUM_THREADS = 2.
+constexpr double kFragmentNs = 12.0;       // a shaded, depth-tested pixel-layer, lights aside
+constexpr double kFragmentLightNs = 7.0;   // one light evaluation in a Phong fragment
+constexpr double kVertexLightNs = 3.0;     // one light evaluation at a Gouraud or flat vertex
+constexpr double kTriangleNs = 45.0;       // set-up, binning and the vertex shader's fixed part
+constexpr double kPixelNs = 8.0;           // clear, resolve and readback of a pixel
+
+// The reference, per core: a pixel's fixed cost (its centre ray, the
+// silhouette data), a ray's, its test against one primitive (a mesh: per BVH
+// level), and the shading of a hit per light; an area light is integrated by
+// adaptive cubature, some thousand points a hit.
+constexpr double kReferencePixelNs = 300.0;
+constexpr double kRayNs = 30.0;
+constexpr double kRayObjectNs = 20.0;
+constexpr double kRayShadeLightNs = 100.0;
+constexpr double kRayShadeAreaLightNs = 60000.0;
+
+int lightEvaluations(const Light& light) {
+    if (auto area = std::get_if<AreaLight>(&light)) return area->samples;
+    return 1;
+}
+
+// Pixels the object may cover, from its bounding sphere's projection (the
+// whole image where the camera is in it or near), times how many layers of
+// itself a ray crosses (meshes: their area over the bounding disk's, once
+// back faces are culled).
+double projectedPixels(const Object& object, const BoundingSphere& bound, const Camera& camera, int width,
+                       int height) {
+    const double image = double(width) * height;
+    double radiusPixels;
+    if (camera.projection == Projection::Orthographic) {
+        radiusPixels = bound.radius / (camera.height / 2.0) * (height / 2.0);
+    } else {
+        const glm::dvec3 view = glm::normalize(camera.target - camera.position);
+        const double depth = glm::dot(bound.center - camera.position, view);
+        if (depth - bound.radius <= camera.nearPlane) return image;
+        const double apparent = bound.radius / std::sqrt(std::max(depth * depth - bound.radius * bound.radius, 1e-30));
+        radiusPixels = apparent / std::tan(glm::radians(camera.fovY) / 2.0) * (height / 2.0);
+    }
+    double layers = 1.0;
+    if (auto mesh = std::get_if<TriangleMesh>(&object.shape)) {
+        double area = 0.0;
+        auto at = [&](std::uint32_t i) {
+            return glm::dvec3(object.worldFromObject *
+                              glm::dvec4(mesh->positions[3 * i], mesh->positions[3 * i + 1], mesh->positions[3 * i + 2], 1.0));
+        };
+        for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
+            const glm::dvec3 a = at(mesh->indices[t]), b = at(mesh->indices[t + 1]), c = at(mesh->indices[t + 2]);
+            area += 0.5 * glm::length(glm::cross(b - a, c - a));
+        }
+        if (bound.radius > 0.0) layers = std::max(1.0, area / (2.0 * 3.141592653589793 * bound.radius * bound.radius));
+    }
+    const double disk = 3.141592653589793 * radiusPixels * radiusPixels;
+    return std::min(disk, image) * layers;
+}
+
+}  // namespace
+
+CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads, int referenceSamples) {
+    CostEstimate cost;
+    const int width = scene.image.width, height = scene.image.height;
+    cost.pixels = double(width) * height;
+    const ViewTransform view = makeViewTransform(scene.camera, width, height);
+
+    double evaluations = 0.0;
+    std::size_t heaviestLight = 0;
+    int heaviestSamples = 0;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const int n = lightEvaluations(scene.lights[i]);
+        evaluations += n;
+        if (n > heaviestSamples) {
+            heaviestSamples = n;
+            heaviestLight = i;
+        }
+    }
+    cost.lightEvaluations = evaluations;
+
+    cost.objectGlMs.assign(scene.objects.size(), 0.0);
+    cost.objectVertexMs.assign(scene.objects.size(), 0.0);
+    double coverage = 0.0;  // image fractions, summed over objects: the reference's hits per ray
+    double rayObjectNs = 0.0;
+    std::size_t heaviestObject = 0;
+    double heaviestVertexMs = 0.0;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& object = scene.objects[i];
+        const BoundingSphere bound = worldBoundingSphere(object);
+        if (!view.mayBeVisible(bound.center, bound.radius)) continue;
+        const TessellationLevel forced = object.tessellation.value_or(scene.render.tessellation);
+        const int level = forced ? *forced
+                                 : autoTessellationLevel(object, scene.camera, height, limits.maxTessellationLevel);
+        const long long triangles = triangleCount(object.shape, level);
+        cost.triangles += triangles;
+        const double pixels = projectedPixels(object, bound, scene.camera, width, height);
+        cost.fragments += pixels;
+        coverage += std::min(pixels / cost.pixels, 1.0);
+
+        const ShadingMethod method = object.shading.value_or(scene.render.shading);
+        const bool perFragment = method == ShadingMethod::Phong;
+        const double fragmentNs = pixels * (kFragmentNs + (perFragment ? kFragmentLightNs * evaluations : 0.0));
+        const double vertexNs = double(triangles) * (kTriangleNs + (perFragment ? 0.0 : 3.0 * kVertexLightNs * evaluations));
+        cost.objectVertexMs[i] = vertexNs * 1e-6;
+        cost.objectGlMs[i] = (fragmentNs + vertexNs) * 1e-6;
+        cost.glFragmentMs += fragmentNs * 1e-6;
+        cost.glVertexMs += vertexNs * 1e-6;
+        if (cost.objectVertexMs[i] > heaviestVertexMs) {
+            heaviestVertexMs = cost.objectVertexMs[i];
+            heaviestObject = i;
+        }
+        const auto* mesh = std::get_if<TriangleMesh>(&object.shape);
+        rayObjectNs += kRayObjectNs * (mesh ? 2.0 * std::log2(double(std::max<long long>(triangles, 2))) : 1.0);
+    }
+    cost.glMs = cost.glFragmentMs + cost.glVertexMs + cost.pixels * kPixelNs * 1e-6;
+
+    // The pointer names what to reduce: the triangles where they dominate,
+    // else the area light with the most samples where lights dominate the
+    // fragments, else the image.
+    if (cost.glVertexMs > cost.glFragmentMs) {
+        cost.glPointer = "/objects/" + std::to_string(heaviestObject);
+    } else if (heaviestSamples > 1 && kFragmentLightNs * evaluations > kFragmentNs) {
+        cost.glPointer = "/lights/" + std::to_string(heaviestLight) + "/samples";
+    } else {
+        cost.glPointer = "/image";
+    }
+
+    // The reference: N×N rays a pixel (and one more at its centre when N > 1),
+    // each tested against every object, shaded where it hits.
+    const int n = referenceSamples > 0 ? referenceSamples : std::max(scene.render.referenceSamples, 1);
+    const double raysPerPixel = n == 1 ? 1.0 : double(n) * n + 1.0;
+    double shadeNs = 0.0;
+    for (const Light& light : scene.lights) {
+        shadeNs += std::holds_alternative<AreaLight>(light) ? kRayShadeAreaLightNs : kRayShadeLightNs;
+    }
+    const double perRayNs = kRayNs + rayObjectNs + std::min(coverage, 1.0) * shadeNs;
+    const int threads =
+        referenceThreads > 0 ? referenceThreads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    cost.referenceMs = cost.pixels * (kReferencePixelNs + raysPerPixel * perRayNs) * 1e-6 / threads;
+    cost.referencePointer = n > 1 ? "/render/reference_samples" : "/image";
+    return cost;
+}
+
+void refuseIfHopeless(double predictedMs, const std::string& pointer, const RenderControl& control,
+                      const char* what) {
+    if (!control.deadline) return;
+    const double leftMs =
+        std::chrono::duration<double, std::milli>(*control.deadline - RenderControl::Clock::now()).count();
+    if (predictedMs <= kHopelessFloorMs || predictedMs <= kHopelessFactor * std::max(leftMs, 0.0)) return;
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "%s would take about %.0f s on this server, and its deadline allows %.1f s",
+                  what, predictedMs / 1000.0, std::max(leftMs, 0.0) / 1000.0);
+    throw RenderError(RenderError::Kind::Scene, detail, pointer);
+}
+
+}  // namespace phongd

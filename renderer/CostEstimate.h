@@ -1,0 +1,61 @@
+#pragma once
+// What a scene will cost before it is drawn: pixels × lights × area samples ×
+// an overdraw estimate from the objects' projected areas, and triangles, in
+// milliseconds on the machine the constants were measured on
+// (docs/programs.md, "Cost and deadlines"). Two uses:
+//  - refusing, with a Scene error and the pointer of what makes it costly, a
+//    scene that clearly cannot finish within its control's deadline (predicted
+//    beyond kHopelessFactor × the time left), before any work is done;
+//  - sizing the chunks a frame is drawn in, so that a render checks its
+//    control about every kChunkMs however heavy the scene.
+// An estimate, not a promise: it errs low rather than high, so an ordinary
+// scene is never refused, and the chunks bound a scene it underrates.
+#include "Limits.h"
+#include "RenderControl.h"
+#include "Scene.h"
+
+#include <string>
+#include <vector>
+
+namespace phongd {
+
+// Work predicted for one frame. GL figures are one worker's wall time on
+// llvmpipe; the reference figure is for `threads` cores.
+struct CostEstimate {
+    double pixels = 0.0;
+    double fragments = 0.0;      // rasterised pixel-layers: pixels × overdraw, MSAA not counted
+    double lightEvaluations = 0.0;  // per lit point: point, directional, spot lights count 1, an area light its samples
+    long long triangles = 0;
+
+    double glFragmentMs = 0.0;
+    double glVertexMs = 0.0;
+    double glMs = 0.0;               // fragment + vertex + readback
+    std::vector<double> objectGlMs;  // per scene object, 0 where not drawn
+    std::vector<double> objectVertexMs;
+    std::string glPointer;  // what dominates the GL cost: "/image", "/lights/3/samples", "/objects/2"
+
+    double referenceMs = 0.0;
+    std::string referencePointer;  // "/image" or "/render/reference_samples"
+};
+
+// Levels as the GL path resolves them (forced, else "auto"); objects wholly
+// outside the view cost nothing. The reference's threads (0: every core) and
+// rays a pixel per axis (0: the scene's render.reference_samples).
+CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads = 0,
+                          int referenceSamples = 0);
+
+// A render is refused only when its prediction exceeds this many times the
+// time left before the control's deadline, and a second: under that, load
+// and overheads the estimate leaves out make it too uncertain to refuse on.
+constexpr double kHopelessFactor = 3.0;
+constexpr double kHopelessFloorMs = 1000.0;
+// The predicted work between two checks of the control.
+constexpr double kChunkMs = 40.0;
+
+// Throws RenderError::Kind::Scene at `pointer` when predictedMs is beyond
+// kHopelessFactor × the time the control has left and beyond kHopelessFloorMs;
+// nothing without a deadline.
+void refuseIfHopeless(double predictedMs, const std::string& pointer, const RenderControl& control,
+                      const char* what);
+
+}  // namespace phongd
