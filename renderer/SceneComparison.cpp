@@ -1,5 +1,7 @@
 #include "SceneComparison.h"
 
+#include "CostEstimate.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -48,6 +50,10 @@ void completeComparison(Comparison& comparison, const Scene& scene, int referenc
 }
 
 Comparison compareWithReference(GLRenderer& renderer, const Scene& scene, const RenderControl& control) {
+    // Both renders must fit the deadline: refuse before the first when they can't.
+    const CostEstimate cost = estimateCost(scene, Limits{});
+    refuseIfHopeless(cost.glMs + cost.referenceMs, cost.referenceMs > cost.glMs ? cost.referencePointer : cost.glPointer,
+                     control, "the comparison");
     Comparison comparison = renderMethodForComparison(renderer, scene, control);
     completeComparison(comparison, scene, 0, control);
     return comparison;

@@ -491,16 +491,30 @@ TEST(HttpDeadlineGLTest, RenderPastTheDeadlineIs504) {
     EXPECT_EQ(server.curl({server.url("/v1/health")}).status, 200);
 }
 
-// A reference render far longer than the deadline stops at it, and frees its
-// worker: the next request, queued for the same single worker, has its own
-// 1.5 s deadline, which a worker still ray casting would make it miss (504).
+// A reference render longer than the deadline, though not so long that it is
+// refused up front, stops at it and frees its worker: the next request, queued
+// for the same single worker, has its own 1.5 s deadline, which a worker still
+// ray casting would make it miss (504).
 TEST(HttpDeadlineGLTest, ALongReferenceRenderStopsAtTheDeadline) {
     ServerProcess server({"--workers", "1", "--deadline-ms", "1500"});
-    // 512² pixels × 16² rays: about 67 million rays, tens of seconds here.
+    // 512² pixels × 16² rays: about 67 million rays, seconds here.
     const HttpAnswer slow = server.render(R"({"objects": [{"type": "sphere"}],
         "render": {"shading": "reference", "reference_samples": 16}})");
     EXPECT_EQ(slow.status, 504);
     problemOf(slow);
+    const HttpAnswer next = server.render(closedFormPlane(""));
+    EXPECT_EQ(next.status, 200) << next.body;
+}
+
+// One that could not finish in several times its deadline is refused before
+// any ray is cast: 422 at what makes it costly, the worker free at once.
+TEST(HttpDeadlineGLTest, AHopelessSceneIs422AtItsCostliestField) {
+    ServerProcess server({"--workers", "1", "--deadline-ms", "1500"});
+    // 67 million rays, each hit integrating an area light: many minutes.
+    const HttpAnswer hopeless = server.render(R"({"objects": [{"type": "sphere"}], "lights": [{"type": "area"}],
+        "render": {"shading": "reference", "reference_samples": 16}})");
+    EXPECT_EQ(hopeless.status, 422) << hopeless.body;
+    EXPECT_NE(hopeless.body.find("/render/reference_samples"), std::string::npos) << hopeless.body;
     const HttpAnswer next = server.render(closedFormPlane(""));
     EXPECT_EQ(next.status, 200) << next.body;
 }

@@ -2,6 +2,7 @@
 
 #include "Illumination.h"
 #include "RayGeometry.h"
+#include "CostEstimate.h"
 #include "RenderError.h"
 
 #include <algorithm>
@@ -14,6 +15,8 @@
 namespace phongd {
 
 namespace {
+
+constexpr int kMaxTile = 16;  // pixels a side
 
 using reference::Hit;
 using reference::Ray;
@@ -94,6 +97,15 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
     const auto start = std::chrono::steady_clock::now();
     const int w = scene.image.width, h = scene.image.height;
     const int n = samplesPerAxis > 0 ? samplesPerAxis : std::max(scene.render.referenceSamples, 1);
+    const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int tile = kMaxTile;
+    {
+        const CostEstimate cost = estimateCost(scene, Limits{}, workers, n);
+        refuseIfHopeless(cost.referenceMs, samplesPerAxis > 0 ? "/image" : cost.referencePointer, control,
+                         "the reference render");
+        const double pixelMsPerCore = cost.referenceMs * workers / std::max(double(w) * h, 1.0);
+        tile = std::clamp(int(std::sqrt(kChunkMs / std::max(pixelMsPerCore, 1e-9))), 1, kMaxTile);
+    }
     const RayCamera camera(scene.camera, w, h);
     const reference::RayGeometry geometry(scene);
 
@@ -115,39 +127,47 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
     auto sample = [&](const std::optional<Hit>& hit) {
         return hit ? glm::clamp(shade(scene, camera, *hit), 0.0, 1.0) : glm::clamp(scene.image.background, 0.0, 1.0);
     };
-    auto renderRow = [&](int row) {
-        for (int x = 0; x < w; ++x) {
-            // Pixel (x, row) is centred on (x + ½, row + ½).
-            const auto centre = trace(x + 0.5, row + 0.5);
-            frame.objectAtCentre[static_cast<std::size_t>(row) * w + x] = centre ? centre->object : -1;
-            if (centre) frame.normalAtCentre[static_cast<std::size_t>(row) * w + x] = glm::vec3(centre->geometricNormal);
-            glm::dvec3 I;
-            if (n == 1) {
-                I = sample(centre);
-            } else {
-                glm::dvec3 sum(0.0);
-                for (int sy = 0; sy < n; ++sy) {
-                    for (int sx = 0; sx < n; ++sx) sum += sample(trace(x + (sx + 0.5) / n, row + (sy + 0.5) / n));
-                }
-                I = sum / double(n * n);
+    auto renderPixel = [&](int x, int row) {
+        // Pixel (x, row) is centred on (x + ½, row + ½).
+        const auto centre = trace(x + 0.5, row + 0.5);
+        frame.objectAtCentre[static_cast<std::size_t>(row) * w + x] = centre ? centre->object : -1;
+        if (centre) frame.normalAtCentre[static_cast<std::size_t>(row) * w + x] = glm::vec3(centre->geometricNormal);
+        glm::dvec3 I;
+        if (n == 1) {
+            I = sample(centre);
+        } else {
+            glm::dvec3 sum(0.0);
+            for (int sy = 0; sy < n; ++sy) {
+                for (int sx = 0; sx < n; ++sx) sum += sample(trace(x + (sx + 0.5) / n, row + (sy + 0.5) / n));
             }
-            float* pixel = &frame.image.floats[(static_cast<std::size_t>(h - 1 - row) * w + x) * 4];
-            pixel[0] = float(I.r);
-            pixel[1] = float(I.g);
-            pixel[2] = float(I.b);
+            I = sum / double(n * n);
+        }
+        float* pixel = &frame.image.floats[(static_cast<std::size_t>(h - 1 - row) * w + x) * 4];
+        pixel[0] = float(I.r);
+        pixel[1] = float(I.g);
+        pixel[2] = float(I.b);
+    };
+    // Square tiles, handed out in turn: the piece of work between two checks
+    // of the control. Sized from the estimate to about kChunkMs of one core
+    // (16×16 pixels at 1 ray a pixel; one pixel at 16×16 rays under area
+    // lights, where a row of a 4096-pixel image was minutes).
+    auto renderTile = [&](int x0, int y0) {
+        for (int row = y0; row < std::min(y0 + tile, h); ++row) {
+            for (int x = x0; x < std::min(x0 + tile, w); ++x) renderPixel(x, row);
         }
     };
 
-    const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    std::atomic<int> nextRow{0};
+    const int tilesAcross = (w + tile - 1) / tile, tiles = tilesAcross * ((h + tile - 1) / tile);
+    std::atomic<int> nextTile{0};
     std::atomic<bool> stopped{false};
     auto work = [&] {
-        for (int row = nextRow++; row < h; row = nextRow++) {
-            if (control.stopRequested()) {
+        for (int next = nextTile++; next < tiles; next = nextTile++) {
+            if (stopped || control.stopRequested()) {
                 stopped = true;
                 return;
             }
-            renderRow(row);
+            renderTile(next % tilesAcross * tile, next / tilesAcross * tile);
+            control.chunkDone();
         }
     };
     std::vector<std::thread> pool;

@@ -28,7 +28,7 @@ struct ReferenceFrame {
 
 // samplesPerAxis N gives N×N stratified rays per pixel (scene.render.referenceSamples
 // when 0); threads 0 uses every core. Past the control's deadline, or once it
-// is cancelled, the render stops between rows and throws RenderError: a large reference frame can take
+// is cancelled, the render stops between tiles and throws RenderError: a large reference frame can take
 // far longer than any GL frame, and must not hold a render worker past it.
 ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis = 0, int threads = 0,
                                const RenderControl& control = {});

@@ -1,0 +1,91 @@
+// The reference ray caster checks its control per tile, and refuses a scene
+// its estimate says is hopeless; the cost estimate names what to reduce.
+// No test asserts a wall time: each counts the tiles done.
+#include "CostEstimate.h"
+#include "RenderError.h"
+#include "TestSupport.h"
+#include "reference/ReferenceRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <thread>
+
+namespace phongd {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(CostControlTest, TheReferenceStopsWithinATileOfItsCancellation) {
+    // 512² pixels × 16² rays: seconds of work in 1024 tiles of 16×16.
+    const Scene scene = test::sceneFrom(R"({"objects": [{"type": "sphere"}],
+        "render": {"shading": "reference", "reference_samples": 16}})");
+    auto cancelled = std::make_shared<std::atomic<bool>>(false);
+    RenderControl control;
+    control.cancelled = cancelled;
+    control.chunksDone = std::make_shared<std::atomic<long long>>(0);
+    const int threads = 2;
+    std::thread watcher([&] {
+        while (control.chunksDone->load() < 3) std::this_thread::sleep_for(100us);
+        cancelled->store(true);
+    });
+    try {
+        renderReference(scene, 0, threads, control);
+        ADD_FAILURE() << "the reference rendered every tile after its cancellation";
+    } catch (const RenderError& error) {
+        EXPECT_EQ(error.kind(), RenderError::Kind::Cancelled) << error.what();
+    }
+    watcher.join();
+    // Each thread finishes the tile it is in, and may start one more before
+    // it sees the flag; far from the 1024 of the frame.
+    EXPECT_LE(control.chunksDone->load(), 3 + 3 * threads);
+}
+
+TEST(CostControlTest, TheReferenceRefusesAHopelessSceneAtItsSamples) {
+    // 67 million rays, each hit integrating an area light: many minutes.
+    const Scene scene = test::sceneFrom(R"({"objects": [{"type": "sphere"}], "lights": [{"type": "area"}],
+        "render": {"shading": "reference", "reference_samples": 16}})");
+    RenderControl control(RenderControl::Clock::now() + 2s);
+    control.chunksDone = std::make_shared<std::atomic<long long>>(0);
+    try {
+        renderReference(scene, 0, 0, control);
+        ADD_FAILURE() << "rendered";
+    } catch (const RenderError& error) {
+        EXPECT_EQ(error.kind(), RenderError::Kind::Scene) << error.what();
+        EXPECT_EQ(error.pointer(), "/render/reference_samples");
+    }
+    EXPECT_EQ(control.chunksDone->load(), 0);
+}
+
+TEST(CostControlTest, NoDeadlineNoRefusal) {
+    RenderControl none;
+    EXPECT_NO_THROW(refuseIfHopeless(1e12, "/image", none, "the render"));
+    RenderControl near(RenderControl::Clock::now() + 1ms);
+    EXPECT_NO_THROW(refuseIfHopeless(kHopelessFloorMs, "/image", near, "the render"));
+    EXPECT_THROW(refuseIfHopeless(kHopelessFloorMs + 1.0, "/image", near, "the render"), RenderError);
+}
+
+TEST(CostControlTest, TheEstimateGrowsWithPixelsLightsAndTriangles) {
+    const Scene small = test::sceneFrom(R"({"image": {"width": 256, "height": 256}, "objects": [{"type": "sphere"}]})");
+    const Scene large = test::sceneFrom(R"({"image": {"width": 2048, "height": 2048}, "objects": [{"type": "sphere"}]})");
+    const Scene lit = test::sceneFrom(R"({"image": {"width": 256, "height": 256}, "objects": [{"type": "sphere"}],
+        "lights": [{"type": "area", "samples": 256}]})");
+    const Scene fine = test::sceneFrom(R"({"image": {"width": 256, "height": 256}, "objects": [{"type": "sphere"}],
+        "render": {"tessellation": 512, "shading": "gouraud"}})");
+    const Limits limits;
+    const CostEstimate base = estimateCost(small, limits);
+    EXPECT_GT(estimateCost(large, limits).glMs, 32 * base.glMs);
+    EXPECT_GT(estimateCost(lit, limits).glMs, 10 * base.glMs);
+    EXPECT_EQ(estimateCost(lit, limits).glPointer, "/lights/0/samples");
+    EXPECT_GT(estimateCost(fine, limits).glMs, 10 * base.glMs);
+    EXPECT_EQ(estimateCost(fine, limits).glPointer, "/objects/0");
+    EXPECT_EQ(base.glPointer, "/image");
+    // Nothing in view costs nothing but the image itself.
+    const Scene behind = test::sceneFrom(R"({"objects": [{"type": "sphere", "center": [0, 0, 10]}]})");
+    EXPECT_EQ(estimateCost(behind, limits).triangles, 0);
+}
+
+}  // namespace
+}  // namespace phongd
