@@ -11,7 +11,8 @@ add_executable(phongd_unit_tests
   AreaLightTest.cpp
   PlannerTest.cpp
   SceneParserFuzzTest.cpp
-  CostControlTest.cpp)
+  CostControlTest.cpp
+  FrameMemoryTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
