@@ -1,5 +1,6 @@
 #include "SceneParser.h"
 
+#include "CompactJson.h"
 #include "FieldReader.h"
 
 #include <glm/gtc/matrix_access.hpp>
@@ -46,37 +47,8 @@ void locate(std::string_view text, std::size_t byte, SyntaxError& error) {
     }
 }
 
-// nlohmann's own DOM builder, with the error handler replaced: json::parse
-// reports a number too large for a double (1e400, a 310-digit integer) as an
-// out_of_range exception without a position, while the SAX parser hands every
-// error, that one included, to parse_error() with its byte.
-class PositionedDomBuilder : public nlohmann::detail::json_sax_dom_parser<json> {
-public:
-    explicit PositionedDomBuilder(json& document) : json_sax_dom_parser(document, /*allow_exceptions=*/false) {}
-
-    bool parse_error(std::size_t position, const std::string& /*lastToken*/, const nlohmann::detail::exception& error) {
-        m_failed = true;
-        m_position = position;
-        // nlohmann's messages read "[json.exception.parse_error.101] parse error at
-        // line 1, column 5: syntax error while parsing value - ..." or
-        // "[json.exception.out_of_range.406] number overflow parsing '1e400'"; the
-        // position is reported in fields of its own, so keep only the words.
-        const std::string what = error.what();
-        std::size_t cut = what.find("parse error");
-        cut = cut == std::string::npos ? what.find("] ") : what.find(": ", cut);
-        m_message = cut == std::string::npos ? "malformed JSON" : what.substr(cut + 2);
-        return false;
-    }
-
-    bool failed() const { return m_failed; }
-    std::size_t position() const { return m_position; }  // 1-based, as nlohmann counts
-    const std::string& message() const { return m_message; }
-
-private:
-    bool m_failed = false;
-    std::size_t m_position = 0;
-    std::string m_message = "malformed JSON";
-};
+// The document being read: its packed number arrays (CompactJson.h).
+thread_local const CompactDocument* t_document = nullptr;
 
 // Nesting is checked before parsing, so a hostile document of a million '['
 // costs one linear scan and never reaches a recursive structure.
@@ -345,6 +317,41 @@ glm::dmat4 readTransform(FieldReader reader) {
     return worldFromObject;
 }
 
+// The same checks as readNumberArray's, on an array packed as it was read.
+template <typename T>
+bool readPackedArray(FieldReader& reader, const std::string& pointer, const PackedNumbers& packed,
+                     std::vector<T>& out, std::size_t maxCount) {
+    if (packed.size() > maxCount) {
+        reader.problems().add(pointer, "must have at most " + std::to_string(maxCount) + " elements");
+        return false;
+    }
+    if constexpr (std::is_integral_v<T>) {
+        if (!packed.asIndices) {
+            // Packed as an index while every element is one; T is uint32.
+            for (std::size_t i : packed.nonIndices) {
+                reader.problems().add(pointer + "/" + std::to_string(i),
+                                      "must be an integer in [0, " + std::to_string(std::numeric_limits<T>::max()) + "]");
+            }
+            return false;
+        }
+        out.assign(packed.cells.begin(), packed.cells.end());
+        return true;
+    } else {
+        out.reserve(packed.size());
+        bool ok = true;
+        for (std::size_t i = 0; i < packed.size(); ++i) {
+            const float element = packed.asFloat(i);
+            if (!std::isfinite(element)) {
+                reader.problems().add(pointer + "/" + std::to_string(i), "must be finite as a 32-bit float");
+                ok = false;
+                continue;
+            }
+            out.push_back(static_cast<T>(element));
+        }
+        return ok;
+    }
+}
+
 // Reads a flat array of numbers: integers in T's range where T is integral
 // (4294967296 as a uint32 index would wrap to 0), else numbers finite as a
 // 32-bit float. Builds a pointer string only for a bad element, so a mesh of
@@ -354,6 +361,9 @@ bool readNumberArray(FieldReader& reader, const char* key, std::vector<T>& out, 
     const json* value = reader.field(key);
     if (!value) return true;
     const std::string pointer = reader.pointerOf(key);
+    if (const PackedNumbers* packed = t_document ? t_document->numbers(*value) : nullptr) {
+        return readPackedArray(reader, pointer, *packed, out, maxCount);
+    }
     if (!value->is_array()) {
         reader.problems().add(pointer, "must be an array of numbers");
         return false;
@@ -588,19 +598,26 @@ ParseResult parseScene(std::string_view text, const Limits& limits) {
         result.syntax = std::move(tooDeep);
         return result;
     }
-    json document;
-    PositionedDomBuilder builder(document);
-    if (!json::sax_parse(text.begin(), text.end(), &builder) || builder.failed()) {
+    CompactParse parsed = parseCompactJson(text);
+    if (parsed.error) {
         SyntaxError syntax;
-        syntax.message = builder.message();
-        locate(text, builder.position() > 0 ? builder.position() - 1 : 0, syntax);
+        syntax.message = parsed.error->message;
+        locate(text, parsed.error->position > 0 ? parsed.error->position - 1 : 0, syntax);
         result.syntax = std::move(syntax);
+        return result;
+    }
+    if (parsed.problem) {
+        result.problems.push_back(std::move(*parsed.problem));
         return result;
     }
 
     Problems problems(limits.maxErrors);
     Scene scene;
-    readScene(document, scene, limits, problems);
+    struct DocumentScope {
+        explicit DocumentScope(const CompactDocument& d) { t_document = &d; }
+        ~DocumentScope() { t_document = nullptr; }
+    } scope(*parsed.document);
+    readScene(parsed.document->root, scene, limits, problems);
     if (problems.empty()) {
         result.scene = std::move(scene);
     } else {

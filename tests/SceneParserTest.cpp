@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <string>
 
 namespace phongd {
@@ -405,6 +407,73 @@ TEST(SceneParser, MatrixEntriesMustBeFiniteAsFloats) {
     ASSERT_EQ(result.problems.size(), 1u) << test::pointersOf(result);
     EXPECT_EQ(result.problems[0].pointer, "/objects/0/transform/matrix/0");
     EXPECT_EQ(result.problems[0].detail, "must be finite as a 32-bit float");
+}
+
+TEST(SceneParser, NumbersThatVanishAsFloatsAreRejected) {
+    // > 0 as a double, 0 as a float: the reference once divided by it.
+    ParseResult result = parseScene(R"({"objects": [{"type": "torus", "minor_radius": 1e-300}]})", Limits{});
+    ASSERT_FALSE(result.ok());
+    ASSERT_EQ(result.problems.size(), 1u) << test::pointersOf(result);
+    EXPECT_EQ(result.problems[0].pointer, "/objects/0/minor_radius");
+    EXPECT_TRUE(parseScene(R"({"objects": [{"type": "sphere", "center": [0, 0, 0]}]})", Limits{}).ok());
+}
+
+// Long number arrays are read packed (4 bytes an element): the same values
+// and the same problems, at the same pointers, as the short ones.
+std::string meshWith(const std::string& positions, const std::string& indices) {
+    return R"({"objects": [{"type": "mesh", "positions": [)" + positions + R"(], "indices": [)" + indices + "]}]}";
+}
+
+std::string sequence(int count, const std::function<std::string(int)>& element) {
+    std::string text;
+    for (int i = 0; i < count; ++i) text += (i ? "," : "") + element(i);
+    return text;
+}
+
+TEST(SceneParser, LongNumberArraysReadAsShortOnesDo) {
+    const std::string positions = sequence(30, [](int i) { return std::to_string(i % 3 == 0 ? -i : i) + ".25"; });
+    const std::string indices = sequence(27, [](int i) { return std::to_string(i % 10); });
+    ParseResult result = parseScene(meshWith(positions, indices), Limits{});
+    ASSERT_TRUE(result.ok()) << test::pointersOf(result);
+    const auto& mesh = std::get<TriangleMesh>(result.scene->objects[0].shape);
+    ASSERT_EQ(mesh.positions.size(), 30u);
+    EXPECT_FLOAT_EQ(mesh.positions[0], 0.25f);
+    EXPECT_FLOAT_EQ(mesh.positions[3], -3.25f);
+    EXPECT_FLOAT_EQ(mesh.positions[29], 29.25f);
+    ASSERT_EQ(mesh.indices.size(), 27u);
+    EXPECT_EQ(mesh.indices[26], 6u);
+}
+
+TEST(SceneParser, LongNumberArraysReportTheirBadElements) {
+    const std::string positions =
+        sequence(30, [](int i) { return i == 17 ? std::string("1e39") : std::to_string(i); });
+    const std::string indices = sequence(27, [](int i) {
+        return i == 20 ? std::string("3.0") : i == 22 ? std::string("-1") : std::to_string(i % 10);
+    });
+    ParseResult result = parseScene(meshWith(positions, indices), Limits{});
+    ASSERT_FALSE(result.ok());
+    const std::string pointers = test::pointersOf(result);
+    EXPECT_NE(pointers.find("/objects/0/positions/17 (must be finite as a 32-bit float)"), std::string::npos) << pointers;
+    EXPECT_NE(pointers.find("/objects/0/indices/20 (must be an integer"), std::string::npos) << pointers;
+    EXPECT_NE(pointers.find("/objects/0/indices/22 (must be an integer"), std::string::npos) << pointers;
+    // An index past 32 bits in a long array is refused, not wrapped.
+    const std::string wide = sequence(27, [](int i) { return i == 18 ? std::string("4294967296") : std::to_string(i % 10); });
+    ParseResult wrapped = parseScene(meshWith(sequence(30, [](int i) { return std::to_string(i); }), wide), Limits{});
+    ASSERT_FALSE(wrapped.ok());
+    EXPECT_NE(test::pointersOf(wrapped).find("/objects/0/indices/18"), std::string::npos) << test::pointersOf(wrapped);
+}
+
+TEST(SceneParser, ADocumentFarLargerInMemoryThanAnySceneStopsEarly) {
+    // 2 MiB of empty objects: some 36 times that as a plain DOM.
+    std::string text = R"({"objects": [{"type": "sphere"}], "x": [)";
+    for (int i = 0; i < 700000; ++i) text += i ? ",{}" : "{}";
+    text += "]}";
+    ParseResult result = parseScene(text, Limits{});
+    ASSERT_FALSE(result.ok());
+    EXPECT_FALSE(result.syntax.has_value());
+    ASSERT_EQ(result.problems.size(), 1u) << test::pointersOf(result);
+    EXPECT_EQ(result.problems[0].pointer.rfind("/x/", 0), 0u) << result.problems[0].pointer;
+    EXPECT_NE(result.problems[0].detail.find("larger in memory"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,242 @@
+#include "CompactJson.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace phongd {
+
+using nlohmann::json;
+
+float PackedNumbers::asFloat(std::size_t i) const {
+    const std::uint32_t cell = cells[i];
+    if (asIndices) return static_cast<float>(cell);
+    float value;
+    std::memcpy(&value, &cell, sizeof value);
+    return value;
+}
+
+const PackedNumbers* CompactDocument::numbers(const json& value) const {
+    if (!value.is_binary() || !value.get_binary().has_subtype()) return nullptr;
+    const auto id = static_cast<std::size_t>(value.get_binary().subtype());
+    return id < packed.size() ? &packed[id] : nullptr;
+}
+
+namespace {
+
+// What the DOM allocates, roughly, per value of each kind (libstdc++, 64-bit).
+constexpr std::size_t kValueBytes = 16;
+constexpr std::size_t kArrayElementBytes = 2 * kValueBytes;  // vector growth slack included
+constexpr std::size_t kContainerBytes = 64;
+constexpr std::size_t kMemberBytes = 96;  // map node, key string, value
+constexpr std::size_t kStringBytes = 48;
+
+float floatBits(double value) {
+    if (std::fabs(value) > double(std::numeric_limits<float>::max())) {
+        return value > 0 ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
+    }
+    return static_cast<float>(value);
+}
+
+std::uint32_t cellOf(float value) {
+    std::uint32_t cell;
+    std::memcpy(&cell, &value, sizeof cell);
+    return cell;
+}
+
+class CompactBuilder {
+public:
+    CompactBuilder(CompactDocument& document, std::size_t budget) : m_document(document), m_budget(budget) {}
+
+    bool null() { return value(json(nullptr), kValueBytes); }
+    bool boolean(bool b) { return value(json(b), kValueBytes); }
+    bool number_integer(json::number_integer_t n) {
+        return number(json(n), n >= 0 && n <= json::number_integer_t(UINT32_MAX), double(n));
+    }
+    bool number_unsigned(json::number_unsigned_t n) { return number(json(n), n <= UINT32_MAX, double(n)); }
+    bool number_float(json::number_float_t x, const json::string_t& /*text*/) { return number(json(x), false, x); }
+    bool string(json::string_t& s) {
+        const std::size_t bytes = kStringBytes + s.size();
+        return value(json(std::move(s)), bytes);
+    }
+    bool binary(json::binary_t& b) { return value(json::binary(std::move(b)), kContainerBytes + b.size()); }
+
+    bool start_object(std::size_t /*elements*/) {
+        if (!value(json::object(), kContainerBytes)) return false;
+        m_stack.push_back(Frame{m_current, false, {}, 0, std::nullopt});
+        return true;
+    }
+    bool key(json::string_t& k) {
+        if (!charge(kMemberBytes + k.size())) return false;
+        m_stack.back().key = k;
+        return true;
+    }
+    bool end_object() {
+        m_stack.pop_back();
+        return true;
+    }
+    bool start_array(std::size_t /*elements*/) {
+        if (!value(json::array(), kContainerBytes)) return false;
+        m_stack.push_back(Frame{m_current, true, {}, 0, std::nullopt});
+        return true;
+    }
+    bool end_array() {
+        Frame& frame = m_stack.back();
+        if (frame.packed) {
+            const auto id = m_document.packed.size();
+            m_document.packed.push_back(std::move(*frame.packed));
+            *frame.node = json::binary({}, static_cast<std::uint64_t>(id));
+        }
+        m_stack.pop_back();
+        return true;
+    }
+
+    bool parse_error(std::size_t position, const std::string& /*lastToken*/, const nlohmann::detail::exception& error) {
+        // nlohmann's messages read "[json.exception.parse_error.101] parse error at
+        // line 1, column 5: syntax error while parsing value - ..." or
+        // "[json.exception.out_of_range.406] number overflow parsing '1e400'"; the
+        // position is reported in fields of its own, so keep only the words.
+        const std::string what = error.what();
+        std::size_t cut = what.find("parse error");
+        cut = cut == std::string::npos ? what.find("] ") : what.find(": ", cut);
+        m_error = CompactParseError{position, cut == std::string::npos ? "malformed JSON" : what.substr(cut + 2)};
+        return false;
+    }
+
+    const std::optional<CompactParseError>& error() const { return m_error; }
+    const std::optional<FieldProblem>& problem() const { return m_problem; }
+
+private:
+    struct Frame {
+        json* node;
+        bool isArray;
+        std::string key;        // objects: the member being read
+        std::size_t count = 0;  // arrays: elements so far
+        std::optional<PackedNumbers> packed;
+    };
+
+    bool charge(std::size_t bytes) {
+        m_used += bytes;
+        if (m_used <= m_budget) return true;
+        if (!m_problem) {
+            m_problem = FieldProblem{pointer(), "the document is larger in memory than any scene: stopped reading here, "
+                                                "past " + std::to_string(m_budget >> 20) + " MiB"};
+        }
+        return false;
+    }
+
+    std::string pointer() const {
+        std::string text;
+        for (const Frame& frame : m_stack) {
+            text += "/" + (frame.isArray ? std::to_string(frame.count) : escapePointerToken(frame.key));
+        }
+        return text;
+    }
+
+    bool number(json n, bool isIndex, double asDouble) {
+        if (!m_stack.empty() && m_stack.back().isArray) {
+            Frame& frame = m_stack.back();
+            if (frame.packed) {
+                ++frame.count;
+                return pack(*frame.packed, isIndex, asDouble);
+            }
+            if (frame.count == kInlineElements && allNumbers(*frame.node)) {
+                // Long and numbers only so far: from here on, packed.
+                frame.packed.emplace();
+                for (const json& element : *frame.node) {
+                    const bool index = element.is_number_unsigned() ||
+                                       (element.is_number_integer() && element.get<json::number_integer_t>() >= 0);
+                    if (!pack(*frame.packed, index && element.get<double>() <= double(UINT32_MAX), element.get<double>())) {
+                        return false;
+                    }
+                }
+                *frame.node = json::array();
+                ++frame.count;
+                return pack(*frame.packed, isIndex, asDouble);
+            }
+        }
+        return value(std::move(n), kValueBytes);
+    }
+
+    static bool allNumbers(const json& array) {
+        for (const json& element : array) {
+            if (!element.is_number()) return false;
+        }
+        return true;
+    }
+
+    bool pack(PackedNumbers& packed, bool isIndex, double asDouble) {
+        if (!charge(sizeof(std::uint32_t))) return false;
+        if (packed.asIndices && !isIndex) {
+            // The first element that is no index: every cell becomes a float.
+            for (std::uint32_t& cell : packed.cells) cell = cellOf(static_cast<float>(cell));
+            packed.asIndices = false;
+        }
+        if (!isIndex) {
+            if (packed.nonIndices.size() < 64) packed.nonIndices.push_back(packed.cells.size());
+            ++packed.nonIndexCount;
+        }
+        packed.cells.push_back(packed.asIndices ? static_cast<std::uint32_t>(asDouble) : cellOf(floatBits(asDouble)));
+        return true;
+    }
+
+    // A value in an array, as a member, or as the root.
+    bool value(json v, std::size_t bytes) {
+        if (!m_stack.empty() && m_stack.back().isArray) {
+            Frame& frame = m_stack.back();
+            if (frame.packed) {
+                // A packed array turns out mixed: back to plain values (as
+                // floats: a mixed array is no valid number array anyway).
+                json plain = json::array();
+                for (std::size_t i = 0; i < frame.packed->size(); ++i) plain.push_back(frame.packed->asFloat(i));
+                if (!charge(frame.packed->size() * kArrayElementBytes)) return false;
+                *frame.node = std::move(plain);
+                frame.packed.reset();
+            }
+            if (!charge(bytes + kArrayElementBytes - kValueBytes)) return false;
+            ++frame.count;
+            frame.node->push_back(std::move(v));
+            m_current = &frame.node->back();
+            return true;
+        }
+        if (!charge(bytes)) return false;
+        if (m_stack.empty()) {
+            m_document.root = std::move(v);
+            m_current = &m_document.root;
+        } else {
+            json& slot = (*m_stack.back().node)[m_stack.back().key];
+            slot = std::move(v);
+            m_current = &slot;
+        }
+        return true;
+    }
+
+    CompactDocument& m_document;
+    std::size_t m_budget;
+    std::size_t m_used = 0;
+    std::vector<Frame> m_stack;
+    json* m_current = nullptr;
+    std::optional<CompactParseError> m_error;
+    std::optional<FieldProblem> m_problem;
+};
+
+}  // namespace
+
+CompactParse parseCompactJson(std::string_view text) {
+    CompactParse result;
+    CompactDocument document;
+    CompactBuilder builder(document, kBudgetFactor * text.size() + kBudgetSlack);
+    const bool ok = json::sax_parse(text.begin(), text.end(), &builder);
+    if (builder.error()) {
+        result.error = builder.error();
+    } else if (builder.problem()) {
+        result.problem = builder.problem();
+    } else if (!ok) {
+        result.error = CompactParseError{text.size(), "malformed JSON"};
+    } else {
+        result.document = std::move(document);
+    }
+    return result;
+}
+
+}  // namespace phongd

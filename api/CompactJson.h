@@ -1,0 +1,67 @@
+#pragma once
+// A JSON document read into memory at a bounded multiple of its size.
+//
+// nlohmann's DOM costs 16 bytes a value and more for every container: a
+// 16 MiB body of "{}," takes some 36 times its size, "0," some 16 times. A
+// scene needs neither: its long arrays are numbers only (mesh positions,
+// normals, indices), and everything else is small. So the SAX reader here
+//  - packs every array of more than kInlineElements numbers into 4 bytes an
+//    element (an index as uint32 while every element is one, else a float),
+//    left in the DOM as a binary placeholder that numbers() resolves;
+//  - counts what the rest of the DOM allocates, and stops, with a problem at
+//    the place it got to, once the whole passes a budget (kBudgetFactor × the
+//    text, plus kBudgetSlack): no valid scene comes near it.
+#include "Problems.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace phongd {
+
+// The elements of one packed number array.
+struct PackedNumbers {
+    std::deque<std::uint32_t> cells;  // uint32 while asIndices, else float bits
+    bool asIndices = true;           // every element an integer literal in [0, 2^32)
+    // Where asIndices is false: the first few elements that were not such an
+    // integer (for the "must be an integer" problems), and how many there were.
+    std::vector<std::size_t> nonIndices;
+    std::size_t nonIndexCount = 0;
+
+    std::size_t size() const { return cells.size(); }
+    float asFloat(std::size_t i) const;  // ±infinity where the value overflows a float
+};
+
+struct CompactDocument {
+    nlohmann::json root;
+    std::vector<PackedNumbers> packed;  // indexed by a placeholder's subtype
+
+    // The packed array behind a placeholder; nullptr for any other value.
+    const PackedNumbers* numbers(const nlohmann::json& value) const;
+};
+
+constexpr std::size_t kInlineElements = 16;
+constexpr std::size_t kBudgetFactor = 3;
+constexpr std::size_t kBudgetSlack = std::size_t(1) << 20;
+
+struct CompactParseError {
+    std::size_t position = 0;  // 1-based byte, as nlohmann counts
+    std::string message;
+};
+
+// Either the document, a syntax error (error set), or a problem: valid JSON
+// over the budget (problem set, with its pointer).
+struct CompactParse {
+    std::optional<CompactDocument> document;
+    std::optional<CompactParseError> error;
+    std::optional<FieldProblem> problem;
+};
+
+CompactParse parseCompactJson(std::string_view text);
+
+}  // namespace phongd
