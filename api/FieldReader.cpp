@@ -92,6 +92,12 @@ std::optional<double> FieldReader::numberValue(const json& value, const std::str
         m_problems.add(pointer, "must be finite as a 32-bit float");
         return std::nullopt;
     }
+    // Nor may it vanish there: a radius of 1e-300 is > 0 as a double and 0
+    // (or a subnormal that divides into infinity) as a float.
+    if (number != 0.0 && std::fabs(number) < double(FLT_MIN)) {
+        m_problems.add(pointer, "must be 0 or at least 1.2e-38 in magnitude, a normal 32-bit float");
+        return std::nullopt;
+    }
     if (!inRange(number, range)) {
         m_problems.add(pointer, rangeText(range));
         return std::nullopt;

@@ -358,19 +358,22 @@ int autoTessellationLevel(const Object& object, const Camera& camera, int imageH
     if (auto torus = std::get_if<Torus>(&object.shape)) curveRadius = scale * torus->minorRadius / torus->majorRadius;
     const double radiusPixels = std::clamp(curveRadius * pixelsPerUnit, 1.0, maxPixels);
 
-    int level;
+    double level;
     if (std::holds_alternative<Plane>(object.shape) || std::holds_alternative<Box>(object.shape)) {
         // Flat faces are exact at any level; cells of about 32 pixels give
         // per-vertex (Gouraud) lighting somewhere to vary.
-        level = static_cast<int>(std::ceil(std::min(2.0 * scale * pixelsPerUnit, maxPixels) / 32.0));
+        level = std::ceil(std::min(2.0 * scale * pixelsPerUnit, maxPixels) / 32.0);
     } else {
         // A chord of k segments on a circle of r pixels strays r·(1 − cos(π/k))
         // from it; k = π / acos(1 − ½/r) keeps that at half a pixel.
         const double segments = kPi / std::acos(std::max(1.0 - 0.5 / radiusPixels, -1.0));
-        level = std::holds_alternative<Torus>(object.shape) ? static_cast<int>(std::ceil(segments))
-                                                             : static_cast<int>(std::ceil(segments / 2.0));
+        level = std::holds_alternative<Torus>(object.shape) ? std::ceil(segments) : std::ceil(segments / 2.0);
     }
-    return std::clamp(level, 1, maxLevel);
+    // Clamped as a double: converting a NaN or an out-of-range double to int
+    // is undefined (a NaN gets the coarsest level).
+    if (!(level >= 1.0)) return 1;
+    if (level >= double(maxLevel)) return maxLevel;
+    return static_cast<int>(level);
 }
 
 }  // namespace phongd

@@ -126,5 +126,15 @@ TEST(ImageCompare, MetricsFollowTheirDefinitions) {
     EXPECT_NEAR(without.meanError, (4.0 / 255.0) / 9.0, 1e-6);
 }
 
+// A tube far thinner than its ring (minor/major of 1e-38, each a normal
+// float) once overflowed the int that counts the ray's steps along it.
+TEST(ReferenceRenderer, AHairThinTorusRendersWithoutOverflow) {
+    const Scene scene = test::sceneFrom(R"({"image": {"width": 8, "height": 8},
+        "objects": [{"type": "torus", "major_radius": 1e19, "minor_radius": 1e-19}],
+        "render": {"shading": "reference"}})");
+    const ReferenceFrame frame = renderReference(scene, 1, 1);
+    EXPECT_EQ(frame.image.width, 8);
+}
+
 }  // namespace
 }  // namespace phongd

@@ -123,7 +123,9 @@ std::optional<UnitHit> unitTorus(const glm::dvec3& o, const glm::dvec3& d, doubl
     // one step: a grazing ray whose entry and exit are closer than a step can
     // still be missed, which only happens within a sliver at the silhouette.
     const double length = (end - start) * glm::length(d);
-    const int steps = std::clamp(static_cast<int>(std::ceil(length / (r * 0.05))), 16, 4096);
+    // Clamped as a double: a tube of 1e-300 (or a NaN) would overflow the int.
+    const double wanted = std::ceil(length / (r * 0.05));
+    const int steps = wanted < 4096.0 ? std::max(16, static_cast<int>(wanted)) : 4096;
     const double step = (end - start) / steps;
     double a = start, fa = f(a);
     for (int i = 1; i <= steps; ++i) {
