@@ -10,6 +10,13 @@ endif()
 
 option(PHONGD_BUILD_TESTS "Build phongd's tests" ON)
 option(PHONGD_BUILD_BENCH "Build phongd's benchmarks" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer over every target, for a
+# Debug build of the tests: cmake -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPHONGD_SANITIZE=ON
+option(PHONGD_SANITIZE "Build with ASan and UBSan (use with CMAKE_BUILD_TYPE=Debug)" OFF)
+if(PHONGD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 set(PHONGD_HTTPLIB_DIR "${PROJECT_SOURCE_DIR}/.deps/cpp-httplib" CACHE PATH
     "Folder holding a current cpp-httplib's httplib.h (scripts/setup.sh fetches it)")
 
@@ -57,6 +64,7 @@ if(PHONGD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)
 if(PHONGD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -1,6 +1,7 @@
 // Seeded mutations of the golden scenes through the parser: whatever the
 // bytes, it answers with a syntax error, problems, or a valid scene, never a
-// crash (run under AddressSanitizer: cmake -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined).
+// crash (run under the sanitizers: cmake -DCMAKE_BUILD_TYPE=Debug -DPHONGD_SANITIZE=ON; the
+// coverage-guided libFuzzer target is fuzz/SceneFuzzer.cpp).
 #include "SceneParser.h"
 
 #include <gtest/gtest.h>

@@ -1,0 +1,47 @@
+# The libFuzzer target of the scene parser, built with clang, ASan and UBSan
+# from its own few sources (the parser, the cost estimate and what it uses),
+# whatever compiler builds the rest. Without clang++ and its libFuzzer, the
+# target is not built and the ctest test reports itself skipped.
+find_program(PHONGD_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
+set(_fuzz_ok FALSE)
+if(PHONGD_CLANGXX)
+  set(_probe "${CMAKE_CURRENT_BINARY_DIR}/probe.cpp")
+  file(WRITE "${_probe}" "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }\n")
+  execute_process(COMMAND "${PHONGD_CLANGXX}" -fsanitize=fuzzer,address,undefined "${_probe}" -o "${CMAKE_CURRENT_BINARY_DIR}/probe"
+                  RESULT_VARIABLE _probe_result OUTPUT_QUIET ERROR_QUIET)
+  if(_probe_result EQUAL 0)
+    set(_fuzz_ok TRUE)
+  endif()
+endif()
+
+set(PHONGD_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_scene_fuzzer")
+if(_fuzz_ok)
+  message(STATUS "libFuzzer target: ${PHONGD_CLANGXX}")
+  set(_sources
+    ${CMAKE_CURRENT_SOURCE_DIR}/SceneFuzzer.cpp
+    ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
+    ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
+    ${PROJECT_SOURCE_DIR}/api/Problems.cpp
+    ${PROJECT_SOURCE_DIR}/api/SceneParser.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/CostEstimate.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/Tessellation.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/ViewTransform.cpp)
+  add_custom_command(OUTPUT "${PHONGD_FUZZER}"
+    COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
+            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -I${PROJECT_SOURCE_DIR}/api -I${PROJECT_SOURCE_DIR}/renderer ${_sources} -o "${PHONGD_FUZZER}"
+    DEPENDS ${_sources}
+    COMMENT "Building the libFuzzer target with clang, ASan and UBSan"
+    VERBATIM)
+  add_custom_target(phongd_scene_fuzzer ALL DEPENDS "${PHONGD_FUZZER}")
+else()
+  message(STATUS "libFuzzer target: not built (no clang++ with libFuzzer); its test will be skipped")
+endif()
+
+if(PHONGD_BUILD_TESTS)
+  set(PHONGD_FUZZ_SECONDS 30 CACHE STRING "Seconds the ctest run of the libFuzzer target lasts")
+  add_test(NAME SceneParserLibFuzzer
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh "${PHONGD_FUZZER}" ${PHONGD_FUZZ_SECONDS}
+                   ${PROJECT_SOURCE_DIR}/tests/golden ${PROJECT_SOURCE_DIR}/docs/scenes ${PROJECT_SOURCE_DIR}/docs)
+  set_tests_properties(SceneParserLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -1,0 +1,22 @@
+// libFuzzer target: any bytes through the scene parser, and every scene it
+// accepts through what the renderers do with a scene before drawing it (the
+// cost estimate, which resolves tessellation levels and projected sizes).
+// Built with clang, ASan and UBSan by fuzz/CMakeLists.txt; run by ctest as
+// SceneParserLibFuzzer for a bounded time (fuzz/run_fuzzer.sh).
+#include "CostEstimate.h"
+#include "SceneParser.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const phongd::Limits limits;
+    const phongd::ParseResult result =
+        phongd::parseScene(std::string_view(reinterpret_cast<const char*>(data), size), limits);
+    if (result.ok()) {
+        const phongd::CostEstimate cost = phongd::estimateCost(*result.scene, limits, 2);
+        if (!(cost.glMs >= 0.0) || !(cost.referenceMs >= 0.0)) __builtin_trap();  // NaN or negative
+    }
+    return 0;
+}
