@@ -14,6 +14,7 @@ packages=(
   libglm-dev libopenimageio-dev openimageio-tools nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev
   libdeflate-dev
+  clang libclang-rt-14-dev  # the libFuzzer target (ctest's SceneParserLibFuzzer)
 )
 
 missing=()
@@ -22,46 +23,99 @@ for p in "${packages[@]}"; do
 done
 
 # cpp-httplib: bookworm's 0.11.4 has known CVEs, so the header comes from the
-# source package of Debian's unstable suite. The deb-src line reuses the mirror
-# this machine's own apt configuration already names.
+# source package of Debian's unstable suite, pinned: this version, and this
+# SHA-256 of its httplib.h (CMakeLists.txt refuses anything before 0.41).
+#
+# The unstable deb-src index is read into a private apt state in a temporary
+# folder (its own sources list, lists and cache; the system's keyring for
+# Signed-By), used for the one `apt-get source`, and deleted: nothing is left
+# in /etc/apt or /var/lib/apt. The mirror is the one this machine's apt
+# configuration already names for its own release.
+#
+# When unstable moves past the pinned version, Debian's mirrors drop it and
+# the fetch fails, saying so: a dependency of the HTTP server does not change
+# under a build unnoticed. The remedy is to review the new version and update
+# the two pins below (the failure prints the version now there), or, for a
+# one-off build, PHONGD_HTTPLIB_ALLOW_NEWER=1 takes what unstable has (still
+# verified by apt against Debian's signed index) and prints its SHA-256.
+httplib_version=0.41.0+ds-3
+httplib_sha256=e9112546cbae828180f72c2ae6da4bfd8d15ae38138bd99b898e5e30128acc28
 httplib_dir=.deps/cpp-httplib
 need_httplib=1
 [ -f "$httplib_dir/httplib.h" ] && need_httplib=0
 
-if [ "${#missing[@]}" -gt 0 ] || [ "$need_httplib" -eq 1 ]; then
-  if [ "$need_httplib" -eq 1 ]; then
-    src_list=/etc/apt/sources.list.d/phongd-unstable-src.sources
-    if [ ! -f "$src_list" ]; then
-      # The mirror of the stanza (or line) that serves this release's main suite.
-      codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-}")
-      mirror=$(awk -v codename="$codename" '
-          /^[[:space:]]*$/ { if (uris != "" && match_suite) { print uris; exit } uris = ""; match_suite = 0; next }
-          /^URIs:/ { uris = $2 }
-          /^Suites:/ { for (i = 2; i <= NF; i++) if ($i == codename) match_suite = 1 }
-          END { if (uris != "" && match_suite) print uris }' /etc/apt/sources.list.d/*.sources 2>/dev/null | head -n 1)
-      if [ -z "$mirror" ] && [ -f /etc/apt/sources.list ]; then
-        mirror=$(awk -v codename="$codename" '$1 == "deb" { for (i = 2; i < NF; i++) if ($i ~ /^[a-z]+:\/\// && $(i + 1) == codename) { print $i; exit } }' /etc/apt/sources.list)
-      fi
-      [ -n "$mirror" ] || { echo "setup: no Debian mirror found in apt's configuration" >&2; exit 1; }
-      printf 'Types: deb-src\nURIs: %s\nSuites: unstable\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
-        "$mirror" | $SUDO tee "$src_list" > /dev/null
-    fi
-  fi
+# An earlier version of this script left a permanent deb-src entry for unstable.
+old_list=/etc/apt/sources.list.d/phongd-unstable-src.sources
+if [ -f "$old_list" ]; then
+  echo "setup: removing $old_list, left by an earlier setup.sh"
+  $SUDO rm -f "$old_list"
+  old_list_removed=1
+fi
+
+if [ "${#missing[@]}" -gt 0 ] || [ -n "${old_list_removed:-}" ]; then
   $SUDO apt-get update -qq
-  if [ "${#missing[@]}" -gt 0 ]; then
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
-  fi
+fi
+if [ "${#missing[@]}" -gt 0 ]; then
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
 fi
 
 if [ "$need_httplib" -eq 1 ]; then
+  # The mirror of the stanza (or line) that serves this release's main suite.
+  codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-}")
+  mirror=$(awk -v codename="$codename" '
+      /^[[:space:]]*$/ { if (uris != "" && match_suite) { print uris; exit } uris = ""; match_suite = 0; next }
+      /^URIs:/ { uris = $2 }
+      /^Suites:/ { for (i = 2; i <= NF; i++) if ($i == codename) match_suite = 1 }
+      END { if (uris != "" && match_suite) print uris }' /etc/apt/sources.list.d/*.sources 2>/dev/null | head -n 1)
+  if [ -z "$mirror" ] && [ -f /etc/apt/sources.list ]; then
+    mirror=$(awk -v codename="$codename" '$1 == "deb" { for (i = 2; i < NF; i++) if ($i ~ /^[a-z]+:\/\// && $(i + 1) == codename) { print $i; exit } }' /etc/apt/sources.list)
+  fi
+  [ -n "$mirror" ] || { echo "setup: no Debian mirror found in apt's configuration" >&2; exit 1; }
+
   tmp=$(mktemp -d)
-  (cd "$tmp" && apt-get source -qq cpp-httplib > /dev/null)
-  header=$(find "$tmp" -maxdepth 2 -name httplib.h | head -n 1)
-  [ -n "$header" ] || { echo "setup: cpp-httplib source has no httplib.h" >&2; exit 1; }
+  trap 'rm -rf "$tmp"' EXIT
+  mkdir -p "$tmp/sources.list.d" "$tmp/lists/partial" "$tmp/cache/archives/partial" "$tmp/src"
+  printf 'Types: deb-src\nURIs: %s\nSuites: unstable\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
+    "$mirror" > "$tmp/sources.list.d/unstable-src.sources"
+  private_apt=(
+    -o Dir::Etc::SourceList=/dev/null
+    -o Dir::Etc::SourceParts="$tmp/sources.list.d"
+    -o Dir::State::Lists="$tmp/lists"
+    -o Dir::Cache="$tmp/cache"
+    -o APT::Sandbox::User="$(id -un)"
+  )
+  apt-get "${private_apt[@]}" update -qq
+  wanted="cpp-httplib=$httplib_version"
+  if ! (cd "$tmp/src" && apt-get "${private_apt[@]}" source -qq "$wanted" > /dev/null 2>&1); then
+    available=$(apt-cache "${private_apt[@]}" showsrc cpp-httplib 2>/dev/null | awk '/^Version:/ { print $2 }' | sort -V | tail -n 1)
+    if [ -n "${PHONGD_HTTPLIB_ALLOW_NEWER:-}" ] && [ -n "$available" ]; then
+      echo "setup: cpp-httplib $httplib_version is gone from unstable; taking $available (PHONGD_HTTPLIB_ALLOW_NEWER)" >&2
+      wanted="cpp-httplib=$available"
+      httplib_sha256=""
+      (cd "$tmp/src" && apt-get "${private_apt[@]}" source -qq "$wanted" > /dev/null)
+    else
+      cat >&2 <<MESSAGE
+setup: cpp-httplib $httplib_version, the version phongd is pinned to, is no longer
+in Debian unstable (it has ${available:-no cpp-httplib}). Review that version, then set
+httplib_version and httplib_sha256 in scripts/setup.sh to it and to the SHA-256 of its
+httplib.h; or, for this build only, run again with PHONGD_HTTPLIB_ALLOW_NEWER=1; or put
+a reviewed httplib.h (0.41 or newer) in $httplib_dir/ yourself.
+MESSAGE
+      exit 1
+    fi
+  fi
+  header=$(find "$tmp/src" -maxdepth 2 -name httplib.h | head -n 1)
+  [ -n "$header" ] || { echo "setup: the cpp-httplib source has no httplib.h" >&2; exit 1; }
+  actual=$(sha256sum "$header" | cut -d' ' -f1)
+  if [ -z "$httplib_sha256" ]; then
+    echo "setup: $wanted: httplib.h has SHA-256 $actual (not pinned)" >&2
+  elif [ "$actual" != "$httplib_sha256" ]; then
+    echo "setup: $wanted: httplib.h has SHA-256 $actual, not the pinned $httplib_sha256; refusing it" >&2
+    exit 1
+  fi
   mkdir -p "$httplib_dir"
   cp "$header" "$httplib_dir/httplib.h"
   cp "$(dirname "$header")/LICENSE" "$httplib_dir/LICENSE" 2>/dev/null || true
-  rm -rf "$tmp"
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
