@@ -3,14 +3,22 @@
 // one, median of --repeat frames after one warm frame. The constants of
 // renderer/CostEstimate.cpp were fitted from this table (docs/programs.md).
 //   build/bench/phongd_cost_bench [--reference] [--repeat N] scene.json ...
+// With --cancel-after-ms N, each scene is instead rendered (GL, or the
+// reference with --reference) with its cancel flag set N ms in: it prints how
+// long the render went on after the flag, and how many chunks it had done.
+//   build/bench/phongd_cost_bench --reference --cancel-after-ms 3000 scene.json
 #include "CostEstimate.h"
 #include "FrameMemory.h"
 #include "GLRenderer.h"
+#include "RenderError.h"
 #include "reference/ReferenceRenderer.h"
 #include "SceneParser.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <memory>
+#include <thread>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -33,10 +41,12 @@ int main(int argc, char** argv) {
     retainFreedFrameMemory();
     bool reference = false;
     int repeat = 3;
+    int cancelAfterMs = -1;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--reference")) reference = true;
         else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+        else if (!std::strcmp(argv[i], "--cancel-after-ms") && i + 1 < argc) cancelAfterMs = std::atoi(argv[++i]);
         else files.emplace_back(argv[i]);
     }
     const Limits limits;
@@ -54,6 +64,33 @@ int main(int argc, char** argv) {
         Scene scene = *parsed.scene;
         if (scene.render.shading == ShadingMethod::Reference) scene.render.shading = ShadingMethod::Phong;
         const CostEstimate cost = estimateCost(scene, limits);
+        if (cancelAfterMs >= 0) {
+            auto flag = std::make_shared<std::atomic<bool>>(false);
+            RenderControl control;
+            control.cancelled = flag;
+            control.chunksDone = std::make_shared<std::atomic<long long>>(0);
+            const auto start = std::chrono::steady_clock::now();
+            std::chrono::steady_clock::time_point cancelledAt;
+            std::thread canceller([&] {
+                std::this_thread::sleep_for(std::chrono::milliseconds(cancelAfterMs));
+                cancelledAt = std::chrono::steady_clock::now();
+                flag->store(true);
+            });
+            const char* outcome = "finished";
+            try {
+                if (reference) renderReference(scene, 0, 0, control);
+                else renderer.render(scene, Readback::ForOutput, nullptr, control);
+            } catch (const RenderError& error) {
+                outcome = error.kind() == RenderError::Kind::Cancelled ? "cancelled" : error.what();
+            }
+            const auto end = std::chrono::steady_clock::now();
+            canceller.join();
+            const double ms = std::chrono::duration<double, std::milli>(end - start).count();
+            std::printf("%-44s %s after %.0f ms, %.1f ms after the flag; %lld chunks; predicted %.0f ms\n", path.c_str(),
+                        outcome, ms, std::chrono::duration<double, std::milli>(end - cancelledAt).count(),
+                        control.chunksDone->load(), reference ? cost.referenceMs : cost.glMs);
+            continue;
+        }
         std::vector<double> gl;
         for (int r = 0; r <= repeat; ++r) {
             FrameTimings timings;
