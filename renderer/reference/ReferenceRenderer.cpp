@@ -127,6 +127,7 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
     auto sample = [&](const std::optional<Hit>& hit) {
         return hit ? glm::clamp(shade(scene, camera, *hit), 0.0, 1.0) : glm::clamp(scene.image.background, 0.0, 1.0);
     };
+    std::atomic<bool> stopped{false};
     auto renderPixel = [&](int x, int row) {
         // Pixel (x, row) is centred on (x + ½, row + ½).
         const auto centre = trace(x + 0.5, row + 0.5);
@@ -139,6 +140,12 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
             glm::dvec3 sum(0.0);
             for (int sy = 0; sy < n; ++sy) {
                 for (int sx = 0; sx < n; ++sx) sum += sample(trace(x + (sx + 0.5) / n, row + (sy + 0.5) / n));
+                // A pixel of 16×16 rays under area lights can be seconds where
+                // the lights' integrals refine deeply: check per row of rays too.
+                if (control.stopRequested()) {
+                    stopped = true;
+                    return;
+                }
             }
             I = sum / double(n * n);
         }
@@ -153,13 +160,12 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
     // lights, where a row of a 4096-pixel image was minutes).
     auto renderTile = [&](int x0, int y0) {
         for (int row = y0; row < std::min(y0 + tile, h); ++row) {
-            for (int x = x0; x < std::min(x0 + tile, w); ++x) renderPixel(x, row);
+            for (int x = x0; x < std::min(x0 + tile, w) && !stopped; ++x) renderPixel(x, row);
         }
     };
 
     const int tilesAcross = (w + tile - 1) / tile, tiles = tilesAcross * ((h + tile - 1) / tile);
     std::atomic<int> nextTile{0};
-    std::atomic<bool> stopped{false};
     auto work = [&] {
         for (int next = nextTile++; next < tiles; next = nextTile++) {
             if (stopped || control.stopRequested()) {
