@@ -23,7 +23,14 @@ long residentKiB() {
     return -1;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kGlibcAllocator = false;  // ASan's allocator: no mallinfo2, no malloc_trim
+#else
+constexpr bool kGlibcAllocator = true;
+#endif
+
 TEST(FrameMemoryTest, ABurstOfSmallAllocationsIsReturnedOnceIdle) {
+    if (!kGlibcAllocator) GTEST_SKIP() << "the policy is glibc's; this build's allocator is ASan's";
     retainFreedFrameMemory();
     const long before = residentKiB();
     // 256 MiB in 4 KiB blocks, as a large JSON document's parse leaves it:
