@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """How long a render worker goes on past a request's deadline: a real
 `phongd serve --workers 1` on loopback, a heavy scene posted, then, as soon as
-its answer (504, or 422 when refused) is in, a tiny scene that has to wait for
-the same worker. The probe's latency, less its own render, is the time the
-worker spent on the heavy scene after answering it.
+its answer (504, or 422 when refused) is in, tiny scenes that have to wait for
+the same worker, posted until one is drawn (each one past its own deadline is
+answered 504). The time until then, less a probe's own render, is the time
+the worker spent on the heavy scene after answering it.
 
   bench/deadline_overrun.py [--binary build/phongd] [--deadline-ms 10000] scene.json ...
 
@@ -55,7 +56,14 @@ def main():
             with open(path, "rb") as f:
                 data = f.read()
             status, heavy, body = post(base + "/v1/render", data, args.probe_timeout)
-            _, waited, _ = post(base + "/v1/render", PROBE, args.probe_timeout)
+            # A probe past its own deadline is answered 504 while the worker is
+            # still busy: probe again until one is drawn.
+            answered = time.monotonic()
+            for _ in range(1000):
+                probe_status, _, _ = post(base + "/v1/render", PROBE, args.probe_timeout)
+                if probe_status == 200 or time.monotonic() - answered > args.probe_timeout:
+                    break
+            waited = time.monotonic() - answered
             detail = body[:160].decode("utf-8", "replace") if status != 200 else ""
             print(f"{os.path.basename(path)}: {status} after {heavy:.2f} s; the worker was busy "
                   f"{max(waited - alone, 0.0):.2f} s more (probe {waited:.2f} s, alone {alone * 1000:.0f} ms) {detail}")
