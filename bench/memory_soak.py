@@ -13,21 +13,9 @@ level 400 being tessellated), so windows' peaks are compared, not samples.
                        [--warmup 0.2] [--window 60] [--tolerance 0.10] [--seed 1]
 
 Only 127.0.0.1 is ever contacted; every loop is bounded in time and count."""
-import argparse, json, os, random, socket, subprocess, sys, threading, time, urllib.request, urllib.error
+import argparse, json, os, random, sys, threading, time, urllib.error, urllib.request
 
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def rss_kib(pid):
-    with open(f"/proc/{pid}/status") as f:
-        for line in f:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1])
-    return -1
+from phongd_server import PhongdServer
 
 
 def mesh(rng, triangles):
@@ -84,22 +72,8 @@ def main():
     parser.add_argument("--window", type=float, default=60.0, help="seconds of each window after warm-up")
     args = parser.parse_args()
 
-    port = free_port()
-    server = subprocess.Popen([args.binary, "serve", "--host", "127.0.0.1", "--port", str(port)],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    url = f"http://127.0.0.1:{port}"
-    try:
-        for _ in range(600):  # ready within 60 s, or give up
-            try:
-                if urllib.request.urlopen(url + "/v1/ready", timeout=2).status == 200:
-                    break
-            except (urllib.error.URLError, ConnectionError, OSError):
-                pass
-            time.sleep(0.1)
-        else:
-            print("the server never became ready", file=sys.stderr)
-            return 2
-
+    with PhongdServer(args.binary) as server:
+        url = server.url
         start = time.monotonic()
         stop_at = start + args.seconds
         tally, lock = {}, threading.Lock()
@@ -127,7 +101,7 @@ def main():
             t.start()
         samples = []
         while time.monotonic() < stop_at:
-            samples.append((time.monotonic() - start, rss_kib(server.pid)))
+            samples.append((time.monotonic() - start, server.status_mib("VmRSS") * 1024))
             time.sleep(args.sample)
         for t in threads:
             t.join()
@@ -135,7 +109,7 @@ def main():
         idle = []
         for _ in range(6):  # the allocator's idle trim runs within a second or two
             time.sleep(1.0)
-            idle.append(rss_kib(server.pid))
+            idle.append(server.status_mib("VmRSS") * 1024)
 
         warmup_end = args.seconds * args.warmup
         warm = [kib for t, kib in samples if t <= warmup_end]
@@ -163,13 +137,6 @@ def main():
         ok = worst <= reference * (1 + args.tolerance) and idle_rss <= reference * (1 + args.tolerance)
         print("flat within {:.0%}: {}".format(args.tolerance, "yes" if ok else "NO"))
         return 0 if ok else 1
-    finally:
-        server.terminate()
-        try:
-            server.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            server.kill()
-
 
 if __name__ == "__main__":
     sys.exit(main())
