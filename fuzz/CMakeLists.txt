@@ -1,5 +1,6 @@
 # The libFuzzer target of the scene parser, built with clang, ASan and UBSan
-# from its own few sources (the parser, the cost estimate and what it uses),
+# from its own few sources (the parser, the planner, the cost estimate and
+# what they use),
 # whatever compiler builds the rest. Without clang++ and its libFuzzer, the
 # target is not built and the ctest test reports itself skipped.
 find_program(PHONGD_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
@@ -23,7 +24,10 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
     ${PROJECT_SOURCE_DIR}/api/Problems.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneParser.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/AreaLightSampling.cpp
     ${PROJECT_SOURCE_DIR}/renderer/CostEstimate.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/ErrorModel.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/Planner.cpp
     ${PROJECT_SOURCE_DIR}/renderer/Tessellation.cpp
     ${PROJECT_SOURCE_DIR}/renderer/ViewTransform.cpp)
   add_custom_command(OUTPUT "${PHONGD_FUZZER}"

@@ -1,6 +1,7 @@
 // libFuzzer target: any bytes through the scene parser, and every scene it
 // accepts through what the renderers do with a scene before drawing it (the
-// cost estimate, which resolves tessellation levels and projected sizes).
+// planner, which chooses methods, levels and samples from the error model,
+// and the cost estimate of its plan).
 // Built with clang, ASan and UBSan by fuzz/CMakeLists.txt; run by ctest as
 // SceneParserLibFuzzer for a bounded time (fuzz/run_fuzzer.sh).
 #include "CostEstimate.h"
@@ -15,7 +16,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const phongd::ParseResult result =
         phongd::parseScene(std::string_view(reinterpret_cast<const char*>(data), size), limits);
     if (result.ok()) {
-        const phongd::CostEstimate cost = phongd::estimateCost(*result.scene, limits, 2);
+        const phongd::ScenePlan plan = phongd::planScene(*result.scene, limits);
+        if (!(plan.predictedError >= 0.0)) __builtin_trap();  // NaN or negative
+        for (const phongd::ObjectPlan& object : plan.objects) {
+            if (object.level < 1 || object.level > limits.maxTessellationLevel) __builtin_trap();
+        }
+        const phongd::CostEstimate cost = phongd::estimateCost(*result.scene, limits, 2, 0, &plan);
         if (!(cost.glMs >= 0.0) || !(cost.referenceMs >= 0.0)) __builtin_trap();  // NaN or negative
     }
     return 0;

@@ -1,6 +1,7 @@
 #include "CostEstimate.h"
 
 #include "RenderError.h"
+#include "AreaLightSampling.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
 
@@ -32,8 +33,10 @@ constexpr double kRayObjectNs = 20.0;
 constexpr double kRayShadeLightNs = 100.0;
 constexpr double kRayShadeAreaLightNs = 60000.0;
 
-int lightEvaluations(const Light& light) {
-    if (auto area = std::get_if<AreaLight>(&light)) return area->samples;
+int lightEvaluations(const Light& light, std::size_t index, const ScenePlan* plan) {
+    if (auto area = std::get_if<AreaLight>(&light)) {
+        return plan ? plan->areaSamples(index) : area->samples.value_or(kUnplannedAreaSamples);
+    }
     return 1;
 }
 
@@ -73,7 +76,10 @@ double projectedPixels(const Object& object, const BoundingSphere& bound, const 
 
 }  // namespace
 
-CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads, int referenceSamples) {
+CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads, int referenceSamples,
+                          const ScenePlan* given) {
+    const ScenePlan planned = given ? ScenePlan{} : planScene(scene, limits);
+    const ScenePlan* plan = given ? given : &planned;
     CostEstimate cost;
     const int width = scene.image.width, height = scene.image.height;
     cost.pixels = double(width) * height;
@@ -83,7 +89,7 @@ CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenc
     std::size_t heaviestLight = 0;
     int heaviestSamples = 0;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const int n = lightEvaluations(scene.lights[i]);
+        const int n = lightEvaluations(scene.lights[i], i, plan);
         evaluations += n;
         if (n > heaviestSamples) {
             heaviestSamples = n;
@@ -103,7 +109,8 @@ CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenc
         const BoundingSphere bound = worldBoundingSphere(object);
         if (!view.mayBeVisible(bound.center, bound.radius)) continue;
         const TessellationLevel forced = object.tessellation.value_or(scene.render.tessellation);
-        const int level = forced ? *forced
+        const int level = plan ? plan->objects[i].level
+                        : forced ? *forced
                                  : autoTessellationLevel(object, scene.camera, height, limits.maxTessellationLevel);
         const long long triangles = triangleCount(object.shape, level);
         cost.triangles += triangles;
@@ -111,7 +118,7 @@ CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenc
         cost.fragments += pixels;
         coverage += std::min(pixels / cost.pixels, 1.0);
 
-        const ShadingMethod method = object.shading.value_or(scene.render.shading);
+        const ShadingMethod method = plan ? plan->objects[i].method : object.shading.value_or(scene.render.shading);
         const bool perFragment = method == ShadingMethod::Phong;
         const double fragmentNs = pixels * (kFragmentNs + (perFragment ? kFragmentLightNs * evaluations : 0.0));
         const double vertexNs = double(triangles) * (kTriangleNs + (perFragment ? 0.0 : 3.0 * kVertexLightNs * evaluations));

@@ -11,6 +11,7 @@
 // An estimate, not a promise: it errs low rather than high, so an ordinary
 // scene is never refused, and the chunks bound a scene it underrates.
 #include "Limits.h"
+#include "Planner.h"
 #include "RenderControl.h"
 #include "Scene.h"
 
@@ -38,11 +39,12 @@ struct CostEstimate {
     std::string referencePointer;  // "/image" or "/render/reference_samples"
 };
 
-// Levels as the GL path resolves them (forced, else "auto"); objects wholly
-// outside the view cost nothing. The reference's threads (0: every core) and
-// rays a pixel per axis (0: the scene's render.reference_samples).
+// Methods, levels and area samples as the plan resolves them: the one given
+// (the GL path's), else planScene()'s. Objects wholly outside the view
+// cost nothing. The reference's threads (0: every core) and rays a pixel per
+// axis (0: the scene's render.reference_samples).
 CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads = 0,
-                          int referenceSamples = 0);
+                          int referenceSamples = 0, const ScenePlan* plan = nullptr);
 
 // A render is refused only when its prediction exceeds this many times the
 // time left before the control's deadline, and a second: under that, load

@@ -226,7 +226,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     // A scene that clearly cannot finish by its deadline is refused before any
     // work; the rest is drawn in chunks of about kChunkMs, the control checked
     // between them: scissored bands of the image, each drawn in batches of triangles.
-    const CostEstimate cost = estimateCost(scene, m_limits);
+    const CostEstimate cost = estimateCost(scene, m_limits, 0, 0, &m_lastPlan);
     refuseIfHopeless(cost.glMs, cost.glPointer, control, "the render");
     const int bands = std::clamp(int(std::ceil(cost.glFragmentMs / kChunkMs)), 1, std::max(options.height / 16, 1));
     double sinceCheckMs = 0.0;

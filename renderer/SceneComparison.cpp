@@ -51,7 +51,8 @@ void completeComparison(Comparison& comparison, const Scene& scene, int referenc
 
 Comparison compareWithReference(GLRenderer& renderer, const Scene& scene, const RenderControl& control) {
     // Both renders must fit the deadline: refuse before the first when they can't.
-    const CostEstimate cost = estimateCost(scene, Limits{});
+    const ScenePlan plan = planScene(scene, Limits{});
+    const CostEstimate cost = estimateCost(scene, Limits{}, 0, 0, &plan);
     refuseIfHopeless(cost.glMs + cost.referenceMs, cost.referenceMs > cost.glMs ? cost.referencePointer : cost.glPointer,
                      control, "the comparison");
     Comparison comparison = renderMethodForComparison(renderer, scene, control);

@@ -23,7 +23,8 @@ std::string preamble(const ProgramVariant& variant, int maxLights, int maxAreaSa
     case ShadingMethod::Gouraud: text += "#define SHADING_GOURAUD 1\n#define SHADED_QUALIFIER smooth\n"; break;
     case ShadingMethod::Phong: text += "#define SHADING_PHONG 1\n"; break;
     case ShadingMethod::Reference:
-        throw RenderError(RenderError::Kind::Internal, "the reference method has no GL program");
+    case ShadingMethod::Auto:  // the planner resolves it before any program is asked for
+        throw RenderError(RenderError::Kind::Internal, "the reference and \"auto\" have no GL program");
     }
     if (variant.specular == SpecularModel::Blinn) text += "#define SPECULAR_BLINN 1\n";
     if (variant.general) {

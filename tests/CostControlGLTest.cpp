@@ -19,8 +19,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// A full-screen plane at 1024² under `lights` area lights of 64 samples each:
-// every fragment evaluates 64 × lights points.
+// A full-screen plane at 1024² under `lights` area lights of 64 samples each,
+// Phong-shaded: every fragment evaluates 64 × lights points.
 std::string areaLitPlane(int lights) {
     std::string list;
     for (int i = 0; i < lights; ++i) {
@@ -28,7 +28,7 @@ std::string areaLitPlane(int lights) {
                 R"(, 2, 2], "u": [0.5, 0, 0], "v": [0, 0, 0.5], "samples": 64, "intensity": 0.1})";
     }
     return R"({"image": {"width": 1024, "height": 1024}, "lights": [)" + list +
-           R"(], "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 10}]})";
+           R"(], "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 10}], "render": {"shading": "phong"}})";
 }
 
 // Sets the control's cancel flag once `after` chunks are done.

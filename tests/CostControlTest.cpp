@@ -68,10 +68,14 @@ TEST(CostControlTest, NoDeadlineNoRefusal) {
 }
 
 TEST(CostControlTest, TheEstimateGrowsWithPixelsLightsAndTriangles) {
-    const Scene small = test::sceneFrom(R"({"image": {"width": 256, "height": 256}, "objects": [{"type": "sphere"}]})");
-    const Scene large = test::sceneFrom(R"({"image": {"width": 2048, "height": 2048}, "objects": [{"type": "sphere"}]})");
+    // One method and level throughout, so that only the pixels, the lights or
+    // the triangles change (the planner would choose finer levels for more pixels).
+    const Scene small = test::sceneFrom(R"({"image": {"width": 256, "height": 256}, "objects": [{"type": "sphere"}],
+        "render": {"shading": "phong", "tessellation": 32}})");
+    const Scene large = test::sceneFrom(R"({"image": {"width": 2048, "height": 2048}, "objects": [{"type": "sphere"}],
+        "render": {"shading": "phong", "tessellation": 32}})");
     const Scene lit = test::sceneFrom(R"({"image": {"width": 256, "height": 256}, "objects": [{"type": "sphere"}],
-        "lights": [{"type": "area", "samples": 256}]})");
+        "lights": [{"type": "area", "samples": 256}], "render": {"shading": "phong", "tessellation": 32}})");
     const Scene fine = test::sceneFrom(R"({"image": {"width": 256, "height": 256}, "objects": [{"type": "sphere"}],
         "render": {"tessellation": 512, "shading": "gouraud"}})");
     const Limits limits;
