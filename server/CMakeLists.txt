@@ -3,6 +3,8 @@ add_library(phongd_server STATIC
   CliSupport.cpp
   CompareCommand.cpp
   ComparisonJson.cpp
+  ConnectionGuard.cpp
+  ConnectionStream.cpp
   PlanCommand.cpp
   PlanJson.cpp
   HttpService.cpp
@@ -10,7 +12,8 @@ add_library(phongd_server STATIC
   Problem.cpp
   RenderCommand.cpp
   RenderQueue.cpp
-  ServeCommand.cpp)
+  ServeCommand.cpp
+  Shutdown.cpp)
 target_include_directories(phongd_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_server PRIVATE PHONGD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(phongd_server

@@ -1,6 +1,8 @@
 #include "HttpService.h"
 
 #include "ComparisonJson.h"
+#include "ConnectionGuard.h"
+#include "ConnectionStream.h"
 #include "ImageEncoder.h"
 #include "Log.h"
 #include "Milliseconds.h"
@@ -12,11 +14,16 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <optional>
+#include <system_error>
+#include <thread>
 
 #ifndef PHONGD_VERSION
 #define PHONGD_VERSION "unknown"
@@ -56,11 +63,31 @@ std::string requestIdFor(const httplib::Request& req) {
     return id;
 }
 
-// The HTTP thread that read a request's headers also runs its handler and its
-// log line, so the arrival time can travel in a thread-local. It is cleared
-// after each log line: a request httplib refuses before routing (a malformed
-// request line, too many headers) has no start time, rather than a stale one.
-thread_local std::optional<SteadyClock::time_point> t_requestStart;
+// One request on its connection's thread, from its first byte to the end of
+// its answer's last write. The connection's thread reads the request, runs its
+// handler and writes its answer, so the record can travel in a thread-local.
+// httplib calls its logger before it writes the answer: the logger only keeps
+// the line here, and the connection's loop writes it once the answer is sent,
+// with the whole time and whether the answer reached the socket.
+struct RequestRecord {
+    SteadyClock::time_point start;  // the first byte (a new connection: its accept)
+    const ConnectionStream* stream = nullptr;
+    std::optional<json> line;  // the log line, kept by the logger
+    bool closes = false;       // the answer says Connection: close
+    bool clientGone = false;   // the client went away before its answer
+};
+thread_local RequestRecord* t_request = nullptr;
+
+SteadyClock::time_point requestStart() { return t_request ? t_request->start : SteadyClock::now(); }
+
+// Time kept back from a render's deadline for encoding its image: the encoders
+// run at a few ns a pixel (docs/speed.md); 20 ns a pixel leaves room for EXR
+// and a busy machine, and never more than a quarter of the deadline.
+std::chrono::milliseconds encodeReserve(const ImageOptions& image, int deadlineMs) {
+    const double pixels = double(image.width) * double(image.height);
+    const auto reserve = static_cast<long long>(pixels * 20e-6);
+    return std::chrono::milliseconds(std::min<long long>(reserve, deadlineMs / 4));
+}
 
 // A media type's type and subtype are case-insensitive (RFC 9110 §8.3.1), and
 // optional white space may stand around the parameters' ';'.
@@ -101,25 +128,76 @@ json limitsJson(const ServiceConfig& config, std::optional<int> glMaxSamples) {
             {"render_deadline_ms", config.renderDeadlineMs}, {"queue_capacity", config.queueCapacity},
             {"read_timeout_s", config.readTimeoutSeconds}, {"write_timeout_s", config.writeTimeoutSeconds},
             {"keep_alive_timeout_s", config.keepAliveTimeoutSeconds},
-            {"keep_alive_max_requests", config.keepAliveMaxRequests}};
+            {"keep_alive_max_requests", config.keepAliveMaxRequests},
+            {"max_connections", config.maxConnections}, {"request_timeout_ms", config.requestTimeoutMs},
+            {"drain_ms", config.drainMs}};
 }
 
 }  // namespace
 
+// httplib's server with the connections handed to phongd: httplib accepts,
+// parses, routes and writes; ConnectionGuard and each connection's own thread
+// decide how long a connection and a request may take (docs/operations.md).
+class ServerCore final : public httplib::Server {
+public:
+    std::function<void(int)> onAccepted;  // on the accepting thread
+
+    bool processRequest(httplib::Stream& stream, const std::string& remoteAddr, int remotePort,
+                        const std::string& localAddr, int localPort, bool closeConnection, bool& connectionClosed) {
+        return process_request(stream, remoteAddr, remotePort, localAddr, localPort, closeConnection,
+                               connectionClosed, nullptr);
+    }
+
+private:
+    // httplib's accept loop hands each accepted socket here (through the task
+    // queue below, on the accepting thread itself).
+    bool process_and_close_socket(socket_t sock) override {
+        onAccepted(sock);
+        return true;
+    }
+};
+
+// Runs httplib's per-connection task at once, on the accepting thread: it only
+// admits the socket and starts the connection's own thread.
+class AcceptingThreadQueue final : public httplib::TaskQueue {
+public:
+    bool enqueue(std::function<void()> fn) override {
+        fn();
+        return true;
+    }
+    void shutdown() override {}
+};
+
 struct HttpService::Impl {
-    Impl(const ServiceConfig& c, RenderQueue& q) : config(c), queue(q) {}
+    Impl(const ServiceConfig& c, RenderQueue& q) : config(c), queue(q), connections(c.maxConnections) {}
+    ~Impl() {
+        // No connection thread may outlive the server it calls.
+        connections.closeAll();
+        queue.cancelAll();
+        connections.waitUntilNone();
+    }
 
     // What a job's request leaves for its answer.
     struct JobContext {
         double parseMs = 0.0;
         ImageOptions image;
+        SteadyClock::time_point deadline;  // of the whole answer, encoding included
     };
 
     void install();
+    void accepted(int fd);
+    void refuse(int fd, const Problem& problem);
+    void serveConnection(int fd, ConnectionGuard::Id id, SteadyClock::time_point acceptedAt);
+    void finishRequest(RequestRecord& record, ConnectionStream& stream, bool sent, const std::string& peer);
+    // Waits for a job's outcome; answers itself (and returns nullopt) when
+    // the deadline passes or the client goes away, cancelling the job.
+    std::optional<RenderOutcome> await(const httplib::Request& req, httplib::Response& res, RenderTicket& ticket,
+                                       SteadyClock::time_point deadline);
     // Parses, checks, queues and waits; answers every failure itself (and
     // returns nullopt), so the callers only write a success.
     std::optional<RenderOutcome> execute(const httplib::Request& req, httplib::Response& res, JobKind kind,
                                          JobContext& context);
+    bool pastDeadline(httplib::Response& res, const JobContext& context);
     void render(const httplib::Request& req, httplib::Response& res);
     void compare(const httplib::Request& req, httplib::Response& res);
     httplib::Server::HandlerResponse checkRequest(const httplib::Request& req, httplib::Response& res);
@@ -127,7 +205,8 @@ struct HttpService::Impl {
 
     ServiceConfig config;
     RenderQueue& queue;
-    httplib::Server server;
+    ConnectionGuard connections;
+    ServerCore server;
 };
 
 HttpService::HttpService(const ServiceConfig& config, RenderQueue& queue)
@@ -146,10 +225,26 @@ bool HttpService::run() { return m_impl->server.listen_after_bind(); }
 
 void HttpService::stop() { m_impl->server.stop(); }
 
+bool HttpService::drain(std::chrono::milliseconds drainTime) {
+    Impl& impl = *m_impl;
+    impl.connections.beginDrain();
+    const auto until = SteadyClock::now() + drainTime;
+    const int open = impl.connections.open();
+    const bool drained = impl.connections.waitUntilNone(until);
+    if (!drained) {
+        // What is left is cancelled: its clients are answered 503 where they can be.
+        impl.queue.cancelAll();
+        impl.connections.closeAll();
+        impl.connections.waitUntilNone();
+    }
+    logEvent(drained ? LogLevel::Info : LogLevel::Warning,
+             {{"msg", "drained"}, {"connections_open_at_start", open}, {"in_time", drained}});
+    return drained;
+}
+
 // Checks made on the headers alone, before any body is read or any route runs.
 httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::Request& req,
                                                                  httplib::Response& res) {
-    t_requestStart = SteadyClock::now();
     res.set_header("X-Request-Id", requestIdFor(req));
     const bool chunked = req.has_header("Transfer-Encoding");
     const std::size_t lengths = req.get_header_value_count("Content-Length");
@@ -181,6 +276,8 @@ httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::
     return httplib::Server::HandlerResponse::Unhandled;
 }
 
+// httplib's logger, called just before the answer is written: the line is
+// kept, and written by finishRequest once the answer has been sent.
 void HttpService::Impl::logRequest(const httplib::Request& req, const httplib::Response& res) {
     json fields = {{"msg", "request"},
                    {"id", res.get_header_value("X-Request-Id")},
@@ -188,18 +285,151 @@ void HttpService::Impl::logRequest(const httplib::Request& req, const httplib::R
                    {"path", req.path},
                    {"status", res.status},
                    {"bytes", res.body.size()},
-                   {"ms", t_requestStart ? json(millisecondsBetween(*t_requestStart, SteadyClock::now())) : json(nullptr)},
                    {"peer", req.remote_addr}};
-    t_requestStart.reset();
     if (res.has_header("Server-Timing")) fields["timing"] = res.get_header_value("Server-Timing");
-    logEvent(res.status >= 500 ? LogLevel::Warning : LogLevel::Info, std::move(fields));
+    if (!t_request) {
+        logEvent(res.status >= 500 ? LogLevel::Warning : LogLevel::Info, std::move(fields));
+        return;
+    }
+    if (t_request->clientGone) fields["status"] = 499;  // nginx's word for it: nobody is there to read it
+    t_request->closes = res.get_header_value("Connection") == "close";
+    t_request->line = std::move(fields);
+}
+
+void HttpService::Impl::finishRequest(RequestRecord& record, ConnectionStream& stream, bool sent,
+                                      const std::string& peer) {
+    json line;
+    if (record.line) {
+        line = std::move(*record.line);
+    } else {
+        if (stream.bytesOfRequest() == 0) return;  // the connection closed between requests
+        // The request began and httplib wrote no answer: its deadline passed
+        // while its head was read, or its first line was too long to parse.
+        const bool tooLong = !stream.requestLineEnded() && !stream.deadlinePassed();
+        const Problem p = tooLong ? problem(414, "the request line is too long")
+                                  : problem(408, "the request was not received within " +
+                                                     std::to_string(config.requestTimeoutMs) + " ms");
+        if (stream.deadlinePassed() || tooLong) {
+            std::string body = p.toJson();
+            std::string text = "HTTP/1.1 " + std::to_string(p.status) + (tooLong ? " URI Too Long" : " Request Timeout") +
+                               "\r\nContent-Type: " + kProblemContentType + "\r\nContent-Length: " +
+                               std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body;
+            sent = httplib::detail::write_data(stream, text.data(), text.size());
+            line = {{"msg", "request"}, {"method", nullptr}, {"path", nullptr}, {"status", p.status},
+                    {"bytes", body.size()}, {"peer", peer}};
+        } else {
+            return;  // the client closed the connection mid-request: nothing to answer
+        }
+    }
+    const bool delivered = sent && !stream.writeFailed();
+    line["ms"] = millisecondsBetween(record.start, SteadyClock::now());
+    line["sent"] = delivered;
+    const LogLevel level = line.value("status", 0) >= 500 || !delivered ? LogLevel::Warning : LogLevel::Info;
+    logEvent(level, std::move(line));
+}
+
+void HttpService::Impl::refuse(int fd, const Problem& p) {
+    const std::string body = p.toJson();
+    const std::string text = "HTTP/1.1 503 Service Unavailable\r\nContent-Type: " + std::string(kProblemContentType) +
+                             "\r\nRetry-After: 1\r\nContent-Length: " + std::to_string(body.size()) +
+                             "\r\nConnection: close\r\n\r\n" + body;
+    // A fresh socket's send buffer takes this at once; never wait on this thread.
+    const ssize_t sent = ::send(fd, text.data(), text.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+    ::shutdown(fd, SHUT_WR);
+    // What the client already sent is read away, so that the close sends no
+    // reset that could overtake the answer.
+    char scrap[4096];
+    for (int i = 0; i < 16 && ::recv(fd, scrap, sizeof scrap, MSG_DONTWAIT) > 0; ++i) {
+    }
+    ::close(fd);
+    logEvent(LogLevel::Warning, {{"msg", "request"}, {"method", nullptr}, {"path", nullptr}, {"status", 503},
+                                 {"bytes", body.size()}, {"ms", 0.0}, {"sent", sent == ssize_t(text.size())},
+                                 {"detail", p.detail}});
+}
+
+void HttpService::Impl::accepted(int fd) {
+    const SteadyClock::time_point acceptedAt = SteadyClock::now();
+    ConnectionGuard::Id id;
+    if (!connections.admit(fd, id)) {
+        refuse(fd, problem(503, "the service has no room for another connection", "urn:phongd:problem:busy"));
+        return;
+    }
+    try {
+        std::thread([this, fd, id, acceptedAt] { serveConnection(fd, id, acceptedAt); }).detach();
+    } catch (const std::system_error&) {
+        connections.release(id);
+        refuse(fd, problem(503, "the service could not start a thread for the connection", "urn:phongd:problem:busy"));
+    }
+}
+
+void HttpService::Impl::serveConnection(int fd, ConnectionGuard::Id id, SteadyClock::time_point acceptedAt) {
+    ConnectionStream stream(fd, config.readTimeoutSeconds, config.writeTimeoutSeconds);
+    std::string remoteAddr, localAddr;
+    int remotePort = 0, localPort = 0;
+    stream.get_remote_ip_and_port(remoteAddr, remotePort);
+    stream.get_local_ip_and_port(localAddr, localPort);
+    const auto requestTimeout = std::chrono::milliseconds(config.requestTimeoutMs);
+    for (int served = 0;; ++served) {
+        // Idle: the first request may take the request timeout to begin, each
+        // later one the keep-alive timeout. Pipelined bytes need no wait.
+        const auto idleTimeout = served == 0 ? requestTimeout : std::chrono::milliseconds(config.keepAliveTimeoutSeconds * 1000);
+        if (!stream.waitForRequest(idleTimeout)) break;
+        if (!connections.setBusy(id)) break;
+        RequestRecord record;
+        record.start = served == 0 ? acceptedAt : SteadyClock::now();
+        record.stream = &stream;
+        t_request = &record;
+        stream.beginRequest(record.start, record.start + requestTimeout);
+        const bool closeAfter = served + 1 >= config.keepAliveMaxRequests || connections.draining();
+        bool connectionClosed = false;
+        const bool sent =
+            server.processRequest(stream, remoteAddr, remotePort, localAddr, localPort, closeAfter, connectionClosed);
+        stream.endRequest();
+        t_request = nullptr;
+        finishRequest(record, stream, sent, remoteAddr);
+        if (!sent || connectionClosed || closeAfter || record.closes || !record.line) break;
+        connections.setIdle(id);
+    }
+    connections.release(id);
+    ::shutdown(fd, SHUT_RDWR);
+    ::close(fd);
+}
+
+std::optional<RenderOutcome> HttpService::Impl::await(const httplib::Request& req, httplib::Response& res,
+                                                     RenderTicket& ticket, SteadyClock::time_point deadline) {
+    // A client that goes away is noticed within this, and its job cancelled.
+    constexpr auto kClientCheck = std::chrono::milliseconds(50);
+    for (;;) {
+        const auto next = std::min(SteadyClock::now() + kClientCheck, deadline);
+        if (ticket.outcome.wait_until(next) == std::future_status::ready) break;
+        if (SteadyClock::now() >= deadline) {
+            queue.cancel(ticket, true);
+            answer(res, problem(504, "the render did not finish within " + std::to_string(config.renderDeadlineMs) +
+                                         " ms", "urn:phongd:problem:deadline"));
+            return std::nullopt;
+        }
+        if (req.is_connection_closed()) {
+            queue.cancel(ticket, false);
+            if (t_request) t_request->clientGone = true;
+            answer(res, problem(503, "the client closed the connection; its render was cancelled"));
+            return std::nullopt;
+        }
+    }
+    try {
+        return ticket.outcome.get();
+    } catch (const std::future_error&) {
+        // Cancelled unstarted at the end of a shutdown's drain.
+        res.set_header("Retry-After", "1");
+        answer(res, problem(503, "the service is stopping"));
+        return std::nullopt;
+    }
 }
 
 std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& req, httplib::Response& res,
                                                        JobKind kind, JobContext& context) {
     const SteadyClock::time_point arrival = SteadyClock::now();
-    const SteadyClock::time_point deadline =
-        t_requestStart.value_or(arrival) + std::chrono::milliseconds(config.renderDeadlineMs);
+    const SteadyClock::time_point deadline = requestStart() + std::chrono::milliseconds(config.renderDeadlineMs);
+    context.deadline = deadline;
     if (!isJsonContentType(req.get_header_value("Content-Type"))) {
         answer(res, problem(415, "the body must be a scene as application/json"));
         return std::nullopt;
@@ -232,18 +462,17 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
     }
 
     context.image = parsed.scene->image;
-    auto submitted = queue.submit(std::move(*parsed.scene), deadline, kind);
+    // The renderer stops early enough to leave the encoding its time.
+    const SteadyClock::time_point renderDeadline = deadline - encodeReserve(context.image, config.renderDeadlineMs);
+    auto submitted = queue.submit(std::move(*parsed.scene), renderDeadline, kind);
     if (!submitted) {
         res.set_header("Retry-After", "1");
         answer(res, problem(503, "every render worker is busy and the queue is full", "urn:phongd:problem:busy"));
         return std::nullopt;
     }
-    if (submitted->wait_until(deadline) != std::future_status::ready) {
-        answer(res, problem(504, "the render did not finish within " + std::to_string(config.renderDeadlineMs) + " ms",
-                            "urn:phongd:problem:deadline"));
-        return std::nullopt;
-    }
-    RenderOutcome outcome = submitted->get();
+    std::optional<RenderOutcome> awaited = await(req, res, *submitted, renderDeadline);
+    if (!awaited) return std::nullopt;
+    RenderOutcome outcome = std::move(*awaited);
     switch (outcome.status) {
     case RenderOutcome::Status::Rendered: return outcome;
     case RenderOutcome::Status::SceneError: {
@@ -261,12 +490,26 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
         answer(res, problem(504, "the render passed its deadline of " + std::to_string(config.renderDeadlineMs) + " ms",
                             "urn:phongd:problem:deadline"));
         return std::nullopt;
+    case RenderOutcome::Status::Cancelled:
+        // Cancelled by a shutdown's drain (a client that left was answered above).
+        res.set_header("Retry-After", "1");
+        answer(res, problem(503, "the service is stopping"));
+        return std::nullopt;
     case RenderOutcome::Status::Failed:
         logEvent(LogLevel::Error, {{"msg", "render failed"}, {"detail", outcome.detail}});
         answer(res, problem(500, "the render failed"));
         return std::nullopt;
     }
     return std::nullopt;
+}
+
+// The deadline covers the whole answer: an image encoded too late is a 504, not a late 200.
+bool HttpService::Impl::pastDeadline(httplib::Response& res, const JobContext& context) {
+    if (SteadyClock::now() <= context.deadline) return false;
+    res.headers.erase("Server-Timing");
+    answer(res, problem(504, "the answer was not ready within " + std::to_string(config.renderDeadlineMs) + " ms",
+                        "urn:phongd:problem:deadline"));
+    return true;
 }
 
 void HttpService::Impl::render(const httplib::Request& req, httplib::Response& res) {
@@ -291,6 +534,7 @@ void HttpService::Impl::render(const httplib::Request& req, httplib::Response& r
                   outcome->queuedMs, outcome->plan ? outcome->plan->planningMs : 0.0,
                   outcome->timings.drawMs + outcome->timings.readbackMs,
                   millisecondsBetween(encodeStart, SteadyClock::now()));
+    if (pastDeadline(res, context)) return;
     res.set_header("Server-Timing", timing);
     res.set_header("Cache-Control", "no-store");
     if (outcome->plan) {
@@ -318,15 +562,15 @@ void HttpService::Impl::compare(const httplib::Request& req, httplib::Response& 
     char timing[200];
     std::snprintf(timing, sizeof timing, "parse;dur=%.3f, queue;dur=%.3f, render;dur=%.3f, reference;dur=%.3f",
                   context.parseMs, outcome->queuedMs, comparison.methodMs, comparison.referenceMs);
+    if (pastDeadline(res, context)) return;
     res.set_header("Server-Timing", timing);
     res.set_header("Cache-Control", "no-store");
     res.set_content(body.dump(), "application/json");
 }
 
 void HttpService::Impl::install() {
-    server.new_task_queue = [threads = config.httpThreads] {
-        return new httplib::ThreadPool(static_cast<std::size_t>(std::max(threads, 1)));
-    };
+    server.new_task_queue = [] { return new AcceptingThreadQueue(); };
+    server.onAccepted = [this](int fd) { accepted(fd); };
     server.set_payload_max_length(config.maxBodyBytes);
     server.set_read_timeout(config.readTimeoutSeconds, 0);
     server.set_write_timeout(config.writeTimeoutSeconds, 0);
@@ -340,14 +584,19 @@ void HttpService::Impl::install() {
     // that checkRequest would refuse, instead of inviting it.
     server.set_expect_100_continue_handler([this](const httplib::Request& req, httplib::Response& res) {
         if (!declaresBodyOver(req, config.maxBodyBytes)) return 100;
-        t_requestStart = SteadyClock::now();
         res.set_header("X-Request-Id", requestIdFor(req));
         answerBodyOverLimit(res, config.maxBodyBytes);
         return 413;
     });
     // Any error answer without a body of ours (httplib's own 400, 404, 413, 431 …)
     // becomes a problem document too.
-    server.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+    server.set_error_handler([this](const httplib::Request&, httplib::Response& res) {
+        if (t_request && t_request->stream->deadlinePassed()) {
+            // httplib's 400 for a body cut short by the request's deadline.
+            answer(res, problem(408, "the request was not received within " + std::to_string(config.requestTimeoutMs) +
+                                         " ms"));
+            return httplib::Server::HandlerResponse::Handled;
+        }
         if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
         answer(res, problem(res.status, ""));
         return httplib::Server::HandlerResponse::Handled;
@@ -368,20 +617,33 @@ void HttpService::Impl::install() {
 
     server.Post("/v1/render", [this](const httplib::Request& req, httplib::Response& res) { render(req, res); });
     server.Post("/v1/compare", [this](const httplib::Request& req, httplib::Response& res) { compare(req, res); });
-    server.Get("/v1/health", [](const httplib::Request&, httplib::Response& res) {
-        res.set_content(R"({"status":"ok"})", "application/json");
+    // Alive unless a render is stuck far past its deadline: only a restart helps then.
+    server.Get("/v1/health", [this](const httplib::Request&, httplib::Response& res) {
+        const QueueReadiness r = queue.readiness();
+        if (r.wedged) {
+            answer(res, problem(503, r.reason, "urn:phongd:problem:wedged"));
+        } else {
+            res.set_content(R"({"status":"ok"})", "application/json");
+        }
     });
+    // Whether to send this instance work now (docs/operations.md).
     server.Get("/v1/ready", [this](const httplib::Request&, httplib::Response& res) {
-        if (queue.ready()) {
+        QueueReadiness r = queue.readiness();
+        if (r.ready && connections.draining()) r = {false, false, "the service is stopping"};
+        if (r.ready && connections.open() * 10 >= connections.limit() * 9) {
+            r = {false, false, "the connections are near their limit"};
+        }
+        if (r.ready) {
             res.set_content(R"({"status":"ready"})", "application/json");
         } else {
             res.set_header("Retry-After", "1");
-            answer(res, problem(503, "the render workers are still starting"));
+            answer(res, problem(503, r.reason, "urn:phongd:problem:not-ready"));
         }
     });
     server.Get("/v1/info", [this](const httplib::Request&, httplib::Response& res) {
         const auto info = queue.info();
         json body = {{"name", "phongd"}, {"version", PHONGD_VERSION}, {"workers", queue.workerCount()},
+                     {"reference_threads", queue.referenceThreadCount()}, {"connections", connections.open()},
                      {"limits", limitsJson(config, info ? std::optional<int>(info->maxSamples) : std::nullopt)}};
         if (info) {
             body["backend"] = info->backend;

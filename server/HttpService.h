@@ -1,10 +1,11 @@
 #pragma once
 // The HTTP face of phongd (DESIGN.md §4): routes, request checks, problem
-// answers, request logs. Thin: it parses, hands the scene to the RenderQueue,
+// answers, request logs; the connection model is in docs/operations.md. Thin: it parses, hands the scene to the RenderQueue,
 // encodes what comes back, and never touches GL. Handlers do not throw.
 #include "RenderQueue.h"
 #include "ServiceConfig.h"
 
+#include <chrono>
 #include <memory>
 
 namespace phongd {
@@ -20,8 +21,12 @@ public:
     int bind();
     // Serves until stop(); returns false when the listener failed.
     bool run();
-    // Any thread: stops accepting, lets requests in flight finish.
+    // Any thread: stops accepting (run() returns); connections stay open.
     void stop();
+    // After run() returns: closes idle connections, lets requests in flight
+    // finish (answered with Connection: close) for up to drainTime, then
+    // cancels what is left. True when everything finished in time.
+    bool drain(std::chrono::milliseconds drainTime);
 
 private:
     struct Impl;

@@ -4,12 +4,29 @@
 #include "Milliseconds.h"
 #include "RenderError.h"
 
+#include <algorithm>
+
 namespace phongd {
+
+namespace {
+
+// A job still running this long past its deadline is stuck (renderers check
+// their deadline between bounded pieces of work): the service is wedged.
+constexpr auto kWedgedAfter = std::chrono::seconds(5);
+// How long after the last of a run of deadline misses /v1/ready stays 503.
+constexpr auto kMissWindowAtLeast = std::chrono::seconds(5);
+
+}  // namespace
 
 RenderQueue::RenderQueue(const ServiceConfig& config) : m_config(config) {
     const int workers = std::max(config.workers, 1);
-    m_threads.reserve(static_cast<std::size_t>(workers));
-    for (int i = 0; i < workers; ++i) m_threads.emplace_back([this, i] { work(i); });
+    const int cpus = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int referenceThreads = config.referenceThreads > 0 ? config.referenceThreads : cpus;
+    m_running.resize(static_cast<std::size_t>(workers + referenceThreads));
+    m_glThreads.reserve(static_cast<std::size_t>(workers));
+    for (int i = 0; i < workers; ++i) m_glThreads.emplace_back([this, i] { glWork(i); });
+    m_cpuThreads.reserve(static_cast<std::size_t>(referenceThreads));
+    for (int i = 0; i < referenceThreads; ++i) m_cpuThreads.emplace_back([this, i, workers] { cpuWork(workers + i); });
 }
 
 RenderQueue::~RenderQueue() {
@@ -17,14 +34,24 @@ RenderQueue::~RenderQueue() {
         std::lock_guard<std::mutex> lock(m_mutex);
         m_stopping = true;
     }
-    m_jobAvailable.notify_all();
-    for (std::thread& thread : m_threads) thread.join();
+    m_glAvailable.notify_all();
+    m_cpuAvailable.notify_all();
+    for (std::thread& thread : m_glThreads) thread.join();
+    // GL workers are gone: no compare moves to the reference pool any more.
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_cpuStopping = true;
+    }
+    m_cpuAvailable.notify_all();
+    for (std::thread& thread : m_cpuThreads) thread.join();
     // Jobs no worker could take (every worker failed to start) are answered too.
-    for (Job& job : m_jobs) {
-        RenderOutcome outcome;
-        outcome.status = RenderOutcome::Status::Failed;
-        outcome.detail = "the service is stopping";
-        job.promise.set_value(std::move(outcome));
+    for (std::deque<Job>* jobs : {&m_glJobs, &m_cpuJobs}) {
+        for (Job& job : *jobs) {
+            RenderOutcome outcome;
+            outcome.status = RenderOutcome::Status::Failed;
+            outcome.detail = "the service is stopping";
+            job.promise.set_value(std::move(outcome));
+        }
     }
 }
 
@@ -34,9 +61,37 @@ int RenderQueue::waitUntilStarted() {
     return m_started;
 }
 
-bool RenderQueue::ready() const {
+QueueReadiness RenderQueue::readiness() const {
     std::lock_guard<std::mutex> lock(m_mutex);
-    return m_started == workerCount();
+    const auto now = SteadyClock::now();
+    QueueReadiness r;
+    for (const auto& running : m_running) {
+        if (running && now > running->deadline + kWedgedAfter) {
+            r.wedged = true;
+            r.reason = "a render has run " +
+                       std::to_string(std::chrono::duration_cast<std::chrono::seconds>(now - running->deadline).count()) +
+                       " s past its deadline";
+            return r;
+        }
+    }
+    if (m_started < workerCount()) {
+        r.reason = "the render workers are still starting";
+        return r;
+    }
+    const auto capacity = static_cast<std::size_t>(m_config.queueCapacity);
+    if (m_glJobs.size() >= capacity || m_cpuJobs.size() >= capacity) {
+        r.reason = "the queue is full";
+        return r;
+    }
+    const int threshold = std::max(3, workerCount());
+    const auto window = std::max<SteadyClock::duration>(kMissWindowAtLeast,
+                                                        std::chrono::milliseconds(m_config.renderDeadlineMs));
+    if (m_missStreak >= threshold && now - m_lastMiss < window) {
+        r.reason = "the last " + std::to_string(m_missStreak) + " renders passed their deadline";
+        return r;
+    }
+    r.ready = true;
+    return r;
 }
 
 std::optional<GLInfo> RenderQueue::info() const {
@@ -44,22 +99,82 @@ std::optional<GLInfo> RenderQueue::info() const {
     return m_info;
 }
 
-std::optional<std::future<RenderOutcome>> RenderQueue::submit(Scene scene, SteadyClock::time_point deadline,
-                                                              JobKind kind) {
-    std::future<RenderOutcome> future;
+std::optional<RenderTicket> RenderQueue::submit(Scene scene, SteadyClock::time_point deadline, JobKind kind) {
+    RenderTicket ticket;
+    ticket.cancelled = std::make_shared<std::atomic<bool>>(false);
+    // A reference render needs no GL: straight to the reference pool.
+    const bool onCpu = kind == JobKind::Render && scene.render.shading == ShadingMethod::Reference;
     {
         std::lock_guard<std::mutex> lock(m_mutex);
-        if (m_stopping || m_started == 0 || m_jobs.size() >= static_cast<std::size_t>(m_config.queueCapacity)) {
+        std::deque<Job>& jobs = onCpu ? m_cpuJobs : m_glJobs;
+        if (m_stopping || m_started == 0 || jobs.size() >= static_cast<std::size_t>(m_config.queueCapacity)) {
             return std::nullopt;
         }
-        m_jobs.push_back(Job{std::move(scene), kind, SteadyClock::now(), deadline, {}});
-        future = m_jobs.back().promise.get_future();
+        jobs.push_back(Job{std::move(scene), kind, SteadyClock::now(), deadline, ticket.cancelled, {}, {}, 0.0});
+        ticket.outcome = jobs.back().promise.get_future();
     }
-    m_jobAvailable.notify_one();
-    return future;
+    (onCpu ? m_cpuAvailable : m_glAvailable).notify_one();
+    return ticket;
 }
 
-void RenderQueue::work(int index) {
+void RenderQueue::cancel(const RenderTicket& ticket, bool pastDeadline) {
+    if (!ticket.cancelled) return;
+    ticket.cancelled->store(true);
+    std::lock_guard<std::mutex> lock(m_mutex);
+    if (pastDeadline) noteDeadlineMiss();
+    // A job still queued leaves now; its promise goes with it (nobody waits).
+    for (std::deque<Job>* jobs : {&m_glJobs, &m_cpuJobs}) {
+        jobs->erase(std::remove_if(jobs->begin(), jobs->end(),
+                                   [&](const Job& job) { return job.cancelled == ticket.cancelled; }),
+                    jobs->end());
+    }
+}
+
+void RenderQueue::cancelAll() {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    for (auto& running : m_running) {
+        if (running) running->cancelled->store(true);
+    }
+    for (std::deque<Job>* jobs : {&m_glJobs, &m_cpuJobs}) {
+        for (Job& job : *jobs) job.cancelled->store(true);
+        jobs->clear();
+    }
+    m_stopping = true;
+}
+
+void RenderQueue::noteDeadlineMiss() {
+    ++m_missStreak;
+    m_lastMiss = SteadyClock::now();
+}
+
+bool RenderQueue::take(std::deque<Job>& jobs, std::condition_variable& available, const bool& stopping, Job& job,
+                       int busyIndex) {
+    std::unique_lock<std::mutex> lock(m_mutex);
+    m_running[static_cast<std::size_t>(busyIndex)].reset();
+    for (;;) {
+        available.wait(lock, [&] { return stopping || !jobs.empty(); });
+        if (jobs.empty()) return false;  // stopping, and nothing left
+        job = std::move(jobs.front());
+        jobs.pop_front();
+        if (job.cancelled->load()) continue;  // answered already: nobody waits
+        m_running[static_cast<std::size_t>(busyIndex)] = Running{job.deadline, job.cancelled};
+        return true;
+    }
+}
+
+void RenderQueue::finish(Job& job, RenderOutcome outcome, int busyIndex) {
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_running[static_cast<std::size_t>(busyIndex)].reset();
+        if (outcome.status == RenderOutcome::Status::Expired) noteDeadlineMiss();
+        if (outcome.status == RenderOutcome::Status::Rendered || outcome.status == RenderOutcome::Status::SceneError) {
+            m_missStreak = 0;
+        }
+    }
+    job.promise.set_value(std::move(outcome));
+}
+
+void RenderQueue::glWork(int index) {
     std::unique_ptr<SceneRenderer> renderer;
     try {
         renderer = std::make_unique<SceneRenderer>(m_config.context, m_config.limits);
@@ -77,53 +192,99 @@ void RenderQueue::work(int index) {
     }
     m_workerStarted.notify_all();
 
-    for (;;) {
-        Job job;
-        {
-            std::unique_lock<std::mutex> lock(m_mutex);
-            m_jobAvailable.wait(lock, [this] { return m_stopping || !m_jobs.empty(); });
-            if (m_jobs.empty()) break;  // stopping, and nothing left
-            job = std::move(m_jobs.front());
-            m_jobs.pop_front();
-        }
-        job.promise.set_value(run(*renderer, job));
+    Job job;
+    while (take(m_glJobs, m_glAvailable, m_stopping, job, index)) {
+        bool handedOn = false;
+        RenderOutcome outcome = runGL(*renderer, job, handedOn);
+        if (!handedOn) finish(job, std::move(outcome), index);
     }
 }
 
-RenderOutcome RenderQueue::run(SceneRenderer& renderer, Job& job) {
+void RenderQueue::cpuWork(int index) {
+    Job job;
+    while (take(m_cpuJobs, m_cpuAvailable, m_cpuStopping, job, index)) finish(job, runReference(job), index);
+}
+
+RenderOutcome RenderQueue::outcomeOf(const std::exception_ptr& error) {
+    RenderOutcome outcome;
+    try {
+        std::rethrow_exception(error);
+    } catch (const RenderError& e) {
+        outcome.detail = e.what();
+        switch (e.kind()) {
+        case RenderError::Kind::Scene:
+            outcome.status = RenderOutcome::Status::SceneError;
+            outcome.pointer = e.pointer();
+            break;
+        case RenderError::Kind::OutOfMemory: outcome.status = RenderOutcome::Status::OutOfMemory; break;
+        case RenderError::Kind::Expired: outcome.status = RenderOutcome::Status::Expired; break;
+        case RenderError::Kind::Cancelled: outcome.status = RenderOutcome::Status::Cancelled; break;
+        case RenderError::Kind::Internal: outcome.status = RenderOutcome::Status::Failed; break;
+        }
+    } catch (const std::exception& e) {
+        outcome.status = RenderOutcome::Status::Failed;
+        outcome.detail = e.what();
+    } catch (...) {
+        outcome.status = RenderOutcome::Status::Failed;
+        outcome.detail = "unknown error";
+    }
+    return outcome;
+}
+
+RenderOutcome RenderQueue::attempt(Job& job, const std::function<void(RenderOutcome&, const RenderControl&)>& body) {
     RenderOutcome outcome;
     const SteadyClock::time_point start = SteadyClock::now();
-    outcome.queuedMs = millisecondsBetween(job.submitted, start);
+    // A compare's queue time is both waits: for a GL worker, then for a reference thread.
+    outcome.queuedMs = job.earlierQueuedMs + millisecondsBetween(job.submitted, start);
     if (start >= job.deadline) {
         outcome.status = RenderOutcome::Status::Expired;
         return outcome;
     }
-    const RenderControl control(job.deadline);
+    RenderControl control(job.deadline);
+    control.cancelled = job.cancelled;
     try {
-        if (job.kind == JobKind::Compare) {
-            outcome.comparison = compareWithReference(renderer.gl(), job.scene, control);
-        } else {
-            outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings, control);
-            if (job.scene.render.shading != ShadingMethod::Reference) outcome.plan = renderer.gl().lastPlan();
-        }
-        outcome.status = RenderOutcome::Status::Rendered;
-    } catch (const RenderError& error) {
-        outcome.detail = error.what();
-        switch (error.kind()) {
-        case RenderError::Kind::Scene:
-            outcome.status = RenderOutcome::Status::SceneError;
-            outcome.pointer = error.pointer();
-            break;
-        case RenderError::Kind::OutOfMemory: outcome.status = RenderOutcome::Status::OutOfMemory; break;
-        case RenderError::Kind::Expired:
-        case RenderError::Kind::Cancelled: outcome.status = RenderOutcome::Status::Expired; break;
-        case RenderError::Kind::Internal: outcome.status = RenderOutcome::Status::Failed; break;
-        }
-    } catch (const std::exception& error) {
-        outcome.status = RenderOutcome::Status::Failed;
-        outcome.detail = error.what();
+        body(outcome, control);
+    } catch (...) {
+        RenderOutcome failed = outcomeOf(std::current_exception());
+        failed.queuedMs = outcome.queuedMs;
+        return failed;
     }
     return outcome;
+}
+
+RenderOutcome RenderQueue::runGL(SceneRenderer& renderer, Job& job, bool& handedOn) {
+    return attempt(job, [&](RenderOutcome& outcome, const RenderControl& control) {
+        if (job.kind == JobKind::Compare) {
+            // The GL half here; the rays on the reference pool, whatever its queue holds.
+            job.comparison = renderMethodForComparison(renderer.gl(), job.scene, control);
+            job.earlierQueuedMs = outcome.queuedMs;
+            job.submitted = SteadyClock::now();
+            {
+                std::lock_guard<std::mutex> lock(m_mutex);
+                m_cpuJobs.push_back(std::move(job));
+            }
+            handedOn = true;
+            m_cpuAvailable.notify_one();
+            return;
+        }
+        outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings, control);
+        outcome.plan = renderer.gl().lastPlan();
+        outcome.status = RenderOutcome::Status::Rendered;
+    });
+}
+
+RenderOutcome RenderQueue::runReference(Job& job) {
+    return attempt(job, [&](RenderOutcome& outcome, const RenderControl& control) {
+        if (job.comparison) {
+            completeComparison(*job.comparison, job.scene, 1, control);
+            outcome.comparison = std::move(job.comparison);
+        } else {
+            ReferenceFrame frame = renderReference(job.scene, 0, 1, control);
+            outcome.timings = FrameTimings{frame.renderMs, 0.0};
+            outcome.image = std::move(frame.image);
+        }
+        outcome.status = RenderOutcome::Status::Rendered;
+    });
 }
 
 }  // namespace phongd

@@ -1,21 +1,28 @@
 #pragma once
-// The render workers and the bounded queue in front of them.
+// The render workers, the reference pool, and the bounded queues in front of them.
 //
-// Threads: each worker is a thread that owns one SceneRenderer (one context, its
-// programs warmed at start) for its whole life; no other thread touches GL.
+// Threads: each GL worker is a thread that owns one SceneRenderer (one context,
+// its programs warmed at start) for its whole life; no other thread touches GL.
+// The reference pool is a fixed set of CPU threads, sized once at start, that
+// cast the reference's rays (a "reference" render, and the reference half of a
+// compare, whose short GL half runs on a GL worker first); each job casts on
+// one thread, so N jobs never start more than N threads.
 // submit() may be called from any thread (the HTTP threads); it never blocks:
 // a full queue answers at once, so the caller can say 503.
 #include "SceneComparison.h"
 #include "SceneRenderer.h"
 #include "ServiceConfig.h"
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <future>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -29,7 +36,7 @@ enum class JobKind {
 };
 
 struct RenderOutcome {
-    enum class Status { Rendered, SceneError, OutOfMemory, Failed, Expired };
+    enum class Status { Rendered, SceneError, OutOfMemory, Failed, Expired, Cancelled };
 
     Status status = Status::Failed;
     Image image;                          // Render
@@ -41,11 +48,25 @@ struct RenderOutcome {
     std::string detail;   // SceneError: for the client; otherwise for the log only
 };
 
+// A submitted job: its outcome to come, and the flag that cancels it.
+struct RenderTicket {
+    std::future<RenderOutcome> outcome;
+    std::shared_ptr<std::atomic<bool>> cancelled;
+};
+
+// Whether the queue can take work now, and if not, why (for /v1/ready).
+struct QueueReadiness {
+    bool ready = false;
+    bool wedged = false;  // a job has run far past its deadline: only a restart helps
+    std::string reason;   // empty when ready
+};
+
 class RenderQueue {
 public:
-    // Starts the workers; each makes its context and warms its programs.
+    // Starts the GL workers (each makes its context and warms its programs) and
+    // the reference pool.
     RenderQueue(const ServiceConfig& config);
-    ~RenderQueue();  // finishes queued work that has not expired, then joins
+    ~RenderQueue();  // finishes queued work that is not cancelled or expired, then joins
     RenderQueue(const RenderQueue&) = delete;
     RenderQueue& operator=(const RenderQueue&) = delete;
 
@@ -54,11 +75,20 @@ public:
 
     // nullopt when the queue is full. A job still queued at its deadline is
     // dropped unrendered (Status::Expired).
-    std::optional<std::future<RenderOutcome>> submit(Scene scene, SteadyClock::time_point deadline,
-                                                     JobKind kind = JobKind::Render);
+    std::optional<RenderTicket> submit(Scene scene, SteadyClock::time_point deadline,
+                                       JobKind kind = JobKind::Render);
 
-    bool ready() const;           // every worker is up and has rendered its probe frames
-    int workerCount() const { return static_cast<int>(m_threads.size()); }
+    // Nobody waits for the job any more: a queued job leaves its queue at once
+    // (its slot is free for the next), a running one stops at the renderer's
+    // next check. pastDeadline: it was answered 504 (counts towards readiness).
+    void cancel(const RenderTicket& ticket, bool pastDeadline);
+    // Cancels every job, queued or running (the end of a shutdown's drain).
+    void cancelAll();
+
+    bool ready() const { return readiness().ready; }
+    QueueReadiness readiness() const;
+    int workerCount() const { return static_cast<int>(m_glThreads.size()); }
+    int referenceThreadCount() const { return static_cast<int>(m_cpuThreads.size()); }
     std::optional<GLInfo> info() const;  // of the first worker that started
 
 private:
@@ -67,22 +97,48 @@ private:
         JobKind kind = JobKind::Render;
         SteadyClock::time_point submitted;
         SteadyClock::time_point deadline;
+        std::shared_ptr<std::atomic<bool>> cancelled;
         std::promise<RenderOutcome> promise;
+        std::optional<Comparison> comparison;  // Compare: the GL half, done
+        double earlierQueuedMs = 0.0;          // Compare: its wait for a GL worker
+    };
+    // What a worker runs now, for readiness and for cancelAll().
+    struct Running {
+        SteadyClock::time_point deadline;
+        std::shared_ptr<std::atomic<bool>> cancelled;
     };
 
-    void work(int index);
-    RenderOutcome run(SceneRenderer& renderer, Job& job);
+    void glWork(int index);
+    void cpuWork(int index);
+    // Takes the next job that is not cancelled from jobs; false when stopping and empty.
+    bool take(std::deque<Job>& jobs, std::condition_variable& available, const bool& stopping, Job& job,
+              int busyIndex);
+    // The outcome of a job that stops here (rendered, failed, expired, cancelled).
+    void finish(Job& job, RenderOutcome outcome, int busyIndex);
+    // Runs body unless the job is past its deadline; what it throws becomes the outcome.
+    RenderOutcome attempt(Job& job, const std::function<void(RenderOutcome&, const RenderControl&)>& body);
+    RenderOutcome runGL(SceneRenderer& renderer, Job& job, bool& handedOn);
+    RenderOutcome runReference(Job& job);
+    static RenderOutcome outcomeOf(const std::exception_ptr& error);
+    void noteDeadlineMiss();  // m_mutex held
 
     ServiceConfig m_config;
     mutable std::mutex m_mutex;
-    std::condition_variable m_jobAvailable;
+    std::condition_variable m_glAvailable;
+    std::condition_variable m_cpuAvailable;
     std::condition_variable m_workerStarted;
-    std::deque<Job> m_jobs;
-    bool m_stopping = false;
-    int m_started = 0;  // workers whose renderer exists
-    int m_failed = 0;   // workers that could not make one
+    std::deque<Job> m_glJobs;
+    std::deque<Job> m_cpuJobs;
+    bool m_stopping = false;     // no new work; GL workers leave once their queue is empty
+    bool m_cpuStopping = false;  // the same for the reference pool, once no GL worker can hand it a compare
+    int m_started = 0;  // GL workers whose renderer exists
+    int m_failed = 0;   // GL workers that could not make one
     std::optional<GLInfo> m_info;
-    std::vector<std::thread> m_threads;
+    std::vector<std::optional<Running>> m_running;  // per worker: GL workers first, then the reference pool
+    int m_missStreak = 0;  // jobs in a row that ended past their deadline
+    SteadyClock::time_point m_lastMiss;
+    std::vector<std::thread> m_glThreads;
+    std::vector<std::thread> m_cpuThreads;
 };
 
 }  // namespace phongd

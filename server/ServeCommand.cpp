@@ -3,14 +3,41 @@
 #include "HttpService.h"
 #include "Log.h"
 #include "RenderQueue.h"
+#include "Shutdown.h"
 
-#include <csignal>
+#include <sys/resource.h>
+
 #include <cstdlib>
-#include <pthread.h>
 #include <string>
 #include <thread>
 
 namespace phongd {
+
+namespace {
+
+// Each connection holds a descriptor: raise the soft limit to the hard one,
+// and hold the connections to what the limit allows (with room for the
+// process's own files, contexts and pipes).
+void fitConnectionsToDescriptors(ServiceConfig& config) {
+    constexpr int kOwnDescriptors = 128;
+    rlimit limit{};
+    if (getrlimit(RLIMIT_NOFILE, &limit) != 0) return;
+    if (limit.rlim_cur < limit.rlim_max) {
+        limit.rlim_cur = limit.rlim_max;
+        setrlimit(RLIMIT_NOFILE, &limit);
+        getrlimit(RLIMIT_NOFILE, &limit);
+    }
+    if (limit.rlim_cur == RLIM_INFINITY) return;
+    const long long room = static_cast<long long>(limit.rlim_cur) - kOwnDescriptors;
+    if (room < config.maxConnections) {
+        logEvent(LogLevel::Warning, {{"msg", "fewer connections than asked: the descriptor limit is lower"},
+                                     {"asked", config.maxConnections}, {"allowed", std::max(room, 1LL)},
+                                     {"nofile", static_cast<long long>(limit.rlim_cur)}});
+        config.maxConnections = static_cast<int>(std::max(room, 1LL));
+    }
+}
+
+}  // namespace
 
 int runServeCommand(ServiceConfig config) {
     initLogging();
@@ -26,13 +53,10 @@ int runServeCommand(ServiceConfig config) {
     const std::string llvmpipeThreads = std::to_string(cpus);
     setenv("LP_NUM_THREADS", llvmpipeThreads.c_str(), 0);
 
-    // SIGINT and SIGTERM are taken by one thread with sigwait, blocked in all
-    // others (the mask is inherited by every thread started after this).
-    sigset_t signals;
-    sigemptyset(&signals);
-    sigaddset(&signals, SIGINT);
-    sigaddset(&signals, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+    fitConnectionsToDescriptors(config);
+
+    // Before any thread starts: the signals go to the shutdown's thread alone.
+    Shutdown shutdown;
 
     RenderQueue queue(config);
     const int workers = queue.waitUntilStarted();
@@ -51,18 +75,10 @@ int runServeCommand(ServiceConfig config) {
                               {"llvmpipe_threads", std::getenv("LP_NUM_THREADS")},
                               {"backend", info ? info->backend : ""}, {"gl_renderer", info ? info->renderer : ""}});
 
-    std::thread signalWaiter([&] {
-        int received = 0;
-        sigwait(&signals, &received);
-        logEvent(LogLevel::Info, {{"msg", "stopping"}, {"signal", received}});
-        service.stop();
-    });
+    // The first SIGTERM stops accepting: run() returns, and the drain begins.
+    shutdown.start([&](int) { service.stop(); });
     const bool ok = service.run();
-    if (!ok) {
-        // The listener ended by itself: wake the signal thread so it can be joined.
-        pthread_kill(signalWaiter.native_handle(), SIGTERM);
-    }
-    signalWaiter.join();
+    service.drain(std::chrono::milliseconds(config.drainMs));
     logEvent(LogLevel::Info, {{"msg", "stopped"}});
     return ok ? 0 : 1;
 }

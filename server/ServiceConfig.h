@@ -14,6 +14,7 @@ struct ServiceConfig {
     int port = 8080;
     ContextOptions context;
     int workers = 0;         // render workers, one GL context each; 0: one per CPU
+    int referenceThreads = 0;  // the reference pool's CPU threads, one job each; 0: one per CPU
     int queueCapacity = 16;  // scenes waiting for a worker; beyond it, 503
     Limits limits;
     std::size_t maxBodyBytes = 16 * 1024 * 1024;
@@ -22,7 +23,9 @@ struct ServiceConfig {
     int keepAliveTimeoutSeconds = 5;
     int keepAliveMaxRequests = 1000;
     int renderDeadlineMs = 10'000;  // from arrival to encoded image; 504 past it
-    int httpThreads = 16;
+    int maxConnections = 2048;     // open client connections; past it an idle one is closed, or 503
+    int requestTimeoutMs = 10'000;  // a whole request, head and body, from its first byte; 408 past it
+    int drainMs = 10'000;           // after SIGTERM: how long requests in flight may take to finish
 };
 
 }  // namespace phongd

@@ -66,8 +66,17 @@ int main(int argc, char** argv) {
         ->envname("PHONGD_WORKERS")->check(CLI::Range(0, 64))->capture_default_str();
     serveCommand->add_option("--queue", serve.queueCapacity, "scenes that may wait for a worker; beyond: 503")
         ->envname("PHONGD_QUEUE")->check(CLI::Range(1, 10000))->capture_default_str();
-    serveCommand->add_option("--http-threads", serve.httpThreads, "threads reading requests and encoding images")
-        ->envname("PHONGD_HTTP_THREADS")->check(CLI::Range(1, 1024))->capture_default_str();
+    serveCommand->add_option("--reference-threads", serve.referenceThreads,
+                             "CPU threads casting reference rays, one job each (0: one per CPU)")
+        ->envname("PHONGD_REFERENCE_THREADS")->check(CLI::Range(0, 256))->capture_default_str();
+    serveCommand->add_option("--max-connections", serve.maxConnections,
+                             "open connections (a thread each); past it an idle one is closed, or 503")
+        ->envname("PHONGD_MAX_CONNECTIONS")->check(CLI::Range(1, 100000))->capture_default_str();
+    serveCommand->add_option("--request-timeout-ms", serve.requestTimeoutMs,
+                             "a whole request, head and body, from its first byte; 408 past it")
+        ->envname("PHONGD_REQUEST_TIMEOUT_MS")->check(CLI::Range(1, 3600000))->capture_default_str();
+    serveCommand->add_option("--drain-ms", serve.drainMs, "after SIGTERM, how long requests in flight may finish")
+        ->envname("PHONGD_DRAIN_MS")->check(CLI::Range(0, 3600000))->capture_default_str();
     serveCommand->add_option("--max-body-bytes", serve.maxBodyBytes, "largest request body")
         ->envname("PHONGD_MAX_BODY_BYTES")->capture_default_str();
     serveCommand->add_option("--max-json-depth", serve.limits.maxJsonDepth, "deepest JSON nesting")

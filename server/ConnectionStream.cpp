@@ -1,0 +1,138 @@
+#include "ConnectionStream.h"
+
+#include <poll.h>
+#include <sys/socket.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace phongd {
+
+namespace {
+
+constexpr std::size_t kReadAhead = 16 * 1024;
+
+// poll() for one event, again after a signal; > 0 ready, 0 timeout, < 0 error.
+int pollFor(int fd, short events, int timeoutMs) {
+    pollfd p{fd, events, 0};
+    for (;;) {
+        const int n = ::poll(&p, 1, timeoutMs);
+        if (n < 0 && errno == EINTR) continue;
+        return n;
+    }
+}
+
+}  // namespace
+
+ConnectionStream::ConnectionStream(int fd, int readTimeoutSeconds, int writeTimeoutSeconds)
+    : m_fd(fd), m_readTimeoutSeconds(readTimeoutSeconds), m_writeTimeoutSeconds(writeTimeoutSeconds) {
+    m_buffer.reserve(kReadAhead);
+}
+
+void ConnectionStream::beginRequest(Clock::time_point start, Clock::time_point deadline) {
+    m_start = start;
+    m_readDeadline = deadline;
+    m_writeDeadline.reset();
+    m_deadlinePassed = false;
+    m_requestBytes = 0;
+    m_lineEnded = false;
+}
+
+void ConnectionStream::endRequest() {
+    m_readDeadline.reset();
+    m_writeDeadline.reset();
+}
+
+int ConnectionStream::waitMs(int timeoutSeconds, const std::optional<Clock::time_point>& deadline) const {
+    long long ms = timeoutSeconds * 1000LL;
+    if (deadline) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Clock::now()).count();
+        if (left < ms) {
+            ms = std::max<long long>(left, 0);
+            if (ms == 0) m_deadlinePassed = true;
+        }
+    }
+    return static_cast<int>(ms);
+}
+
+bool ConnectionStream::waitForRequest(std::chrono::milliseconds timeout) const {
+    if (hasReadAhead()) return true;
+    if (pollFor(m_fd, POLLIN, static_cast<int>(timeout.count())) <= 0) return false;
+    // Readable: a request's bytes, or the end (a peek of 0) of a closed connection.
+    char byte;
+    return ::recv(m_fd, &byte, 1, MSG_PEEK | MSG_DONTWAIT) > 0;
+}
+
+bool ConnectionStream::wait_readable() const {
+    if (hasReadAhead()) return true;
+    const int ms = waitMs(m_readTimeoutSeconds, m_readDeadline);
+    if (ms == 0 && m_deadlinePassed) return false;
+    const int n = pollFor(m_fd, POLLIN, ms);
+    if (n == 0 && m_readDeadline && Clock::now() >= *m_readDeadline) m_deadlinePassed = true;
+    return n > 0;
+}
+
+bool ConnectionStream::wait_writable() const {
+    if (m_writeDeadline && Clock::now() >= *m_writeDeadline) return false;
+    return pollFor(m_fd, POLLOUT, waitMs(m_writeTimeoutSeconds, m_writeDeadline)) > 0;
+}
+
+bool ConnectionStream::is_peer_alive() const {
+    char byte;
+    const ssize_t n = ::recv(m_fd, &byte, 1, MSG_PEEK | MSG_DONTWAIT);
+    return n > 0 || (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK));
+}
+
+ssize_t ConnectionStream::read(char* ptr, size_t size) {
+    if (!hasReadAhead()) {
+        if (!wait_readable()) {
+            error_ = httplib::Error::Timeout;
+            return -1;
+        }
+        m_buffer.resize(kReadAhead);
+        ssize_t n;
+        do {
+            n = ::recv(m_fd, m_buffer.data(), m_buffer.size(), 0);
+        } while (n < 0 && errno == EINTR);
+        m_buffer.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+        m_offset = 0;
+        if (n <= 0) {
+            error_ = n == 0 ? httplib::Error::ConnectionClosed : httplib::Error::Read;
+            return n;
+        }
+    }
+    const std::size_t count = std::min(size, m_buffer.size() - m_offset);
+    std::memcpy(ptr, m_buffer.data() + m_offset, count);
+    m_offset += count;
+    if (!m_lineEnded && std::memchr(ptr, '\n', count)) m_lineEnded = true;
+    m_requestBytes += count;
+    return static_cast<ssize_t>(count);
+}
+
+ssize_t ConnectionStream::write(const char* ptr, size_t size) {
+    if (!m_writeDeadline) m_writeDeadline = Clock::now() + std::chrono::seconds(m_writeTimeoutSeconds);
+    if (!wait_writable()) {
+        m_writeFailed = true;
+        return -1;
+    }
+    ssize_t n;
+    do {
+        n = ::send(m_fd, ptr, size, MSG_NOSIGNAL);
+    } while (n < 0 && errno == EINTR);
+    if (n < 0) m_writeFailed = true;
+    return n;
+}
+
+void ConnectionStream::get_remote_ip_and_port(std::string& ip, int& port) const {
+    httplib::detail::get_remote_ip_and_port(m_fd, ip, port);
+}
+
+void ConnectionStream::get_local_ip_and_port(std::string& ip, int& port) const {
+    httplib::detail::get_local_ip_and_port(m_fd, ip, port);
+}
+
+time_t ConnectionStream::duration() const {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - m_start).count();
+}
+
+}  // namespace phongd

@@ -1,0 +1,71 @@
+#pragma once
+// One client connection as cpp-httplib reads and writes it, kept for the
+// connection's whole life (httplib's own stream lives for one request, and
+// its read-ahead with it: a pipelined second request was lost).
+//
+// Reads: bytes read ahead stay for the next request; each wait is bounded by
+// the read timeout and by the request's deadline, so a whole request (head
+// and body) has one deadline however slowly its bytes come. Writes: each is
+// bounded by the write timeout, and one answer's writes together by a
+// deadline of the same length from its first write.
+//
+// Thread: the connection's own.
+#include <httplib.h>
+
+#include <chrono>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace phongd {
+
+class ConnectionStream final : public httplib::Stream {
+public:
+    using Clock = std::chrono::steady_clock;
+
+    ConnectionStream(int fd, int readTimeoutSeconds, int writeTimeoutSeconds);
+
+    // A request begins (its reads must end by deadline) or ends.
+    void beginRequest(Clock::time_point start, Clock::time_point deadline);
+    void endRequest();
+
+    // Waits for the first byte of the next request; false at the timeout, at
+    // the end of the stream or on an error.
+    bool waitForRequest(std::chrono::milliseconds timeout) const;
+    bool hasReadAhead() const { return m_offset < m_buffer.size(); }
+
+    bool deadlinePassed() const { return m_deadlinePassed; }
+    std::size_t bytesOfRequest() const { return m_requestBytes; }  // handed to httplib since beginRequest
+    bool requestLineEnded() const { return m_lineEnded; }        // its first line has its end
+    bool writeFailed() const { return m_writeFailed; }
+
+    bool is_readable() const override { return hasReadAhead(); }
+    bool wait_readable() const override;
+    bool wait_writable() const override;
+    bool is_peer_alive() const override;
+    ssize_t read(char* ptr, size_t size) override;
+    ssize_t write(const char* ptr, size_t size) override;
+    void get_remote_ip_and_port(std::string& ip, int& port) const override;
+    void get_local_ip_and_port(std::string& ip, int& port) const override;
+    socket_t socket() const override { return m_fd; }
+    time_t duration() const override;
+
+private:
+    // Milliseconds to wait from now: the timeout, cut to the deadline if any.
+    int waitMs(int timeoutSeconds, const std::optional<Clock::time_point>& deadline) const;
+
+    int m_fd;
+    int m_readTimeoutSeconds;
+    int m_writeTimeoutSeconds;
+    std::vector<char> m_buffer;
+    std::size_t m_offset = 0;
+    Clock::time_point m_start;
+    std::optional<Clock::time_point> m_readDeadline;
+    std::optional<Clock::time_point> m_writeDeadline;
+    mutable bool m_deadlinePassed = false;
+    std::size_t m_requestBytes = 0;
+    bool m_lineEnded = false;
+    bool m_writeFailed = false;
+};
+
+}  // namespace phongd
