@@ -613,6 +613,12 @@ void HttpService::Impl::install() {
         logEvent(LogLevel::Error, {{"msg", "handler threw"}, {"detail", what}});
         answer(res, problem(500, "internal error"));
     });
+    // Draining: an answer begun before the drain still closes its connection.
+    server.set_post_routing_handler([this](const httplib::Request&, httplib::Response& res) {
+        if (!connections.draining()) return;
+        res.headers.erase("Keep-Alive");
+        res.set_header("Connection", "close");
+    });
     server.set_logger([this](const httplib::Request& req, const httplib::Response& res) { logRequest(req, res); });
 
     server.Post("/v1/render", [this](const httplib::Request& req, httplib::Response& res) { render(req, res); });

@@ -35,14 +35,15 @@ gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPE
 
 # The real server, started per suite and driven with curl and raw sockets.
 find_program(CURL_PROGRAM curl REQUIRED)
-add_executable(phongd_http_tests HttpGLTest.cpp ServerProcess.cpp)
+add_executable(phongd_http_tests HttpGLTest.cpp LoadGLTest.cpp ServerProcess.cpp)
 target_link_libraries(phongd_http_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO
                       phongd_warnings)
 target_include_directories(phongd_http_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"
                           PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json")
 add_dependencies(phongd_http_tests phongd)
-foreach(suite HttpApiGLTest HttpConcurrencyGLTest HttpDeadlineGLTest)
+foreach(suite HttpApiGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest LoadCancelGLTest
+              LoadProtocolGLTest LoadShutdownGLTest)
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)
   set_tests_properties(${suite} PROPERTIES TIMEOUT 300)
 endforeach()

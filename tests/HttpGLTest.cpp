@@ -351,7 +351,8 @@ TEST_F(HttpApiGLTest, ManyRangesDoNotAmplifyTheAnswer) {
                                 "Range: " + ranges + "\r\nContent-Length: " + std::to_string(scene.size()) +
                                 "\r\nConnection: close\r\n\r\n" + scene;
     std::size_t received = 0;
-    const HttpAnswer answer = server->raw(request, 10000, &received);
+    // Not half-closed: phongd takes that for a client that has gone, and cancels its render.
+    const HttpAnswer answer = server->raw(request, 10000, &received, false);
     // 0.11.4 sent the body back 500 times; now overlapping ranges are refused
     // (416) or merged. Either way, no more than the body and its headers.
     EXPECT_NE(answer.status, 0);

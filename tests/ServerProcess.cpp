@@ -163,8 +163,7 @@ HttpAnswer ServerProcess::render(const std::string& sceneJson, const std::string
     return answer;
 }
 
-HttpAnswer ServerProcess::raw(const std::string& bytes, int timeoutMs, std::size_t* bytesReceived) const {
-    HttpAnswer answer;
+int ServerProcess::connectSocket(int timeoutMs) const {
     const int fd = socket(AF_INET, SOCK_STREAM, 0);
     sockaddr_in address{};
     address.sin_family = AF_INET;
@@ -172,12 +171,17 @@ HttpAnswer ServerProcess::raw(const std::string& bytes, int timeoutMs, std::size
     inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
     if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
         close(fd);
-        answer.status = -1;
-        return answer;
+        return -1;
     }
     timeval timeout{timeoutMs / 1000, (timeoutMs % 1000) * 1000};
     setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
     setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof timeout);
+    return fd;
+}
+
+std::string ServerProcess::exchange(const std::string& bytes, int timeoutMs, bool halfClose) const {
+    const int fd = connectSocket(timeoutMs);
+    if (fd < 0) return "";
     // The server may answer and close before all is sent: that is a fine outcome.
     std::size_t sent = 0;
     while (sent < bytes.size()) {
@@ -185,9 +189,13 @@ HttpAnswer ServerProcess::raw(const std::string& bytes, int timeoutMs, std::size
         if (n <= 0) break;
         sent += static_cast<std::size_t>(n);
     }
-    // Nothing more will be sent: a server that drains the request before
-    // closing (as httplib does after an error) sees the end at once.
-    shutdown(fd, SHUT_WR);
+    if (halfClose) shutdown(fd, SHUT_WR);
+    std::string received = readUntilClosed(fd);
+    close(fd);
+    return received;
+}
+
+std::string ServerProcess::readUntilClosed(int fd) {
     std::string received;
     char buffer[65536];
     for (;;) {
@@ -195,12 +203,35 @@ HttpAnswer ServerProcess::raw(const std::string& bytes, int timeoutMs, std::size
         if (n <= 0) break;
         received.append(buffer, static_cast<std::size_t>(n));
     }
-    close(fd);
+    return received;
+}
+
+HttpAnswer ServerProcess::raw(const std::string& bytes, int timeoutMs, std::size_t* bytesReceived,
+                              bool halfClose) const {
+    HttpAnswer answer;
+    const std::string received = exchange(bytes, timeoutMs, halfClose);
     if (bytesReceived) *bytesReceived = received.size();
     const auto headEnd = received.find("\r\n\r\n");
     parseHead(received.substr(0, headEnd), answer);
     if (headEnd != std::string::npos) answer.body = received.substr(headEnd + 4);
     return answer;
+}
+
+void ServerProcess::signal(int number) const {
+    if (m_pid > 0) kill(m_pid, number);
+}
+
+int ServerProcess::waitForExit(int timeoutMs) {
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+    for (;;) {
+        int status = 0;
+        if (m_pid > 0 && waitpid(m_pid, &status, WNOHANG) == m_pid) {
+            m_pid = -1;
+            return WIFEXITED(status) ? WEXITSTATUS(status) : -2;
+        }
+        if (std::chrono::steady_clock::now() >= giveUp) return -1;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
 }
 
 }  // namespace phongd::test

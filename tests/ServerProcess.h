@@ -39,7 +39,22 @@ public:
     // POST a scene (JSON text) to /v1/render with curl.
     HttpAnswer render(const std::string& sceneJson, const std::string& path = "/v1/render") const;
     // Sends bytes as they are and reads until the server closes or timeoutMs passes.
-    HttpAnswer raw(const std::string& bytes, int timeoutMs = 5000, std::size_t* bytesReceived = nullptr) const;
+    HttpAnswer raw(const std::string& bytes, int timeoutMs = 5000, std::size_t* bytesReceived = nullptr,
+                   bool halfClose = true) const;
+    // The same, returning every byte received. halfClose: shut down the sending
+    // side after the bytes (a server that drains sees the end at once; phongd
+    // takes it for a client that has gone).
+    std::string exchange(const std::string& bytes, int timeoutMs = 5000, bool halfClose = true) const;
+    // Everything the peer sends on fd until it closes (or fd's read timeout passes).
+    static std::string readUntilClosed(int fd);
+    // A connected socket to the server (-1 on failure), with timeoutMs on its reads and writes.
+    int connectSocket(int timeoutMs = 5000) const;
+
+    int pid() const { return m_pid; }
+    void signal(int number) const;
+    // Waits up to timeoutMs for the process to exit: its exit status, or -1
+    // (still running) or -2 (killed by a signal).
+    int waitForExit(int timeoutMs);
 
 private:
     int m_pid = -1;
