@@ -321,7 +321,8 @@ void HttpService::Impl::finishRequest(RequestRecord& record, ConnectionStream& s
             return;  // the client closed the connection mid-request: nothing to answer
         }
     }
-    const bool delivered = sent && !stream.writeFailed();
+    // A client known to have left got nothing, whatever the socket took.
+    const bool delivered = sent && !stream.writeFailed() && !record.clientGone;
     line["ms"] = millisecondsBetween(record.start, SteadyClock::now());
     line["sent"] = delivered;
     const LogLevel level = line.value("status", 0) >= 500 || !delivered ? LogLevel::Warning : LogLevel::Info;
