@@ -64,10 +64,32 @@ class Server:
         with open(self.logfile.name, errors="replace") as f:
             return f.read()
 
+    def rss_kib(self):
+        with open(f"/proc/{self.proc.pid}/status") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1])
+        return -1
+
     def cpu_seconds(self):
         with open(f"/proc/{self.proc.pid}/stat") as f:
             fields = f.read().rsplit(")", 1)[1].split()
         return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+    def wait_exit(self, seconds):
+        """The exit status, or a word that it had to be killed."""
+        try:
+            return self.proc.wait(seconds)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+            return f"killed after {seconds} s"
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *_):
+        self.stop()
 
     def stop(self):
         if self.proc.poll() is None:
@@ -190,11 +212,12 @@ class Holders:
 
 
 def probe_holders(binary, label, count, prefix, trickle, hold=3.0):
-    server = Server(binary, ["--workers", "2"])
-    try:
+    with Server(binary, ["--workers", "2"]) as server:
         idle = median_render(server.port)
+        rss0 = server.rss_kib()
         h = Holders(server.port, count, prefix, trickle)
         time.sleep(hold)
+        rss1 = server.rss_kib()
         hs = [health(server.port, timeout=15) for _ in range(5)]
         rs = [render(server.port, timeout=15) for _ in range(5)]
         held = h.alive()
@@ -205,9 +228,8 @@ def probe_holders(binary, label, count, prefix, trickle, hold=3.0):
               f"health worst {fmt(worst_health[0], worst_health[1])} "
               f"(answered {sum(1 for a in hs if a[0] == 200)}/5); "
               f"render median {statistics.median(ok_renders) * 1000 if ok_renders else float('nan'):.0f} ms "
-              f"({len(ok_renders)}/5 answered 200; idle median {idle * 1000:.0f} ms)")
-    finally:
-        server.stop()
+              f"({len(ok_renders)}/5 answered 200; idle median {idle * 1000:.0f} ms); "
+              f"server RSS {rss0} KiB before, {rss1} KiB with them")
 
 
 def slowloris16(binary, _):
@@ -275,42 +297,38 @@ def summarize_clients(label, results):
 
 
 def keepalive32(binary, _):
-    server = Server(binary, ["--workers", "2"])
-    try:
+    with Server(binary, ["--workers", "2"]) as server:
         summarize_clients("keepalive32 (15 s)", run_clients(server.port, 32, 15))
-    finally:
-        server.stop()
 
 
 def clients50(binary, args):
-    server = Server(binary, ["--workers", "2"])
-    try:
+    with Server(binary, ["--workers", "2"]) as server:
         summarize_clients(f"clients50 ({args.clients_seconds} s)", run_clients(server.port, 50, args.clients_seconds))
-    finally:
-        server.stop()
+
+
+def abandon(port, count, extra=""):
+    """count expensive renders, each on its own connection, closed 0.3 s after sending."""
+    socks = []
+    for _ in range(count):
+        s = socket.create_connection((HOST, port))
+        s.sendall(request_bytes("POST", "/v1/render", EXPENSIVE, extra))
+        socks.append(s)
+    time.sleep(0.3)
+    for s in socks:
+        s.close()
 
 
 def abandoned20(binary, _):
-    server = Server(binary, ["--workers", "2"])
-    try:
+    with Server(binary, ["--workers", "2"]) as server:
         idle = median_render(server.port)
         cpu0 = server.cpu_seconds()
-        socks = []
-        for _ in range(20):
-            s = socket.create_connection((HOST, server.port))
-            s.sendall(request_bytes("POST", "/v1/render", EXPENSIVE))
-            socks.append(s)
-        time.sleep(0.3)
-        for s in socks:
-            s.close()
+        abandon(server.port, 20)
         t0 = time.monotonic()
         fresh = render(server.port, timeout=30)
         time.sleep(max(0.0, 10 - (time.monotonic() - t0)))
         cpu = server.cpu_seconds() - cpu0
         print(f"abandoned20: server CPU {cpu:.1f} s in the 10.3 s after 20 abandoned reference renders; "
               f"a fresh render right after: {fmt(fresh[0], fresh[1])} (idle {idle * 1000:.0f} ms)")
-    finally:
-        server.stop()
 
 
 def sigterm(binary, _):
@@ -337,11 +355,7 @@ def sigterm(binary, _):
     time.sleep(2)
     t_signal = time.monotonic()
     server.proc.send_signal(signal.SIGTERM)
-    try:
-        code = server.proc.wait(30)
-    except subprocess.TimeoutExpired:
-        server.proc.kill()
-        code = "killed after 30 s"
+    code = server.wait_exit(30)
     exit_s = time.monotonic() - t_signal
     stop.set()
     for t in threads:
@@ -361,7 +375,7 @@ def sigterm(binary, _):
     time.sleep(0.3)
     t_signal = time.monotonic()
     server.proc.send_signal(signal.SIGTERM)
-    code = server.proc.wait(60)
+    code = server.wait_exit(60)
     t.join()
     print(f"sigterm during a long render: the render answered {fmt(box['a'][0], box['a'][1])}, "
           f"Connection: {box['a'][2].get('connection', '-')}; exit {code} after {time.monotonic() - t_signal:.2f} s")
@@ -376,11 +390,7 @@ def sigterm(binary, _):
     server.proc.send_signal(signal.SIGTERM)
     time.sleep(0.5)
     server.proc.send_signal(signal.SIGTERM)
-    try:
-        code = server.proc.wait(30)
-    except subprocess.TimeoutExpired:
-        server.proc.kill()
-        code = "killed after 30 s"
+    code = server.wait_exit(30)
     t.join()
     print(f"second sigterm: exit {code} {time.monotonic() - t_signal - 0.5:.2f} s after the second signal")
     server.stop()
@@ -403,29 +413,22 @@ def sigterm(binary, _):
 
 
 def wedged(binary, _):
-    server = Server(binary, ["--workers", "2", "--deadline-ms", "300"])
-    try:
+    with Server(binary, ["--workers", "2", "--deadline-ms", "300"]) as server:
         statuses = [render(server.port, EXPENSIVE)[0] for _ in range(6)]
         print(f"wedged: renders {statuses}; then /v1/ready {one(server.port, 'GET', '/v1/ready')[0]}, "
               f"/v1/health {health(server.port)[0]}")
-    finally:
-        server.stop()
 
 
 def accesslog(binary, _):
-    server = Server(binary, ["--workers", "2"])
-    try:
+    with Server(binary, ["--workers", "2"]) as server:
         # A request whose client goes away before the answer: what does the log say?
-        s = socket.create_connection((HOST, server.port))
-        s.sendall(request_bytes("POST", "/v1/render", EXPENSIVE, "X-Request-Id: probe-gone\r\n"))
-        time.sleep(0.3)
-        s.close()
+        abandon(server.port, 1, "X-Request-Id: probe-gone\r\n")
         # Under 32 clients, one request timed by the client and by the log.
         load = threading.Thread(target=run_clients, args=(server.port, 32, 6))
         load.start()
         time.sleep(2)
         start = time.monotonic()
-        status, _, _ = one(server.port, "POST", "/v1/render", SPHERE, extra="X-Request-Id: probe-timed\r\n")
+        status, _, _ = one(server.port, "GET", "/v1/health", extra="X-Request-Id: probe-timed\r\n")
         client_ms = (time.monotonic() - start) * 1000
         load.join()
         time.sleep(1)
@@ -433,27 +436,22 @@ def accesslog(binary, _):
         gone = [x for x in lines if x.get("id") == "probe-gone"]
         timed = [x for x in lines if x.get("id") == "probe-timed"]
         print(f"accesslog: abandoned request logged as {[(x.get('status'), x.get('sent')) for x in gone]}; "
-              f"timed request {status}: client {client_ms:.0f} ms, log ms "
+              f"a health check under 32 render clients, {status}: client {client_ms:.0f} ms, log ms "
               f"{[round(x.get('ms') or 0) for x in timed]}")
-    finally:
-        server.stop()
     # A 200 past the deadline: large frames against a deadline near their render time.
-    server = Server(binary, ["--workers", "1", "--deadline-ms", "250"])
-    try:
+    with Server(binary, ["--workers", "1", "--deadline-ms", "250"]) as server:
         big = json.loads(SPHERE)
         big["image"] = dict(big.get("image", {}), width=2048, height=2048)
         body = json.dumps(big).encode()
         answers = [render(server.port, body) for _ in range(12)]
         late = [a[1] for a in answers if a[0] == 200 and a[1] > 0.25]
         print(f"accesslog deadline 250 ms, 2048² frames: statuses {sorted(set(a[0] for a in answers))}, "
-              f"{len(late)} × 200 past the deadline (worst {max(late) * 1000 if late else 0:.0f} ms)")
-    finally:
-        server.stop()
+              f"{len(late)} × 200 past the deadline as the client times it, connect and transfer included "
+              f"(worst {max(late) * 1000 if late else 0:.0f} ms)")
 
 
 def pipelined(binary, _):
-    server = Server(binary, ["--workers", "2"])
-    try:
+    with Server(binary, ["--workers", "2"]) as server:
         with socket.create_connection((HOST, server.port), timeout=5) as s:
             s.sendall(request_bytes("GET", "/v1/health") + request_bytes("GET", "/v1/ready", close=True))
             answers = 0
@@ -464,17 +462,12 @@ def pipelined(binary, _):
                 except OSError:
                     break
         print(f"pipelined: {answers}/2 answered")
-    finally:
-        server.stop()
 
 
 def longurl(binary, _):
-    server = Server(binary, ["--workers", "1"])
-    try:
+    with Server(binary, ["--workers", "1"]) as server:
         status, seconds, _ = one(server.port, "GET", "/" + "a" * 100_000, timeout=15)
         print(f"longurl: 100 KB URL → {fmt(status, seconds)}")
-    finally:
-        server.stop()
 
 
 PROBES = [slowloris16, stalledbodies, slowloris1000, idle500, keepalive32, clients50, abandoned20, sigterm,
