@@ -360,9 +360,11 @@ def sigterm(binary, _):
     stop.set()
     for t in threads:
         t.join()
-    after = [x for x in stamps if x[0] > t_signal]
+    after = [x for x in stamps if x[0] > t_signal and x[1]]
+    lost = [x for x in stamps if x[0] > t_signal and not x[1]]
     print(f"sigterm under 8 keep-alive clients: {len(after)} answers after the signal "
-          f"({sum(1 for x in after if x[2] == 'close')} with Connection: close), exit {code} after {exit_s:.2f} s")
+          f"({sum(1 for x in after if x[2] == 'close')} with Connection: close), {len(lost)} requests sent on a "
+          f"keep-alive connection as it was closed, exit {code} after {exit_s:.2f} s")
     server.stop()
 
     # During a long render (reference, about 2 s of one core at 128²×16²).
@@ -454,13 +456,13 @@ def pipelined(binary, _):
     with Server(binary, ["--workers", "2"]) as server:
         with socket.create_connection((HOST, server.port), timeout=5) as s:
             s.sendall(request_bytes("GET", "/v1/health") + request_bytes("GET", "/v1/ready", close=True))
-            answers = 0
-            for _ in range(2):
-                try:
-                    if read_answer(s)[0]:
-                        answers += 1
-                except OSError:
-                    break
+            wire = b""
+            try:
+                while chunk := s.recv(65536):  # the second asks to close: read to the end
+                    wire += chunk
+            except OSError:
+                pass
+            answers = wire.count(b"HTTP/1.1 200")
         print(f"pipelined: {answers}/2 answered")
 
 
