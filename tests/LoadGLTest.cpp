@@ -197,6 +197,16 @@ TEST(LoadCancelGLTest, ReadyIs503WhileTheQueueIsFullAnd200WhenItsJobsLeave) {
     EXPECT_EQ(server.render(kSmallReference).status, 200);
 }
 
+TEST(LoadCancelGLTest, ReadyIs503WhileEveryRenderMissesItsDeadline) {
+    ServerProcess server({"--workers", "1", "--reference-threads", "1", "--deadline-ms", "200"});
+    EXPECT_EQ(server.curl({server.url("/v1/ready")}).status, 200);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(server.render(kExpensiveReference).status, 504);
+    const HttpAnswer ready = server.curl({server.url("/v1/ready")});
+    EXPECT_EQ(ready.status, 503) << "a balancer should stop sending work here";
+    EXPECT_NE(ready.body.find("passed their deadline"), std::string::npos) << ready.body;
+    EXPECT_EQ(health(server).status, 200) << "alive: the renders stop at their deadline";
+}
+
 // --- The protocol ---
 
 TEST(LoadProtocolGLTest, PipelinedRequestsAreEachAnswered) {
