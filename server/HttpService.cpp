@@ -75,6 +75,7 @@ struct RequestRecord {
     std::optional<json> line;  // the log line, kept by the logger
     bool closes = false;       // the answer says Connection: close
     bool clientGone = false;   // the client went away before its answer
+    std::size_t bodyBytes = 0;  // reserved from the bodies' budget until the request ends
 };
 thread_local RequestRecord* t_request = nullptr;
 
@@ -110,6 +111,13 @@ bool declaresBodyOver(const httplib::Request& req, std::size_t limit) {
     return std::stoull(length) > limit;
 }
 
+// The body's declared length, once it is known to be within the limit.
+std::size_t declaredLength(const httplib::Request& req) {
+    const std::string length = req.get_header_value("Content-Length");
+    if (length.empty() || length.size() > 19 || length.find_first_not_of("0123456789") != std::string::npos) return 0;
+    return static_cast<std::size_t>(std::stoull(length));
+}
+
 // The answer to a body declared over the limit, before it is read or invited.
 void answerBodyOverLimit(httplib::Response& res, std::size_t limit) {
     answer(res, problem(413, "the body is over the limit of " + std::to_string(limit) + " bytes"));
@@ -120,7 +128,9 @@ void answerBodyOverLimit(httplib::Response& res, std::size_t limit) {
 json limitsJson(const ServiceConfig& config, std::optional<int> glMaxSamples) {
     const Limits& l = config.limits;
     const int maxSamples = glMaxSamples ? std::min(l.maxSamples, *glMaxSamples) : l.maxSamples;
-    return {{"max_body_bytes", config.maxBodyBytes}, {"max_json_depth", l.maxJsonDepth},
+    return {{"max_body_bytes", config.maxBodyBytes},
+            {"max_body_bytes_in_flight", std::max(config.maxBodyBytesInFlight, config.maxBodyBytes)},
+            {"max_json_depth", l.maxJsonDepth},
             {"max_width", l.maxWidth}, {"max_height", l.maxHeight}, {"max_pixels", l.maxPixels},
             {"max_objects", l.maxObjects}, {"max_triangles", l.maxTriangles},
             {"max_mesh_vertices", l.maxMeshVertices}, {"max_lights", l.maxLights},
@@ -201,11 +211,16 @@ struct HttpService::Impl {
     void render(const httplib::Request& req, httplib::Response& res);
     void compare(const httplib::Request& req, httplib::Response& res);
     httplib::Server::HandlerResponse checkRequest(const httplib::Request& req, httplib::Response& res);
+    // Reserves the request's declared body from the budget of bodies being
+    // read or held at once; false (the caller answers 503) when it would pass it.
+    bool reserveBody(const httplib::Request& req);
+    void answerBodyBudget(httplib::Response& res);
     void logRequest(const httplib::Request& req, const httplib::Response& res);
 
     ServiceConfig config;
     RenderQueue& queue;
     ConnectionGuard connections;
+    std::atomic<std::size_t> bodyBytesInFlight{0};
     ServerCore server;
 };
 
@@ -273,7 +288,30 @@ httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::
         answerBodyOverLimit(res, config.maxBodyBytes);
         return httplib::Server::HandlerResponse::Handled;
     }
+    if (!reserveBody(req)) {
+        answerBodyBudget(res);
+        return httplib::Server::HandlerResponse::Handled;
+    }
     return httplib::Server::HandlerResponse::Unhandled;
+}
+
+bool HttpService::Impl::reserveBody(const httplib::Request& req) {
+    if (!t_request || t_request->bodyBytes > 0) return true;
+    const std::size_t length = declaredLength(req);
+    if (length == 0) return true;
+    const std::size_t budget = std::max(config.maxBodyBytesInFlight, config.maxBodyBytes);
+    std::size_t current = bodyBytesInFlight.load();
+    do {
+        if (current + length > budget) return false;
+    } while (!bodyBytesInFlight.compare_exchange_weak(current, current + length));
+    t_request->bodyBytes = length;
+    return true;
+}
+
+void HttpService::Impl::answerBodyBudget(httplib::Response& res) {
+    res.set_header("Retry-After", "1");
+    answer(res, problem(503, "the service is reading as many request bodies as it may hold; retry",
+                        "urn:phongd:problem:busy"));
 }
 
 // httplib's logger, called just before the answer is written: the line is
@@ -388,6 +426,7 @@ void HttpService::Impl::serveConnection(int fd, ConnectionGuard::Id id, SteadyCl
         stream.endRequest();
         t_request = nullptr;
         finishRequest(record, stream, sent, remoteAddr);
+        bodyBytesInFlight -= record.bodyBytes;
         if (!sent || connectionClosed || closeAfter || record.closes || !record.line) break;
         connections.setIdle(id);
     }
@@ -584,10 +623,17 @@ void HttpService::Impl::install() {
     // httplib answers "Expect: 100-continue" before routing: refuse there a body
     // that checkRequest would refuse, instead of inviting it.
     server.set_expect_100_continue_handler([this](const httplib::Request& req, httplib::Response& res) {
-        if (!declaresBodyOver(req, config.maxBodyBytes)) return 100;
-        res.set_header("X-Request-Id", requestIdFor(req));
-        answerBodyOverLimit(res, config.maxBodyBytes);
-        return 413;
+        if (declaresBodyOver(req, config.maxBodyBytes)) {
+            res.set_header("X-Request-Id", requestIdFor(req));
+            answerBodyOverLimit(res, config.maxBodyBytes);
+            return 413;
+        }
+        if (!reserveBody(req)) {  // invite no body past the budget either
+            res.set_header("X-Request-Id", requestIdFor(req));
+            answerBodyBudget(res);
+            return 503;
+        }
+        return 100;
     });
     // Any error answer without a body of ours (httplib's own 400, 404, 413, 431 …)
     // becomes a problem document too.

@@ -18,6 +18,8 @@ struct ServiceConfig {
     int queueCapacity = 16;  // scenes waiting for a worker; beyond it, 503
     Limits limits;
     std::size_t maxBodyBytes = 16 * 1024 * 1024;
+    // Request bodies being read or held at once, by their Content-Length; past it, 503.
+    std::size_t maxBodyBytesInFlight = 256 * 1024 * 1024;
     int readTimeoutSeconds = 10;
     int writeTimeoutSeconds = 10;
     int keepAliveTimeoutSeconds = 5;

@@ -79,6 +79,9 @@ int main(int argc, char** argv) {
         ->envname("PHONGD_DRAIN_MS")->check(CLI::Range(0, 3600000))->capture_default_str();
     serveCommand->add_option("--max-body-bytes", serve.maxBodyBytes, "largest request body")
         ->envname("PHONGD_MAX_BODY_BYTES")->capture_default_str();
+    serveCommand->add_option("--max-body-bytes-in-flight", serve.maxBodyBytesInFlight,
+                             "request bodies read or held at once, by Content-Length; beyond: 503")
+        ->envname("PHONGD_MAX_BODY_BYTES_IN_FLIGHT")->capture_default_str();
     serveCommand->add_option("--max-json-depth", serve.limits.maxJsonDepth, "deepest JSON nesting")
         ->envname("PHONGD_MAX_JSON_DEPTH")->check(CLI::Range(2, 10000))->capture_default_str();
     serveCommand->add_option("--max-width", serve.limits.maxWidth, "widest image")

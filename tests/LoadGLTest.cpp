@@ -124,6 +124,22 @@ TEST(LoadSlowClientsGLTest, AStalledBodyEndsAt408) {
     EXPECT_EQ(health(server).status, 200);
 }
 
+TEST(LoadSlowClientsGLTest, BodiesInFlightHaveABudget) {
+    ServerProcess server({"--workers", "1", "--max-body-bytes", "1000000", "--max-body-bytes-in-flight", "1500000"});
+    const std::string head = "POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                             "Content-Length: 1000000\r\n\r\n";
+    const int stalled = server.connectSocket(20000);  // holds 1 MB of the budget
+    ASSERT_GE(stalled, 0);
+    ASSERT_TRUE(sendAll(stalled, head + "{\"objects\": ["));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its head is read
+    const HttpAnswer second = server.raw(head + std::string(1000000, ' '), 20000);
+    EXPECT_EQ(second.status, 503) << "two 1 MB bodies would pass the 1.5 MB budget";
+    EXPECT_EQ(second.header("retry-after"), "1");
+    EXPECT_EQ(server.render(R"({"image": {"width": 8, "height": 8}, "objects": []})").status, 200)
+        << "a small body still fits";
+    close(stalled);
+}
+
 TEST(LoadSlowClientsGLTest, PastTheConnectionLimitIs503AtOnce) {
     ServerProcess server({"--workers", "1", "--max-connections", "8"});
     Slowloris busy(server, 8);  // each is in the middle of a request: none idle
