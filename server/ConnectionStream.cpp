@@ -43,13 +43,16 @@ void ConnectionStream::endRequest() {
     m_writeDeadline.reset();
 }
 
-int ConnectionStream::waitMs(int timeoutSeconds, const std::optional<Clock::time_point>& deadline) const {
+int ConnectionStream::waitMs(int timeoutSeconds, const std::optional<Clock::time_point>& deadline,
+                             bool& cutByDeadline) const {
     long long ms = timeoutSeconds * 1000LL;
+    cutByDeadline = false;
     if (deadline) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Clock::now()).count();
+        // Rounded up, so that a wait cut by the deadline does not end just before it.
+        const auto left = std::chrono::ceil<std::chrono::milliseconds>(*deadline - Clock::now()).count();
         if (left < ms) {
             ms = std::max<long long>(left, 0);
-            if (ms == 0) m_deadlinePassed = true;
+            cutByDeadline = true;
         }
     }
     return static_cast<int>(ms);
@@ -65,16 +68,18 @@ bool ConnectionStream::waitForRequest(std::chrono::milliseconds timeout) const {
 
 bool ConnectionStream::wait_readable() const {
     if (hasReadAhead()) return true;
-    const int ms = waitMs(m_readTimeoutSeconds, m_readDeadline);
-    if (ms == 0 && m_deadlinePassed) return false;
-    const int n = pollFor(m_fd, POLLIN, ms);
-    if (n == 0 && m_readDeadline && Clock::now() >= *m_readDeadline) m_deadlinePassed = true;
+    bool cutByDeadline = false;
+    const int ms = waitMs(m_readTimeoutSeconds, m_readDeadline, cutByDeadline);
+    const int n = ms > 0 ? pollFor(m_fd, POLLIN, ms) : 0;
+    // A wait the deadline cut short, and nothing came: the request is out of time.
+    if (n == 0 && cutByDeadline) m_deadlinePassed = true;
     return n > 0;
 }
 
 bool ConnectionStream::wait_writable() const {
     if (m_writeDeadline && Clock::now() >= *m_writeDeadline) return false;
-    return pollFor(m_fd, POLLOUT, waitMs(m_writeTimeoutSeconds, m_writeDeadline)) > 0;
+    bool cutByDeadline = false;
+    return pollFor(m_fd, POLLOUT, waitMs(m_writeTimeoutSeconds, m_writeDeadline, cutByDeadline)) > 0;
 }
 
 bool ConnectionStream::is_peer_alive() const {

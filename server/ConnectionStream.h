@@ -51,8 +51,9 @@ public:
     time_t duration() const override;
 
 private:
-    // Milliseconds to wait from now: the timeout, cut to the deadline if any.
-    int waitMs(int timeoutSeconds, const std::optional<Clock::time_point>& deadline) const;
+    // Milliseconds to wait from now: the timeout, cut to the deadline if any
+    // (cutByDeadline says whether it was).
+    int waitMs(int timeoutSeconds, const std::optional<Clock::time_point>& deadline, bool& cutByDeadline) const;
 
     int m_fd;
     int m_readTimeoutSeconds;
