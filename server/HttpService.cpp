@@ -247,8 +247,12 @@ bool HttpService::drain(std::chrono::milliseconds drainTime) {
     const int open = impl.connections.open();
     const bool drained = impl.connections.waitUntilNone(until);
     if (!drained) {
-        // What is left is cancelled: its clients are answered 503 where they can be.
+        // What is left is cancelled, and its clients are given a moment to be
+        // answered 503 (a renderer stops at its next check) before every
+        // connection still open is closed.
+        constexpr auto kAnswerCancelled = std::chrono::seconds(1);
         impl.queue.cancelAll();
+        impl.connections.waitUntilNone(SteadyClock::now() + kAnswerCancelled);
         impl.connections.closeAll();
         impl.connections.waitUntilNone();
     }

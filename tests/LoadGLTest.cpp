@@ -272,6 +272,21 @@ TEST(LoadShutdownGLTest, SigtermDrainsARequestInFlightAndExitsZero) {
     EXPECT_EQ(server.waitForExit(30000), 0);
 }
 
+TEST(LoadShutdownGLTest, WhatOutlastsTheDrainIsCancelledAndTheExitIsZero) {
+    ServerProcess server({"--workers", "1", "--reference-threads", "1", "--drain-ms", "500",
+                          "--deadline-ms", "600000"});
+    const int fd = server.connectSocket(30000);
+    ASSERT_GE(fd, 0);
+    ASSERT_TRUE(sendAll(fd, post(kExpensiveReference)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    server.signal(SIGTERM);
+    const std::string wire = readAll(fd);
+    close(fd);
+    EXPECT_EQ(statusOf(wire), 503) << wire.substr(0, 300);
+    EXPECT_NE(wire.find("the service is stopping"), std::string::npos) << wire.substr(0, 300);
+    EXPECT_EQ(server.waitForExit(30000), 0);
+}
+
 TEST(LoadShutdownGLTest, ASecondSigtermExitsAtOnce) {
     ServerProcess server({"--workers", "1", "--reference-threads", "1", "--drain-ms", "600000",
                           "--deadline-ms", "600000"});
