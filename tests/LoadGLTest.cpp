@@ -258,15 +258,20 @@ TEST(LoadProtocolGLTest, TheLogLineFollowsTheAnswerWithItsWholeTime) {
 
 // --- Signals ---
 
-TEST(LoadShutdownGLTest, SigtermDrainsARequestInFlightAndExitsZero) {
-    ServerProcess server({"--workers", "1", "--reference-threads", "1", "--drain-ms", "60000"});
+// Posts scene, sends SIGTERM while it renders, and returns all the server sent back.
+std::string answerAcrossSigterm(ServerProcess& server, const std::string& scene) {
     const int fd = server.connectSocket(30000);
-    ASSERT_GE(fd, 0);
-    ASSERT_TRUE(sendAll(fd, post(kSecondOfReference)));
+    if (fd < 0 || !sendAll(fd, post(scene))) return "";
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     server.signal(SIGTERM);
     const std::string wire = readAll(fd);
     close(fd);
+    return wire;
+}
+
+TEST(LoadShutdownGLTest, SigtermDrainsARequestInFlightAndExitsZero) {
+    ServerProcess server({"--workers", "1", "--reference-threads", "1", "--drain-ms", "60000"});
+    const std::string wire = answerAcrossSigterm(server, kSecondOfReference);
     EXPECT_EQ(statusOf(wire), 200) << wire.substr(0, 300);
     EXPECT_NE(wire.find("Connection: close"), std::string::npos) << wire.substr(0, 300);
     EXPECT_EQ(server.waitForExit(30000), 0);
@@ -275,13 +280,7 @@ TEST(LoadShutdownGLTest, SigtermDrainsARequestInFlightAndExitsZero) {
 TEST(LoadShutdownGLTest, WhatOutlastsTheDrainIsCancelledAndTheExitIsZero) {
     ServerProcess server({"--workers", "1", "--reference-threads", "1", "--drain-ms", "500",
                           "--deadline-ms", "600000"});
-    const int fd = server.connectSocket(30000);
-    ASSERT_GE(fd, 0);
-    ASSERT_TRUE(sendAll(fd, post(kExpensiveReference)));
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    server.signal(SIGTERM);
-    const std::string wire = readAll(fd);
-    close(fd);
+    const std::string wire = answerAcrossSigterm(server, kExpensiveReference);
     EXPECT_EQ(statusOf(wire), 503) << wire.substr(0, 300);
     EXPECT_NE(wire.find("the service is stopping"), std::string::npos) << wire.substr(0, 300);
     EXPECT_EQ(server.waitForExit(30000), 0);
