@@ -1,6 +1,8 @@
 #include "FrameMemory.h"
 
 #include <malloc.h>
+#include <pthread.h>
+#include <signal.h>
 
 #include <chrono>
 #include <thread>
@@ -14,6 +16,12 @@ constexpr auto kWatchPeriod = std::chrono::milliseconds(500);
 constexpr std::size_t kTrimWorthBytes = std::size_t(16) << 20;
 
 void watchFreedMemory() {
+    // A helper thread takes no process signal: started before a server sets
+    // up its signal handling, it would otherwise be where SIGTERM lands, and
+    // die of it with the whole process instead of draining.
+    sigset_t all;
+    sigfillset(&all);
+    pthread_sigmask(SIG_BLOCK, &all, nullptr);
     std::size_t lastInUse = 0;
     bool trimmedSinceActivity = false;
     int looksSinceHoardTrim = 0;

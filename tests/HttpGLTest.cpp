@@ -497,9 +497,11 @@ TEST(HttpDeadlineGLTest, RenderPastTheDeadlineIs504) {
 // for the same single worker, has its own 1.5 s deadline, which a worker still
 // ray casting would make it miss (504).
 TEST(HttpDeadlineGLTest, ALongReferenceRenderStopsAtTheDeadline) {
-    ServerProcess server({"--workers", "1", "--deadline-ms", "1500"});
-    // 512² pixels × 16² rays: about 67 million rays, seconds here.
-    const HttpAnswer slow = server.render(R"({"objects": [{"type": "sphere"}],
+    ServerProcess server({"--workers", "1", "--deadline-ms", "1000"});
+    // 256² pixels × 16² rays on one reference thread: about 17 million rays,
+    // predicted under 3× the deadline (so not refused as hopeless, see the
+    // next test), taking longer than it.
+    const HttpAnswer slow = server.render(R"({"image": {"width": 256, "height": 256}, "objects": [{"type": "sphere"}],
         "render": {"shading": "reference", "reference_samples": 16}})");
     EXPECT_EQ(slow.status, 504);
     problemOf(slow);

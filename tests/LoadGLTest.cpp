@@ -29,6 +29,9 @@ const std::string kExpensiveReference = R"({"image": {"width": 1024, "height": 1
 // About a second of ray casting on one thread.
 const std::string kSecondOfReference = R"({"image": {"width": 256, "height": 256},
     "objects": [{"type": "sphere"}], "render": {"shading": "reference", "reference_samples": 16}})";
+// About a third of a second on one thread.
+const std::string kDeadlineMissingReference = R"({"image": {"width": 128, "height": 128},
+    "objects": [{"type": "sphere"}], "render": {"shading": "reference", "reference_samples": 16}})";
 const std::string kSmallReference = R"({"image": {"width": 16, "height": 16},
     "objects": [{"type": "sphere"}], "render": {"shading": "reference", "reference_samples": 1}})";
 
@@ -216,7 +219,9 @@ TEST(LoadCancelGLTest, ReadyIs503WhileTheQueueIsFullAnd200WhenItsJobsLeave) {
 TEST(LoadCancelGLTest, ReadyIs503WhileEveryRenderMissesItsDeadline) {
     ServerProcess server({"--workers", "1", "--reference-threads", "1", "--deadline-ms", "200"});
     EXPECT_EQ(server.curl({server.url("/v1/ready")}).status, 200);
-    for (int i = 0; i < 3; ++i) EXPECT_EQ(server.render(kExpensiveReference).status, 504);
+    // Predicted under the 1 s below which nothing is refused as hopeless, and
+    // still several times the 200 ms deadline.
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(server.render(kDeadlineMissingReference).status, 504);
     const HttpAnswer ready = server.curl({server.url("/v1/ready")});
     EXPECT_EQ(ready.status, 503) << "a balancer should stop sending work here";
     EXPECT_NE(ready.body.find("passed their deadline"), std::string::npos) << ready.body;
