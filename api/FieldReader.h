@@ -1,5 +1,5 @@
 #pragma once
-// Reads the fields of one JSON object into plain values, with DESIGN.md §3's
+// Reads the fields of one JSON object into plain values, with docs/design.md §3's
 // defaults, reporting each problem with the JSON Pointer of its field. A field
 // that no reader asked for is reported as unknown by finish(): usually a typo.
 #include "Problems.h"

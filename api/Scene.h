@@ -1,6 +1,6 @@
 #pragma once
 // The scene model: plain data, filled by SceneParser, read by the renderers.
-// Every default here is the default of DESIGN.md §3. No GL, no HTTP, no JSON.
+// Every default here is the default of docs/design.md §3. No GL, no HTTP, no JSON.
 #include <glm/glm.hpp>
 
 #include <cstdint>

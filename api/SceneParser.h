@@ -1,5 +1,5 @@
 #pragma once
-// Scene JSON (DESIGN.md §3) → Scene. Parses first, then validates every field,
+// Scene JSON (docs/design.md §3) → Scene. Parses first, then validates every field,
 // collecting all problems (up to Limits::maxErrors) instead of stopping at one.
 #include "Limits.h"
 #include "Problems.h"

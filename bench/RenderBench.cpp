@@ -1,4 +1,4 @@
-// The steady-state textbook frame (DESIGN.md / issue "Render core"), per stage:
+// The steady-state textbook frame (docs/design.md §5), per stage:
 // draw, readback, encode; and the whole frame, on each backend. A plain libpng
 // encoder (zlib level 1, Sub filter) runs beside it as the baseline the PNG
 // stage is judged against, and BM_PngWriterSettings sweeps PngWriter's filter

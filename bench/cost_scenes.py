@@ -44,14 +44,14 @@ scenes = {
                           "objects": [plane]},
     "plane-1024-16area64": {"image": {"width": 1024, "height": 1024}, "camera": camera,
                             "lights": [area(i, 64) for i in range(16)], "objects": [plane]},
-    # The heavy row: 4096², 16 area lights of 64 samples, a full-screen plane.
+    # The heaviest valid frame: 4096², 16 area lights of 64 samples, a full-screen plane.
     "plane-4096-16area64": {"image": {"width": 4096, "height": 4096}, "camera": camera,
                             "lights": [area(i, 64) for i in range(16)], "objects": [plane]},
     # Under the 16 MiB body limit, light enough not to be refused at a 12 s
     # deadline (about 30 s predicted), heavy enough to run into it.
     "plane-2048-16area64": {"image": {"width": 2048, "height": 2048}, "camera": camera,
                             "lights": [area(i, 64) for i in range(16)], "objects": [plane]},
-    # The stacked mesh: one quad drawn 1.3 million times over at 4096²,
+    # A stacked mesh: one quad drawn 1.3 million times over at 4096²,
     # every layer covering the image.
     "stack-4096-quad-2.6M": {"image": {"width": 4096, "height": 4096}, "camera": camera, "lights": [point(0)],
                              "objects": [{"type": "mesh", "positions": [-2, -2, 0, 2, -2, 0, 2, 2, 0, -2, 2, 0],

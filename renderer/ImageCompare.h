@@ -1,6 +1,6 @@
 #pragma once
 // How far an image is from the reference, in linear float before 8-bit
-// quantisation (DESIGN.md §5), through OpenImageIO's ImageBufAlgo::compare.
+// quantisation (docs/design.md §5), through OpenImageIO's ImageBufAlgo::compare.
 #include "Image.h"
 
 #include <vector>

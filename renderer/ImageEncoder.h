@@ -1,6 +1,6 @@
 #pragma once
 // Image → file bytes in memory (PNG 8/16-bit through PngWriter, EXR float
-// through OpenImageIO), with the output encoding of DESIGN.md §1 ("linear" or
+// through OpenImageIO), with the output encoding of docs/design.md §1 ("linear" or
 // "srgb").
 #include "Image.h"
 #include "Scene.h"

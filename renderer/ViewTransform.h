@@ -1,5 +1,5 @@
 #pragma once
-// The camera of DESIGN.md §3 as matrices and viewer vectors, shared by every
+// The camera of docs/design.md §3 as matrices and viewer vectors, shared by every
 // renderer so that all of them sample the same rays through pixel centres.
 #include "Scene.h"
 

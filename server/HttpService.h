@@ -1,5 +1,5 @@
 #pragma once
-// The HTTP face of phongd (DESIGN.md §4): routes, request checks, problem
+// The HTTP face of phongd (docs/design.md §4): routes, request checks, problem
 // answers, request logs; the connection model is in docs/operations.md. Thin: it parses, hands the scene to the RenderQueue,
 // encodes what comes back, and never touches GL. Handlers do not throw.
 #include "RenderQueue.h"

@@ -3,7 +3,7 @@
 #include <string_view>
 
 namespace phongd::shaders {
-extern const std::string_view lighting_glsl;  // DESIGN.md §1, once, for every method
+extern const std::string_view lighting_glsl;  // docs/design.md §1, once, for every method
 extern const std::string_view surface_vert;
 extern const std::string_view surface_frag;
 }  // namespace phongd::shaders

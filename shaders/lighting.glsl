@@ -1,4 +1,4 @@
-// The illumination equation of DESIGN.md §1, once. Flat and Gouraud shading
+// The illumination equation of docs/design.md §1, once. Flat and Gouraud shading
 // call illuminate() in the vertex stage, Phong shading in the fragment stage.
 //
 // A program is specialised to its scene (SurfaceProgram.cpp injects these):

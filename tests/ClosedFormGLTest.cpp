@@ -1,4 +1,4 @@
-// Scenes whose pixels are computed by hand from DESIGN.md §1, rendered on
+// Scenes whose pixels are computed by hand from docs/design.md §1, rendered on
 // every backend and every method the scene allows, and by the reference ray
 // caster: an independent check of both (GL/… needs a context, Reference/… not).
 #include "GLTestSupport.h"
@@ -216,7 +216,7 @@ TEST_P(ClosedFormTest, ZeroToTheZeroIsOne) {
 
 // Stability: a light exactly in the surface's plane, and on it, gives no NaN.
 // Away from it the light grazes (N·L = 0) and only the ambient term is left;
-// where the light sits exactly on a lit point, DESIGN.md §1's convention
+// where the light sits exactly on a lit point, docs/design.md §1's convention
 // (L = N, as if straight above) applies: Gouraud's level-2 plane has a vertex
 // there, lit with ka + kd + ks = 1.3, clamped to 1.
 TEST_P(ClosedFormTest, LightOnTheSurfaceGivesNoNaN) {

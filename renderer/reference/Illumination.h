@@ -1,5 +1,5 @@
 #pragma once
-// DESIGN.md §1 in double precision, on the CPU: the reference renderer's
+// docs/design.md §1 in double precision, on the CPU: the reference renderer's
 // lighting, written apart from shaders/lighting.glsl so that each checks the
 // other.
 #include "Scene.h"

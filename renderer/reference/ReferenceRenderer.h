@@ -1,5 +1,5 @@
 #pragma once
-// The oracle (DESIGN.md §2): a CPU ray caster in double precision. The same
+// The oracle (docs/design.md §2): a CPU ray caster in double precision. The same
 // camera and pixel centres as the GL path, exact geometry for the analytic
 // primitives, exact lighting (§1), N×N supersampling, spread over the cores.
 // Needs no GL context; safe to call from any thread.
