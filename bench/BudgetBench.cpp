@@ -14,6 +14,7 @@
 #include "FrameMemory.h"
 #include "GLRenderer.h"
 #include "ImageCompare.h"
+#include "RenderError.h"
 #include "SceneParser.h"
 #include "reference/ReferenceRenderer.h"
 
@@ -129,7 +130,11 @@ int main(int argc, char** argv) {
             for (int level : kLevels) {
                 for (int m : samples) {
                     Fixed f{method, level, m, 0.0};
-                    f.error = interiorMax(renderer, withFixed(scene, f), reference, mask);
+                    try {
+                        f.error = interiorMax(renderer, withFixed(scene, f), reference, mask);
+                    } catch (const RenderError&) {
+                        continue;  // over a limit (the triangles of two boxes at 512): not a setting
+                    }
                     fixed.push_back(f);
                 }
             }

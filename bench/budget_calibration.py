@@ -81,7 +81,7 @@ def fit(todo, results):
             form = FORMS[base["objects"][entry["object"]]["type"]]
             s = entry["model_sizes"]
             left = entry["measured_error"] - s["fixed"] - entry["predicted_area_light_error"]
-            cases.append(dict(form=form, method=method, left=left, **s))
+            cases.append(dict(form=form, shape=base["objects"][entry["object"]]["type"], method=method, left=left, **s))
 
     def worst(selected, numerator, size):
         ratios = [numerator(c) / c[size] for c in selected if c[size] > 0 and numerator(c) > NOISE]
@@ -96,8 +96,14 @@ def fit(todo, results):
         constants[name] = (d, s)
         return d, s
 
-    cd, cs = pair("chord", [c for c in cases if c["form"] == "curved" and c["method"] == "phong"], "chord", lambda c: 0.0)
-    chord = lambda c: cd * c["chord_diffuse"] + cs * c["chord_specular"]
+    cd, cs = pair("chord", [c for c in cases if c["shape"] in ("sphere", "torus") and c["method"] == "phong"], "chord",
+                  lambda c: 0.0)
+    # A cylinder's chord: one factor on both constants.
+    cylinder = [c["left"] / (cd * c["chord_diffuse"] + cs * c["chord_specular"]) for c in cases
+                if c["shape"] == "cylinder" and c["method"] == "phong" and c["left"] > NOISE and c["chord_diffuse"] > 0]
+    cf = max(cylinder, default=1.0) * MARGIN
+    print("double cylinderChord = %.3g;" % cf)
+    chord = lambda c: (cf if c["shape"] == "cylinder" else 1.0) * (cd * c["chord_diffuse"] + cs * c["chord_specular"])
     pair("gouraud", [c for c in cases if c["form"] == "curved" and c["method"] == "gouraud"], "method", chord)
     pair("flatSlope", [c for c in cases if c["form"] == "curved" and c["method"] == "flat"], "method", chord)
     pair("gouraudPlanar", [c for c in cases if c["form"] == "planar" and c["method"] == "gouraud"], "method", lambda c: 0.0)

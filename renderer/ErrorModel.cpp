@@ -28,22 +28,30 @@ struct TermConstants {
 struct Calibration {
     // Every method on a curved surface: the rasterised point lies on the
     // chord, up to θ²/8 of the radius inside the true surface; seen at a
-    // grazing angle that turns the normal the pixel sees, by up to √(radius in pixels).
-    TermConstants chord{0.1095, 0.01499};
+    // grazing angle that turns the normal the pixel sees. The interior stops
+    // a pixel or so short of the silhouette, where the grazing factor would be
+    // √(radius in pixels); the sweep measures the error growing as its square
+    // root instead, (radius in pixels)^¼, since the worst pixels are not the
+    // most grazing ones.
+    TermConstants chord{0.2347, 0.06425};
+    // A cylinder's normal turns one way only, around its axis: its chord errs
+    // less than a sphere's or a torus's at the same turn (the factor on the
+    // chord's constants for a cylinder).
+    double cylinderChord = 0.39;
     // Gouraud: intensity interpolated linearly across a triangle misses its
     // curvature (θ²); and where max(N·L, 0) has its kink, the terminator, its slope (θ).
-    TermConstants gouraud{0.3574, 0.2383};  // diffuse: the terminator's kink; specular: the curvature
+    TermConstants gouraud{0.3656, 0.2365};  // diffuse: the terminator's kink; specular: the curvature
     // Flat: one value per triangle misses the first derivative across it.
-    TermConstants flatSlope{0.8773, 0.8984};
+    TermConstants flatSlope{0.8854, 0.8977};
     // The same on planar faces, from the variation of L, V, f_rad and the
     // spot falloff across a cell of h world units.
-    TermConstants gouraudPlanar{0.09007, 0.07185};
+    TermConstants gouraudPlanar{0.09301, 0.07165};
     TermConstants flatPlanar{0.3721, 0.2195};
     // Per-fragment shading of a planar face: only float rounding remains.
     double phongPlanar = 0.05 / 255.0;
     // Area lights: M Hammersley points against the light's integral; the
     // error falls as M^-¾ over 4 … 256 points.
-    double areaLight = 0.0733;
+    double areaLight = 0.0740;
     double areaExponent = 0.75;
 };
 constexpr Calibration kCalibration;
@@ -262,9 +270,10 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         return terms;
     }
     const double theta = view.form == ObjectAtView::Form::Mesh ? view.meshNormalTurn : normalTurn(object.shape, level);
-    const double grazing = std::sqrt(std::max(view.radiusPixels, 1.0));
-    terms.chordDiffuse = k(c.chord.diffuse) * theta * theta * grazing * slopeAngle[0];
-    terms.chordSpecular = k(c.chord.specular) * theta * theta * grazing * slopeAngle[1];
+    const double grazing = std::pow(std::max(view.radiusPixels, 1.0), 0.25);
+    const double shape = std::holds_alternative<Cylinder>(object.shape) ? k(c.cylinderChord) : 1.0;
+    terms.chordDiffuse = shape * k(c.chord.diffuse) * theta * theta * grazing * slopeAngle[0];
+    terms.chordSpecular = shape * k(c.chord.specular) * theta * theta * grazing * slopeAngle[1];
     // A curved surface's triangles move the cone's edge off its true place.
     terms.fixed = theta > 0.0 ? edgeJump : 0.0;
     switch (method) {
