@@ -25,6 +25,7 @@
 #include "GLFunctions.h"
 #include "GLRenderer.h"
 #include "Milliseconds.h"
+#include "Planner.h"
 #include "Tessellation.h"
 #include "TextbookScene.h"
 #include "context/GLContext.h"
@@ -127,11 +128,17 @@ std::unique_ptr<GLContext> makeContext() {
 }
 
 // The mesh phongd draws for the textbook sphere: its tessellation at the level
-// its automatic choice gives this view, so both loops rasterize the same triangles.
+// the planner chooses for this view and the default budget, so both loops
+// rasterize the same triangles. The bare loop shades per fragment only: the
+// plan must be Phong shading, or there is no like-for-like baseline.
 MeshData textbookSphereMesh(int& level) {
     const Scene scene = bench::loadTextbookScene();
     const Object& sphere = scene.objects.at(0);
-    level = autoTessellationLevel(sphere, scene.camera, scene.image.height, Limits{}.maxTessellationLevel);
+    const ScenePlan plan = planScene(scene, Limits{});
+    if (plan.objects.at(0).method != ShadingMethod::Phong) {
+        throw std::runtime_error("the textbook sphere is no longer planned as Phong shading: the bare loop draws Phong");
+    }
+    level = plan.objects.at(0).level;
     return tessellate(sphere.shape, level);
 }
 
