@@ -157,7 +157,8 @@ def main():
             form = FORMS[base["objects"][entry["object"]]["type"]]
             term = "area lights" if method == "area" else "%s %s" % (form, method)
             predicted = entry["predicted_error"]
-            ratio = measured / predicted if predicted > 0 else float("inf")
+            # Float rounding (NOISE) is within any prediction, 0 included.
+            ratio = 0.0 if measured <= NOISE else measured / predicted if predicted > 0 else float("inf")
             t = terms.setdefault(term, {"cases": 0, "worst": 0.0, "under": 0, "at": ""})
             t["cases"] += 1
             if ratio > t["worst"]:

@@ -297,7 +297,7 @@ log "bench/textbook_accuracy.sh egl, bench/area_light_samples.sh egl"
 PHONGD_BENCH_QUICK=$quick bench/textbook_accuracy.sh egl > "$raw/textbook-accuracy.txt"
 PHONGD_BENCH_QUICK=$quick bench/area_light_samples.sh egl > "$raw/area-light-samples.txt"
 log "bench/budget_calibration.py, build/bench/phongd_budget_bench (EGL)"
-bench/budget_calibration.py --markdown > "$raw/budget-calibration.txt"
+bench/budget_calibration.py --markdown --cache "$raw/budget-calibration.json" > "$raw/budget-calibration.txt"
 if [ "$quick" -eq 1 ]; then budgetRepeats=1; else budgetRepeats=7; fi
 PHONGD_BACKEND=egl build/bench/phongd_budget_bench --repeats "$budgetRepeats" > "$raw/budget-cost.txt"
 
@@ -848,6 +848,8 @@ docs/accuracy.md textbook-accuracy
 docs/accuracy.md reference-times
 docs/lights.md area-light-samples
 docs/scene-format.md png-settings
+docs/error-budget.md budget-calibration
+docs/error-budget.md budget-cost
 BLOCKS
 fi
 log "measured commit $commit ($treeState)"

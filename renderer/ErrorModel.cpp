@@ -139,6 +139,8 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLev
     view.visible = transform.mayBeVisible(bound.center, bound.radius);
     view.worldScale = largestScale(object);
     view.shininess = object.material.shininess;
+    view.ambient = object.material.ka * maxChannel(scene.ambient) * maxChannel(object.material.color);
+    view.background = maxChannel(scene.image.background);
     view.blinn = scene.render.specular == SpecularModel::Blinn;
     view.orthographic = scene.camera.projection == Projection::Orthographic;
     view.silhouetteLevel = autoTessellationLevel(object, scene.camera, scene.image.height, maxLevel);
@@ -264,9 +266,10 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         return terms;
     }
 
-    // Below the silhouette's level whole pixels change object: as wrong as lit.
+    // Below the silhouette's level whole pixels change between object and
+    // background: as wrong as the brighter of the two.
     if (view.form == ObjectAtView::Form::Curved && level < view.silhouetteLevel) {
-        terms.fixed = brightest;
+        terms.fixed = std::max(brightest + view.ambient, view.background);
         return terms;
     }
     const double theta = view.form == ObjectAtView::Form::Mesh ? view.meshNormalTurn : normalTurn(object.shape, level);

@@ -46,6 +46,8 @@ struct ObjectAtView {
     double coveredPixels = 0.0;  // an estimate of the pixels it covers
     double worldScale = 1.0;     // largest axis scale of its unit form
     double shininess = 1.0;
+    double ambient = 0.0;     // ka·Ia·Od, worst channel
+    double background = 0.0;  // the image's background, worst channel
     bool blinn = false;
     bool orthographic = false;
     int silhouetteLevel = 1;  // the coarsest level whose silhouette is within half a pixel
