@@ -10,8 +10,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <iterator>
 #include <map>
 
 #ifndef PHONGD_BUDGET_DIR
@@ -33,11 +31,7 @@ const std::string kScenes[] = {
 // In intensity units: 0.5/255 is the default, 8/255 a draft.
 const double kBudgets[] = {0.5 / 255.0, 2.0 / 255.0, 8.0 / 255.0};
 
-std::string readScene(const std::string& name) {
-    std::ifstream file(std::string(PHONGD_BUDGET_DIR) + "/" + name + ".json");
-    EXPECT_TRUE(file) << name;
-    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-}
+std::string readScene(const std::string& name) { return test::readSceneFile(PHONGD_BUDGET_DIR, name); }
 
 using BudgetParam = std::tuple<std::string, Backend>;
 

@@ -5,8 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <iterator>
 
 #ifndef PHONGD_BUDGET_DIR
 #error "PHONGD_BUDGET_DIR must name tests/budget"
@@ -17,11 +15,7 @@ namespace {
 
 using test::sceneFrom;
 
-std::string readScene(const std::string& name) {
-    std::ifstream file(std::string(PHONGD_BUDGET_DIR) + "/" + name + ".json");
-    EXPECT_TRUE(file) << name;
-    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-}
+std::string readScene(const std::string& name) { return test::readSceneFile(PHONGD_BUDGET_DIR, name); }
 
 // A flat face lit by a directional light and seen orthographically has one
 // colour: per-vertex shading (flat or Gouraud) at level 1 is exact, and the

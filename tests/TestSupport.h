@@ -4,9 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace phongd::test {
+
+// The whole of a scene file the test needs; fails the test when it is missing.
+inline std::string readSceneFile(const std::string& directory, const std::string& name) {
+    std::ifstream file(directory + "/" + name + ".json");
+    EXPECT_TRUE(file) << directory << "/" << name << ".json";
+    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+}
 
 // Parses a scene that the test expects to be valid; fails the test otherwise.
 inline Scene sceneFrom(const std::string& json) {
