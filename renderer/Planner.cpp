@@ -132,8 +132,10 @@ ScenePlan planScene(const Scene& scene, const Limits& limits) {
     const long long triangleShare = limits.maxTriangles / std::max(visibleObjects, 1);
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const Object& object = scene.objects[o];
+        // Described again only where the planner changed an area light's
+        // samples (they weigh in the cost); otherwise the first description holds.
         ObjectAtView view = views[o];
-        if (view.visible) view = describeObject(planned, object, limits.maxTessellationLevel);
+        if (view.visible && !autoAreaLights.empty()) view = describeObject(planned, object, limits.maxTessellationLevel);
         ObjectPlan entry;
         entry.visible = view.visible;
         double areaError = 0.0;
