@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev
   libdeflate-dev
   clang libclang-rt-14-dev  # the libFuzzer target (ctest's SceneParserLibFuzzer)
+  gnuplot-nox  # phongd bench --chart (docs/accuracy.md)
 )
 
 missing=()

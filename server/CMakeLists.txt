@@ -1,5 +1,18 @@
 # The HTTP service (phongd_server) and the phongd executable (CLI + service).
+# The commit the binary is built from, refreshed at every build.
+set(PHONGD_BUILD_COMMIT_SOURCE "${CMAKE_CURRENT_BINARY_DIR}/BuildCommit.cpp")
+add_custom_target(phongd_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${PHONGD_BUILD_COMMIT_SOURCE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/BuildCommit.cmake
+  BYPRODUCTS ${PHONGD_BUILD_COMMIT_SOURCE}
+  COMMENT "Reading the commit phongd is built from")
+
 add_library(phongd_server STATIC
+  ${PHONGD_BUILD_COMMIT_SOURCE}
+  BenchChart.cpp
+  BenchCommand.cpp
+  BenchProgress.cpp
+  BenchRows.cpp
   CliSupport.cpp
   CompareCommand.cpp
   ComparisonJson.cpp
@@ -14,6 +27,7 @@ add_library(phongd_server STATIC
   RenderQueue.cpp
   ServeCommand.cpp
   Shutdown.cpp)
+add_dependencies(phongd_server phongd_build_commit)
 target_include_directories(phongd_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # httplib listens with a backlog of 5: a burst of connections past it waits
 # for SYN retries (1 s, 3 s, ...) before phongd even sees it. The kernel caps

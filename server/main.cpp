@@ -1,4 +1,6 @@
 // phongd: `render` one scene to a file, or `serve` scenes over HTTP.
+#include "BenchChart.h"
+#include "BenchCommand.h"
 #include "CompareCommand.h"
 #include "FrameMemory.h"
 #include "PlanCommand.h"
@@ -53,6 +55,32 @@ int main(int argc, char** argv) {
     CLI::App* planCommand = app.add_subcommand(
         "plan", "print what \"auto\" chooses for SCENE.json (methods, levels, samples) and the predicted error");
     planCommand->add_option("scene", plan.scenePath, "scene JSON file, or - for standard input")->required();
+
+    phongd::BenchCommandOptions bench;
+    int benchEglDevice = -1;
+    CLI::App* benchCommand = app.add_subcommand(
+        "bench", "sweep methods, levels, samples and budgets over SCENE.json files: time and error of each, "
+                 "as CSV and a chart (docs/accuracy.md)");
+    benchCommand->add_option("scenes", bench.scenePaths, "scene JSON files")->required()->check(CLI::ExistingFile);
+    benchCommand->add_option("--methods", bench.methods, "methods to sweep")
+        ->delimiter(',')->check(CLI::IsMember({"flat", "gouraud", "phong", "auto"}))->capture_default_str();
+    benchCommand->add_option("--levels", bench.levels, "tessellation levels, for flat, gouraud and phong")
+        ->delimiter(',')->check(CLI::Range(1, 512))->capture_default_str();
+    benchCommand->add_option("--samples", bench.samples, "area-light samples (scenes with area lights only)")
+        ->delimiter(',')->check(CLI::Range(1, 256))->capture_default_str();
+    benchCommand->add_option("--budgets", bench.budgets,
+                             "max_error values for \"auto\", e.g. 0.5/255,2/255 or 0.01 (default: the scene's)")
+        ->delimiter(',')->check([](const std::string& text) {
+            return phongd::parseBudget(text) > 0.0 ? std::string() : "a budget is a positive number or N/255";
+        });
+    benchCommand->add_option("--repeat", bench.repeat, "timed frames per run (the median is reported)")
+        ->check(CLI::Range(1, 1000))->capture_default_str();
+    benchCommand->add_option("--csv", bench.csvPath, "CSV file to write, one row per run")->required();
+    benchCommand->add_option("--chart", bench.chartPath, "chart to draw, .svg or .png (one per scene when several)")
+        ->check([](const std::string& path) {
+            return phongd::isBenchChartPath(path) ? std::string() : "the chart is an .svg or a .png file";
+        });
+    addContextOptions(benchCommand, bench.context, benchEglDevice);
 
     phongd::ServiceConfig serve;
     int serveEglDevice = -1;
@@ -116,12 +144,14 @@ int main(int argc, char** argv) {
     // CLI11 has no optional<int>: -1 stands for "the first device that works".
     for (auto [device, context] : {std::pair{renderEglDevice, &render.context},
                                    std::pair{compareEglDevice, &compare.context},
+                                   std::pair{benchEglDevice, &bench.context},
                                    std::pair{serveEglDevice, &serve.context}}) {
         if (device >= 0) context->eglDevice = device;
     }
     if (*renderCommand) return phongd::runRenderCommand(render);
     if (*compareCommand) return phongd::runCompareCommand(compare);
     if (*planCommand) return phongd::runPlanCommand(plan);
+    if (*benchCommand) return phongd::runBenchCommand(bench);
     if (*serveCommand) return phongd::runServeCommand(serve);
     return EXIT_FAILURE;
 }

@@ -12,8 +12,9 @@ add_executable(phongd_unit_tests
   PlannerTest.cpp
   SceneParserFuzzTest.cpp
   CostControlTest.cpp
-  FrameMemoryTest.cpp)
-target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
+  FrameMemoryTest.cpp
+  BenchRowsTest.cpp)
+target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
@@ -32,6 +33,15 @@ target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                    PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
 gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
+
+# The real `phongd bench`, run as a user runs it.
+add_executable(phongd_cli_tests BenchCommandGLTest.cpp)
+target_link_libraries(phongd_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json phongd_warnings)
+target_compile_definitions(phongd_cli_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"
+                          PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json"
+                          PHONGD_ACCURACY_DOC="${PROJECT_SOURCE_DIR}/docs/accuracy.md")
+add_dependencies(phongd_cli_tests phongd)
+gtest_discover_tests(phongd_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 180)
 
 # The real server, started per suite and driven with curl and raw sockets.
 find_program(CURL_PROGRAM curl REQUIRED)
