@@ -11,7 +11,7 @@
 #   named blocks    <!-- figures:NAME:begin --> … <!-- figures:NAME:end -->, where
 #                   a file has them:
 #                     README.md             server-timing (the curl example), workers
-#                     docs/accuracy.md      textbook-accuracy, reference-times
+#                     docs/accuracy.md      reference-times (and bench-fronts, below)
 #                     docs/lights.md        area-light-samples
 #                     docs/error-budget.md  budget-calibration, budget-cost
 #                     docs/scene-format.md  png-settings
@@ -26,7 +26,9 @@
 #   build/phongd serve + wrk             HTTP load at 1, 2, 8 connections, alternated
 #                                        with the bare loop; server memory
 #   build/phongd render                  whole process, Mesa's shader cache warm and cold
-#   bench/textbook_accuracy.sh, bench/area_light_samples.sh   the docs' tables
+#   bench/accuracy_charts.sh             phongd bench: the charts and CSVs of
+#                                        docs/accuracy.md (written by it, not with --no-write)
+#   bench/reference_times.sh, bench/area_light_samples.sh   the docs' tables
 #   bench/budget_calibration.py          the error model against the reference
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
 #
@@ -292,9 +294,15 @@ for threads in $(printf '%s\n' 0 1 "$cpus" | sort -un); do
 done
 
 # ---------------------------------------------------------------- the docs' tables
-log "bench/textbook_accuracy.sh egl, bench/area_light_samples.sh egl"
+log "bench/reference_times.sh egl, bench/area_light_samples.sh egl"
 # In a quick run they measure less (PHONGD_BENCH_QUICK): the point is that they still run.
-PHONGD_BENCH_QUICK=$quick bench/textbook_accuracy.sh egl > "$raw/textbook-accuracy.txt"
+PHONGD_BENCH_QUICK=$quick bench/reference_times.sh egl > "$raw/reference-times.txt"
+if [ "$write" -eq 1 ]; then
+  log "bench/accuracy_charts.sh: phongd bench over the docs' four scenes"
+  if [ "$quick" -eq 1 ]; then bench/accuracy_charts.sh --no-build --quick; else bench/accuracy_charts.sh --no-build; fi
+else
+  log "--no-write: bench/accuracy_charts.sh skipped (it writes docs/ itself)"
+fi
 PHONGD_BENCH_QUICK=$quick bench/area_light_samples.sh egl > "$raw/area-light-samples.txt"
 log "bench/budget_calibration.py, build/bench/phongd_budget_bench (EGL)"
 bench/budget_calibration.py --markdown --cache "$raw/budget-calibration.json" > "$raw/budget-calibration.txt"
@@ -656,9 +664,17 @@ png_method = (f"`BM_EncodePng`, `BM_EncodePngLibpngBaseline` and the filter × l
               f"`build/bench/phongd_render_bench`, the textbook sphere at 512×512, median of {repetitions}.")
 
 # ------------------------------------------------------------ the docs' tables
-accuracy_lines = open(f"{raw}/textbook-accuracy.txt").read().splitlines()
-accuracy_table = "\n".join(l for l in accuracy_lines if l.startswith("|"))
-reference_lines = [l for l in accuracy_lines if l.startswith("reference")]
+reference_lines = [l for l in open(f"{raw}/reference-times.txt").read().splitlines() if l.startswith("reference")]
+# The textbook sphere's Pareto front, from the CSV bench/accuracy_charts.sh wrote.
+import csv
+accuracy_table = "(bench/accuracy_charts.sh did not run: --no-write)"
+if os.path.exists("docs/bench/textbook-sphere.csv"):
+    bench_rows = [r for r in csv.DictReader(open("docs/bench/textbook-sphere.csv")) if r["pareto"] == "1"]
+    accuracy_table = "| method | level | triangles | render ms | interior max |\n|---|---|---|---|---|\n" + "\n".join(
+        "| %s | %s | %s | %.2f | %.2f/255 |" % (r["method"], r["level"] if r["method"] != "auto" else
+                                                r["plan"].split("objects=")[-1] + " (auto, " + r["budget"] + ")",
+                                                r["triangles"], float(r["render_ms"]), 255 * float(r["interior_max"]))
+        for r in sorted(bench_rows, key=lambda r: float(r["render_ms"])))
 mesh_runs = [tuple(map(float, l.split())) for l in open(f"{raw}/inline-mesh.txt") if len(l.split()) == 2]
 mesh_bytes = os.path.getsize(f"{raw}/inline-mesh.json")
 reference_times = "\n".join(f"- {l}" for l in reference_lines)
@@ -710,7 +726,6 @@ Under load (loopback, wrk, `/v1/render` of the textbook sphere, {info.get('worke
 blocks["server-timing"] = server_timing
 blocks["workers"] = worker_table.rstrip("\n")
 blocks["png-settings"] = png_table.rstrip("\n")
-blocks["textbook-accuracy"] = accuracy_table
 blocks["reference-times"] = reference_times
 blocks["area-light-samples"] = area_table
 blocks["budget-calibration"] = (f"`bench/budget_calibration.py --markdown` at {commit}:\n\n" +
@@ -787,7 +802,8 @@ The 12th:
 {png_table}
 ## The textbook sphere by method and tessellation
 
-`bench/textbook_accuracy.sh egl` (render time: median of {draws} draws + readbacks).
+The Pareto front of `bench/accuracy_charts.sh` (`phongd bench`, EGL; its chart and every
+run are in [accuracy.md](accuracy.md)), fastest first:
 
 {accuracy_table}
 
@@ -844,7 +860,6 @@ else
 README.md
 README.md server-timing
 README.md workers
-docs/accuracy.md textbook-accuracy
 docs/accuracy.md reference-times
 docs/lights.md area-light-samples
 docs/scene-format.md png-settings
