@@ -68,7 +68,15 @@ public:
     }
     bool key(json::string_t& k) {
         if (!charge(kMemberBytes + k.size())) return false;
-        m_stack.back().key = k;
+        Frame& frame = m_stack.back();
+        frame.key = k;
+        // RFC 8259 leaves a repeated name's meaning to the reader; nlohmann
+        // keeps the last. A scene that says two things of one field is refused
+        // rather than read as one of them.
+        if (frame.node->contains(k)) {
+            if (!m_problem) m_problem = FieldProblem{pointer(), "is given twice in the same object"};
+            return false;
+        }
         return true;
     }
     bool end_object() {
@@ -125,10 +133,16 @@ private:
         return false;
     }
 
+    // Where the reader is. An array's count includes the element being read
+    // once that element has begun (an outer array); the innermost array's
+    // element being added is not counted yet.
     std::string pointer() const {
         std::string text;
-        for (const Frame& frame : m_stack) {
-            text += "/" + (frame.isArray ? std::to_string(frame.count) : escapePointerToken(frame.key));
+        for (std::size_t i = 0; i < m_stack.size(); ++i) {
+            const Frame& frame = m_stack[i];
+            const bool innermost = i + 1 == m_stack.size();
+            const std::size_t index = innermost || frame.count == 0 ? frame.count : frame.count - 1;
+            text += "/" + (frame.isArray ? std::to_string(index) : escapePointerToken(frame.key));
         }
         return text;
     }
@@ -137,8 +151,9 @@ private:
         if (!m_stack.empty() && m_stack.back().isArray) {
             Frame& frame = m_stack.back();
             if (frame.packed) {
+                if (!pack(*frame.packed, isIndex, asDouble)) return false;
                 ++frame.count;
-                return pack(*frame.packed, isIndex, asDouble);
+                return true;
             }
             if (frame.count == kInlineElements && allNumbers(*frame.node)) {
                 // Long and numbers only so far: from here on, packed.
@@ -151,8 +166,9 @@ private:
                     }
                 }
                 *frame.node = json::array();
+                if (!pack(*frame.packed, isIndex, asDouble)) return false;
                 ++frame.count;
-                return pack(*frame.packed, isIndex, asDouble);
+                return true;
             }
         }
         return value(std::move(n), kValueBytes);

@@ -28,6 +28,7 @@ struct ImageOptions {
     Color background{0.0};
     int samples = 1;  // MSAA samples per pixel: 1, 2, 4 or 8
     ImageFormat format = ImageFormat::Png;
+    bool formatGiven = false;  // the scene named its format (else `phongd render` takes it from -o's name)
     Encoding encoding = Encoding::Linear;
 };
 

@@ -1,6 +1,7 @@
 #include "SceneParser.h"
 
 #include "CompactJson.h"
+#include "SceneDigest.h"
 #include "FieldReader.h"
 
 #include <glm/gtc/matrix_access.hpp>
@@ -124,6 +125,7 @@ void readImage(FieldReader reader, Scene& scene, const Limits& limits) {
     if (image.samples != 1 && image.samples != 2 && image.samples != 4 && image.samples != 8) {
         reader.problems().add(reader.pointerOf("samples"), "must be 1, 2, 4 or 8");
     }
+    image.formatGiven = reader.has("format");
     image.format = static_cast<ImageFormat>(reader.choice("format", {"png", "png16", "exr"}, 0));
     image.encoding = static_cast<Encoding>(reader.choice("encoding", {"linear", "srgb"}, 0));
     if (image.format == ImageFormat::Exr && image.encoding != Encoding::Linear) {
@@ -592,7 +594,7 @@ void readScene(const json& document, Scene& scene, const Limits& limits, Problem
 
 }  // namespace
 
-ParseResult parseScene(std::string_view text, const Limits& limits) {
+ParseResult parseScene(std::string_view text, const Limits& limits, std::string_view digestContext) {
     ParseResult result;
     if (auto tooDeep = checkDepth(text, limits.maxJsonDepth)) {
         result.syntax = std::move(tooDeep);
@@ -620,6 +622,7 @@ ParseResult parseScene(std::string_view text, const Limits& limits) {
     readScene(parsed.document->root, scene, limits, problems);
     if (problems.empty()) {
         result.scene = std::move(scene);
+        if (!digestContext.empty()) result.digest = sceneDigest(*parsed.document, digestContext);
     } else {
         result.problems = problems.list();
         result.problemsTruncated = problems.truncated();

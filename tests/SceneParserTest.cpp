@@ -517,5 +517,32 @@ TEST(SceneParserAuto, AnAutoAreaLightNeedsAPointLeft) {
     EXPECT_NE(test::pointersOf(result).find("/lights/4/samples ("), std::string::npos) << test::pointersOf(result);
 }
 
+TEST(SceneParser, AKeyGivenTwiceIsRefusedAtItsPointer) {
+    // In an object inside arrays: the pointer names the element being read.
+    ParseResult result = parseScene(R"({"objects": [{"type": "sphere"}, {"type": "box", "size": 1, "size": 2}]})",
+                                    Limits{});
+    ASSERT_FALSE(result.ok());
+    ASSERT_EQ(result.problems.size(), 1u) << test::pointersOf(result);
+    EXPECT_EQ(result.problems[0].pointer, "/objects/1/size");
+    EXPECT_NE(result.problems[0].detail.find("twice"), std::string::npos);
+    // At the root; and an unknown key given twice is refused the same way.
+    EXPECT_EQ(test::pointersOf(parseScene(R"({"render": {}, "render": {}})", Limits{})),
+              "/render (is given twice in the same object)\n");
+    EXPECT_FALSE(parseScene(R"({"objects": [], "zz": 1, "zz": 1})", Limits{}).ok());
+    // The same key in two objects is no repeat.
+    EXPECT_TRUE(parseScene(R"({"objects": [{"type": "sphere", "radius": 1}, {"type": "sphere", "radius": 2}]})",
+                           Limits{}).ok());
+}
+
+TEST(SceneParser, TheMemoryBudgetNamesTheElementItStoppedIn) {
+    // Past the budget inside the 3rd member of an array of arrays.
+    std::string text = R"({"objects": [{"type": "sphere"}], "x": [[1], [2], [)";
+    for (int i = 0; i < 900000; ++i) text += i ? ",{}" : "{}";
+    text += "]]}";
+    ParseResult result = parseScene(text, Limits{});
+    ASSERT_EQ(result.problems.size(), 1u) << test::pointersOf(result);
+    EXPECT_EQ(result.problems[0].pointer.rfind("/x/2/", 0), 0u) << result.problems[0].pointer;
+}
+
 }  // namespace
 }  // namespace phongd
