@@ -41,21 +41,23 @@ EncodedImage encodeImage(const Image& image, const ImageOptions& options) {
         encoded.bytes = writeExrWithOpenImageIO(image.floats.data(), w, h);
         return encoded;
     }
+    PngSettings png;
+    png.colourSpace = options.encoding == Encoding::Srgb ? PngColourSpace::Srgb : PngColourSpace::Linear;
     if (options.format == ImageFormat::Png16) {
         if (image.pixels != Image::Pixels::RgbaFloat) throw std::runtime_error("16-bit PNG needs a float frame");
         std::vector<std::uint16_t> rgba(image.floats.size());
         for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = quantize16(image.floats[i], options.encoding);
-        encoded.bytes = writePng(rgba.data(), w, h);
+        encoded.bytes = writePng(rgba.data(), w, h, png);
         return encoded;
     }
     if (image.pixels == Image::Pixels::Rgba8) {
         // GL already wrote round(255·I): the linear 8-bit fast path.
-        encoded.bytes = writePng(image.bytes.data(), w, h);
+        encoded.bytes = writePng(image.bytes.data(), w, h, png);
         return encoded;
     }
     std::vector<std::uint8_t> rgba(image.floats.size());
     for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = quantize8(image.floats[i], options.encoding);
-    encoded.bytes = writePng(rgba.data(), w, h);
+    encoded.bytes = writePng(rgba.data(), w, h, png);
     return encoded;
 }
 

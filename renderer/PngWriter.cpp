@@ -39,6 +39,25 @@ void appendBigEndian32(std::vector<std::uint8_t>& out, std::uint32_t value) {
 }
 
 // One chunk: length, four-letter type, data, and the CRC-32 of type and data.
+void appendChunk(std::vector<std::uint8_t>& png, const char* type, const std::uint8_t* data, std::size_t length);
+
+// cHRM, gAMA and (for sRGB) sRGB, before IDAT as PNG requires (PNG §11.3).
+// Values are ×100000: gAMA is the file's encoding exponent (1/2.2 for sRGB,
+// as the PNG spec asks beside an sRGB chunk, 1.0 for linear).
+void appendColourChunks(std::vector<std::uint8_t>& png, PngColourSpace colourSpace) {
+    const std::uint32_t chromaticities[8] = {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000};
+    std::uint8_t chrm[32];
+    for (int i = 0; i < 8; ++i) storeBigEndian32(chrm + 4 * i, chromaticities[i]);
+    std::uint8_t gama[4];
+    storeBigEndian32(gama, colourSpace == PngColourSpace::Srgb ? 45455u : 100000u);
+    if (colourSpace == PngColourSpace::Srgb) {
+        const std::uint8_t renderingIntent = 0;  // perceptual
+        appendChunk(png, "sRGB", &renderingIntent, 1);
+    }
+    appendChunk(png, "gAMA", gama, sizeof gama);
+    appendChunk(png, "cHRM", chrm, sizeof chrm);
+}
+
 void appendChunk(std::vector<std::uint8_t>& out, const char* type, const std::uint8_t* data, std::size_t length) {
     appendBigEndian32(out, static_cast<std::uint32_t>(length));
     const std::size_t typeStart = out.size();
@@ -167,6 +186,7 @@ std::vector<std::uint8_t> writeRgbPng(const Sample* rgba, int width, int height,
     png.reserve(sizeof kPngSignature + (12 + sizeof header) + (12 + zlibLength) + 12);
     png.insert(png.end(), kPngSignature, kPngSignature + sizeof kPngSignature);
     appendChunk(png, "IHDR", header, sizeof header);
+    appendColourChunks(png, settings.colourSpace);
     appendChunk(png, "IDAT", zlibStream.get(), zlibLength);
     appendChunk(png, "IEND", nullptr, 0);
     return png;

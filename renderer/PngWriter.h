@@ -35,9 +35,16 @@ enum class PngFilter : std::uint8_t { None = 0, Sub = 1, Up = 2 };
 // ~5 ms, so the encode is kept at the fast end. Of the 1.42 ms, 0.25-0.3 ms
 // is the flip, alpha drop, filter and checksums (level 0, stored, takes that
 // long).
+// What the samples mean, told to decoders by the file's colour chunks, so
+// that a viewer shows a linear file as linear instead of taking it for sRGB:
+// both carry cHRM with the sRGB (Rec. 709) primaries and D65 white, phongd's
+// RGB; Linear adds gAMA 1.0, Srgb adds the sRGB chunk and its gAMA 1/2.2.
+enum class PngColourSpace { Linear, Srgb };
+
 struct PngSettings {
     PngFilter filter = PngFilter::Sub;
     int level = 2;  // libdeflate's level, 0 (stored) to 12
+    PngColourSpace colourSpace = PngColourSpace::Linear;
 };
 
 // Writes an RGB PNG from an RGBA buffer whose rows are bottom-up, as GL reads

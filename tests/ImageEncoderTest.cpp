@@ -258,15 +258,43 @@ TEST(PngWriter, TheLastBufferRowIsTheFirstFileRow) {
     EXPECT_EQ(decoded.samples, topDown);
 }
 
-TEST(PngWriter, ChunksAreIhdrIdatIend) {
+// The chunk types of a PNG file, in order.
+std::vector<std::string> chunkTypes(const std::vector<std::uint8_t>& png) {
+    std::vector<std::string> types;
+    for (std::size_t at = 8; at + 12 <= png.size();) {
+        const std::size_t length = (std::size_t(png[at]) << 24) | (std::size_t(png[at + 1]) << 16) |
+                                   (std::size_t(png[at + 2]) << 8) | png[at + 3];
+        types.emplace_back(png.begin() + long(at) + 4, png.begin() + long(at) + 8);
+        at += 12 + length;
+    }
+    return types;
+}
+
+TEST(PngWriter, ChunksAreIhdrColourIdatIend) {
     const auto rgba = makeRgba<std::uint8_t>(3, 5, Content::Random, 7);
     const std::vector<std::uint8_t> png = writePng(rgba.data(), 3, 5);
-    ASSERT_GT(png.size(), 8u + 25u + 12u + 12u);
-    EXPECT_EQ(std::string(png.begin() + 12, png.begin() + 16), "IHDR");
-    EXPECT_EQ(std::string(png.begin() + 33 + 4, png.begin() + 33 + 8), "IDAT");
+    EXPECT_EQ(chunkTypes(png), (std::vector<std::string>{"IHDR", "gAMA", "cHRM", "IDAT", "IEND"}));
     // IEND has no data, so its CRC is the CRC-32 of "IEND" alone, AE 42 60 82.
     const std::vector<std::uint8_t> iend = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
     EXPECT_EQ(std::vector<std::uint8_t>(png.end() - 12, png.end()), iend);
+    PngSettings srgb;
+    srgb.colourSpace = PngColourSpace::Srgb;
+    EXPECT_EQ(chunkTypes(writePng(rgba.data(), 3, 5, srgb)),
+              (std::vector<std::string>{"IHDR", "sRGB", "gAMA", "cHRM", "IDAT", "IEND"}));
+}
+
+TEST(ImageEncoder, PngsSayWhetherTheyAreLinearOrSrgb) {
+    // As a decoder reads them: OpenImageIO names the colour space from the chunks.
+    ImageOptions options;
+    const test::DecodedImage linear = decode(encodeImage(floatFrame(0.5f), options), "png");
+    EXPECT_EQ(linear.spec.get_string_attribute("oiio:ColorSpace"), "linear");
+    EXPECT_FLOAT_EQ(linear.spec.get_float_attribute("oiio:Gamma", 0.0f), 1.0f);
+    options.encoding = Encoding::Srgb;
+    EXPECT_EQ(decode(encodeImage(floatFrame(0.5f), options), "png").spec.get_string_attribute("oiio:ColorSpace"),
+              "sRGB");
+    options.format = ImageFormat::Png16;
+    EXPECT_EQ(decode(encodeImage(floatFrame(0.5f), options), "png").spec.get_string_attribute("oiio:ColorSpace"),
+              "sRGB");
 }
 
 TEST(PngWriter, ThreadsEncodingAtOnceGetTheSameBytes) {
