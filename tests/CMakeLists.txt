@@ -57,3 +57,11 @@ foreach(suite HttpApiGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowCli
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)
   set_tests_properties(${suite} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The API contract: api/openapi.json (valid OpenAPI 3.1) and its scene schema
+# against the parser, through `phongd plan` (no GL). node and
+# tests/contract/node_modules come from scripts/setup.sh.
+find_program(NODE_PROGRAM node REQUIRED)
+add_test(NAME SceneContractTest
+         COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/contract/contract.js --phongd $<TARGET_FILE:phongd>)
+set_tests_properties(SceneContractTest PROPERTIES TIMEOUT 300)
