@@ -22,6 +22,10 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# The contract test (tests/contract) runs on node: Debian's nodejs and npm,
+# only where no node or npm is on PATH already (a newer one is kept).
+command -v node > /dev/null || missing+=(nodejs)
+command -v npm > /dev/null || missing+=(npm)
 
 # cpp-httplib: bookworm's 0.11.4 has known CVEs, so the header comes from the
 # source package of Debian's unstable suite, pinned: this version, and this
@@ -117,6 +121,15 @@ MESSAGE
   mkdir -p "$httplib_dir"
   cp "$header" "$httplib_dir/httplib.h"
   cp "$(dirname "$header")/LICENSE" "$httplib_dir/LICENSE" 2>/dev/null || true
+fi
+
+# The contract test's npm packages, as tests/contract/package-lock.json pins
+# them; skipped while node_modules holds what this lock file installed.
+contract_dir=tests/contract
+lock_sha256=$(sha256sum "$contract_dir/package-lock.json" | cut -d' ' -f1)
+if [ "$(cat "$contract_dir/node_modules/.lock-sha256" 2>/dev/null)" != "$lock_sha256" ]; then
+  npm ci --prefix "$contract_dir" --no-audit --no-fund --loglevel=error
+  echo "$lock_sha256" > "$contract_dir/node_modules/.lock-sha256"
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
