@@ -26,11 +26,14 @@ struct ParseResult {
     std::optional<SyntaxError> syntax;  // malformed JSON
     std::vector<FieldProblem> problems; // valid JSON, invalid scene
     bool problemsTruncated = false;
+    std::string digest;  // a valid scene's sceneDigest(document, digestContext) (SceneDigest.h)
 
     bool ok() const { return scene.has_value(); }
 };
 
-ParseResult parseScene(std::string_view text, const Limits& limits);
+// digestContext: what beside the document decides the pixels (the service's
+// build and GL renderer); empty: no digest is computed.
+ParseResult parseScene(std::string_view text, const Limits& limits, std::string_view digestContext = {});
 
 // "flat", "phong", … as they are written in the JSON.
 const char* toString(ShadingMethod method);

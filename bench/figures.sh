@@ -149,11 +149,12 @@ runBench "$raw/specialisation.json" build/bench/phongd_specialisation_bench
 
 # ---------------------------------------------------------------- HTTP
 # startServer LOG [VAR=value …]: phongd serve on a port the kernel picks, ready;
-# sets server (its pid), port and url.
+# sets server (its pid), port and url. The image cache is off: every request
+# of the same scene is rendered, which is what these figures measure.
 startServer() {
   local serverLog=$1
   shift
-  env "$@" build/phongd serve --host 127.0.0.1 --port 0 2> "$serverLog" &
+  env "$@" build/phongd serve --host 127.0.0.1 --port 0 --cache-bytes 0 2> "$serverLog" &
   server=$!
   port=""
   for _ in $(seq 600); do
@@ -524,7 +525,8 @@ for c in (1, 2, 8):
                    f"{ms(alt_median(c, 'p99'), 1)} | {alt_median(c, 'ratio'):.2f}{' (of 1 thread)' if c == 1 else ''} |\n")
 under_load = median([d for r in alternation_rows for d in r[2]["render"]])
 http_method = (f"`phongd serve` on 127.0.0.1 ({info.get('workers')} workers, {gl.get('renderer', '?')} through "
-               f"{info.get('backend', '?')}), wrk POSTing the textbook sphere to `/v1/render` for {seconds} s per run; "
+               f"{info.get('backend', '?')}, the image cache off: `--cache-bytes 0`), wrk POSTing the textbook sphere "
+               f"to `/v1/render` for {seconds} s per run; "
                f"{alternations} alternation{'s' if int(alternations) > 1 else ''} of the bare loop "
                f"(`phongd_bare_loop_bench`, 1 thread for the 1-connection row, 2 for the others), phongd's worker loop "
                f"(`phongd_worker_bench`: render + encode, no HTTP) and wrk at 1, 2 and 8 connections; medians of the "

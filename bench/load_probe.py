@@ -47,7 +47,9 @@ EXPENSIVE = json.dumps({"objects": [{"type": "sphere"}],
 class Server:
     def __init__(self, binary, flags):
         self.logfile = tempfile.NamedTemporaryFile(prefix="phongd-probe-", suffix=".log", delete=False)
-        self.proc = subprocess.Popen([binary, "serve", "--host", HOST, "--port", "0"] + flags,
+        # The image cache off: the probes send one scene again and again, and
+        # measure renders, not cache hits.
+        self.proc = subprocess.Popen([binary, "serve", "--host", HOST, "--port", "0", "--cache-bytes", "0"] + flags,
                                      stdout=subprocess.DEVNULL, stderr=self.logfile)
         deadline = time.time() + 60
         while time.time() < deadline:

@@ -14,7 +14,9 @@ class PhongdServer:
             s.bind(("127.0.0.1", 0))
             self.port = s.getsockname()[1]
         self.url = f"http://127.0.0.1:{self.port}"
-        self.process = subprocess.Popen([binary, "serve", "--host", "127.0.0.1", "--port", str(self.port), *args],
+        # The image cache off: a benchmark sends one scene again and again to measure renders.
+        self.process = subprocess.Popen([binary, "serve", "--host", "127.0.0.1", "--port", str(self.port),
+                                         "--cache-bytes", "0", *args],
                                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         self.pid = self.process.pid
 

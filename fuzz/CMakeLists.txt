@@ -23,6 +23,7 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
     ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
     ${PROJECT_SOURCE_DIR}/api/Problems.cpp
+    ${PROJECT_SOURCE_DIR}/api/SceneDigest.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneParser.cpp
     ${PROJECT_SOURCE_DIR}/renderer/AreaLightSampling.cpp
     ${PROJECT_SOURCE_DIR}/renderer/CostEstimate.cpp
@@ -33,7 +34,7 @@ if(_fuzz_ok)
   add_custom_command(OUTPUT "${PHONGD_FUZZER}"
     COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
             -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -I${PROJECT_SOURCE_DIR}/api -I${PROJECT_SOURCE_DIR}/renderer ${_sources} -o "${PHONGD_FUZZER}"
+            -I${PROJECT_SOURCE_DIR}/api -I${PROJECT_SOURCE_DIR}/renderer ${_sources} -lcrypto -o "${PHONGD_FUZZER}"
     DEPENDS ${_sources}
     COMMENT "Building the libFuzzer target with clang, ASan and UBSan"
     VERBATIM)

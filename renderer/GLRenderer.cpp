@@ -185,7 +185,10 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         throw RenderError(RenderError::Kind::Internal, "GLRenderer asked for the reference method");
     }
     if (options.samples > m_info.maxSamples) {
-        throw RenderError(RenderError::Kind::Scene, "too many samples", "/image/samples");
+        throw RenderError(RenderError::Kind::Scene,
+                          "must be at most " + std::to_string(m_info.maxSamples) + ": the GL driver (" + m_info.renderer +
+                              ") draws no more samples per pixel (GL_MAX_SAMPLES)",
+                          "/image/samples");
     }
 
     // Every "auto" becomes a method, a level, a number of samples.

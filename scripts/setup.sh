@@ -13,7 +13,7 @@ packages=(
   libegl-dev libgl-dev libosmesa6-dev libgl1-mesa-dri libegl-mesa0
   libglm-dev libopenimageio-dev openimageio-tools nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev
-  libdeflate-dev
+  libdeflate-dev libssl-dev  # PNG deflate; SHA-256 for the ETag
   clang libclang-rt-14-dev  # the libFuzzer target (ctest's SceneParserLibFuzzer)
   gnuplot-nox  # phongd bench --chart (docs/accuracy.md)
 )

@@ -5,6 +5,7 @@
 #include "BenchRows.h"
 #include "BuildInfo.h"
 #include "CliSupport.h"
+#include "ExitCodes.h"
 #include "ImageEncoder.h"
 #include "Milliseconds.h"
 #include "SceneComparison.h"
@@ -179,7 +180,7 @@ int runBenchCommand(const BenchCommandOptions& options) {
     };
     if (!writeCsv()) {
         std::cerr << "phongd: cannot write " << options.csvPath << "\n";
-        return 1;
+        return kExitCantCreate;
     }
 
     auto interrupted = std::make_shared<std::atomic<bool>>(false);
@@ -254,7 +255,7 @@ int runBenchCommand(const BenchCommandOptions& options) {
                     markParetoFront(rows);
                     if (!writeCsv()) {
                         std::cerr << "\nphongd: cannot write " << options.csvPath << "\n";
-                        return 1;
+                        return kExitCantCreate;
                     }
                     char result[96];
                     std::snprintf(result, sizeof result, "%.2f ms, %.2f/255", row.renderMs, 255.0 * row.interiorMax);
@@ -280,7 +281,7 @@ int runBenchCommand(const BenchCommandOptions& options) {
                     drawBenchChart(sceneRows, {bench.name + ": " + machine, options.repeat, bench.budgetTexts}, path);
                 if (!failure.empty()) {
                     std::cerr << "phongd: chart " << path << ": " << failure << "\n";
-                    exitCode = 1;
+                    exitCode = kExitFailure;
                 }
             }
         }
@@ -288,7 +289,7 @@ int runBenchCommand(const BenchCommandOptions& options) {
         if (stopped) {
             std::cerr << "phongd: stopped after " << progress.done() << " of " << total << " runs; "
                       << rows.size() << " rows kept in " << options.csvPath << "\n";
-            return 130;
+            return kExitInterrupted;
         }
         return exitCode;
     });

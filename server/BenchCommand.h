@@ -22,8 +22,9 @@ struct BenchCommandOptions {
     ContextOptions context;
 };
 
-// 0 swept, 1 a failure, 2 an invalid scene, 130 stopped by SIGINT (the rows
-// done so far are kept in the CSV and charted).
+// ExitCodes.h: kExitOk, kExitInvalidScene, kExitNoInput, kExitCantCreate (the
+// CSV), kExitFailure (no context, the chart), kExitInterrupted by SIGINT (the
+// rows done so far are kept in the CSV and charted).
 int runBenchCommand(const BenchCommandOptions& options);
 
 // The chart's path for one scene of several: OUT.svg -> OUT-scene.svg.

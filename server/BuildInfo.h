@@ -8,5 +8,7 @@ namespace phongd {
 // files outside docs/ had changes, or "unknown" outside a checkout. Written at
 // every build by cmake/BuildCommit.cmake.
 const char* buildCommit();
+// The project's version (CMakeLists.txt).
+const char* buildVersion();
 
 }  // namespace phongd

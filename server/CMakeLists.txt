@@ -3,12 +3,25 @@
 set(PHONGD_BUILD_COMMIT_SOURCE "${CMAKE_CURRENT_BINARY_DIR}/BuildCommit.cpp")
 add_custom_target(phongd_build_commit
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${PHONGD_BUILD_COMMIT_SOURCE}
+          -DVERSION=${PROJECT_VERSION}
           -P ${PROJECT_SOURCE_DIR}/cmake/BuildCommit.cmake
   BYPRODUCTS ${PHONGD_BUILD_COMMIT_SOURCE}
   COMMENT "Reading the commit phongd is built from")
 
+# The OpenAPI document (api/openapi.json), served by the service.
+set(PHONGD_OPENAPI_SOURCE "${CMAKE_CURRENT_BINARY_DIR}/OpenApiDocument.cpp")
+add_custom_command(
+  OUTPUT ${PHONGD_OPENAPI_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/api/openapi.json -DOUTPUT=${PHONGD_OPENAPI_SOURCE}
+          -DNAME=openApiDocumentText -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/api/openapi.json ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding api/openapi.json"
+  VERBATIM)
+
 add_library(phongd_server STATIC
   ${PHONGD_BUILD_COMMIT_SOURCE}
+  ${PHONGD_OPENAPI_SOURCE}
+  ApiDocuments.cpp
   BenchChart.cpp
   BenchCommand.cpp
   BenchProgress.cpp
@@ -18,6 +31,8 @@ add_library(phongd_server STATIC
   ComparisonJson.cpp
   ConnectionGuard.cpp
   ConnectionStream.cpp
+  Cors.cpp
+  ImageCache.cpp
   PlanCommand.cpp
   PlanJson.cpp
   HttpService.cpp

@@ -1,5 +1,6 @@
 #include "CliSupport.h"
 
+#include "ExitCodes.h"
 #include "RenderError.h"
 
 #include <cstdio>
@@ -9,6 +10,8 @@
 
 namespace phongd {
 
+std::string sceneName(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+
 std::optional<Scene> loadScene(const std::string& path, const Limits& limits, int& exitCode) {
     std::string text;
     if (path == "-") {
@@ -17,25 +20,25 @@ std::optional<Scene> loadScene(const std::string& path, const Limits& limits, in
         std::ifstream file(path, std::ios::binary);
         if (!file) {
             std::cerr << "phongd: cannot read " << path << "\n";
-            exitCode = 1;
+            exitCode = kExitNoInput;
             return std::nullopt;
         }
         text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
     }
     ParseResult parsed = parseScene(text, limits);
     if (parsed.syntax) {
-        std::cerr << "phongd: " << path << ":" << parsed.syntax->line << ":" << parsed.syntax->column << ": "
+        std::cerr << sceneName(path) << ":" << parsed.syntax->line << ":" << parsed.syntax->column << ": "
                   << parsed.syntax->message << "\n";
-        exitCode = 2;
+        exitCode = kExitInvalidScene;
         return std::nullopt;
     }
     if (!parsed.ok()) {
         for (const FieldProblem& problem : parsed.problems) {
-            std::cerr << "phongd: " << path << ": " << (problem.pointer.empty() ? "/" : problem.pointer) << ": "
+            std::cerr << sceneName(path) << ": " << (problem.pointer.empty() ? "/" : problem.pointer) << ": "
                       << problem.detail << "\n";
         }
-        if (parsed.problemsTruncated) std::cerr << "phongd: (more problems not shown)\n";
-        exitCode = 2;
+        if (parsed.problemsTruncated) std::cerr << sceneName(path) << ": (more problems not shown)\n";
+        exitCode = kExitInvalidScene;
         return std::nullopt;
     }
     exitCode = 0;
@@ -65,14 +68,14 @@ int runReportingFailures(const std::string& scenePath, const char* what, const s
         return body();
     } catch (const RenderError& error) {
         if (error.kind() == RenderError::Kind::Scene) {
-            std::cerr << "phongd: " << scenePath << ": " << error.pointer() << ": " << error.what() << "\n";
-            return 2;
+            std::cerr << sceneName(scenePath) << ": " << error.pointer() << ": " << error.what() << "\n";
+            return kExitInvalidScene;
         }
         std::cerr << "phongd: " << what << " failed: " << error.what() << "\n";
     } catch (const std::exception& error) {
         std::cerr << "phongd: " << what << " failed: " << error.what() << "\n";
     }
-    return 1;
+    return kExitFailure;
 }
 
 }  // namespace phongd

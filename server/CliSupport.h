@@ -11,9 +11,13 @@
 
 namespace phongd {
 
+// How a scene's problems name it: its path, or <stdin> for "-".
+std::string sceneName(const std::string& path);
+
 // Reads and parses the scene at path ("-": standard input). On failure prints
-// the problems (SCENE: /pointer: detail) on stderr and returns nullopt;
-// exitCode is then 1 (unreadable) or 2 (not a valid scene).
+// the problems (SCENE: /pointer: detail, or SCENE:LINE:COLUMN: message for
+// malformed JSON) on stderr and returns nullopt; exitCode is then
+// kExitNoInput or kExitInvalidScene (ExitCodes.h).
 std::optional<Scene> loadScene(const std::string& path, const Limits& limits, int& exitCode);
 
 // Writes bytes to path ("-": standard output) through a temporary file and a
@@ -21,8 +25,8 @@ std::optional<Scene> loadScene(const std::string& path, const Limits& limits, in
 bool writeOutput(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
 // Runs body and turns what it throws into a line on stderr and an exit
-// status: 2 for a scene over a renderer limit (with its pointer), 1 for any
-// other failure of `what` ("render", "compare").
+// status: kExitInvalidScene for a scene over a renderer limit (SCENE:
+// /pointer: detail), kExitFailure for any other failure of `what` ("render").
 int runReportingFailures(const std::string& scenePath, const char* what, const std::function<int()>& body);
 
 }  // namespace phongd

@@ -1,6 +1,7 @@
 #include "CompareCommand.h"
 
 #include "CliSupport.h"
+#include "ExitCodes.h"
 #include "ComparisonJson.h"
 #include "SceneComparison.h"
 
@@ -16,9 +17,9 @@ int runCompareCommand(const CompareCommandOptions& options) {
     const std::optional<Scene> scene = loadScene(options.scenePath, limits, exitCode);
     if (!scene) return exitCode;
     if (scene->render.shading == ShadingMethod::Reference) {
-        std::cerr << "phongd: " << options.scenePath
+        std::cerr << sceneName(options.scenePath)
                   << ": /render/shading: compare needs \"auto\", \"flat\", \"gouraud\" or \"phong\" to compare with the reference\n";
-        return 2;
+        return kExitInvalidScene;
     }
     return runReportingFailures(options.scenePath, "compare", [&] {
         GLRenderer renderer(options.context, limits, GLRendererOptions::oneFrame());
@@ -38,7 +39,7 @@ int runCompareCommand(const CompareCommandOptions& options) {
         std::cout << answer.dump(2) << "\n";
         if (!options.heatmapPath.empty() && !writeOutput(options.heatmapPath, heatmapPng(comparison))) {
             std::cerr << "phongd: cannot write " << options.heatmapPath << "\n";
-            return 1;
+            return kExitCantCreate;
         }
         return 0;
     });

@@ -14,7 +14,7 @@ struct CompareCommandOptions {
     ContextOptions context;
 };
 
-// 0 compared, 2 invalid scene, 1 any other failure.
+// ExitCodes.h: 0 compared, 2 invalid scene, 66 unreadable, 70 failed, 73 heat map not written.
 int runCompareCommand(const CompareCommandOptions& options);
 
 }  // namespace phongd

@@ -1,8 +1,12 @@
 #include "HttpService.h"
 
+#include "ApiDocuments.h"
+#include "BuildInfo.h"
 #include "ComparisonJson.h"
 #include "ConnectionGuard.h"
 #include "ConnectionStream.h"
+#include "Cors.h"
+#include "ImageCache.h"
 #include "ImageEncoder.h"
 #include "Log.h"
 #include "Milliseconds.h"
@@ -118,6 +122,54 @@ std::size_t declaredLength(const httplib::Request& req) {
     return static_cast<std::size_t>(std::stoull(length));
 }
 
+// Every route and the methods it answers, for 405's and OPTIONS' Allow. HEAD
+// is answered wherever GET is (httplib runs the GET handler and sends no body).
+struct Route {
+    const char* path;
+    const char* allow;
+};
+constexpr Route kRoutes[] = {
+    {"/v1/render", "POST, OPTIONS"},           {"/v1/compare", "POST, OPTIONS"},
+    {"/v1/health", "GET, HEAD, OPTIONS"},      {"/v1/ready", "GET, HEAD, OPTIONS"},
+    {"/v1/info", "GET, HEAD, OPTIONS"},        {"/v1/openapi.json", "GET, HEAD, OPTIONS"},
+    {"/v1/scene.schema.json", "GET, HEAD, OPTIONS"},
+};
+
+const Route* routeFor(const std::string& path) {
+    for (const Route& route : kRoutes) {
+        if (path == route.path) return &route;
+    }
+    return nullptr;
+}
+
+bool routeAllows(const Route& route, const std::string& method) {
+    const std::string allow = route.allow;
+    for (std::size_t at = 0; at < allow.size();) {
+        const std::size_t end = std::min(allow.find(", ", at), allow.size());
+        if (allow.compare(at, end - at, method) == 0) return true;
+        at = end + 2;
+    }
+    return false;
+}
+
+// Whether If-None-Match names the ETag (RFC 9110 §13.1.2: weak comparison,
+// so a W/ prefix is ignored; "*" matches any current representation).
+bool ifNoneMatchMatches(const httplib::Request& req, const std::string& etag) {
+    if (!req.has_header("If-None-Match")) return false;
+    const std::string value = req.get_header_value("If-None-Match");
+    for (std::size_t at = 0; at < value.size();) {
+        std::size_t end = value.find(',', at);
+        if (end == std::string::npos) end = value.size();
+        std::string tag = value.substr(at, end - at);
+        tag.erase(0, tag.find_first_not_of(" \t"));
+        tag.erase(tag.find_last_not_of(" \t") + 1);
+        if (tag.rfind("W/", 0) == 0) tag.erase(0, 2);
+        if (tag == "*" || tag == etag) return true;
+        at = end + 1;
+    }
+    return false;
+}
+
 // The answer to a body declared over the limit, before it is read or invited.
 void answerBodyOverLimit(httplib::Response& res, std::size_t limit) {
     answer(res, problem(413, "the body is over the limit of " + std::to_string(limit) + " bytes"));
@@ -179,7 +231,8 @@ public:
 };
 
 struct HttpService::Impl {
-    Impl(const ServiceConfig& c, RenderQueue& q) : config(c), queue(q), connections(c.maxConnections) {}
+    Impl(const ServiceConfig& c, RenderQueue& q)
+        : config(c), queue(q), connections(c.maxConnections), cache(c.cacheBytes), cors(c.corsOrigins) {}
     ~Impl() {
         // No connection thread may outlive the server it calls.
         connections.closeAll();
@@ -192,6 +245,7 @@ struct HttpService::Impl {
         double parseMs = 0.0;
         ImageOptions image;
         SteadyClock::time_point deadline;  // of the whole answer, encoding included
+        std::string digest;                // a render's scene digest; empty: not cached
     };
 
     void install();
@@ -208,6 +262,14 @@ struct HttpService::Impl {
     std::optional<RenderOutcome> execute(const httplib::Request& req, httplib::Response& res, JobKind kind,
                                          JobContext& context);
     bool pastDeadline(httplib::Response& res, const JobContext& context);
+    // What beside the scene decides a render's bytes; empty while no worker
+    // has said which GL renderer it has.
+    std::string digestContext() const;
+    // A render answered without rendering: 304 where the client holds the
+    // image, or the cached image. False: render it.
+    bool answerFromCache(const httplib::Request& req, httplib::Response& res, const JobContext& context);
+    static std::string etagOf(const JobContext& context) { return "\"" + context.digest.substr(0, 32) + "\""; }
+    static void setValidators(httplib::Response& res, const JobContext& context);
     void render(const httplib::Request& req, httplib::Response& res);
     void compare(const httplib::Request& req, httplib::Response& res);
     httplib::Server::HandlerResponse checkRequest(const httplib::Request& req, httplib::Response& res);
@@ -221,6 +283,8 @@ struct HttpService::Impl {
     RenderQueue& queue;
     ConnectionGuard connections;
     std::atomic<std::size_t> bodyBytesInFlight{0};
+    ImageCache cache;
+    CorsPolicy cors;
     ServerCore server;
 };
 
@@ -265,6 +329,24 @@ bool HttpService::drain(std::chrono::milliseconds drainTime) {
 httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::Request& req,
                                                                  httplib::Response& res) {
     res.set_header("X-Request-Id", requestIdFor(req));
+    cors.decorate(req, res);
+    if (const Route* route = routeFor(req.path)) {
+        if (req.method == "OPTIONS") {
+            res.status = 204;
+            res.set_header("Allow", route->allow);
+            cors.preflight(req, res, route->allow);
+            return httplib::Server::HandlerResponse::Handled;
+        }
+        if (!routeAllows(*route, req.method)) {
+            res.set_header("Allow", route->allow);
+            answer(res, problem(405, req.method + " is not allowed on " + req.path + ": it answers " + route->allow));
+            // A body sent with it is not read: the connection can't carry another request.
+            if (req.has_header("Content-Length") || req.has_header("Transfer-Encoding")) {
+                res.set_header("Connection", "close");
+            }
+            return httplib::Server::HandlerResponse::Handled;
+        }
+    }
     const bool chunked = req.has_header("Transfer-Encoding");
     const std::size_t lengths = req.get_header_value_count("Content-Length");
     if (chunked && lengths > 0) {
@@ -479,7 +561,8 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
         return std::nullopt;
     }
 
-    ParseResult parsed = parseScene(req.body, config.limits);
+    const std::string digestFor = kind == JobKind::Render ? digestContext() : std::string();
+    ParseResult parsed = parseScene(req.body, config.limits, digestFor);
     context.parseMs = millisecondsBetween(arrival, SteadyClock::now());
     if (parsed.syntax) {
         Problem p = problem(400, "malformed JSON: " + parsed.syntax->message, "urn:phongd:problem:malformed-json");
@@ -506,6 +589,8 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
     }
 
     context.image = parsed.scene->image;
+    context.digest = std::move(parsed.digest);
+    if (!context.digest.empty() && answerFromCache(req, res, context)) return std::nullopt;
     // The renderer stops early enough to leave the encoding its time.
     const SteadyClock::time_point renderDeadline = deadline - encodeReserve(context.image, config.renderDeadlineMs);
     auto submitted = queue.submit(std::move(*parsed.scene), renderDeadline, kind);
@@ -571,24 +656,72 @@ void HttpService::Impl::render(const httplib::Request& req, httplib::Response& r
         answer(res, problem(500, "the image could not be encoded"));
         return;
     }
-    char timing[200];
+    char timing[240];
     // render includes plan: the planner runs at the start of the frame.
     std::snprintf(timing, sizeof timing,
-                  "parse;dur=%.3f, queue;dur=%.3f, plan;dur=%.3f, render;dur=%.3f, encode;dur=%.3f", context.parseMs,
-                  outcome->queuedMs, outcome->plan ? outcome->plan->planningMs : 0.0,
-                  outcome->timings.drawMs + outcome->timings.readbackMs,
+                  "parse;dur=%.3f, %squeue;dur=%.3f, plan;dur=%.3f, render;dur=%.3f, encode;dur=%.3f", context.parseMs,
+                  context.digest.empty() ? "" : "cache;desc=\"miss\", ", outcome->queuedMs,
+                  outcome->plan ? outcome->plan->planningMs : 0.0, outcome->timings.drawMs + outcome->timings.readbackMs,
                   millisecondsBetween(encodeStart, SteadyClock::now()));
     if (pastDeadline(res, context)) return;
     res.set_header("Server-Timing", timing);
-    res.set_header("Cache-Control", "no-store");
+    CachedImage cached;
     if (outcome->plan) {
-        res.set_header("Phongd-Plan", outcome->plan->header());
-        if (const std::string warning = planWarning(*outcome->plan); !warning.empty()) {
-            res.set_header("Phongd-Warning", warning);
-        }
+        cached.planHeader = outcome->plan->header();
+        cached.planWarning = planWarning(*outcome->plan);
+        res.set_header("Phongd-Plan", cached.planHeader);
+        if (!cached.planWarning.empty()) res.set_header("Phongd-Warning", cached.planWarning);
     }
     res.status = 200;
     res.set_content(reinterpret_cast<const char*>(encoded.bytes.data()), encoded.bytes.size(), encoded.contentType);
+    if (context.digest.empty()) {
+        res.set_header("Cache-Control", "no-store");  // no digest, no ETag: nothing to revalidate with
+        return;
+    }
+    setValidators(res, context);
+    cached.bytes = std::move(encoded.bytes);
+    cached.contentType = encoded.contentType;
+    cache.insert(context.digest, std::move(cached));
+}
+
+void HttpService::Impl::setValidators(httplib::Response& res, const JobContext& context) {
+    // A strong validator: the same digest is the same bytes. 128 of its bits
+    // make the tag; the cache is keyed by all 256.
+    res.set_header("ETag", etagOf(context));
+    // The client may keep the image and must ask again before using it (a
+    // 304 costs a parse): a new build or GL renderer changes the bytes.
+    res.set_header("Cache-Control", "no-cache");
+}
+
+std::string HttpService::Impl::digestContext() const {
+    const auto info = queue.info();
+    if (!info) return {};
+    return std::string("phongd ") + PHONGD_VERSION + " " + buildCommit() + "\n" + info->backend + "\n" + info->vendor +
+           "\n" + info->renderer + "\n" + info->version;
+}
+
+bool HttpService::Impl::answerFromCache(const httplib::Request& req, httplib::Response& res,
+                                        const JobContext& context) {
+    char timing[160];
+    if (ifNoneMatchMatches(req, etagOf(context))) {
+        setValidators(res, context);
+        std::snprintf(timing, sizeof timing, "parse;dur=%.3f, cache;desc=\"not-modified\"", context.parseMs);
+        res.set_header("Server-Timing", timing);
+        res.status = 304;
+        return true;
+    }
+    const auto lookupStart = SteadyClock::now();
+    const std::shared_ptr<const CachedImage> hit = cache.find(context.digest);
+    if (!hit) return false;
+    setValidators(res, context);
+    std::snprintf(timing, sizeof timing, "parse;dur=%.3f, cache;desc=\"hit\";dur=%.3f", context.parseMs,
+                  millisecondsSince(lookupStart));
+    res.set_header("Server-Timing", timing);
+    if (!hit->planHeader.empty()) res.set_header("Phongd-Plan", hit->planHeader);
+    if (!hit->planWarning.empty()) res.set_header("Phongd-Warning", hit->planWarning);
+    res.status = 200;
+    res.set_content(reinterpret_cast<const char*>(hit->bytes.data()), hit->bytes.size(), hit->contentType);
+    return true;
 }
 
 void HttpService::Impl::compare(const httplib::Request& req, httplib::Response& res) {
@@ -702,12 +835,23 @@ void HttpService::Impl::install() {
         json body = {{"name", "phongd"}, {"version", PHONGD_VERSION}, {"workers", queue.workerCount()},
                      {"reference_threads", queue.referenceThreadCount()}, {"connections", connections.open()},
                      {"limits", limitsJson(config, info ? std::optional<int>(info->maxSamples) : std::nullopt)}};
+        const ImageCacheStats stats = cache.stats();
+        body["commit"] = buildCommit();
+        body["cache"] = {{"hits", stats.hits},       {"misses", stats.misses}, {"evictions", stats.evictions},
+                         {"entries", stats.entries}, {"bytes", stats.bytes},   {"limit_bytes", stats.limitBytes}};
         if (info) {
             body["backend"] = info->backend;
             body["gl"] = {{"vendor", info->vendor}, {"renderer", info->renderer}, {"version", info->version},
                           {"max_samples", info->maxSamples}};
         }
         res.set_content(body.dump(), "application/json");
+    });
+    server.Get("/v1/openapi.json", [](const httplib::Request&, httplib::Response& res) {
+        const std::string_view text = openApiDocumentText();
+        res.set_content(text.data(), text.size(), "application/json");
+    });
+    server.Get("/v1/scene.schema.json", [](const httplib::Request&, httplib::Response& res) {
+        res.set_content(sceneSchemaText(), "application/schema+json");
     });
 }
 

@@ -10,7 +10,7 @@ struct PlanCommandOptions {
     std::string scenePath;  // "-" reads standard input
 };
 
-// 0 planned, 2 invalid scene.
+// ExitCodes.h: 0 planned, 2 invalid scene, 66 unreadable.
 int runPlanCommand(const PlanCommandOptions& options);
 
 }  // namespace phongd

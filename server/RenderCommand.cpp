@@ -1,20 +1,59 @@
 #include "RenderCommand.h"
 
 #include "CliSupport.h"
+#include "ExitCodes.h"
 #include "ImageEncoder.h"
 #include "Milliseconds.h"
 #include "SceneRenderer.h"
 
+#include <cctype>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 
 namespace phongd {
 
+namespace {
+
+// The output's name decides the format where the scene names none; where
+// both say, they must agree. Returns an empty string, or why not.
+std::string fitFormatToOutput(Scene& scene, const std::string& outputPath) {
+    if (outputPath == "-") return {};
+    std::string extension = std::filesystem::path(outputPath).extension().string();
+    for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (extension.empty()) return {};
+    const char* named[] = {"png", "png16", "exr"};
+    const std::string given = named[int(scene.image.format)];
+    if (extension == ".exr") {
+        if (scene.image.formatGiven && scene.image.format != ImageFormat::Exr) {
+            return outputPath + " is an EXR file, but the scene's /image/format is \"" + given + "\"";
+        }
+        if (scene.image.encoding != Encoding::Linear) {
+            return outputPath + " is an EXR file, which stores linear intensity, but the scene's /image/encoding is \"srgb\"";
+        }
+        scene.image.format = ImageFormat::Exr;
+        return {};
+    }
+    if (extension == ".png") {
+        if (scene.image.format == ImageFormat::Exr) {
+            return outputPath + " is a PNG file, but the scene's /image/format is \"exr\"";
+        }
+        return {};
+    }
+    return outputPath + ": phongd writes PNG (.png) or OpenEXR (.exr) images, or - for standard output";
+}
+
+}  // namespace
+
 int runRenderCommand(const RenderCommandOptions& options) {
     const Limits limits;
     int exitCode = 0;
-    const std::optional<Scene> scene = loadScene(options.scenePath, limits, exitCode);
+    std::optional<Scene> scene = loadScene(options.scenePath, limits, exitCode);
     if (!scene) return exitCode;
+    if (const std::string mismatch = fitFormatToOutput(*scene, options.outputPath); !mismatch.empty()) {
+        std::cerr << "phongd: -o " << mismatch << "\n";
+        return kExitUsage;
+    }
     return runReportingFailures(options.scenePath, "render", [&] {
         // One frame: compile only the programs this scene needs, no warm-up.
         SceneRenderer renderer(options.context, limits, GLRendererOptions::oneFrame());
@@ -25,7 +64,7 @@ int runRenderCommand(const RenderCommandOptions& options) {
         const auto encodeEnd = std::chrono::steady_clock::now();
         if (!writeOutput(options.outputPath, encoded.bytes)) {
             std::cerr << "phongd: cannot write " << options.outputPath << "\n";
-            return 1;
+            return kExitCantCreate;
         }
         if (options.verbose) {
             const GLInfo& info = renderer.info();

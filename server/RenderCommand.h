@@ -13,8 +13,10 @@ struct RenderCommandOptions {
     bool verbose = false;
 };
 
-// Returns the process exit status: 0 written, 2 invalid scene (problems on
-// stderr), 1 any other failure.
+// The format is the scene's /image/format, else the output's extension (.png,
+// .exr); a disagreement between them is a usage error. Returns ExitCodes.h's
+// status: 0 written, 2 invalid scene (problems on stderr), 64 the output's
+// name, 66 unreadable, 70 render failed, 73 not written.
 int runRenderCommand(const RenderCommandOptions& options);
 
 }  // namespace phongd

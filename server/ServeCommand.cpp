@@ -1,5 +1,7 @@
 #include "ServeCommand.h"
 
+#include "ExitCodes.h"
+
 #include "HttpService.h"
 #include "Log.h"
 #include "RenderQueue.h"
@@ -62,13 +64,13 @@ int runServeCommand(ServiceConfig config) {
     const int workers = queue.waitUntilStarted();
     if (workers == 0) {
         logEvent(LogLevel::Error, {{"msg", "no render worker could start: no OpenGL context"}});
-        return 1;
+        return kExitFailure;
     }
     HttpService service(config, queue);
     const int port = service.bind();
     if (port < 0) {
         logEvent(LogLevel::Error, {{"msg", "cannot listen"}, {"host", config.host}, {"port", config.port}});
-        return 1;
+        return kExitUnavailable;
     }
     const auto info = queue.info();
     logEvent(LogLevel::Info, {{"msg", "listening"}, {"host", config.host}, {"port", port}, {"workers", workers},

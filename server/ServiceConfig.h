@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace phongd {
 
@@ -28,6 +29,8 @@ struct ServiceConfig {
     int maxConnections = 2048;     // open client connections; past it an idle one is closed, or 503
     int requestTimeoutMs = 10'000;  // a whole request, head and body, from its first byte; 408 past it
     int drainMs = 10'000;           // after SIGTERM: how long requests in flight may take to finish
+    std::size_t cacheBytes = 64 * 1024 * 1024;  // encoded images kept by scene digest; 0: no cache
+    std::vector<std::string> corsOrigins;       // origins whose pages may call the service; empty: none
 };
 
 }  // namespace phongd

@@ -1,6 +1,8 @@
 // phongd: `render` one scene to a file, or `serve` scenes over HTTP.
 #include "BenchChart.h"
 #include "BenchCommand.h"
+#include "BuildInfo.h"
+#include "ExitCodes.h"
 #include "CompareCommand.h"
 #include "FrameMemory.h"
 #include "PlanCommand.h"
@@ -31,6 +33,9 @@ int main(int argc, char** argv) {
     phongd::retainFreedFrameMemory();
     CLI::App app{"phongd: a headless shading service (Phong illumination, flat/Gouraud/Phong shading)"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("phongd ") + phongd::buildVersion() + " (commit " +
+                                          phongd::buildCommit() + ")");
+    app.footer(phongd::kExitCodesHelp);
 
     phongd::RenderCommandOptions render;
     int renderEglDevice = -1;
@@ -136,10 +141,24 @@ int main(int argc, char** argv) {
         ->envname("PHONGD_KEEP_ALIVE_TIMEOUT")->check(CLI::Range(0, 3600))->capture_default_str();
     serveCommand->add_option("--keep-alive-max", serve.keepAliveMaxRequests, "requests per connection")
         ->envname("PHONGD_KEEP_ALIVE_MAX")->check(CLI::Range(1, 1000000))->capture_default_str();
+    serveCommand->add_option("--cache-bytes", serve.cacheBytes,
+                             "encoded images kept by scene digest, answered without a render (0: none)")
+        ->envname("PHONGD_CACHE_BYTES")->capture_default_str();
+    serveCommand->add_option("--cors-origin", serve.corsOrigins,
+                             "an origin whose pages may call the service (repeat, or comma-separated; * for any; "
+                             "default: none)")
+        ->envname("PHONGD_CORS_ORIGINS")->delimiter(',');
     serveCommand->add_option("--deadline-ms", serve.renderDeadlineMs, "a render's deadline from arrival; 504 past it")
         ->envname("PHONGD_DEADLINE_MS")->check(CLI::Range(1, 3600000))->capture_default_str();
 
-    CLI11_PARSE(app, argc, argv);
+    // CLI11's own statuses (105, 106, …) mean nothing to a script: any
+    // usage error is EX_USAGE; --help and --version are success.
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        const int status = app.exit(error);
+        return status == 0 ? phongd::kExitOk : phongd::kExitUsage;
+    }
 
     // CLI11 has no optional<int>: -1 stands for "the first device that works".
     for (auto [device, context] : {std::pair{renderEglDevice, &render.context},

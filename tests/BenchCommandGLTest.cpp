@@ -1,12 +1,12 @@
 // `phongd bench` as a user runs it: the real binary, a real scene, a CSV with
 // every column docs/accuracy.md documents, a chart, progress lines, and
 // Ctrl-C keeping the rows done.
+#include "CliProcess.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+namespace phongd {
 namespace {
 
 namespace fs = std::filesystem;
@@ -88,28 +89,11 @@ protected:
 
     // Starts `phongd bench ARGS`, stderr to a file; returns the pid.
     pid_t start(const std::vector<std::string>& arguments) {
-        std::vector<std::string> argv{PHONGD_BINARY, "bench"};
+        std::vector<std::string> argv{"bench"};
         argv.insert(argv.end(), arguments.begin(), arguments.end());
-        const std::string errPath = (m_folder / "stderr.txt").string();
-        const pid_t child = fork();
-        if (child == 0) {
-            const int err = open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-            dup2(err, STDERR_FILENO);
-            const int null = open("/dev/null", O_WRONLY);
-            dup2(null, STDOUT_FILENO);
-            std::vector<char*> raw;
-            for (std::string& a : argv) raw.push_back(a.data());
-            raw.push_back(nullptr);
-            execv(raw[0], raw.data());
-            _exit(127);
-        }
-        return child;
+        return test::startPhongd(argv, "", "/dev/null", (m_folder / "stderr.txt").string());
     }
-    static int exitStatus(pid_t child) {
-        int status = 0;
-        waitpid(child, &status, 0);
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);  // killed: not an exit status
-    }
+    static int exitStatus(pid_t child) { return test::waitForPhongd(child); }
     int run(const std::vector<std::string>& arguments) { return exitStatus(start(arguments)); }
     std::string path(const std::string& name) const { return (m_folder / name).string(); }
     std::string stderrText() const { return readFile(m_folder / "stderr.txt"); }
@@ -203,3 +187,4 @@ TEST_F(BenchCommandGLTest, BadArgumentsAreRefusedBeforeAnyRun) {
 }
 
 }  // namespace
+}  // namespace phongd

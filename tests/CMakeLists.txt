@@ -34,9 +34,10 @@ target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CU
                                                    PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
 gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
 
-# The real `phongd bench`, run as a user runs it.
-add_executable(phongd_cli_tests BenchCommandGLTest.cpp)
+# The real phongd binary run as a user runs it: exit statuses, `phongd bench`.
+add_executable(phongd_cli_tests BenchCommandGLTest.cpp CliGLTest.cpp CliProcess.cpp)
 target_link_libraries(phongd_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json phongd_warnings)
+target_include_directories(phongd_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_cli_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"
                           PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json"
                           PHONGD_ACCURACY_DOC="${PROJECT_SOURCE_DIR}/docs/accuracy.md")
@@ -45,23 +46,26 @@ gtest_discover_tests(phongd_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROP
 
 # The real server, started per suite and driven with curl and raw sockets.
 find_program(CURL_PROGRAM curl REQUIRED)
-add_executable(phongd_http_tests HttpGLTest.cpp LoadGLTest.cpp ServerProcess.cpp)
+add_executable(phongd_http_tests HttpGLTest.cpp HttpContractGLTest.cpp LoadGLTest.cpp ServerProcess.cpp)
 target_link_libraries(phongd_http_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO
                       phongd_warnings)
 target_include_directories(phongd_http_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"
-                          PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json")
+                          PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json"
+                          PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json")
 add_dependencies(phongd_http_tests phongd)
-foreach(suite HttpApiGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest LoadCancelGLTest
+foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest LoadCancelGLTest
               LoadProtocolGLTest LoadShutdownGLTest)
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)
   set_tests_properties(${suite} PROPERTIES TIMEOUT 300)
 endforeach()
 
 # The API contract: api/openapi.json (valid OpenAPI 3.1) and its scene schema
-# against the parser, through `phongd plan` (no GL). node and
+# against the parser (without --serve, through `phongd plan`). node and
 # tests/contract/node_modules come from scripts/setup.sh.
 find_program(NODE_PROGRAM node REQUIRED)
-add_test(NAME SceneContractTest
-         COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/contract/contract.js --phongd $<TARGET_FILE:phongd>)
-set_tests_properties(SceneContractTest PROPERTIES TIMEOUT 300)
+# Through a real `phongd serve` (its 422s, and the documents it serves), so
+# "GL" in the name: the server makes GL contexts.
+add_test(NAME SceneContractGLTest
+         COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/contract/contract.js --phongd $<TARGET_FILE:phongd> --serve)
+set_tests_properties(SceneContractGLTest PROPERTIES TIMEOUT 300)

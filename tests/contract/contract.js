@@ -27,11 +27,10 @@ const path = require("node:path");
 const SwaggerParser = require("@apidevtools/swagger-parser");
 const Ajv2020 = require("ajv/dist/2020").default;
 
-const SCHEMA_ID = "https://phongd.invalid/v1/scene.schema.json";
 
 // Routes documented ahead of server/HttpService.cpp. The check says so, and
 // fails once the server installs one: take it off the list then.
-const NOT_SERVED_YET = new Set(["/v1/openapi.json", "/v1/scene.schema.json"]);
+const NOT_SERVED_YET = new Set([]);
 
 function parseArguments(argv) {
   const options = { repo: path.resolve(__dirname, "../.."), phongd: null, serve: false };
@@ -54,10 +53,20 @@ function sceneSchemaOf(openapi) {
     JSON.stringify(openapi.components.schemas).split('"#/components/schemas/').join('"#/$defs/'));
   return {
     $schema: "https://json-schema.org/draft/2020-12/schema",
-    $id: SCHEMA_ID,
+    title: "phongd scene",
     $ref: "#/$defs/Scene",
     $defs: defs,
   };
+}
+
+// JSON text with every object's members in key order: the server (nlohmann)
+// writes them sorted, JSON.parse keeps the order they came in.
+function canonical(value) {
+  if (Array.isArray(value)) return `[${value.map(canonical).join(",")}]`;
+  if (value && typeof value === "object") {
+    return `{${Object.keys(value).sort().map((k) => `${JSON.stringify(k)}:${canonical(value[k])}`).join(",")}}`;
+  }
+  return JSON.stringify(value);
 }
 
 function escapeToken(token) {
@@ -261,10 +270,10 @@ async function main() {
   try {
     if (server) {
       const servedOpenapi = await server.json("/v1/openapi.json");
-      check(JSON.stringify(servedOpenapi) === JSON.stringify(openapi),
+      check(canonical(servedOpenapi) === canonical(openapi),
             "/v1/openapi.json differs from api/openapi.json");
       const servedSchema = await server.json("/v1/scene.schema.json");
-      check(JSON.stringify(servedSchema) === JSON.stringify(schema),
+      check(canonical(servedSchema) === canonical(schema),
             "/v1/scene.schema.json differs from api/openapi.json's components.schemas as $defs");
     }
 
