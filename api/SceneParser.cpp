@@ -269,8 +269,13 @@ glm::dmat4 readTransform(FieldReader reader) {
     if (reader.has("matrix")) {
         const json* value = reader.field("matrix");
         const std::string pointer = reader.pointerOf("matrix");
-        if (reader.has("translate") || reader.has("rotate") || reader.has("scale")) {
-            reader.problems().add(pointer, "cannot be combined with translate, rotate or scale");
+        // Each field given beside the matrix is the problem, once, at its own
+        // pointer: marked read, so that finish() does not also call it unknown.
+        for (const char* other : {"translate", "rotate", "scale"}) {
+            if (reader.field(other)) {
+                reader.problems().add(reader.pointerOf(other),
+                                      "cannot be given with matrix: a transform is translate, rotate and scale, or a matrix");
+            }
         }
         if (!value->is_array() || value->size() != 16) {
             reader.problems().add(pointer, "must be an array of 16 numbers, row by row");
@@ -279,8 +284,11 @@ glm::dmat4 readTransform(FieldReader reader) {
             for (int i = 0; i < 16; ++i) {
                 const json& m = (*value)[i];
                 // The GL path computes in float: an entry that overflows float is not usable.
-                if (!m.is_number() || !std::isfinite(m.get<double>()) ||
-                    std::fabs(m.get<double>()) > double(std::numeric_limits<float>::max())) {
+                if (!m.is_number()) {
+                    reader.problems().add(pointer + "/" + std::to_string(i), "must be a number");
+                    numbers = false;
+                } else if (!std::isfinite(m.get<double>()) ||
+                           std::fabs(m.get<double>()) > double(std::numeric_limits<float>::max())) {
                     reader.problems().add(pointer + "/" + std::to_string(i), "must be finite as a 32-bit float");
                     numbers = false;
                 } else {
@@ -354,6 +362,13 @@ bool readPackedArray(FieldReader& reader, const std::string& pointer, const Pack
     }
 }
 
+// What a mesh array's element that is no number is told: most often an array
+// per vertex ([[x, y, z], …]), where the format wants the numbers flat.
+std::string notANumber(const nlohmann::json& element) {
+    if (element.is_array()) return "must be a number: the array is flat, x, y, z, x, y, z, …, not one array per vertex";
+    return "must be a number";
+}
+
 // Reads a flat array of numbers: integers in T's range where T is integral
 // (4294967296 as a uint32 index would wrap to 0), else numbers finite as a
 // 32-bit float. Builds a pointer string only for a bad element, so a mesh of
@@ -381,6 +396,11 @@ bool readNumberArray(FieldReader& reader, const char* key, std::vector<T>& out, 
         if constexpr (std::is_integral_v<T>) {
             const bool whole = element.is_number_unsigned() ||
                                (element.is_number_integer() && element.get<long long>() >= 0);
+            if (!element.is_number()) {
+                reader.problems().add(pointer + "/" + std::to_string(i), notANumber(element));
+                ok = false;
+                continue;
+            }
             if (!whole || element.get<unsigned long long>() > std::numeric_limits<T>::max()) {
                 reader.problems().add(pointer + "/" + std::to_string(i),
                                       "must be an integer in [0, " + std::to_string(std::numeric_limits<T>::max()) + "]");
@@ -389,7 +409,12 @@ bool readNumberArray(FieldReader& reader, const char* key, std::vector<T>& out, 
             }
             out.push_back(static_cast<T>(element.get<unsigned long long>()));
         } else {
-            if (!element.is_number() || !std::isfinite(element.get<double>()) ||
+            if (!element.is_number()) {
+                reader.problems().add(pointer + "/" + std::to_string(i), notANumber(element));
+                ok = false;
+                continue;
+            }
+            if (!std::isfinite(element.get<double>()) ||
                 std::fabs(element.get<double>()) > double(std::numeric_limits<float>::max())) {
                 reader.problems().add(pointer + "/" + std::to_string(i), "must be finite as a 32-bit float");
                 ok = false;

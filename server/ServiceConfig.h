@@ -18,7 +18,10 @@ struct ServiceConfig {
     int referenceThreads = 0;  // the reference pool's CPU threads, one job each; 0: one per CPU
     int queueCapacity = 16;  // scenes waiting for a worker; beyond it, 503
     Limits limits;
-    std::size_t maxBodyBytes = 16 * 1024 * 1024;
+    // Large enough for a mesh at the default vertex limit as JSON numbers: a
+    // million vertices with normals and two million triangles is 105 MB
+    // (README.md, "The service"). The bodies in flight stay bounded below.
+    std::size_t maxBodyBytes = 128 * 1024 * 1024;
     // Request bodies being read or held at once, by their Content-Length; past it, 503.
     std::size_t maxBodyBytesInFlight = 256 * 1024 * 1024;
     int readTimeoutSeconds = 10;

@@ -227,7 +227,8 @@ TEST(SceneParser, TransformsAreValidated) {
     EXPECT_TRUE(hasProblem(result, "/objects/0/transform/scale", "zero")) << pointersOf(result);
     EXPECT_TRUE(hasProblem(result, "/objects/1/transform/matrix", "affine"));
     EXPECT_TRUE(hasProblem(result, "/objects/2/transform/matrix", "invertible"));
-    EXPECT_TRUE(hasProblem(result, "/objects/3/transform/matrix", "cannot be combined"));
+    EXPECT_TRUE(hasProblem(result, "/objects/3/transform/translate", "cannot be given with matrix"));
+    EXPECT_TRUE(hasProblem(result, "/objects/3/transform/matrix", "16 numbers"));
 }
 
 TEST(SceneParser, TransformMatrixIsReadRowByRow) {
@@ -542,6 +543,26 @@ TEST(SceneParser, TheMemoryBudgetNamesTheElementItStoppedIn) {
     ParseResult result = parseScene(text, Limits{});
     ASSERT_EQ(result.problems.size(), 1u) << test::pointersOf(result);
     EXPECT_EQ(result.problems[0].pointer.rfind("/x/2/", 0), 0u) << result.problems[0].pointer;
+}
+
+TEST(SceneParser, APositionsArrayOfArraysIsToldTheArrayIsFlat) {
+    ParseResult result = parseScene(R"({"objects": [{"type": "mesh", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}]})",
+                                    Limits{});
+    ASSERT_FALSE(result.ok());
+    ASSERT_FALSE(result.problems.empty());
+    EXPECT_EQ(result.problems[0].pointer, "/objects/0/positions/0");
+    EXPECT_NE(result.problems[0].detail.find("flat"), std::string::npos) << result.problems[0].detail;
+    EXPECT_EQ(result.problems[0].detail.find("32-bit float"), std::string::npos) << result.problems[0].detail;
+}
+
+TEST(SceneParser, AMatrixBesideTranslateIsOneProblemAtTheFieldBesideIt) {
+    ParseResult result = parseScene(R"({"objects": [{"type": "sphere", "transform": {
+        "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], "translate": [1, 0, 0]}}]})",
+                                    Limits{});
+    ASSERT_FALSE(result.ok());
+    ASSERT_EQ(result.problems.size(), 1u) << test::pointersOf(result);
+    EXPECT_EQ(result.problems[0].pointer, "/objects/0/transform/translate");
+    EXPECT_NE(result.problems[0].detail.find("cannot be given with matrix"), std::string::npos);
 }
 
 }  // namespace
