@@ -1,6 +1,23 @@
-# Scene model, JSON parsing and validation. No GL, no HTTP.
-add_library(phongd_api STATIC CompactJson.cpp FieldReader.cpp Problems.cpp SceneDigest.cpp SceneParser.cpp)
+# Scene model, JSON parsing and validation, and the mesh files a scene may
+# carry (glTF, OBJ). No GL, no HTTP.
+find_path(PHONGD_TINYGLTF_INCLUDE tiny_gltf.h)
+find_path(PHONGD_TINYOBJLOADER_INCLUDE tiny_obj_loader.h)
+if(NOT PHONGD_TINYGLTF_INCLUDE OR NOT PHONGD_TINYOBJLOADER_INCLUDE)
+  message(FATAL_ERROR "tiny_gltf.h or tiny_obj_loader.h not found: install libtinygltf-dev and "
+                      "libtinyobjloader-dev (scripts/setup.sh)")
+endif()
+
+# The two libraries' implementations, compiled once from Debian's headers
+# (MeshFileLibraries.cpp says why), without phongd's warnings: not our code.
+add_library(phongd_mesh_file_libraries OBJECT MeshFileLibraries.cpp)
+target_include_directories(phongd_mesh_file_libraries SYSTEM PRIVATE ${PHONGD_TINYGLTF_INCLUDE}
+                           ${PHONGD_TINYOBJLOADER_INCLUDE})
+target_link_libraries(phongd_mesh_file_libraries PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(phongd_api STATIC Base64.cpp CompactJson.cpp FieldReader.cpp GltfLoader.cpp ObjLoader.cpp Problems.cpp
+            SceneDigest.cpp SceneParser.cpp $<TARGET_OBJECTS:phongd_mesh_file_libraries>)
 target_include_directories(phongd_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(phongd_api SYSTEM PUBLIC ${PHONGD_TINYGLTF_INCLUDE} ${PHONGD_TINYOBJLOADER_INCLUDE})
 # OpenSSL's libcrypto for SHA-256 (SceneDigest.cpp).
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 target_link_libraries(phongd_api PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto phongd_warnings)

@@ -1,8 +1,11 @@
 #include "SceneParser.h"
 
+#include "Base64.h"
 #include "CompactJson.h"
 #include "SceneDigest.h"
 #include "FieldReader.h"
+#include "GltfLoader.h"
+#include "ObjLoader.h"
 
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -250,8 +253,9 @@ std::optional<Light> readLight(FieldReader reader, const Limits& limits) {
     return light;
 }
 
-Material readMaterial(FieldReader reader) {
-    Material material;
+// Each field given overrides base: phongd's defaults, or a mesh file's material.
+Material readMaterial(FieldReader reader, Material base) {
+    Material material = base;
     material.color = reader.color("color", material.color, kReflectance);
     material.ka = reader.number("ka", material.ka, kReflectance);
     material.kd = reader.number("kd", material.kd, kReflectance);
@@ -426,7 +430,53 @@ bool readNumberArray(FieldReader& reader, const char* key, std::vector<T>& out, 
     return ok;
 }
 
-TriangleMesh readMesh(FieldReader& reader, const Limits& limits) {
+// "gltf" (base64 of a .glb or a .gltf) or "obj" (text, with "mtl"): the
+// file's mesh, and its material as the base of the object's.
+TriangleMesh readMeshFile(FieldReader& reader, const Limits& limits, Material& material) {
+    const bool gltf = reader.has("gltf");
+    const char* key = gltf ? "gltf" : "obj";
+    for (const char* inline_field : {"positions", "normals", "indices"}) {
+        if (reader.field(inline_field)) {
+            reader.problems().add(reader.pointerOf(inline_field), std::string("cannot be combined with ") + key);
+        }
+    }
+    if (gltf && reader.field("obj")) reader.problems().add(reader.pointerOf("obj"), "cannot be combined with gltf");
+    if (gltf && reader.has("mtl")) reader.problems().add(reader.pointerOf("mtl"), "belongs with obj, not gltf");
+    auto text = [&](const char* field) -> std::optional<std::string_view> {
+        const json* value = reader.field(field);
+        if (!value) return std::nullopt;
+        if (!value->is_string()) {
+            reader.problems().add(reader.pointerOf(field), "must be a string");
+            return std::nullopt;
+        }
+        return std::string_view(value->get_ref<const std::string&>());
+    };
+    const std::optional<std::string_view> file = text(key);
+    const std::optional<std::string_view> mtl = text("mtl");
+    if (!file) return {};
+    LoadedMesh loaded;
+    if (gltf) {
+        const std::optional<std::string> bytes = decodeBase64(*file);
+        if (!bytes) {
+            reader.problems().add(reader.pointerOf("gltf"), "must be the base64 (RFC 4648) of a .glb or a .gltf");
+            return {};
+        }
+        loaded = loadGltf(*bytes, limits);
+    } else {
+        if (reader.has("mtl") && !mtl) return {};
+        loaded = loadObj(*file, mtl, limits);
+    }
+    if (loaded.problem) {
+        reader.problems().add(reader.pointerOf(loaded.problem->field.c_str()), loaded.problem->detail);
+        return {};
+    }
+    if (loaded.material) material = *loaded.material;
+    return std::move(loaded.mesh);
+}
+
+TriangleMesh readMesh(FieldReader& reader, const Limits& limits, Material& material) {
+    if (reader.has("gltf") || reader.has("obj")) return readMeshFile(reader, limits, material);
+    if (reader.field("mtl")) reader.problems().add(reader.pointerOf("mtl"), "belongs with obj");
     TriangleMesh mesh;
     const std::size_t maxFloats = static_cast<std::size_t>(limits.maxMeshVertices) * 3;
     const std::size_t maxIndices = static_cast<std::size_t>(limits.maxTriangles) * 3;
@@ -515,12 +565,12 @@ std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
         break;
     }
     default:
-        object.shape = readMesh(reader, limits);
+        object.shape = readMesh(reader, limits, object.material);
         break;
     }
 
     if (const json* material = reader.field("material")) {
-        if (material->is_object()) object.material = readMaterial({*material, reader.pointerOf("material"), reader.problems()});
+        if (material->is_object()) object.material = readMaterial({*material, reader.pointerOf("material"), reader.problems()}, object.material);
         else reader.problems().add(reader.pointerOf("material"), "must be an object");
     }
     if (const json* transform = reader.field("transform")) {

@@ -1,6 +1,7 @@
 # The libFuzzer target of the scene parser, built with clang, ASan and UBSan
-# from its own few sources (the parser, the planner, the cost estimate and
-# what they use),
+# from its own few sources (the parser and the mesh-file loaders, with the
+# glTF and OBJ libraries' own code, the planner, the cost estimate and what
+# they use),
 # whatever compiler builds the rest. Without clang++ and its libFuzzer, the
 # target is not built and the ctest test reports itself skipped.
 find_program(PHONGD_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
@@ -20,8 +21,12 @@ if(_fuzz_ok)
   message(STATUS "libFuzzer target: ${PHONGD_CLANGXX}")
   set(_sources
     ${CMAKE_CURRENT_SOURCE_DIR}/SceneFuzzer.cpp
+    ${PROJECT_SOURCE_DIR}/api/Base64.cpp
     ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
     ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
+    ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
+    ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
     ${PROJECT_SOURCE_DIR}/api/Problems.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneDigest.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneParser.cpp

@@ -14,6 +14,7 @@ packages=(
   libglm-dev libopenimageio-dev openimageio-tools nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev
   libdeflate-dev libssl-dev  # PNG deflate; SHA-256 for the ETag
+  libtinygltf-dev libtinyobjloader-dev  # mesh objects from glTF and OBJ files (api/)
   clang libclang-rt-14-dev  # the libFuzzer target (ctest's SceneParserLibFuzzer)
   gnuplot-nox  # phongd bench --chart (docs/accuracy.md)
 )

@@ -13,7 +13,8 @@ add_executable(phongd_unit_tests
   SceneParserFuzzTest.cpp
   CostControlTest.cpp
   FrameMemoryTest.cpp
-  BenchRowsTest.cpp)
+  BenchRowsTest.cpp
+  MeshFileTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -27,7 +28,8 @@ add_executable(phongd_gl_tests
   GoldenGLTest.cpp
   SpecialisedProgramGLTest.cpp
   MeshCacheGLTest.cpp
-  CostControlGLTest.cpp)
+  CostControlGLTest.cpp
+  MeshFileGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -48,7 +50,7 @@ gtest_discover_tests(phongd_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROP
 find_program(CURL_PROGRAM curl REQUIRED)
 add_executable(phongd_http_tests HttpGLTest.cpp HttpContractGLTest.cpp LoadGLTest.cpp ServerProcess.cpp)
 target_link_libraries(phongd_http_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO
-                      phongd_warnings)
+                      phongd::api phongd_warnings)  # api: the mesh files the tests write
 target_include_directories(phongd_http_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"
                           PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json"

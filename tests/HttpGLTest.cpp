@@ -3,6 +3,7 @@
 // cpp-httplib releases fell to. After every bad request the server must still
 // render correctly.
 #include "DecodedImage.h"
+#include "MeshFileWriters.h"
 #include "ServerProcess.h"
 
 #include <gtest/gtest.h>
@@ -324,6 +325,29 @@ TEST_F(HttpApiGLTest, SpotAndAreaLightsRenderAndCompare) {
     const HttpAnswer bad = server->render(R"({"objects": [], "lights": [{"type": "spot", "cutoff": 120}]})");
     EXPECT_EQ(bad.status, 422);
     EXPECT_TRUE(hasPointer(problemOf(bad), "/lights/0/cutoff")) << bad.body;
+}
+
+// A mesh read from a .glb renders and compares like any other; a broken one,
+// or an OBJ face past its vertices, is a 422 at the field that holds it.
+TEST_F(HttpApiGLTest, MeshFilesRenderCompareAndAreRefusedWithTheirPointer) {
+    const std::string glb = test::glbOf(test::gltfModel(test::uvSphere(12)));
+    auto sceneOf = [](const std::string& fields) {
+        return R"({"image": {"width": 64, "height": 64}, "camera": {"position": [0, 1, 3]},
+                   "objects": [{"type": "mesh", )" + fields + R"(}], "render": {"shading": "phong"}})";
+    };
+    const std::string scene = sceneOf("\"gltf\": \"" + encodeBase64(glb) + "\"");
+    const HttpAnswer rendered = server->render(scene);
+    ASSERT_EQ(rendered.status, 200) << rendered.body;
+    const HttpAnswer compared = server->render(scene, "/v1/compare");
+    ASSERT_EQ(compared.status, 200) << compared.body;
+    EXPECT_LE(json::parse(compared.body)["interior"].value("max_error", 1.0), 1.0 / 255.0);
+
+    const HttpAnswer truncated = server->render(sceneOf("\"gltf\": \"" + encodeBase64(glb.substr(0, 100)) + "\""));
+    EXPECT_EQ(truncated.status, 422);
+    EXPECT_TRUE(hasPointer(problemOf(truncated), "/objects/0/gltf")) << truncated.body;
+    const HttpAnswer badObj = server->render(sceneOf(R"("obj": "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")"));
+    EXPECT_EQ(badObj.status, 422);
+    EXPECT_TRUE(hasPointer(problemOf(badObj), "/objects/0/obj")) << badObj.body;
 }
 
 // --- Attacks that cpp-httplib 0.11.4 (Debian bookworm) accepted ---

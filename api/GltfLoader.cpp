@@ -1,0 +1,614 @@
+#include "GltfLoader.h"
+
+#include "TinyGltf.h"
+
+#include <glm/gtc/matrix_access.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace phongd {
+
+namespace {
+
+using nlohmann::json;
+
+// What reading the asset's JSON allocates, per value of each kind: the DOM's
+// share (as api/CompactJson.cpp counts it), and for every JSON object the
+// largest record tinygltf may fill from it (its Material, some 2 KiB).
+constexpr std::size_t kValueBytes = 16;
+constexpr std::size_t kArrayElementBytes = 2 * kValueBytes;
+constexpr std::size_t kContainerBytes = 64;
+constexpr std::size_t kMemberBytes = 96;
+constexpr std::size_t kStringBytes = 48;
+constexpr std::size_t kRecordBytes = sizeof(tinygltf::Material);
+
+constexpr std::uint32_t kGlbMagic = 0x46546C67;      // "glTF"
+constexpr std::uint32_t kGlbJsonChunk = 0x4E4F534A;  // "JSON"
+
+std::string plural(std::size_t count, const char* noun) {
+    return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
+}
+
+// A SAX pass over the asset's JSON before tinygltf reads it: the nesting (tinygltf
+// reads "extras" recursively), what reading it would cost, and the buffers'
+// URIs (only data: URIs are read). Strings cost their size, like the buffers
+// they hold; the request's body limit bounds them.
+class DescriptionCheck {
+public:
+    explicit DescriptionCheck(int maxDepth) : m_maxDepth(maxDepth) {}
+
+    bool null() { return value(kValueBytes); }
+    bool boolean(bool) { return value(kValueBytes); }
+    bool number_integer(json::number_integer_t) { return value(kValueBytes); }
+    bool number_unsigned(json::number_unsigned_t) { return value(kValueBytes); }
+    bool number_float(json::number_float_t, const json::string_t&) { return value(kValueBytes); }
+    bool binary(json::binary_t&) { return value(kValueBytes); }
+    bool string(json::string_t& s) {
+        // buffers[i].uri: root object (depth 1), "buffers" array (2), a buffer (3).
+        if (m_keys.size() == 3 && m_keys[0] == "buffers" && m_keys[2] == "uri" && s.rfind("data:", 0) != 0) {
+            problem = "buffers[" + std::to_string(m_index[1] - 1) +
+                      "] refers to a file by its uri: phongd reads only buffers embedded as data: URIs or in a .glb";
+            return false;
+        }
+        return value(kStringBytes);
+    }
+    bool start_object(std::size_t) {
+        if (!open(false)) return false;
+        return charge(kRecordBytes);
+    }
+    bool key(json::string_t& k) {
+        m_keys.back() = k;
+        return charge(kMemberBytes + k.size());
+    }
+    bool end_object() { return close(); }
+    bool start_array(std::size_t) { return open(true); }
+    bool end_array() { return close(); }
+    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception&) {
+        problem = "is not valid JSON (at byte " + std::to_string(position) + " of the asset's JSON)";
+        return false;
+    }
+
+    std::string problem;
+
+private:
+    bool open(bool array) {
+        if (!value(kContainerBytes)) return false;
+        if (static_cast<int>(m_keys.size()) >= m_maxDepth) {
+            problem = "nests deeper than " + std::to_string(m_maxDepth) + " levels";
+            return false;
+        }
+        m_keys.emplace_back();
+        m_array.push_back(array);
+        m_index.push_back(0);
+        return true;
+    }
+    bool close() {
+        m_keys.pop_back();
+        m_array.pop_back();
+        m_index.pop_back();
+        return true;
+    }
+    bool value(std::size_t bytes) {
+        if (!m_array.empty() && m_array.back()) {
+            ++m_index.back();
+            bytes += kArrayElementBytes;
+        }
+        return charge(bytes);
+    }
+    bool charge(std::size_t bytes) {
+        m_cost += bytes;
+        if (m_cost > kMaxGltfDescriptionBytes) {
+            problem = "has a scene description (its JSON) too large to read: at most " +
+                      std::to_string(kMaxGltfDescriptionBytes >> 20) + " MiB once read, about 30,000 JSON objects";
+            return false;
+        }
+        return true;
+    }
+
+    int m_maxDepth;
+    std::size_t m_cost = 0;
+    std::vector<std::string> m_keys;  // per open container: the member being read (objects)
+    std::vector<bool> m_array;
+    std::vector<std::size_t> m_index;  // per open array: elements begun so far
+};
+
+// The images are not decoded: the illumination model has no textures.
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+    return true;
+}
+
+std::string firstLine(const std::string& text) {
+    std::string line = text.substr(0, text.find('\n'));
+    if (line.size() > 200) line = line.substr(0, 200) + "…";
+    return line;
+}
+
+// One accessor's elements, where they lie in their buffer.
+struct AccessorView {
+    const unsigned char* data = nullptr;
+    std::size_t stride = 0;
+    std::size_t count = 0;
+    int componentType = 0;
+};
+
+std::size_t componentSize(int componentType) {
+    switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return 4;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    default: return 0;
+    }
+}
+
+class GltfMesh {
+public:
+    GltfMesh(const tinygltf::Model& model, const Limits& limits) : m_model(model), m_limits(limits) {}
+
+    LoadedMesh build();
+
+private:
+    struct Instance {
+        const tinygltf::Primitive* primitive;
+        std::string where;  // "meshes[m].primitives[p]"
+        glm::dmat4 world;
+        AccessorView positions;
+        AccessorView normals;  // count 0: none
+        AccessorView indices;  // count 0: none, the vertices in order
+        std::size_t triangles = 0;
+    };
+
+    bool fail(std::string detail) {
+        if (!m_problem) m_problem = std::move(detail);
+        return false;
+    }
+    bool collectInstances();
+    bool localTransform(const tinygltf::Node& node, std::size_t index, glm::dmat4& local);
+    bool planPrimitive(const tinygltf::Primitive& primitive, const std::string& where, const glm::dmat4& world);
+    bool accessor(int index, int type, std::initializer_list<int> componentTypes, std::size_t maxCount,
+                  const std::string& limit, const std::string& role, AccessorView& view);
+    bool emit(const Instance& instance, TriangleMesh& mesh);
+    bool material(LoadedMesh& loaded);
+
+    const tinygltf::Model& m_model;
+    const Limits& m_limits;
+    std::vector<std::pair<int, glm::dmat4>> m_meshNodes;  // mesh index, world from mesh
+    std::vector<Instance> m_instances;
+    std::optional<std::string> m_problem;
+};
+
+bool GltfMesh::localTransform(const tinygltf::Node& node, std::size_t index, glm::dmat4& local) {
+    const std::string name = "nodes[" + std::to_string(index) + "]";
+    auto finite = [](const std::vector<double>& values) {
+        for (double v : values) {
+            if (!std::isfinite(v) || std::fabs(v) > double(std::numeric_limits<float>::max())) return false;
+        }
+        return true;
+    };
+    if (!finite(node.matrix) || !finite(node.translation) || !finite(node.rotation) || !finite(node.scale)) {
+        return fail(name + "'s transform must be finite as 32-bit floats");
+    }
+    if (!node.matrix.empty()) {
+        if (node.matrix.size() != 16) return fail(name + ".matrix must have 16 numbers");
+        local = glm::make_mat4(node.matrix.data());  // both column-major
+        if (glm::row(local, 3) != glm::dvec4(0.0, 0.0, 0.0, 1.0)) {
+            return fail(name + ".matrix must be affine: its last row must be [0, 0, 0, 1]");
+        }
+        return true;
+    }
+    glm::dvec3 translation(0.0), scale(1.0);
+    glm::dquat rotation(1.0, 0.0, 0.0, 0.0);
+    if (!node.translation.empty()) {
+        if (node.translation.size() != 3) return fail(name + ".translation must have 3 numbers");
+        translation = glm::make_vec3(node.translation.data());
+    }
+    if (!node.rotation.empty()) {
+        if (node.rotation.size() != 4) return fail(name + ".rotation must have 4 numbers");
+        // glTF writes a quaternion x, y, z, w; glm's constructor takes w first.
+        rotation = glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+        const double length = glm::length(rotation);
+        if (!(length > 0.0)) return fail(name + ".rotation must not be zero");
+        rotation = rotation / length;
+    }
+    if (!node.scale.empty()) {
+        if (node.scale.size() != 3) return fail(name + ".scale must have 3 numbers");
+        scale = glm::make_vec3(node.scale.data());
+    }
+    local = glm::translate(glm::dmat4(1.0), translation) * glm::mat4_cast(rotation) * glm::scale(glm::dmat4(1.0), scale);
+    return true;
+}
+
+// The default scene's nodes, depth first, each with its world transform. The
+// hierarchy must be a tree (glTF requires it): a node reached twice, which a
+// cycle or a shared child would give, is refused, so the walk ends and costs
+// no more than the node count.
+bool GltfMesh::collectInstances() {
+    const std::size_t nodeCount = m_model.nodes.size();
+    std::vector<int> roots;
+    if (!m_model.scenes.empty()) {
+        const int chosen = m_model.defaultScene >= 0 ? m_model.defaultScene : 0;
+        if (chosen >= static_cast<int>(m_model.scenes.size())) {
+            return fail("scene " + std::to_string(chosen) + " (the default) does not exist");
+        }
+        roots = m_model.scenes[chosen].nodes;
+    } else {
+        // No scene: every node that is no other's child is a root.
+        std::vector<char> isChild(nodeCount, 0);
+        for (const tinygltf::Node& node : m_model.nodes) {
+            for (int child : node.children) {
+                if (child >= 0 && static_cast<std::size_t>(child) < nodeCount) isChild[child] = 1;
+            }
+        }
+        for (std::size_t i = 0; i < nodeCount; ++i) {
+            if (!isChild[i]) roots.push_back(static_cast<int>(i));
+        }
+    }
+    std::vector<char> reached(nodeCount, 0);
+    std::vector<std::pair<int, glm::dmat4>> pending;
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it) pending.emplace_back(*it, glm::dmat4(1.0));
+    while (!pending.empty()) {
+        const auto [index, parent] = pending.back();
+        pending.pop_back();
+        if (index < 0 || static_cast<std::size_t>(index) >= nodeCount) {
+            return fail("node " + std::to_string(index) + " does not exist");
+        }
+        if (reached[index]) {
+            return fail("nodes[" + std::to_string(index) + "] is reached twice: the node hierarchy must be a tree");
+        }
+        reached[index] = 1;
+        const tinygltf::Node& node = m_model.nodes[index];
+        glm::dmat4 local(1.0);
+        if (!localTransform(node, static_cast<std::size_t>(index), local)) return false;
+        const glm::dmat4 world = parent * local;
+        if (node.mesh >= 0) {
+            if (static_cast<std::size_t>(node.mesh) >= m_model.meshes.size()) {
+                return fail("nodes[" + std::to_string(index) + "].mesh: mesh " + std::to_string(node.mesh) +
+                            " does not exist");
+            }
+            const double det = glm::determinant(glm::dmat3(world));
+            if (det == 0.0 || !std::isfinite(det)) {
+                return fail("nodes[" + std::to_string(index) + "]'s world transform is singular");
+            }
+            m_meshNodes.emplace_back(node.mesh, world);
+        }
+        for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) pending.emplace_back(*it, world);
+    }
+    return true;
+}
+
+// Checks one accessor against its buffer view and buffer, so that reading
+// count elements at stride can never leave the buffer.
+// maxCount, in the words of `limit`, bounds the count before anything is read.
+bool GltfMesh::accessor(int index, int type, std::initializer_list<int> componentTypes, std::size_t maxCount,
+                        const std::string& limit, const std::string& role, AccessorView& view) {
+    const std::string name = role + " (accessors[" + std::to_string(index) + "])";
+    if (index < 0 || static_cast<std::size_t>(index) >= m_model.accessors.size()) {
+        return fail(role + ": accessor " + std::to_string(index) + " does not exist");
+    }
+    const tinygltf::Accessor& a = m_model.accessors[index];
+    if (a.sparse.isSparse) return fail(name + " is sparse, which phongd does not read");
+    if (a.type != type) {
+        return fail(name + " must be " + (type == TINYGLTF_TYPE_VEC3 ? "VEC3" : "SCALAR"));
+    }
+    bool componentOk = false;
+    for (int c : componentTypes) componentOk = componentOk || a.componentType == c;
+    if (!componentOk) {
+        return fail(name + (type == TINYGLTF_TYPE_VEC3 ? " must hold 32-bit floats"
+                                                       : " must hold unsigned bytes, shorts or ints"));
+    }
+    if (a.count == 0) return fail(name + " is empty");
+    if (a.count > maxCount) {
+        return fail(name + " has " + std::to_string(a.count) + " elements: " + limit);
+    }
+    if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= m_model.bufferViews.size()) {
+        return fail(name + " has no buffer view (phongd does not read all-zero accessors)");
+    }
+    const tinygltf::BufferView& bv = m_model.bufferViews[a.bufferView];
+    if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m_model.buffers.size()) {
+        return fail("bufferViews[" + std::to_string(a.bufferView) + "]: buffer " + std::to_string(bv.buffer) +
+                    " does not exist");
+    }
+    const std::vector<unsigned char>& buffer = m_model.buffers[bv.buffer].data;
+    if (bv.byteLength > buffer.size() || bv.byteOffset > buffer.size() - bv.byteLength) {
+        return fail("bufferViews[" + std::to_string(a.bufferView) + "] reaches past the end of buffers[" +
+                    std::to_string(bv.buffer) + "] (" + plural(buffer.size(), "byte") + ")");
+    }
+    const std::size_t element = componentSize(a.componentType) * (type == TINYGLTF_TYPE_VEC3 ? 3 : 1);
+    const std::size_t stride = bv.byteStride != 0 ? bv.byteStride : element;
+    if (stride < element || stride > bv.byteLength) {
+        return fail("bufferViews[" + std::to_string(a.bufferView) + "].byteStride " + std::to_string(stride) +
+                    " does not fit " + name);
+    }
+    // count ≤ maxCount and stride ≤ byteLength ≤ buffer size: no overflow.
+    if (a.byteOffset > bv.byteLength || (a.count - 1) * stride + element > bv.byteLength - a.byteOffset) {
+        return fail(name + " reads past the end of bufferViews[" + std::to_string(a.bufferView) + "] (" +
+                    plural(bv.byteLength, "byte") + ")");
+    }
+    view.data = buffer.data() + bv.byteOffset + a.byteOffset;
+    view.stride = stride;
+    view.count = a.count;
+    view.componentType = a.componentType;
+    return true;
+}
+
+// Checks one primitive and counts what it gives, before anything is read.
+bool GltfMesh::planPrimitive(const tinygltf::Primitive& primitive, const std::string& where, const glm::dmat4& world) {
+    switch (primitive.mode) {
+    case TINYGLTF_MODE_TRIANGLES:
+    case TINYGLTF_MODE_TRIANGLE_STRIP:
+    case TINYGLTF_MODE_TRIANGLE_FAN: break;
+    case TINYGLTF_MODE_POINTS:
+    case TINYGLTF_MODE_LINE:
+    case TINYGLTF_MODE_LINE_LOOP:
+    case TINYGLTF_MODE_LINE_STRIP: return true;  // no surface to light: skipped
+    default: return fail(where + ".mode " + std::to_string(primitive.mode) + " is not a glTF primitive mode");
+    }
+    Instance instance{&primitive, where, world, {}, {}, {}, 0};
+    const auto position = primitive.attributes.find("POSITION");
+    if (position == primitive.attributes.end()) return fail(where + " has no POSITION attribute");
+    const std::size_t maxVertices = static_cast<std::size_t>(m_limits.maxMeshVertices);
+    const std::string vertexLimit = "a mesh may have at most " + std::to_string(maxVertices) + " vertices";
+    if (!accessor(position->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, maxVertices, vertexLimit,
+                  where + " POSITION", instance.positions)) {
+        return false;
+    }
+    if (const auto normal = primitive.attributes.find("NORMAL"); normal != primitive.attributes.end()) {
+        if (!accessor(normal->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, maxVertices, vertexLimit,
+                      where + " NORMAL", instance.normals)) {
+            return false;
+        }
+        if (instance.normals.count != instance.positions.count) {
+            return fail(where + " NORMAL must have as many elements as POSITION");
+        }
+    }
+    std::size_t corners = instance.positions.count;
+    if (primitive.indices >= 0) {
+        if (!accessor(primitive.indices, TINYGLTF_TYPE_SCALAR,
+                      {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                       TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                      static_cast<std::size_t>(m_limits.maxTriangles) * 3 + 2,
+                      "a scene may have at most " + std::to_string(m_limits.maxTriangles) + " triangles",
+                      where + " indices", instance.indices)) {
+            return false;
+        }
+        corners = instance.indices.count;
+    }
+    if (primitive.mode == TINYGLTF_MODE_TRIANGLES) {
+        if (corners % 3 != 0) return fail(where + " has " + std::to_string(corners) + " corners: not whole triangles");
+        instance.triangles = corners / 3;
+    } else {
+        instance.triangles = corners >= 3 ? corners - 2 : 0;
+    }
+    m_instances.push_back(instance);
+    return true;
+}
+
+float readFloat(const unsigned char* at) {
+    float value;
+    std::memcpy(&value, at, sizeof value);
+    return value;
+}
+
+std::uint32_t readIndex(const AccessorView& view, std::size_t i) {
+    const unsigned char* at = view.data + i * view.stride;
+    switch (view.componentType) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *at;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        std::uint16_t value;
+        std::memcpy(&value, at, sizeof value);
+        return value;
+    }
+    default: {
+        std::uint32_t value;
+        std::memcpy(&value, at, sizeof value);
+        return value;
+    }
+    }
+}
+
+// Appends one primitive, placed by its node, triangulated by its mode.
+bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
+    const std::size_t base = mesh.positions.size() / 3;
+    const std::size_t vertices = instance.positions.count;
+    const glm::dmat3 normalFromMesh = glm::transpose(glm::inverse(glm::dmat3(instance.world)));
+    const double floatMax = double(std::numeric_limits<float>::max());
+    for (std::size_t i = 0; i < vertices; ++i) {
+        const unsigned char* at = instance.positions.data + i * instance.positions.stride;
+        const glm::dvec3 p(readFloat(at), readFloat(at + 4), readFloat(at + 8));
+        const glm::dvec3 placed = glm::dvec3(instance.world * glm::dvec4(p, 1.0));
+        for (int c = 0; c < 3; ++c) {
+            if (!std::isfinite(placed[c]) || std::fabs(placed[c]) > floatMax) {
+                return fail(instance.where + " POSITION " + std::to_string(i) +
+                            " is not finite as a 32-bit float once placed by its node");
+            }
+            mesh.positions.push_back(static_cast<float>(placed[c]));
+        }
+        if (instance.normals.count > 0) {
+            const unsigned char* n = instance.normals.data + i * instance.normals.stride;
+            glm::dvec3 normal = normalFromMesh * glm::dvec3(readFloat(n), readFloat(n + 4), readFloat(n + 8));
+            const double length = glm::length(normal);
+            if (!std::isfinite(length)) {
+                return fail(instance.where + " NORMAL " + std::to_string(i) + " is not finite");
+            }
+            if (length > 0.0) normal /= length;  // a zero normal stays zero: it faces the viewer
+            for (int c = 0; c < 3; ++c) mesh.normals.push_back(static_cast<float>(normal[c]));
+        }
+    }
+    auto corner = [&](std::size_t i, std::uint32_t& out) {
+        const std::uint32_t index = instance.indices.count > 0 ? readIndex(instance.indices, i) : static_cast<std::uint32_t>(i);
+        if (index >= vertices) {
+            return fail(instance.where + " indices: element " + std::to_string(i) + " is " + std::to_string(index) +
+                        ", past the primitive's " + std::to_string(vertices) + " vertices");
+        }
+        out = static_cast<std::uint32_t>(base + index);
+        return true;
+    };
+    // A mirroring node transform turns the winding inside out; swapping two
+    // corners keeps the file's front faces in front.
+    const bool mirrored = glm::determinant(glm::dmat3(instance.world)) < 0.0;
+    for (std::size_t t = 0; t < instance.triangles; ++t) {
+        std::size_t c[3];
+        switch (instance.primitive->mode) {
+        case TINYGLTF_MODE_TRIANGLES: c[0] = 3 * t, c[1] = 3 * t + 1, c[2] = 3 * t + 2; break;
+        case TINYGLTF_MODE_TRIANGLE_STRIP:  // glTF: {v_i, v_i+(1+i%2), v_i+(2-i%2)}
+            c[0] = t, c[1] = t + 1 + t % 2, c[2] = t + 2 - t % 2;
+            break;
+        default: c[0] = t + 1, c[1] = t + 2, c[2] = 0; break;  // fan: {v_i+1, v_i+2, v_0}
+        }
+        std::uint32_t v[3];
+        for (int k = 0; k < 3; ++k) {
+            if (!corner(c[k], v[k])) return false;
+        }
+        if (mirrored) std::swap(v[1], v[2]);
+        mesh.indices.insert(mesh.indices.end(), {v[0], v[1], v[2]});
+    }
+    return true;
+}
+
+// baseColorFactor is the model's Od: both are the linear reflectance of the
+// surface's colour. Metallic, roughness, emission and textures have no term in
+// the illumination model and are not mapped.
+bool GltfMesh::material(LoadedMesh& loaded) {
+    for (const Instance& instance : m_instances) {
+        const int index = instance.primitive->material;
+        if (index < 0) continue;
+        if (static_cast<std::size_t>(index) >= m_model.materials.size()) {
+            return fail(instance.where + ".material: material " + std::to_string(index) + " does not exist");
+        }
+        const std::vector<double>& factor = m_model.materials[index].pbrMetallicRoughness.baseColorFactor;
+        if (factor.size() != 4) {
+            return fail("materials[" + std::to_string(index) + "].pbrMetallicRoughness.baseColorFactor must have 4 numbers");
+        }
+        Material material;
+        for (int c = 0; c < 3; ++c) {
+            if (!(factor[c] >= 0.0 && factor[c] <= 1.0)) {
+                return fail("materials[" + std::to_string(index) +
+                            "].pbrMetallicRoughness.baseColorFactor must be in [0, 1]");
+            }
+            material.color[c] = factor[c];
+        }
+        loaded.material = material;
+        return true;
+    }
+    return true;
+}
+
+LoadedMesh GltfMesh::build() {
+    LoadedMesh loaded;
+    auto refuse = [&]() {
+        loaded.problem = MeshFileProblem{"gltf", *m_problem};
+        return loaded;
+    };
+    if (!m_model.extensionsRequired.empty()) {
+        m_problem = "requires the extension " + m_model.extensionsRequired.front() + ", which phongd does not read";
+        return refuse();
+    }
+    if (!collectInstances()) return refuse();
+    for (const auto& [meshIndex, world] : m_meshNodes) {
+        const tinygltf::Mesh& mesh = m_model.meshes[meshIndex];
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+            const std::string where = "meshes[" + std::to_string(meshIndex) + "].primitives[" + std::to_string(p) + "]";
+            if (!planPrimitive(mesh.primitives[p], where, world)) return refuse();
+        }
+    }
+    // The limits, from the accessors' counts, before any vector is sized.
+    std::size_t vertices = 0, triangles = 0;
+    bool everyNormal = !m_instances.empty();
+    for (const Instance& instance : m_instances) {
+        vertices += instance.positions.count;
+        triangles += instance.triangles;
+        everyNormal = everyNormal && instance.normals.count > 0;
+        if (vertices > static_cast<std::size_t>(m_limits.maxMeshVertices)) {
+            m_problem = "its default scene holds more than " + std::to_string(m_limits.maxMeshVertices) +
+                        " vertices, the most a mesh may have";
+            return refuse();
+        }
+        if (triangles > static_cast<std::size_t>(m_limits.maxTriangles)) {
+            m_problem = "its default scene holds more than " + std::to_string(m_limits.maxTriangles) +
+                        " triangles, the most a scene may have";
+            return refuse();
+        }
+    }
+    if (triangles == 0) {
+        m_problem = "its default scene has no triangles (points and lines are not drawn)";
+        return refuse();
+    }
+    TriangleMesh& mesh = loaded.mesh;
+    mesh.positions.reserve(3 * vertices);
+    mesh.indices.reserve(3 * triangles);
+    // Normals come from the file only where every primitive has them; else all
+    // are computed (area-weighted), as for an inline mesh without normals.
+    if (everyNormal) mesh.normals.reserve(3 * vertices);
+    for (Instance& instance : m_instances) {
+        if (!everyNormal) instance.normals.count = 0;
+        if (!emit(instance, mesh)) {
+            loaded.mesh = TriangleMesh{};
+            return refuse();
+        }
+    }
+    if (!material(loaded)) {
+        loaded.mesh = TriangleMesh{};
+        return refuse();
+    }
+    return loaded;
+}
+
+}  // namespace
+
+LoadedMesh loadGltf(std::string_view bytes, const Limits& limits) {
+    LoadedMesh loaded;
+    auto refuse = [&](std::string detail) {
+        loaded.problem = MeshFileProblem{"gltf", std::move(detail)};
+        return loaded;
+    };
+    // tinygltf takes sizes as unsigned int.
+    if (bytes.size() > std::numeric_limits<unsigned int>::max()) return refuse("is larger than 4 GiB");
+
+    // The JSON a .glb holds in its first chunk, or the whole of a .gltf.
+    const bool binary = bytes.size() >= 4 && [&] {
+        std::uint32_t magic;
+        std::memcpy(&magic, bytes.data(), 4);
+        return magic == kGlbMagic;
+    }();
+    std::string_view description = bytes;
+    if (binary) {
+        std::uint32_t header[5];
+        if (bytes.size() < sizeof header) return refuse("is a .glb too short for its header");
+        std::memcpy(header, bytes.data(), sizeof header);
+        if (header[1] != 2) return refuse("is a .glb of version " + std::to_string(header[1]) + ", not 2");
+        if (header[4] != kGlbJsonChunk || header[3] > bytes.size() - sizeof header) {
+            return refuse("is a .glb whose first chunk is not JSON within the file");
+        }
+        description = bytes.substr(sizeof header, header[3]);
+    } else if (bytes.empty() || (bytes.front() != '{' && bytes.front() != ' ' && bytes.front() != '\n' &&
+                                 bytes.front() != '\r' && bytes.front() != '\t')) {
+        return refuse("is neither a .glb (magic \"glTF\") nor a .gltf (a JSON object)");
+    }
+    DescriptionCheck check(limits.maxJsonDepth);
+    if (!json::sax_parse(description.begin(), description.end(), &check) || !check.problem.empty()) {
+        return refuse(check.problem.empty() ? "is not valid JSON" : check.problem);
+    }
+
+    tinygltf::TinyGLTF reader;
+    reader.SetImageLoader(&skipImage, nullptr);
+    tinygltf::Model model;
+    std::string error, warning;
+    const bool ok =
+        binary ? reader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                             static_cast<unsigned int>(bytes.size()), "")
+               : reader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
+                                            static_cast<unsigned int>(bytes.size()), "");
+    if (!ok) return refuse("is not a glTF 2.0 asset phongd can read: " + firstLine(error.empty() ? warning : error));
+    return GltfMesh(model, limits).build();
+}
+
+}  // namespace phongd

@@ -1,0 +1,201 @@
+#include "ObjLoader.h"
+
+#include <tiny_obj_loader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <unordered_map>
+
+namespace phongd {
+
+namespace {
+
+// What the text asks for, counted from its lines before tinyobjloader reads
+// it: "v" lines are vertices, an "f" line of k corners gives k − 2 triangles.
+struct ObjCounts {
+    std::size_t vertices = 0;
+    std::size_t triangles = 0;
+    bool namesMaterialLibrary = false;
+};
+
+bool isBlank(char c) { return c == ' ' || c == '\t'; }
+
+ObjCounts countObj(std::string_view text) {
+    ObjCounts counts;
+    std::size_t at = 0;
+    while (at < text.size()) {
+        std::size_t end = text.find_first_of("\r\n", at);
+        if (end == std::string_view::npos) end = text.size();
+        std::string_view line = text.substr(at, end - at);
+        at = end + 1;
+        while (!line.empty() && isBlank(line.front())) line.remove_prefix(1);
+        auto keyword = [&](std::string_view word) {
+            return line.size() > word.size() && line.substr(0, word.size()) == word && isBlank(line[word.size()]);
+        };
+        if (keyword("v")) {
+            ++counts.vertices;
+        } else if (keyword("f")) {
+            std::size_t corners = 0;
+            bool inToken = false;
+            for (std::size_t i = 1; i < line.size(); ++i) {
+                const bool blank = isBlank(line[i]);
+                if (!blank && !inToken) ++corners;
+                inToken = !blank;
+            }
+            if (corners >= 3) counts.triangles += corners - 2;
+        } else if (keyword("mtllib")) {
+            counts.namesMaterialLibrary = true;
+        }
+    }
+    return counts;
+}
+
+std::string firstLine(const std::string& text) {
+    std::string line = text.substr(0, text.find('\n'));
+    if (line.size() > 200) line = line.substr(0, 200) + "…";
+    return line;
+}
+
+// An MTL material in the model's terms. MTL's terms are each a colour,
+// I = Ka·Ia + Kd·(N·L) + Ks·S; phongd's are a scalar times a colour. So kd is
+// Kd's largest channel and Od = Kd / kd, ks and Os the same of Ks, and n = Ns.
+// The ambient term is ka·Od: it takes Ka's largest channel, in Kd's hue.
+std::optional<std::string> mapMaterial(const tinyobj::material_t& source, Material& material) {
+    const std::string name = "material \"" + source.name.substr(0, 64) + "\"";
+    auto check = [&](const tinyobj::real_t (&colour)[3], const char* field) -> std::optional<std::string> {
+        for (tinyobj::real_t channel : colour) {
+            if (!(channel >= 0.0f && channel <= 1.0f)) return name + "'s " + field + " must be in [0, 1]";
+        }
+        return std::nullopt;
+    };
+    if (auto bad = check(source.ambient, "Ka")) return bad;
+    if (auto bad = check(source.diffuse, "Kd")) return bad;
+    if (auto bad = check(source.specular, "Ks")) return bad;
+    if (!(source.shininess >= 0.0f && std::isfinite(source.shininess))) return name + "'s Ns must be a finite number >= 0";
+    auto split = [](const tinyobj::real_t (&colour)[3], double& scale, Color& hue) {
+        scale = std::max({colour[0], colour[1], colour[2]});
+        if (scale > 0.0) hue = Color(colour[0], colour[1], colour[2]) / scale;
+    };
+    split(source.diffuse, material.kd, material.color);
+    split(source.specular, material.ks, material.specularColor);
+    material.ka = std::max({source.ambient[0], source.ambient[1], source.ambient[2]});
+    material.shininess = source.shininess;
+    return std::nullopt;
+}
+
+}  // namespace
+
+LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, const Limits& limits) {
+    LoadedMesh loaded;
+    auto refuse = [&](const char* field, std::string detail) {
+        loaded.mesh = TriangleMesh{};
+        loaded.problem = MeshFileProblem{field, std::move(detail)};
+        return loaded;
+    };
+    const ObjCounts counts = countObj(obj);
+    if (counts.vertices > static_cast<std::size_t>(limits.maxMeshVertices)) {
+        return refuse("obj", "has " + std::to_string(counts.vertices) + " vertices: a mesh may have at most " +
+                                 std::to_string(limits.maxMeshVertices));
+    }
+    if (counts.triangles > static_cast<std::size_t>(limits.maxTriangles)) {
+        return refuse("obj", "has faces of " + std::to_string(counts.triangles) + " triangles: a scene may have at most " +
+                                 std::to_string(limits.maxTriangles));
+    }
+    if (mtl && !counts.namesMaterialLibrary) {
+        return refuse("mtl", "is given, but the OBJ names no material library (an \"mtllib\" line)");
+    }
+
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true;
+    config.vertex_color = false;
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromString(std::string(obj), mtl ? std::string(*mtl) : std::string(), config)) {
+        return refuse("obj", "is not an OBJ document phongd can read: " + firstLine(reader.Error()));
+    }
+    const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    const std::size_t vertexCount = attrib.vertices.size() / 3;
+    const std::size_t normalCount = attrib.normals.size() / 3;
+
+    // Every corner checked, and whether every one has a normal.
+    std::size_t corners = 0;
+    bool everyNormal = true;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        const auto& faces = shape.mesh.num_face_vertices;
+        if (std::any_of(faces.begin(), faces.end(), [](unsigned char n) { return n != 3; })) {
+            return refuse("obj", "has a face that could not be cut into triangles");
+        }
+        for (const tinyobj::index_t& index : shape.mesh.indices) {
+            const std::string where = "face " + std::to_string(corners / 3 + 1);
+            if (index.vertex_index < 0 || static_cast<std::size_t>(index.vertex_index) >= vertexCount) {
+                return refuse("obj", where + " uses vertex " + std::to_string(index.vertex_index + 1) +
+                                         " of " + std::to_string(vertexCount));
+            }
+            if (index.normal_index >= 0 && static_cast<std::size_t>(index.normal_index) >= normalCount) {
+                return refuse("obj", where + " uses normal " + std::to_string(index.normal_index + 1) +
+                                         " of " + std::to_string(normalCount));
+            }
+            if (index.normal_index < -1) return refuse("obj", where + " uses a normal before the first");
+            everyNormal = everyNormal && index.normal_index >= 0;
+            ++corners;
+        }
+    }
+    if (corners == 0) return refuse("obj", "has no faces (points and lines are not drawn)");
+    for (tinyobj::real_t value : attrib.vertices) {
+        if (!std::isfinite(value)) return refuse("obj", "has a vertex that is not finite as a 32-bit float");
+    }
+
+    TriangleMesh& mesh = loaded.mesh;
+    mesh.indices.reserve(corners);
+    if (!everyNormal) {
+        // Positions as the file numbers them; normals computed (area-weighted)
+        // over the faces that share each vertex, as for an inline mesh.
+        mesh.positions.assign(attrib.vertices.begin(), attrib.vertices.end());
+        for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+            for (const tinyobj::index_t& index : shape.mesh.indices) {
+                mesh.indices.push_back(static_cast<std::uint32_t>(index.vertex_index));
+            }
+        }
+    } else {
+        // OBJ indexes positions and normals apart; a mesh vertex is one pair.
+        std::unordered_map<std::uint64_t, std::uint32_t> vertexOfPair;
+        vertexOfPair.reserve(std::min(corners, static_cast<std::size_t>(limits.maxMeshVertices)));
+        for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+            for (const tinyobj::index_t& index : shape.mesh.indices) {
+                const std::uint64_t pair = std::uint64_t(std::uint32_t(index.vertex_index)) << 32 |
+                                           std::uint32_t(index.normal_index);
+                auto [it, added] = vertexOfPair.emplace(pair, static_cast<std::uint32_t>(vertexOfPair.size()));
+                if (added) {
+                    if (vertexOfPair.size() > static_cast<std::size_t>(limits.maxMeshVertices)) {
+                        return refuse("obj", "has more than " + std::to_string(limits.maxMeshVertices) +
+                                                 " distinct vertex and normal pairs: a mesh may have at most that many vertices");
+                    }
+                    for (int c = 0; c < 3; ++c) {
+                        mesh.positions.push_back(attrib.vertices[3 * std::size_t(index.vertex_index) + c]);
+                        const float n = attrib.normals[3 * std::size_t(index.normal_index) + c];
+                        if (!std::isfinite(n)) return refuse("obj", "has a normal that is not finite as a 32-bit float");
+                        mesh.normals.push_back(n);
+                    }
+                }
+                mesh.indices.push_back(it->second);
+            }
+        }
+    }
+
+    // One material per object: the first face's, where it has one.
+    const std::vector<tinyobj::material_t>& materials = reader.GetMaterials();
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        const auto first = std::find_if(shape.mesh.material_ids.begin(), shape.mesh.material_ids.end(),
+                                        [&](int id) { return id >= 0 && static_cast<std::size_t>(id) < materials.size(); });
+        if (first == shape.mesh.material_ids.end()) continue;
+        Material material;
+        if (auto bad = mapMaterial(materials[*first], material)) return refuse("mtl", *bad);
+        loaded.material = material;
+        break;
+    }
+    return loaded;
+}
+
+}  // namespace phongd
