@@ -52,6 +52,7 @@ if(PHONGD_BUILD_TESTS)
   set(PHONGD_FUZZ_SECONDS 30 CACHE STRING "Seconds the ctest run of the libFuzzer target lasts")
   add_test(NAME SceneParserLibFuzzer
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh "${PHONGD_FUZZER}" ${PHONGD_FUZZ_SECONDS}
-                   ${PROJECT_SOURCE_DIR}/tests/golden ${PROJECT_SOURCE_DIR}/docs/scenes ${PROJECT_SOURCE_DIR}/docs)
+                   ${PROJECT_SOURCE_DIR}/tests/golden ${PROJECT_SOURCE_DIR}/docs/scenes ${PROJECT_SOURCE_DIR}/docs
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
   set_tests_properties(SceneParserLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

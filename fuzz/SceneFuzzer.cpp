@@ -1,10 +1,14 @@
 // libFuzzer target: any bytes through the scene parser, and every scene it
 // accepts through what the renderers do with a scene before drawing it (the
 // planner, which chooses methods, levels and samples from the error model,
-// and the cost estimate of its plan).
+// and the cost estimate of its plan). The same bytes also go straight to the
+// mesh-file loaders, as the decoded glTF asset (.glb or .gltf) and as OBJ
+// text, so that mutations reach the files' structure, not only the scene's.
 // Built with clang, ASan and UBSan by fuzz/CMakeLists.txt; run by ctest as
 // SceneParserLibFuzzer for a bounded time (fuzz/run_fuzzer.sh).
 #include "CostEstimate.h"
+#include "GltfLoader.h"
+#include "ObjLoader.h"
 #include "SceneParser.h"
 
 #include <cstddef>
@@ -13,8 +17,17 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const phongd::Limits limits;
-    const phongd::ParseResult result =
-        phongd::parseScene(std::string_view(reinterpret_cast<const char*>(data), size), limits);
+    const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+    for (const phongd::LoadedMesh& loaded : {phongd::loadGltf(bytes, limits), phongd::loadObj(bytes, std::nullopt, limits)}) {
+        // A mesh that loads is whole: indices within its vertices, normals all or none.
+        const std::size_t vertices = loaded.mesh.positions.size() / 3;
+        for (std::uint32_t index : loaded.mesh.indices) {
+            if (index >= vertices) __builtin_trap();
+        }
+        if (!loaded.mesh.normals.empty() && loaded.mesh.normals.size() != loaded.mesh.positions.size()) __builtin_trap();
+        if (loaded.ok() && loaded.mesh.indices.empty()) __builtin_trap();
+    }
+    const phongd::ParseResult result = phongd::parseScene(bytes, limits);
     if (result.ok()) {
         const phongd::ScenePlan plan = phongd::planScene(*result.scene, limits);
         if (!(plan.predictedError >= 0.0)) __builtin_trap();  // NaN or negative

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer target for a bounded time over a fresh copy of the seed
-# corpus (the golden scenes and the documented ones), and fails on any
+# corpus (the golden scenes, the documented ones, and fuzz/corpus: mesh files
+# and scenes that carry them), and fails on any
 # finding. Exits 77 (ctest: skipped) when the target could not be built.
 #   fuzz/run_fuzzer.sh FUZZER SECONDS SEED_DIR...
 set -euo pipefail
@@ -13,7 +14,9 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/corpus" "$work/artifacts"
-for dir in "$@"; do cp "$dir"/*.json "$work/corpus/" 2>/dev/null || true; done
+for dir in "$@"; do
+  for kind in json glb gltf obj; do cp "$dir"/*."$kind" "$work/corpus/" 2>/dev/null || true; done
+done
 cd "$work"
 # Two jobs would halve each one's time on a two-core machine; one, bounded.
 "$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
