@@ -36,3 +36,10 @@ endforeach()
 # Run: build/bench/phongd_cost_bench [--reference] scene.json ...
 add_executable(phongd_cost_bench CostBench.cpp)
 target_link_libraries(phongd_cost_bench PRIVATE phongd::renderer phongd_warnings)
+
+# One large mesh parsed and rendered as inline JSON, .glb, .gltf and OBJ, each
+# against the inline baseline (docs/scene-format.md, "Mesh files").
+# Run: build/bench/phongd_mesh_file_bench [--repeats 7] [--backend egl|osmesa]
+add_executable(phongd_mesh_file_bench MeshFileBench.cpp)
+target_link_libraries(phongd_mesh_file_bench PRIVATE phongd::renderer phongd_warnings)
+target_include_directories(phongd_mesh_file_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # the tests' file writers
