@@ -1,4 +1,4 @@
-// Fragment stage of every surface-rendering method (DESIGN.md §2).
+// Fragment stage of every surface-rendering method (docs/design.md §2).
 
 #ifdef SHADING_PHONG
 in vec3 v_worldPosition;

@@ -1,4 +1,4 @@
-// Vertex stage of every surface-rendering method (DESIGN.md §2).
+// Vertex stage of every surface-rendering method (docs/design.md §2).
 // Injected: one of SHADING_FLAT, SHADING_GOURAUD, SHADING_PHONG.
 
 layout(location = 0) in vec3 a_position;
