@@ -14,7 +14,7 @@
 #                     docs/accuracy.md      reference-times (and bench-fronts, below)
 #                     docs/lights.md        area-light-samples
 #                     docs/error-budget.md  budget-calibration, budget-cost
-#                     docs/scene-format.md  png-settings
+#                     docs/scene-format.md  png-settings, mesh-file-speed
 #                   (a block whose markers are missing is reported and skipped;
 #                   docs/speed.md has its figures all the same)
 #
@@ -31,6 +31,7 @@
 #   bench/reference_times.sh, bench/area_light_samples.sh   the docs' tables
 #   bench/budget_calibration.py          the error model against the reference
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
+#   build/bench/phongd_mesh_file_bench   a mesh inline, as .glb, .gltf and OBJ: parse + render
 #
 # Load goes to 127.0.0.1 only, on a port the kernel picks, and every run is
 # bounded in time (wrk -d SECONDS); the server is killed on exit, whatever happens.
@@ -102,7 +103,7 @@ if [ "$build" -eq 1 ]; then
   cmake --build build -j2 > /dev/null
 fi
 for binary in build/phongd build/bench/phongd_bare_loop_bench build/bench/phongd_render_bench build/bench/phongd_worker_bench \
-    build/bench/phongd_specialisation_bench build/bench/phongd_budget_bench; do
+    build/bench/phongd_specialisation_bench build/bench/phongd_budget_bench build/bench/phongd_mesh_file_bench; do
   [ -x "$binary" ] || { log "no $binary: build phongd first"; exit 1; }
 done
 
@@ -309,6 +310,9 @@ log "bench/budget_calibration.py, build/bench/phongd_budget_bench (EGL)"
 bench/budget_calibration.py --markdown --cache "$raw/budget-calibration.json" > "$raw/budget-calibration.txt"
 if [ "$quick" -eq 1 ]; then budgetRepeats=1; else budgetRepeats=7; fi
 PHONGD_BACKEND=egl build/bench/phongd_budget_bench --repeats "$budgetRepeats" > "$raw/budget-cost.txt"
+log "build/bench/phongd_mesh_file_bench (EGL): a mesh inline, as .glb, .gltf and OBJ"
+if [ "$quick" -eq 1 ]; then meshRepeats=1; else meshRepeats=11; fi
+build/bench/phongd_mesh_file_bench --repeats "$meshRepeats" --backend egl > "$raw/mesh-file.txt"
 
 # The reference through a BVH: a 101,760-triangle inline UV sphere (level 160
 # of the tessellation's layout, no normals given) in the textbook's place.
@@ -730,6 +734,10 @@ blocks["workers"] = worker_table.rstrip("\n")
 blocks["png-settings"] = png_table.rstrip("\n")
 blocks["reference-times"] = reference_times
 blocks["area-light-samples"] = area_table
+mesh_lines = open(f"{raw}/mesh-file.txt").read().splitlines()
+blocks["mesh-file-speed"] = (next((l for l in mesh_lines if "triangles" in l), "") +
+                             f" (`phongd_mesh_file_bench` at {commit}):\n\n" +
+                             "\n".join(l for l in mesh_lines if l.startswith("|")))
 blocks["budget-calibration"] = (f"`bench/budget_calibration.py --markdown` at {commit}:\n\n" +
                                 open(f"{raw}/budget-calibration.txt").read().rstrip("\n"))
 blocks["budget-cost"] = (f"`build/bench/phongd_budget_bench --repeats {1 if quick else 7}` at {commit}, EGL on "
@@ -865,6 +873,7 @@ README.md workers
 docs/accuracy.md reference-times
 docs/lights.md area-light-samples
 docs/scene-format.md png-settings
+docs/scene-format.md mesh-file-speed
 docs/error-budget.md budget-calibration
 docs/error-budget.md budget-cost
 BLOCKS
