@@ -71,3 +71,8 @@ find_program(NODE_PROGRAM node REQUIRED)
 add_test(NAME SceneContractGLTest
          COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/contract/contract.js --phongd $<TARGET_FILE:phongd> --serve)
 set_tests_properties(SceneContractGLTest PROPERTIES TIMEOUT 300)
+
+# The oracle shares no code with what it judges (tests/ReferenceIncludes.cmake).
+add_test(NAME ReferenceSharesNoCodeWithTheGLPath
+         COMMAND ${CMAKE_COMMAND} -DREFERENCE_DIR=${PROJECT_SOURCE_DIR}/renderer/reference
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/ReferenceIncludes.cmake)

@@ -1,6 +1,8 @@
 #include "Illumination.h"
 
-#include "AreaLightSampling.h"
+#include "Overloaded.h"
+
+#include <glm/gtc/constants.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -50,6 +52,34 @@ glm::dvec3 fromPoint(const Scene& scene, const Material& m, const glm::dvec3& P,
     return radialAttenuation(attenuation, d) * reflected(scene, m, N, V, L);
 }
 
+// The emitter as the reference integrates it, from the light's own fields
+// (docs/design.md §1), not from the GL path's sample pattern: a map of the
+// parameter square (s, t) onto the surface, with the weight that makes it
+// uniform in area (its mean over the square is 1).
+struct EmitterPoint {
+    glm::dvec3 position;
+    double weight;
+};
+
+glm::dvec3 emitterNormal(const AreaLight& light) {
+    return glm::normalize(light.shape == AreaLight::Shape::Rect ? glm::cross(light.u, light.v) : light.normal);
+}
+
+// Rectangle: center + (s − ½)·u + (t − ½)·v, uniform as it is. Disk: polar,
+// radius R·s at angle 2π·t, weighted 2s (the ring at radius R·s holds a share
+// 2s ds of the area); the integrand stays smooth in s, unlike r = R·√s. The
+// disk's frame is any orthonormal pair across its normal: the integral does
+// not depend on which.
+EmitterPoint emitterPoint(const AreaLight& light, double s, double t) {
+    if (light.shape == AreaLight::Shape::Rect) return {light.center + (s - 0.5) * light.u + (t - 0.5) * light.v, 1.0};
+    const glm::dvec3 n = glm::normalize(light.normal);
+    const glm::dvec3 a = glm::abs(n);
+    const glm::dvec3 axis = a.x <= a.y && a.x <= a.z ? glm::dvec3(1, 0, 0) : (a.y <= a.z ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
+    const glm::dvec3 e = glm::normalize(axis - glm::dot(axis, n) * n), f = glm::cross(n, e);
+    const double phi = 2.0 * glm::pi<double>() * t, r = light.radius * s;
+    return {light.center + r * (std::cos(phi) * e + std::sin(phi) * f), 2.0 * s};
+}
+
 // The area light's contribution: the mean over its surface of
 //   Il · f_rad(d) · max(0, n_e·(−L)) · [reflected light],
 // by adaptive cubature over its (area-uniform) parameter square: each cell is
@@ -61,11 +91,12 @@ constexpr int kMaxDepth = 6;
 
 glm::dvec3 fromArea(const Scene& scene, const Material& m, const glm::dvec3& P, const glm::dvec3& N,
                     const glm::dvec3& V, const AreaLight& light) {
-    const glm::dvec3 emitterNormal = areaLightNormal(light);
+    const glm::dvec3 normal = emitterNormal(light);
     auto integrand = [&](double s, double t) {
         glm::dvec3 L;
-        const glm::dvec3 lit = fromPoint(scene, m, P, N, V, areaLightPoint(light, s, t), light.attenuation, L);
-        return std::max(glm::dot(emitterNormal, -L), 0.0) * lit;
+        const EmitterPoint point = emitterPoint(light, s, t);
+        const glm::dvec3 lit = fromPoint(scene, m, P, N, V, point.position, light.attenuation, L);
+        return point.weight * std::max(glm::dot(normal, -L), 0.0) * lit;
     };
     // 3-point Gauss–Legendre on [0, 1]: nodes ½ ± √(3/5)/2, weights 5/18, 8/18, 5/18.
     static const double nodes[3] = {0.5 - std::sqrt(0.15), 0.5, 0.5 + std::sqrt(0.15)};
@@ -106,21 +137,26 @@ glm::dvec3 illuminate(const Scene& scene, const Material& m, const glm::dvec3& P
     // Ambient: ka · Ia · Od.
     glm::dvec3 I = m.ka * scene.ambient * m.color;
     for (const Light& light : scene.lights) {
-        glm::dvec3 L;
-        if (auto point = std::get_if<PointLight>(&light)) {
-            // f_rad · Il · [kd·Od·N·L + ks·Os·S]
-            I += point->intensity * fromPoint(scene, m, P, N, V, point->position, point->attenuation, L);
-        } else if (auto directional = std::get_if<DirectionalLight>(&light)) {
-            I += directional->intensity * reflected(scene, m, N, V, -glm::normalize(directional->direction));
-        } else if (auto spot = std::get_if<SpotLight>(&light)) {
-            const glm::dvec3 lit = fromPoint(scene, m, P, N, V, spot->position, spot->attenuation, L);
-            // Warn: f_ang = 0 outside the cone, (cos α)^e inside.
-            const double cosAlpha = glm::dot(-L, glm::normalize(spot->direction));
-            if (cosAlpha < std::cos(glm::radians(spot->cutoff))) continue;
-            I += power(cosAlpha, spot->exponent) * spot->intensity * lit;
-        } else {
-            I += fromArea(scene, m, P, N, V, std::get<AreaLight>(light));
-        }
+        I += std::visit(
+            Overloaded{
+                [&](const PointLight& point) {
+                    // f_rad · Il · [kd·Od·N·L + ks·Os·S]
+                    glm::dvec3 L;
+                    return point.intensity * fromPoint(scene, m, P, N, V, point.position, point.attenuation, L);
+                },
+                [&](const DirectionalLight& directional) {
+                    return directional.intensity * reflected(scene, m, N, V, -glm::normalize(directional.direction));
+                },
+                [&](const SpotLight& spot) {
+                    glm::dvec3 L;
+                    const glm::dvec3 lit = fromPoint(scene, m, P, N, V, spot.position, spot.attenuation, L);
+                    // Warn: f_ang = 0 outside the cone, (cos α)^e inside.
+                    const double cosAlpha = glm::dot(-L, glm::normalize(spot.direction));
+                    if (cosAlpha < std::cos(glm::radians(spot.cutoff))) return glm::dvec3(0.0);
+                    return power(cosAlpha, spot.exponent) * spot.intensity * lit;
+                },
+                [&](const AreaLight& area) { return fromArea(scene, m, P, N, V, area); }},
+            light);
     }
     return I;
 }

@@ -1,6 +1,6 @@
 #include "RayGeometry.h"
 
-#include "Tessellation.h"
+#include "Overloaded.h"
 
 #include <algorithm>
 #include <array>
@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// A hit in the primitive's unit frame: ray parameter and unit-frame normal.
+// A hit in the object's frame: ray parameter and the normal there (any length).
 struct UnitHit {
     double t;
     glm::dvec3 normal;
@@ -32,34 +32,65 @@ bool solveQuadratic(double a, double b, double c, double& t0, double& t1) {
     return true;
 }
 
-std::optional<UnitHit> unitSphere(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax) {
+// Each primitive is intersected in its object frame (the frame
+// worldFromObject places), from the shape's own fields as docs/scene-format.md
+// defines them: nothing here comes from the GL path's tessellation or
+// placement, so a mistake there shows up as a difference, not as agreement.
+
+std::optional<UnitHit> sphereHit(const Sphere& sphere, const glm::dvec3& o, const glm::dvec3& d, double tMin,
+                                 double tMax) {
+    const glm::dvec3 oc = o - sphere.center;
     double t0, t1;
-    if (!solveQuadratic(glm::dot(d, d), 2.0 * glm::dot(o, d), glm::dot(o, o) - 1.0, t0, t1)) return std::nullopt;
+    if (!solveQuadratic(glm::dot(d, d), 2.0 * glm::dot(oc, d), glm::dot(oc, oc) - sphere.radius * sphere.radius, t0,
+                        t1)) {
+        return std::nullopt;
+    }
     for (double t : {t0, t1}) {
-        if (t > tMin && t < tMax) return UnitHit{t, o + t * d};
+        if (t > tMin && t < tMax) return UnitHit{t, oc + t * d};
     }
     return std::nullopt;
 }
 
-std::optional<UnitHit> unitPlane(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax) {
-    if (d.y == 0.0) return std::nullopt;
-    const double t = -o.y / d.y;
-    if (!(t > tMin && t < tMax)) return std::nullopt;
-    const glm::dvec3 p = o + t * d;
-    if (std::fabs(p.x) > 0.5 || std::fabs(p.z) > 0.5) return std::nullopt;
-    return UnitHit{t, {0.0, 1.0, 0.0}};
+}  // namespace
+
+PlaneEdges planeEdges(const glm::dvec3& normal) {
+    // docs/scene-format.md: the width runs along normalize(a × n), a = x̂
+    // unless |n.x| ≥ 0.9 (then ŷ); the height along (that) × n.
+    const glm::dvec3 n = glm::normalize(normal);
+    const glm::dvec3 a = std::fabs(n.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
+    const glm::dvec3 width = glm::normalize(glm::cross(a, n));
+    return {width, glm::cross(width, n)};
 }
 
-std::optional<UnitHit> unitBox(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax) {
+namespace {
+
+std::optional<UnitHit> planeHit(const Plane& plane, const glm::dvec3& o, const glm::dvec3& d, double tMin,
+                                double tMax) {
+    const glm::dvec3 n = glm::normalize(plane.normal);
+    const double along = glm::dot(d, n);
+    if (along == 0.0) return std::nullopt;
+    const double t = glm::dot(plane.center - o, n) / along;
+    if (!(t > tMin && t < tMax)) return std::nullopt;
+    const glm::dvec3 p = o + t * d - plane.center;
+    const PlaneEdges edges = planeEdges(plane.normal);
+    if (std::fabs(glm::dot(p, edges.width)) > plane.size.x / 2.0 || std::fabs(glm::dot(p, edges.height)) > plane.size.y / 2.0) {
+        return std::nullopt;
+    }
+    return UnitHit{t, n};
+}
+
+std::optional<UnitHit> boxHit(const Box& box, const glm::dvec3& origin, const glm::dvec3& d, double tMin,
+                              double tMax) {
+    const glm::dvec3 o = origin - box.center, half = box.size / 2.0;
     double nearT = -kInfinity, farT = kInfinity;
     int nearAxis = 0, farAxis = 0;
     for (int axis = 0; axis < 3; ++axis) {
         if (d[axis] == 0.0) {
-            if (std::fabs(o[axis]) > 0.5) return std::nullopt;
+            if (std::fabs(o[axis]) > half[axis]) return std::nullopt;
             continue;
         }
-        double a = (-0.5 - o[axis]) / d[axis];
-        double b = (0.5 - o[axis]) / d[axis];
+        double a = (-half[axis] - o[axis]) / d[axis];
+        double b = (half[axis] - o[axis]) / d[axis];
         if (a > b) std::swap(a, b);
         if (a > nearT) {
             nearT = a;
@@ -81,23 +112,27 @@ std::optional<UnitHit> unitBox(const glm::dvec3& o, const glm::dvec3& d, double 
     return std::nullopt;
 }
 
-std::optional<UnitHit> unitCylinder(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax) {
+// Axis along y through the centre, capped at centre.y ± height/2.
+std::optional<UnitHit> cylinderHit(const Cylinder& cylinder, const glm::dvec3& origin, const glm::dvec3& d,
+                                   double tMin, double tMax) {
+    const glm::dvec3 o = origin - cylinder.center;
+    const double r2 = cylinder.radius * cylinder.radius, halfHeight = cylinder.height / 2.0;
     std::optional<UnitHit> best;
     auto consider = [&](double t, const glm::dvec3& n) {
         if (t > tMin && t < tMax && (!best || t < best->t)) best = UnitHit{t, n};
     };
     double t0, t1;
-    if (solveQuadratic(d.x * d.x + d.z * d.z, 2.0 * (o.x * d.x + o.z * d.z), o.x * o.x + o.z * o.z - 1.0, t0, t1)) {
+    if (solveQuadratic(d.x * d.x + d.z * d.z, 2.0 * (o.x * d.x + o.z * d.z), o.x * o.x + o.z * o.z - r2, t0, t1)) {
         for (double t : {t0, t1}) {
             const glm::dvec3 p = o + t * d;
-            if (std::fabs(p.y) <= 0.5) consider(t, {p.x, 0.0, p.z});
+            if (std::fabs(p.y) <= halfHeight) consider(t, {p.x, 0.0, p.z});
         }
     }
     if (d.y != 0.0) {
-        for (double y : {0.5, -0.5}) {
+        for (double y : {halfHeight, -halfHeight}) {
             const double t = (y - o.y) / d.y;
             const glm::dvec3 p = o + t * d;
-            if (p.x * p.x + p.z * p.z <= 1.0) consider(t, {0.0, y > 0.0 ? 1.0 : -1.0, 0.0});
+            if (p.x * p.x + p.z * p.z <= r2) consider(t, {0.0, y > 0.0 ? 1.0 : -1.0, 0.0});
         }
     }
     return best;
@@ -155,6 +190,31 @@ std::optional<UnitHit> unitTorus(const glm::dvec3& o, const glm::dvec3& d, doubl
     return std::nullopt;
 }
 
+// The torus in its own frame: about the y axis through its centre, scaled so
+// that the major radius is 1 (the same t: the ray is scaled with it).
+std::optional<UnitHit> torusHit(const Torus& torus, const glm::dvec3& o, const glm::dvec3& d, double tMin,
+                                double tMax) {
+    return unitTorus((o - torus.center) / torus.majorRadius, d / torus.majorRadius,
+                     torus.minorRadius / torus.majorRadius, tMin, tMax);
+}
+
+// docs/scene-format.md: a mesh without normals takes area-weighted averages,
+// each triangle adding its unnormalised cross product to its corners.
+std::vector<glm::dvec3> areaWeightedVertexNormals(const std::vector<glm::dvec3>& positions,
+                                                  const std::vector<std::uint32_t>& indices) {
+    std::vector<glm::dvec3> sums(positions.size(), glm::dvec3(0.0));
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+        const glm::dvec3& a = positions[indices[t]];
+        const glm::dvec3 weighted = glm::cross(positions[indices[t + 1]] - a, positions[indices[t + 2]] - a);
+        for (std::size_t k = 0; k < 3; ++k) sums[indices[t + k]] += weighted;
+    }
+    for (glm::dvec3& n : sums) {
+        const double length = glm::length(n);
+        n = length > 0.0 ? n / length : glm::dvec3(0.0);
+    }
+    return sums;
+}
+
 }  // namespace
 
 // --- Triangle meshes -------------------------------------------------------
@@ -166,10 +226,14 @@ public:
         for (std::size_t i = 0; i + 2 < source.positions.size(); i += 3) {
             m_positions.emplace_back(source.positions[i], source.positions[i + 1], source.positions[i + 2]);
         }
-        const std::vector<float> normals =
-            source.normals.empty() ? areaWeightedNormals(source.positions, source.indices) : source.normals;
-        for (std::size_t i = 0; i + 2 < normals.size(); i += 3) m_normals.emplace_back(normals[i], normals[i + 1], normals[i + 2]);
         m_indices = source.indices;
+        if (source.normals.empty()) {
+            m_normals = areaWeightedVertexNormals(m_positions, m_indices);
+        } else {
+            for (std::size_t i = 0; i + 2 < source.normals.size(); i += 3) {
+                m_normals.emplace_back(source.normals[i], source.normals[i + 1], source.normals[i + 2]);
+            }
+        }
         const std::size_t triangles = m_indices.size() / 3;
         m_order.resize(triangles);
         std::iota(m_order.begin(), m_order.end(), 0u);
@@ -296,9 +360,10 @@ private:
 RayGeometry::RayGeometry(const Scene& scene) {
     m_objects.reserve(scene.objects.size());
     for (const Object& object : scene.objects) {
-        const glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
-        Placed placed{&object, glm::inverse(worldFromUnit), glm::transpose(glm::inverse(glm::dmat3(worldFromUnit))),
-                      nullptr};
+        // Rays go into the object's frame, where each shape is hit from its own
+        // fields; normals come back by the inverse transpose (design.md §3).
+        Placed placed{&object, glm::inverse(object.worldFromObject),
+                      glm::transpose(glm::inverse(glm::dmat3(object.worldFromObject))), nullptr};
         if (auto mesh = std::get_if<TriangleMesh>(&object.shape)) placed.mesh = std::make_unique<MeshBvh>(*mesh);
         m_objects.push_back(std::move(placed));
     }
@@ -311,28 +376,28 @@ std::optional<Hit> RayGeometry::intersect(const Ray& ray, double tMin, double tM
     for (std::size_t i = 0; i < m_objects.size(); ++i) {
         const Placed& placed = m_objects[i];
         // Into the unit frame: p = o + t·d maps to o' + t·d', with the same t.
-        const glm::dvec3 o(placed.unitFromWorld * glm::dvec4(ray.origin, 1.0));
-        const glm::dvec3 d(glm::dmat3(placed.unitFromWorld) * ray.direction);
+        const glm::dvec3 o(placed.objectFromWorld * glm::dvec4(ray.origin, 1.0));
+        const glm::dvec3 d(glm::dmat3(placed.objectFromWorld) * ray.direction);
         const double limit = best ? best->t : tMax;
-        std::optional<UnitHit> hit;
         glm::dvec3 shading(0.0);
-        const Shape& shape = placed.object->shape;
-        if (std::holds_alternative<Sphere>(shape)) hit = unitSphere(o, d, tMin, limit);
-        else if (std::holds_alternative<Plane>(shape)) hit = unitPlane(o, d, tMin, limit);
-        else if (std::holds_alternative<Box>(shape)) hit = unitBox(o, d, tMin, limit);
-        else if (std::holds_alternative<Cylinder>(shape)) hit = unitCylinder(o, d, tMin, limit);
-        else if (auto torus = std::get_if<Torus>(&shape)) hit = unitTorus(o, d, torus->minorRadius / torus->majorRadius, tMin, limit);
-        else hit = placed.mesh->intersect(o, d, tMin, limit, shading);
+        const std::optional<UnitHit> hit = std::visit(
+            Overloaded{[&](const Sphere& sphere) { return sphereHit(sphere, o, d, tMin, limit); },
+                       [&](const Plane& plane) { return planeHit(plane, o, d, tMin, limit); },
+                       [&](const Box& box) { return boxHit(box, o, d, tMin, limit); },
+                       [&](const Cylinder& cylinder) { return cylinderHit(cylinder, o, d, tMin, limit); },
+                       [&](const Torus& torus) { return torusHit(torus, o, d, tMin, limit); },
+                       [&](const TriangleMesh&) { return placed.mesh->intersect(o, d, tMin, limit, shading); }},
+            placed.object->shape);
         if (!hit) continue;
 
         Hit world;
         world.t = hit->t;
         world.object = static_cast<int>(i);
         world.position = ray.origin + hit->t * ray.direction;
-        const glm::dvec3 geometric = placed.worldNormalFromUnit * hit->normal;
+        const glm::dvec3 geometric = placed.worldNormalFromObject * hit->normal;
         world.geometricNormal = glm::normalize(geometric);
         if (placed.mesh) {
-            const glm::dvec3 n = placed.worldNormalFromUnit * shading;
+            const glm::dvec3 n = placed.worldNormalFromObject * shading;
             const double length = glm::length(n);
             world.normal = length > 0.0 ? n / length : glm::dvec3(0.0);
         } else {

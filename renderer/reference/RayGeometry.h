@@ -25,6 +25,14 @@ struct Hit {
 
 class MeshBvh;
 
+// A plane's in-plane directions, unit, from its normal as docs/scene-format.md
+// defines them: size.x along `width`, size.y along `height`.
+struct PlaneEdges {
+    glm::dvec3 width;
+    glm::dvec3 height;
+};
+PlaneEdges planeEdges(const glm::dvec3& normal);
+
 class RayGeometry {
 public:
     explicit RayGeometry(const Scene& scene);
@@ -38,8 +46,8 @@ public:
 private:
     struct Placed {
         const Object* object;
-        glm::dmat4 unitFromWorld;
-        glm::dmat3 worldNormalFromUnit;
+        glm::dmat4 objectFromWorld;
+        glm::dmat3 worldNormalFromObject;
         std::unique_ptr<MeshBvh> mesh;  // meshes only
     };
     std::vector<Placed> m_objects;

@@ -1,0 +1,33 @@
+# The reference ray caster is the oracle for the GL path, so it must share no
+# code with it that decides a pixel: every quoted #include in
+# renderer/reference/ is either the reference's own header or one of these.
+#   Scene.h, Overloaded.h: the scene model, plain data both paths read.
+#   Image.h: the frame it returns.
+#   RenderControl.h, RenderError.h, CostEstimate.h: when to stop, and in what
+#     chunks to work (a deadline, a cancel, refusing a hopeless scene); none of
+#     them touches a value.
+# Run by ctest as ReferenceSharesNoCodeWithTheGLPath: cmake -DREFERENCE_DIR=… -P this file.
+cmake_minimum_required(VERSION 3.16)  # IN_LIST
+set(allowed Scene.h Overloaded.h Image.h RenderControl.h RenderError.h CostEstimate.h
+            Illumination.h RayGeometry.h ReferenceRenderer.h)
+file(GLOB sources "${REFERENCE_DIR}/*.h" "${REFERENCE_DIR}/*.cpp")
+if(NOT sources)
+  message(FATAL_ERROR "no sources in ${REFERENCE_DIR}")
+endif()
+set(offending "")
+foreach(source IN LISTS sources)
+  file(STRINGS "${source}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]+)\".*" "\\1" header "${line}")
+    get_filename_component(name "${header}" NAME)
+    if(NOT name IN_LIST allowed)
+      list(APPEND offending "${source}: ${header}")
+    endif()
+  endforeach()
+endforeach()
+if(offending)
+  list(JOIN offending "\n  " text)
+  message(FATAL_ERROR "renderer/reference/ includes a header of the GL path:\n  ${text}")
+endif()
+list(LENGTH sources count)
+message(STATUS "${count} files of renderer/reference/ include only the scene model and the reference's own headers")
