@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(phongd_unit_tests
   SceneParserTest.cpp
   TessellationTest.cpp
+  TransformTest.cpp
   ImageEncoderTest.cpp
   ReferenceRendererTest.cpp
   AreaLightTest.cpp
