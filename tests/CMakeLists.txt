@@ -24,6 +24,7 @@ gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 add_executable(phongd_gl_tests
   ClosedFormGLTest.cpp
+  GeometryGLTest.cpp
   BackendAgreementGLTest.cpp
   BudgetGLTest.cpp
   GoldenGLTest.cpp
