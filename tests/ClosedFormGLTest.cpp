@@ -1,7 +1,9 @@
 // Scenes whose pixels are computed by hand from docs/design.md §1, rendered on
 // every backend and every method the scene allows, and by the reference ray
 // caster: an independent check of both (GL/… needs a context, Reference/… not).
+#include "DecodedImage.h"
 #include "GLTestSupport.h"
+#include "ImageEncoder.h"
 #include "RenderError.h"
 #include "TestSupport.h"
 #include "reference/ReferenceRenderer.h"
@@ -18,20 +20,30 @@ namespace {
 using test::rendererFor;
 using test::sceneFrom;
 
-// Per channel, for every pick: the output is 8-bit, so 1/255 is one step, and
-// a driver's float arithmetic (fused multiply-add, its own pow) may push a
-// value that sits near a rounding boundary onto the next step. Anything more
-// than one step is a wrong equation, not rounding.
-constexpr double kPickTolerance = 1.0 / 255.0;
+// Per channel, for every pick, on float output (a GL_RGBA32F readback, or the
+// reference's doubles stored as float):
+// - GL: the shaders compute in 32-bit float. Each input is rounded to float
+//   (6e-8 relative), and llvmpipe's normalize, pow and the interpolation of
+//   positions and normals add a few ulps each; every scene here passes at
+//   1e-6 on llvmpipe. 1e-5 leaves room for another driver's fused multiply-adds and pow,
+//   and is still 1/400 of an 8-bit step: a coefficient, a term or a falloff
+//   off by 0.1 % fails.
+// - Reference: double precision throughout, then stored as float: the float
+//   rounding (6e-8 of a value ≤ 1) is what is left. 1e-9 would be the double
+//   arithmetic itself; the image is float, so the reference is held to the
+//   float rounding of its value, 1e-7, and asked for 1e-9 where a test reads its
+//   doubles directly.
+constexpr double kGlTolerance = 1e-5;
+constexpr double kReferenceTolerance = 1e-7;
 
 struct Rgb {
     double r, g, b;
 };
 
-void expectPixel(const Image& image, int x, int row, Rgb expected, const std::string& what) {
-    EXPECT_NEAR(image.at(x, row, 0), expected.r, kPickTolerance) << what << " red at (" << x << ", " << row << ")";
-    EXPECT_NEAR(image.at(x, row, 1), expected.g, kPickTolerance) << what << " green at (" << x << ", " << row << ")";
-    EXPECT_NEAR(image.at(x, row, 2), expected.b, kPickTolerance) << what << " blue at (" << x << ", " << row << ")";
+void expectPixel(const Image& image, int x, int row, Rgb expected, const std::string& what, double tolerance) {
+    EXPECT_NEAR(image.at(x, row, 0), expected.r, tolerance) << what << " red at (" << x << ", " << row << ")";
+    EXPECT_NEAR(image.at(x, row, 1), expected.g, tolerance) << what << " green at (" << x << ", " << row << ")";
+    EXPECT_NEAR(image.at(x, row, 2), expected.b, tolerance) << what << " blue at (" << x << ", " << row << ")";
 }
 
 bool isBackground(const Image& image, int x, int row) {
@@ -52,6 +64,11 @@ protected:
             return renderReference(scene).image;
         }
         return rendererFor(*parseBackend(GetParam())).render(scene, Readback::Float);
+    }
+    bool isReference() const { return GetParam() == "reference"; }
+    double tolerance() const { return isReference() ? kReferenceTolerance : kGlTolerance; }
+    void expectPixel(const Image& image, int x, int row, Rgb expected, const std::string& what) const {
+        phongd::expectPixel(image, x, row, expected, what, tolerance());
     }
 };
 
@@ -99,6 +116,7 @@ TEST_P(ClosedFormTest, AmbientOnlyIsExactEverywhereOnTheObject) {
 //   Blinn: N·H = cos(θ/2)        → S = cos^n(θ/2)
 std::string tiltedLightPlane(const char* method, const char* specular, double shininess) {
     std::ostringstream json;
+    json.precision(17);  // the light's direction to double precision: 6 digits would move N·L by 1e-7
     json << R"({"image": {"width": 32, "height": 32},
         "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 2},
         "ambient": 0.5,
@@ -127,7 +145,7 @@ TEST_P(ClosedFormTest, DirectionalLightOnAPlaneFollowsTheFormulas) {
             expectPixel(phong, x, row, expected(phongS), std::string(method) + "/phong");
             expectPixel(blinn, x, row, expected(blinnS), std::string(method) + "/blinn");
             // The two highlights differ by exactly ks · Il · (cos^n(θ/2) − cos^n θ).
-            EXPECT_NEAR(blinn.at(x, row, 0) - phong.at(x, row, 0), ks * Il[0] * (blinnS - phongS), kPickTolerance);
+            EXPECT_NEAR(blinn.at(x, row, 0) - phong.at(x, row, 0), ks * Il[0] * (blinnS - phongS), 2.0 * tolerance());
         }
     }
 }
@@ -282,7 +300,7 @@ TEST_P(ClosedFormTest, SpotConeEndsAtHTanCutoff) {
             const double d = std::sqrt(r * r + h * h), cosAlpha = h / d;  // cos α = N·L here
             const double I = r < radius ? ka + std::pow(cosAlpha, e) * kd * cosAlpha : ka;
             (r < radius ? inside : outside)++;
-            ASSERT_NEAR(image.at(x, row, 0), I, kPickTolerance) << "pixel (" << x << ", " << row << "), r = " << r;
+            ASSERT_NEAR(image.at(x, row, 0), I, tolerance()) << "pixel (" << x << ", " << row << "), r = " << r;
         }
     }
     EXPECT_GT(inside, 2400);  // π · ((1.1547 − 0.0396) / 0.0396)² ≈ 2490 pixels short of the edge ring
@@ -290,10 +308,22 @@ TEST_P(ClosedFormTest, SpotConeEndsAtHTanCutoff) {
 }
 
 // A rectangular area light over a plane, diffuse only, inverse-square falloff
-// with every distance ≥ 1: the closed form is Lambert's polygon formula (see
-// AreaLightTest). The reference integrates to 1e-4; the GL path sums its 256
-// Hammersley points, whose quadrature error for this smooth integrand was
-// measured at under 1/255 at these picks, so both are held to one 8-bit step.
+// with every distance ≥ 1. The reference integrates the light: it is held to
+// Lambert's polygon formula (see AreaLightTest) within the tolerance its
+// cubature is written to, 1e-4. The GL path sums M = 256 points, and is held
+// at float precision to that sum worked here from docs/lights.md's own
+// definition of them (s = (i + ½)/M, t the base-2 radical inverse of i plus
+// half a stratum, the point center + (s − ½)·u + (t − ½)·v, each Il/M, times
+// f_rad(d) and the emitter's cosine): a wrong pattern, a wrong emitter normal
+// or a missing cosine moves it by far more than 1e-5.
+double radicalInverse(unsigned i) {
+    double result = 0.0;
+    for (double digit = 0.5; i != 0; i >>= 1, digit /= 2.0) {
+        if (i & 1u) result += digit;
+    }
+    return result;
+}
+
 TEST_P(ClosedFormTest, RectangularLightFollowsLambertsFormula) {
     const Image image = render(R"({"image": {"width": 64, "height": 64},
         "camera": {"projection": "orthographic", "position": [0, 5, 0], "up": [0, 0, -1], "height": 4},
@@ -302,20 +332,54 @@ TEST_P(ClosedFormTest, RectangularLightFollowsLambertsFormula) {
                     "intensity": 1, "attenuation": [0, 0, 1], "samples": 256}],
         "objects": [{"type": "plane", "size": 6, "material": {"ka": 0, "kd": 1, "ks": 0}}],
         "render": {"shading": "phong"}})");
+    const glm::dvec3 center(0, 1.5, 0), u(1.5, 0, 0), v(0, 0, 0.5), emitterNormal(0, -1, 0), N(0, 1, 0);
     const std::vector<glm::dvec3> corners = {{-0.75, 1.5, -0.25}, {0.75, 1.5, -0.25}, {0.75, 1.5, 0.25}, {-0.75, 1.5, 0.25}};
+    constexpr int M = 256;  // a power of two: half a stratum is 0.5/M
     for (auto [x, row] : {std::pair{32, 32}, {40, 30}, {50, 10}, {5, 60}, {20, 45}}) {
         const glm::dvec3 P((x + 0.5) / 16.0 - 2.0, 0.0, (row + 0.5) / 16.0 - 2.0);
-        double sum = 0.0;
-        for (std::size_t i = 0; i < 4; ++i) {
-            const glm::dvec3 a = glm::normalize(corners[i] - P), b = glm::normalize(corners[(i + 1) % 4] - P);
-            sum += std::acos(glm::dot(a, b)) * glm::normalize(glm::cross(a, b)).y;
+        if (isReference()) {
+            double sum = 0.0;
+            for (std::size_t i = 0; i < 4; ++i) {
+                const glm::dvec3 a = glm::normalize(corners[i] - P), b = glm::normalize(corners[(i + 1) % 4] - P);
+                sum += std::acos(glm::dot(a, b)) * glm::normalize(glm::cross(a, b)).y;
+            }
+            const double I = 0.5 * std::fabs(sum) / 0.75;  // area 1.5 × 0.5
+            phongd::expectPixel(image, x, row, {I, I, I}, "rectangle light, integrated", 1e-4);
+            continue;
         }
-        const double I = 0.5 * std::fabs(sum) / 0.75;  // area 1.5 × 0.5
-        expectPixel(image, x, row, {I, I, I}, "rectangle light");
+        double I = 0.0;
+        for (int i = 0; i < M; ++i) {
+            const double s = (i + 0.5) / M, t = radicalInverse(unsigned(i)) + 0.5 / M;
+            const glm::dvec3 toLight = center + (s - 0.5) * u + (t - 0.5) * v - P;
+            const double d = glm::length(toLight);
+            const glm::dvec3 L = toLight / d;
+            I += (1.0 / M) * std::min(1.0, 1.0 / (d * d)) * std::max(glm::dot(emitterNormal, -L), 0.0) *
+                 std::max(glm::dot(N, L), 0.0);
+        }
+        expectPixel(image, x, row, {I, I, I}, "rectangle light, 256 points");
     }
 }
 
-// The 8-bit path lets GL quantise; it must agree with round(255·I) of the float path.
+// Normals go through the inverse transpose of the object's transform. A plane
+// facing (1, 0, 1)/√2, scaled [2, 1, 1], faces M⁻ᵀ·n ∝ (½, 0, 1): seen from +z
+// under a light along −z, N·L = 1/√1.25. The matrix itself (M·n ∝ (2, 0, 1))
+// would give 1/√5, and an unscaled normal 1/√2.
+TEST_P(ClosedFormTest, ScaledNormalsUseTheInverseTranspose) {
+    for (const char* method : kMethods) {
+        const Image image = render(std::string(R"({"image": {"width": 16, "height": 16},
+            "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 1},
+            "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+            "objects": [{"type": "plane", "normal": [1, 0, 1], "size": 4, "transform": {"scale": [2, 1, 1]},
+                         "material": {"ka": 0.1, "kd": 0.6, "ks": 0}}],
+            "render": {"shading": ")") + method + R"("}})");
+        const double I = 0.1 + 0.6 / std::sqrt(1.25);
+        expectPixel(image, 8, 8, {I, I, I}, method);
+    }
+}
+
+// The 8-bit path lets GL quantise; it must agree with round(255·I) of the
+// float path: within half a step, plus the float path's own error (kGlTolerance,
+// 0.003 of a step) for a value that sits on a rounding boundary.
 TEST_P(ClosedFormGLTest, EightBitReadbackIsRoundedFloat) {
     const Scene scene = sceneFrom(R"({"image": {"width": 48, "height": 48}, "objects": [{"type": "sphere"}]})");
     GLRenderer& renderer = rendererFor(GetParam());
@@ -324,10 +388,45 @@ TEST_P(ClosedFormGLTest, EightBitReadbackIsRoundedFloat) {
     ASSERT_EQ(bytes.pixels, Image::Pixels::Rgba8);
     int lit = 0;
     for (std::size_t i = 0; i < bytes.bytes.size(); ++i) {
-        EXPECT_NEAR(bytes.bytes[i], std::round(255.0 * floats.floats[i]), 1.0) << "value " << i;
+        EXPECT_NEAR(bytes.bytes[i], 255.0 * floats.floats[i], 0.5 + 255.0 * kGlTolerance) << "value " << i;
         if (i % 4 == 0 && bytes.bytes[i] > 0) ++lit;
     }
     EXPECT_GT(lit, 400);
+}
+
+// The encodings, read back from the encoded file's bytes: a plane lit by the
+// ambient term alone at several levels, from the linear segment of the sRGB
+// curve (12.92·I below 0.0031308) to its power segment. With Ia = Od = 1 the
+// shader's value is ka itself, as a float: off by its rounding, 6e-8 at most.
+// So each stored integer must be the exact curve's value rounded: within half
+// a step, plus that rounding carried through the curve's steepest slope
+// (12.92 · 255 · 6e-8 = 2e-4 of a step; 65535 · 6e-8 = 0.004 of a 16-bit step).
+// A truncating encoder, or a curve off by a part in a thousand, fails.
+constexpr double kFloatRounding = 6e-8;
+
+double exactSrgb(double linear) {
+    return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+}
+
+TEST_P(ClosedFormGLTest, EncodedBytesFollowTheExactCurves) {
+    for (double ka : {0.002, 0.02, 0.18, 0.5, 0.93}) {
+        for (const char* image : {R"("encoding": "srgb")", R"("format": "png16")"}) {
+            std::ostringstream json;
+            json << R"({"image": {"width": 8, "height": 8, )" << image << R"(},
+                "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 1}, "ambient": 1, "lights": [],
+                "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 4, "material": {"ka": )" << ka << "}}]}";
+            const Scene scene = sceneFrom(json.str());
+            const EncodedImage encoded = encodeImage(rendererFor(GetParam()).render(scene), scene.image);
+            const test::DecodedImage decoded = test::decodeImage(encoded.bytes.data(), encoded.bytes.size(), "png");
+            ASSERT_TRUE(decoded.ok);
+            const bool srgb = scene.image.encoding == Encoding::Srgb;
+            const double steps = srgb ? 255.0 : 65535.0;
+            const double expected = steps * (srgb ? exactSrgb(ka) : ka);
+            const double tolerance = 0.5 + steps * kFloatRounding * (srgb ? 12.92 : 1.0);
+            // The decoder gives value / steps as a float: back to the stored integer.
+            EXPECT_NEAR(std::round(decoded.at(4, 4, 0) * steps), expected, tolerance) << image << ", ka " << ka;
+        }
+    }
 }
 
 // MSAA averages coverage at silhouettes and leaves interiors alone.
@@ -384,7 +483,7 @@ TEST_P(ClosedFormGLTest, ObjectsOutsideTheViewAreCulled) {
     const Image image = small->render(sceneFrom(R"({"image": {"width": 16, "height": 16}, "lights": [],
         "objects": [{"type": "sphere", "tessellation": 16, "material": {"ka": 1}},
                     {"type": "sphere", "center": [0, 0, 50], "tessellation": 400}]})"), Readback::Float);
-    EXPECT_NEAR(image.at(8, 8, 0), 1.0, kPickTolerance);  // the visible sphere, ambient only
+    EXPECT_NEAR(image.at(8, 8, 0), 1.0, kGlTolerance);  // the visible sphere, ambient only
     // Move the big one into view and the limit applies.
     EXPECT_THROW(small->render(sceneFrom(R"({"image": {"width": 16, "height": 16},
         "objects": [{"type": "sphere", "tessellation": 400}]})")), RenderError);
