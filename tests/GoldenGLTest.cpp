@@ -28,58 +28,72 @@ struct Bound {
     double meanError;
 };
 
-// The bounds, in linear intensity, over the interior of the primitives at
-// "auto" tessellation. Each says what error the method is expected to make.
+// What each method measured against the reference over the interior of each
+// scene (at "auto" tessellation and the default budget), in 8-bit steps
+// (1/255 of linear intensity), rounded up to 0.01 step: on llvmpipe, where EGL
+// and OSMesa give identical floats.
+// `phongd_gl_tests --gtest_filter='Catalogue/*' --gtest_output=xml:FILE` measures
+// them again (each test records flat_max, flat_mean, … in FILE).
 //
-// Phong: normals are exact up to interpolation, but every fragment lies on a
-//   chord of the true surface (silhouettes stay within half a pixel, the
-//   surface itself a little inside it), so a narrow highlight (n = 32–64) can
-//   land a fraction of a pixel off: up to ~17/255 measured at its flank, ~1/255
-//   on average.
-// Gouraud: lighting between vertices is linear, so a highlight that falls
-//   inside a triangle is lost or smeared: the error is bounded by the
-//   highlight's height ks·Il (≤ 0.6 in the catalogue), and averages a few
-//   levels.
-// Flat: one intensity per face, lit at its centroid: every pixel errs by the
-//   light's variation across its face, faceting the whole surface.
-// The area-light scenes (64 samples) are held to the same bounds: the GL
-// path's sampling error (docs/lights.md: 1.6/255 at worst for 64) adds to the
-// method's, and stays well inside them.
-const std::map<ShadingMethod, Bound> kPrimitiveBounds = {
-    {ShadingMethod::Phong, {26.0 / 255.0, 2.0 / 255.0}},
-    {ShadingMethod::Gouraud, {0.6, 5.0 / 255.0}},
-    {ShadingMethod::Flat, {0.6, 10.0 / 255.0}},
+// What the numbers say about the methods: Phong errs by the chords of the
+// tessellation under a highlight (a third of a step here); Gouraud and flat
+// by the light's variation across a triangle, flat far more (one intensity
+// per face). The inline mesh is an octahedron of 8 faces whose normals are
+// the whole geometry: Phong matches the reference's barycentric normals to
+// float rounding, flat and Gouraud err by the light's full variation over
+// faces 40 pixels wide. A spot's cone edge is a discontinuity that flat
+// shading smears across whole triangles. Under area lights the GL path's
+// sampling error (docs/lights.md) adds the same few steps to every method.
+struct Measured {
+    double maxSteps;
+    double meanSteps;
+};
+struct SceneMeasurements {
+    Measured flat, gouraud, phong;
+};
+const std::map<std::string, SceneMeasurements> kMeasured = {
+    {"textbook_sphere", {{3.82, 0.20}, {0.31, 0.01}, {0.33, 0.02}}},
+    {"coloured_lights", {{2.75, 0.16}, {0.29, 0.01}, {0.11, 0.01}}},
+    {"directional_only", {{2.09, 0.15}, {0.26, 0.01}, {0.22, 0.02}}},
+    {"attenuation", {{2.77, 0.13}, {0.05, 0.01}, {0.31, 0.01}}},
+    {"box", {{0.05, 0.02}, {0.01, 0.01}, {0.00, 0.00}}},
+    {"cylinder", {{0.38, 0.06}, {0.12, 0.01}, {0.06, 0.01}}},
+    {"torus", {{4.95, 0.23}, {0.37, 0.01}, {0.14, 0.01}}},
+    {"inline_mesh", {{116.89, 34.59}, {159.90, 30.22}, {0.01, 0.00}}},
+    {"orthographic", {{2.51, 0.09}, {0.18, 0.02}, {0.16, 0.01}}},
+    {"two_sided_back", {{0.89, 0.07}, {0.63, 0.03}, {0.01, 0.00}}},
+    {"blinn", {{3.68, 0.21}, {0.31, 0.01}, {0.28, 0.02}}},
+    {"srgb", {{3.73, 0.13}, {0.25, 0.01}, {0.35, 0.01}}},
+    {"transformed_box", {{0.03, 0.01}, {0.01, 0.01}, {0.00, 0.00}}},
+    {"spot_on_plane", {{153.59, 0.27}, {0.01, 0.00}, {0.01, 0.00}}},
+    {"rect_over_plane", {{2.50, 0.58}, {1.63, 0.57}, {1.62, 0.57}}},
+    {"disk_over_sphere", {{5.37, 0.76}, {4.02, 0.74}, {3.99, 0.74}}},
 };
 
-// The inline mesh is an octahedron of 8 faces, and its normals are the whole
-// geometry: the reference interpolates the same vertex normals barycentrically,
-// so Phong shading matches it to float rounding, while flat and Gouraud shading
-// err by the light's full variation over faces 40 pixels wide.
-const std::map<ShadingMethod, Bound> kCoarseMeshBounds = {
-    {ShadingMethod::Phong, {1.0 / 255.0, 0.1 / 255.0}},
-    {ShadingMethod::Gouraud, {0.7, 0.15}},
-    {ShadingMethod::Flat, {0.7, 0.15}},
-};
+// The bound is the measurement plus what another driver may add: its float
+// arithmetic (fused multiply-add, its own pow and normalize) may move a value
+// by up to one 8-bit step and a tenth of one on average, the bounds
+// BackendAgreementGLTest holds EGL and OSMesa to. Tight enough that a change
+// of a few tenths of a step in what a method draws fails here: the bound is
+// then refitted with the reason, or the change is a bug.
+constexpr double kDriverMaxSteps = 1.0, kDriverMeanSteps = 0.1;
 
-// A spot's cone edge is a discontinuity in the light itself: per-fragment
-// lighting finds it exactly on a flat plane, while Gouraud and flat shading
-// smear it across whole triangles, by up to the lit level itself.
-const std::map<ShadingMethod, Bound> kSpotBounds = {
-    {ShadingMethod::Phong, {4.0 / 255.0, 0.5 / 255.0}},
-    {ShadingMethod::Gouraud, {0.8, 0.08}},
-    {ShadingMethod::Flat, {0.8, 0.08}},
-};
+std::map<ShadingMethod, Bound> boundsFor(const std::string& scene) {
+    const auto found = kMeasured.find(scene);
+    EXPECT_NE(found, kMeasured.end()) << scene << " has no measurements";
+    if (found == kMeasured.end()) return {};
+    auto bound = [](const Measured& m) {
+        return Bound{(m.maxSteps + kDriverMaxSteps) / 255.0, (m.meanSteps + kDriverMeanSteps) / 255.0};
+    };
+    return {{ShadingMethod::Flat, bound(found->second.flat)},
+            {ShadingMethod::Gouraud, bound(found->second.gouraud)},
+            {ShadingMethod::Phong, bound(found->second.phong)}};
+}
 
 const std::string kScenes[] = {"textbook_sphere", "coloured_lights", "directional_only", "attenuation",
                                "box", "cylinder", "torus", "inline_mesh", "orthographic",
                                "two_sided_back", "blinn", "srgb", "transformed_box",
                                "spot_on_plane", "rect_over_plane", "disk_over_sphere"};
-
-const std::map<ShadingMethod, Bound>& boundsFor(const std::string& scene) {
-    if (scene == "inline_mesh") return kCoarseMeshBounds;
-    if (scene == "spot_on_plane") return kSpotBounds;
-    return kPrimitiveBounds;
-}
 
 std::string readScene(const std::string& name) {
     std::ifstream file(std::string(PHONGD_GOLDEN_DIR) + "/" + name + ".json");
@@ -96,12 +110,15 @@ TEST_P(GoldenGLTest, EveryMethodStaysWithinItsBounds) {
     Scene scene = sceneFrom(readScene(name));
     const ReferenceFrame reference = renderReference(scene);
     const std::vector<bool> mask = reference.silhouetteMask();
-    const auto& bounds = boundsFor(name);
+    const auto bounds = boundsFor(name);
     for (const auto& [method, bound] : bounds) {
         scene.render.shading = method;
         const Image image = rendererFor(backend).render(scene, Readback::Float);
         const CompareMetrics interior = compareImages(image, reference.image, &mask);
         ASSERT_GT(interior.pixels, 500) << "almost no interior to measure";
+        // In the XML report (--gtest_output=xml), for refitting the bounds.
+        RecordProperty(std::string(toString(method)) + "_max", std::to_string(interior.maxError));
+        RecordProperty(std::string(toString(method)) + "_mean", std::to_string(interior.meanError));
         EXPECT_LE(interior.maxError, bound.maxError) << toString(method) << " worst at (" << interior.worstX << ", "
                                                      << interior.worstRow << ")";
         EXPECT_LE(interior.meanError, bound.meanError) << toString(method);
