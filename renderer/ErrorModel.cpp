@@ -1,6 +1,7 @@
 #include "ErrorModel.h"
 
 #include "AreaLightSampling.h"
+#include "Overloaded.h"
 #include "ViewTransform.h"
 
 #include <glm/gtc/constants.hpp>
@@ -120,20 +121,26 @@ double largestMeshNormalTurn(const TriangleMesh& mesh) {
 
 double normalTurn(const Shape& shape, int level) {
     const double L = std::max(level, 1);
-    if (std::holds_alternative<Sphere>(shape)) return std::max(kPi / std::max(L, 2.0), 2.0 * kPi / std::max(2.0 * L, 3.0));
-    if (std::holds_alternative<Cylinder>(shape)) return 2.0 * kPi / std::max(2.0 * L, 3.0);
-    if (std::holds_alternative<Torus>(shape)) return std::max(2.0 * kPi / std::max(L, 3.0), 2.0 * kPi / std::max(2.0 * L, 3.0));
-    return 0.0;
+    return std::visit(
+        Overloaded{[&](const Sphere&) { return std::max(kPi / std::max(L, 2.0), 2.0 * kPi / std::max(2.0 * L, 3.0)); },
+                   [](const Plane&) { return 0.0; },
+                   [](const Box&) { return 0.0; },
+                   [&](const Cylinder&) { return 2.0 * kPi / std::max(2.0 * L, 3.0); },
+                   [&](const Torus&) { return std::max(2.0 * kPi / std::max(L, 3.0), 2.0 * kPi / std::max(2.0 * L, 3.0)); },
+                   [](const TriangleMesh&) { return 0.0; }},  // as given: its own normals, largestMeshNormalTurn
+        shape);
 }
 
 ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLevel) {
     ObjectAtView view;
-    if (std::holds_alternative<Plane>(object.shape) || std::holds_alternative<Box>(object.shape)) {
-        view.form = ObjectAtView::Form::Planar;
-    } else if (auto mesh = std::get_if<TriangleMesh>(&object.shape)) {
-        view.form = ObjectAtView::Form::Mesh;
-        view.meshNormalTurn = largestMeshNormalTurn(*mesh);
-    }
+    std::visit(Overloaded{[](const Sphere&) {}, [](const Cylinder&) {}, [](const Torus&) {},  // Form::Curved
+                          [&](const Plane&) { view.form = ObjectAtView::Form::Planar; },
+                          [&](const Box&) { view.form = ObjectAtView::Form::Planar; },
+                          [&](const TriangleMesh& mesh) {
+                              view.form = ObjectAtView::Form::Mesh;
+                              view.meshNormalTurn = largestMeshNormalTurn(mesh);
+                          }},
+               object.shape);
     const ViewTransform transform = makeViewTransform(scene.camera, scene.image.width, scene.image.height);
     const BoundingSphere bound = worldBoundingSphere(object);
     view.visible = transform.mayBeVisible(bound.center, bound.radius);
@@ -175,37 +182,42 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLev
         return light;
     };
     for (const Light& light : scene.lights) {
-        if (auto point = std::get_if<PointLight>(&light)) {
-            view.lights.push_back(atDistance(point->intensity, point->attenuation,
-                                             nearestDistance(object, bound, point->position)));
-        } else if (auto directional = std::get_if<DirectionalLight>(&light)) {
-            LightAtObject at;
-            at.diffuse = diffuseReflectance * maxChannel(directional->intensity);
-            at.specular = specularReflectance * maxChannel(directional->intensity);
-            at.viewRate = view.orthographic ? 0.0 : 1.0 / viewDistance;  // L is the same everywhere
-            view.lights.push_back(at);
-        } else if (auto spot = std::get_if<SpotLight>(&light)) {
-            const double d = nearestDistance(object, bound, spot->position);
-            LightAtObject at = atDistance(spot->intensity, spot->attenuation, d);
-            // Where the cone lies against the object's bound, seen from the light.
-            const glm::dvec3 toObject = bound.center - spot->position;
-            const double centreDistance = glm::length(toObject);
-            const double axisAngle =
-                centreDistance > 0.0 ? std::acos(std::clamp(glm::dot(toObject / centreDistance, glm::normalize(spot->direction)), -1.0, 1.0)) : 0.0;
-            const double halfWidth = centreDistance > bound.radius ? std::asin(bound.radius / centreDistance) : kPi;
-            const double cutoff = glm::radians(spot->cutoff);
-            if (axisAngle - halfWidth > cutoff) continue;  // wholly outside the cone: it adds nothing
-            if (std::abs(axisAngle - cutoff) < halfWidth) {
-                at.spotEdgeJump = (at.diffuse + at.specular) * std::pow(std::cos(cutoff), spot->exponent);
-            }
-            at.spotExponent = spot->exponent;
-            view.lights.push_back(at);
-        } else {
-            const auto& area = std::get<AreaLight>(light);
-            LightAtObject at = atDistance(area.intensity, area.attenuation, nearestDistance(object, bound, area.center));
-            at.samples = area.samples.value_or(kUnplannedAreaSamples);
-            view.lights.push_back(at);
-        }
+        std::visit(
+            Overloaded{
+                [&](const PointLight& point) {
+                    view.lights.push_back(atDistance(point.intensity, point.attenuation,
+                                                     nearestDistance(object, bound, point.position)));
+                },
+                [&](const DirectionalLight& directional) {
+                    LightAtObject at;
+                    at.diffuse = diffuseReflectance * maxChannel(directional.intensity);
+                    at.specular = specularReflectance * maxChannel(directional.intensity);
+                    at.viewRate = view.orthographic ? 0.0 : 1.0 / viewDistance;  // L is the same everywhere
+                    view.lights.push_back(at);
+                },
+                [&](const SpotLight& spot) {
+                    const double d = nearestDistance(object, bound, spot.position);
+                    LightAtObject at = atDistance(spot.intensity, spot.attenuation, d);
+                    // Where the cone lies against the object's bound, seen from the light.
+                    const glm::dvec3 toObject = bound.center - spot.position;
+                    const double centreDistance = glm::length(toObject);
+                    const double axisAngle =
+                        centreDistance > 0.0 ? std::acos(std::clamp(glm::dot(toObject / centreDistance, glm::normalize(spot.direction)), -1.0, 1.0)) : 0.0;
+                    const double halfWidth = centreDistance > bound.radius ? std::asin(bound.radius / centreDistance) : kPi;
+                    const double cutoff = glm::radians(spot.cutoff);
+                    if (axisAngle - halfWidth > cutoff) return;  // wholly outside the cone: it adds nothing
+                    if (std::abs(axisAngle - cutoff) < halfWidth) {
+                        at.spotEdgeJump = (at.diffuse + at.specular) * std::pow(std::cos(cutoff), spot.exponent);
+                    }
+                    at.spotExponent = spot.exponent;
+                    view.lights.push_back(at);
+                },
+                [&](const AreaLight& area) {
+                    LightAtObject at = atDistance(area.intensity, area.attenuation, nearestDistance(object, bound, area.center));
+                    at.samples = area.samples.value_or(kUnplannedAreaSamples);
+                    view.lights.push_back(at);
+                }},
+            light);
     }
     return view;
 }

@@ -5,6 +5,7 @@
 #include "FaceCulling.h"
 #include "GLFunctions.h"
 #include "GpuMesh.h"
+#include "Overloaded.h"
 #include "Milliseconds.h"
 #include "RenderError.h"
 #include "RenderTarget.h"
@@ -295,29 +296,34 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
             if (std::size_t(shaderLightType(light)) != type) continue;
             glm::vec3 position(0.0f), direction(0.0f), intensity(0.0f), attenuation(1.0f, 0.0f, 0.0f);
             glm::vec4 parameters(0.0f);
-            if (auto point = std::get_if<PointLight>(&light)) {
-                position = toFloat(point->position);
-                intensity = toFloat(point->intensity);
-                attenuation = attenuationOf(point->attenuation);
-            } else if (auto directional = std::get_if<DirectionalLight>(&light)) {
-                position = toFloat(-glm::normalize(directional->direction));  // L
-                intensity = toFloat(directional->intensity);
-            } else if (auto spot = std::get_if<SpotLight>(&light)) {
-                position = toFloat(spot->position);
-                direction = toFloat(glm::normalize(spot->direction));
-                intensity = toFloat(spot->intensity);
-                attenuation = attenuationOf(spot->attenuation);
-                parameters = glm::vec4(float(std::cos(glm::radians(spot->cutoff))), float(spot->exponent), 0.0f, 0.0f);
-            } else {
-                AreaLight area = std::get<AreaLight>(light);
-                area.samples = m_lastPlan.areaSamples(std::size_t(&light - scene.lights.data()));
-                const std::vector<glm::dvec3> points = areaLightSamples(area);
-                direction = toFloat(areaLightNormal(area));
-                intensity = toFloat(area.intensity / double(points.size()));  // Il / M
-                attenuation = attenuationOf(area.attenuation);
-                parameters = glm::vec4(0.0f, 0.0f, float(areaSamples.size()), float(points.size()));
-                for (const glm::dvec3& p : points) areaSamples.emplace_back(toFloat(p), 1.0f);
-            }
+            std::visit(
+                Overloaded{
+                    [&](const PointLight& point) {
+                        position = toFloat(point.position);
+                        intensity = toFloat(point.intensity);
+                        attenuation = attenuationOf(point.attenuation);
+                    },
+                    [&](const DirectionalLight& directional) {
+                        position = toFloat(-glm::normalize(directional.direction));  // L
+                        intensity = toFloat(directional.intensity);
+                    },
+                    [&](const SpotLight& spot) {
+                        position = toFloat(spot.position);
+                        direction = toFloat(glm::normalize(spot.direction));
+                        intensity = toFloat(spot.intensity);
+                        attenuation = attenuationOf(spot.attenuation);
+                        parameters = glm::vec4(float(std::cos(glm::radians(spot.cutoff))), float(spot.exponent), 0.0f, 0.0f);
+                    },
+                    [&](AreaLight area) {
+                        area.samples = m_lastPlan.areaSamples(std::size_t(&light - scene.lights.data()));
+                        const std::vector<glm::dvec3> points = areaLightSamples(area);
+                        direction = toFloat(areaLightNormal(area));
+                        intensity = toFloat(area.intensity / double(points.size()));  // Il / M
+                        attenuation = attenuationOf(area.attenuation);
+                        parameters = glm::vec4(0.0f, 0.0f, float(areaSamples.size()), float(points.size()));
+                        for (const glm::dvec3& p : points) areaSamples.emplace_back(toFloat(p), 1.0f);
+                    }},
+                light);
             lightPositions.push_back(position);
             lightDirections.push_back(direction);
             lightIntensities.push_back(intensity);

@@ -1,5 +1,7 @@
 #include "Tessellation.h"
 
+#include "Overloaded.h"
+
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -194,60 +196,70 @@ glm::dvec3 perpendicular(const glm::dvec3& n) {
 
 MeshData tessellate(const Shape& shape, int level) {
     level = std::max(level, 1);
-    if (std::holds_alternative<Sphere>(shape)) return unitSphere(level);
-    if (std::holds_alternative<Plane>(shape)) return unitPlane(level);
-    if (std::holds_alternative<Box>(shape)) return unitBox(level);
-    if (std::holds_alternative<Cylinder>(shape)) return unitCylinder(level);
-    if (auto torus = std::get_if<Torus>(&shape)) return unitTorus(level, torus->minorRadius / torus->majorRadius);
-    return inlineMesh(std::get<TriangleMesh>(shape));
+    return std::visit(Overloaded{[&](const Sphere&) { return unitSphere(level); },
+                                 [&](const Plane&) { return unitPlane(level); },
+                                 [&](const Box&) { return unitBox(level); },
+                                 [&](const Cylinder&) { return unitCylinder(level); },
+                                 [&](const Torus& torus) { return unitTorus(level, torus.minorRadius / torus.majorRadius); },
+                                 [&](const TriangleMesh& mesh) { return inlineMesh(mesh); }},
+                      shape);
 }
 
 glm::dmat4 shapeFromUnit(const Shape& shape) {
     const glm::dmat4 identity(1.0);
-    if (auto sphere = std::get_if<Sphere>(&shape)) {
-        return glm::scale(glm::translate(identity, sphere->center), glm::dvec3(sphere->radius));
-    }
-    if (auto plane = std::get_if<Plane>(&shape)) {
-        // The unit square's +y becomes the plane's normal; its x and z the two edges.
-        const glm::dvec3 normal = glm::normalize(plane->normal);
-        const glm::dvec3 u = perpendicular(normal);
-        const glm::dvec3 v = glm::cross(u, normal);
-        glm::dmat4 frame(glm::dvec4(u * plane->size.x, 0.0), glm::dvec4(normal, 0.0),
-                         glm::dvec4(v * plane->size.y, 0.0), glm::dvec4(plane->center, 1.0));
-        return frame;
-    }
-    if (auto box = std::get_if<Box>(&shape)) {
-        return glm::scale(glm::translate(identity, box->center), box->size);
-    }
-    if (auto cylinder = std::get_if<Cylinder>(&shape)) {
-        return glm::scale(glm::translate(identity, cylinder->center),
-                          glm::dvec3(cylinder->radius, cylinder->height, cylinder->radius));
-    }
-    if (auto torus = std::get_if<Torus>(&shape)) {
-        return glm::scale(glm::translate(identity, torus->center), glm::dvec3(torus->majorRadius));
-    }
-    return identity;
+    return std::visit(
+        Overloaded{
+            [&](const Sphere& sphere) -> glm::dmat4 {
+                return glm::scale(glm::translate(identity, sphere.center), glm::dvec3(sphere.radius));
+            },
+            [&](const Plane& plane) -> glm::dmat4 {
+                // The unit square's +y becomes the plane's normal; its x and z the two edges.
+                const glm::dvec3 normal = glm::normalize(plane.normal);
+                const glm::dvec3 u = perpendicular(normal);
+                const glm::dvec3 v = glm::cross(u, normal);
+                return glm::dmat4(glm::dvec4(u * plane.size.x, 0.0), glm::dvec4(normal, 0.0),
+                                  glm::dvec4(v * plane.size.y, 0.0), glm::dvec4(plane.center, 1.0));
+            },
+            [&](const Box& box) -> glm::dmat4 { return glm::scale(glm::translate(identity, box.center), box.size); },
+            [&](const Cylinder& cylinder) -> glm::dmat4 {
+                return glm::scale(glm::translate(identity, cylinder.center),
+                                  glm::dvec3(cylinder.radius, cylinder.height, cylinder.radius));
+            },
+            [&](const Torus& torus) -> glm::dmat4 {
+                return glm::scale(glm::translate(identity, torus.center), glm::dvec3(torus.majorRadius));
+            },
+            [&](const TriangleMesh&) -> glm::dmat4 { return identity; }},
+        shape);
+}
+
+SurfaceKind surfaceKind(const Shape& shape) {
+    return std::visit(Overloaded{[](const Sphere&) { return SurfaceKind::Curved; },
+                                 [](const Plane&) { return SurfaceKind::FlatFaced; },
+                                 [](const Box&) { return SurfaceKind::FlatFaced; },
+                                 [](const Cylinder&) { return SurfaceKind::Curved; },
+                                 [](const Torus&) { return SurfaceKind::Curved; },
+                                 [](const TriangleMesh&) { return SurfaceKind::Mesh; }},
+                      shape);
 }
 
 BoundingSphere worldBoundingSphere(const Object& object) {
     // In the unit frame of tessellate(): each primitive's own bound.
-    BoundingSphere unit;
-    if (std::holds_alternative<Sphere>(object.shape)) unit.radius = 1.0;
-    else if (std::holds_alternative<Plane>(object.shape)) unit.radius = std::sqrt(0.5);     // corner of [-½, ½]²
-    else if (std::holds_alternative<Box>(object.shape)) unit.radius = std::sqrt(0.75);      // corner of [-½, ½]³
-    else if (std::holds_alternative<Cylinder>(object.shape)) unit.radius = std::sqrt(1.25); // rim at y = ±½
-    else if (auto torus = std::get_if<Torus>(&object.shape)) unit.radius = 1.0 + torus->minorRadius / torus->majorRadius;
-    else {
-        const auto& mesh = std::get<TriangleMesh>(object.shape);
-        glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-        for (std::size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
-            const glm::dvec3 p(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]);
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
-        unit.center = (lo + hi) / 2.0;
-        unit.radius = glm::length(hi - lo) / 2.0;
-    }
+    const BoundingSphere unit = std::visit(
+        Overloaded{[](const Sphere&) { return BoundingSphere{glm::dvec3(0.0), 1.0}; },
+                   [](const Plane&) { return BoundingSphere{glm::dvec3(0.0), std::sqrt(0.5)}; },     // corner of [-½, ½]²
+                   [](const Box&) { return BoundingSphere{glm::dvec3(0.0), std::sqrt(0.75)}; },      // corner of [-½, ½]³
+                   [](const Cylinder&) { return BoundingSphere{glm::dvec3(0.0), std::sqrt(1.25)}; }, // rim at y = ±½
+                   [](const Torus& torus) { return BoundingSphere{glm::dvec3(0.0), 1.0 + torus.minorRadius / torus.majorRadius}; },
+                   [](const TriangleMesh& mesh) {
+                       glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+                       for (std::size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
+                           const glm::dvec3 p(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]);
+                           lo = glm::min(lo, p);
+                           hi = glm::max(hi, p);
+                       }
+                       return BoundingSphere{(lo + hi) / 2.0, glm::length(hi - lo) / 2.0};
+                   }},
+        object.shape);
     const glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
     const glm::dmat3 linear(worldFromUnit);
     // No vector is stretched by more than the largest singular value of the
@@ -266,20 +278,19 @@ BoundingSphere worldBoundingSphere(const Object& object) {
 
 long long triangleCount(const Shape& shape, int level) {
     const long long L = std::max(level, 1);
-    if (std::holds_alternative<Sphere>(shape)) {
-        const long long stacks = sphereStacks(level), slices = aroundSegments(level);
-        return slices * (2 * stacks - 2);
-    }
-    if (std::holds_alternative<Plane>(shape)) return 2 * L * L;
-    if (std::holds_alternative<Box>(shape)) return 12 * L * L;
-    if (std::holds_alternative<Cylinder>(shape)) {
-        const long long slices = aroundSegments(level), rows = cylinderRows(level);
-        return 2 * slices * rows + 2 * (slices + 2 * slices * (rows - 1));
-    }
-    if (std::holds_alternative<Torus>(shape)) {
-        return 2LL * aroundSegments(level) * torusMinorSegments(level);
-    }
-    return static_cast<long long>(std::get<TriangleMesh>(shape).indices.size() / 3);
+    return std::visit(Overloaded{[&](const Sphere&) {
+                                     const long long stacks = sphereStacks(level), slices = aroundSegments(level);
+                                     return slices * (2 * stacks - 2);
+                                 },
+                                 [&](const Plane&) { return 2 * L * L; },
+                                 [&](const Box&) { return 12 * L * L; },
+                                 [&](const Cylinder&) {
+                                     const long long slices = aroundSegments(level), rows = cylinderRows(level);
+                                     return 2 * slices * rows + 2 * (slices + 2 * slices * (rows - 1));
+                                 },
+                                 [&](const Torus&) { return 2LL * aroundSegments(level) * torusMinorSegments(level); },
+                                 [&](const TriangleMesh& mesh) { return static_cast<long long>(mesh.indices.size() / 3); }},
+                      shape);
 }
 
 MeshData flatten(const MeshData& mesh) {
@@ -359,7 +370,7 @@ int autoTessellationLevel(const Object& object, const Camera& camera, int imageH
     const double radiusPixels = std::clamp(curveRadius * pixelsPerUnit, 1.0, maxPixels);
 
     double level;
-    if (std::holds_alternative<Plane>(object.shape) || std::holds_alternative<Box>(object.shape)) {
+    if (surfaceKind(object.shape) == SurfaceKind::FlatFaced) {
         // Flat faces are exact at any level; cells of about 32 pixels give
         // per-vertex (Gouraud) lighting somewhere to vary.
         level = std::ceil(std::min(2.0 * scale * pixelsPerUnit, maxPixels) / 32.0);

@@ -27,6 +27,12 @@ MeshData tessellate(const Shape& shape, int level);
 // radius, size, the plane's normal).
 glm::dmat4 shapeFromUnit(const Shape& shape);
 
+// How a shape's surface meets its tessellation: curved (a primitive the mesh
+// only approximates), flat-faced (a plane or box: exact at any level), or a
+// mesh drawn as given.
+enum class SurfaceKind { Curved, FlatFaced, Mesh };
+SurfaceKind surfaceKind(const Shape& shape);
+
 // A sphere in world space that holds the whole object: for culling.
 struct BoundingSphere {
     glm::dvec3 center{0.0};
