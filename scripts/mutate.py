@@ -1,0 +1,328 @@
+#!/usr/bin/env python3
+"""Plants bugs in a scratch copy of phongd, one at a time, and says which tests catch each.
+
+Each mutation names a file, an exact piece of its text (found exactly once)
+and what replaces it. The tree is copied (the files git tracks or would
+track, plus .deps/) into a scratch folder under /tmp with its own build
+folder, never touched in place. The copy is built and tested once unmutated
+(everything must pass), then for each mutation: plant it, rebuild, run the
+tests, restore the file. A mutation is caught when some test fails (or the
+build fails: then it is reported as such).
+
+The tests are the suite ctest runs, stage by stage, cheapest first: each
+GoogleTest binary in full (the same tests ctest discovers in it; the GL tests
+once per backend), then the HTTP suites, the backend agreement and the
+include check through ctest. The 30-second libFuzzer run
+(SceneParserLibFuzzer) is left out. A mutation stops at the first stage that
+catches it, unless --full. Each stage has a timeout (--timeout, seconds): a
+hang counts as caught by that stage.
+
+    scripts/mutate.py                 # every mutation
+    scripts/mutate.py --list          # their names
+    scripts/mutate.py rotation_order_reversed queue_never_full
+    scripts/mutate.py --full --keep   # every stage for every mutation; keep the scratch copy
+
+Builds use -j2 (PHONGD_MUTATE_JOBS to change it); mutations run one at a time.
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+JOBS = os.environ.get("PHONGD_MUTATE_JOBS", "2")
+
+
+def m(name, path, original, replacement, why):
+    return {"name": name, "file": path, "original": original, "replacement": replacement, "why": why}
+
+
+MUTATIONS = [
+    # --- The six of the first review ---
+    m("cylinder_5pct_wider", "renderer/Tessellation.cpp",
+      "glm::dvec3(cylinder.radius, cylinder.height, cylinder.radius)",
+      "glm::dvec3(1.05 * cylinder.radius, cylinder.height, 1.05 * cylinder.radius)",
+      "placement of the GL path's cylinder"),
+    m("gl_falloff_0.3pct_low", "shaders/lighting.glsl",
+      "return denominator > 1.0 ? 1.0 / denominator : 1.0;",
+      "return denominator > 1.0 ? 0.997 / denominator : 1.0;",
+      "f_rad 0.3 % low in the shader"),
+    m("flat_lit_at_vertex", "shaders/surface.vert",
+      "vec3 P = (u_worldFromObject * vec4(a_faceCenter, 1.0)).xyz;",
+      "vec3 P = worldPosition.xyz;",
+      "flat shading lit at each vertex, not the centroid"),
+    m("rotation_order_reversed", "api/SceneParser.cpp",
+      "    worldFromObject = glm::rotate(worldFromObject, glm::radians(rotate.z), glm::dvec3(0, 0, 1));\n"
+      "    worldFromObject = glm::rotate(worldFromObject, glm::radians(rotate.y), glm::dvec3(0, 1, 0));\n"
+      "    worldFromObject = glm::rotate(worldFromObject, glm::radians(rotate.x), glm::dvec3(1, 0, 0));\n",
+      "    worldFromObject = glm::rotate(worldFromObject, glm::radians(rotate.x), glm::dvec3(1, 0, 0));\n"
+      "    worldFromObject = glm::rotate(worldFromObject, glm::radians(rotate.y), glm::dvec3(0, 1, 0));\n"
+      "    worldFromObject = glm::rotate(worldFromObject, glm::radians(rotate.z), glm::dvec3(0, 0, 1));\n",
+      "Rx·Ry·Rz instead of Rz·Ry·Rx"),
+    m("gouraud_not_interpolated", "renderer/SurfaceProgram.cpp",
+      "SHADED_QUALIFIER smooth", "SHADED_QUALIFIER flat",
+      "Gouraud's colours not interpolated"),
+    m("queue_never_full", "server/RenderQueue.cpp",
+      "if (m_stopping || m_started == 0 || jobs.size() >= static_cast<std::size_t>(m_config.queueCapacity)) {",
+      "if (m_stopping || m_started == 0) {",
+      "submit() never refuses, so never 503"),
+    # --- Shading terms ---
+    m("ambient_ignores_Ia", "shaders/lighting.glsl",
+      "vec3 I = u_ka * u_ambient * u_color;", "vec3 I = u_ka * u_color;", "ambient without Ia"),
+    m("diffuse_ignores_Od", "shaders/lighting.glsl",
+      "result = u_kd * u_color * NdotL;", "result = u_kd * NdotL * vec3(1.0);", "diffuse without the colour"),
+    m("specular_exponent_plus_one", "shaders/lighting.glsl",
+      "float S = specularPower(max(dot(R, V), 0.0), u_shininess);",
+      "float S = specularPower(max(dot(R, V), 0.0), u_shininess + 1.0);", "Phong's n off by one"),
+    m("blinn_half_vector_unnormalised", "shaders/lighting.glsl",
+      "vec3 H = safeNormalize(L + V, vec3(0.0));", "vec3 H = 0.5 * (L + V);", "H = (L + V)/2"),
+    m("rv_not_clamped", "shaders/lighting.glsl",
+      "float S = specularPower(max(dot(R, V), 0.0), u_shininess);",
+      "float S = specularPower(abs(dot(R, V)), u_shininess);", "|R·V| instead of max(R·V, 0)"),
+    m("reference_diffuse_drops_kd", "renderer/reference/Illumination.cpp",
+      "const glm::dvec3 diffuse = m.kd * m.color * NdotL;", "const glm::dvec3 diffuse = m.color * NdotL;",
+      "the reference's diffuse without kd"),
+    # --- Attenuation and spots ---
+    m("attenuation_linear_term_squared", "shaders/lighting.glsl",
+      "float denominator = a.x + a.y * d + a.z * d * d;", "float denominator = a.x + a.y * d * d + a.z * d * d;",
+      "a1·d² instead of a1·d"),
+    m("reference_attenuation_constant_dropped", "renderer/reference/Illumination.cpp",
+      "const double denominator = a.constant + a.linear * d + a.quadratic * d * d;",
+      "const double denominator = a.linear * d + a.quadratic * d * d;", "the reference forgets a0"),
+    m("spot_cutoff_2pct_wide", "renderer/GLRenderer.cpp",
+      "float(std::cos(glm::radians(spot.cutoff)))", "float(std::cos(glm::radians(1.02 * spot.cutoff)))",
+      "the cone 2 % wider"),
+    m("spot_exponent_ignored", "shaders/lighting.glsl",
+      "float fAng = specularPower(cosAlpha, u_lightParameters[i].y);", "float fAng = cosAlpha;", "e = 1 always"),
+    # --- Area lights ---
+    m("area_samples_not_centred", "renderer/AreaLightSampling.cpp",
+      "const double offset = 0.5 / strata;", "const double offset = 0.0;", "t on the strata's edges"),
+    m("area_emitter_normal_flipped", "renderer/AreaLightSampling.cpp",
+      "glm::normalize(glm::cross(light.u, light.v))", "glm::normalize(glm::cross(light.v, light.u))",
+      "a rectangle emits toward v × u"),
+    m("area_emitter_cosine_dropped", "shaders/lighting.glsl",
+      "float emitterCosine = max(dot(emitterNormal, -L), 0.0);", "float emitterCosine = 1.0;",
+      "no emitter cosine on the GL path"),
+    m("reference_area_cosine_dropped", "renderer/reference/Illumination.cpp",
+      "return point.weight * std::max(glm::dot(normal, -L), 0.0) * lit;", "return point.weight * lit;",
+      "no emitter cosine in the reference"),
+    # --- Transforms ---
+    m("translate_negated", "api/SceneParser.cpp",
+      "worldFromObject = glm::translate(worldFromObject, translate);",
+      "worldFromObject = glm::translate(worldFromObject, -translate);", "T(−t)"),
+    m("uniform_scale_ignored", "api/SceneParser.cpp",
+      'scale = glm::dvec3(reader.number("scale", 1.0, Range::any()));',
+      'scale = glm::dvec3(reader.number("scale", 1.0, Range::any()) * 0.0 + 1.0);', "\"scale\": 2 does nothing"),
+    m("gl_normals_not_inverse_transpose", "renderer/GLRenderer.cpp",
+      "glm::mat3(glm::transpose(glm::inverse(linear)))", "glm::mat3(linear)", "normals by M, not M⁻ᵀ"),
+    m("reference_normals_not_inverse_transpose", "renderer/reference/RayGeometry.cpp",
+      "glm::transpose(glm::inverse(glm::dmat3(object.worldFromObject)))", "glm::dmat3(object.worldFromObject)",
+      "the reference's normals by M"),
+    m("plane_edges_swapped", "renderer/Tessellation.cpp",
+      "glm::dvec4(u * plane.size.x, 0.0), glm::dvec4(normal, 0.0),\n"
+      "                                  glm::dvec4(v * plane.size.y, 0.0)",
+      "glm::dvec4(u * plane.size.y, 0.0), glm::dvec4(normal, 0.0),\n"
+      "                                  glm::dvec4(v * plane.size.x, 0.0)",
+      "the plane's width along its height"),
+    m("torus_tube_5pct_thick", "renderer/Tessellation.cpp",
+      "return unitTorus(level, torus.minorRadius / torus.majorRadius);",
+      "return unitTorus(level, 1.05 * torus.minorRadius / torus.majorRadius);", "the GL torus's tube"),
+    # --- Encoding ---
+    m("srgb_gamma_2_2", "renderer/ImageEncoder.cpp",
+      "1.055 * std::pow(linear, 1.0 / 2.4) - 0.055", "std::pow(linear, 1.0 / 2.2)", "a plain 2.2 gamma"),
+    m("srgb_linear_segment_slope", "renderer/ImageEncoder.cpp",
+      "12.92 * linear :", "12.0 * linear :", "the linear segment's slope"),
+    m("png16_truncates", "renderer/ImageEncoder.cpp",
+      "return static_cast<std::uint16_t>(std::lround(65535.0 * v));",
+      "return static_cast<std::uint16_t>(65535.0 * v);", "16-bit values truncated, not rounded"),
+    m("exr_half_floats", "renderer/oiio/OiioPlugin.cpp",
+      "            OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::FLOAT);",
+      "            OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::HALF);", "EXR stored as half floats"),
+    # --- Parser ranges ---
+    m("shininess_may_be_negative", "api/SceneParser.cpp",
+      'material.shininess = reader.number("shininess", material.shininess, Range::atLeast(0.0));',
+      'material.shininess = reader.number("shininess", material.shininess, Range::any());', "n < 0 accepted"),
+    m("sphere_radius_may_be_zero", "api/SceneParser.cpp",
+      'sphere.radius = reader.number("radius", sphere.radius, positive);',
+      'sphere.radius = reader.number("radius", sphere.radius, Range::atLeast(0.0));', "radius 0 accepted"),
+    # --- HTTP limits ---
+    m("declared_body_limit_off", "server/HttpService.cpp",
+      "    return std::stoull(length) > limit;\n}", "    return std::stoull(length) > 2 * limit;\n}",
+      "a declared body up to twice the limit read"),
+    m("pointer_tokens_unescaped", "api/FieldReader.cpp",
+      'return m_pointer + "/" + escapePointerToken(key);', 'return m_pointer + "/" + key;',
+      "422 pointers without ~0 / ~1 escapes"),
+    # --- Planner ---
+    m("planner_takes_the_dearest", "renderer/Planner.cpp",
+      "(meets && (!bestMeets || cost < bestCost))", "(meets && (!bestMeets || cost > bestCost))",
+      "among the choices within budget, the costliest"),
+]
+
+# Cheapest first; a mutation stops at the first that catches it (unless --full).
+# phongd_gl_tests runs as two processes, one per backend: one process holding
+# both EGL's and OSMesa's contexts sees spurious GL errors after many frames
+# (ctest runs each test in its own process, so the suite never does). The
+# tests that need both backends at once (BackendAgreementGLTest) run in the
+# ctest stage, one process each.
+GL_TESTS = "build/tests/phongd_gl_tests"
+STAGES = [
+    ("unit", ["build/tests/phongd_unit_tests"]),
+    ("gl-egl", [GL_TESTS, "--gtest_filter=-*osmesa*:Scenes/BackendAgreementGLTest.*"]),
+    ("gl-osmesa", [GL_TESTS, "--gtest_filter=*osmesa*"]),
+    ("ctest", ["ctest", "--test-dir", "build", "-j" + JOBS, "-R", "GLTest$|BackendAgreementGLTest|ReferenceShares",
+               "-E", "LibFuzzer"]),
+    ("cli", ["build/tests/phongd_cli_tests"]),
+]
+TARGETS = ["phongd", "phongd_oiio", "phongd_unit_tests", "phongd_gl_tests", "phongd_http_tests", "phongd_cli_tests"]
+
+
+def run(command, cwd, timeout, log):
+    with open(log, "w") as out:
+        try:
+            return subprocess.run(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, timeout=timeout).returncode
+        except subprocess.TimeoutExpired:
+            return "timeout"
+
+
+def copy_tree(scratch):
+    files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard", "-z"], cwd=REPO, check=True,
+                           capture_output=True).stdout.decode().split("\0")
+    for name in filter(None, files):
+        source = os.path.join(REPO, name)
+        if not os.path.isfile(source):
+            continue  # deleted in the working tree
+        target = os.path.join(scratch, name)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        shutil.copy2(source, target)
+    if os.path.isdir(os.path.join(REPO, ".deps")):
+        shutil.copytree(os.path.join(REPO, ".deps"), os.path.join(scratch, ".deps"))
+
+
+def failed_tests(stage, command, scratch, log):
+    """The names of the tests that failed in a stage, from GoogleTest's XML or ctest's log."""
+    names = []
+    if command[0] == "ctest":
+        failed = os.path.join(scratch, "build/Testing/Temporary/LastTestsFailed.log")
+        if os.path.exists(failed):
+            names = [line.split(":", 1)[1].strip() for line in open(failed) if ":" in line]
+    else:
+        xml = log + ".xml"
+        if os.path.exists(xml):
+            for case in ET.parse(xml).iter("testcase"):
+                if case.find("failure") is not None:
+                    names.append(case.get("classname") + "." + case.get("name"))
+    return names
+
+
+def run_stages(scratch, timeout, full, logs, label):
+    caught = []
+    for stage, command in STAGES:
+        log = os.path.join(logs, f"{label}.{stage}.log")
+        argv = list(command)
+        if argv[0] != "ctest":
+            argv += ["--gtest_output=xml:" + log + ".xml"]
+            if os.path.exists(log + ".xml"):
+                os.remove(log + ".xml")
+        rc = run(argv, scratch, timeout, log)
+        if rc == 0:
+            continue
+        names = failed_tests(stage, command, scratch, log) if rc != "timeout" else []
+        caught.append((stage, "timeout" if rc == "timeout" else names or [f"exit {rc}"]))
+        if not full:
+            break
+    return caught
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("names", nargs="*", help="mutations to plant (default: all)")
+    parser.add_argument("--list", action="store_true", help="list the mutations and exit")
+    parser.add_argument("--full", action="store_true", help="run every stage, not only up to the first that catches")
+    parser.add_argument("--timeout", type=int, default=900, help="seconds per stage (default 900)")
+    parser.add_argument("--keep", action="store_true", help="keep the scratch copy")
+    parser.add_argument("--scratch", help="reuse this scratch folder (already copied and built)")
+    args = parser.parse_args()
+
+    if args.list:
+        for mutation in MUTATIONS:
+            print(f"{mutation['name']:40} {mutation['file']:36} {mutation['why']}")
+        return 0
+    chosen = [x for x in MUTATIONS if not args.names or x["name"] in args.names]
+    unknown = set(args.names) - {x["name"] for x in MUTATIONS}
+    if unknown:
+        print("unknown mutations: " + ", ".join(sorted(unknown)), file=sys.stderr)
+        return 2
+
+    scratch = args.scratch or tempfile.mkdtemp(prefix="phongd-mutate-")
+    logs = os.path.join(scratch, "mutation-logs")
+    if not args.scratch:
+        copy_tree(scratch)
+    os.makedirs(logs, exist_ok=True)
+    print(f"scratch copy: {scratch} (logs in {logs})", flush=True)
+
+    # Every planted text must be there, exactly once, before anything is built.
+    for mutation in chosen:
+        text = open(os.path.join(scratch, mutation["file"])).read()
+        count = text.count(mutation["original"])
+        if count != 1:
+            print(f"{mutation['name']}: the original text occurs {count} times in {mutation['file']}", file=sys.stderr)
+            return 2
+
+    def build(label):
+        log = os.path.join(logs, f"{label}.build.log")
+        if not os.path.exists(os.path.join(scratch, "build/CMakeCache.txt")):
+            if run(["cmake", "-S", ".", "-B", "build", "-DCMAKE_BUILD_TYPE=Release"], scratch, args.timeout, log) != 0:
+                return False
+        return run(["cmake", "--build", "build", "-j" + JOBS, "--target"] + TARGETS, scratch, args.timeout, log) == 0
+
+    start = time.time()
+    if not build("baseline"):
+        print("the unmutated copy does not build; see baseline.build.log", file=sys.stderr)
+        return 1
+    baseline = run_stages(scratch, args.timeout, True, logs, "baseline")
+    if baseline:
+        print(f"the unmutated copy fails: {baseline}; fix that first", file=sys.stderr)
+        return 1
+    print(f"baseline: builds and passes ({time.time() - start:.0f} s)", flush=True)
+
+    rows = []
+    for mutation in chosen:
+        path = os.path.join(scratch, mutation["file"])
+        original = open(path).read()
+        began = time.time()
+        try:
+            open(path, "w").write(original.replace(mutation["original"], mutation["replacement"]))
+            if not build(mutation["name"]):
+                result = ("no build", "the mutation does not compile")
+            else:
+                caught = run_stages(scratch, args.timeout, args.full, logs, mutation["name"])
+                if caught:
+                    by = "; ".join(f"{stage}: " + (names if names == "timeout" else ", ".join(names[:4]) +
+                                                  (f" (+{len(names) - 4})" if len(names) > 4 else ""))
+                                   for stage, names in caught)
+                    result = ("caught", by)
+                else:
+                    result = ("NOT caught", "")
+        finally:
+            open(path, "w").write(original)
+        rows.append((mutation, result))
+        print(f"{mutation['name']}: {result[0]} {result[1]} ({time.time() - began:.0f} s)", flush=True)
+
+    print("\n| mutation | file | planted | result | caught by |")
+    print("|---|---|---|---|---|")
+    for mutation, (verdict, by) in rows:
+        print(f"| {mutation['name']} | {mutation['file']} | {mutation['why']} | {verdict} | {by} |")
+    missed = [mutation["name"] for mutation, (verdict, _) in rows if verdict == "NOT caught"]
+    print(f"\n{len(rows) - len(missed)} of {len(rows)} caught ({time.time() - start:.0f} s)")
+    if not args.keep and not args.scratch:
+        shutil.rmtree(scratch, ignore_errors=True)
+    return 1 if missed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
