@@ -50,7 +50,8 @@ gtest_discover_tests(phongd_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROP
 
 # The real server, started per suite and driven with curl and raw sockets.
 find_program(CURL_PROGRAM curl REQUIRED)
-add_executable(phongd_http_tests HttpGLTest.cpp HttpContractGLTest.cpp LoadGLTest.cpp QueueGLTest.cpp HttpLimitsGLTest.cpp ServerProcess.cpp)
+add_executable(phongd_http_tests HttpGLTest.cpp HttpContractGLTest.cpp LoadGLTest.cpp QueueGLTest.cpp HttpLimitsGLTest.cpp ServerProcess.cpp
+               CliProcess.cpp)
 target_link_libraries(phongd_http_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO
                       phongd::api phongd_warnings)  # api: the mesh files the tests write
 target_include_directories(phongd_http_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,7 @@
 #include "ServerProcess.h"
 
+#include "CliProcess.h"
+
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
@@ -73,21 +75,9 @@ ServerProcess::ServerProcess(std::vector<std::string> flags) {
     m_scratch = scratch;
     m_logPath = m_scratch + "/server.log";
 
-    std::vector<std::string> arguments = {PHONGD_BINARY, "serve", "--host", "127.0.0.1", "--port", "0"};
+    std::vector<std::string> arguments = {"serve", "--host", "127.0.0.1", "--port", "0"};
     arguments.insert(arguments.end(), flags.begin(), flags.end());
-    m_pid = fork();
-    if (m_pid == 0) {
-        const int log = open(m_logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        dup2(log, STDERR_FILENO);
-        const int null = open("/dev/null", O_RDWR);
-        dup2(null, STDIN_FILENO);
-        dup2(null, STDOUT_FILENO);
-        std::vector<char*> argv;
-        for (std::string& a : arguments) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
+    m_pid = startPhongd(arguments, "", "/dev/null", m_logPath);
     // Wait for the "listening" line, which carries the port.
     const std::regex listening(R"re("msg":"listening".*"port":([0-9]+))re");
     const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(60);
