@@ -411,7 +411,10 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     gl.FrontFace(GL_CCW);
     gl.Finish();
     checkGLError(gl, "drawing the frame");
-    if (timings) timings->drawMs = millisecondsSince(drawStart);
+    if (timings) {
+        timings->drawMs = millisecondsSince(drawStart);
+        timings->triangles = triangles;
+    }
 
     const Clock::time_point readStart = Clock::now();
     Image image;

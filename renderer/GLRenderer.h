@@ -31,6 +31,7 @@ class RenderTarget;
 struct FrameTimings {
     double drawMs = 0.0;      // uniforms, draws, until GL has finished
     double readbackMs = 0.0;  // resolve and glReadPixels
+    long long triangles = 0;  // tessellated triangles of the objects drawn (each once, however many bands)
 };
 
 struct GLInfo {

@@ -18,6 +18,11 @@ add_custom_command(
   COMMENT "Embedding api/openapi.json"
   VERBATIM)
 
+# GET /metrics: prometheus-cpp's core library (its registry and text format);
+# the service answers the scrape on its own port, so the pull library's
+# civetweb server is not used.
+find_package(prometheus-cpp CONFIG REQUIRED)
+
 add_library(phongd_server STATIC
   ${PHONGD_BUILD_COMMIT_SOURCE}
   ${PHONGD_OPENAPI_SOURCE}
@@ -37,6 +42,7 @@ add_library(phongd_server STATIC
   PlanJson.cpp
   HttpService.cpp
   Log.cpp
+  Metrics.cpp
   Problem.cpp
   RenderCommand.cpp
   RenderQueue.cpp
@@ -50,7 +56,7 @@ target_include_directories(phongd_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_server PRIVATE PHONGD_VERSION="${PROJECT_VERSION}" CPPHTTPLIB_LISTEN_BACKLOG=1024)
 target_link_libraries(phongd_server
   PUBLIC phongd::renderer spdlog::spdlog
-  PRIVATE phongd_httplib phongd_warnings)
+  PRIVATE phongd_httplib phongd_warnings prometheus-cpp::core)
 add_library(phongd::server ALIAS phongd_server)
 
 add_executable(phongd main.cpp)

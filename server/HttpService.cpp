@@ -9,6 +9,7 @@
 #include "ImageCache.h"
 #include "ImageEncoder.h"
 #include "Log.h"
+#include "Metrics.h"
 #include "Milliseconds.h"
 #include "OpenImageIOPlugin.h"
 #include "PlanJson.h"
@@ -132,7 +133,7 @@ constexpr Route kRoutes[] = {
     {"/v1/render", "POST, OPTIONS"},           {"/v1/compare", "POST, OPTIONS"},
     {"/v1/health", "GET, HEAD, OPTIONS"},      {"/v1/ready", "GET, HEAD, OPTIONS"},
     {"/v1/info", "GET, HEAD, OPTIONS"},        {"/v1/openapi.json", "GET, HEAD, OPTIONS"},
-    {"/v1/scene.schema.json", "GET, HEAD, OPTIONS"},
+    {"/v1/scene.schema.json", "GET, HEAD, OPTIONS"}, {"/metrics", "GET, HEAD, OPTIONS"},
 };
 
 const Route* routeFor(const std::string& path) {
@@ -283,8 +284,10 @@ struct HttpService::Impl {
     RenderQueue& queue;
     ConnectionGuard connections;
     std::atomic<std::size_t> bodyBytesInFlight{0};
+    std::atomic<bool> stopping{false};  // markStopping() or stop() was called
     ImageCache cache;
     CorsPolicy cors;
+    ServiceMetrics metrics;
     ServerCore server;
 };
 
@@ -302,7 +305,13 @@ int HttpService::bind() {
 
 bool HttpService::run() { return m_impl->server.listen_after_bind(); }
 
-void HttpService::stop() { m_impl->server.stop(); }
+void HttpService::markStopping() { m_impl->stopping = true; }
+
+void HttpService::stop() {
+    // On connections already open, /v1/ready says 503 before the drain begins.
+    markStopping();
+    m_impl->server.stop();
+}
 
 bool HttpService::drain(std::chrono::milliseconds drainTime) {
     Impl& impl = *m_impl;
@@ -403,6 +412,8 @@ void HttpService::Impl::answerBodyBudget(httplib::Response& res) {
 // httplib's logger, called just before the answer is written: the line is
 // kept, and written by finishRequest once the answer has been sent.
 void HttpService::Impl::logRequest(const httplib::Request& req, const httplib::Response& res) {
+    const Route* route = routeFor(req.path);
+    metrics.countAnswer(route ? route->path : "other", req.method, res.status);
     json fields = {{"msg", "request"},
                    {"id", res.get_header_value("X-Request-Id")},
                    {"method", req.method},
@@ -467,6 +478,7 @@ void HttpService::Impl::refuse(int fd, const Problem& p) {
     for (int i = 0; i < 16 && ::recv(fd, scrap, sizeof scrap, MSG_DONTWAIT) > 0; ++i) {
     }
     ::close(fd);
+    metrics.countAnswer("other", "", 503);  // refused before its request was read
     logEvent(LogLevel::Warning, {{"msg", "request"}, {"method", nullptr}, {"path", nullptr}, {"status", 503},
                                  {"bytes", body.size()}, {"ms", 0.0}, {"sent", sent == ssize_t(text.size())},
                                  {"detail", p.detail}});
@@ -656,14 +668,17 @@ void HttpService::Impl::render(const httplib::Request& req, httplib::Response& r
         answer(res, problem(500, "the image could not be encoded"));
         return;
     }
+    const double encodeMs = millisecondsBetween(encodeStart, SteadyClock::now());
     char timing[240];
     // render includes plan: the planner runs at the start of the frame.
     std::snprintf(timing, sizeof timing,
                   "parse;dur=%.3f, %squeue;dur=%.3f, plan;dur=%.3f, render;dur=%.3f, encode;dur=%.3f", context.parseMs,
                   context.digest.empty() ? "" : "cache;desc=\"miss\", ", outcome->queuedMs,
                   outcome->plan ? outcome->plan->planningMs : 0.0, outcome->timings.drawMs + outcome->timings.readbackMs,
-                  millisecondsBetween(encodeStart, SteadyClock::now()));
+                  encodeMs);
     if (pastDeadline(res, context)) return;
+    metrics.countRender(outcome->queuedMs, outcome->timings.drawMs + outcome->timings.readbackMs, encodeMs,
+                        outcome->timings.triangles);
     res.set_header("Server-Timing", timing);
     CachedImage cached;
     if (outcome->plan) {
@@ -819,7 +834,7 @@ void HttpService::Impl::install() {
     // Whether to send this instance work now (docs/operations.md).
     server.Get("/v1/ready", [this](const httplib::Request&, httplib::Response& res) {
         QueueReadiness r = queue.readiness();
-        if (r.ready && connections.draining()) r = {false, false, "the service is stopping"};
+        if (r.ready && (stopping || connections.draining())) r = {false, false, "the service is stopping"};
         if (r.ready && connections.open() * 10 >= connections.limit() * 9) {
             r = {false, false, "the connections are near their limit"};
         }
@@ -852,6 +867,19 @@ void HttpService::Impl::install() {
     });
     server.Get("/v1/scene.schema.json", [](const httplib::Request&, httplib::Response& res) {
         res.set_content(sceneSchemaText(), "application/schema+json");
+    });
+    server.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
+        MetricsSnapshot now;
+        now.queuedJobs = queue.queuedJobs();
+        now.busyWorkers = queue.busyWorkers();
+        now.workers = queue.workerCount() + queue.referenceThreadCount();
+        now.connections = connections.open();
+        if (const auto info = queue.info()) {
+            now.backend = info->backend;
+            now.glRenderer = info->renderer;
+        }
+        res.set_header("Cache-Control", "no-store");
+        res.set_content(metrics.scrape(now), "text/plain; version=0.0.4; charset=utf-8");
     });
 }
 

@@ -21,7 +21,10 @@ public:
     int bind();
     // Serves until stop(); returns false when the listener failed.
     bool run();
+    // Any thread: /v1/ready answers 503 from now on; everything else is served as before.
+    void markStopping();
     // Any thread: stops accepting (run() returns); connections stay open.
+    // /v1/ready answers 503 from now on too.
     void stop();
     // After run() returns: closes idle connections, lets requests in flight
     // finish (answered with Connection: close) for up to drainTime, then

@@ -61,6 +61,16 @@ int RenderQueue::waitUntilStarted() {
     return m_started;
 }
 
+int RenderQueue::queuedJobs() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return static_cast<int>(m_glJobs.size() + m_cpuJobs.size());
+}
+
+int RenderQueue::busyWorkers() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return static_cast<int>(std::count_if(m_running.begin(), m_running.end(), [](const auto& r) { return r.has_value(); }));
+}
+
 QueueReadiness RenderQueue::readiness() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     const auto now = SteadyClock::now();
@@ -280,7 +290,7 @@ RenderOutcome RenderQueue::runReference(Job& job) {
             outcome.comparison = std::move(job.comparison);
         } else {
             ReferenceFrame frame = renderReference(job.scene, 0, 1, control);
-            outcome.timings = FrameTimings{frame.renderMs, 0.0};
+            outcome.timings = FrameTimings{frame.renderMs, 0.0, 0};
             outcome.image = std::move(frame.image);
         }
         outcome.status = RenderOutcome::Status::Rendered;

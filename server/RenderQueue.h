@@ -90,6 +90,10 @@ public:
     int workerCount() const { return static_cast<int>(m_glThreads.size()); }
     int referenceThreadCount() const { return static_cast<int>(m_cpuThreads.size()); }
     std::optional<GLInfo> info() const;  // of the first worker that started
+    // For /metrics: jobs waiting for a worker (GL and reference queues), and
+    // workers (GL and reference pool) running a job now.
+    int queuedJobs() const;
+    int busyWorkers() const;
 
 private:
     struct Job {

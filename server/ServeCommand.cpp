@@ -9,7 +9,9 @@
 
 #include <sys/resource.h>
 
+#include <condition_variable>
 #include <cstdlib>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -77,9 +79,32 @@ int runServeCommand(ServiceConfig config) {
                               {"llvmpipe_threads", std::getenv("LP_NUM_THREADS")},
                               {"backend", info ? info->backend : ""}, {"gl_renderer", info ? info->renderer : ""}});
 
-    // The first SIGTERM stops accepting: run() returns, and the drain begins.
-    shutdown.start([&](int) { service.stop(); });
+    // The first SIGTERM makes /v1/ready answer 503 at once, and stops
+    // accepting --unready-ms later (on a thread of its own, so that a second
+    // signal meanwhile still exits at once): run() returns, the drain begins.
+    std::mutex stopMutex;
+    std::condition_variable stopSignalled;
+    bool stopAsked = false, runEnded = false;
+    std::thread stopper([&] {
+        std::unique_lock<std::mutex> lock(stopMutex);
+        stopSignalled.wait(lock, [&] { return stopAsked || runEnded; });
+        if (runEnded) return;
+        stopSignalled.wait_for(lock, std::chrono::milliseconds(config.unreadyMs), [&] { return runEnded; });
+        service.stop();
+    });
+    shutdown.start([&](int) {
+        service.markStopping();
+        std::lock_guard<std::mutex> lock(stopMutex);
+        stopAsked = true;
+        stopSignalled.notify_all();
+    });
     const bool ok = service.run();
+    {
+        std::lock_guard<std::mutex> lock(stopMutex);
+        runEnded = true;
+        stopSignalled.notify_all();
+    }
+    stopper.join();
     service.drain(std::chrono::milliseconds(config.drainMs));
     logEvent(LogLevel::Info, {{"msg", "stopped"}});
     return ok ? 0 : 1;

@@ -32,6 +32,10 @@ struct ServiceConfig {
     int maxConnections = 2048;     // open client connections; past it an idle one is closed, or 503
     int requestTimeoutMs = 10'000;  // a whole request, head and body, from its first byte; 408 past it
     int drainMs = 10'000;           // after SIGTERM: how long requests in flight may take to finish
+    // After SIGTERM and before the listener closes: how long /v1/ready answers
+    // 503 while the service goes on accepting, for balancers that learn of a
+    // stop only from the probe (a Kubernetes Service's endpoints).
+    int unreadyMs = 0;
     std::size_t cacheBytes = 64 * 1024 * 1024;  // encoded images kept by scene digest; 0: no cache
     std::vector<std::string> corsOrigins;       // origins whose pages may call the service; empty: none
 };

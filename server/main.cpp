@@ -110,6 +110,9 @@ int main(int argc, char** argv) {
         ->envname("PHONGD_REQUEST_TIMEOUT_MS")->check(CLI::Range(1, 3600000))->capture_default_str();
     serveCommand->add_option("--drain-ms", serve.drainMs, "after SIGTERM, how long requests in flight may finish")
         ->envname("PHONGD_DRAIN_MS")->check(CLI::Range(0, 3600000))->capture_default_str();
+    serveCommand->add_option("--unready-ms", serve.unreadyMs,
+                             "after SIGTERM, how long /v1/ready answers 503 while connections are still accepted")
+        ->envname("PHONGD_UNREADY_MS")->check(CLI::Range(0, 3600000))->capture_default_str();
     serveCommand->add_option("--max-body-bytes", serve.maxBodyBytes, "largest request body")
         ->envname("PHONGD_MAX_BODY_BYTES")->capture_default_str();
     serveCommand->add_option("--max-body-bytes-in-flight", serve.maxBodyBytesInFlight,

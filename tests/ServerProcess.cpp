@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -25,6 +26,15 @@
 #endif
 
 namespace phongd::test {
+
+const std::string& textbookSphereScene() {
+    static const std::string text = [] {
+        std::ifstream file(PHONGD_TEXTBOOK_SCENE);
+        return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+    }();
+    return text;
+}
+
 
 namespace {
 

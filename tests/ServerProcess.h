@@ -19,6 +19,9 @@ struct HttpAnswer {
     }
 };
 
+// The textbook sphere of the README (docs/textbook-sphere.json), as text.
+const std::string& textbookSphereScene();
+
 class ServerProcess {
 public:
     // Extra flags for `phongd serve`; --host 127.0.0.1 --port 0 are added.

@@ -203,7 +203,8 @@ function validScenes(repo) {
 // The routes server/HttpService.cpp installs, as string literals.
 function serverRoutes(repo) {
   const source = fs.readFileSync(path.join(repo, "server/HttpService.cpp"), "utf8");
-  return new Set([...source.matchAll(/"(\/v1\/[A-Za-z0-9_.\/-]+)"/g)].map((m) => m[1]));
+  // The /v1/ routes, and /metrics where Prometheus looks for it.
+  return new Set([...source.matchAll(/"(\/v1\/[A-Za-z0-9_.\/-]+|\/metrics)"/g)].map((m) => m[1]));
 }
 
 async function main() {
