@@ -32,6 +32,7 @@
 #   bench/budget_calibration.py          the error model against the reference
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
 #   build/bench/phongd_mesh_file_bench   a mesh inline, as .glb, .gltf and OBJ: parse + render
+#   docker/test/compose_failover.sh      docs/containers.md's compose block (where podman-compose is)
 #
 # Load goes to 127.0.0.1 only, on a port the kernel picks, and every run is
 # bounded in time (wrk -d SECONDS); the server is killed on exit, whatever happens.
@@ -855,6 +856,15 @@ open(path, "w").write(f"{head}{begin}\n{body}\n{end}{tail}")
 PY
 }
 
+# docs/containers.md: three replicas behind nginx, one killed, against one
+# alone (docker/test/compose_failover.sh), its output as it prints it.
+if command -v podman-compose > /dev/null; then
+  log "docker/test/compose_failover.sh $seconds"
+  mkdir -p "$raw/blocks"
+  { echo '```'; docker/test/compose_failover.sh "$seconds" 2>&1 | grep -v 'level=error'; echo '```'; } \
+    > "$raw/blocks/containers-failover.md"
+fi
+
 if [ "$write" -eq 0 ]; then
   cat "$raw/speed.md"
 else
@@ -876,6 +886,7 @@ docs/scene-format.md png-settings
 docs/scene-format.md mesh-file-speed
 docs/error-budget.md budget-calibration
 docs/error-budget.md budget-cost
+docs/containers.md containers-failover
 BLOCKS
 fi
 log "measured commit $commit ($treeState)"

@@ -2,21 +2,43 @@
 # Installs everything phongd needs on Debian bookworm, fetches a current
 # cpp-httplib and builds phongd into build/. Safe to run again: each step
 # skips what is already done.
+#
+# --service-only: only what building the phongd binary needs (no test, bench
+# or fuzz tools, no contract packages), and only that binary, Release, with the
+# tests and benchmarks off: the container image's build stage (docker/Dockerfile).
+# --packages-only: stop after the Debian packages (the image's cached layer).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+service_only=0
+packages_only=0
+for argument in "$@"; do
+  case "$argument" in
+    --service-only) service_only=1 ;;
+    --packages-only) packages_only=1 ;;
+    *) echo "setup: unknown argument $argument (--service-only, --packages-only)" >&2; exit 2 ;;
+  esac
+done
 
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 
+# What building the phongd binary needs (dpkg-dev: apt-get source, below).
 packages=(
-  build-essential cmake pkg-config dpkg-dev curl wrk
+  build-essential cmake pkg-config dpkg-dev curl
   libegl-dev libgl-dev libosmesa6-dev libgl1-mesa-dri libegl-mesa0
-  libglm-dev libopenimageio-dev openimageio-tools nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev
+  libglm-dev libopenimageio-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libdeflate-dev libssl-dev  # PNG deflate; SHA-256 for the ETag
   libtinygltf-dev libtinyobjloader-dev  # mesh objects from glTF and OBJ files (api/)
+  prometheus-cpp-dev  # GET /metrics
+)
+# What the tests, benchmarks and tools need besides.
+[ "$service_only" -eq 1 ] || packages+=(
+  wrk openimageio-tools
+  libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev  # the libFuzzer target (ctest's SceneParserLibFuzzer)
   gnuplot-nox  # phongd bench --chart (docs/accuracy.md)
+  podman runc debootstrap  # the container image's test (docker/test/container_image.sh)
 )
 
 missing=()
@@ -62,21 +84,16 @@ if [ "${#missing[@]}" -gt 0 ] || [ -n "${old_list_removed:-}" ]; then
   $SUDO apt-get update -qq
 fi
 if [ "${#missing[@]}" -gt 0 ]; then
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
+  # An image's build stage takes no recommended packages: it stays smaller.
+  recommends=()
+  [ "$service_only" -eq 0 ] || recommends=(--no-install-recommends)
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${recommends[@]}" "${missing[@]}"
 fi
+[ "$packages_only" -eq 0 ] || exit 0
 
 if [ "$need_httplib" -eq 1 ]; then
   # The mirror of the stanza (or line) that serves this release's main suite.
-  codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-}")
-  mirror=$(awk -v codename="$codename" '
-      /^[[:space:]]*$/ { if (uris != "" && match_suite) { print uris; exit } uris = ""; match_suite = 0; next }
-      /^URIs:/ { uris = $2 }
-      /^Suites:/ { for (i = 2; i <= NF; i++) if ($i == codename) match_suite = 1 }
-      END { if (uris != "" && match_suite) print uris }' /etc/apt/sources.list.d/*.sources 2>/dev/null | head -n 1)
-  if [ -z "$mirror" ] && [ -f /etc/apt/sources.list ]; then
-    mirror=$(awk -v codename="$codename" '$1 == "deb" { for (i = 2; i < NF; i++) if ($i ~ /^[a-z]+:\/\// && $(i + 1) == codename) { print $i; exit } }' /etc/apt/sources.list)
-  fi
-  [ -n "$mirror" ] || { echo "setup: no Debian mirror found in apt's configuration" >&2; exit 1; }
+  mirror=$(scripts/debian_mirror.sh)
 
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
@@ -124,6 +141,11 @@ MESSAGE
   cp "$(dirname "$header")/LICENSE" "$httplib_dir/LICENSE" 2>/dev/null || true
 fi
 
+if [ "$service_only" -eq 1 ]; then
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPHONGD_BUILD_TESTS=OFF -DPHONGD_BUILD_BENCH=OFF > /dev/null
+  cmake --build build -j"$(nproc)" --target phongd
+  exit 0
+fi
 # The contract test's npm packages, as tests/contract/package-lock.json pins
 # them; skipped while node_modules holds what this lock file installed.
 contract_dir=tests/contract

@@ -80,3 +80,12 @@ set_tests_properties(SceneContractGLTest PROPERTIES TIMEOUT 300)
 add_test(NAME ReferenceSharesNoCodeWithTheGLPath
          COMMAND ${CMAKE_COMMAND} -DREFERENCE_DIR=${PROJECT_SOURCE_DIR}/renderer/reference
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ReferenceIncludes.cmake)
+
+# The container image (docker/Dockerfile) built with podman and run: the host
+# binary's pixels through the published port, not root, SIGTERM to exit 0
+# (docker/test/container_image.sh). It builds phongd again inside the image on
+# every CPU, so it runs alone; its time is mostly that build.
+find_program(PODMAN_PROGRAM podman REQUIRED)
+find_program(IDIFF_PROGRAM idiff REQUIRED)
+add_test(NAME ContainerImageGLTest COMMAND ${PROJECT_SOURCE_DIR}/docker/test/container_image.sh $<TARGET_FILE:phongd>)
+set_tests_properties(ContainerImageGLTest PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE)

@@ -1,0 +1,113 @@
+# phongd on Kubernetes: kubectl apply -f docker/k8s/ (deployment, service,
+# autoscaler, disruption budget). The image is docker/Dockerfile's, pushed to
+# a registry the cluster pulls from: set it below.
+apiVersion: apps/v1
+kind: Deployment
+metadata:
+  name: phongd
+  labels:
+    app.kubernetes.io/name: phongd
+spec:
+  replicas: 3
+  selector:
+    matchLabels:
+      app.kubernetes.io/name: phongd
+  strategy:
+    type: RollingUpdate
+    rollingUpdate:
+      maxUnavailable: 0
+      maxSurge: 1
+  template:
+    metadata:
+      labels:
+        app.kubernetes.io/name: phongd
+      annotations:
+        prometheus.io/scrape: "true"
+        prometheus.io/port: "8080"
+        prometheus.io/path: /metrics
+    spec:
+      # The stop: SIGTERM; /v1/ready answers 503 for PHONGD_UNREADY_MS (5 s)
+      # while the endpoints controller takes the pod out of the Service and
+      # phongd still serves what arrives; then the listener closes and what is
+      # in flight has PHONGD_DRAIN_MS (10 s); then exit 0. 5 + 10 s, the
+      # cancelled renders' second to answer, and a margin: 20 s.
+      terminationGracePeriodSeconds: 20
+      automountServiceAccountToken: false
+      securityContext:
+        runAsNonRoot: true
+        runAsUser: 10001
+        runAsGroup: 10001
+        fsGroup: 10001
+        seccompProfile:
+          type: RuntimeDefault
+      containers:
+        - name: phongd
+          image: localhost/phongd:latest
+          imagePullPolicy: IfNotPresent
+          args: ["serve"]
+          ports:
+            - name: http
+              containerPort: 8080
+          env:
+            - name: PHONGD_HOST
+              value: "0.0.0.0"
+            - name: PHONGD_PORT
+              value: "8080"
+            # One render worker per CPU of the limit (a container sees the
+            # node's CPUs, not its limit).
+            - name: PHONGD_WORKERS
+              value: "2"
+            - name: PHONGD_REFERENCE_THREADS
+              value: "2"
+            - name: LP_NUM_THREADS
+              value: "2"
+            - name: PHONGD_UNREADY_MS
+              value: "5000"
+            - name: PHONGD_DRAIN_MS
+              value: "10000"
+          resources:
+            requests:
+              cpu: "2"
+              memory: 1Gi
+            limits:
+              cpu: "2"
+              memory: 2Gi  # the default limits' largest frame and mesh cache
+          securityContext:
+            allowPrivilegeEscalation: false
+            readOnlyRootFilesystem: true
+            capabilities:
+              drop: ["ALL"]
+          volumeMounts:
+            - name: cache  # Mesa's shader cache (MESA_SHADER_CACHE_DIR)
+              mountPath: /var/cache/phongd
+            - name: tmp
+              mountPath: /tmp
+          # The workers make their GL contexts and warm their programs before
+          # the port opens: up to a minute on a slow node.
+          startupProbe:
+            httpGet:
+              path: /v1/health
+              port: http
+            periodSeconds: 2
+            failureThreshold: 30
+          readinessProbe:
+            httpGet:
+              path: /v1/ready
+              port: http
+            periodSeconds: 2
+            timeoutSeconds: 2
+            failureThreshold: 1
+          livenessProbe:
+            httpGet:
+              path: /v1/health
+              port: http
+            periodSeconds: 10
+            timeoutSeconds: 3
+            failureThreshold: 3
+      volumes:
+        - name: cache
+          emptyDir:
+            sizeLimit: 256Mi
+        - name: tmp
+          emptyDir:
+            sizeLimit: 64Mi

@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# The container image, built and run as a user would (ctest's ContainerImageGLTest):
+# builds docker/Dockerfile with podman, starts the image with its port
+# published on loopback, waits for /v1/ready, renders the textbook sphere
+# through it and compares its pixels with the host binary's, checks that the
+# service does not run as root, that its health check and /metrics answer, and
+# that SIGTERM ends it with status 0 after the drain.
+#
+#   docker/test/container_image.sh [HOST_PHONGD]    (default build/phongd)
+#
+# This machine's ways (not the Dockerfile's, which builds as it is elsewhere):
+# the base image from debootstrap where no registry is reachable
+# (base_image.sh), runc as the runtime, no default ulimits (containers.conf),
+# the build on the host's network. Prints the stages' sizes and the build time.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+host_phongd=$(realpath "${1:-build/phongd}")
+export CONTAINERS_CONF="$PWD/docker/test/containers.conf"
+podman=(podman --runtime runc)
+image=localhost/phongd:test
+name=phongd-image-test-$$
+work=$(mktemp -d /tmp/phongd-image-test.XXXXXX)
+cleanup() {
+  "${podman[@]}" rm -f "$name" > /dev/null 2>&1 || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "ContainerImageGLTest: FAIL: $*" >&2; "${podman[@]}" logs "$name" 2>&1 | tail -n 20 >&2 || true; exit 1; }
+
+docker/test/base_image.sh
+
+# --format docker: the OCI format has no HEALTHCHECK.
+start=$(date +%s)
+"${podman[@]}" build --pull=never --network host --format docker --quiet -f docker/Dockerfile -t "$image" . > /dev/null
+"${podman[@]}" build --pull=never --network host --format docker --quiet --target build -f docker/Dockerfile \
+  -t localhost/phongd-build:test . > /dev/null  # the build stage, cached: only for its size
+echo "ContainerImageGLTest: images built in $(( $(date +%s) - start )) s"
+"${podman[@]}" image ls --format '{{.Repository}}:{{.Tag}} {{.Size}}' | grep -E 'phongd(-build)?:test' | sed 's/^/ContainerImageGLTest: size /'
+
+"${podman[@]}" run -d --name "$name" -p 127.0.0.1::8080 -e PHONGD_DRAIN_MS=5000 "$image" > /dev/null
+port=$("${podman[@]}" port "$name" 8080 | head -n 1 | sed 's/.*://')
+[ -n "$port" ] || fail "no published port"
+url="http://127.0.0.1:$port"
+ready=0
+for _ in $(seq 1 120); do
+  if [ "$(curl -s -o /dev/null -w '%{http_code}' "$url/v1/ready" || true)" = 200 ]; then ready=1; break; fi
+  [ "$("${podman[@]}" inspect --format '{{.State.Running}}' "$name")" = true ] || fail "the container stopped"
+  sleep 0.5
+done
+[ "$ready" -eq 1 ] || fail "/v1/ready did not answer 200 within 60 s"
+
+# The same pixels as the host's binary: both images decoded and compared by
+# OpenImageIO's idiff, which fails on any difference.
+status=$(curl -s -o "$work/container.png" -w '%{http_code}' -X POST -H 'Content-Type: application/json' \
+  --data-binary @docs/textbook-sphere.json "$url/v1/render")
+[ "$status" = 200 ] || fail "the render answered $status"
+"$host_phongd" render docs/textbook-sphere.json -o "$work/host.png" 2> /dev/null
+idiff -fail 0 -failpercent 0 -warn 0 "$work/host.png" "$work/container.png" > "$work/idiff.txt" ||
+  { cat "$work/idiff.txt" >&2; fail "the container's image differs from the host's"; }
+echo "ContainerImageGLTest: the container's textbook sphere has the host binary's pixels"
+
+# Not root, inside (the image's user) and as the host sees the process.
+user=$("${podman[@]}" top "$name" user huser | awk 'NR == 2 { print $1, $2 }')
+case "$user" in
+  "0 "* | *" 0" | root* | *" root") fail "the service runs as root ($user)" ;;
+  "") fail "podman top named no process" ;;
+esac
+echo "ContainerImageGLTest: the service runs as user/host user: $user"
+
+"${podman[@]}" healthcheck run "$name" > /dev/null || fail "the image's HEALTHCHECK failed"
+curl -fsS "$url/metrics" | grep -q '^phongd_http_requests_total{method="POST",route="/v1/render",status="200"} 1$' ||
+  fail "/metrics does not count the one render"
+
+"${podman[@]}" kill --signal TERM "$name" > /dev/null
+code=$(timeout 30 "${podman[@]}" wait "$name") || fail "no exit within 30 s of SIGTERM"
+[ "$code" = 0 ] || fail "exit status $code after SIGTERM"
+"${podman[@]}" logs "$name" 2>&1 | grep -q '"msg":"stopped"' || fail "no \"stopped\" in the log"
+echo "ContainerImageGLTest: SIGTERM: exit status 0 after the drain"
+echo "ContainerImageGLTest: passed"
