@@ -17,6 +17,7 @@ packages=(
   libtinygltf-dev libtinyobjloader-dev  # mesh objects from glTF and OBJ files (api/)
   clang libclang-rt-14-dev  # the libFuzzer target (ctest's SceneParserLibFuzzer)
   gnuplot-nox  # phongd bench --chart (docs/accuracy.md)
+  chromium  # the playground's browser test (tests/browser), headless
 )
 
 missing=()
@@ -124,14 +125,17 @@ MESSAGE
   cp "$(dirname "$header")/LICENSE" "$httplib_dir/LICENSE" 2>/dev/null || true
 fi
 
-# The contract test's npm packages, as tests/contract/package-lock.json pins
-# them; skipped while node_modules holds what this lock file installed.
-contract_dir=tests/contract
-lock_sha256=$(sha256sum "$contract_dir/package-lock.json" | cut -d' ' -f1)
-if [ "$(cat "$contract_dir/node_modules/.lock-sha256" 2>/dev/null)" != "$lock_sha256" ]; then
-  npm ci --prefix "$contract_dir" --no-audit --no-fund --loglevel=error
-  echo "$lock_sha256" > "$contract_dir/node_modules/.lock-sha256"
-fi
+# npm packages, as each package-lock.json pins them: the contract test's, and
+# the playground's (web/: its bundler and charting library, which the build
+# needs, and playwright-core for its browser test). Each is skipped while its
+# node_modules holds what its lock file installed.
+for npm_dir in tests/contract web; do
+  lock_sha256=$(sha256sum "$npm_dir/package-lock.json" | cut -d' ' -f1)
+  if [ "$(cat "$npm_dir/node_modules/.lock-sha256" 2>/dev/null)" != "$lock_sha256" ]; then
+    npm ci --prefix "$npm_dir" --no-audit --no-fund --loglevel=error
+    echo "$lock_sha256" > "$npm_dir/node_modules/.lock-sha256"
+  fi
+done
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build -j2

@@ -18,9 +18,46 @@ add_custom_command(
   COMMENT "Embedding api/openapi.json"
   VERBATIM)
 
+# The playground page (docs/playground.md): web/build.mjs bundles web/src with
+# its npm packages (web/node_modules, from scripts/setup.sh) and the gallery's
+# scenes; each of its three files is then embedded as openapi.json is. The
+# globs are re-read at every build, so a scene file added to the gallery's
+# folders rebuilds the bundle.
+find_program(NODE_PROGRAM node REQUIRED)
+file(GLOB_RECURSE PHONGD_PLAYGROUND_INPUTS CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/web/src/*
+  ${PROJECT_SOURCE_DIR}/docs/*.json
+  ${PROJECT_SOURCE_DIR}/tests/stability/*.json)
+set(PHONGD_PLAYGROUND_DIST "${CMAKE_CURRENT_BINARY_DIR}/playground")
+set(PHONGD_PLAYGROUND_FILES index.html playground.js playground.css)
+list(TRANSFORM PHONGD_PLAYGROUND_FILES PREPEND "${PHONGD_PLAYGROUND_DIST}/" OUTPUT_VARIABLE PHONGD_PLAYGROUND_BUILT)
+add_custom_command(
+  OUTPUT ${PHONGD_PLAYGROUND_BUILT}
+  COMMAND ${NODE_PROGRAM} ${PROJECT_SOURCE_DIR}/web/build.mjs --out ${PHONGD_PLAYGROUND_DIST}
+  DEPENDS ${PROJECT_SOURCE_DIR}/web/build.mjs ${PROJECT_SOURCE_DIR}/web/package-lock.json ${PHONGD_PLAYGROUND_INPUTS}
+  COMMENT "Bundling the playground (web/)"
+  VERBATIM)
+set(PHONGD_PLAYGROUND_SOURCES)
+foreach(file_and_name IN ITEMS "index.html|playgroundIndexHtml" "playground.js|playgroundScript"
+                               "playground.css|playgroundStyle")
+  string(REPLACE "|" ";" file_and_name "${file_and_name}")
+  list(GET file_and_name 0 file)
+  list(GET file_and_name 1 name)
+  set(source "${CMAKE_CURRENT_BINARY_DIR}/Playground_${name}.cpp")
+  add_custom_command(
+    OUTPUT ${source}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${PHONGD_PLAYGROUND_DIST}/${file} -DOUTPUT=${source}
+            -DNAME=${name} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    DEPENDS ${PHONGD_PLAYGROUND_DIST}/${file} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    COMMENT "Embedding the playground's ${file}"
+    VERBATIM)
+  list(APPEND PHONGD_PLAYGROUND_SOURCES ${source})
+endforeach()
+
 add_library(phongd_server STATIC
   ${PHONGD_BUILD_COMMIT_SOURCE}
   ${PHONGD_OPENAPI_SOURCE}
+  ${PHONGD_PLAYGROUND_SOURCES}
   ApiDocuments.cpp
   BenchChart.cpp
   BenchCommand.cpp
@@ -35,6 +72,7 @@ add_library(phongd_server STATIC
   ImageCache.cpp
   PlanCommand.cpp
   PlanJson.cpp
+  Playground.cpp
   HttpService.cpp
   Log.cpp
   Problem.cpp

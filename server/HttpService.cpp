@@ -12,6 +12,7 @@
 #include "Milliseconds.h"
 #include "OpenImageIOPlugin.h"
 #include "PlanJson.h"
+#include "Playground.h"
 #include "Problem.h"
 #include "SceneParser.h"
 
@@ -127,17 +128,19 @@ std::size_t declaredLength(const httplib::Request& req) {
 struct Route {
     const char* path;
     const char* allow;
+    bool prefix = false;  // path ends in "/" and names everything under it
 };
 constexpr Route kRoutes[] = {
     {"/v1/render", "POST, OPTIONS"},           {"/v1/compare", "POST, OPTIONS"},
     {"/v1/health", "GET, HEAD, OPTIONS"},      {"/v1/ready", "GET, HEAD, OPTIONS"},
     {"/v1/info", "GET, HEAD, OPTIONS"},        {"/v1/openapi.json", "GET, HEAD, OPTIONS"},
     {"/v1/scene.schema.json", "GET, HEAD, OPTIONS"},
+    {kPlaygroundRoutes[0], "GET, HEAD, OPTIONS"}, {kPlaygroundAssetPrefix.data(), "GET, HEAD, OPTIONS", true},
 };
 
 const Route* routeFor(const std::string& path) {
     for (const Route& route : kRoutes) {
-        if (path == route.path) return &route;
+        if (route.prefix ? path.rfind(route.path, 0) == 0 : path == route.path) return &route;
     }
     return nullptr;
 }
@@ -853,6 +856,24 @@ void HttpService::Impl::install() {
     server.Get("/v1/scene.schema.json", [](const httplib::Request&, httplib::Response& res) {
         res.set_content(sceneSchemaText(), "application/schema+json");
     });
+    // The playground page and its files (server/Playground.h): revalidated on
+    // every load, so a new binary's page is never mixed with an old script.
+    const auto playground = [](const httplib::Request& req, httplib::Response& res) {
+        const auto file = playgroundFile(req.path);
+        if (!file) {
+            answer(res, problem(404, req.path + " is not a file of the playground"));
+            return;
+        }
+        res.set_header("ETag", file->etag);
+        res.set_header("Cache-Control", "no-cache");
+        if (ifNoneMatchMatches(req, file->etag)) {
+            res.status = 304;
+            return;
+        }
+        res.set_content(file->body.data(), file->body.size(), file->contentType);
+    };
+    server.Get(kPlaygroundRoutes[0], playground);
+    server.Get(std::string(kPlaygroundAssetPrefix) + "[A-Za-z0-9._-]+", playground);
 }
 
 }  // namespace phongd

@@ -75,6 +75,14 @@ add_test(NAME SceneContractGLTest
          COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/contract/contract.js --phongd $<TARGET_FILE:phongd> --serve)
 set_tests_properties(SceneContractGLTest PROPERTIES TIMEOUT 300)
 
+# The playground page in headless Chromium (Debian's, driven by playwright-core
+# from web/node_modules; both from scripts/setup.sh), against a real phongd
+# serve. Screenshots of each step land in the build folder.
+add_test(NAME PlaygroundBrowserGLTest
+         COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/browser/playground.js --phongd $<TARGET_FILE:phongd>
+                 --screenshots ${CMAKE_CURRENT_BINARY_DIR}/playground-screenshots)
+set_tests_properties(PlaygroundBrowserGLTest PROPERTIES TIMEOUT 300)
+
 # The oracle shares no code with what it judges (tests/ReferenceIncludes.cmake).
 add_test(NAME ReferenceSharesNoCodeWithTheGLPath
          COMMAND ${CMAKE_COMMAND} -DREFERENCE_DIR=${PROJECT_SOURCE_DIR}/renderer/reference

@@ -25,6 +25,7 @@ const { spawn } = require("node:child_process");
 const fs = require("node:fs");
 const path = require("node:path");
 const SwaggerParser = require("@apidevtools/swagger-parser");
+const { startPhongd } = require("../node/startPhongd");
 const Ajv2020 = require("ajv/dist/2020").default;
 
 
@@ -122,24 +123,10 @@ async function parserViaCli(phongd, text) {
 
 class Server {
   static async start(phongd) {
-    const child = spawn(phongd, ["serve", "--host", "127.0.0.1", "--port", "0", "--workers", "1",
-                                 "--reference-threads", "1"], { stdio: ["ignore", "ignore", "pipe"] });
-    let log = "";
-    const port = await new Promise((resolve, reject) => {
-      const timer = setTimeout(() => reject(new Error(`phongd serve did not start listening:\n${log}`)), 60000);
-      child.stderr.on("data", (d) => {
-        log += d;
-        const match = /"msg":"listening".*"port":([0-9]+)/.exec(log);
-        if (match) {
-          clearTimeout(timer);
-          resolve(Number(match[1]));
-        }
-      });
-      child.on("exit", (code) => reject(new Error(`phongd serve exited ${code}:\n${log}`)));
-    });
+    const started = await startPhongd(phongd, ["--workers", "1", "--reference-threads", "1"]);
     const server = new Server();
-    server.child = child;
-    server.base = `http://127.0.0.1:${port}`;
+    server.child = started.child;
+    server.base = started.base;
     return server;
   }
 
@@ -200,10 +187,15 @@ function validScenes(repo) {
   return files;
 }
 
-// The routes server/HttpService.cpp installs, as string literals.
+// The routes server/HttpService.cpp installs, as string literals, and the
+// playground's, as server/Playground.h lists them in kPlaygroundRoutes.
 function serverRoutes(repo) {
   const source = fs.readFileSync(path.join(repo, "server/HttpService.cpp"), "utf8");
-  return new Set([...source.matchAll(/"(\/v1\/[A-Za-z0-9_.\/-]+)"/g)].map((m) => m[1]));
+  const routes = [...source.matchAll(/"(\/v1\/[A-Za-z0-9_.\/-]+)"/g)].map((m) => m[1]);
+  const playground = fs.readFileSync(path.join(repo, "server/Playground.h"), "utf8");
+  const list = /kPlaygroundRoutes\[\]\s*=\s*\{(.*)\};/.exec(playground);
+  if (list) routes.push(...[...list[1].matchAll(/"([^"]*)"/g)].map((m) => m[1]));
+  return new Set(routes);
 }
 
 async function main() {

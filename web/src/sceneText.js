@@ -1,0 +1,67 @@
+// The scene as the editor holds it: text. Syntax errors and the server's JSON
+// Pointers are mapped to the lines they name, and the controls write into the
+// text in place (jsonc-parser's edits keep the rest of it as it was typed).
+import { applyEdits, findNodeAtLocation, modify, parse, parseTree, printParseErrorCode } from "jsonc-parser";
+
+const kStrict = { disallowComments: true, allowTrailingComma: false, allowEmptyContent: false };
+
+// The 1-based line of a character offset.
+export function lineOfOffset(text, offset) {
+  let line = 1;
+  for (let i = 0; i < offset && i < text.length; ++i) if (text.charCodeAt(i) === 10) ++line;
+  return line;
+}
+
+// JSON syntax errors as [{line, column, message}], empty for valid JSON.
+export function syntaxErrors(text) {
+  const errors = [];
+  parse(text, errors, kStrict);
+  return errors.map((e) => {
+    const line = lineOfOffset(text, e.offset);
+    const lineStart = text.lastIndexOf("\n", e.offset - 1) + 1;
+    return { line, column: e.offset - lineStart + 1, message: printParseErrorCode(e.error) };
+  });
+}
+
+// "/objects/0/material/kd" as ["objects", 0, "material", "kd"] (RFC 6901).
+export function pointerSegments(pointer) {
+  if (!pointer) return [];
+  return pointer.slice(1).split("/").map((s) => {
+    const token = s.replace(/~1/g, "/").replace(/~0/g, "~");
+    return /^(0|[1-9][0-9]*)$/.test(token) ? Number(token) : token;
+  });
+}
+
+// The line a JSON Pointer names: the line of its member's key (or of the
+// array element); a pointer to something the text lacks (a missing required
+// member) names its nearest ancestor that is there. Line 1 for the root.
+export function lineOfPointer(text, pointer) {
+  const root = parseTree(text, [], kStrict);
+  if (!root) return 1;
+  const segments = pointerSegments(pointer);
+  for (let n = segments.length; n > 0; --n) {
+    const node = findNodeAtLocation(root, segments.slice(0, n));
+    if (node) {
+      const at = node.parent && node.parent.type === "property" ? node.parent.offset : node.offset;
+      return lineOfOffset(text, at);
+    }
+  }
+  return lineOfOffset(text, root.offset);
+}
+
+// The text with the value at path set. A value that is there is replaced in
+// place and nothing else is touched; a member that is missing is inserted,
+// formatted (jsonc-parser reformats the whole lines an edit touches, which
+// would spread a one-line object over many).
+export function withValue(text, path, value) {
+  const root = parseTree(text, [], kStrict);
+  const present = root && findNodeAtLocation(root, path);
+  const options = present ? {} : { formattingOptions: { insertSpaces: true, tabSize: 2 } };
+  return applyEdits(text, modify(text, path, value, options));
+}
+
+// The parsed scene, or null where the text is not valid JSON.
+export function parsedScene(text) {
+  if (syntaxErrors(text).length > 0) return null;
+  return JSON.parse(text);
+}
