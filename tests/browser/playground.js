@@ -209,8 +209,24 @@ async function main() {
           `a click on the slider set kd ${clickedKd}: centre ${clicked}`);
     await shoot(page, options, "4-slider");
 
-    // 5. Compare, on flat shading, whose error against the reference shows.
+    // 4b. A change while a render is in flight aborts it: the superseded
+    // image never reaches the screen. Flat at "auto" tessellates to level 512
+    // to meet max_error (seconds a frame on llvmpipe), so it is still in
+    // flight when the slider moves.
     await page.selectOption("#method", "flat");
+    await page.waitForFunction(() => document.body.dataset.renderState === "rendering");
+    await page.focus("#kd");
+    await page.keyboard.press("Home");
+    const afterAbort = await settled(page, generation);
+    const unlit = await pixelOf(page, "#render", { fx: 0.5, fy: 0.5 });
+    // A finished stale render would show kd 0.16 (39) and call itself done.
+    check(afterAbort === generation + 1 && near(unlit, poleIntensity(0)),
+          `the render in flight was aborted: one new image, of kd 0 (centre ${unlit})`);
+    generation = afterAbort;
+
+    // 5. Compare, on flat shading at level 16, whose error against the
+    // reference shows.
+    await page.selectOption("#tessellation", "16");
     generation = await settled(page, generation);
     await page.click("#compare");
     await page.waitForFunction(() => document.getElementById("heatmap-figure").dataset.state === "done" &&
