@@ -210,30 +210,53 @@ async function main() {
     await shoot(page, options, "4-slider");
 
     // 4b. A change while a render is in flight aborts it: the superseded
-    // image never reaches the screen. Flat at "auto" tessellates to level 512
-    // to meet max_error (seconds a frame on llvmpipe), so it is still in
-    // flight when the slider moves.
-    await page.selectOption("#method", "flat");
-    await page.waitForFunction(() => document.body.dataset.renderState === "rendering");
+    // image never reaches the screen. The first render is held at the
+    // network (page.route) until the next change has sent its own, so it is
+    // surely in flight; then it is let go, and its fate (aborted, or
+    // answered) is awaited before the image is looked at.
+    let release;
+    const held = new Promise((resolve) => { release = resolve; });
+    let heldRequest = null;
+    await page.route("**/v1/render", async (route) => {
+      if (heldRequest) return route.continue();
+      heldRequest = route.request();
+      await held;
+      await route.continue().catch(() => {});  // aborted by the page meanwhile: nothing to continue
+    });
     await page.focus("#kd");
+    await page.keyboard.press("End");
+    await page.waitForFunction(() => document.body.dataset.renderState === "rendering");
+    const fate = new Promise((resolve) => {
+      page.on("requestfailed", (r) => { if (r === heldRequest) resolve("aborted"); });
+      page.on("requestfinished", (r) => { if (r === heldRequest) resolve("answered"); });
+    });
+    const second = page.waitForRequest((r) => r.url().endsWith("/v1/render") && r !== heldRequest);
     await page.keyboard.press("Home");
+    await second;
+    release();
+    const heldFate = await fate;
     const afterAbort = await settled(page, generation);
+    await page.unroute("**/v1/render");
     const unlit = await pixelOf(page, "#render", { fx: 0.5, fy: 0.5 });
-    // A finished stale render would show kd 0.16 (39) and call itself done.
-    check(afterAbort === generation + 1 && near(unlit, poleIntensity(0)),
-          `the render in flight was aborted: one new image, of kd 0 (centre ${unlit})`);
+    check(heldFate === "aborted" && afterAbort === generation + 1 && near(unlit, poleIntensity(0)),
+          `the render in flight was ${heldFate}; ${afterAbort - generation} new image, of kd 0 (centre ${unlit})`);
     generation = afterAbort;
 
     // 5. Compare, on flat shading at level 16, whose error against the
-    // reference shows.
+    // reference shows (flat at "auto" tessellates to level 512 to meet
+    // max_error: seconds a frame on llvmpipe).
     await page.selectOption("#tessellation", "16");
+    generation = await settled(page, generation);
+    await page.selectOption("#method", "flat");
     generation = await settled(page, generation);
     await page.click("#compare");
     await page.waitForFunction(() => document.getElementById("heatmap-figure").dataset.state === "done" &&
                                      document.getElementById("heatmap").complete, null, { timeout: 60000 });
     const heat = await coverageOf(page, "#heatmap");
     check(heat.width === 512 && heat.height === 512, `the heat map is the image's size (${heat.width}×${heat.height})`);
-    check(heat.fraction > 0.05 && heat.max > 128,
+    // Flat at level 16 with kd 0 errs in the highlight and along the
+    // silhouette (about 8 % of the image here): a blank map has none.
+    check(heat.fraction > 0.02 && heat.max > 128,
           `the heat map is not blank: ${(heat.fraction * 100).toFixed(1)} % of pixels show error, brightest ${heat.max}`);
     const interiorMax = Number(await page.textContent("#metrics tbody tr:nth-child(2) td"));
     check(interiorMax > 1, `flat shading's interior max error is ${interiorMax}/255`);

@@ -50,14 +50,27 @@ export function lineOfPointer(text, pointer) {
 }
 
 // The text with the value at path set. A value that is there is replaced in
-// place and nothing else is touched; a member that is missing is inserted,
-// formatted (jsonc-parser reformats the whole lines an edit touches, which
-// would spread a one-line object over many).
+// place and nothing else is touched. A member that is missing is inserted
+// after the last one, on a line of its own at that member's indentation
+// where that member begins its line (jsonc-parser's own formatting would
+// reformat every line the edit touches).
 export function withValue(text, path, value) {
+  const edits = modify(text, path, value, {});
   const root = parseTree(text, [], kStrict);
-  const present = root && findNodeAtLocation(root, path);
-  const options = present ? {} : { formattingOptions: { insertSpaces: true, tabSize: 2 } };
-  return applyEdits(text, modify(text, path, value, options));
+  // The object that gets the new member: the deepest part of path there is.
+  let parent = null;
+  for (let n = path.length - 1; root && n >= 0 && !parent; --n) parent = findNodeAtLocation(root, path.slice(0, n));
+  return applyEdits(text, edits.map((edit) => tidyInsertion(text, parent, edit)));
+}
+
+function tidyInsertion(text, parent, edit) {
+  const siblings = parent?.type === "object" ? parent.children || [] : [];
+  if (edit.length !== 0 || !edit.content.startsWith(",") || siblings.length === 0) return edit;
+  const last = siblings[siblings.length - 1];
+  const lineStart = text.lastIndexOf("\n", last.offset - 1) + 1;
+  const indent = text.slice(lineStart, last.offset);
+  const separator = lineStart > 0 && /^[ \t]*$/.test(indent) ? `,\n${indent}` : ", ";
+  return { ...edit, content: separator + edit.content.slice(1) };
 }
 
 // The parsed scene, or null where the text is not valid JSON.
