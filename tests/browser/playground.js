@@ -164,6 +164,22 @@ async function main() {
     check(timing.includes("render") && timing.includes("parse"), `Server-Timing is shown (${timing.join(", ")})`);
     await shoot(page, options, "1-textbook-sphere");
 
+    // 1b. A full queue: the server's 503 with Retry-After (given here by
+    // page.route, once) is waited out and the render sent again.
+    let refused = false;
+    await page.route("**/v1/render", (route) => {
+      if (refused) return route.continue();
+      refused = true;
+      return route.fulfill({ status: 503, headers: { "Retry-After": "1" }, contentType: "application/problem+json",
+                             body: JSON.stringify({ status: 503, title: "Service Unavailable", detail: "the queue is full" }) });
+    });
+    await page.focus("#ks");
+    await page.keyboard.press("ArrowLeft");
+    await page.waitForFunction(() => /busy \(503\)/.test(document.getElementById("status").textContent));
+    generation = await settled(page, generation);
+    await page.unroute("**/v1/render");
+    check(refused, "after a 503 with Retry-After the page tried again and rendered");
+
     // 2. A JSON syntax error, at its line.
     const syntaxError = ["{", '  "image": {"width": 128, "height": 128},', '  "objects": [',
                          '    {"type": "sphere" "radius": 1}', "  ]", "}"].join("\n");
