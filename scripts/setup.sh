@@ -39,14 +39,16 @@ packages=(
   clang libclang-rt-14-dev  # the libFuzzer target (ctest's SceneParserLibFuzzer)
   gnuplot-nox  # phongd bench --chart (docs/accuracy.md)
   podman runc debootstrap  # the container image's test (docker/test/container_image.sh)
+  chromium  # the playground's browser test (tests/browser), headless
 )
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-# The contract test (tests/contract) runs on node: Debian's nodejs and npm,
-# only where no node or npm is on PATH already (a newer one is kept).
+# The playground's bundle (web/) is built with node, and the contract test
+# (tests/contract) runs on it: Debian's nodejs and npm, only where no node or
+# npm is on PATH already (a newer one is kept).
 command -v node > /dev/null || missing+=(nodejs)
 command -v npm > /dev/null || missing+=(npm)
 
@@ -141,18 +143,25 @@ MESSAGE
   cp "$(dirname "$header")/LICENSE" "$httplib_dir/LICENSE" 2>/dev/null || true
 fi
 
+# npm packages, as each package-lock.json pins them: the playground's (web/:
+# its bundler and charting library, which every build of phongd needs, and
+# playwright-core for its browser test) and, but for --service-only, the
+# contract test's. Each is skipped while its node_modules holds what its lock
+# file installed.
+npm_dirs=(web)
+[ "$service_only" -eq 1 ] || npm_dirs+=(tests/contract)
+for npm_dir in "${npm_dirs[@]}"; do
+  lock_sha256=$(sha256sum "$npm_dir/package-lock.json" | cut -d' ' -f1)
+  if [ "$(cat "$npm_dir/node_modules/.lock-sha256" 2>/dev/null)" != "$lock_sha256" ]; then
+    npm ci --prefix "$npm_dir" --no-audit --no-fund --loglevel=error
+    echo "$lock_sha256" > "$npm_dir/node_modules/.lock-sha256"
+  fi
+done
+
 if [ "$service_only" -eq 1 ]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPHONGD_BUILD_TESTS=OFF -DPHONGD_BUILD_BENCH=OFF > /dev/null
   cmake --build build -j"$(nproc)" --target phongd
   exit 0
-fi
-# The contract test's npm packages, as tests/contract/package-lock.json pins
-# them; skipped while node_modules holds what this lock file installed.
-contract_dir=tests/contract
-lock_sha256=$(sha256sum "$contract_dir/package-lock.json" | cut -d' ' -f1)
-if [ "$(cat "$contract_dir/node_modules/.lock-sha256" 2>/dev/null)" != "$lock_sha256" ]; then
-  npm ci --prefix "$contract_dir" --no-audit --no-fund --loglevel=error
-  echo "$lock_sha256" > "$contract_dir/node_modules/.lock-sha256"
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
