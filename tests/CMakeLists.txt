@@ -38,6 +38,16 @@ target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CU
                                                    PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
 gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
 
+# The stability catalogue (tests/stability/catalogue.json): listed when ctest
+# runs (PRE_TEST), so that a case added to the catalogue is a test without a rebuild.
+add_executable(phongd_stability_tests StabilityGLTest.cpp)
+target_link_libraries(phongd_stability_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO
+                      phongd_warnings)
+target_include_directories(phongd_stability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(phongd_stability_tests PRIVATE PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
+gtest_discover_tests(phongd_stability_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
+                     PROPERTIES TIMEOUT 300)
+
 # The real phongd binary run as a user runs it: exit statuses, `phongd bench`.
 add_executable(phongd_cli_tests BenchCommandGLTest.cpp CliGLTest.cpp CliProcess.cpp)
 target_link_libraries(phongd_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json phongd_warnings)
