@@ -305,6 +305,31 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
     return terms;
 }
 
+HighlightResolution highlightResolution(const ObjectAtView& view, const Object& object, int level) {
+    HighlightResolution resolution;
+    if (!view.visible) return resolution;
+    // Below one 8-bit step a lost highlight is not seen.
+    constexpr double kVisibleHighlight = 1.0 / 255.0;
+    // (cos α)^n falls to half its peak at α = acos(2^(-1/n)), about √(2 ln 2 / n).
+    const double halfAngle = std::acos(std::pow(0.5, 1.0 / std::max(view.shininess, 1.0)));
+    // As in errorTerms: R·V turns twice as fast as the normal, N·H as fast; on
+    // a planar face the lobe's axis turns with L and V.
+    const double normalWeight = view.blinn ? 1.0 : 2.0;
+    const double directionWeight = view.blinn ? 0.5 : 1.0;
+    const bool planar = view.form == ObjectAtView::Form::Planar;
+    for (const LightAtObject& light : view.lights) {
+        if (light.specular < kVisibleHighlight) continue;
+        const double rate = planar ? directionWeight * (light.lightRate + light.viewRate) : normalWeight;
+        if (rate <= 0.0) continue;  // a directional light seen orthographically: the same everywhere on the face
+        const double width = 2.0 * halfAngle / rate;
+        if (resolution.highlightWidth == 0.0 || width < resolution.highlightWidth) resolution.highlightWidth = width;
+    }
+    if (planar) resolution.triangleSpan = view.worldScale / std::max(level, 1);
+    else if (view.form == ObjectAtView::Form::Mesh) resolution.triangleSpan = view.meshNormalTurn;
+    else resolution.triangleSpan = normalTurn(object.shape, level);
+    return resolution;
+}
+
 double predictObjectError(const ObjectAtView& view, const Object& object, ShadingMethod method, int level) {
     return errorTerms(view, object, method, level).total();
 }

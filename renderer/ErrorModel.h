@@ -79,6 +79,18 @@ double predictObjectCostMs(const ObjectAtView& view, const Object& object, Shadi
 // visible object.
 double predictAreaLightError(const Scene& scene, const AreaLight& light, int samples, const Object& object);
 
+// The narrowest visible highlight on the object against one triangle of it at
+// this level, in the same units: radians of normal turn on a curved surface or
+// a mesh, world units on a planar face. Flat and Gouraud shading evaluate the
+// highlight at the vertices only: one narrower than a triangle can fall
+// between them and be lost, or drawn in the triangle's shape (docs/stability.md).
+struct HighlightResolution {
+    double highlightWidth = 0.0;  // full width where the highlight falls to half its peak; 0: none to see
+    double triangleSpan = 0.0;
+    bool belowResolution() const { return highlightWidth > 0.0 && triangleSpan > highlightWidth; }
+};
+HighlightResolution highlightResolution(const ObjectAtView& view, const Object& object, int level);
+
 // The largest angle (radians) the normal turns across one triangle of the
 // primitive at this level (0 for plane and box).
 double normalTurn(const Shape& shape, int level);

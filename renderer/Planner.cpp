@@ -37,6 +37,24 @@ const char* methodName(ShadingMethod method) {
     }
 }
 
+// Where the scene forced flat or Gouraud shading, or the level they draw at,
+// and a highlight is narrower than a triangle: it may fall between the
+// vertices and be lost, which the error model's smooth terms do not foresee.
+void warnAboutHighlight(ScenePlan& plan, const ObjectAtView& view, const Object& object, const ObjectPlan& entry,
+                        std::size_t index) {
+    const HighlightResolution resolution = highlightResolution(view, object, entry.level);
+    if (!resolution.belowResolution()) return;
+    const bool planar = view.form == ObjectAtView::Form::Planar;
+    char text[300];
+    std::snprintf(text, sizeof text,
+                  "highlight narrower than a triangle at /objects/%zu: %s at level %d spans %.3g %s per triangle, "
+                  "the highlight (shininess %.4g) %.3g; it may be lost between the vertices (phong shading or a "
+                  "finer level keeps it)",
+                  index, methodName(entry.method), entry.level, resolution.triangleSpan,
+                  planar ? "world units" : "rad of normal", view.shininess, resolution.highlightWidth);
+    plan.warnings.push_back(text);
+}
+
 }  // namespace
 
 int ScenePlan::areaSamples(std::size_t light) const {
@@ -185,6 +203,9 @@ ScenePlan planScene(const Scene& scene, const Limits& limits) {
                 }
                 if (meets) break;  // finer levels of this method only cost more
             }
+        }
+        if (entry.visible && entry.method != ShadingMethod::Phong && (!entry.methodChosen || !entry.levelChosen)) {
+            warnAboutHighlight(plan, view, object, entry, o);
         }
         entry.predictedError = bestError + areaError;
         entry.areaLightError = areaError;

@@ -44,12 +44,17 @@ nlohmann::json planJson(const ScenePlan& plan, const std::vector<double>& measur
 }
 
 std::string planWarning(const ScenePlan& plan) {
-    if (plan.withinBudget) return "";
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "max_error %.3g cannot be met within the limits: predicted %.3g at %s; rendered the best they allow",
-                  plan.budget, plan.predictedError, plan.overBudgetPointer.c_str());
-    return text;
+    std::string warning;
+    if (!plan.withinBudget) {
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "max_error %.3g cannot be met within the limits: predicted %.3g at %s; rendered the best they allow",
+                      plan.budget, plan.predictedError, plan.overBudgetPointer.c_str());
+        warning = text;
+    }
+    // One header line: the warnings joined.
+    for (const std::string& line : plan.warnings) warning += (warning.empty() ? "" : "; ") + line;
+    return warning;
 }
 
 }  // namespace phongd

@@ -15,11 +15,13 @@ add_executable(phongd_unit_tests
   CostControlTest.cpp
   FrameMemoryTest.cpp
   BenchRowsTest.cpp
-  MeshFileTest.cpp)
+  MeshFileTest.cpp
+  HighlightResolutionTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-                                                     PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
+                                                     PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget"
+                                                     PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
 gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 add_executable(phongd_gl_tests
@@ -61,16 +63,18 @@ gtest_discover_tests(phongd_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROP
 # The real server, started per suite and driven with curl and raw sockets.
 find_program(CURL_PROGRAM curl REQUIRED)
 add_executable(phongd_http_tests HttpGLTest.cpp HttpContractGLTest.cpp LoadGLTest.cpp QueueGLTest.cpp HttpLimitsGLTest.cpp ServerProcess.cpp
-               CliProcess.cpp)
+               CliProcess.cpp HighlightWarningGLTest.cpp)
 target_link_libraries(phongd_http_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO
                       phongd::api phongd_warnings)  # api: the mesh files the tests write
 target_include_directories(phongd_http_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"
                           PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json"
-                          PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json")
+                          PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
+                          PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
 add_dependencies(phongd_http_tests phongd)
 foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest
-              LoadCancelGLTest LoadProtocolGLTest LoadShutdownGLTest HttpQueueGLTest HttpLimitsGLTest)
+              LoadCancelGLTest LoadProtocolGLTest LoadShutdownGLTest HttpQueueGLTest HttpLimitsGLTest
+              HighlightWarningGLTest)
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)
   set_tests_properties(${suite} PROPERTIES TIMEOUT 300)
 endforeach()

@@ -64,6 +64,9 @@ std::vector<CatalogueCase> loadCatalogue() {
     return cases;
 }
 
+// gtest names the case by its id in failure messages.
+void PrintTo(const CatalogueCase& c, std::ostream* out) { *out << c.id; }
+
 const std::vector<CatalogueCase>& catalogue() {
     static const std::vector<CatalogueCase> cases = loadCatalogue();
     return cases;
@@ -186,6 +189,9 @@ TEST_P(StabilityGLTest, EveryRunStaysWithinItsBoundOnBothBackends) {
             const std::string key = "run" + std::to_string(index) + "_" + toString(backend);
             RecordProperty(key + "_mean", std::to_string(interior.meanError));
             RecordProperty(key + "_max", std::to_string(interior.maxError));
+            // Every pixel, silhouettes included: where MSAA does its work.
+            RecordProperty(key + "_all_mean", std::to_string(comparison.all.meanError));
+            RecordProperty(key + "_all_max", std::to_string(comparison.all.maxError));
             RecordProperty(key + "_plan", comparison.plan.header());
             const std::string warning = planWarning(comparison.plan);
             RecordProperty(key + "_warning", warning);
