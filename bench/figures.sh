@@ -28,6 +28,8 @@
 #   build/phongd render                  whole process, Mesa's shader cache warm and cold
 #   bench/accuracy_charts.sh             phongd bench: the charts and CSVs of
 #                                        docs/accuracy.md (written by it, not with --no-write)
+#   bench/stability_catalogue.sh         the stability catalogue's table and pictures
+#                                        (docs/stability.md, docs/images/stability/)
 #   bench/reference_times.sh, bench/area_light_samples.sh   the docs' tables
 #   bench/budget_calibration.py          the error model against the reference
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
@@ -302,8 +304,10 @@ PHONGD_BENCH_QUICK=$quick bench/reference_times.sh egl > "$raw/reference-times.t
 if [ "$write" -eq 1 ]; then
   log "bench/accuracy_charts.sh: phongd bench over the docs' four scenes"
   if [ "$quick" -eq 1 ]; then bench/accuracy_charts.sh --no-build --quick; else bench/accuracy_charts.sh --no-build; fi
+  log "bench/stability_catalogue.sh: the catalogue's table and pictures (docs/stability.md)"
+  bench/stability_catalogue.sh --no-build
 else
-  log "--no-write: bench/accuracy_charts.sh skipped (it writes docs/ itself)"
+  log "--no-write: bench/accuracy_charts.sh and bench/stability_catalogue.sh skipped (they write docs/ themselves)"
 fi
 PHONGD_BENCH_QUICK=$quick bench/area_light_samples.sh egl > "$raw/area-light-samples.txt"
 log "bench/budget_calibration.py, build/bench/phongd_budget_bench (EGL)"
