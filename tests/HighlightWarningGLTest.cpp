@@ -66,9 +66,12 @@ TEST_F(HighlightWarningGLTest, NothingIsSaidWhereTheHighlightIsKept) {
     const HttpAnswer chosen = server->render(lostHighlight(json::object()));
     ASSERT_EQ(chosen.status, 200) << chosen.body;
     EXPECT_FALSE(chosen.hasHeader("phongd-warning")) << chosen.header("phongd-warning");
-    // Gouraud fine enough that a triangle is narrower than the highlight.
+    // Gouraud fine enough that a triangle is narrower than the highlight (the
+    // budget's own warning may remain: Gouraud still errs on its flanks).
     const HttpAnswer fine = server->render(lostHighlight({{"shading", "gouraud"}, {"tessellation", 256}}));
-    EXPECT_FALSE(fine.hasHeader("phongd-warning")) << fine.header("phongd-warning");
+    ASSERT_EQ(fine.status, 200) << fine.body;
+    EXPECT_EQ(fine.header("phongd-warning").find("highlight narrower"), std::string::npos)
+        << fine.header("phongd-warning");
 }
 
 TEST_F(HighlightWarningGLTest, CompareSaysItInThePlan) {
