@@ -201,6 +201,11 @@ def copy_tree(scratch):
         shutil.copy2(source, target)
     if os.path.isdir(os.path.join(REPO, ".deps")):
         shutil.copytree(os.path.join(REPO, ".deps"), os.path.join(scratch, ".deps"))
+    # The npm packages that scripts/setup.sh installed: the build bundles the
+    # playground from web/node_modules, and the node tests run from them.
+    for folder in ("web/node_modules", "tests/contract/node_modules"):
+        if os.path.isdir(os.path.join(REPO, folder)):
+            os.symlink(os.path.join(REPO, folder), os.path.join(scratch, folder))
 
 
 def failed_tests(stage, command, scratch, log):
