@@ -47,8 +47,9 @@ function galleryScenes() {
   const scenes = [];
   for (const [group, files] of groups) {
     for (const file of files) {
+      // Taken as it is, valid or not: a case of malformed input is worth
+      // showing too, and the editor marks what is wrong with it.
       const text = fs.readFileSync(path.join(repo, file), "utf8");
-      JSON.parse(text);  // a broken file fails the build, not the page
       scenes.push({ group, name: path.basename(file, ".json"), file, text });
     }
   }
