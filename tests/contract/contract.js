@@ -193,7 +193,8 @@ function validScenes(repo) {
     const full = path.join(repo, dir);
     if (!fs.existsSync(full)) continue;
     for (const name of fs.readdirSync(full).sort()) {
-      if (name.endsWith(".json")) files.push(path.join(dir, name));
+      // tests/stability/catalogue.json lists the scenes beside it; it is not one.
+      if (name.endsWith(".json") && name !== "catalogue.json") files.push(path.join(dir, name));
     }
   }
   files.push("docs/textbook-sphere.json");
