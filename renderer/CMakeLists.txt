@@ -2,6 +2,8 @@
 add_library(phongd_renderer STATIC
   AreaLightSampling.cpp
   CostEstimate.cpp
+  DepthMapping.cpp
+  DepthRisk.cpp
   context/ContextFactory.cpp
   context/EglContext.cpp
   context/OsMesaContext.cpp

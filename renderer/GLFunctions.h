@@ -13,11 +13,13 @@ class GLContext;
 #define PHONGD_GL_FUNCTIONS(X)                                                   \
     X(PFNGLGETERRORPROC, GetError)                                               \
     X(PFNGLGETSTRINGPROC, GetString)                                             \
+    X(PFNGLGETSTRINGIPROC, GetStringi)                                           \
     X(PFNGLGETINTEGERVPROC, GetIntegerv)                                         \
     X(PFNGLVIEWPORTPROC, Viewport)                                               \
     X(PFNGLSCISSORPROC, Scissor)                                                 \
     X(PFNGLCLEARCOLORPROC, ClearColor)                                           \
     X(PFNGLCLEARPROC, Clear)                                                     \
+    X(PFNGLCLEARDEPTHPROC, ClearDepth)                                           \
     X(PFNGLENABLEPROC, Enable)                                                   \
     X(PFNGLDISABLEPROC, Disable)                                                 \
     X(PFNGLDEPTHFUNCPROC, DepthFunc)                                             \

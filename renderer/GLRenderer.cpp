@@ -2,6 +2,8 @@
 
 #include "AreaLightSampling.h"
 #include "CostEstimate.h"
+#include "DepthMapping.h"
+#include "DepthRisk.h"
 #include "FaceCulling.h"
 #include "GLFunctions.h"
 #include "GpuMesh.h"
@@ -13,6 +15,7 @@
 #include "Tessellation.h"
 #include "ViewTransform.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -55,6 +58,54 @@ std::string meshKey(const Shape& shape, int level, bool flat) {
 
 glm::vec3 toFloat(const glm::dvec3& v) { return glm::vec3(v); }
 
+// The inverse transpose that takes normals to world space, scaled so its
+// largest entry is 1: the shaders normalise N, so only its direction counts,
+// and a scale of 10⁻²⁰ or 10²⁰ would otherwise leave |N|² outside float's range.
+glm::mat3 normalMatrix(const glm::dmat3& linear) {
+    const glm::dmat3 inverseTranspose = glm::transpose(glm::inverse(linear));
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) largest = std::max(largest, std::fabs(inverseTranspose[c][r]));
+    }
+    return glm::mat3(largest > 0.0 ? inverseTranspose / largest : inverseTranspose);
+}
+
+// Moves an inline mesh's vertices so their bounding box is centred on the
+// origin, in double, and answers the offset: a mesh placed 10⁵ from the
+// origin by its own coordinates is then drawn from small floats, the offset
+// going into its (double) matrix and so cancelling against the eye's.
+glm::dvec3 recentre(MeshData& mesh) {
+    if (mesh.positions.empty()) return glm::dvec3(0.0);
+    glm::dvec3 low(mesh.positions[0], mesh.positions[1], mesh.positions[2]), high = low;
+    for (std::size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
+        const glm::dvec3 p(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]);
+        low = glm::min(low, p);
+        high = glm::max(high, p);
+    }
+    const glm::dvec3 centre = (low + high) / 2.0;
+    for (std::size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
+        for (int axis = 0; axis < 3; ++axis) {
+            mesh.positions[i + axis] = float(double(mesh.positions[i + axis]) - centre[axis]);
+        }
+    }
+    return centre;
+}
+
+// GL 4.5 has glClipControl; 3.3 to 4.4 may have it as ARB_clip_control.
+bool hasClipControl(const GLFunctions& gl) {
+    GLint major = 0, minor = 0;
+    gl.GetIntegerv(GL_MAJOR_VERSION, &major);
+    gl.GetIntegerv(GL_MINOR_VERSION, &minor);
+    if (major > 4 || (major == 4 && minor >= 5)) return true;
+    GLint extensions = 0;
+    gl.GetIntegerv(GL_NUM_EXTENSIONS, &extensions);
+    for (GLint i = 0; i < extensions; ++i) {
+        const GLubyte* name = gl.GetStringi(GL_EXTENSIONS, GLuint(i));
+        if (name && std::string(reinterpret_cast<const char*>(name)) == "GL_ARB_clip_control") return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 // One object of the frame, resolved: its method, level, transforms, which
@@ -63,7 +114,7 @@ struct GLRenderer::PreparedObject {
     const Object* object;
     ShadingMethod shading;
     int level;
-    glm::mat4 worldFromUnit;
+    glm::mat4 relativeFromUnit;  // into camera-relative world space: world − eye
     glm::mat3 worldNormalFromUnit;
     bool mirrored;  // negative determinant: the winding, and so the front face, flips
     HiddenFaces hidden;
@@ -87,6 +138,11 @@ GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits, cons
     GLint maxSamples = 1;
     gl.GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     m_info.maxSamples = std::max(maxSamples, 1);
+    m_info.clipControl = hasClipControl(gl);
+    if (m_info.clipControl) {
+        m_clipControl = reinterpret_cast<PFNGLCLIPCONTROLPROC>(m_context->procAddress("glClipControl"));
+        m_info.clipControl = m_clipControl != nullptr;
+    }
     // Allocated whole once: a uniform block reads its full size whatever the
     // scene uses, and 16 bytes a sample is std140's vec4.
     m_areaSamples = std::make_unique<GLBuffer>(gl);
@@ -199,6 +255,14 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     // before anything is drawn. Objects wholly outside the view are not drawn
     // and not tessellated, so they count toward no limit either.
     const ViewTransform view = makeViewTransform(scene.camera, options.width, options.height);
+    // Camera-relative coordinates: every position the GPU sees is world − eye,
+    // composed in double here, so a scene 10⁵ from the origin keeps the float
+    // precision it has at the origin (float spacing at 10⁵ is 0.008).
+    const glm::dmat4 relativeFromWorld = glm::translate(glm::dmat4(1.0), -view.eye);
+    auto relative = [&](const glm::dvec3& p) { return toFloat(p - view.eye); };
+    const DepthConvention depth =
+        m_options.reversedDepth && m_info.clipControl ? DepthConvention::Reversed : DepthConvention::Standard;
+    std::vector<BoundingSphere> visibleBounds;
     std::vector<PreparedObject> prepared;
     prepared.reserve(scene.objects.size());
     long long triangles = 0;
@@ -206,6 +270,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         const Object& object = scene.objects[i];
         const BoundingSphere bound = worldBoundingSphere(object);
         if (!view.mayBeVisible(bound.center, bound.radius)) continue;
+        visibleBounds.push_back(bound);
         const int level = m_lastPlan.objects[i].level;
         triangles += triangleCount(object.shape, level);
         if (triangles > m_limits.maxTriangles) {
@@ -214,16 +279,18 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
                                   " triangles",
                               "/objects/" + std::to_string(i));
         }
-        const glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
+        glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
         const glm::dmat3 linear(worldFromUnit);
-        PreparedObject item{&object, m_lastPlan.objects[i].method, level,
-                            glm::mat4(worldFromUnit), glm::mat3(glm::transpose(glm::inverse(linear))),
-                            glm::determinant(linear) < 0.0, HiddenFaces::None, std::nullopt};
-        MeshClosure closure = MeshClosure::Open;
+        std::optional<MeshData> inlineMesh;
         if (std::holds_alternative<TriangleMesh>(object.shape)) {
-            item.inlineMesh = tessellate(object.shape, 1);
-            if (m_options.specialise) closure = meshClosure(*item.inlineMesh);
+            inlineMesh = tessellate(object.shape, 1);
+            worldFromUnit = worldFromUnit * glm::translate(glm::dmat4(1.0), recentre(*inlineMesh));
         }
+        PreparedObject item{&object, m_lastPlan.objects[i].method, level,
+                            glm::mat4(relativeFromWorld * worldFromUnit), normalMatrix(linear),
+                            glm::determinant(linear) < 0.0, HiddenFaces::None, std::move(inlineMesh)};
+        MeshClosure closure = MeshClosure::Open;
+        if (item.inlineMesh && m_options.specialise) closure = meshClosure(*item.inlineMesh);
         if (m_options.specialise) item.hidden = hiddenFaces(object, closure, bound, view, scene.camera);
         prepared.push_back(std::move(item));
     }
@@ -270,7 +337,12 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     }
     m_target->bindForDrawing();
     gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
+    if (m_clipControl) {
+        m_clipControl(GL_LOWER_LEFT, depth == DepthConvention::Reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
+    }
+    // Strict either way: of two fragments at the same depth, the first drawn stays.
+    gl.DepthFunc(depth == DepthConvention::Reversed ? GL_GREATER : GL_LESS);
+    gl.ClearDepth(depth == DepthConvention::Reversed ? 0.0 : 1.0);
     if (options.samples > 1) gl.Enable(GL_MULTISAMPLE);
     else gl.Disable(GL_MULTISAMPLE);
     gl.Disable(GL_SCISSOR_TEST);  // a frame stopped between bands left it on
@@ -279,7 +351,14 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
 
     // Per-frame uniforms, the same for every program. The light arrays hold
     // the lights grouped by type in ShaderLightType's order (lighting.glsl).
-    const glm::mat4 clipFromWorld(view.clipFromWorld());
+    const DepthInterval depthRange = fittedDepthRange(scene.camera, view, visibleBounds);
+    m_lastPlan.depthWarning = depthRiskWarning(depth, depthRange);
+    // The view's rotation alone: the translation by −eye is in each object's matrix.
+    const glm::dmat4 viewFromRelative =
+        glm::lookAt(glm::dvec3(0.0), scene.camera.target - scene.camera.position, scene.camera.up);
+    const glm::mat4 clipFromWorld(drawingClipFromView(scene.camera, double(options.width) / double(options.height),
+                                                      depth, depthRange.nearPlane, depthRange.farPlane) *
+                                  viewFromRelative);
     std::array<int, kShaderLightTypes> lightCounts{};
     bool attenuated = false;
     for (const Light& light : scene.lights) {
@@ -299,7 +378,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
             std::visit(
                 Overloaded{
                     [&](const PointLight& point) {
-                        position = toFloat(point.position);
+                        position = relative(point.position);
                         intensity = toFloat(point.intensity);
                         attenuation = attenuationOf(point.attenuation);
                     },
@@ -308,7 +387,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
                         intensity = toFloat(directional.intensity);
                     },
                     [&](const SpotLight& spot) {
-                        position = toFloat(spot.position);
+                        position = relative(spot.position);
                         direction = toFloat(glm::normalize(spot.direction));
                         intensity = toFloat(spot.intensity);
                         attenuation = attenuationOf(spot.attenuation);
@@ -321,7 +400,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
                         intensity = toFloat(area.intensity / double(points.size()));  // Il / M
                         attenuation = attenuationOf(area.attenuation);
                         parameters = glm::vec4(0.0f, 0.0f, float(areaSamples.size()), float(points.size()));
-                        for (const glm::dvec3& p : points) areaSamples.emplace_back(toFloat(p), 1.0f);
+                        for (const glm::dvec3& p : points) areaSamples.emplace_back(relative(p), 1.0f);
                     }},
                 light);
             lightPositions.push_back(position);
@@ -349,7 +428,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
             gl.Uniform4fv(u.lightParameters, lightCount, glm::value_ptr(lightParameters[0]));
         }
         const glm::vec3 ambient = toFloat(scene.ambient);
-        const glm::vec3 eye = toFloat(view.eye);
+        const glm::vec3 eye(0.0f);  // camera-relative: the eye is the origin
         const glm::vec3 towardViewer = toFloat(-view.viewDirection);
         gl.Uniform3fv(u.ambient, 1, glm::value_ptr(ambient));
         gl.Uniform3fv(u.eyePosition, 1, glm::value_ptr(eye));
@@ -381,7 +460,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
             frameUniformsSet[surface.id()] = true;
         }
         const glm::vec3 color = toFloat(m.color), specularColor = toFloat(m.specularColor);
-        gl.UniformMatrix4fv(u.worldFromObject, 1, GL_FALSE, glm::value_ptr(item.worldFromUnit));
+        gl.UniformMatrix4fv(u.worldFromObject, 1, GL_FALSE, glm::value_ptr(item.relativeFromUnit));
         gl.UniformMatrix3fv(u.worldNormalFromObject, 1, GL_FALSE, glm::value_ptr(item.worldNormalFromUnit));
         gl.Uniform3fv(u.color, 1, glm::value_ptr(color));
         gl.Uniform3fv(u.specularColor, 1, glm::value_ptr(specularColor));

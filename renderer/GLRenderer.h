@@ -39,6 +39,8 @@ struct GLInfo {
     std::string renderer;
     std::string version;
     int maxSamples = 1;
+    // GL 4.5 or ARB_clip_control: the frame is drawn with reversed-Z (DepthMapping.h).
+    bool clipControl = false;
 };
 
 struct GLRendererOptions {
@@ -49,6 +51,10 @@ struct GLRendererOptions {
     // Off: one general program per method for every scene, nothing culled; the
     // baseline that specialisation is tested and measured against.
     bool specialise = true;
+    // Reversed-Z into the float depth buffer where the driver has glClipControl.
+    // Off, or without it: GL's own depth convention, near and far fitted to
+    // the visible objects (the fallback, tested on every driver through this).
+    bool reversedDepth = true;
 
     // A process that draws one frame: no warm-up.
     static GLRendererOptions oneFrame() {
@@ -118,6 +124,7 @@ private:
     std::size_t m_meshBytes = 0;
     std::unique_ptr<RenderTarget> m_target;
     std::unique_ptr<GLBuffer> m_areaSamples;  // the AreaSamples uniform block, full size
+    PFNGLCLIPCONTROLPROC m_clipControl = nullptr;  // set where GLInfo::clipControl
 };
 
 }  // namespace phongd

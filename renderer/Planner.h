@@ -44,6 +44,8 @@ struct ScenePlan {
     bool withinBudget = true;     // false: the limits allow no plan that meets max_error
     std::string overBudgetPointer;  // the first object over it, as a JSON Pointer
     double planningMs = 0.0;
+    // Set by the GL renderer, which knows its depth buffer (DepthRisk.h); empty: none.
+    std::string depthWarning;
 
     // The plan in one line for an HTTP header: "max_error=…; predicted=…;
     // objects=phong/32,gouraud/64,…; area=128,…" (an object outside the view is "-").

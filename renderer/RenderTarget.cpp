@@ -26,7 +26,9 @@ RenderTarget::RenderTarget(const GLFunctions& gl, RenderTargetFormat format)
     gl.BindRenderbuffer(GL_RENDERBUFFER, m_color.id());
     gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, colorFormat, format.width, format.height);
     gl.BindRenderbuffer(GL_RENDERBUFFER, m_depth.id());
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, format.width, format.height);
+    // Float depth: with reversed-Z its exponent keeps a relative step of 2⁻²³ at
+    // every distance (DepthMapping.h); the same 4 bytes a sample as a 24-bit one.
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT32F, format.width, format.height);
     checkGLError(gl, "allocating the frame");
     gl.BindFramebuffer(GL_FRAMEBUFFER, m_drawFramebuffer.id());
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_color.id());

@@ -44,6 +44,12 @@ nlohmann::json planJson(const ScenePlan& plan, const std::vector<double>& measur
 }
 
 std::string planWarning(const ScenePlan& plan) {
+    const std::string budget = budgetWarning(plan);
+    if (plan.depthWarning.empty()) return budget;
+    return budget.empty() ? plan.depthWarning : budget + "; " + plan.depthWarning;
+}
+
+std::string budgetWarning(const ScenePlan& plan) {
     if (plan.withinBudget) return "";
     char text[200];
     std::snprintf(text, sizeof text,

@@ -14,7 +14,10 @@ namespace phongd {
 nlohmann::json planJson(const ScenePlan& plan, const std::vector<double>& measured = {});
 
 // The line of a Phongd-Warning header, or of a "warning" field, when the plan
-// cannot meet max_error within the limits; empty when it can.
+// cannot meet max_error within the limits or the depth buffer cannot hold the
+// scene (ScenePlan::depthWarning); empty when neither.
 std::string planWarning(const ScenePlan& plan);
+// planWarning's part about render.max_error alone.
+std::string budgetWarning(const ScenePlan& plan);
 
 }  // namespace phongd

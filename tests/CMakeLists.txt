@@ -15,7 +15,8 @@ add_executable(phongd_unit_tests
   CostControlTest.cpp
   FrameMemoryTest.cpp
   BenchRowsTest.cpp
-  MeshFileTest.cpp)
+  MeshFileTest.cpp
+  DepthRiskTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -31,11 +32,13 @@ add_executable(phongd_gl_tests
   SpecialisedProgramGLTest.cpp
   MeshCacheGLTest.cpp
   CostControlGLTest.cpp
-  MeshFileGLTest.cpp)
+  MeshFileGLTest.cpp
+  NumericalStabilityGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                    PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
+target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
 gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
 
 # The real phongd binary run as a user runs it: exit statuses, `phongd bench`.
