@@ -111,13 +111,16 @@ TEST_P(NumericalStabilityGLTest, FallbackFitsNearAndFarToTheObjects) {
 // their bounding spheres reach behind the eye, so near stays 10⁻⁴, and the
 // frame says so in the plan's depth warning (Phongd-Warning).
 TEST_P(NumericalStabilityGLTest, FallbackWarnsWhereTheFitCannotHelp) {
+    // Reversed-Z holds it: no warning. (The shared renderer first: a GL test
+    // process that has made and destroyed an EGL renderer of its own finds the
+    // shared EGL renderer's framebuffers gone, as on main; ctest runs each
+    // test in a process of its own.)
+    renderer().render(stabilityScene("depth_near_1e-4"), Readback::Float);
+    EXPECT_EQ(renderer().lastPlan().depthWarning, "");
     const std::unique_ptr<GLRenderer> fallback = fallbackRenderer(GetParam());
     fallback->render(stabilityScene("depth_near_1e-4"), Readback::Float);
     EXPECT_NE(fallback->lastPlan().depthWarning.find("raise camera.near"), std::string::npos)
         << fallback->lastPlan().depthWarning;
-    // Reversed-Z holds it: no warning.
-    renderer().render(stabilityScene("depth_near_1e-4"), Readback::Float);
-    EXPECT_EQ(renderer().lastPlan().depthWarning, "");
 }
 
 TEST_P(NumericalStabilityGLTest, ReversedDepthIsWhatTheDriversHere) {
