@@ -47,6 +47,8 @@ struct ScenePlan {
     // highlight narrower than a triangle under forced flat or Gouraud shading.
     std::vector<std::string> warnings;
     double planningMs = 0.0;
+    // Set by the GL renderer, which knows its depth buffer (DepthRisk.h); empty: none.
+    std::string depthWarning;
 
     // The plan in one line for an HTTP header: "max_error=…; predicted=…;
     // objects=phong/32,gouraud/64,…; area=128,…" (an object outside the view is "-").

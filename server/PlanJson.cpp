@@ -44,17 +44,23 @@ nlohmann::json planJson(const ScenePlan& plan, const std::vector<double>& measur
 }
 
 std::string planWarning(const ScenePlan& plan) {
-    std::string warning;
-    if (!plan.withinBudget) {
-        char text[200];
-        std::snprintf(text, sizeof text,
-                      "max_error %.3g cannot be met within the limits: predicted %.3g at %s; rendered the best they allow",
-                      plan.budget, plan.predictedError, plan.overBudgetPointer.c_str());
-        warning = text;
-    }
-    // One header line: the warnings joined.
-    for (const std::string& line : plan.warnings) warning += (warning.empty() ? "" : "; ") + line;
+    // One header line: the budget's warning, the forced risks', the depth's, joined.
+    std::string warning = budgetWarning(plan);
+    const auto add = [&warning](const std::string& line) {
+        if (!line.empty()) warning += (warning.empty() ? "" : "; ") + line;
+    };
+    for (const std::string& line : plan.warnings) add(line);
+    add(plan.depthWarning);
     return warning;
+}
+
+std::string budgetWarning(const ScenePlan& plan) {
+    if (plan.withinBudget) return "";
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "max_error %.3g cannot be met within the limits: predicted %.3g at %s; rendered the best they allow",
+                  plan.budget, plan.predictedError, plan.overBudgetPointer.c_str());
+    return text;
 }
 
 }  // namespace phongd

@@ -13,8 +13,12 @@ namespace phongd {
 // interior pixel), or empty when nothing was measured.
 nlohmann::json planJson(const ScenePlan& plan, const std::vector<double>& measured = {});
 
-// The line of a Phongd-Warning header, or of a "warning" field, when the plan
-// cannot meet max_error within the limits; empty when it can.
+// The line of a Phongd-Warning header, or of a "warning" field: the plan
+// cannot meet max_error within the limits, a forced method or level risks the
+// scene (ScenePlan::warnings), or the depth buffer cannot hold it
+// (ScenePlan::depthWarning); empty when none of these.
 std::string planWarning(const ScenePlan& plan);
+// planWarning's part about render.max_error alone.
+std::string budgetWarning(const ScenePlan& plan);
 
 }  // namespace phongd
