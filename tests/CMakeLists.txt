@@ -107,9 +107,10 @@ add_test(NAME ReferenceSharesNoCodeWithTheGLPath
 
 # The container image (docker/Dockerfile) built with podman and run: the host
 # binary's pixels through the published port, not root, SIGTERM to exit 0
-# (docker/test/container_image.sh). It builds phongd again inside the image on
-# every CPU, so it runs alone; its time is mostly that build.
+# (docker/test/container_image.sh). Its time is mostly building phongd again
+# inside the image (downloads, then the compiler): a high COST starts it first,
+# so that the rest of the suite runs beside it rather than after it.
 find_program(PODMAN_PROGRAM podman REQUIRED)
 find_program(IDIFF_PROGRAM idiff REQUIRED)
 add_test(NAME ContainerImageGLTest COMMAND ${PROJECT_SOURCE_DIR}/docker/test/container_image.sh $<TARGET_FILE:phongd>)
-set_tests_properties(ContainerImageGLTest PROPERTIES TIMEOUT 1500 RUN_SERIAL TRUE)
+set_tests_properties(ContainerImageGLTest PROPERTIES TIMEOUT 1500 COST 100000)
