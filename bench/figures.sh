@@ -35,6 +35,8 @@
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
 #   build/bench/phongd_mesh_file_bench   a mesh inline, as .glb, .gltf and OBJ: parse + render
 #   docker/test/compose_failover.sh      docs/containers.md's compose block (where podman-compose is)
+#   bench/numeric_errors.sh, bench/depth_cost.sh   docs/stability.md's numerical fixes against
+#                                        the build before them (PHONGD_BASELINE=that phongd)
 #
 # Load goes to 127.0.0.1 only, on a port the kernel picks, and every run is
 # bounded in time (wrk -d SECONDS); the server is killed on exit, whatever happens.
@@ -869,6 +871,16 @@ if command -v podman-compose > /dev/null; then
     > "$raw/blocks/containers-failover.md"
 fi
 
+# docs/stability.md: the numerical fixes against the build before them, where
+# PHONGD_BASELINE names a phongd built at that commit (docs/stability.md says which).
+if [ -n "${PHONGD_BASELINE:-}" ]; then
+  log "bench/numeric_errors.sh, bench/depth_cost.sh against $PHONGD_BASELINE"
+  mkdir -p "$raw/blocks"
+  { bench/numeric_errors.sh "$PHONGD_BASELINE"; echo; echo "Measured at commit $commit."; } > "$raw/blocks/numeric-before-after.md"
+  { echo '```'; PHONGD_BENCH_QUICK=$quick bench/depth_cost.sh "$PHONGD_BASELINE"; echo '```';
+    echo; echo "Measured at commit $commit by \`bench/depth_cost.sh\`."; } > "$raw/blocks/numeric-cost.md"
+fi
+
 if [ "$write" -eq 0 ]; then
   cat "$raw/speed.md"
 else
@@ -891,6 +903,8 @@ docs/scene-format.md mesh-file-speed
 docs/error-budget.md budget-calibration
 docs/error-budget.md budget-cost
 docs/containers.md containers-failover
+docs/stability.md numeric-before-after
+docs/stability.md numeric-cost
 BLOCKS
 fi
 log "measured commit $commit ($treeState)"
