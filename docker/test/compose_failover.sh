@@ -2,8 +2,8 @@
 # docker/compose.yaml measured (docs/containers.md, "Measured"): three phongd
 # replicas behind nginx, brought up by podman-compose; wrk through nginx
 # while one replica is killed (SIGKILL) halfway, its answers counted by
-# status; /metrics of every replica scraped before and after a load without
-# a kill, against wrk's count; and the throughput of one replica alone. The
+# status; the playground page driven in Chromium through nginx; /metrics of
+# every replica scraped before and after a load without a kill, against wrk's count; and the throughput of one replica alone. The
 # image cache is off (PHONGD_CACHE_BYTES=0) so that every request renders.
 # Traffic goes to loopback only: nginx's port is published on 127.0.0.1.
 #
@@ -24,7 +24,9 @@ cleanup() {
 trap cleanup EXIT
 
 docker/test/base_image.sh
-podman image exists localhost/phongd:latest || podman build --pull=never --network host --format docker --quiet -f docker/Dockerfile -t localhost/phongd:latest . > /dev/null
+# Built every time: the layers are cached, so an unchanged tree costs seconds,
+# and a changed one is never measured through a stale image.
+podman build --pull=never --network host --format docker --quiet -f docker/Dockerfile -t localhost/phongd:latest . > /dev/null
 podman build --pull=never --network host --format docker --quiet -f docker/nginx/Dockerfile -t localhost/phongd-nginx:latest . > /dev/null
 "${compose[@]}" up -d --no-build > /dev/null 2>&1
 
@@ -44,6 +46,16 @@ for r in "${replicas[@]}"; do
   until podman exec "$c" curl -fsS -o /dev/null http://127.0.0.1:8080/v1/ready; do sleep 0.5; done
 done
 echo "compose_failover: ${replicas[*]} ready behind nginx at $url"
+
+echo "== 0. the playground page through nginx (tests/browser/playground.js --base-url)"
+if node tests/browser/playground.js --base-url "$url/" --screenshots "${PHONGD_SCREENSHOTS:-/tmp/phongd-compose-playground}" \
+     > /tmp/phongd-compose-playground.txt 2>&1; then
+  echo "through nginx: $(tail -n 1 /tmp/phongd-compose-playground.txt)"
+else
+  echo "playground: FAILED through nginx:" >&2
+  tail -n 20 /tmp/phongd-compose-playground.txt >&2
+  exit 1
+fi
 # Every replica's count of rendered answers, summed.
 rendered() {
   local sum=0 c v
