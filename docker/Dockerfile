@@ -13,6 +13,10 @@ COPY scripts/setup.sh scripts/debian_mirror.sh scripts/
 RUN scripts/setup.sh --service-only --packages-only \
  && rm -rf /var/lib/apt/lists/*
 COPY . .
+# Behind a proxy that re-signs TLS, npm (the playground's packages, web/) needs
+# the proxy's CA: mount a bundle into the build and name it here, e.g.
+# podman build -v /etc/ssl/certs/ca-certificates.crt:/run/ca.crt:ro --build-arg NODE_EXTRA_CA_CERTS=/run/ca.crt
+ARG NODE_EXTRA_CA_CERTS
 # cpp-httplib: the .deps/cpp-httplib/httplib.h of the build context where
 # setup.sh has fetched it before, else fetched here, pinned as setup.sh pins it.
 RUN scripts/setup.sh --service-only \

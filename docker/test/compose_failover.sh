@@ -26,8 +26,8 @@ trap cleanup EXIT
 docker/test/base_image.sh
 # Built every time: the layers are cached, so an unchanged tree costs seconds,
 # and a changed one is never measured through a stale image.
-podman build --pull=never --network host --format docker --quiet -f docker/Dockerfile -t localhost/phongd:latest . > /dev/null
-podman build --pull=never --network host --format docker --quiet -f docker/nginx/Dockerfile -t localhost/phongd-nginx:latest . > /dev/null
+docker/test/podman_build.sh -f docker/Dockerfile -t localhost/phongd:latest . > /dev/null
+docker/test/podman_build.sh -f docker/nginx/Dockerfile -t localhost/phongd-nginx:latest . > /dev/null
 "${compose[@]}" up -d --no-build > /dev/null 2>&1
 
 wait_ready() {  # url

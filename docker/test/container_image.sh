@@ -29,10 +29,9 @@ fail() { echo "ContainerImageGLTest: FAIL: $*" >&2; "${podman[@]}" logs "$name" 
 
 docker/test/base_image.sh
 
-# --format docker: the OCI format has no HEALTHCHECK.
 start=$(date +%s)
-"${podman[@]}" build --pull=never --network host --format docker --quiet -f docker/Dockerfile -t "$image" . > /dev/null
-"${podman[@]}" build --pull=never --network host --format docker --quiet --target build -f docker/Dockerfile \
+docker/test/podman_build.sh -f docker/Dockerfile -t "$image" . > /dev/null
+docker/test/podman_build.sh --target build -f docker/Dockerfile \
   -t localhost/phongd-build:test . > /dev/null  # the build stage, cached: only for its size
 echo "ContainerImageGLTest: images built in $(( $(date +%s) - start )) s"
 "${podman[@]}" image ls --format '{{.Repository}}:{{.Tag}} {{.Size}}' | grep -E 'phongd(-build)?:test' | sed 's/^/ContainerImageGLTest: size /'
