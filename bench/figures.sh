@@ -35,6 +35,7 @@
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
 #   build/bench/phongd_mesh_file_bench   a mesh inline, as .glb, .gltf and OBJ: parse + render
 #   docker/test/compose_failover.sh      docs/containers.md's compose block (where podman-compose is)
+#   docker/test/image_sizes.sh           docs/containers.md's image sizes (the same)
 #   bench/numeric_errors.sh, bench/depth_cost.sh   docs/stability.md's numerical fixes against
 #                                        the build before them (PHONGD_BASELINE=that phongd)
 #
@@ -864,11 +865,20 @@ PY
 
 # docs/containers.md: three replicas behind nginx, one killed, against one
 # alone (docker/test/compose_failover.sh), its output as it prints it.
+# A failure there leaves its block as it was and says so; the figures above
+# are written all the same.
 if command -v podman-compose > /dev/null; then
   log "docker/test/compose_failover.sh $seconds"
   mkdir -p "$raw/blocks"
-  { echo '```'; docker/test/compose_failover.sh "$seconds" 2>&1 | grep -v 'level=error'; echo '```'; } \
-    > "$raw/blocks/containers-failover.md"
+  if docker/test/compose_failover.sh "$seconds" > "$raw/failover.txt" 2>&1; then
+    { echo '```'; grep -v 'level=error' "$raw/failover.txt"; echo '```'; } > "$raw/blocks/containers-failover.md"
+  else
+    log "docker/test/compose_failover.sh FAILED; docs/containers.md's failover block not rewritten:"
+    tail -n 20 "$raw/failover.txt" >&2
+  fi
+  log "docker/test/image_sizes.sh"
+  docker/test/image_sizes.sh 2> /dev/null > "$raw/blocks/containers-images.md" \
+    || { log "docker/test/image_sizes.sh FAILED"; rm -f "$raw/blocks/containers-images.md"; }
 fi
 
 # docs/stability.md: the numerical fixes against the build before them, where
@@ -903,6 +913,7 @@ docs/scene-format.md mesh-file-speed
 docs/error-budget.md budget-calibration
 docs/error-budget.md budget-cost
 docs/containers.md containers-failover
+docs/containers.md containers-images
 docs/stability.md numeric-before-after
 docs/stability.md numeric-cost
 BLOCKS
