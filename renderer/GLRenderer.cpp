@@ -354,8 +354,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     const DepthInterval depthRange = fittedDepthRange(scene.camera, view, visibleBounds);
     m_lastPlan.depthWarning = depthRiskWarning(depth, depthRange);
     // The view's rotation alone: the translation by −eye is in each object's matrix.
-    const glm::dmat4 viewFromRelative =
-        glm::lookAt(glm::dvec3(0.0), scene.camera.target - scene.camera.position, scene.camera.up);
+    const glm::dmat4 viewFromRelative(glm::dmat3(view.viewFromWorld));
     const glm::mat4 clipFromWorld(drawingClipFromView(scene.camera, double(options.width) / double(options.height),
                                                       depth, depthRange.nearPlane, depthRange.farPlane) *
                                   viewFromRelative);

@@ -1,5 +1,7 @@
 #include "ViewTransform.h"
 
+#include "DepthMapping.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace phongd {
@@ -10,15 +12,10 @@ ViewTransform makeViewTransform(const Camera& camera, int width, int height) {
     view.viewDirection = glm::normalize(camera.target - camera.position);
     view.orthographic = camera.projection == Projection::Orthographic;
     view.viewFromWorld = glm::lookAt(camera.position, camera.target, camera.up);
-    const double aspect = double(width) / double(height);
-    if (view.orthographic) {
-        const double halfHeight = camera.height / 2.0;
-        const double halfWidth = halfHeight * aspect;
-        view.clipFromView = glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, camera.nearPlane,
-                                       camera.farPlane);
-    } else {
-        view.clipFromView = glm::perspective(glm::radians(camera.fovY), aspect, camera.nearPlane, camera.farPlane);
-    }
+    // The standard [-1, 1] depth with the camera's own near and far: what the
+    // visibility test reads its planes from (the drawing's depth is DepthMapping's).
+    view.clipFromView = drawingClipFromView(camera, double(width) / double(height), DepthConvention::Standard,
+                                            camera.nearPlane, camera.farPlane);
     return view;
 }
 
