@@ -437,21 +437,18 @@ TEST_F(HttpApiGLTest, ClientsCannotSpoofTheirAddress) {
     const std::string request = "GET /v1/health HTTP/1.1\r\nHost: x\r\nREMOTE_ADDR: 6.6.6.6\r\n"
                                 "X-Request-Id: spoof-check-1\r\nConnection: close\r\n\r\n";
     EXPECT_EQ(server->raw(request).status, 200);
-    const std::string log = server->log();
-    const auto line = log.find("\"id\":\"spoof-check-1\"");
-    ASSERT_NE(line, std::string::npos) << log;
-    const std::string entry = log.substr(log.rfind('\n', line) + 1, log.find('\n', line) - log.rfind('\n', line));
+    const std::string entry = server->logLineWith("\"id\":\"spoof-check-1\"");
+    ASSERT_FALSE(entry.empty()) << server->log();
     EXPECT_NE(entry.find("\"peer\":\"127.0.0.1\""), std::string::npos) << entry;
     EXPECT_EQ(entry.find("6.6.6.6"), std::string::npos) << entry;
 }
 
 TEST_F(HttpApiGLTest, EveryRequestIsOneStructuredLogLine) {
     server->curl({"-H", "X-Request-Id: log-check-7", server->url("/v1/health")});
-    const std::string log = server->log();
-    const auto at = log.find("\"id\":\"log-check-7\"");
-    ASSERT_NE(at, std::string::npos);
-    const auto begin = log.rfind('\n', at) + 1;
-    const json line = json::parse(log.substr(begin, log.find('\n', at) - begin));
+    // The line is written once the answer has gone: wait for it (bounded).
+    const std::string text = server->logLineWith("\"id\":\"log-check-7\"");
+    ASSERT_FALSE(text.empty()) << server->log();
+    const json line = json::parse(text);
     EXPECT_EQ(line.value("method", ""), "GET");
     EXPECT_EQ(line.value("path", ""), "/v1/health");
     EXPECT_EQ(line.value("status", 0), 200);

@@ -50,20 +50,10 @@ int statusOf(const std::string& wire) {
     return wire.rfind("HTTP/1.1 ", 0) == 0 ? std::atoi(wire.c_str() + 9) : 0;
 }
 
-// The server's first log line containing text, or null: the line is written
-// once the answer has gone, so it may come a moment after the client has it
-// (waits up to 5 s for it).
+// The server's first log line containing text, or null (waits for it, bounded).
 json logLineWith(const ServerProcess& server, const std::string& text) {
-    for (int i = 0; i < 100; ++i) {
-        const std::string log = server.log();
-        const auto at = log.find(text);
-        if (at != std::string::npos) {
-            const auto begin = log.rfind('\n', at) + 1;
-            return json::parse(log.substr(begin, log.find('\n', at) - begin), nullptr, false);
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    return nullptr;
+    const std::string line = server.logLineWith(text);
+    return line.empty() ? json(nullptr) : json::parse(line, nullptr, false);
 }
 
 json logLineFor(const ServerProcess& server, const std::string& id) {
@@ -267,7 +257,7 @@ TEST(LoadProtocolGLTest, TheLogLineFollowsTheAnswerWithItsWholeTime) {
 std::string answerAcrossSigterm(ServerProcess& server, const std::string& scene) {
     const int fd = server.connectSocket(30000);
     if (fd < 0 || !sendAll(fd, post(scene))) return "";
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    if (!server.waitForMetric("phongd_workers_busy", 1)) return "its render never started";
     server.signal(SIGTERM);
     const std::string wire = readAll(fd);
     close(fd);
@@ -297,9 +287,9 @@ TEST(LoadShutdownGLTest, ASecondSigtermExitsAtOnce) {
     const int fd = server.connectSocket(30000);
     ASSERT_GE(fd, 0);
     ASSERT_TRUE(sendAll(fd, post(kExpensiveReference)));
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_TRUE(server.waitForMetric("phongd_workers_busy", 1));
     server.signal(SIGTERM);
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // an exit, if any, would come in this time
     EXPECT_EQ(server.waitForExit(0), -1) << "the first one drains";
     server.signal(SIGTERM);
     EXPECT_EQ(server.waitForExit(20000), 128 + SIGTERM);
@@ -311,7 +301,7 @@ TEST(LoadShutdownGLTest, SighupKeepsServing) {
     const int fd = server.connectSocket(30000);
     ASSERT_GE(fd, 0);
     ASSERT_TRUE(sendAll(fd, post(kSecondOfReference, "Connection: close\r\n")));
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_TRUE(server.waitForMetric("phongd_workers_busy", 1)) << "the request is in flight";
     server.signal(SIGHUP);
     EXPECT_EQ(statusOf(readAll(fd)), 200) << "the request in flight is answered";
     close(fd);

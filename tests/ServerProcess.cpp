@@ -123,6 +123,34 @@ bool ServerProcess::alive() const {
 
 std::string ServerProcess::log() const { return readFile(m_logPath); }
 
+std::string ServerProcess::logLineWith(const std::string& text, int timeoutMs) const {
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+    for (;;) {
+        const std::string all = log();
+        const auto at = all.find(text);
+        // Only a line already ended: the writer may be in the middle of it.
+        if (at != std::string::npos && all.find('\n', at) != std::string::npos) {
+            const auto begin = all.rfind('\n', at) + 1;
+            return all.substr(begin, all.find('\n', at) - begin);
+        }
+        if (std::chrono::steady_clock::now() >= giveUp) return "";
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+}
+
+bool ServerProcess::waitForMetric(const std::string& name, double atLeast, int timeoutMs) const {
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+    for (;;) {
+        std::istringstream lines(curl({"--max-time", "10", url("/metrics")}).body);
+        std::string line;
+        while (std::getline(lines, line)) {
+            if (line.rfind(name + " ", 0) == 0 && std::stod(line.substr(name.size() + 1)) >= atLeast) return true;
+        }
+        if (std::chrono::steady_clock::now() >= giveUp) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+}
+
 long ServerProcess::residentKiB() const {
     std::ifstream status("/proc/" + std::to_string(m_pid) + "/status");
     std::string line;

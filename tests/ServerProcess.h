@@ -34,6 +34,15 @@ public:
     std::string url(const std::string& path) const;
     bool alive() const;
     std::string log() const;  // everything the server wrote on stderr so far
+    // The first whole log line containing text. A request's line is written
+    // once its answer has gone, so it may come a moment after the client has
+    // the answer: this waits for it, up to timeoutMs (a loaded machine can
+    // take seconds), and returns "" if it never comes.
+    std::string logLineWith(const std::string& text, int timeoutMs = 20000) const;
+    // Scrapes /metrics until the unlabelled sample `name` is at least atLeast
+    // (a job has started, a body is being held): what a test waits for
+    // instead of sleeping a guess. False if it is not within timeoutMs.
+    bool waitForMetric(const std::string& name, double atLeast, int timeoutMs = 20000) const;
     // Resident memory of the server process, from /proc, in KiB.
     long residentKiB() const;
 
