@@ -764,6 +764,14 @@ void HttpService::Impl::compare(const httplib::Request& req, httplib::Response& 
 }
 
 void HttpService::Impl::install() {
+    // httplib's default also sets SO_REUSEPORT, with which a second phongd on
+    // a busy port binds it too and the kernel splits the connections between
+    // them. SO_REUSEADDR alone restarts over old connections in TIME_WAIT, and
+    // a second listener fails to bind (serve's exit 69).
+    server.set_socket_options([](socket_t sock) {
+        const int yes = 1;
+        ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
     server.new_task_queue = [] { return new AcceptingThreadQueue(); };
     server.onAccepted = [this](int fd) { accepted(fd); };
     server.set_payload_max_length(config.maxBodyBytes);
