@@ -77,6 +77,7 @@ add_library(phongd_server STATIC
   ImageCache.cpp
   PlanCommand.cpp
   PlanJson.cpp
+  PlanText.cpp
   Playground.cpp
   HttpService.cpp
   Log.cpp

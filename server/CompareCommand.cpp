@@ -3,6 +3,7 @@
 #include "CliSupport.h"
 #include "ExitCodes.h"
 #include "ComparisonJson.h"
+#include "PlanText.h"
 #include "SceneComparison.h"
 
 #include <algorithm>
@@ -24,6 +25,8 @@ int runCompareCommand(const CompareCommandOptions& options) {
     return runReportingFailures(options.scenePath, "compare", [&] {
         GLRenderer renderer(options.context, limits, GLRendererOptions::oneFrame());
         Comparison comparison = compareWithReference(renderer, *scene);
+        // In the JSON too (plan.warning); on stderr for the person at the terminal.
+        for (const std::string& line : planWarningLines(comparison.plan)) std::cerr << "phongd: warning: " << line << "\n";
         if (options.repeat > 1) {
             std::vector<double> times;
             for (int i = 0; i < options.repeat; ++i) {
@@ -37,8 +40,9 @@ int runCompareCommand(const CompareCommandOptions& options) {
         nlohmann::json answer = comparisonJson(comparison);
         answer["time_ms"]["method_runs"] = std::max(options.repeat, 1);
         std::cout << answer.dump(2) << "\n";
-        if (!options.heatmapPath.empty() && !writeOutput(options.heatmapPath, heatmapPng(comparison))) {
-            std::cerr << "phongd: cannot write " << options.heatmapPath << "\n";
+        std::string why;
+        if (!options.heatmapPath.empty() && !writeOutput(options.heatmapPath, heatmapPng(comparison), &why)) {
+            std::cerr << "phongd: cannot write " << options.heatmapPath << ": " << why << "\n";
             return kExitCantCreate;
         }
         return 0;

@@ -23,24 +23,45 @@ std::string utcNow() {
     return withMillis;
 }
 
+// Set once, before any thread logs.
+LogLevel g_minimum = LogLevel::Info;
+
+const char* nameOf(LogLevel level) {
+    switch (level) {
+    case LogLevel::Info: return "info";
+    case LogLevel::Warning: return "warning";
+    case LogLevel::Error: return "error";
+    case LogLevel::Notice: return "notice";
+    }
+    return "info";
+}
+
 }  // namespace
 
-void initLogging() {
+void initLogging(LogLevel minimum) {
     auto logger = spdlog::stderr_logger_mt("phongd");
     logger->set_pattern("%v");  // the line is the JSON object, nothing around it
     logger->flush_on(spdlog::level::info);
+    g_minimum = minimum;
     spdlog::set_default_logger(logger);
 }
 
+LogLevel logLevelNamed(const std::string& name) {
+    if (name == "warning") return LogLevel::Warning;
+    if (name == "error") return LogLevel::Error;
+    return LogLevel::Info;
+}
+
 void logEvent(LogLevel level, nlohmann::json fields) {
-    nlohmann::json line = {{"time", utcNow()},
-                           {"level", level == LogLevel::Info ? "info" : level == LogLevel::Warning ? "warning" : "error"}};
+    if (level != LogLevel::Notice && int(level) < int(g_minimum)) return;
+    nlohmann::json line = {{"time", utcNow()}, {"level", nameOf(level)}};
     line.update(fields);
     const std::string text = line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     switch (level) {
     case LogLevel::Info: spdlog::info("{}", text); break;
     case LogLevel::Warning: spdlog::warn("{}", text); break;
     case LogLevel::Error: spdlog::error("{}", text); break;
+    case LogLevel::Notice: spdlog::info("{}", text); break;
     }
 }
 

@@ -4,6 +4,7 @@
 #include "ExitCodes.h"
 #include "ImageEncoder.h"
 #include "Milliseconds.h"
+#include "PlanText.h"
 #include "SceneRenderer.h"
 
 #include <cctype>
@@ -59,11 +60,21 @@ int runRenderCommand(const RenderCommandOptions& options) {
         SceneRenderer renderer(options.context, limits, GLRendererOptions::oneFrame());
         FrameTimings timings;
         const Image image = renderer.render(*scene, Readback::ForOutput, &timings);
+        // What "auto" chose and what it warns of: the same as the service's
+        // Phongd-Plan and Phongd-Warning headers. The reference has no plan.
+        if (scene->render.shading != ShadingMethod::Reference) {
+            const ScenePlan& plan = renderer.gl().lastPlan();
+            std::cerr << "phongd: plan: " << planSummary(plan) << "\n";
+            if (options.verbose) {
+                for (const std::string& line : planDetailLines(*scene, plan)) std::cerr << "phongd:   " << line << "\n";
+            }
+            for (const std::string& line : planWarningLines(plan)) std::cerr << "phongd: warning: " << line << "\n";
+        }
         const auto encodeStart = std::chrono::steady_clock::now();
         const EncodedImage encoded = encodeImage(image, scene->image);
         const auto encodeEnd = std::chrono::steady_clock::now();
-        if (!writeOutput(options.outputPath, encoded.bytes)) {
-            std::cerr << "phongd: cannot write " << options.outputPath << "\n";
+        if (std::string why; !writeOutput(options.outputPath, encoded.bytes, &why)) {
+            std::cerr << "phongd: cannot write " << options.outputPath << ": " << why << "\n";
             return kExitCantCreate;
         }
         if (options.verbose) {

@@ -10,7 +10,7 @@ struct RenderCommandOptions {
     std::string scenePath;   // "-" reads standard input
     std::string outputPath;  // "-" writes standard output
     ContextOptions context;
-    bool verbose = false;
+    bool verbose = false;  // also the backend, the timings and the plan of each object
 };
 
 // The format is the scene's /image/format, else the output's extension (.png,

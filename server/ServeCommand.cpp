@@ -43,8 +43,11 @@ void fitConnectionsToDescriptors(ServiceConfig& config) {
 
 }  // namespace
 
-int runServeCommand(ServiceConfig config) {
-    initLogging();
+int runServeCommand(ServiceConfig config, const std::vector<std::string>& unknownVariables) {
+    initLogging(logLevelNamed(config.logLevel));
+    for (const std::string& name : unknownVariables) {
+        logEvent(LogLevel::Warning, {{"msg", "not a phongd variable; it is ignored"}, {"variable", name}});
+    }
     const int cpus = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (config.workers <= 0) config.workers = cpus;
     // llvmpipe's rasterizer threads: measured with bench/WorkerLoopBench.cpp on
@@ -75,7 +78,7 @@ int runServeCommand(ServiceConfig config) {
         return kExitUnavailable;
     }
     const auto info = queue.info();
-    logEvent(LogLevel::Info, {{"msg", "listening"}, {"host", config.host}, {"port", port}, {"workers", workers},
+    logEvent(LogLevel::Notice, {{"msg", "listening"}, {"host", config.host}, {"port", port}, {"workers", workers},
                               {"llvmpipe_threads", std::getenv("LP_NUM_THREADS")},
                               {"backend", info ? info->backend : ""}, {"gl_renderer", info ? info->renderer : ""}});
 
@@ -106,7 +109,7 @@ int runServeCommand(ServiceConfig config) {
     }
     stopper.join();
     service.drain(std::chrono::milliseconds(config.drainMs));
-    logEvent(LogLevel::Info, {{"msg", "stopped"}});
+    logEvent(LogLevel::Notice, {{"msg", "stopped"}});
     return ok ? 0 : 1;
 }
 

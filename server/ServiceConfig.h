@@ -38,6 +38,7 @@ struct ServiceConfig {
     int unreadyMs = 0;
     std::size_t cacheBytes = 64 * 1024 * 1024;  // encoded images kept by scene digest; 0: no cache
     std::vector<std::string> corsOrigins;       // origins whose pages may call the service; empty: none
+    std::string logLevel = "info";              // the least level logged: info, warning or error
 };
 
 }  // namespace phongd

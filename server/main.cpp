@@ -11,8 +11,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <cstdlib>
+#include <cstring>
+#include <iostream>
 #include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+extern char** environ;
 
 namespace {
 
@@ -20,11 +28,76 @@ namespace {
 void addContextOptions(CLI::App* command, phongd::ContextOptions& context, int& eglDevice) {
     static const std::map<std::string, phongd::Backend> backends{
         {"auto", phongd::Backend::Auto}, {"egl", phongd::Backend::Egl}, {"osmesa", phongd::Backend::OsMesa}};
+    // A transform of our own: CLI11's CheckedTransformer prints its map
+    // ({auto->0, …}) in --help and in its error.
     command->add_option("--backend", context.backend, "auto (EGL, then OSMesa), egl or osmesa")
-        ->transform(CLI::CheckedTransformer(backends, CLI::ignore_case))
+        ->transform([](std::string name) {
+            const std::string given = name;
+            for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+            const auto found = backends.find(name);
+            if (found == backends.end()) throw CLI::ValidationError("\"" + given + "\" is not auto, egl or osmesa");
+            return std::to_string(static_cast<int>(found->second));
+        })
+        ->type_name("auto|egl|osmesa")
         ->envname("PHONGD_BACKEND");
     command->add_option("--egl-device", eglDevice, "index of the EGL device to use (default: the first)")
         ->envname("PHONGD_EGL_DEVICE");
+}
+
+// Visits every option of app and of its subcommands.
+template <typename Visit> void forEachOption(const CLI::App& app, const Visit& visit) {
+    for (const CLI::Option* option : app.get_options()) visit(*option);
+    for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+        forEachOption(*command, visit);
+    }
+}
+
+bool givenOnTheCommandLine(const CLI::Option& option, int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        for (const std::string& name : option.get_lnames()) {
+            const std::string flag = "--" + name;
+            if (std::strcmp(argv[i], flag.c_str()) == 0 || std::strncmp(argv[i], (flag + "=").c_str(), flag.size() + 1) == 0) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+// CLI11 names the flag ("--port: Value 70000 not in range") even where the
+// value came from its environment variable; a user who never typed --port
+// needs to read PHONGD_PORT. Returns the message with the variable's name, or
+// "" when no environment variable is to blame.
+std::string blameTheEnvironment(const CLI::App& app, const std::string& message, int argc, char** argv) {
+    std::string blamed;
+    forEachOption(app, [&](const CLI::Option& option) {
+        const std::string variable = option.get_envname();
+        if (!blamed.empty() || variable.empty() || !std::getenv(variable.c_str())) return;
+        if (givenOnTheCommandLine(option, argc, argv)) return;
+        const std::string flag = option.get_name();
+        const std::size_t at = message.find(flag);
+        const std::size_t end = at + flag.size();
+        const bool whole = at != std::string::npos && (end == message.size() || message[end] == ':' || message[end] == ' ');
+        if (whole) blamed = std::string(message).replace(at, flag.size(), variable);
+    });
+    return blamed;
+}
+
+// PHONGD_* variables that no option reads: usually a typo (PHONGD_WORKER),
+// which would otherwise be ignored in silence.
+std::vector<std::string> unknownVariables(const CLI::App& app) {
+    // Read by phongd outside the options: the chart's gnuplot, the OpenImageIO plugin.
+    std::set<std::string> known{"PHONGD_GNUPLOT", "PHONGD_OIIO_PLUGIN"};
+    forEachOption(app, [&](const CLI::Option& option) {
+        if (!option.get_envname().empty()) known.insert(option.get_envname());
+    });
+    std::vector<std::string> unknown;
+    for (char** entry = environ; entry && *entry; ++entry) {
+        const std::string text = *entry;
+        const std::string name = text.substr(0, text.find('='));
+        if (name.rfind("PHONGD_", 0) == 0 && !known.count(name)) unknown.push_back(name);
+    }
+    return unknown;
 }
 
 }  // namespace
@@ -35,7 +108,6 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.set_version_flag("--version", std::string("phongd ") + phongd::buildVersion() + " (commit " +
                                           phongd::buildCommit() + ")");
-    app.footer(phongd::kExitCodesHelp);
 
     phongd::RenderCommandOptions render;
     int renderEglDevice = -1;
@@ -44,7 +116,8 @@ int main(int argc, char** argv) {
     renderCommand->add_option("-o,--output", render.outputPath, "image file to write, or - for standard output")
         ->required();
     addContextOptions(renderCommand, render.context, renderEglDevice);
-    renderCommand->add_flag("-v,--verbose", render.verbose, "print the backend and the stage timings");
+    renderCommand->add_flag("-v,--verbose", render.verbose,
+                            "also print the plan of each object, the backend and the stage timings");
 
     phongd::CompareCommandOptions compare;
     int compareEglDevice = -1;
@@ -60,6 +133,7 @@ int main(int argc, char** argv) {
     CLI::App* planCommand = app.add_subcommand(
         "plan", "print what \"auto\" chooses for SCENE.json (methods, levels, samples) and the predicted error");
     planCommand->add_option("scene", plan.scenePath, "scene JSON file, or - for standard input")->required();
+    planCommand->add_flag("--text", plan.text, "print the plan as lines for people instead of JSON");
 
     phongd::BenchCommandOptions bench;
     int benchEglDevice = -1;
@@ -151,17 +225,40 @@ int main(int argc, char** argv) {
                              "an origin whose pages may call the service (repeat, or comma-separated; * for any; "
                              "default: none)")
         ->envname("PHONGD_CORS_ORIGINS")->delimiter(',');
+    serveCommand->add_option("--log-level", serve.logLevel,
+                             "least level logged: info (every request), warning (failures only) or error")
+        ->envname("PHONGD_LOG_LEVEL")->check(CLI::IsMember({"info", "warning", "error"}))->capture_default_str();
     serveCommand->add_option("--deadline-ms", serve.renderDeadlineMs, "a render's deadline from arrival; 504 past it")
         ->envname("PHONGD_DEADLINE_MS")->check(CLI::Range(1, 3600000))->capture_default_str();
+
+    // The exit statuses once, under phongd --help: a subcommand made before
+    // this line would copy the footer into its own help.
+    app.footer(phongd::kExitCodesHelp);
+    for (CLI::App* command : {renderCommand, compareCommand, planCommand, benchCommand, serveCommand}) {
+        command->footer("Exit statuses: phongd --help.");
+    }
+
+    // CLI11 would say "A subcommand is required" of a misspelt one.
+    const auto named = [&](const CLI::App* command) { return command->check_name(argv[1]); };
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands(named).empty()) {
+        std::cerr << "phongd: unknown subcommand \"" << argv[1]
+                  << "\"; the subcommands are render, compare, plan, bench and serve (phongd --help)\n";
+        return phongd::kExitUsage;
+    }
 
     // CLI11's own statuses (105, 106, …) mean nothing to a script: any
     // usage error is EX_USAGE; --help and --version are success.
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
+        if (const std::string blamed = blameTheEnvironment(app, error.what(), argc, argv); !blamed.empty()) {
+            std::cerr << "phongd: " << blamed << "\n";
+            return phongd::kExitUsage;
+        }
         const int status = app.exit(error);
         return status == 0 ? phongd::kExitOk : phongd::kExitUsage;
     }
+    const std::vector<std::string> unknown = unknownVariables(app);
 
     // CLI11 has no optional<int>: -1 stands for "the first device that works".
     for (auto [device, context] : {std::pair{renderEglDevice, &render.context},
@@ -170,10 +267,15 @@ int main(int argc, char** argv) {
                                    std::pair{serveEglDevice, &serve.context}}) {
         if (device >= 0) context->eglDevice = device;
     }
+    if (!*serveCommand) {
+        for (const std::string& name : unknown) {
+            std::cerr << "phongd: warning: " << name << " is not a phongd variable; it is ignored\n";
+        }
+    }
     if (*renderCommand) return phongd::runRenderCommand(render);
     if (*compareCommand) return phongd::runCompareCommand(compare);
     if (*planCommand) return phongd::runPlanCommand(plan);
     if (*benchCommand) return phongd::runBenchCommand(bench);
-    if (*serveCommand) return phongd::runServeCommand(serve);
+    if (*serveCommand) return phongd::runServeCommand(serve, unknown);
     return EXIT_FAILURE;
 }

@@ -54,7 +54,7 @@ gtest_discover_tests(phongd_stability_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TI
                      PROPERTIES TIMEOUT 300)
 
 # The real phongd binary run as a user runs it: exit statuses, `phongd bench`.
-add_executable(phongd_cli_tests BenchCommandGLTest.cpp CliGLTest.cpp CliProcess.cpp)
+add_executable(phongd_cli_tests BenchCommandGLTest.cpp CliGLTest.cpp CliMessagesGLTest.cpp CliProcess.cpp)
 target_link_libraries(phongd_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json phongd_warnings)
 target_include_directories(phongd_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_cli_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"

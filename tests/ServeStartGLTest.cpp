@@ -1,9 +1,11 @@
 // How `phongd serve` starts: one server per port (a second exits 69, the
-// first goes on alone).
+// first goes on alone), the log level, and the PHONGD_* variables it does not
+// know, warned about in its log.
 #include "CliProcess.h"
 #include "ServerProcess.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <signal.h>
 #include <stdlib.h>
@@ -56,6 +58,36 @@ TEST(ServeStartGLTest, ASecondServeOnABusyPortExitsSixtyNine) {
     // The first one serves on, alone.
     for (int i = 0; i < 4; ++i) EXPECT_EQ(first.curl({first.url("/v1/health")}).status, 200);
     EXPECT_TRUE(first.alive());
+}
+
+TEST(ServeStartGLTest, WarningLevelLogsFailuresOnly) {
+    // A deadline no render meets: a 504, which is logged as a warning.
+    ServerProcess server({"--workers", "1", "--log-level", "warning", "--deadline-ms", "1", "--cache-bytes", "0"});
+    EXPECT_EQ(server.curl({"-H", "X-Request-Id: quiet-1", server.url("/v1/health")}).status, 200);
+    EXPECT_EQ(server.curl({"-H", "X-Request-Id: quiet-2", server.url("/no/such/path")}).status, 404);
+    EXPECT_EQ(server.curl({"-X", "POST", "-H", "Content-Type: application/json", "-H", "X-Request-Id: loud-1",
+                           "--data-binary", test::textbookSphereScene(), server.url("/v1/render")})
+                  .status,
+              504);
+    const std::string failed = server.logLineWith("\"id\":\"loud-1\"");
+    ASSERT_FALSE(failed.empty()) << server.log();
+    EXPECT_NE(failed.find("\"level\":\"warning\""), std::string::npos) << failed;
+    // The lines before it in the log: none of the answers that went well.
+    EXPECT_EQ(server.log().find("quiet-1"), std::string::npos) << server.log();
+    EXPECT_EQ(server.log().find("quiet-2"), std::string::npos) << "a 404 is logged at info: " << server.log();
+    // The start is always said (the port is in it).
+    EXPECT_NE(server.log().find("\"msg\":\"listening\""), std::string::npos) << server.log();
+}
+
+TEST(ServeStartGLTest, AnUnknownPhongdVariableIsLoggedAsAWarning) {
+    setenv("PHONGD_WORKRS", "2", 1);  // a typo of PHONGD_WORKERS
+    ServerProcess server({"--workers", "1"});
+    unsetenv("PHONGD_WORKRS");
+    const std::string line = server.logLineWith("\"variable\":\"PHONGD_WORKRS\"");
+    ASSERT_FALSE(line.empty()) << server.log();
+    const nlohmann::json entry = nlohmann::json::parse(line);
+    EXPECT_EQ(entry.value("level", ""), "warning");
+    EXPECT_EQ(entry.value("msg", ""), "not a phongd variable; it is ignored");
 }
 
 }  // namespace
