@@ -83,10 +83,12 @@ add_library(phongd_server STATIC
   Log.cpp
   Metrics.cpp
   Problem.cpp
+  ProcessMetrics.cpp
   RenderCommand.cpp
   RenderQueue.cpp
   ServeCommand.cpp
-  Shutdown.cpp)
+  Shutdown.cpp
+  TraceContext.cpp)
 add_dependencies(phongd_server phongd_build_commit)
 target_include_directories(phongd_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # httplib listens with a backlog of 5: a burst of connections past it waits

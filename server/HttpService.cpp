@@ -16,6 +16,7 @@
 #include "Playground.h"
 #include "Problem.h"
 #include "SceneParser.h"
+#include "TraceContext.h"
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -82,6 +83,8 @@ struct RequestRecord {
     bool closes = false;       // the answer says Connection: close
     bool clientGone = false;   // the client went away before its answer
     std::size_t bodyBytes = 0;  // reserved from the bodies' budget until the request ends
+    const char* rejection = RejectReason::kOther;  // why, where the answer is a 503
+    bool cacheHit = false;                         // answered from the image cache
 };
 thread_local RequestRecord* t_request = nullptr;
 
@@ -254,7 +257,7 @@ struct HttpService::Impl {
 
     void install();
     void accepted(int fd);
-    void refuse(int fd, const Problem& problem);
+    void refuse(int fd, const Problem& problem, const char* reason);
     void serveConnection(int fd, ConnectionGuard::Id id, SteadyClock::time_point acceptedAt);
     void finishRequest(RequestRecord& record, ConnectionStream& stream, bool sent, const std::string& peer);
     // Waits for a job's outcome; answers itself (and returns nullopt) when
@@ -341,6 +344,13 @@ bool HttpService::drain(std::chrono::milliseconds drainTime) {
 httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::Request& req,
                                                                  httplib::Response& res) {
     res.set_header("X-Request-Id", requestIdFor(req));
+    // Every answer is what its Content-Type says: no browser may sniff a
+    // problem document or an image into a script.
+    res.set_header("X-Content-Type-Options", "nosniff");
+    // A caller's trace goes on through this request, as a span of phongd's own.
+    if (const auto caller = parseTraceParent(req.get_header_value("traceparent"))) {
+        res.set_header("traceparent", traceParentHeader(*caller, newSpanId()));
+    }
     cors.decorate(req, res);
     if (const Route* route = routeFor(req.path)) {
         if (req.method == "OPTIONS") {
@@ -407,6 +417,7 @@ bool HttpService::Impl::reserveBody(const httplib::Request& req) {
 }
 
 void HttpService::Impl::answerBodyBudget(httplib::Response& res) {
+    if (t_request) t_request->rejection = RejectReason::kBodyBudget;
     res.set_header("Retry-After", "1");
     answer(res, problem(503, "the service is reading as many request bodies as it may hold; retry",
                         "urn:phongd:problem:busy"));
@@ -416,7 +427,17 @@ void HttpService::Impl::answerBodyBudget(httplib::Response& res) {
 // kept, and written by finishRequest once the answer has been sent.
 void HttpService::Impl::logRequest(const httplib::Request& req, const httplib::Response& res) {
     const Route* route = routeFor(req.path);
-    metrics.countAnswer(route ? route->path : "other", req.method, res.status);
+    const std::string routeLabel = route ? route->path : "other";
+    metrics.countAnswer(routeLabel, req.method, res.status);
+    if (res.status == 503) metrics.countRejection(routeLabel, t_request ? t_request->rejection : RejectReason::kOther);
+    if (t_request) {
+        const char* result = res.status == 304   ? RequestResult::kNotModified
+                             : res.status >= 500 ? RequestResult::kServerError
+                             : res.status >= 400 ? RequestResult::kClientError
+                             : t_request->cacheHit ? RequestResult::kCacheHit
+                                                   : RequestResult::kOk;
+        metrics.observeRequest(routeLabel, result, millisecondsBetween(t_request->start, SteadyClock::now()) / 1000.0);
+    }
     json fields = {{"msg", "request"},
                    {"id", res.get_header_value("X-Request-Id")},
                    {"method", req.method},
@@ -425,6 +446,13 @@ void HttpService::Impl::logRequest(const httplib::Request& req, const httplib::R
                    {"bytes", res.body.size()},
                    {"peer", req.remote_addr}};
     if (res.has_header("Server-Timing")) fields["timing"] = res.get_header_value("Server-Timing");
+    // The caller's trace and span, and ours (checkRequest answered with it).
+    if (const auto caller = parseTraceParent(req.get_header_value("traceparent"))) {
+        fields["trace_id"] = caller->traceId;
+        fields["parent_id"] = caller->parentId;
+        const std::string ours = res.get_header_value("traceparent");
+        if (ours.size() >= 52) fields["span_id"] = ours.substr(36, 16);
+    }
     if (!t_request) {
         logEvent(res.status >= 500 ? LogLevel::Warning : LogLevel::Info, std::move(fields));
         return;
@@ -467,7 +495,7 @@ void HttpService::Impl::finishRequest(RequestRecord& record, ConnectionStream& s
     logEvent(level, std::move(line));
 }
 
-void HttpService::Impl::refuse(int fd, const Problem& p) {
+void HttpService::Impl::refuse(int fd, const Problem& p, const char* reason) {
     const std::string body = p.toJson();
     const std::string text = "HTTP/1.1 503 Service Unavailable\r\nContent-Type: " + std::string(kProblemContentType) +
                              "\r\nRetry-After: 1\r\nContent-Length: " + std::to_string(body.size()) +
@@ -482,6 +510,7 @@ void HttpService::Impl::refuse(int fd, const Problem& p) {
     }
     ::close(fd);
     metrics.countAnswer("other", "", 503);  // refused before its request was read
+    metrics.countRejection("other", reason);
     logEvent(LogLevel::Warning, {{"msg", "request"}, {"method", nullptr}, {"path", nullptr}, {"status", 503},
                                  {"bytes", body.size()}, {"ms", 0.0}, {"sent", sent == ssize_t(text.size())},
                                  {"detail", p.detail}});
@@ -491,14 +520,16 @@ void HttpService::Impl::accepted(int fd) {
     const SteadyClock::time_point acceptedAt = SteadyClock::now();
     ConnectionGuard::Id id;
     if (!connections.admit(fd, id)) {
-        refuse(fd, problem(503, "the service has no room for another connection", "urn:phongd:problem:busy"));
+        refuse(fd, problem(503, "the service has no room for another connection", "urn:phongd:problem:busy"),
+               RejectReason::kConnections);
         return;
     }
     try {
         std::thread([this, fd, id, acceptedAt] { serveConnection(fd, id, acceptedAt); }).detach();
     } catch (const std::system_error&) {
         connections.release(id);
-        refuse(fd, problem(503, "the service could not start a thread for the connection", "urn:phongd:problem:busy"));
+        refuse(fd, problem(503, "the service could not start a thread for the connection", "urn:phongd:problem:busy"),
+               RejectReason::kThreads);
     }
 }
 
@@ -552,6 +583,7 @@ std::optional<RenderOutcome> HttpService::Impl::await(const httplib::Request& re
         if (req.is_connection_closed()) {
             queue.cancel(ticket, false);
             if (t_request) t_request->clientGone = true;
+            if (t_request) t_request->rejection = RejectReason::kClientGone;
             answer(res, problem(503, "the client closed the connection; its render was cancelled"));
             return std::nullopt;
         }
@@ -560,6 +592,7 @@ std::optional<RenderOutcome> HttpService::Impl::await(const httplib::Request& re
         return ticket.outcome.get();
     } catch (const std::future_error&) {
         // Cancelled unstarted at the end of a shutdown's drain.
+        if (t_request) t_request->rejection = RejectReason::kStopping;
         res.set_header("Retry-After", "1");
         answer(res, problem(503, "the service is stopping"));
         return std::nullopt;
@@ -610,6 +643,7 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
     const SteadyClock::time_point renderDeadline = deadline - encodeReserve(context.image, config.renderDeadlineMs);
     auto submitted = queue.submit(std::move(*parsed.scene), renderDeadline, kind);
     if (!submitted) {
+        if (t_request) t_request->rejection = RejectReason::kQueueFull;
         res.set_header("Retry-After", "1");
         answer(res, problem(503, "every render worker is busy and the queue is full", "urn:phongd:problem:busy"));
         return std::nullopt;
@@ -627,6 +661,7 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
     }
     case RenderOutcome::Status::OutOfMemory:
         logEvent(LogLevel::Warning, {{"msg", "render out of memory"}, {"detail", outcome.detail}});
+        if (t_request) t_request->rejection = RejectReason::kOutOfMemory;
         res.set_header("Retry-After", "5");
         answer(res, problem(503, "the renderer is out of memory; retry later or ask for a smaller image"));
         return std::nullopt;
@@ -636,6 +671,7 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
         return std::nullopt;
     case RenderOutcome::Status::Cancelled:
         // Cancelled by a shutdown's drain (a client that left was answered above).
+        if (t_request) t_request->rejection = RejectReason::kStopping;
         res.set_header("Retry-After", "1");
         answer(res, problem(503, "the service is stopping"));
         return std::nullopt;
@@ -731,6 +767,7 @@ bool HttpService::Impl::answerFromCache(const httplib::Request& req, httplib::Re
     const auto lookupStart = SteadyClock::now();
     const std::shared_ptr<const CachedImage> hit = cache.find(context.digest);
     if (!hit) return false;
+    if (t_request) t_request->cacheHit = true;
     setValidators(res, context);
     std::snprintf(timing, sizeof timing, "parse;dur=%.3f, cache;desc=\"hit\";dur=%.3f", context.parseMs,
                   millisecondsSince(lookupStart));
@@ -885,6 +922,8 @@ void HttpService::Impl::install() {
         now.busyWorkers = queue.busyWorkers();
         now.workers = queue.workerCount() + queue.referenceThreadCount();
         now.connections = connections.open();
+        now.cache = cache.stats();
+        now.bodyBytesInFlight = bodyBytesInFlight.load();
         if (const auto info = queue.info()) {
             now.backend = info->backend;
             now.glRenderer = info->renderer;

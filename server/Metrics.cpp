@@ -1,6 +1,7 @@
 #include "Metrics.h"
 
 #include "BuildInfo.h"
+#include "ProcessMetrics.h"
 
 #include <prometheus/counter.h>
 #include <prometheus/family.h>
@@ -26,8 +27,8 @@ struct ServiceMetrics::Impl {
     prometheus::Registry registry;
     prometheus::Family<prometheus::Counter>& requests =
         prometheus::BuildCounter().Name("phongd_http_requests_total").Help("HTTP answers by route, method and status").Register(registry);
-    prometheus::Counter& rejected =
-        prometheus::BuildCounter().Name("phongd_rejected_total").Help("answers 503: busy, stopping or over a budget").Register(registry).Add({});
+    prometheus::Family<prometheus::Counter>& rejected =
+        prometheus::BuildCounter().Name("phongd_rejected_total").Help("answers 503 by reason: busy, stopping or over a budget").Register(registry);
     prometheus::Counter& deadlines =
         prometheus::BuildCounter().Name("phongd_deadline_exceeded_total").Help("answers 504: past the render deadline").Register(registry).Add({});
     prometheus::Counter& triangles =
@@ -46,21 +47,53 @@ struct ServiceMetrics::Impl {
         prometheus::BuildGauge().Name("phongd_workers").Help("GL workers and reference threads").Register(registry).Add({});
     prometheus::Gauge& connections =
         prometheus::BuildGauge().Name("phongd_connections_open").Help("client connections open").Register(registry).Add({});
+    prometheus::Gauge& bodyBytes =
+        prometheus::BuildGauge().Name("phongd_request_body_bytes_in_flight").Help("request bodies being read or held, by Content-Length (--max-body-bytes-in-flight bounds it)").Register(registry).Add({});
     prometheus::Family<prometheus::Gauge>& buildInfo =
         prometheus::BuildGauge().Name("phongd_build_info").Help("1, labelled with what the service was built from and renders on").Register(registry);
+    prometheus::Family<prometheus::Histogram>& requestSeconds =
+        prometheus::BuildHistogram().Name("phongd_http_request_duration_seconds")
+            .Help("a request from its first byte to its answer ready to write, by route and result").Register(registry);
+    // The image cache's counts, copied from its own at each scrape.
+    prometheus::Counter& cacheHits =
+        prometheus::BuildCounter().Name("phongd_cache_hits_total").Help("renders answered from the image cache").Register(registry).Add({});
+    prometheus::Counter& cacheMisses =
+        prometheus::BuildCounter().Name("phongd_cache_misses_total").Help("cacheable renders not in the image cache").Register(registry).Add({});
+    prometheus::Counter& cacheEvictions =
+        prometheus::BuildCounter().Name("phongd_cache_evictions_total").Help("images dropped from the cache for room").Register(registry).Add({});
+    prometheus::Gauge& cacheEntries =
+        prometheus::BuildGauge().Name("phongd_cache_entries").Help("images in the cache").Register(registry).Add({});
+    prometheus::Gauge& cacheBytes =
+        prometheus::BuildGauge().Name("phongd_cache_bytes").Help("bytes of the images in the cache").Register(registry).Add({});
+    std::mutex scrapeMutex;  // one scrape at a time: the cache counters move by a difference
     std::once_flag buildInfoSet;
 };
 
-ServiceMetrics::ServiceMetrics() : m_impl(std::make_unique<Impl>()) {}
+ServiceMetrics::ServiceMetrics() : m_impl(std::make_unique<Impl>()) {
+    // Every reason from the start, at 0: a rate over a series that appears
+    // only with its first rejection misses that rejection.
+    for (const char* reason : {RejectReason::kQueueFull, RejectReason::kConnections, RejectReason::kThreads,
+                               RejectReason::kBodyBudget, RejectReason::kOutOfMemory, RejectReason::kStopping,
+                               RejectReason::kClientGone, RejectReason::kOther}) {
+        m_impl->rejected.Add({{"reason", reason}});
+    }
+}
 
 ServiceMetrics::~ServiceMetrics() = default;
 
 void ServiceMetrics::countAnswer(const std::string& route, const std::string& method, int status) {
     m_impl->requests.Add({{"route", route}, {"method", method}, {"status", std::to_string(status)}}).Increment();
-    // A probe's 503 says "send nothing here now"; it rejects no work.
-    const bool probe = route == "/v1/ready" || route == "/v1/health";
-    if (status == 503 && !probe) m_impl->rejected.Increment();
     if (status == 504) m_impl->deadlines.Increment();
+}
+
+void ServiceMetrics::countRejection(const std::string& route, const char* reason) {
+    // A probe's 503 says "send nothing here now"; it rejects no work.
+    if (route == "/v1/ready" || route == "/v1/health") return;
+    m_impl->rejected.Add({{"reason", reason}}).Increment();
+}
+
+void ServiceMetrics::observeRequest(const std::string& route, const char* result, double seconds) {
+    m_impl->requestSeconds.Add({{"route", route}, {"result", result}}, kLatencyBuckets).Observe(seconds);
 }
 
 void ServiceMetrics::countRender(double queuedMs, double renderMs, double encodeMs, long long triangles) {
@@ -72,10 +105,20 @@ void ServiceMetrics::countRender(double queuedMs, double renderMs, double encode
 
 std::string ServiceMetrics::scrape(const MetricsSnapshot& now) {
     Impl& impl = *m_impl;
+    std::lock_guard<std::mutex> lock(impl.scrapeMutex);
     impl.queueDepth.Set(now.queuedJobs);
     impl.workersBusy.Set(now.busyWorkers);
     impl.workers.Set(now.workers);
     impl.connections.Set(now.connections);
+    impl.bodyBytes.Set(double(now.bodyBytesInFlight));
+    const auto catchUp = [](prometheus::Counter& counter, std::uint64_t total) {
+        if (double(total) > counter.Value()) counter.Increment(double(total) - counter.Value());
+    };
+    catchUp(impl.cacheHits, now.cache.hits);
+    catchUp(impl.cacheMisses, now.cache.misses);
+    catchUp(impl.cacheEvictions, now.cache.evictions);
+    impl.cacheEntries.Set(double(now.cache.entries));
+    impl.cacheBytes.Set(double(now.cache.bytes));
     // The backend is known once a worker has started, which is before the
     // service listens: the labels are set once, at the first scrape.
     std::call_once(impl.buildInfoSet, [&] {
@@ -84,7 +127,7 @@ std::string ServiceMetrics::scrape(const MetricsSnapshot& now) {
                   {"gl_renderer", now.glRenderer}})
             .Set(1);
     });
-    return prometheus::TextSerializer().Serialize(impl.registry.Collect());
+    return prometheus::TextSerializer().Serialize(impl.registry.Collect()) + processMetricsText();
 }
 
 }  // namespace phongd

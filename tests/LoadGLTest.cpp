@@ -124,7 +124,7 @@ TEST(LoadSlowClientsGLTest, BodiesInFlightHaveABudget) {
     const int stalled = server.connectSocket(20000);  // holds 1 MB of the budget
     ASSERT_GE(stalled, 0);
     ASSERT_TRUE(sendAll(stalled, head + "{\"objects\": ["));
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // its head is read
+    ASSERT_TRUE(server.waitForMetric("phongd_request_body_bytes_in_flight", 1000000)) << "its head is read";
     const HttpAnswer second = server.raw(head + std::string(1000000, ' '), 20000);
     EXPECT_EQ(second.status, 503) << "two 1 MB bodies would pass the 1.5 MB budget";
     EXPECT_EQ(second.header("retry-after"), "1");

@@ -135,6 +135,16 @@ TEST(MetricsGLTest, RendersMoveEveryCountByExactlyTheirNumber) {
     // The scrape between counts itself once.
     EXPECT_EQ(moved("phongd_http_requests_total", {{"route", "/metrics"}, {"status", "200"}}), 1);
     EXPECT_EQ(moved("phongd_rejected_total"), 0);
+    // Every reason is a series from the start, at 0, so that a rate sees the first.
+    for (const char* reason : {"queue_full", "body_budget", "connections", "threads", "out_of_memory", "stopping",
+                               "client_gone", "other"}) {
+        bool present = false;
+        for (const Sample& sample : before) {
+            present = present || (sample.name == "phongd_rejected_total" && sample.labels.count("reason") &&
+                                  sample.labels.at("reason") == reason);
+        }
+        EXPECT_TRUE(present) << reason;
+    }
     EXPECT_EQ(moved("phongd_deadline_exceeded_total"), 0);
     EXPECT_EQ(valueOf(after, "phongd_queue_depth"), 0);
     EXPECT_EQ(valueOf(after, "phongd_workers_busy"), 0);
@@ -178,8 +188,121 @@ TEST(MetricsGLTest, AFullQueueShowsInTheGaugesAndTheRejections) {
     EXPECT_EQ(postRender(server, kLongReference).status, 503);
     const std::vector<Sample> after = scrape(server);
     EXPECT_EQ(valueOf(after, "phongd_rejected_total") - valueOf(busy, "phongd_rejected_total"), 1);
+    EXPECT_EQ(valueOf(after, "phongd_rejected_total", {{"reason", "queue_full"}}) -
+                  valueOf(busy, "phongd_rejected_total", {{"reason", "queue_full"}}),
+              1)
+        << "the rejection says why";
     EXPECT_EQ(valueOf(after, "phongd_http_requests_total", {{"route", "/v1/render"}, {"status", "503"}}), 1);
     for (int fd : clients) close(fd);  // both leave, both jobs are cancelled
+}
+
+// --- The process, every request's time, the cache, tracing ---
+
+TEST(MetricsGLTest, TheProcessFiguresAreTheProcesss) {
+    ServerProcess server({"--workers", "1"});
+    const std::vector<Sample> before = scrape(server);
+    EXPECT_GT(valueOf(before, "process_cpu_seconds_total"), 0.0) << "starting a GL context takes CPU";
+    const double resident = valueOf(before, "process_resident_memory_bytes");
+    const double fromProc = double(server.residentKiB()) * 1024.0;
+    // Read a moment apart, by the server and by the test: within a quarter.
+    EXPECT_NEAR(resident, fromProc, fromProc * 0.25) << "process_resident_memory_bytes against /proc's VmRSS";
+    EXPECT_GE(valueOf(before, "process_virtual_memory_bytes"), resident);
+    EXPECT_GE(valueOf(before, "process_max_fds"), valueOf(before, "process_open_fds"));
+    EXPECT_GE(valueOf(before, "process_threads"), 2.0) << "the accepting thread and a worker at least";
+    const double started = valueOf(before, "process_start_time_seconds");
+    const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    EXPECT_LT(now - started, 300.0) << "the server started with this test";
+    EXPECT_GE(now - started, -5.0);
+
+    // Each connection holds a descriptor: five idle ones show (waited for,
+    // bounded: each is accepted on the server's own time).
+    const double open = valueOf(before, "process_open_fds");
+    std::vector<int> idle;
+    for (int i = 0; i < 5; ++i) idle.push_back(server.connectSocket(20000));
+    double opened = 0;
+    for (int tries = 0; tries < 200 && opened < 5; ++tries) {
+        opened = valueOf(scrape(server), "process_open_fds") - open;
+        if (opened < 5) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    EXPECT_GE(opened, 5.0);
+    for (int fd : idle) close(fd);
+}
+
+TEST(MetricsGLTest, EveryRequestIsTimedWithWhatBecameOfIt) {
+    ServerProcess server({"--workers", "1"});  // the image cache on (the default)
+    const std::vector<Sample> before = scrape(server);
+    const HttpAnswer first = postRender(server, kTextbookSphere);  // rendered: a miss
+    ASSERT_EQ(first.status, 200);
+    ASSERT_EQ(postRender(server, kTextbookSphere).status, 200);  // from the cache
+    const HttpAnswer notModified =
+        server.curl({"-X", "POST", "-H", "Content-Type: application/json", "-H", "If-None-Match: " + first.header("etag"),
+                     "--data-binary", kTextbookSphere, server.url("/v1/render")});
+    ASSERT_EQ(notModified.status, 304);
+    EXPECT_EQ(postRender(server, "{\"objects\": 3}").status, 422);
+    const HttpAnswer compared = server.curl({"-X", "POST", "-H", "Content-Type: application/json", "--data-binary",
+                                             R"({"image": {"width": 16, "height": 16}, "objects": [{"type": "sphere"}]})",
+                                             server.url("/v1/compare")});
+    ASSERT_EQ(compared.status, 200) << compared.body;
+    const std::vector<Sample> after = scrape(server);
+
+    const auto timed = [&](const std::string& route, const std::string& result) {
+        const std::map<std::string, std::string> labels{{"route", route}, {"result", result}};
+        return valueOf(after, "phongd_http_request_duration_seconds_count", labels) -
+               valueOf(before, "phongd_http_request_duration_seconds_count", labels);
+    };
+    EXPECT_EQ(timed("/v1/render", "ok"), 1);
+    EXPECT_EQ(timed("/v1/render", "cache_hit"), 1);
+    EXPECT_EQ(timed("/v1/render", "not_modified"), 1);
+    EXPECT_EQ(timed("/v1/render", "client_error"), 1);
+    EXPECT_EQ(timed("/v1/compare", "ok"), 1);
+    EXPECT_EQ(timed("/metrics", "ok"), 1) << "the first scrape, timed before the second";
+    EXPECT_GT(valueOf(after, "phongd_http_request_duration_seconds_sum", {{"route", "/v1/compare"}}), 0.0);
+    EXPECT_EQ(valueOf(after, "phongd_http_request_duration_seconds_bucket", {{"route", "/v1/render"}, {"le", "+Inf"}}),
+              valueOf(after, "phongd_http_request_duration_seconds_count", {{"route", "/v1/render"}}));
+    // The render histograms still count the one render alone.
+    EXPECT_EQ(valueOf(after, "phongd_render_seconds_count") - valueOf(before, "phongd_render_seconds_count"), 1);
+
+    // The cache's own counts, as /v1/info has them.
+    EXPECT_EQ(valueOf(after, "phongd_cache_hits_total") - valueOf(before, "phongd_cache_hits_total"), 1);
+    EXPECT_EQ(valueOf(after, "phongd_cache_misses_total") - valueOf(before, "phongd_cache_misses_total"), 1);
+    EXPECT_EQ(valueOf(after, "phongd_cache_entries"), 1);
+    EXPECT_GT(valueOf(after, "phongd_cache_bytes"), 1000.0) << "a 512×512 PNG";
+    const std::string info = server.curl({server.url("/v1/info")}).body;
+    EXPECT_NE(info.find("\"hits\":1"), std::string::npos) << info;
+}
+
+TEST(MetricsGLTest, ATraceparentIsCarriedOnAndLogged) {
+    ServerProcess server({"--workers", "1"});
+    const std::string trace = "4bf92f3577b34da6a3ce929d0e0e4736";
+    const std::string parent = "00f067aa0ba902b7";
+    const HttpAnswer traced = server.curl({"-H", "traceparent: 00-" + trace + "-" + parent + "-01", "-H",
+                                           "X-Request-Id: traced-1", server.url("/v1/health")});
+    ASSERT_EQ(traced.status, 200);
+    const std::string answered = traced.header("traceparent");
+    ASSERT_EQ(answered.size(), 55u) << answered;
+    EXPECT_EQ(answered.substr(0, 36), "00-" + trace + "-") << "the caller's trace goes on";
+    const std::string span = answered.substr(36, 16);
+    EXPECT_NE(span, parent) << "phongd's span is its own";
+    EXPECT_EQ(span.find_first_not_of("0123456789abcdef"), std::string::npos) << span;
+    EXPECT_EQ(answered.substr(52), "-01") << "the flags are kept";
+    const std::string line = server.logLineWith("\"id\":\"traced-1\"");
+    EXPECT_NE(line.find("\"trace_id\":\"" + trace + "\""), std::string::npos) << line;
+    EXPECT_NE(line.find("\"parent_id\":\"" + parent + "\""), std::string::npos) << line;
+    EXPECT_NE(line.find("\"span_id\":\"" + span + "\""), std::string::npos) << line;
+
+    // Not a traceparent (upper case, an all-zero trace, a short one, version ff): ignored.
+    for (const std::string& invalid : {"00-" + std::string("4BF92F3577B34DA6A3CE929D0E0E4736") + "-" + parent + "-01",
+                                       "00-" + std::string(32, '0') + "-" + parent + "-01",
+                                       "00-" + trace + "-" + parent.substr(1) + "-01",
+                                       "ff-" + trace + "-" + parent + "-01"}) {
+        const HttpAnswer ignored =
+            server.curl({"-H", "traceparent: " + invalid, "-H", "X-Request-Id: untraced-1", server.url("/v1/health")});
+        EXPECT_EQ(ignored.status, 200);
+        EXPECT_FALSE(ignored.hasHeader("traceparent")) << invalid;
+    }
+    const std::string untraced = server.logLineWith("\"id\":\"untraced-1\"");
+    ASSERT_FALSE(untraced.empty());
+    EXPECT_EQ(untraced.find("trace_id"), std::string::npos) << untraced;
 }
 
 }  // namespace
