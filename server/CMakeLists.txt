@@ -25,7 +25,7 @@ find_package(prometheus-cpp CONFIG REQUIRED)
 
 # The playground page (docs/playground.md): web/build.mjs bundles web/src with
 # its npm packages (web/node_modules, from scripts/setup.sh) and the gallery's
-# scenes; each of its three files is then embedded as openapi.json is. The
+# scenes; each of its four files is then embedded as openapi.json is. The
 # globs are re-read at every build, so a scene file added to the gallery's
 # folders rebuilds the bundle.
 find_program(NODE_PROGRAM node REQUIRED)
@@ -34,7 +34,7 @@ file(GLOB_RECURSE PHONGD_PLAYGROUND_INPUTS CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/docs/*.json
   ${PROJECT_SOURCE_DIR}/tests/stability/*.json)
 set(PHONGD_PLAYGROUND_DIST "${CMAKE_CURRENT_BINARY_DIR}/playground")
-set(PHONGD_PLAYGROUND_FILES index.html playground.js playground.css)
+set(PHONGD_PLAYGROUND_FILES index.html playground.js playground.css favicon.svg)
 list(TRANSFORM PHONGD_PLAYGROUND_FILES PREPEND "${PHONGD_PLAYGROUND_DIST}/" OUTPUT_VARIABLE PHONGD_PLAYGROUND_BUILT)
 add_custom_command(
   OUTPUT ${PHONGD_PLAYGROUND_BUILT}
@@ -44,7 +44,7 @@ add_custom_command(
   VERBATIM)
 set(PHONGD_PLAYGROUND_SOURCES)
 foreach(file_and_name IN ITEMS "index.html|playgroundIndexHtml" "playground.js|playgroundScript"
-                               "playground.css|playgroundStyle")
+                               "playground.css|playgroundStyle" "favicon.svg|playgroundIcon")
   string(REPLACE "|" ";" file_and_name "${file_and_name}")
   list(GET file_and_name 0 file)
   list(GET file_and_name 1 name)

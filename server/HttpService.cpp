@@ -140,6 +140,7 @@ constexpr Route kRoutes[] = {
     {"/v1/info", "GET, HEAD, OPTIONS"},        {"/v1/openapi.json", "GET, HEAD, OPTIONS"},
     {"/v1/scene.schema.json", "GET, HEAD, OPTIONS"}, {"/metrics", "GET, HEAD, OPTIONS"},
     {kPlaygroundRoutes[0], "GET, HEAD, OPTIONS"}, {kPlaygroundAssetPrefix.data(), "GET, HEAD, OPTIONS", true},
+    {kPlaygroundRoutes[2], "GET, HEAD, OPTIONS"},
 };
 
 const Route* routeFor(const std::string& path) {
@@ -941,6 +942,7 @@ void HttpService::Impl::install() {
         }
         res.set_header("ETag", file->etag);
         res.set_header("Cache-Control", "no-cache");
+        res.set_header("Content-Security-Policy", kPlaygroundContentSecurityPolicy);
         if (ifNoneMatchMatches(req, file->etag)) {
             res.status = 304;
             return;
@@ -948,6 +950,7 @@ void HttpService::Impl::install() {
         res.set_content(file->body.data(), file->body.size(), file->contentType);
     };
     server.Get(kPlaygroundRoutes[0], playground);
+    server.Get(kPlaygroundRoutes[2], playground);
     server.Get(std::string(kPlaygroundAssetPrefix) + "[A-Za-z0-9._-]+", playground);
 }
 

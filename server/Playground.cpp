@@ -10,6 +10,7 @@ namespace phongd {
 std::string_view playgroundIndexHtml();
 std::string_view playgroundScript();
 std::string_view playgroundStyle();
+std::string_view playgroundIcon();
 
 namespace {
 
@@ -36,6 +37,10 @@ constexpr Entry kFiles[] = {
     {"/", playgroundIndexHtml, "text/html; charset=utf-8"},
     {"/assets/playground.js", playgroundScript, "text/javascript; charset=utf-8"},
     {"/assets/playground.css", playgroundStyle, "text/css; charset=utf-8"},
+    {"/assets/favicon.svg", playgroundIcon, "image/svg+xml"},
+    // Where a browser looks for an icon when a page names none (a JSON
+    // answer opened in a tab): the same SVG, which browsers take by its type.
+    {"/favicon.ico", playgroundIcon, "image/svg+xml"},
 };
 
 }  // namespace

@@ -10,8 +10,18 @@ namespace phongd {
 
 // The playground's routes, as api/openapi.json names them (the contract test
 // reads them from here). kPlaygroundAssetPrefix is the second without "{file}".
-constexpr const char* kPlaygroundRoutes[] = {"/", "/assets/{file}"};
+constexpr const char* kPlaygroundRoutes[] = {"/", "/assets/{file}", "/favicon.ico"};
 constexpr std::string_view kPlaygroundAssetPrefix = "/assets/";
+
+// The page's Content-Security-Policy: everything from phongd itself, images
+// also from the blob: and data: URLs the script makes of answers (and a
+// script may read those back: connect-src, as the browser test reads the
+// pixels), no inline script or style, no frames, no form posts, and no other
+// page may frame it.
+constexpr const char* kPlaygroundContentSecurityPolicy =
+    "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:; "
+    "connect-src 'self' blob: data:; "
+    "object-src 'none'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'";
 
 struct PlaygroundFile {
     std::string_view body;

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // Builds the playground (docs/playground.md) into OUT: index.html,
-// playground.js (web/src bundled with its npm packages by esbuild) and
-// playground.css. CMake runs it (server/CMakeLists.txt) and embeds the three
+// playground.js (web/src bundled with its npm packages by esbuild),
+// playground.css and favicon.svg. CMake runs it (server/CMakeLists.txt) and embeds the four
 // files into phongd.
 //
 //   node web/build.mjs --out DIR
@@ -37,6 +37,15 @@ function jsonFilesIn(dir, recursive) {
   return files;
 }
 
+function isSceneOrMalformed(text) {
+  try {
+    const value = JSON.parse(text);
+    return value === null || typeof value !== "object" || Array.isArray(value) || "objects" in value;
+  } catch {
+    return true;
+  }
+}
+
 // Each scene as {group, name, file, text}; the text as it is in the file, so
 // the editor shows it as written.
 function galleryScenes() {
@@ -48,8 +57,11 @@ function galleryScenes() {
   for (const [group, files] of groups) {
     for (const file of files) {
       // Taken as it is, valid or not: a case of malformed input is worth
-      // showing too, and the editor marks what is wrong with it.
+      // showing too, and the editor marks what is wrong with it. A valid
+      // file with no "objects" is no scene but a list of them
+      // (tests/stability/catalogue.json): rendering it could only give a 422.
       const text = fs.readFileSync(path.join(repo, file), "utf8");
+      if (!isSceneOrMalformed(text)) continue;
       scenes.push({ group, name: path.basename(file, ".json"), file, text });
     }
   }
@@ -89,6 +101,7 @@ async function main() {
   });
   fs.copyFileSync(path.join(here, "src/index.html"), path.join(out, "index.html"));
   fs.copyFileSync(path.join(here, "src/playground.css"), path.join(out, "playground.css"));
+  fs.copyFileSync(path.join(here, "src/favicon.svg"), path.join(out, "favicon.svg"));
 }
 
 main().catch((error) => {

@@ -110,6 +110,36 @@ async function shoot(page, options, name) {
   await page.screenshot({ path: path.join(options.screenshots, `${name}.png`), fullPage: true });
 }
 
+// The panels at a viewport width: at 1400 px the editor, the controls and
+// the image side by side; at 900 px the image under them; at either, the
+// editor wide enough for a scene's lines and nothing past the page's right edge.
+async function checkLayout(page, width) {
+  const boxes = await page.evaluate(() => {
+    const box = (id) => document.getElementById(id).getBoundingClientRect().toJSON();
+    const widest = (selector) => Math.max(...[...document.querySelectorAll(selector)].map((e) => e.getBoundingClientRect().right));
+    return { scene: box("scene-panel"), controls: box("controls-panel"), image: box("image-panel"),
+             editor: box("editor"), render: box("render"), chart: box("chart-panel"),
+             // Nothing may stand out of its panel: the sliders' fieldsets, the textbook figure.
+             fieldsets: widest("#controls-panel fieldset"), textbook: widest("#textbook-panel img"),
+             textbookPanel: box("textbook-panel"),
+             pageWidth: document.documentElement.scrollWidth, viewport: window.innerWidth };
+  });
+  check(boxes.pageWidth <= boxes.viewport && boxes.image.right <= boxes.viewport && boxes.render.right <= boxes.viewport &&
+        boxes.chart.right <= boxes.viewport,
+        `at ${width} px nothing is past the right edge (page ${boxes.pageWidth} px, image panel to ${boxes.image.right})`);
+  check(boxes.fieldsets <= boxes.controls.right && boxes.textbook <= boxes.textbookPanel.right,
+        `at ${width} px the controls (to ${boxes.fieldsets}) and the textbook figure (to ${boxes.textbook}) stay in their panels`);
+  if (width >= 1200) {
+    check(boxes.controls.left > boxes.scene.right && boxes.image.left > boxes.controls.right &&
+          Math.abs(boxes.image.top - boxes.scene.top) < 1,
+          `at ${width} px the editor, the controls and the image are side by side`);
+  } else {
+    check(boxes.image.top >= boxes.scene.bottom && boxes.controls.left > boxes.scene.right,
+          `at ${width} px the image is under the editor and the controls`);
+  }
+  check(boxes.editor.width >= 450, `at ${width} px the editor is ${boxes.editor.width.toFixed(0)} px wide`);
+}
+
 async function errorLines(page) {
   return page.$$eval("#gutter div.error", (divs) => divs.map((d) => Number(d.dataset.line)));
 }
@@ -122,6 +152,15 @@ async function checkRoutes(base) {
   check(!/(src|href)="\//.test(html) && !/https?:\/\//.test(html), "the page's own URLs are all relative");
   const etag = page.headers.get("etag");
   check(Boolean(etag), "GET / has an ETag");
+  const csp = page.headers.get("content-security-policy") || "";
+  check(/default-src 'self'/.test(csp) && /frame-ancestors 'none'/.test(csp) && !/unsafe-inline/.test(csp),
+        `the page has a Content-Security-Policy without unsafe-inline (${csp})`);
+  check(page.headers.get("x-content-type-options") === "nosniff", "the page has X-Content-Type-Options: nosniff");
+  const health = await fetch(new URL("v1/health", base));
+  check(health.headers.get("x-content-type-options") === "nosniff", "so has an API answer");
+  const icon = await fetch(new URL("favicon.ico", base));
+  check(icon.status === 200 && icon.headers.get("content-type") === "image/svg+xml" && /<svg/.test(await icon.text()),
+        `/favicon.ico is the icon (${icon.status} ${icon.headers.get("content-type")})`);
   const again = await fetch(base, { headers: { "If-None-Match": etag } });
   check(again.status === 304, `If-None-Match with its ETag gives 304 (got ${again.status})`);
   const script = await fetch(new URL("assets/playground.js", base));
@@ -148,6 +187,13 @@ async function main() {
     const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
     const pageErrors = [];
     page.on("pageerror", (e) => pageErrors.push(e.message));
+    // Anything the Content-Security-Policy blocks is a fault of the page.
+    await page.addInitScript(() => {
+      window.cspViolations = [];
+      document.addEventListener("securitypolicyviolation", (e) => {
+        window.cspViolations.push(`${e.violatedDirective} ${e.blockedURI}`);
+      });
+    });
 
     // 1. The page renders the gallery's first scene, the textbook sphere.
     await page.goto(base);
@@ -155,6 +201,8 @@ async function main() {
     const gallery = await page.$$eval("#gallery option", (os) => os.map((o) => o.textContent));
     check(gallery.includes("textbook-sphere") && gallery.includes("light-spot"),
           `the gallery has the documented scenes (${gallery.length} scenes)`);
+    check(!gallery.includes("catalogue"), "the gallery offers no case list (catalogue) as a scene");
+    await checkLayout(page, 1400);
     const pole = await pixelOf(page, "#render", { fx: 0.5, fy: 0.5 });
     check(near(pole, poleIntensity(0.7)),
           `the sphere's centre is ${pole} = (0.1 + 0.7/3)·255 = ${(poleIntensity(0.7) * 255).toFixed(1)} ± ${kToleranceSteps}`);
@@ -187,8 +235,39 @@ async function main() {
     await settled(page, generation, true);
     check(JSON.stringify(await errorLines(page)) === "[4]", `the missing comma is marked at line 4 (${await errorLines(page)})`);
     const syntaxProblem = await page.textContent("#problems li");
-    check(/^line 4: /.test(syntaxProblem), `the problem list names line 4: "${syntaxProblem}"`);
+    check(/^line 4, column 21: a comma is missing after this$/.test(syntaxProblem),
+          `the problem list names line 4, column 21 (the end of "sphere"), in words: "${syntaxProblem}"`);
     await shoot(page, options, "2-syntax-error");
+
+    // 2b. A comma missing at the end of a line is on that line, not on the
+    // next one (where the parser finds the next member).
+    const endOfLine = ["{", '  "image": {"width": 128, "height": 128}', '  "objects": [{"type": "sphere"}]', "}"].join("\n");
+    await page.fill("#editor", endOfLine);
+    await settled(page, generation, true);
+    const endOfLineProblem = await page.textContent("#problems li");
+    check(JSON.stringify(await errorLines(page)) === "[2]" &&
+          endOfLineProblem === "line 2, column 40: a comma is missing after this",
+          `a comma missing at the end of line 2 is marked there: "${endOfLineProblem}"`);
+
+    // 2c. A long line wraps, and the gutter's numbers stay beside their lines.
+    // Taller than the editor, so that its scroll height is its text's.
+    const longLine = ["{", `  "objects": [${Array(24).fill('{"type": "sphere", "radius": 0.25}').join(", ")}],`,
+                      '  "image": {"width": 64, "height": 64} "lights": [],',
+                      ...Array(30).fill('  "ambient": 0.1,'), '  "ambient": 0.1', "}"].join("\n");
+    await page.fill("#editor", longLine);
+    await settled(page, generation, true);
+    const wrapped = await page.evaluate(() => {
+      const editor = document.getElementById("editor");
+      const rows = [...document.querySelectorAll("#gutter div")];
+      const gutterHeight = rows.reduce((sum, div) => sum + div.getBoundingClientRect().height, 0);
+      return { overflow: editor.scrollWidth - editor.clientWidth, second: rows[1].getBoundingClientRect().height,
+               gutterHeight, contentHeight: editor.scrollHeight - 8, marked: rows[2].className };
+    });
+    check(wrapped.overflow <= 0 && wrapped.second > 18 * 3 && Math.abs(wrapped.gutterHeight - wrapped.contentHeight) <= 2 &&
+          wrapped.marked === "error",
+          `a long line wraps (no sideways scroll; line 2 takes ${wrapped.second} px) and the gutter matches the text ` +
+          `(${wrapped.gutterHeight} px against ${wrapped.contentHeight} px), the error still at line 3`);
+    await shoot(page, options, "2c-wrapped");
 
     // 3. The server's problem pointer (a negative kd), at the line it names.
     const negativeKd = ["{", '  "image": {"width": 128, "height": 128},',
@@ -306,9 +385,25 @@ async function main() {
       return colours.size;
     });
     check(chartInk > 10, `the chart is drawn (${chartInk} colours on the canvas)`);
+    const axes = await page.$eval("#chart", (canvas) => ({ ...canvas.dataset }));
+    const tickForm = (labels) => labels.split(",").every((l) => /^[125](0*|\.?0*)$|^0\.0*[125]$/.test(l));
+    check(tickForm(axes.xTicks) && tickForm(axes.yTicks) && Number(axes.xTickGap) >= 12 && Number(axes.yTickGap) >= 12,
+          `the axes label 1, 2 and 5 of each decade, ${axes.xTickGap} px and ${axes.yTickGap} px apart at least ` +
+          `(x: ${axes.xTicks}; y: ${axes.yTicks})`);
+    check(Number(axes.levelLabels) === 16, `every point carries its level (${axes.levelLabels} labels)`);
+    check(Math.abs(Number(axes.budget) - 0.5) < 1e-9, `the budget line is at the scene's max_error, 0.5/255 (${axes.budget})`);
     await page.locator("#chart-panel").scrollIntoViewIfNeeded();
     await shoot(page, options, "7-chart");
+    await checkLayout(page, 1400);  // again, with the chart, the heat map and the textbook figure drawn
 
+    // 8. At 900 px the page reflows: nothing is cut or needs a sideways scroll.
+    await page.setViewportSize({ width: 900, height: 1000 });
+    await checkLayout(page, 900);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await shoot(page, options, "8-at-900px");
+
+    const violations = await page.evaluate(() => window.cspViolations);
+    check(violations.length === 0, `the Content-Security-Policy blocked nothing${violations.length ? `: ${violations}` : ""}`);
     check(pageErrors.length === 0, `no script errors on the page${pageErrors.length ? `: ${pageErrors.join("; ")}` : ""}`);
     console.log(`playground: ${checks} checks passed`);
   } finally {

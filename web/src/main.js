@@ -25,8 +25,34 @@ function setStatus(text, isError = false) {
 
 // --- the editor: line numbers, and problems at their lines ---
 
+// The editor wraps long lines, so a line of the scene may take several rows:
+// each line's height is measured in a hidden copy of the editor with the same
+// width and font, and its number in the gutter gets that height.
+function lineHeights(lines) {
+  let mirror = $("editor-mirror");
+  if (!mirror) {
+    mirror = document.createElement("div");
+    mirror.id = "editor-mirror";
+    mirror.setAttribute("aria-hidden", "true");
+    $("editor-box").append(mirror);
+  }
+  const style = getComputedStyle(editor);
+  mirror.style.width = `${editor.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight)}px`;
+  mirror.replaceChildren(...lines.map((line) => {
+    const div = document.createElement("div");
+    div.textContent = line || " ";
+    return div;
+  }));
+  return [...mirror.children].map((div) => div.getBoundingClientRect().height);
+}
+
+let shownProblems = [];
+
 function showProblems(problems) {
-  const lines = editor.value.split("\n").length;
+  shownProblems = problems;
+  const text = editor.value.split("\n");
+  const lines = text.length;
+  const heights = lineHeights(text);
   const marked = new Map();
   for (const p of problems) marked.set(p.line, [...(marked.get(p.line) || []), p.text]);
   const gutter = $("gutter");
@@ -35,6 +61,7 @@ function showProblems(problems) {
     const div = document.createElement("div");
     div.dataset.line = line;
     div.textContent = line;
+    div.style.height = `${heights[line - 1]}px`;
     if (marked.has(line)) {
       div.className = "error";
       div.title = marked.get(line).join("\n");
@@ -45,7 +72,7 @@ function showProblems(problems) {
   $("problems").replaceChildren(...problems.map((p) => {
     const li = document.createElement("li");
     li.dataset.line = p.line;
-    li.textContent = `line ${p.line}: ${p.text}`;
+    li.textContent = p.column ? `line ${p.line}, column ${p.column}: ${p.text}` : `line ${p.line}: ${p.text}`;
     return li;
   }));
 }
@@ -170,7 +197,8 @@ async function renderNow() {
   const syntax = syntaxErrors(text);
   if (syntax.length > 0) {
     renderController = null;
-    showProblems(syntax.map((e) => ({ line: e.line, text: `column ${e.column}: ${e.message}` })));
+    // The first error only: the parser's later ones are mostly echoes of it.
+    showProblems(syntax.slice(0, 1).map((e) => ({ line: e.line, column: e.column, text: e.message })));
     setStatus("the scene is not valid JSON", true);
     setRenderState("error");
     return;
@@ -277,7 +305,10 @@ async function runSweep() {
     return;
   }
   const text = editor.value;
-  if (!sceneOrNull()) return setStatus("the scene is not valid JSON", true);
+  const scene = sceneOrNull();
+  if (!scene) return setStatus("the scene is not valid JSON", true);
+  // The scene's budget, with the default of docs/scene-format.md, in /255.
+  const budget = (scene.render?.max_error ?? 0.5 / 255) * 255;
   sweepController = new AbortController();
   $("sweep").textContent = "stop";
   const total = sweepRuns().length;
@@ -287,7 +318,9 @@ async function runSweep() {
       onBusy: (s) => { $("sweep-status").textContent = `busy (503): waiting ${s} s`; },
       onPoint: (run, point, points) => {
         $("sweep-status").textContent = `${points.length}/${total}; reference ${point.referenceMs.toFixed(0)} ms`;
-        chart = drawChart($("chart"), points, chart);
+        chart = drawChart($("chart"), points, chart, { budget });
+        $("chart").dataset.points = points.length;
+        $("chart").dataset.budget = budget;
       },
     });
   } catch (error) {
@@ -357,6 +390,8 @@ function start() {
     scheduleRender(kEditDelayMs);
   });
   editor.addEventListener("scroll", () => { $("gutter").scrollTop = editor.scrollTop; });
+  // A new width wraps the lines anew: the gutter follows.
+  new ResizeObserver(() => showProblems(shownProblems)).observe(editor);
   wireControls();
   $("compare").addEventListener("click", runCompare);
   $("sweep").addEventListener("click", runSweep);

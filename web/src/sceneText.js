@@ -12,14 +12,52 @@ export function lineOfOffset(text, offset) {
   return line;
 }
 
-// JSON syntax errors as [{line, column, message}], empty for valid JSON.
+// jsonc-parser's error codes in words. "after": the token is missing, so the
+// error belongs where it should have been, just after the text before it,
+// not at the next token (which may be lines further on).
+const kSyntaxMessages = {
+  InvalidSymbol: { text: "this is not a JSON value (strings take double quotes; true, false, null are lower case)" },
+  InvalidNumberFormat: { text: "this is not a JSON number" },
+  PropertyNameExpected: { text: "a member name in double quotes is expected here",
+                          afterComma: "JSON allows no comma after the last member" },
+  ValueExpected: { text: "a value is expected here", afterComma: "JSON allows no comma after the last element" },
+  ColonExpected: { text: "a colon (:) is missing after the member name", after: true },
+  CommaExpected: { text: "a comma is missing after this", after: true },
+  CloseBraceExpected: { text: "a closing } is missing after this", after: true },
+  CloseBracketExpected: { text: "a closing ] is missing after this", after: true },
+  EndOfFileExpected: { text: "text after the end of the scene" },
+  InvalidCommentToken: { text: "JSON has no comments" },
+  UnexpectedEndOfComment: { text: "JSON has no comments" },
+  UnexpectedEndOfString: { text: "the string is not closed (a \" is missing)" },
+  UnexpectedEndOfNumber: { text: "the number ends too early" },
+  InvalidUnicode: { text: "not a valid \\u escape" },
+  InvalidEscapeCharacter: { text: "not a valid escape after \\" },
+  InvalidCharacter: { text: "a control character (a tab or a line break) inside a string: write it as \\t or \\n" },
+};
+
+// The offset just after the last character before offset that is not white space.
+function endOfPreviousToken(text, offset) {
+  let at = offset;
+  while (at > 0 && /\s/.test(text[at - 1])) --at;
+  return at;
+}
+
+// JSON syntax errors as [{line, column, message}], empty for valid JSON: a
+// missing comma, colon or bracket is placed at the end of what precedes it.
 export function syntaxErrors(text) {
   const errors = [];
   parse(text, errors, kStrict);
   return errors.map((e) => {
-    const line = lineOfOffset(text, e.offset);
-    const lineStart = text.lastIndexOf("\n", e.offset - 1) + 1;
-    return { line, column: e.offset - lineStart + 1, message: printParseErrorCode(e.error) };
+    const code = printParseErrorCode(e.error);
+    const known = kSyntaxMessages[code] || { text: code };
+    // "after this": the last character of what precedes the missing token.
+    const previous = endOfPreviousToken(text, e.offset) - 1;
+    // A trailing comma: the comma is the mistake, and it is marked.
+    const trailingComma = known.afterComma && previous >= 0 && text[previous] === ",";
+    const at = known.after || trailingComma ? Math.max(previous, 0) : e.offset;
+    const line = lineOfOffset(text, at);
+    const lineStart = text.lastIndexOf("\n", at - 1) + 1;
+    return { line, column: at - lineStart + 1, message: trailingComma ? known.afterComma : known.text };
   });
 }
 
