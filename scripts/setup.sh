@@ -5,7 +5,8 @@
 #
 # --service-only: only what building the phongd binary needs (no test, bench
 # or fuzz tools, no contract packages), and only that binary, Release, with the
-# tests and benchmarks off: the container image's build stage (docker/Dockerfile).
+# tests and benchmarks off: for serving alone (README.md), and the container
+# image's build stage (docker/Dockerfile).
 # --packages-only: stop after the Debian packages (the image's cached layer).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,9 +24,9 @@ done
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 
-# What building the phongd binary needs (dpkg-dev: apt-get source, below).
+# What building the phongd binary needs (xz-utils: cpp-httplib's tarball, below).
 packages=(
-  build-essential cmake pkg-config dpkg-dev curl
+  build-essential cmake pkg-config curl xz-utils
   libegl-dev libgl-dev libosmesa6-dev libgl1-mesa-dri libegl-mesa0
   libglm-dev libopenimageio-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libdeflate-dev libssl-dev  # PNG deflate; SHA-256 for the ETag
@@ -39,6 +40,7 @@ packages=(
   clang libclang-rt-14-dev  # the libFuzzer target (ctest's SceneParserLibFuzzer)
   gnuplot-nox  # phongd bench --chart (docs/accuracy.md)
   podman runc debootstrap  # the container image's test (docker/test/container_image.sh)
+  podman-compose aardvark-dns  # docker/compose.yaml (aardvark-dns: replicas found by name)
   chromium  # the playground's browser test (tests/browser), headless
 )
 
@@ -52,25 +54,26 @@ done
 command -v node > /dev/null || missing+=(nodejs)
 command -v npm > /dev/null || missing+=(npm)
 
-# cpp-httplib: bookworm's 0.11.4 has known CVEs, so the header comes from the
-# source package of Debian's unstable suite, pinned: this version, and this
-# SHA-256 of its httplib.h (CMakeLists.txt refuses anything before 0.41).
-#
-# The unstable deb-src index is read into a private apt state in a temporary
-# folder (its own sources list, lists and cache; the system's keyring for
-# Signed-By), used for the one `apt-get source`, and deleted: nothing is left
-# in /etc/apt or /var/lib/apt. The mirror is the one this machine's apt
-# configuration already names for its own release.
-#
-# When unstable moves past the pinned version, Debian's mirrors drop it and
-# the fetch fails, saying so: a dependency of the HTTP server does not change
-# under a build unnoticed. The remedy is to review the new version and update
-# the two pins below (the failure prints the version now there), or, for a
-# one-off build, PHONGD_HTTPLIB_ALLOW_NEWER=1 takes what unstable has (still
-# verified by apt against Debian's signed index) and prints its SHA-256.
-httplib_version=0.41.0+ds-3
+# cpp-httplib: bookworm's 0.11.4 has known CVEs, so the header comes from
+# Debian's source tarball of a current release, pinned by its SHA-256 (and the
+# SHA-256 of the httplib.h it holds; CMakeLists.txt refuses anything before
+# 0.41). Where it comes from, in order:
+#   1. .deps/cpp-httplib/httplib.h, already there (an earlier run; or a
+#      reviewed header you put there yourself): used as it is;
+#   2. the tarball cached in .deps/ by an earlier run (the container build's
+#      context carries it), verified;
+#   3. Debian's pool on this machine's mirror, where it stays while any suite
+#      (unstable, testing, trixie-backports) holds this version; then
+#      snapshot.debian.org, Debian's permanent archive, by the file's SHA-1.
+# Whichever it is, the bytes must have the pinned SHA-256, so a new upload to
+# Debian never changes a build, and a mirror that no longer has the file only
+# sends the set-up to the archive that keeps every file Debian ever had.
+httplib_tarball=cpp-httplib_0.41.0+ds.orig.tar.xz
+httplib_tarball_sha256=7acb492bffdd95165677d22145c2c4890e6432c5ef53d0f781defe8dec48f567
+httplib_tarball_sha1=8141d1f941015425d6499b93f2291401802fa7c3
 httplib_sha256=e9112546cbae828180f72c2ae6da4bfd8d15ae38138bd99b898e5e30128acc28
 httplib_dir=.deps/cpp-httplib
+httplib_cache=.deps/$httplib_tarball
 need_httplib=1
 [ -f "$httplib_dir/httplib.h" ] && need_httplib=0
 
@@ -86,61 +89,56 @@ if [ "${#missing[@]}" -gt 0 ] || [ -n "${old_list_removed:-}" ]; then
   $SUDO apt-get update -qq
 fi
 if [ "${#missing[@]}" -gt 0 ]; then
-  # An image's build stage takes no recommended packages: it stays smaller.
-  recommends=()
-  [ "$service_only" -eq 0 ] || recommends=(--no-install-recommends)
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${recommends[@]}" "${missing[@]}"
+  # No recommended packages: what phongd, its tests and tools use is named
+  # above (aardvark-dns, say, is only a recommend of podman's network stack),
+  # and recommends would bring a desktop's worth (avahi, Qt, ImageMagick ...)
+  # and upgrade packages the machine already has.
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 [ "$packages_only" -eq 0 ] || exit 0
 
 if [ "$need_httplib" -eq 1 ]; then
-  # The mirror of the stanza (or line) that serves this release's main suite.
-  mirror=$(scripts/debian_mirror.sh)
-
-  tmp=$(mktemp -d)
-  trap 'rm -rf "$tmp"' EXIT
-  mkdir -p "$tmp/sources.list.d" "$tmp/lists/partial" "$tmp/cache/archives/partial" "$tmp/src"
-  printf 'Types: deb-src\nURIs: %s\nSuites: unstable\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
-    "$mirror" > "$tmp/sources.list.d/unstable-src.sources"
-  private_apt=(
-    -o Dir::Etc::SourceList=/dev/null
-    -o Dir::Etc::SourceParts="$tmp/sources.list.d"
-    -o Dir::State::Lists="$tmp/lists"
-    -o Dir::Cache="$tmp/cache"
-    -o APT::Sandbox::User="$(id -un)"
-  )
-  apt-get "${private_apt[@]}" update -qq
-  wanted="cpp-httplib=$httplib_version"
-  if ! (cd "$tmp/src" && apt-get "${private_apt[@]}" source -qq "$wanted" > /dev/null 2>&1); then
-    available=$(apt-cache "${private_apt[@]}" showsrc cpp-httplib 2>/dev/null | awk '/^Version:/ { print $2 }' | sort -V | tail -n 1)
-    if [ -n "${PHONGD_HTTPLIB_ALLOW_NEWER:-}" ] && [ -n "$available" ]; then
-      echo "setup: cpp-httplib $httplib_version is gone from unstable; taking $available (PHONGD_HTTPLIB_ALLOW_NEWER)" >&2
-      wanted="cpp-httplib=$available"
-      httplib_sha256=""
-      (cd "$tmp/src" && apt-get "${private_apt[@]}" source -qq "$wanted" > /dev/null)
-    else
+  verified() { [ -f "$1" ] && [ "$(sha256sum "$1" | cut -d' ' -f1)" = "$httplib_tarball_sha256" ]; }
+  if [ -f "$httplib_cache" ] && ! verified "$httplib_cache"; then
+    echo "setup: $httplib_cache does not have the pinned SHA-256; fetching it again" >&2
+    rm -f "$httplib_cache"
+  fi
+  if [ ! -f "$httplib_cache" ]; then
+    mkdir -p .deps
+    mirror=$(scripts/debian_mirror.sh)
+    urls=("${mirror%/}/pool/main/c/cpp-httplib/$httplib_tarball"
+          "https://snapshot.debian.org/file/$httplib_tarball_sha1")
+    for url in "${urls[@]}"; do
+      echo "setup: fetching $url"
+      if curl -fsSL --retry 2 -o "$httplib_cache.partial" "$url" && verified "$httplib_cache.partial"; then
+        mv "$httplib_cache.partial" "$httplib_cache"
+        break
+      fi
+      rm -f "$httplib_cache.partial"
+    done
+    if [ ! -f "$httplib_cache" ]; then
       cat >&2 <<MESSAGE
-setup: cpp-httplib $httplib_version, the version phongd is pinned to, is no longer
-in Debian unstable (it has ${available:-no cpp-httplib}). Review that version, then set
-httplib_version and httplib_sha256 in scripts/setup.sh to it and to the SHA-256 of its
-httplib.h; or, for this build only, run again with PHONGD_HTTPLIB_ALLOW_NEWER=1; or put
-a reviewed httplib.h (0.41 or newer) in $httplib_dir/ yourself.
+setup: cpp-httplib's source $httplib_tarball (SHA-256 $httplib_tarball_sha256)
+could not be fetched from ${urls[*]}.
+Put that file, from any Debian mirror or snapshot.debian.org, at $httplib_cache,
+or a reviewed httplib.h (0.41 or newer) in $httplib_dir/, and run this again.
 MESSAGE
       exit 1
     fi
   fi
-  header=$(find "$tmp/src" -maxdepth 2 -name httplib.h | head -n 1)
-  [ -n "$header" ] || { echo "setup: the cpp-httplib source has no httplib.h" >&2; exit 1; }
+  tmp=$(mktemp -d)
+  trap 'rm -rf "$tmp"' EXIT
+  tar -xJf "$httplib_cache" -C "$tmp" --wildcards '*/httplib.h' '*/LICENSE'
+  header=$(find "$tmp" -maxdepth 2 -name httplib.h | head -n 1)
+  [ -n "$header" ] || { echo "setup: $httplib_cache has no httplib.h" >&2; exit 1; }
   actual=$(sha256sum "$header" | cut -d' ' -f1)
-  if [ -z "$httplib_sha256" ]; then
-    echo "setup: $wanted: httplib.h has SHA-256 $actual (not pinned)" >&2
-  elif [ "$actual" != "$httplib_sha256" ]; then
-    echo "setup: $wanted: httplib.h has SHA-256 $actual, not the pinned $httplib_sha256; refusing it" >&2
+  if [ "$actual" != "$httplib_sha256" ]; then
+    echo "setup: the httplib.h of $httplib_cache has SHA-256 $actual, not the pinned $httplib_sha256; refusing it" >&2
     exit 1
   fi
   mkdir -p "$httplib_dir"
-  cp "$header" "$httplib_dir/httplib.h"
-  cp "$(dirname "$header")/LICENSE" "$httplib_dir/LICENSE" 2>/dev/null || true
+  cp "$header" "$(dirname "$header")/LICENSE" "$httplib_dir/"
+  echo "setup: cpp-httplib's httplib.h from $httplib_cache"
 fi
 
 # npm packages, as each package-lock.json pins them: the playground's (web/:
@@ -164,5 +162,6 @@ if [ "$service_only" -eq 1 ]; then
   exit 0
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+# Tests and benchmarks on again where a --service-only run turned them off.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPHONGD_BUILD_TESTS=ON -DPHONGD_BUILD_BENCH=ON > /dev/null
 cmake --build build -j2
