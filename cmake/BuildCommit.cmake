@@ -1,10 +1,19 @@
 # Run at every build (cmake -P): writes OUT, a .cpp defining
 # phongd::buildCommit() and buildVersion() (VERSION), with the commit the sources are at, "-dirty" when
 # tracked files outside docs/ differ from it (docs/ holds the figures a run
-# regenerates), or "unknown" outside a git checkout. The file is rewritten
+# regenerates). Outside a git checkout (a container build, whose context has
+# no .git) it is COMMIT where the build names one (-DPHONGD_COMMIT=..., the
+# image's PHONGD_COMMIT build argument), else "unknown". The file is rewritten
 # only when that changes, so an ordinary build recompiles nothing.
 find_package(Git QUIET)
 set(commit "unknown")
+if(COMMIT)
+  # It lands in a C++ string literal and in a metrics label: a commit's characters only.
+  if(NOT COMMIT MATCHES "^[0-9A-Za-z._+-]+$" OR COMMIT MATCHES "^.{65}")
+    message(FATAL_ERROR "PHONGD_COMMIT '${COMMIT}' is not a commit: letters, digits and ._+- only, 64 at most")
+  endif()
+  set(commit "${COMMIT}")
+endif()
 if(GIT_FOUND)
   execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --short=12 HEAD WORKING_DIRECTORY "${SOURCE_DIR}"
                   OUTPUT_VARIABLE head OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE failed ERROR_QUIET)

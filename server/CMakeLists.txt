@@ -1,9 +1,11 @@
 # The HTTP service (phongd_server) and the phongd executable (CLI + service).
-# The commit the binary is built from, refreshed at every build.
+# The commit the binary is built from, refreshed at every build; PHONGD_COMMIT
+# names it where the sources are not a git checkout (docker/Dockerfile).
+set(PHONGD_COMMIT "" CACHE STRING "The commit phongd is built from, where the sources are no git checkout")
 set(PHONGD_BUILD_COMMIT_SOURCE "${CMAKE_CURRENT_BINARY_DIR}/BuildCommit.cpp")
 add_custom_target(phongd_build_commit
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${PHONGD_BUILD_COMMIT_SOURCE}
-          -DVERSION=${PROJECT_VERSION}
+          -DVERSION=${PROJECT_VERSION} -DCOMMIT=${PHONGD_COMMIT}
           -P ${PROJECT_SOURCE_DIR}/cmake/BuildCommit.cmake
   BYPRODUCTS ${PHONGD_BUILD_COMMIT_SOURCE}
   COMMENT "Reading the commit phongd is built from")

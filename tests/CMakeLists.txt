@@ -105,6 +105,13 @@ add_test(NAME ReferenceSharesNoCodeWithTheGLPath
          COMMAND ${CMAKE_COMMAND} -DREFERENCE_DIR=${PROJECT_SOURCE_DIR}/renderer/reference
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ReferenceIncludes.cmake)
 
+# The commit a build outside git reports (the container's PHONGD_COMMIT): in
+# a folder outside this checkout (/tmp), one per build folder.
+string(MD5 _build_commit_work "${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME BuildCommitOutsideGit
+         COMMAND ${CMAKE_COMMAND} -DBUILD_COMMIT=${PROJECT_SOURCE_DIR}/cmake/BuildCommit.cmake
+                 -DWORK=/tmp/phongd-build-commit-${_build_commit_work} -P ${CMAKE_CURRENT_SOURCE_DIR}/BuildCommitTest.cmake)
+
 # The container image (docker/Dockerfile) built with podman and run: the host
 # binary's pixels through the published port, not root, SIGTERM to exit 0
 # (docker/test/container_image.sh). Its time is mostly building phongd again
