@@ -13,13 +13,26 @@ COPY scripts/setup.sh scripts/debian_mirror.sh scripts/
 RUN scripts/setup.sh --service-only --packages-only \
  && rm -rf /var/lib/apt/lists/*
 COPY . .
-# Behind a proxy that re-signs TLS, npm (the playground's packages, web/) needs
-# the proxy's CA: mount a bundle into the build and name it here, e.g.
-# podman build -v /etc/ssl/certs/ca-certificates.crt:/run/ca.crt:ro --build-arg NODE_EXTRA_CA_CERTS=/run/ca.crt
-ARG NODE_EXTRA_CA_CERTS
-# cpp-httplib: the .deps/cpp-httplib/httplib.h of the build context where
-# setup.sh has fetched it before, else fetched here, pinned as setup.sh pins it.
-RUN scripts/setup.sh --service-only \
+# Behind a proxy that re-signs TLS, npm (the playground's packages, web/)
+# needs the proxy's CA: give the build a CA bundle that holds it as the
+# secret proxy-ca, e.g. the host's (docs/containers.md):
+#   --secret id=proxy-ca,src=/etc/ssl/certs/ca-certificates.crt
+# Without it, npm trusts the image's own CAs. A secret is mounted for this
+# one step and is in no layer of the image.
+# cpp-httplib: the .deps/ of the build context where scripts/setup.sh has
+# fetched it before (its header, or its verified tarball), else fetched
+# here, pinned and verified as setup.sh does it.
+RUN --mount=type=secret,id=proxy-ca \
+    if [ -s /run/secrets/proxy-ca ]; then export NODE_EXTRA_CA_CERTS=/run/secrets/proxy-ca; fi \
+ && scripts/setup.sh --service-only
+# The commit the sources are at (the context has no .git), for phongd
+# --version, GET /v1/info, phongd_build_info and the ETag:
+#   --build-arg PHONGD_COMMIT=$(git rev-parse --short=12 HEAD)
+# Set after the build above, so a new commit relinks phongd and compiles one
+# file, rather than building it all again.
+ARG PHONGD_COMMIT=unknown
+RUN cmake -S . -B build -DPHONGD_COMMIT="$PHONGD_COMMIT" > /dev/null \
+ && cmake --build build --target phongd \
  && install -D build/phongd /out/usr/local/bin/phongd \
  && install -D -m 644 build/libphongd_oiio.so /out/usr/local/lib/phongd/libphongd_oiio.so
 
@@ -37,8 +50,10 @@ COPY --from=build /out/ /
 # An unprivileged user, and the one folder it writes: Mesa's shader cache
 # (llvmpipe compiles each program variant once; the cache keeps them across
 # restarts where the folder is a volume). With a read-only root filesystem,
-# mount a writable volume here (docker/k8s/deployment.yaml does).
-RUN useradd --system --uid 10001 --user-group --home-dir /var/cache/phongd --shell /usr/sbin/nologin phongd \
+# mount a writable volume here (docker/k8s/cpu/deployment.yaml does). User and
+# group are both 10001, the ids the Kubernetes manifests name.
+RUN groupadd --gid 10001 phongd \
+ && useradd --uid 10001 --gid 10001 --no-create-home --home-dir /var/cache/phongd --shell /usr/sbin/nologin phongd \
  && install -d -o phongd -g phongd -m 0750 /var/cache/phongd
 ENV MESA_SHADER_CACHE_DIR=/var/cache/phongd/mesa \
     XDG_CACHE_HOME=/var/cache/phongd \
@@ -57,3 +72,11 @@ HEALTHCHECK --interval=10s --timeout=3s --start-period=20s --retries=3 \
 STOPSIGNAL SIGTERM
 ENTRYPOINT ["/usr/local/bin/phongd"]
 CMD ["serve"]
+# Last, so that a new commit changes only these metadata and the binary.
+# (Podman 4.3 caches a LABEL by its text, not by the argument's value; the
+# binary above holds the commit, so a new one rebuilds this layer too.)
+ARG PHONGD_COMMIT=unknown
+LABEL org.opencontainers.image.title="phongd" \
+      org.opencontainers.image.description="A headless Phong shading service: JSON scene in, PNG out" \
+      org.opencontainers.image.revision="$PHONGD_COMMIT" \
+      org.opencontainers.image.base.name="docker.io/library/debian:bookworm-slim"

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 image=docker.io/library/debian:bookworm-slim
 podman=(podman --runtime runc)
-export CONTAINERS_CONF="${CONTAINERS_CONF:-$PWD/docker/test/containers.conf}"
+export CONTAINERS_CONF="${CONTAINERS_CONF:-$PWD/docker/containers.conf}"
 
 if "${podman[@]}" image exists "$image"; then
   echo "base_image: $image is there already"

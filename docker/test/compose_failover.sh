@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-20}
-export CONTAINERS_CONF="$PWD/docker/test/containers.conf"
+export CONTAINERS_CONF="$PWD/docker/containers.conf"
 export PHONGD_CACHE_BYTES=0
 export PHONGD_PUBLISHED_PORT=${PHONGD_PUBLISHED_PORT:-18080}
 compose=(podman-compose -f docker/compose.yaml -p phongd)

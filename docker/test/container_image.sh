@@ -3,8 +3,9 @@
 # builds docker/Dockerfile with podman, starts the image with its port
 # published on loopback, waits for /v1/ready, renders the textbook sphere
 # through it and compares its pixels with the host binary's, checks that the
-# service does not run as root, that its health check and /metrics answer, and
-# that SIGTERM ends it with status 0 after the drain.
+# service does not run as root, that it knows the commit it was built from,
+# that its health check and /metrics answer, and that SIGTERM ends it with
+# status 0 after the drain.
 #
 #   docker/test/container_image.sh [HOST_PHONGD]    (default build/phongd)
 #
@@ -15,7 +16,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 host_phongd=$(realpath "${1:-build/phongd}")
-export CONTAINERS_CONF="$PWD/docker/test/containers.conf"
+export CONTAINERS_CONF="$PWD/docker/containers.conf"
 podman=(podman --runtime runc)
 image=localhost/phongd:test
 name=phongd-image-test-$$
@@ -65,6 +66,17 @@ case "$user" in
   "") fail "podman top named no process" ;;
 esac
 echo "ContainerImageGLTest: the service runs as user/host user: $user"
+
+# The commit the tree is at, baked in (podman_build.sh's PHONGD_COMMIT): in
+# the image's label, and in what the service says of itself.
+commit=$(git rev-parse --short=12 HEAD)
+label=$("${podman[@]}" image inspect --format '{{index .Labels "org.opencontainers.image.revision"}}' "$image")
+[ "$label" = "$commit" ] || fail "the image's revision label is '$label', not $commit"
+info_commit=$(curl -fsS "$url/v1/info" | python3 -c 'import json, sys; print(json.load(sys.stdin)["commit"])')
+[ "$info_commit" = "$commit" ] || fail "/v1/info says commit '$info_commit', not $commit"
+curl -fsS "$url/metrics" | grep -q "^phongd_build_info{.*commit=\"$commit\"" || fail "phongd_build_info names no commit $commit"
+"${podman[@]}" run --rm "$image" --version | grep -qF "(commit $commit)" || fail "phongd --version in the image names no commit $commit"
+echo "ContainerImageGLTest: the image says commit $commit (label, /v1/info, phongd_build_info, --version)"
 
 "${podman[@]}" healthcheck run "$name" > /dev/null || fail "the image's HEALTHCHECK failed"
 curl -fsS "$url/metrics" | grep -q '^phongd_http_requests_total{method="POST",route="/v1/render",status="200"} 1$' ||

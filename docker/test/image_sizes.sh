@@ -6,7 +6,7 @@
 #   docker/test/image_sizes.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-export CONTAINERS_CONF="${CONTAINERS_CONF:-$PWD/docker/test/containers.conf}"
+export CONTAINERS_CONF="${CONTAINERS_CONF:-$PWD/docker/containers.conf}"
 podman=(podman --runtime runc)
 docker/test/base_image.sh > /dev/null
 docker/test/podman_build.sh --target build -f docker/Dockerfile -t localhost/phongd-build:latest . > /dev/null
