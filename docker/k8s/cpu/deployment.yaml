@@ -1,6 +1,7 @@
-# phongd on Kubernetes: kubectl apply -f docker/k8s/ (deployment, service,
-# autoscaler, disruption budget). The image is docker/Dockerfile's, pushed to
-# a registry the cluster pulls from: set it below.
+# phongd on Kubernetes, rendering on the CPUs (llvmpipe): applied with the
+# service, autoscaler and disruption budget by kustomization.yaml beside it
+# (kubectl apply -k docker/k8s/cpu), which also sets the image;
+# docker/k8s/gpu/ is the same on NVIDIA GPUs.
 apiVersion: apps/v1
 kind: Deployment
 metadata:
@@ -42,7 +43,7 @@ spec:
           type: RuntimeDefault
       containers:
         - name: phongd
-          image: localhost/phongd:latest
+          image: phongd  # kustomization.yaml's images: sets the registry and tag
           imagePullPolicy: IfNotPresent
           args: ["serve"]
           ports:
@@ -96,7 +97,11 @@ spec:
               port: http
             periodSeconds: 2
             timeoutSeconds: 2
-            failureThreshold: 1
+            # Three misses in a row (6 s), not one: a pod whose renders keep
+            # its CPUs busy may answer one probe late, and a single miss would
+            # take it out of the Service and put it back every few seconds.
+            # A stopping pod leaves the Service's endpoints at once anyway.
+            failureThreshold: 3
           livenessProbe:
             httpGet:
               path: /v1/health
