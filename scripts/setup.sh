@@ -41,8 +41,13 @@ packages=(
   gnuplot-nox  # phongd bench --chart (docs/accuracy.md)
   podman runc debootstrap  # the container image's test (docker/test/container_image.sh)
   podman-compose aardvark-dns  # docker/compose.yaml (aardvark-dns: replicas found by name)
-  chromium  # the playground's browser test (tests/browser), headless
+  slirp4netns uidmap  # podman run by a user who is not root
+  git  # the commit the container test and bench/figures.sh build and report
+  chromium fonts-liberation  # the playground's browser test (tests/browser), headless, with its fonts
 )
+# Each of these came only as a recommend before the set-up took none (apt-get
+# -s in a bare bookworm: 272 packages, none of the rest used by a test, a
+# bench script or the build).
 
 missing=()
 for p in "${packages[@]}"; do
