@@ -30,6 +30,9 @@
 #                                        docs/accuracy.md (written by it, not with --no-write)
 #   bench/stability_catalogue.sh         the stability catalogue's table and pictures
 #                                        (docs/stability.md, docs/images/stability/)
+#   bench/doc_pictures.py                every other picture of README.md and docs/
+#                                        (docs/images/pictures.json); with the two
+#                                        above, every file of docs/images/
 #   bench/reference_times.sh, bench/area_light_samples.sh   the docs' tables
 #   bench/budget_calibration.py          the error model against the reference
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
@@ -310,8 +313,10 @@ if [ "$write" -eq 1 ]; then
   if [ "$quick" -eq 1 ]; then bench/accuracy_charts.sh --no-build --quick; else bench/accuracy_charts.sh --no-build; fi
   log "bench/stability_catalogue.sh: the catalogue's table and pictures (docs/stability.md)"
   bench/stability_catalogue.sh --no-build
+  log "bench/doc_pictures.py: the pictures of README.md and docs/ (docs/images/pictures.json)"
+  python3 bench/doc_pictures.py
 else
-  log "--no-write: bench/accuracy_charts.sh and bench/stability_catalogue.sh skipped (they write docs/ themselves)"
+  log "--no-write: bench/accuracy_charts.sh, bench/stability_catalogue.sh and bench/doc_pictures.py skipped (they write docs/ themselves)"
 fi
 PHONGD_BENCH_QUICK=$quick bench/area_light_samples.sh egl > "$raw/area-light-samples.txt"
 log "bench/budget_calibration.py, build/bench/phongd_budget_bench (EGL)"

@@ -105,6 +105,15 @@ add_test(NAME ReferenceSharesNoCodeWithTheGLPath
          COMMAND ${CMAKE_COMMAND} -DREFERENCE_DIR=${PROJECT_SOURCE_DIR}/renderer/reference
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ReferenceIncludes.cmake)
 
+# The docs' pictures (docs/images/pictures.json) as the code renders them on
+# llvmpipe, with their PNG colour tags, and a generator for every file of
+# docs/images/ (bench/doc_pictures.py says how exact, and why). Skipped (77)
+# where the renderer is not llvmpipe.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME DocPicturesGLTest
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/doc_pictures.py --check --phongd $<TARGET_FILE:phongd>)
+set_tests_properties(DocPicturesGLTest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # The commit a build outside git reports (the container's PHONGD_COMMIT): in
 # a folder outside this checkout (/tmp), one per build folder.
 string(MD5 _build_commit_work "${CMAKE_CURRENT_BINARY_DIR}")
