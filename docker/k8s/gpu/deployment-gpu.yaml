@@ -1,4 +1,4 @@
-# What the GPU variant changes in docker/k8s/deployment.yaml (a strategic
+# What the GPU variant changes in docker/k8s/cpu/deployment.yaml (a strategic
 # merge patch: env entries and resources merge by name, all else stays as
 # the CPU variant has it: probes, stop, security, volumes, annotations). The
 # toolkit mounts the driver's EGL vendor library (libEGL_nvidia) into the
