@@ -66,6 +66,9 @@ case "$user" in
   "") fail "podman top named no process" ;;
 esac
 echo "ContainerImageGLTest: the service runs as user/host user: $user"
+# User and group both phongd, 10001 (the ids docker/k8s/ names), not a system group.
+ids=$("${podman[@]}" exec "$name" id)
+[ "$ids" = "uid=10001(phongd) gid=10001(phongd) groups=10001(phongd)" ] || fail "the service's ids are $ids"
 
 # The commit the tree is at, baked in (podman_build.sh's PHONGD_COMMIT): in
 # the image's label, and in what the service says of itself.
