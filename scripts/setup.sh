@@ -110,7 +110,8 @@ if [ "$need_httplib" -eq 1 ]; then
   fi
   if [ ! -f "$httplib_cache" ]; then
     mkdir -p .deps
-    mirror=$(scripts/debian_mirror.sh)
+    # The machine's own mirror where apt names one, else Debian's CDN.
+    mirror=$(scripts/debian_mirror.sh 2> /dev/null || echo http://deb.debian.org/debian)
     urls=("${mirror%/}/pool/main/c/cpp-httplib/$httplib_tarball"
           "https://snapshot.debian.org/file/$httplib_tarball_sha1")
     for url in "${urls[@]}"; do
