@@ -38,15 +38,16 @@ RUN cmake -S . -B build -DPHONGD_COMMIT="$PHONGD_COMMIT" > /dev/null \
 
 # The runtime stage: the shared libraries phongd and its OpenImageIO plugin
 # load, Mesa's EGL (llvmpipe, or a GPU's vendor library) and OSMesa, and curl
-# for the health check. No compiler, no -dev package.
-FROM debian:bookworm-slim
+# for the health check. No compiler, no -dev package. Its own stage, so that
+# docker/test/container_image.sh can put the host's phongd in the same
+# runtime without compiling it again (docs/containers.md, "The image's test").
+FROM debian:bookworm-slim AS runtime
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 libglvnd0 \
       libopenimageio2.4 libspdlog1.10 libdeflate0 libssl3 libprometheus-cpp-core1.0 \
       curl \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin
-COPY --from=build /out/ /
 # An unprivileged user, and the one folder it writes: Mesa's shader cache
 # (llvmpipe compiles each program variant once; the cache keeps them across
 # restarts where the folder is a volume). With a read-only root filesystem,
@@ -72,6 +73,11 @@ HEALTHCHECK --interval=10s --timeout=3s --start-period=20s --retries=3 \
 STOPSIGNAL SIGTERM
 ENTRYPOINT ["/usr/local/bin/phongd"]
 CMD ["serve"]
+
+# The image: the runtime with the binary of the build stage (files COPY makes
+# are root's, whatever USER says: the service cannot change its own binary).
+FROM runtime
+COPY --from=build /out/ /
 # Last, so that a new commit changes only these metadata and the binary.
 # (Podman 4.3 caches a LABEL by its text, not by the argument's value; the
 # binary above holds the commit, so a new one rebuilds this layer too.)

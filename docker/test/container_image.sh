@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
 # The container image, built and run as a user would (ctest's ContainerImageGLTest):
-# builds docker/Dockerfile with podman, starts the image with its port
-# published on loopback, waits for /v1/ready, renders the textbook sphere
-# through it and compares its pixels with the host binary's, checks that the
-# service does not run as root, that it knows the commit it was built from,
-# that its health check and /metrics answer, and that SIGTERM ends it with
-# status 0 after the drain.
+# builds the image with podman, starts it with its port published on loopback,
+# waits for /v1/ready, renders the textbook sphere through it and compares its
+# pixels with the host binary's, checks that the service does not run as root,
+# that it knows the commit it was built from, that its health check and
+# /metrics answer, and that SIGTERM ends it with status 0 after the drain.
 #
-#   docker/test/container_image.sh [HOST_PHONGD]    (default build/phongd)
+#   docker/test/container_image.sh [--full] [HOST_PHONGD]    (default build/phongd)
+#
+# By default the image is docker/Dockerfile's runtime stage with HOST_PHONGD
+# and its plugin in it (docker/test/prebuilt.Dockerfile): the runtime's
+# packages, user, health check and signals are the image's own, and nothing is
+# compiled twice, so the suite's run stays short. --full builds the whole
+# docker/Dockerfile, its build stage too (what a user's `podman build` does;
+# bench/figures.sh's compose run builds it that way as well).
 #
 # This machine's ways (not the Dockerfile's, which builds as it is elsewhere):
 # the base image from debootstrap where no registry is reachable
@@ -15,6 +21,8 @@
 # the build on the host's network. Prints the stages' sizes and the build time.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+full=0
+if [ "${1:-}" = --full ]; then full=1; shift; fi
 host_phongd=$(realpath "${1:-build/phongd}")
 export CONTAINERS_CONF="$PWD/docker/containers.conf"
 podman=(podman --runtime runc)
@@ -31,11 +39,24 @@ fail() { echo "ContainerImageGLTest: FAIL: $*" >&2; "${podman[@]}" logs "$name" 
 docker/test/base_image.sh
 
 start=$(date +%s)
-docker/test/podman_build.sh -f docker/Dockerfile -t "$image" . > /dev/null
-docker/test/podman_build.sh --target build -f docker/Dockerfile \
-  -t localhost/phongd-build:test . > /dev/null  # the build stage, cached: only for its size
-echo "ContainerImageGLTest: images built in $(( $(date +%s) - start )) s"
-"${podman[@]}" image ls --format '{{.Repository}}:{{.Tag}} {{.Size}}' | grep -E 'phongd(-build)?:test' | sed 's/^/ContainerImageGLTest: size /'
+if [ "$full" -eq 1 ]; then
+  commit=$(git rev-parse --short=12 HEAD)
+  docker/test/podman_build.sh -f docker/Dockerfile -t "$image" . > /dev/null
+  docker/test/podman_build.sh --target build -f docker/Dockerfile \
+    -t localhost/phongd-build:test . > /dev/null  # the build stage, cached: only for its size
+else
+  # The commit the host's binary says it was built from ("-dirty" and all).
+  commit=$("$host_phongd" --version | sed -n 's/.*(commit \([^)]*\)).*/\1/p')
+  [ -n "$commit" ] || fail "$host_phongd --version names no commit"
+  docker/test/podman_build.sh --target runtime -f docker/Dockerfile -t localhost/phongd-runtime:test . > /dev/null
+  mkdir -p "$work/context/out/usr/local/bin" "$work/context/out/usr/local/lib/phongd"
+  cp "$host_phongd" "$work/context/out/usr/local/bin/phongd"
+  cp "$(dirname "$host_phongd")/libphongd_oiio.so" "$work/context/out/usr/local/lib/phongd/"
+  PHONGD_COMMIT=$commit docker/test/podman_build.sh -f docker/test/prebuilt.Dockerfile -t "$image" \
+    "$work/context" > /dev/null
+fi
+echo "ContainerImageGLTest: images built in $(( $(date +%s) - start )) s ($([ "$full" -eq 1 ] && echo full || echo "runtime stage + host binary"))"
+"${podman[@]}" image ls --format '{{.Repository}}:{{.Tag}} {{.Size}}' | grep -E 'phongd(-build|-runtime)?:test' | sed 's/^/ContainerImageGLTest: size /'
 
 "${podman[@]}" run -d --name "$name" -p 127.0.0.1::8080 -e PHONGD_DRAIN_MS=5000 "$image" > /dev/null
 port=$("${podman[@]}" port "$name" 8080 | head -n 1 | sed 's/.*://')
@@ -70,9 +91,9 @@ echo "ContainerImageGLTest: the service runs as user/host user: $user"
 ids=$("${podman[@]}" exec "$name" id)
 [ "$ids" = "uid=10001(phongd) gid=10001(phongd) groups=10001(phongd)" ] || fail "the service's ids are $ids"
 
-# The commit the tree is at, baked in (podman_build.sh's PHONGD_COMMIT): in
-# the image's label, and in what the service says of itself.
-commit=$(git rev-parse --short=12 HEAD)
+# The commit baked in (podman_build.sh's PHONGD_COMMIT: the tree's with
+# --full, else the host binary's): in the image's label, and in what the
+# service says of itself.
 label=$("${podman[@]}" image inspect --format '{{index .Labels "org.opencontainers.image.revision"}}' "$image")
 [ "$label" = "$commit" ] || fail "the image's revision label is '$label', not $commit"
 info_commit=$(curl -fsS "$url/v1/info" | python3 -c 'import json, sys; print(json.load(sys.stdin)["commit"])')
