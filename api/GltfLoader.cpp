@@ -8,11 +8,13 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace phongd {
@@ -48,9 +50,9 @@ public:
 
     bool null() { return value(kValueBytes); }
     bool boolean(bool) { return value(kValueBytes); }
-    bool number_integer(json::number_integer_t) { return value(kValueBytes); }
+    bool number_integer(json::number_integer_t v) { return value(kValueBytes) && countOrIndex(v >= 0); }
     bool number_unsigned(json::number_unsigned_t) { return value(kValueBytes); }
-    bool number_float(json::number_float_t, const json::string_t&) { return value(kValueBytes); }
+    bool number_float(json::number_float_t, const json::string_t&) { return value(kValueBytes) && countOrIndex(false); }
     bool binary(json::binary_t&) { return value(kValueBytes); }
     bool string(json::string_t& s) {
         // buffers[i].uri: root object (depth 1), "buffers" array (2), a buffer (3).
@@ -80,6 +82,36 @@ public:
     std::string problem;
 
 private:
+    // The schema's offsets, lengths, counts and indices are integers >= 0;
+    // tinygltf reads any other number there as 0, so an asset that says
+    // "byteOffset": -12 would be read at offset 0 instead of refused.
+    bool countOrIndex(bool nonNegativeInteger) {
+        static constexpr std::string_view kFields[] = {"byteOffset", "byteLength", "byteStride", "count",
+                                                       "buffer", "bufferView", "indices", "material",
+                                                       "mesh", "mode", "componentType", "scene",
+                                                       "POSITION", "NORMAL"};
+        if (nonNegativeInteger || m_array.empty() || m_array.back()) return true;
+        const std::string& field = m_keys.back();
+        if (std::find(std::begin(kFields), std::end(kFields), field) == std::end(kFields)) return true;
+        for (const std::string& key : m_keys) {
+            if (key == "extras" || key == "extensions") return true;  // the asset's own data, any numbers
+        }
+        problem = where() + " must be an integer >= 0";
+        return false;
+    }
+    // The member being read, as "accessors[0].byteOffset".
+    std::string where() const {
+        std::string path;
+        for (std::size_t level = 0; level < m_keys.size(); ++level) {
+            if (m_array[level]) {
+                path += "[" + std::to_string(m_index[level] - 1) + "]";
+            } else {
+                path += (path.empty() ? "" : ".") + m_keys[level];
+            }
+        }
+        return path;
+    }
+
     bool open(bool array) {
         if (!value(kContainerBytes)) return false;
         if (static_cast<int>(m_keys.size()) >= m_maxDepth) {

@@ -1,5 +1,7 @@
 #include "ObjLoader.h"
 
+#include "ObjNumbers.h"
+
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
@@ -18,6 +20,9 @@ namespace {
 struct ObjCounts {
     std::size_t vertices = 0;
     std::size_t triangles = 0;
+    // Σ k² over the faces of k > 3 corners: the ear clipper's work.
+    long long clippingWork = 0;
+    std::size_t largestFace = 0;
     bool namesMaterialLibrary = false;
 };
 
@@ -46,6 +51,9 @@ ObjCounts countObj(std::string_view text) {
                 inToken = !blank;
             }
             if (corners >= 3) counts.triangles += corners - 2;
+            // A line holds fewer corners than its bytes: no overflow.
+            if (corners > 3) counts.clippingWork += static_cast<long long>(corners) * static_cast<long long>(corners);
+            counts.largestFace = std::max(counts.largestFace, corners);
         } else if (keyword("mtllib")) {
             counts.namesMaterialLibrary = true;
         }
@@ -104,8 +112,19 @@ LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, co
         return refuse("obj", "has faces of " + std::to_string(counts.triangles) + " triangles: a scene may have at most " +
                                  std::to_string(limits.maxTriangles));
     }
+    if (counts.clippingWork > kMaxObjClippingWork) {
+        // Refused before any face is cut: the cutting is what costs.
+        return refuse("obj", "has faces too large to cut into triangles: the squares of their corner counts sum to " +
+                                 std::to_string(counts.clippingWork) + " (the largest face has " +
+                                 std::to_string(counts.largestFace) + " corners), at most " +
+                                 std::to_string(kMaxObjClippingWork) + "; split large faces into smaller ones");
+    }
     if (mtl && !counts.namesMaterialLibrary) {
         return refuse("mtl", "is given, but the OBJ names no material library (an \"mtllib\" line)");
+    }
+    if (auto bad = checkObjNumbers(obj)) return refuse("obj", *bad);
+    if (mtl) {
+        if (auto bad = checkMtlNumbers(*mtl)) return refuse("mtl", *bad);
     }
 
     tinyobj::ObjReaderConfig config;

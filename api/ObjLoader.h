@@ -6,10 +6,19 @@
 #include "Limits.h"
 #include "MeshFile.h"
 
+#include <cstddef>
 #include <optional>
 #include <string_view>
 
 namespace phongd {
+
+// tinyobjloader cuts a face of k corners into triangles by ear clipping, in
+// time proportional to k² (a few ns each: 8,192 corners take about 0.2 s, and
+// 256,000 corners minutes). So the squares of the corner counts of the faces
+// with more than three corners, summed over the document, are bounded. The
+// bound allows any mesh of quads to hexadecagons at the triangle limit, and
+// one face of up to 11,585 corners: about half a second of clipping at most.
+constexpr long long kMaxObjClippingWork = 1LL << 27;
 
 // mtl: the material library the OBJ's "mtllib" line names, whatever the name;
 // nullopt: none (the object keeps phongd's default material).
