@@ -240,6 +240,13 @@ private:
 
 CompactParse parseCompactJson(std::string_view text) {
     CompactParse result;
+    // nlohmann's lexer takes a NUL byte for the end of the input, so that
+    // '{"objects":[]}\0junk' would read as the scene before it. JSON has no
+    // raw NUL anywhere (in a string it is written \u0000).
+    if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+        result.error = CompactParseError{nul + 1, "a NUL byte is not JSON (write \\u0000 inside a string)"};
+        return result;
+    }
     CompactDocument document;
     CompactBuilder builder(document, kBudgetFactor * text.size() + kBudgetSlack);
     const bool ok = json::sax_parse(text.begin(), text.end(), &builder);

@@ -219,7 +219,8 @@ int FieldReader::choice(const char* key, std::initializer_list<const char*> name
 void FieldReader::finish() {
     if (!m_node.is_object()) return;
     for (const auto& item : m_node.items()) {
-        if (!m_read.count(item.key())) problem(item.key().c_str(), "unknown field");
+        // The key as a whole: one with a \u0000 in it must not end at its NUL.
+        if (!m_read.count(item.key())) m_problems.add(m_pointer + "/" + escapePointerToken(item.key()), "unknown field");
     }
 }
 

@@ -80,6 +80,7 @@ add_library(phongd_server STATIC
   Playground.cpp
   HttpService.cpp
   Log.cpp
+  MetricLabels.cpp
   Metrics.cpp
   Problem.cpp
   RenderCommand.cpp

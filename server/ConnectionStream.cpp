@@ -36,6 +36,10 @@ void ConnectionStream::beginRequest(Clock::time_point start, Clock::time_point d
     m_deadlinePassed = false;
     m_requestBytes = 0;
     m_lineEnded = false;
+    m_headEnded = false;
+    m_bareLineFeed = false;
+    m_previous = 0;
+    m_headBreaks = 0;
 }
 
 void ConnectionStream::endRequest() {
@@ -89,6 +93,10 @@ bool ConnectionStream::is_peer_alive() const {
 }
 
 ssize_t ConnectionStream::read(char* ptr, size_t size) {
+    if (m_bareLineFeed) {
+        error_ = httplib::Error::Read;
+        return -1;
+    }
     if (!hasReadAhead()) {
         if (!wait_readable()) {
             error_ = httplib::Error::Timeout;
@@ -106,12 +114,35 @@ ssize_t ConnectionStream::read(char* ptr, size_t size) {
             return n;
         }
     }
-    const std::size_t count = std::min(size, m_buffer.size() - m_offset);
+    std::size_t count = std::min(size, m_buffer.size() - m_offset);
+    count = headBytes(m_buffer.data() + m_offset, count);
+    if (count == 0) {
+        error_ = httplib::Error::Read;
+        return -1;
+    }
     std::memcpy(ptr, m_buffer.data() + m_offset, count);
     m_offset += count;
     if (!m_lineEnded && std::memchr(ptr, '\n', count)) m_lineEnded = true;
     m_requestBytes += count;
     return static_cast<ssize_t>(count);
+}
+
+std::size_t ConnectionStream::headBytes(const char* bytes, std::size_t count) {
+    for (std::size_t i = 0; i < count && !m_headEnded; ++i) {
+        const char c = bytes[i];
+        if (c == '\n') {
+            if (m_previous != '\r') {
+                m_bareLineFeed = true;
+                return i;  // the bytes before the LF, then the failure
+            }
+            // The blank line that ends the head (one CR LF after another).
+            if (++m_headBreaks == 2) m_headEnded = true;
+        } else if (c != '\r') {
+            m_headBreaks = 0;
+        }
+        m_previous = c;
+    }
+    return count;
 }
 
 ssize_t ConnectionStream::write(const char* ptr, size_t size) {

@@ -38,6 +38,10 @@ public:
     std::size_t bytesOfRequest() const { return m_requestBytes; }  // handed to httplib since beginRequest
     bool requestLineEnded() const { return m_lineEnded; }        // its first line has its end
     bool writeFailed() const { return m_writeFailed; }
+    // The request's head had a line ended by LF alone. httplib would wait for
+    // a CR LF that never comes (until the request's deadline); the read fails
+    // at the LF instead, and the request is answered 400 at once.
+    bool bareLineFeed() const { return m_bareLineFeed; }
 
     bool is_readable() const override { return hasReadAhead(); }
     bool wait_readable() const override;
@@ -53,6 +57,9 @@ public:
 private:
     // Milliseconds to wait from now: the timeout, cut to the deadline if any
     // (cutByDeadline says whether it was).
+    // How many of these next bytes to hand over: all of them, or, where the
+    // head has a bare LF, those before it (setting m_bareLineFeed).
+    std::size_t headBytes(const char* bytes, std::size_t count);
     int waitMs(int timeoutSeconds, const std::optional<Clock::time_point>& deadline, bool& cutByDeadline) const;
 
     int m_fd;
@@ -66,6 +73,10 @@ private:
     mutable bool m_deadlinePassed = false;
     std::size_t m_requestBytes = 0;
     bool m_lineEnded = false;
+    bool m_headEnded = false;  // its CR LF CR LF was handed over: the rest is body
+    bool m_bareLineFeed = false;
+    char m_previous = 0;       // the head's byte before the ones being handed over
+    int m_headBreaks = 0;      // CR LF pairs in a row at the end of the head so far
     bool m_writeFailed = false;
 };
 

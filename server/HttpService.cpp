@@ -174,6 +174,22 @@ bool ifNoneMatchMatches(const httplib::Request& req, const std::string& etag) {
     return false;
 }
 
+// Expect's one defined value, which is case-insensitive (RFC 9110 §10.1.1).
+bool isContinueExpectation(std::string value) {
+    value.erase(0, value.find_first_not_of(" \t"));
+    value.erase(value.find_last_not_of(" \t") + 1);
+    std::transform(value.begin(), value.end(), value.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return value == "100-continue";
+}
+
+// If-None-Match: * alone, which asks whether any image is held at all.
+bool isAnyEtag(const httplib::Request& req) {
+    std::string value = req.get_header_value("If-None-Match");
+    value.erase(0, value.find_first_not_of(" \t"));
+    value.erase(value.find_last_not_of(" \t") + 1);
+    return req.has_header("If-None-Match") && value == "*";
+}
+
 // The answer to a body declared over the limit, before it is read or invited.
 void answerBodyOverLimit(httplib::Response& res, std::size_t limit) {
     answer(res, problem(413, "the body is over the limit of " + std::to_string(limit) + " bytes"));
@@ -211,7 +227,27 @@ public:
     bool processRequest(httplib::Stream& stream, const std::string& remoteAddr, int remotePort,
                         const std::string& localAddr, int localPort, bool closeConnection, bool& connectionClosed) {
         return process_request(stream, remoteAddr, remotePort, localAddr, localPort, closeConnection,
-                               connectionClosed, nullptr);
+                               connectionClosed, originForm);
+    }
+
+    // An absolute-form target ("GET http://host/v1/health", as a client sends
+    // to a proxy) names the same resource as its path: RFC 9112 §3.2.2 says a
+    // server must accept it, and that its authority replaces Host.
+    static void originForm(httplib::Request& req) {
+        const std::size_t scheme = req.target.find("://");
+        if (scheme == std::string::npos || req.target.find('/') < scheme) return;
+        std::string lowered = req.target.substr(0, scheme);
+        std::transform(lowered.begin(), lowered.end(), lowered.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (lowered != "http" && lowered != "https") return;
+        const std::size_t authority = scheme + 3;
+        const std::size_t pathStart = std::min(req.target.find_first_of("/?", authority), req.target.size());
+        const std::string host = req.target.substr(authority, pathStart - authority);
+        std::string origin = req.target.substr(pathStart);
+        if (origin.empty() || origin.front() != '/') origin.insert(0, "/");
+        req.target = origin;
+        req.path = httplib::decode_path_component(origin.substr(0, origin.find('?')));
+        req.headers.erase("Host");
+        req.headers.emplace("Host", host);
     }
 
 private:
@@ -361,6 +397,12 @@ httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::
     }
     const bool chunked = req.has_header("Transfer-Encoding");
     const std::size_t lengths = req.get_header_value_count("Content-Length");
+    if (req.has_header("Expect") && !isContinueExpectation(req.get_header_value("Expect"))) {
+        // RFC 9110 §10.1.1: an expectation the server cannot meet is a 417.
+        answer(res, problem(417, "the only expectation phongd meets is \"100-continue\""));
+        if (lengths > 0 || chunked) res.set_header("Connection", "close");  // its body is not read
+        return httplib::Server::HandlerResponse::Handled;
+    }
     if (chunked && lengths > 0) {
         // Two framings for one body is how requests are smuggled past proxies.
         answer(res, problem(400, "a request may not carry both Transfer-Encoding and Content-Length"));
@@ -443,13 +485,16 @@ void HttpService::Impl::finishRequest(RequestRecord& record, ConnectionStream& s
         if (stream.bytesOfRequest() == 0) return;  // the connection closed between requests
         // The request began and httplib wrote no answer: its deadline passed
         // while its head was read, or its first line was too long to parse.
-        const bool tooLong = !stream.requestLineEnded() && !stream.deadlinePassed();
-        const Problem p = tooLong ? problem(414, "the request line is too long")
-                                  : problem(408, "the request was not received within " +
-                                                     std::to_string(config.requestTimeoutMs) + " ms");
-        if (stream.deadlinePassed() || tooLong) {
+        const bool bareLineFeed = stream.bareLineFeed();
+        const bool tooLong = !bareLineFeed && !stream.requestLineEnded() && !stream.deadlinePassed();
+        const Problem p = bareLineFeed ? problem(400, "the request's head must end its lines with CR LF, not LF alone")
+                          : tooLong    ? problem(414, "the request line is too long")
+                                       : problem(408, "the request was not received within " +
+                                                          std::to_string(config.requestTimeoutMs) + " ms");
+        if (stream.deadlinePassed() || tooLong || bareLineFeed) {
+            const char* reason = bareLineFeed ? " Bad Request" : tooLong ? " URI Too Long" : " Request Timeout";
             std::string body = p.toJson();
-            std::string text = "HTTP/1.1 " + std::to_string(p.status) + (tooLong ? " URI Too Long" : " Request Timeout") +
+            std::string text = "HTTP/1.1 " + std::to_string(p.status) + reason +
                                "\r\nContent-Type: " + kProblemContentType + "\r\nContent-Length: " +
                                std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body;
             sent = httplib::detail::write_data(stream, text.data(), text.size());
@@ -528,7 +573,8 @@ void HttpService::Impl::serveConnection(int fd, ConnectionGuard::Id id, SteadyCl
         t_request = nullptr;
         finishRequest(record, stream, sent, remoteAddr);
         bodyBytesInFlight -= record.bodyBytes;
-        if (!sent || connectionClosed || closeAfter || record.closes || !record.line) break;
+        // After a bare LF the bytes left can't be framed: no next request.
+        if (!sent || connectionClosed || closeAfter || record.closes || !record.line || stream.bareLineFeed()) break;
         connections.setIdle(id);
     }
     connections.release(id);
@@ -721,6 +767,13 @@ std::string HttpService::Impl::digestContext() const {
 bool HttpService::Impl::answerFromCache(const httplib::Request& req, httplib::Response& res,
                                         const JobContext& context) {
     char timing[160];
+    if (isAnyEtag(req)) {
+        // "*": true only when no image of the scene is held (RFC 9110
+        // §13.1.2), and then rendered as usual; false on a POST is a 412.
+        if (!cache.find(context.digest)) return false;
+        answer(res, problem(412, "If-None-Match: * and the image of this scene is held: nothing was rendered"));
+        return true;
+    }
     if (ifNoneMatchMatches(req, etagOf(context))) {
         setValidators(res, context);
         std::snprintf(timing, sizeof timing, "parse;dur=%.3f, cache;desc=\"not-modified\"", context.parseMs);

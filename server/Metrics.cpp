@@ -1,6 +1,7 @@
 #include "Metrics.h"
 
 #include "BuildInfo.h"
+#include "MetricLabels.h"
 
 #include <prometheus/counter.h>
 #include <prometheus/family.h>
@@ -56,7 +57,9 @@ ServiceMetrics::ServiceMetrics() : m_impl(std::make_unique<Impl>()) {}
 ServiceMetrics::~ServiceMetrics() = default;
 
 void ServiceMetrics::countAnswer(const std::string& route, const std::string& method, int status) {
-    m_impl->requests.Add({{"route", route}, {"method", method}, {"status", std::to_string(status)}}).Increment();
+    // Every label from a closed set: a client's bytes never make a series.
+    m_impl->requests.Add({{"route", route}, {"method", methodLabel(method)}, {"status", statusLabel(status)}})
+        .Increment();
     // A probe's 503 says "send nothing here now"; it rejects no work.
     const bool probe = route == "/v1/ready" || route == "/v1/health";
     if (status == 503 && !probe) m_impl->rejected.Increment();
@@ -80,8 +83,8 @@ std::string ServiceMetrics::scrape(const MetricsSnapshot& now) {
     // service listens: the labels are set once, at the first scrape.
     std::call_once(impl.buildInfoSet, [&] {
         impl.buildInfo
-            .Add({{"version", buildVersion()}, {"commit", buildCommit()}, {"backend", now.backend},
-                  {"gl_renderer", now.glRenderer}})
+            .Add({{"version", buildVersion()}, {"commit", buildCommit()}, {"backend", utf8Label(now.backend)},
+                  {"gl_renderer", utf8Label(now.glRenderer)}})
             .Set(1);
     });
     return prometheus::TextSerializer().Serialize(impl.registry.Collect());

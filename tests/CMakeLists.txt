@@ -76,6 +76,10 @@ target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FIL
                           PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
                           PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
 add_dependencies(phongd_http_tests phongd)
+# A hostile client's requests: labels, conditional POSTs, the protocol's corners.
+target_sources(phongd_http_tests PRIVATE HardeningGLTest.cpp)
+add_test(NAME HardeningGLTest COMMAND phongd_http_tests --gtest_filter=HardeningGLTest.*)
+set_tests_properties(HardeningGLTest PROPERTIES TIMEOUT 300)
 foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest
               LoadCancelGLTest LoadProtocolGLTest LoadShutdownGLTest HttpQueueGLTest HttpLimitsGLTest
               MetricsGLTest LoadUnreadyGLTest HighlightWarningGLTest)

@@ -87,9 +87,10 @@ TEST_F(HttpContractGLTest, IfNoneMatchIs304WithoutABody) {
     EXPECT_TRUE(again.body.empty());
     EXPECT_EQ(again.header("etag"), etag);
     EXPECT_NE(again.header("server-timing").find("not-modified"), std::string::npos);
-    // Weak comparison, lists and "*" (RFC 9110 §13.1.2).
+    // Weak comparison and lists (RFC 9110 §13.1.2); "*" on a POST whose image
+    // is held is a false condition, 412 (HardeningGLTest has the whole of it).
     EXPECT_EQ(post(kScene, {"If-None-Match: \"abc\", W/" + etag}).status, 304);
-    EXPECT_EQ(post(kScene, {"If-None-Match: *"}).status, 304);
+    EXPECT_EQ(post(kScene, {"If-None-Match: *"}).status, 412);
     // Another scene's tag does not match.
     EXPECT_EQ(post(kOtherScene, {"If-None-Match: " + etag}).status, 200);
 }
