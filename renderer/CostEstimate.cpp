@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <thread>
+#include <vector>
 
 namespace phongd {
 
@@ -40,12 +41,48 @@ int lightEvaluations(const Light& light, std::size_t index, const ScenePlan* pla
     return 1;
 }
 
+// The pixels a mesh's triangles cover, each counted as often as it is drawn:
+// the sum over its triangles of each one's area on screen, bounded by the
+// image, halved for the back faces a closed mesh culls. Triangles stacked on
+// one another (the same pixels drawn 200,000 times) count every layer, which
+// no bounding volume can see. A pass over the vertices and one over the
+// triangles: some ns each, against the tens a triangle costs to draw.
+double drawnMeshPixels(const TriangleMesh& mesh, const glm::dmat4& worldFromObject, const ViewTransform& view,
+                       int width, int height) {
+    const double image = double(width) * height;
+    const glm::dmat4 clipFromObject = view.clipFromWorld() * worldFromObject;
+    // Per vertex its pixel position, or NaN where it lies behind the eye
+    // plane (a triangle through it may cover anything up to the whole image).
+    std::vector<glm::dvec2> pixel(mesh.positions.size() / 3);
+    for (std::size_t v = 0; v < pixel.size(); ++v) {
+        const glm::dvec4 clip =
+            clipFromObject * glm::dvec4(mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2], 1.0);
+        pixel[v] = clip.w > 1e-9 ? glm::dvec2((clip.x / clip.w + 1.0) * 0.5 * width, (clip.y / clip.w + 1.0) * 0.5 * height)
+                                 : glm::dvec2(std::nan(""));
+    }
+    double drawn = 0.0;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const glm::dvec2 a = pixel[mesh.indices[t]], b = pixel[mesh.indices[t + 1]], c = pixel[mesh.indices[t + 2]];
+        if (std::isnan(a.x) || std::isnan(b.x) || std::isnan(c.x)) {
+            drawn += image;
+            continue;
+        }
+        // Its area, and that of its bounding box cut to the image: the smaller bounds what it covers.
+        const double area = 0.5 * std::fabs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+        const double x0 = std::clamp(std::min({a.x, b.x, c.x}), 0.0, double(width));
+        const double x1 = std::clamp(std::max({a.x, b.x, c.x}), 0.0, double(width));
+        const double y0 = std::clamp(std::min({a.y, b.y, c.y}), 0.0, double(height));
+        const double y1 = std::clamp(std::max({a.y, b.y, c.y}), 0.0, double(height));
+        drawn += std::min(area, (x1 - x0) * (y1 - y0));
+    }
+    return drawn / 2.0;
+}
+
 // Pixels the object may cover, from its bounding sphere's projection (the
 // whole image where the camera is in it or near), times how many layers of
 // itself a ray crosses (meshes: their area over the bounding disk's, once
 // back faces are culled).
-double projectedPixels(const Object& object, const BoundingSphere& bound, const Camera& camera, int width,
-                       int height) {
+double boundPixels(const Object& object, const BoundingSphere& bound, const Camera& camera, int width, int height) {
     const double image = double(width) * height;
     double radiusPixels;
     if (camera.projection == Projection::Orthographic) {
@@ -72,6 +109,16 @@ double projectedPixels(const Object& object, const BoundingSphere& bound, const 
     }
     const double disk = 3.141592653589793 * radiusPixels * radiusPixels;
     return std::min(disk, image) * layers;
+}
+
+// The bound's pixels, or for a mesh its triangles' own pixels on screen where those say more.
+double projectedPixels(const Object& object, const BoundingSphere& bound, const Camera& camera,
+                       const ViewTransform& transform, int width, int height) {
+    const double estimate = boundPixels(object, bound, camera, width, height);
+    if (auto mesh = std::get_if<TriangleMesh>(&object.shape)) {
+        return std::max(estimate, drawnMeshPixels(*mesh, object.worldFromObject, transform, width, height));
+    }
+    return estimate;
 }
 
 }  // namespace
@@ -114,7 +161,7 @@ CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenc
                                  : autoTessellationLevel(object, scene.camera, height, limits.maxTessellationLevel);
         const long long triangles = triangleCount(object.shape, level);
         cost.triangles += triangles;
-        const double pixels = projectedPixels(object, bound, scene.camera, width, height);
+        const double pixels = projectedPixels(object, bound, scene.camera, view, width, height);
         cost.fragments += pixels;
         coverage += std::min(pixels / cost.pixels, 1.0);
 

@@ -306,8 +306,10 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         const double vertexMs = cost.objectVertexMs[objectIndex];
         const double bandMs = vertexMs + (cost.objectGlMs[objectIndex] - vertexMs) / bands;
         const std::size_t total = mesh.triangleCount();
+        // At least a few triangles a draw call, fewer where each one is costly
+        // (a stack of full-image triangles): the chunk is what bounds a frame's overrun.
         const std::size_t batch = std::max<std::size_t>(
-            bandMs > kChunkMs ? std::size_t(double(total) * kChunkMs / bandMs) : total, 4096);
+            bandMs > kChunkMs ? std::size_t(double(total) * kChunkMs / bandMs) : total, 16);
         for (int band = 0; band < bands; ++band) {
             if (bands > 1) {
                 const int y0 = options.height * band / bands, y1 = options.height * (band + 1) / bands;

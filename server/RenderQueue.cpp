@@ -11,8 +11,14 @@ namespace phongd {
 namespace {
 
 // A job still running this long past its deadline is stuck (renderers check
-// their deadline between bounded pieces of work): the service is wedged.
-constexpr auto kWedgedAfter = std::chrono::seconds(5);
+// their deadline between bounded pieces of work, so it is one the checks do
+// not reach): /v1/ready says to send no work here.
+constexpr auto kStuckAfter = std::chrono::seconds(5);
+// Liveness fails only when every worker of a kind (every GL worker, or every
+// reference thread) has been stuck this long: a frame that is only slow, or
+// one stuck worker beside others that serve, is no reason for a restart that
+// would take every other request on the instance with it.
+constexpr auto kWedgedAfter = std::chrono::seconds(60);
 // How long after the last of a run of deadline misses /v1/ready stays 503.
 constexpr auto kMissWindowAtLeast = std::chrono::seconds(5);
 
@@ -75,14 +81,22 @@ QueueReadiness RenderQueue::readiness() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     const auto now = SteadyClock::now();
     QueueReadiness r;
-    for (const auto& running : m_running) {
-        if (running && now > running->deadline + kWedgedAfter) {
-            r.wedged = true;
-            r.reason = "a render has run " +
-                       std::to_string(std::chrono::duration_cast<std::chrono::seconds>(now - running->deadline).count()) +
-                       " s past its deadline";
-            return r;
-        }
+    const std::size_t glWorkers = m_glThreads.size();
+    std::size_t wedgedGl = 0, wedgedCpu = 0;
+    std::optional<SteadyClock::duration> longestPast;
+    for (std::size_t i = 0; i < m_running.size(); ++i) {
+        const auto& running = m_running[i];
+        if (!running || now <= running->deadline + kStuckAfter) continue;
+        longestPast = std::max(longestPast.value_or(SteadyClock::duration::zero()), now - running->deadline);
+        if (now > running->deadline + kWedgedAfter) ++(i < glWorkers ? wedgedGl : wedgedCpu);
+    }
+    if (longestPast) {
+        r.wedged = (glWorkers > 0 && wedgedGl == glWorkers) || (m_running.size() > glWorkers && wedgedCpu == m_running.size() - glWorkers);
+        r.reason = "a render has run " +
+                   std::to_string(std::chrono::duration_cast<std::chrono::seconds>(*longestPast).count()) +
+                   " s past its deadline";
+        if (r.wedged) r.reason = "every worker of a kind is stuck: " + r.reason;
+        return r;
     }
     if (m_started < workerCount()) {
         r.reason = "the render workers are still starting";

@@ -57,7 +57,8 @@ struct RenderTicket {
 // Whether the queue can take work now, and if not, why (for /v1/ready).
 struct QueueReadiness {
     bool ready = false;
-    bool wedged = false;  // a job has run far past its deadline: only a restart helps
+    // Every worker of a kind is stuck far past its deadline: only a restart helps.
+    bool wedged = false;
     std::string reason;   // empty when ready
 };
 

@@ -35,6 +35,7 @@ add_executable(phongd_gl_tests
   SpecialisedProgramGLTest.cpp
   MeshCacheGLTest.cpp
   CostControlGLTest.cpp
+  OverdrawGLTest.cpp
   MeshFileGLTest.cpp
   NumericalStabilityGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
