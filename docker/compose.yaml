@@ -13,6 +13,7 @@ x-phongd: &phongd
     PHONGD_WORKERS: "0"      # one render worker per CPU the container sees
     PHONGD_DRAIN_MS: "10000"
     PHONGD_UNREADY_MS: "0"   # nginx moves on at a refused connection: no wait needed
+    PHONGD_MAX_CONNECTIONS_PER_CLIENT: "0"  # every connection is nginx's: it bounds each client
     PHONGD_CACHE_BYTES: "${PHONGD_CACHE_BYTES:-67108864}"  # 0: every request is drawn (measurements)
   # docker stop sends SIGTERM and waits this long before SIGKILL: the drain and a margin.
   stop_grace_period: 15s

@@ -10,19 +10,32 @@ void ConnectionGuard::shutDown(Entry& entry) {
     ::shutdown(entry.fd, SHUT_RDWR);
 }
 
-bool ConnectionGuard::admit(int fd, Id& id) {
+bool ConnectionGuard::admit(int fd, const std::string& peer, Id& id) {
     std::lock_guard<std::mutex> lock(m_mutex);
     if (m_draining) return false;
     // Connections already shut down by the guard count no more: their owners
     // are on their way out.
-    int live = 0;
+    int live = 0, livePeer = 0;
     Entry* oldest = nullptr;
+    Entry* oldestOfPeer = nullptr;
     for (Entry& entry : m_entries) {
         if (entry.closedByGuard) continue;
         ++live;
-        if (entry.idle && (!oldest || entry.idleSince < oldest->idleSince)) oldest = &entry;
+        const bool samePeer = entry.peer == peer;
+        if (samePeer) ++livePeer;
+        if (!entry.idle) continue;
+        if (!oldest || entry.idleSince < oldest->idleSince) oldest = &entry;
+        if (samePeer && (!oldestOfPeer || entry.idleSince < oldestOfPeer->idleSince)) oldestOfPeer = &entry;
     }
-    if (live >= m_max) {
+    if (m_maxPerClient > 0 && livePeer >= m_maxPerClient) {
+        // The peer makes room among its own connections, never another's.
+        if (!oldestOfPeer) {
+            ++m_refused;
+            return false;
+        }
+        shutDown(*oldestOfPeer);
+        ++m_reaped;
+    } else if (live >= m_max) {
         if (!oldest) {
             ++m_refused;
             return false;
@@ -32,7 +45,7 @@ bool ConnectionGuard::admit(int fd, Id& id) {
         shutDown(*oldest);
         ++m_reaped;
     }
-    id = m_entries.insert(m_entries.end(), Entry{fd, true, false, Clock::now()});
+    id = m_entries.insert(m_entries.end(), Entry{fd, peer, true, false, Clock::now()});
     return true;
 }
 

@@ -8,6 +8,9 @@
 // is the bound. Past it, the oldest idle connection (no request in progress:
 // between keep-alive requests, or not a byte sent yet) is closed to make room;
 // with none idle, the newcomer is answered 503 at once by the accepting thread.
+// One client address may hold at most its own bound of them: past it, that
+// address's own oldest idle connection is closed, or its newcomer refused, so
+// one address can't take every slot from the others.
 //
 // Thread: all of it may be called from any thread. A socket is shut down from
 // outside only under the registry's lock, and its owner unregisters it under
@@ -17,6 +20,7 @@
 #include <cstdint>
 #include <list>
 #include <mutex>
+#include <string>
 
 namespace phongd {
 
@@ -25,18 +29,22 @@ public:
     using Clock = std::chrono::steady_clock;
     struct Entry {
         int fd = -1;
+        std::string peer;  // the client's address
         bool idle = true;
         bool closedByGuard = false;  // shut down from outside: to make room, or draining
         Clock::time_point idleSince;
     };
     using Id = std::list<Entry>::iterator;
 
-    explicit ConnectionGuard(int maxConnections) : m_max(maxConnections) {}
+    // maxPerClient: connections one peer address may hold; 0: no bound of its own.
+    explicit ConnectionGuard(int maxConnections, int maxPerClient = 0)
+        : m_max(maxConnections), m_maxPerClient(maxPerClient) {}
 
-    // Registers fd as a new, idle connection. Past the bound, closes the oldest
-    // idle one to make room; false when none is idle (the caller answers 503)
-    // or the service is draining.
-    bool admit(int fd, Id& id);
+    // Registers fd, from the client address peer, as a new, idle connection.
+    // Past the peer's bound, closes the peer's oldest idle one to make room;
+    // past the whole bound, the oldest idle one. False when there is none to
+    // close (the caller answers 503) or the service is draining.
+    bool admit(int fd, const std::string& peer, Id& id);
     // The owner's thread: a request begins (false: the guard closed the
     // connection meanwhile, so the owner stops) or ends.
     bool setBusy(Id id);
@@ -63,6 +71,7 @@ private:
     void shutDown(Entry& entry);  // m_mutex held
 
     const int m_max;
+    const int m_maxPerClient;
     mutable std::mutex m_mutex;
     std::condition_variable m_changed;
     std::list<Entry> m_entries;  // in order of admission

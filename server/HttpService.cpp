@@ -211,7 +211,9 @@ json limitsJson(const ServiceConfig& config, std::optional<int> glMaxSamples) {
             {"read_timeout_s", config.readTimeoutSeconds}, {"write_timeout_s", config.writeTimeoutSeconds},
             {"keep_alive_timeout_s", config.keepAliveTimeoutSeconds},
             {"keep_alive_max_requests", config.keepAliveMaxRequests},
-            {"max_connections", config.maxConnections}, {"request_timeout_ms", config.requestTimeoutMs},
+            {"max_connections", config.maxConnections},
+            {"max_connections_per_client", config.maxConnectionsPerClient},
+            {"request_timeout_ms", config.requestTimeoutMs},
             {"drain_ms", config.drainMs}};
 }
 
@@ -272,7 +274,8 @@ public:
 
 struct HttpService::Impl {
     Impl(const ServiceConfig& c, RenderQueue& q)
-        : config(c), queue(q), connections(c.maxConnections), cache(c.cacheBytes), cors(c.corsOrigins) {}
+        : config(c), queue(q), connections(c.maxConnections, c.maxConnectionsPerClient), cache(c.cacheBytes),
+          cors(c.corsOrigins) {}
     ~Impl() {
         // No connection thread may outlive the server it calls.
         connections.closeAll();
@@ -535,7 +538,10 @@ void HttpService::Impl::refuse(int fd, const Problem& p) {
 void HttpService::Impl::accepted(int fd) {
     const SteadyClock::time_point acceptedAt = SteadyClock::now();
     ConnectionGuard::Id id;
-    if (!connections.admit(fd, id)) {
+    std::string peer;
+    int peerPort = 0;
+    httplib::detail::get_remote_ip_and_port(fd, peer, peerPort);
+    if (!connections.admit(fd, peer, id)) {
         refuse(fd, problem(503, "the service has no room for another connection", "urn:phongd:problem:busy"));
         return;
     }

@@ -30,6 +30,11 @@ struct ServiceConfig {
     int keepAliveMaxRequests = 1000;
     int renderDeadlineMs = 10'000;  // from arrival to encoded image; 504 past it
     int maxConnections = 2048;     // open client connections; past it an idle one is closed, or 503
+    // Open connections from one client address, so that one address can't
+    // take every slot; past it that address's own oldest idle one is closed,
+    // or 503. 0: no bound of its own (behind a proxy, where every connection
+    // comes from the proxy's address and the proxy bounds its clients).
+    int maxConnectionsPerClient = 256;
     int requestTimeoutMs = 10'000;  // a whole request, head and body, from its first byte; 408 past it
     int drainMs = 10'000;           // after SIGTERM: how long requests in flight may take to finish
     // After SIGTERM and before the listener closes: how long /v1/ready answers

@@ -105,6 +105,10 @@ int main(int argc, char** argv) {
     serveCommand->add_option("--max-connections", serve.maxConnections,
                              "open connections (a thread each); past it an idle one is closed, or 503")
         ->envname("PHONGD_MAX_CONNECTIONS")->check(CLI::Range(1, 100000))->capture_default_str();
+    serveCommand->add_option("--max-connections-per-client", serve.maxConnectionsPerClient,
+                             "open connections from one client address; past it its own idle one is closed, or 503 "
+                             "(0: no bound of its own, as behind a proxy)")
+        ->envname("PHONGD_MAX_CONNECTIONS_PER_CLIENT")->check(CLI::Range(0, 100000))->capture_default_str();
     serveCommand->add_option("--request-timeout-ms", serve.requestTimeoutMs,
                              "a whole request, head and body, from its first byte; 408 past it")
         ->envname("PHONGD_REQUEST_TIMEOUT_MS")->check(CLI::Range(1, 3600000))->capture_default_str();

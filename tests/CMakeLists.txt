@@ -79,7 +79,7 @@ target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FIL
 add_dependencies(phongd_http_tests phongd)
 # A hostile client's requests: labels, conditional POSTs, the protocol's corners.
 target_sources(phongd_http_tests PRIVATE HardeningGLTest.cpp)
-add_test(NAME HardeningGLTest COMMAND phongd_http_tests --gtest_filter=HardeningGLTest.*)
+add_test(NAME HardeningGLTest COMMAND phongd_http_tests --gtest_filter=HardeningGLTest.*:HardeningPerClientGLTest.*)
 set_tests_properties(HardeningGLTest PROPERTIES TIMEOUT 300)
 foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest
               LoadCancelGLTest LoadProtocolGLTest LoadShutdownGLTest HttpQueueGLTest HttpLimitsGLTest

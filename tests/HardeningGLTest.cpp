@@ -7,9 +7,18 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace phongd {
 namespace {
@@ -183,6 +192,73 @@ TEST_F(HardeningGLTest, ABareLineFeedIsAnsweredAtOnce) {
         EXPECT_EQ(answer.header("content-type"), "application/problem+json") << request;
     }
     expectHealthy();
+}
+
+// --- One client address can't take every connection -----------------------
+
+// A socket connected to the server from the loopback address `source`
+// (127.0.0.x: each is a client address of its own), with 3 s on its reads.
+int connectFrom(const ServerProcess& server, const char* source) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in local{};
+    local.sin_family = AF_INET;
+    ::inet_pton(AF_INET, source, &local.sin_addr);
+    sockaddr_in remote{};
+    remote.sin_family = AF_INET;
+    remote.sin_port = htons(static_cast<std::uint16_t>(server.port()));
+    ::inet_pton(AF_INET, "127.0.0.1", &remote.sin_addr);
+    timeval timeout{3, 0};
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    if (::bind(fd, reinterpret_cast<sockaddr*>(&local), sizeof local) != 0 ||
+        ::connect(fd, reinterpret_cast<sockaddr*>(&remote), sizeof remote) != 0) {
+        ::close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+TEST(HardeningPerClientGLTest, OneAddressHoldsItsShareAndTheOthersGetIn) {
+    ServerProcess server({"--workers", "1", "--max-connections", "8", "--max-connections-per-client", "4"});
+    // 127.0.0.2 opens 6 connections that each begin a request and stall
+    // The guard keeps it to 4: past them it closes the address's own oldest
+    // idle connection (one whose bytes its thread has not yet seen) or, with
+    // none idle, answers the newcomer 503.
+    std::vector<int> held;
+    int ended = 0;
+    for (int i = 0; i < 6; ++i) {
+        const int fd = connectFrom(server, "127.0.0.2");
+        ASSERT_GE(fd, 0);
+        held.push_back(fd);
+        ::send(fd, "GET /v1/health HTTP/1.1\r\n", 25, MSG_NOSIGNAL);
+    }
+    // Two of the six end (closed, or answered 503) at once; an admitted one
+    // waits for the rest of its head. Wait for the two, 5 s at most.
+    std::vector<pollfd> waiting;
+    for (int fd : held) waiting.push_back({fd, POLLIN, 0});
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (ended < 2 && std::chrono::steady_clock::now() < giveUp) {
+        if (::poll(waiting.data(), waiting.size(), 100) <= 0) continue;
+        for (pollfd& p : waiting) {
+            if (!(p.revents & (POLLIN | POLLHUP | POLLERR))) continue;
+            char head[13] = {};
+            const ssize_t n = ::recv(p.fd, head, 12, 0);
+            if (n <= 0 || std::string(head) == "HTTP/1.1 503") ++ended;
+            p.fd = -1;  // ended: poll no more
+        }
+    }
+    EXPECT_EQ(ended, 2);
+    // 127.0.0.1 holds 3 stalled requests of its own and still gets an answer:
+    // the whole bound (8) has room, since 127.0.0.2 could take only 4 of it.
+    std::vector<int> mine;
+    for (int i = 0; i < 3; ++i) {
+        mine.push_back(connectFrom(server, "127.0.0.1"));
+        ASSERT_GE(mine.back(), 0);
+        ::send(mine.back(), "GET /v1/health HTTP/1.1\r\n", 25, MSG_NOSIGNAL);
+    }
+    const HttpAnswer health = server.raw("GET /v1/health HTTP/1.1\r\nHost: x\r\n\r\n", 5000);
+    EXPECT_EQ(health.status, 200) << health.body;
+    for (int fd : held) ::close(fd);
+    for (int fd : mine) ::close(fd);
 }
 
 }  // namespace
