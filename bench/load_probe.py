@@ -48,8 +48,10 @@ class Server:
     def __init__(self, binary, flags):
         self.logfile = tempfile.NamedTemporaryFile(prefix="phongd-probe-", suffix=".log", delete=False)
         # The image cache off: the probes send one scene again and again, and
-        # measure renders, not cache hits.
-        self.proc = subprocess.Popen([binary, "serve", "--host", HOST, "--port", "0", "--cache-bytes", "0"] + flags,
+        # measure renders, not cache hits. Every probe connects from one
+        # address and measures the whole connection bound: no per-client bound.
+        self.proc = subprocess.Popen([binary, "serve", "--host", HOST, "--port", "0", "--cache-bytes", "0",
+                                      "--max-connections-per-client", "0"] + flags,
                                      stdout=subprocess.DEVNULL, stderr=self.logfile)
         deadline = time.time() + 60
         while time.time() < deadline:
