@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""The worst requests we can construct under the default limits, each against
+a fresh `phongd serve` (default options but 1 render worker) on loopback: how
+long its answer took, how long the worker went on after the deadline, the
+server's peak resident memory above its idle peak, and what /v1/health and
+/v1/ready said meanwhile (polled every 100 ms). Prints a Markdown table
+(docs/hardening.md).
+
+  bench/worst_requests.py [--binary build/phongd] [--only NAME ...]
+
+Only 127.0.0.1 is contacted."""
+import argparse, json, math, os, socket, sys, threading, time, urllib.error, urllib.request
+
+from phongd_server import PhongdServer
+
+PROBE = b'{"image": {"width": 16, "height": 16}, "objects": [{"type": "sphere"}]}'
+DEADLINE_S = 10.0  # --deadline-ms's default
+
+
+def circle_face(n):
+    lines = [f"v {math.cos(2 * math.pi * i / n):.6f} {math.sin(2 * math.pi * i / n):.6f} 0" for i in range(n)]
+    lines.append("f " + " ".join(str(i) for i in range(1, n + 1)))
+    return json.dumps({"objects": [{"type": "mesh", "obj": "\n".join(lines) + "\n"}]}).encode()
+
+
+def stacked(count):
+    # Full-image triangles from the back forward: every fragment is shaded.
+    positions, indices = [], []
+    for i in range(count):
+        z = -0.5 + 0.5 * i / count
+        positions += [-6, -6, z, 6, -6, z, 0, 9, z]
+        indices += [3 * i, 3 * i + 1, 3 * i + 2]
+    return json.dumps({"objects": [{"type": "mesh", "positions": positions, "indices": indices}],
+                       "render": {"shading": "phong"}}).encode()
+
+
+def many_triangles_obj(faces):
+    return json.dumps({"objects": [{"type": "mesh", "obj": "v 0 0 0\nv 1 0 0\nv 0 1 0\n" + "f 1 2 3\n" * faces}]}).encode()
+
+
+REQUESTS = {
+    "obj-face-256000": ("one OBJ face of 256,000 corners", lambda: circle_face(256_000)),
+    "stacked-200000": ("200,000 stacked full-image triangles, inline", lambda: stacked(200_000)),
+    "stacked-admitted": ("10,000 stacked full-image triangles (admitted: predicted under 3x the deadline)",
+                         lambda: stacked(10_000)),
+    "obj-3990000-faces": ("3,990,000 OBJ faces `f 1 2 3`", lambda: many_triangles_obj(3_990_000)),
+}
+
+
+def watch_probes(server, stop, seen):
+    while not stop.is_set():
+        for route in ("/v1/health", "/v1/ready"):
+            try:
+                status = urllib.request.urlopen(server.url + route, timeout=5).status
+            except urllib.error.HTTPError as error:
+                status = error.code
+            except OSError:
+                status = "none"
+            seen.setdefault(route, set()).add(status)
+        time.sleep(0.1)
+
+
+def run(binary, name, words, make):
+    body = make()
+    with PhongdServer(binary, "--workers", "1") as server:
+        server.post("/v1/render", PROBE, 60)
+        idle_peak = server.status_mib("VmHWM")
+        seen, stop = {}, threading.Event()
+        watcher = threading.Thread(target=watch_probes, args=(server, stop, seen))
+        watcher.start()
+        status, seconds, answer = server.post("/v1/render", body, 600)
+        # The worker is free again once a probe render is drawn.
+        after = time.monotonic()
+        while True:
+            probe_status, _, _ = server.post("/v1/render", PROBE, 600)
+            if probe_status == 200:
+                break
+        busy_after = time.monotonic() - after
+        stop.set()
+        watcher.join()
+        peak = server.status_mib("VmHWM") - idle_peak
+    detail = ""
+    try:
+        problem = json.loads(answer)
+        detail = (problem.get("errors") or [{}])[0].get("detail", problem.get("detail", ""))[:160]
+    except (ValueError, AttributeError):
+        pass
+    past = max(seconds - DEADLINE_S, 0.0)
+    return (f"| {words} | {len(body) / 1e6:.1f} MB | {status} {detail} | {seconds:.2f} s | "
+            f"{past:.2f} s | {busy_after:.2f} s | {peak:.0f} MiB | "
+            f"{'/'.join(map(str, sorted(seen.get('/v1/health', []), key=str)))} | "
+            f"{'/'.join(map(str, sorted(seen.get('/v1/ready', []), key=str)))} |")
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--binary", default=os.path.join(here, "..", "build", "phongd"))
+    parser.add_argument("--only", nargs="*", default=list(REQUESTS))
+    args = parser.parse_args()
+    print("| request | body | answer | answered after | past the deadline | worker busy after the answer "
+          "| peak memory above idle | /v1/health meanwhile | /v1/ready meanwhile |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name in args.only:
+        words, make = REQUESTS[name]
+        print(run(args.binary, name, words, make), flush=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
