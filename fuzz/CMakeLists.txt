@@ -17,6 +17,7 @@ if(PHONGD_CLANGXX)
 endif()
 
 set(PHONGD_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_scene_fuzzer")
+set(PHONGD_MESH_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_mesh_file_fuzzer")
 if(_fuzz_ok)
   message(STATUS "libFuzzer target: ${PHONGD_CLANGXX}")
   set(_sources
@@ -27,6 +28,7 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/ObjNumbers.cpp
     ${PROJECT_SOURCE_DIR}/api/Problems.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneDigest.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneParser.cpp
@@ -45,6 +47,22 @@ if(_fuzz_ok)
     COMMENT "Building the libFuzzer target with clang, ASan and UBSan"
     VERBATIM)
   add_custom_target(phongd_scene_fuzzer ALL DEPENDS "${PHONGD_FUZZER}")
+
+  # The mesh-file loaders alone, fuzzed at request sizes (MeshFileFuzzer.cpp).
+  set(_mesh_sources
+    ${CMAKE_CURRENT_SOURCE_DIR}/MeshFileFuzzer.cpp
+    ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
+    ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/ObjNumbers.cpp)
+  add_custom_command(OUTPUT "${PHONGD_MESH_FUZZER}"
+    COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
+            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -I${PROJECT_SOURCE_DIR}/api ${_mesh_sources} -o "${PHONGD_MESH_FUZZER}"
+    DEPENDS ${_mesh_sources}
+    COMMENT "Building the mesh-file libFuzzer target with clang, ASan and UBSan"
+    VERBATIM)
+  add_custom_target(phongd_mesh_file_fuzzer ALL DEPENDS "${PHONGD_MESH_FUZZER}")
 else()
   message(STATUS "libFuzzer target: not built (no clang++ with libFuzzer); its test will be skipped")
 endif()
@@ -56,4 +74,8 @@ if(PHONGD_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/tests/golden ${PROJECT_SOURCE_DIR}/docs/scenes ${PROJECT_SOURCE_DIR}/docs
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
   set_tests_properties(SceneParserLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  add_test(NAME MeshFileLibFuzzer
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh --mesh "${PHONGD_MESH_FUZZER}" ${PHONGD_FUZZ_SECONDS}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+  set_tests_properties(MeshFileLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

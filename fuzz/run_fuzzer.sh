@@ -3,10 +3,21 @@
 # corpus (the golden scenes, the documented ones, and fuzz/corpus: mesh files
 # and scenes that carry them), and fails on any
 # finding. Exits 77 (ctest: skipped) when the target could not be built.
-#   fuzz/run_fuzzer.sh FUZZER SECONDS SEED_DIR...
+#   fuzz/run_fuzzer.sh [--mesh] FUZZER SECONDS SEED_DIR...
+# --mesh: the mesh-file target, at request sizes: inputs up to 4 MiB, each
+# allowed 30 s of wall time (the costliest input the limits admit takes a few
+# seconds with the sanitizers on a loaded machine; work quadratic in a file's
+# counts, such as one face of 400,000 corners, takes most of an hour).
 set -euo pipefail
+max_len=65536 timeout=10
+if [ "${1:-}" = "--mesh" ]; then
+  max_len=4194304 timeout=30
+  shift
+fi
 fuzzer=$1 seconds=$2
 shift 2
+here=$(cd "$(dirname "$0")" && pwd)
+if [ -x "$fuzzer" ]; then fuzzer=$(realpath "$fuzzer"); fi  # it runs from a scratch folder
 if [ ! -x "$fuzzer" ]; then
   echo "SKIPPED: no libFuzzer target ($fuzzer): clang++ with libFuzzer was not found at configure time"
   exit 77
@@ -17,10 +28,18 @@ mkdir -p "$work/corpus" "$work/artifacts"
 for dir in "$@"; do
   for kind in json glb gltf obj; do cp "$dir"/*."$kind" "$work/corpus/" 2>/dev/null || true; done
 done
+if [ "$max_len" -gt 65536 ]; then
+  # A seed at the sizes the target is for (about 0.5 MB): one face of 2,000
+  # corners and 30,000 triangles over its vertices.
+  awk 'BEGIN { n = 2000; for (i = 0; i < n; i++) printf "v %f %f 0\n", cos(6.2831853 * i / n), sin(6.2831853 * i / n);
+               printf "f"; for (i = 1; i <= n; i++) printf " %d", i; print "";
+               for (i = 0; i < 30000; i++) printf "f %d %d %d\n", i % n + 1, (i + 1) % n + 1, (i + 2) % n + 1 }' \
+    > "$work/corpus/large.obj"
+fi
 cd "$work"
 # Two jobs would halve each one's time on a two-core machine; one, bounded.
-"$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-  -dict="$(dirname "$0")/scene.dict" -artifact_prefix="$work/artifacts/" -print_final_stats=1 \
+"$fuzzer" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -max_len="$max_len" \
+  -dict="$here/scene.dict" -artifact_prefix="$work/artifacts/" -print_final_stats=1 \
   "$work/corpus" 2>&1 | grep -E "^#|INFO: seed|stat::|ERROR|SUMMARY|Done" | tail -n 25
 status=${PIPESTATUS[0]}
 if ls "$work/artifacts/"* > /dev/null 2>&1; then
