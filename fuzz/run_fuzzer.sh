@@ -38,7 +38,9 @@ if [ "$max_len" -gt 65536 ]; then
 fi
 cd "$work"
 # Two jobs would halve each one's time on a two-core machine; one, bounded.
-"$fuzzer" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -max_len="$max_len" \
+# A unit is reported slow (an artifact, a finding) only at the per-input
+# limit: on a loaded machine wall time runs far ahead of the work.
+"$fuzzer" -max_total_time="$seconds" -timeout="$timeout" -report_slow_units="$timeout" -rss_limit_mb=2048 -max_len="$max_len" \
   -dict="$here/scene.dict" -artifact_prefix="$work/artifacts/" -print_final_stats=1 \
   "$work/corpus" 2>&1 | grep -E "^#|INFO: seed|stat::|ERROR|SUMMARY|Done" | tail -n 25
 status=${PIPESTATUS[0]}
