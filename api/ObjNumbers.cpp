@@ -38,6 +38,16 @@ bool finiteNumber(std::string_view token) {
     return std::isfinite(value) && std::fabs(value) <= double(std::numeric_limits<float>::max());
 }
 
+// A number tinyobjloader turns into an int (a "vw" line's vertex and joint
+// ids): converting one past an int's range is undefined behaviour.
+bool intRangeNumber(std::string_view token) {
+    if (!finiteNumber(token)) return false;
+    double value = 0.0;
+    if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+    std::from_chars(token.data(), token.data() + token.size(), value);
+    return std::fabs(value) < 2147483647.0;
+}
+
 // One part of a face corner ("v", "vt" or "vn" of "v/vt/vn"): a nonzero
 // integer that fits a 32-bit int (OBJ numbers from 1; negative: relative).
 bool faceIndex(std::string_view part) {
@@ -104,6 +114,10 @@ std::optional<std::string> checkObjNumbers(std::string_view obj) {
     return eachToken(obj, [](std::string_view keyword, std::string_view token) -> std::optional<std::string> {
         if (isOneOf(keyword, {"v", "vn", "vt"}) && !finiteNumber(token)) {
             return std::string(keyword) + " value " + quoted(token) + " is not a finite number";
+        }
+        if (keyword == "vw" && !intRangeNumber(token)) {
+            // Skin weights are not read, but tinyobjloader converts their ids to int.
+            return "vw value " + quoted(token) + " is not a finite number within a 32-bit int";
         }
         if (keyword == "f" && !faceCorner(token)) {
             return "face corner " + quoted(token) + " is not nonzero integer indices within a 32-bit int";

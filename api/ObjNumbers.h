@@ -10,8 +10,9 @@
 namespace phongd {
 
 // nullopt: every value of a "v", "vn" or "vt" line is a finite decimal number
-// (finite as a 32-bit float too), and every index of an "f" line a nonzero
-// integer within a 32-bit int. Otherwise the first problem, naming its line.
+// (finite as a 32-bit float too), every value of a "vw" line one within a
+// 32-bit int, and every index of an "f" line a nonzero integer within a 32-bit
+// int. Otherwise the first problem, naming its line.
 std::optional<std::string> checkObjNumbers(std::string_view obj);
 
 // The same for the MTL's numeric statements (Ka, Kd, Ks, Ke, Tf, Ns, Ni, d,

@@ -109,6 +109,9 @@ const BadNumber kBadNumbers[] = {
      "line 4: face corner \"99999999999999999999\" is not nonzero integer indices"},
     {"NormalIndexOverflow", objScene(kTriangle + "vn 0 0 1\nf 1//1 2//1 3//4294967297\n"), "/objects/0/obj",
      "\"3//4294967297\""},
+    // Found by the scene fuzzer: tinyobjloader converted the joint id to int.
+    {"VertexWeightJointPastInt", objScene(kTriangle + "vw 1 1e30 0.5\nf 1 2 3\n"), "/objects/0/obj",
+     "line 4: vw value \"1e30\" is not a finite number within a 32-bit int"},
     {"IndexZero", objScene(kTriangle + "f 0 1 2\n"), "/objects/0/obj", "face corner \"0\""},
     {"IndexWord", objScene(kTriangle + "f 1 2 x\n"), "/objects/0/obj", "face corner \"x\""},
     {"MtlKdNan", mtlScene("newmtl m\nKd nan 0 0\n"), "/objects/0/mtl", "line 2: Kd value \"nan\""},
