@@ -16,6 +16,7 @@ add_executable(phongd_unit_tests
   FrameMemoryTest.cpp
   BenchRowsTest.cpp
   MeshFileTest.cpp
+  MeshFileHardeningTest.cpp
   HighlightResolutionTest.cpp
   DepthRiskTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
@@ -34,6 +35,7 @@ add_executable(phongd_gl_tests
   SpecialisedProgramGLTest.cpp
   MeshCacheGLTest.cpp
   CostControlGLTest.cpp
+  OverdrawGLTest.cpp
   MeshFileGLTest.cpp
   NumericalStabilityGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
@@ -75,6 +77,10 @@ target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FIL
                           PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
                           PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
 add_dependencies(phongd_http_tests phongd)
+# A hostile client's requests: labels, conditional POSTs, the protocol's corners.
+target_sources(phongd_http_tests PRIVATE HardeningGLTest.cpp)
+add_test(NAME HardeningGLTest COMMAND phongd_http_tests --gtest_filter=HardeningGLTest.*:HardeningPerClientGLTest.*)
+set_tests_properties(HardeningGLTest PROPERTIES TIMEOUT 300)
 foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest
               LoadCancelGLTest LoadProtocolGLTest LoadShutdownGLTest HttpQueueGLTest HttpLimitsGLTest
               MetricsGLTest LoadUnreadyGLTest HighlightWarningGLTest ServeStartGLTest)
