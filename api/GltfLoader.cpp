@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,10 +39,16 @@ std::string plural(std::size_t count, const char* noun) {
     return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
 }
 
+// A uri of the asset that names another file (not a data: URI).
+struct FileReference {
+    std::string where;  // "buffers[0].uri"
+    std::string uri;
+};
+
 // A SAX pass over the asset's JSON before tinygltf reads it: the nesting (tinygltf
 // reads "extras" recursively), what reading it would cost, and the buffers'
-// URIs (only data: URIs are read). Strings cost their size, like the buffers
-// they hold; the request's body limit bounds them.
+// and images' URIs that name other files. Strings cost their size, like the
+// buffers they hold; the request's body limit bounds them.
 class DescriptionCheck {
 public:
     explicit DescriptionCheck(int maxDepth) : m_maxDepth(maxDepth) {}
@@ -53,11 +60,10 @@ public:
     bool number_float(json::number_float_t, const json::string_t&) { return value(kValueBytes); }
     bool binary(json::binary_t&) { return value(kValueBytes); }
     bool string(json::string_t& s) {
-        // buffers[i].uri: root object (depth 1), "buffers" array (2), a buffer (3).
-        if (m_keys.size() == 3 && m_keys[0] == "buffers" && m_keys[2] == "uri" && s.rfind("data:", 0) != 0) {
-            problem = "buffers[" + std::to_string(m_index[1] - 1) +
-                      "] refers to a file by its uri: phongd reads only buffers embedded as data: URIs or in a .glb";
-            return false;
+        // buffers[i].uri, images[i].uri: root object (depth 1), the array (2), its element (3).
+        if (m_keys.size() == 3 && (m_keys[0] == "buffers" || m_keys[0] == "images") && m_keys[2] == "uri" &&
+            s.rfind("data:", 0) != 0) {
+            references.push_back({m_keys[0] + "[" + std::to_string(m_index[1] - 1) + "].uri", s});
         }
         return value(kStringBytes);
     }
@@ -78,6 +84,7 @@ public:
     }
 
     std::string problem;
+    std::vector<FileReference> references;  // the uris that name another file, in order
 
 private:
     bool open(bool array) {
@@ -120,6 +127,55 @@ private:
     std::vector<bool> m_array;
     std::vector<std::size_t> m_index;  // per open array: elements begun so far
 };
+
+// tinygltf reads a uri's file through these callbacks, from the file set: by
+// the path it makes of the uri (it percent-decodes it and turns '+' into a
+// space), which ExternalFiles maps to the file its uri was resolved to before
+// tinygltf ran. A path not in the map does not exist; nothing is ever written.
+struct ExternalFiles {
+    std::map<std::string, const std::string*> byPath;
+};
+
+// The path tinygltf 2.7.0 (dlib::urldecode) makes of a uri, with the base folder "".
+std::string tinygltfPathOf(std::string_view uri) {
+    auto hex = [](char c) {
+        if (c >= '0' && c <= '9') return c - '0';
+        if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+        if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+        return 0;
+    };
+    std::string path;
+    for (std::size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '+') {
+            path += ' ';
+        } else if (uri[i] == '%' && uri.size() > i + 2) {
+            path += static_cast<char>(hex(uri[i + 1]) << 4 | hex(uri[i + 2]));
+            i += 2;
+        } else {
+            path += uri[i];
+        }
+    }
+    return path;
+}
+
+bool externalFileExists(const std::string& path, void* files) {
+    return static_cast<const ExternalFiles*>(files)->byPath.count(path) != 0;
+}
+std::string externalFilePath(const std::string& path, void*) { return path; }
+bool readExternalFile(std::vector<unsigned char>* out, std::string* error, const std::string& path, void* files) {
+    const auto& byPath = static_cast<const ExternalFiles*>(files)->byPath;
+    const auto it = byPath.find(path);
+    if (it == byPath.end()) {
+        if (error) *error = "not among the scene's files";
+        return false;
+    }
+    out->assign(it->second->begin(), it->second->end());
+    return true;
+}
+bool writeNoFile(std::string* error, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (error) *error = "phongd writes no files";
+    return false;
+}
 
 // The images are not decoded: the illumination model has no textures.
 bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
@@ -505,7 +561,7 @@ bool GltfMesh::material(LoadedMesh& loaded) {
 LoadedMesh GltfMesh::build() {
     LoadedMesh loaded;
     auto refuse = [&]() {
-        loaded.problem = MeshFileProblem{"gltf", *m_problem};
+        loaded.problem = MeshFileProblem{"gltf", *m_problem, {}};
         return loaded;
     };
     if (!m_model.extensionsRequired.empty()) {
@@ -564,10 +620,12 @@ LoadedMesh GltfMesh::build() {
 
 }  // namespace
 
-LoadedMesh loadGltf(std::string_view bytes, const Limits& limits) {
+LoadedMesh loadGltf(std::string_view bytes, const Limits& limits) { return loadGltf(bytes, EmptyFileSet{}, "", limits); }
+
+LoadedMesh loadGltf(std::string_view bytes, const FileSet& files, std::string_view name, const Limits& limits) {
     LoadedMesh loaded;
     auto refuse = [&](std::string detail) {
-        loaded.problem = MeshFileProblem{"gltf", std::move(detail)};
+        loaded.problem = MeshFileProblem{"gltf", std::move(detail), {}};
         return loaded;
     };
     // tinygltf takes sizes as unsigned int.
@@ -598,8 +656,27 @@ LoadedMesh loadGltf(std::string_view bytes, const Limits& limits) {
         return refuse(check.problem.empty() ? "is not valid JSON" : check.problem);
     }
 
+    // Every uri naming a file resolves to a file of the set, or the asset is refused here.
+    ExternalFiles external;
+    for (const FileReference& reference : check.references) {
+        const ResolvedName resolved = resolveUriReference(name, reference.uri);
+        if (resolved.problem) return refuse(reference.where + " \"" + reference.uri.substr(0, 200) + "\" " + *resolved.problem);
+        std::string problem;
+        const std::string* file = files.find(resolved.name, problem);
+        if (!file) {
+            loaded.problem = MeshFileProblem{"gltf",
+                                             reference.where + " names the file \"" + resolved.name +
+                                                 "\", which is not among the scene's files" +
+                                                 (problem.empty() ? "" : ": " + problem),
+                                             resolved.name};
+            return loaded;
+        }
+        external.byPath.emplace(tinygltfPathOf(reference.uri), file);
+    }
+
     tinygltf::TinyGLTF reader;
     reader.SetImageLoader(&skipImage, nullptr);
+    reader.SetFsCallbacks({&externalFileExists, &externalFilePath, &readExternalFile, &writeNoFile, &external});
     tinygltf::Model model;
     std::string error, warning;
     const bool ok =

@@ -20,6 +20,10 @@ struct Limits {
     int maxReferenceSamples = 16;  // per axis: 256 rays per pixel
     int maxJsonDepth = 64;
     std::size_t maxErrors = 50;  // validation problems reported per scene
+    // A scene's file set (api/FileSet.h): the files, each file's bytes, all of them.
+    int maxFiles = 64;
+    std::size_t maxFileBytes = std::size_t(64) << 20;      // 64 MiB
+    std::size_t maxFileSetBytes = std::size_t(128) << 20;  // 128 MiB, the request body's default limit
 };
 
 }  // namespace phongd

@@ -11,6 +11,7 @@ namespace phongd {
 struct MeshFileProblem {
     std::string field;   // the object's field at fault: "gltf", "obj" or "mtl"
     std::string detail;  // plain words, naming the place in the file
+    std::string missingFile;  // set: the file set has no file of this name, which the file refers to
 };
 
 struct LoadedMesh {

@@ -6,8 +6,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <sstream>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 namespace phongd {
 
@@ -86,13 +89,64 @@ std::optional<std::string> mapMaterial(const tinyobj::material_t& source, Materi
     return std::nullopt;
 }
 
-}  // namespace
+// Reads the material library each "mtllib" names from the file set, by its
+// name relative to the OBJ's folder. The first name that cannot be read stops
+// the reading of materials and is the OBJ's problem (tinyobjloader itself only
+// warns of a missing library).
+class FileSetMaterials final : public tinyobj::MaterialReader {
+public:
+    FileSetMaterials(const FileSet& files, std::string_view objName) : m_files(files), m_objName(objName) {}
 
-LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, const Limits& limits) {
+    bool operator()(const std::string& library, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* materialOfName, std::string* warning, std::string* error) override {
+        if (problem) return false;
+        const std::optional<std::string> bytes = read("mtllib", library);
+        if (!bytes) return false;
+        std::istringstream stream(*bytes);
+        const std::size_t first = materials->size();
+        tinyobj::LoadMtl(materialOfName, materials, &stream, warning, error);
+        for (std::size_t i = first; i < materials->size(); ++i) {
+            if (!(*materials)[i].diffuse_texname.empty()) diffuseMaps.push_back((*materials)[i].diffuse_texname);
+        }
+        return true;
+    }
+
+    // The bytes of a file the OBJ or its MTL names (`what`: the keyword naming it).
+    std::optional<std::string> read(const char* what, const std::string& reference) {
+        const ResolvedName resolved = resolveReference(m_objName, reference);
+        if (resolved.problem) {
+            problem = std::string(what) + " \"" + reference.substr(0, 200) + "\" " + *resolved.problem;
+            return std::nullopt;
+        }
+        std::string why;
+        const std::string* file = m_files.find(resolved.name, why);
+        if (!file) {
+            problem = std::string(what) + " names the file \"" + resolved.name + "\", which is not among the scene's files" +
+                      (why.empty() ? "" : ": " + why);
+            missingFile = resolved.name;
+            return std::nullopt;
+        }
+        return *file;
+    }
+
+    std::optional<std::string> problem;
+    std::string missingFile;
+    std::vector<std::string> diffuseMaps;  // the map_Kd of every material read, as written
+
+private:
+    const FileSet& m_files;
+    std::string m_objName;
+};
+
+// One OBJ document read (its materials through `materialReader`) and
+// checked; `files`, where the materials come from a file set, is asked after
+// the library has read the text whether a file it names was refused.
+LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader, const FileSetMaterials* files,
+                   const Limits& limits) {
     LoadedMesh loaded;
     auto refuse = [&](const char* field, std::string detail) {
         loaded.mesh = TriangleMesh{};
-        loaded.problem = MeshFileProblem{field, std::move(detail)};
+        loaded.problem = MeshFileProblem{field, std::move(detail), {}};
         return loaded;
     };
     const ObjCounts counts = countObj(obj);
@@ -104,25 +158,26 @@ LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, co
         return refuse("obj", "has faces of " + std::to_string(counts.triangles) + " triangles: a scene may have at most " +
                                  std::to_string(limits.maxTriangles));
     }
-    if (mtl && !counts.namesMaterialLibrary) {
-        return refuse("mtl", "is given, but the OBJ names no material library (an \"mtllib\" line)");
-    }
 
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromString(std::string(obj), mtl ? std::string(*mtl) : std::string(), config)) {
-        return refuse("obj", "is not an OBJ document phongd can read: " + firstLine(reader.Error()));
+    std::istringstream text{std::string(obj)};
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warning, error;
+    const bool parsed = tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &text, materialReader,
+                                         /*triangulate*/ true, /*default_vcols_fallback*/ false);
+    if (files && files->problem) {
+        loaded.problem = MeshFileProblem{"obj", *files->problem, files->missingFile};
+        return loaded;
     }
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    if (!parsed) return refuse("obj", "is not an OBJ document phongd can read: " + firstLine(error));
     const std::size_t vertexCount = attrib.vertices.size() / 3;
     const std::size_t normalCount = attrib.normals.size() / 3;
 
     // Every corner checked, and whether every one has a normal.
     std::size_t corners = 0;
     bool everyNormal = true;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    for (const tinyobj::shape_t& shape : shapes) {
         const auto& faces = shape.mesh.num_face_vertices;
         if (std::any_of(faces.begin(), faces.end(), [](unsigned char n) { return n != 3; })) {
             return refuse("obj", "has a face that could not be cut into triangles");
@@ -153,7 +208,7 @@ LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, co
         // Positions as the file numbers them; normals computed (area-weighted)
         // over the faces that share each vertex, as for an inline mesh.
         mesh.positions.assign(attrib.vertices.begin(), attrib.vertices.end());
-        for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        for (const tinyobj::shape_t& shape : shapes) {
             for (const tinyobj::index_t& index : shape.mesh.indices) {
                 mesh.indices.push_back(static_cast<std::uint32_t>(index.vertex_index));
             }
@@ -162,7 +217,7 @@ LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, co
         // OBJ indexes positions and normals apart; a mesh vertex is one pair.
         std::unordered_map<std::uint64_t, std::uint32_t> vertexOfPair;
         vertexOfPair.reserve(std::min(corners, static_cast<std::size_t>(limits.maxMeshVertices)));
-        for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        for (const tinyobj::shape_t& shape : shapes) {
             for (const tinyobj::index_t& index : shape.mesh.indices) {
                 const std::uint64_t pair = std::uint64_t(std::uint32_t(index.vertex_index)) << 32 |
                                            std::uint32_t(index.normal_index);
@@ -185,8 +240,7 @@ LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, co
     }
 
     // One material per object: the first face's, where it has one.
-    const std::vector<tinyobj::material_t>& materials = reader.GetMaterials();
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        for (const tinyobj::shape_t& shape : shapes) {
         const auto first = std::find_if(shape.mesh.material_ids.begin(), shape.mesh.material_ids.end(),
                                         [&](int id) { return id >= 0 && static_cast<std::size_t>(id) < materials.size(); });
         if (first == shape.mesh.material_ids.end()) continue;
@@ -194,6 +248,37 @@ LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, co
         if (auto bad = mapMaterial(materials[*first], material)) return refuse("mtl", *bad);
         loaded.material = material;
         break;
+    }
+    return loaded;
+}
+
+}  // namespace
+
+LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, const Limits& limits) {
+    if (mtl && !countObj(obj).namesMaterialLibrary) {
+        LoadedMesh loaded;
+        loaded.problem = MeshFileProblem{"mtl", "is given, but the OBJ names no material library (an \"mtllib\" line)", {}};
+        return loaded;
+    }
+    std::istringstream library{mtl ? std::string(*mtl) : std::string()};
+    tinyobj::MaterialStreamReader materials(library);
+    return readObj(obj, &materials, nullptr, limits);
+}
+
+LoadedMesh loadObj(std::string_view obj, const FileSet& files, std::string_view name, const Limits& limits) {
+    FileSetMaterials materials(files, name);
+    LoadedMesh loaded = readObj(obj, &materials, &materials, limits);
+    if (!loaded.ok()) return loaded;
+    // The diffuse colour maps (map_Kd) the materials name: each must be a file
+    // of the set, named relative to the OBJ's folder, as its MTL libraries are.
+    // They are looked up here, and refused here when missing, so that an OBJ
+    // is read alike whether or not its texture is drawn.
+    for (const std::string& map : materials.diffuseMaps) {
+        if (!materials.read("map_Kd", map)) {
+            loaded.mesh = TriangleMesh{};
+            loaded.problem = MeshFileProblem{"obj", *materials.problem, materials.missingFile};
+            return loaded;
+        }
     }
     return loaded;
 }

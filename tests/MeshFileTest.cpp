@@ -282,7 +282,7 @@ const BadInput kBadInputs[] = {
      [] {
          return gltfScene(R"({"asset": {"version": "2.0"}, "buffers": [{"uri": "/etc/passwd", "byteLength": 12}]})");
      },
-     "/objects/0/gltf", "buffers[0] refers to a file"},
+     "/objects/0/gltf", "buffers[0].uri \"/etc/passwd\" is an absolute path"},
     {"RequiredExtension",
      [] { return glbWith([](tinygltf::Model& m) { m.extensionsRequired = {"KHR_draco_mesh_compression"}; }); },
      "/objects/0/gltf", "requires the extension KHR_draco_mesh_compression"},

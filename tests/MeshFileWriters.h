@@ -108,6 +108,22 @@ inline std::string writeGltf(const tinygltf::Model& model, bool binary) {
 inline std::string glbOf(const tinygltf::Model& model) { return writeGltf(model, true); }
 inline std::string gltfTextOf(const tinygltf::Model& model) { return writeGltf(model, false); }
 
+// A .gltf whose buffer 0 is the file `uri` (not a data: URI) and that
+// file's bytes: an asset as it is most often shipped, in two files.
+struct GltfFiles {
+    std::string gltf;
+    std::string bin;
+};
+inline GltfFiles gltfWithBufferFile(const tinygltf::Model& model, const std::string& uri) {
+    GltfFiles files;
+    files.gltf = gltfTextOf(model);
+    const std::size_t start = files.gltf.find("\"data:application/octet-stream;base64,");
+    const std::size_t end = files.gltf.find('"', start + 1);
+    files.gltf.replace(start, end + 1 - start, "\"" + uri + "\"");
+    files.bin.assign(model.buffers[0].data.begin(), model.buffers[0].data.end());
+    return files;
+}
+
 // OBJ text: "v" lines, optional "vn" lines, "f" lines (1-based, v//vn where
 // there are normals), and "mtllib"/"usemtl" lines where a material is named.
 inline std::string objOf(const MeshGeometry& geometry, const std::string& material = "") {
