@@ -105,18 +105,22 @@ ResolvedName resolveUriReference(std::string_view from, std::string_view uri) {
     return resolveReference(from, decoded);
 }
 
-std::optional<std::string> MemoryFileSet::add(std::string name, std::string bytes) {
-    if (auto problem = fileNameProblem(name)) return "the file name " + *problem;
-    if (m_files.count(name)) return "is a second file of the name \"" + name + "\"";
+std::optional<MemoryFileSet::Refusal> MemoryFileSet::add(std::string name, std::string bytes) {
+    if (auto problem = fileNameProblem(name)) return Refusal{"has a file name that " + *problem, false};
+    if (m_files.count(name)) return Refusal{"is a second file of the name \"" + name + "\"", false};
     if (m_files.size() >= static_cast<std::size_t>(m_limits.maxFiles)) {
-        return "is one file too many: a scene may come with at most " + std::to_string(m_limits.maxFiles) + " files";
+        return Refusal{"is one file too many: a scene may come with at most " + std::to_string(m_limits.maxFiles) +
+                           " files",
+                       false};
     }
     if (bytes.size() > m_limits.maxFileBytes) {
-        return "has " + std::to_string(bytes.size()) + " bytes: a file may have at most " +
-               std::to_string(m_limits.maxFileBytes);
+        return Refusal{"has " + std::to_string(bytes.size()) + " bytes: a file may have at most " +
+                           std::to_string(m_limits.maxFileBytes),
+                       true};
     }
     if (bytes.size() > m_limits.maxFileSetBytes - m_totalBytes) {
-        return "takes the scene's files past " + std::to_string(m_limits.maxFileSetBytes) + " bytes in all";
+        return Refusal{"takes the scene's files past " + std::to_string(m_limits.maxFileSetBytes) + " bytes in all",
+                       true};
     }
     m_totalBytes += bytes.size();
     m_files.emplace(std::move(name), std::move(bytes));

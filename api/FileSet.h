@@ -63,8 +63,12 @@ class MemoryFileSet final : public FileSet {
 public:
     explicit MemoryFileSet(const Limits& limits) : m_limits(limits) {}
 
-    // nullopt: added; else why not, in plain words.
-    std::optional<std::string> add(std::string name, std::string bytes);
+    struct Refusal {
+        std::string detail;     // why, in plain words
+        bool overSize = false;  // a byte limit (per file or per set), not a name or the count
+    };
+    // nullopt: added.
+    std::optional<Refusal> add(std::string name, std::string bytes);
 
     const std::string* find(std::string_view name, std::string& problem) const override;
 

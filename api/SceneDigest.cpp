@@ -56,4 +56,10 @@ std::string sceneDigest(const CompactDocument& document, std::string_view contex
     return sha.hex();
 }
 
+std::string sha256Hex(std::string_view bytes) {
+    Sha256 sha;
+    sha.add(bytes.data(), bytes.size());
+    return sha.hex();
+}
+
 }  // namespace phongd

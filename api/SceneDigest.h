@@ -16,4 +16,7 @@ namespace phongd {
 // costs a render, never a wrong image.
 std::string sceneDigest(const CompactDocument& document, std::string_view context);
 
+// SHA-256 of bytes, as 64 hex digits.
+std::string sha256Hex(std::string_view bytes);
+
 }  // namespace phongd

@@ -11,8 +11,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 #include <type_traits>
 
@@ -53,6 +56,34 @@ void locate(std::string_view text, std::size_t byte, SyntaxError& error) {
 
 // The document being read: its packed number arrays (CompactJson.h).
 thread_local const CompactDocument* t_document = nullptr;
+
+// The files of the scene being read (a mesh's "file"), set by parseScene.
+const EmptyFileSet kNoFiles;
+thread_local const FileSet* t_files = nullptr;
+
+// The files a scene reads, each with the digest of its bytes, so that the
+// scene's digest covers them: two requests with one scene document and
+// different files are different scenes.
+class RecordedFileSet final : public FileSet {
+public:
+    explicit RecordedFileSet(const FileSet& files) : m_files(files) {}
+
+    const std::string* find(std::string_view name, std::string& problem) const override {
+        const std::string* bytes = m_files.find(name, problem);
+        if (bytes && !m_read.count(name)) m_read.emplace(std::string(name), sha256Hex(*bytes));
+        return bytes;
+    }
+    // Names and digests of the files read, in name order.
+    std::string digests() const {
+        std::string text;
+        for (const auto& [name, digest] : m_read) text += "\n" + name + "\n" + digest;
+        return text;
+    }
+
+private:
+    const FileSet& m_files;
+    mutable std::map<std::string, std::string, std::less<>> m_read;
+};
 
 // Nesting is checked before parsing, so a hostile document of a million '['
 // costs one linear scan and never reaches a recursive structure.
@@ -474,7 +505,48 @@ TriangleMesh readMeshFile(FieldReader& reader, const Limits& limits, Material& m
     return std::move(loaded.mesh);
 }
 
+// "file": the name of a .gltf, .glb or .obj of the scene's file set, read
+// with the files it refers to; its material is the base of the object's.
+TriangleMesh readNamedMeshFile(FieldReader& reader, const Limits& limits, Material& material) {
+    const std::string pointer = reader.pointerOf("file");
+    for (const char* other : {"positions", "normals", "indices", "gltf", "obj", "mtl"}) {
+        if (reader.field(other)) reader.problems().add(reader.pointerOf(other), "cannot be combined with file");
+    }
+    const json* value = reader.field("file");
+    if (!value->is_string()) {
+        reader.problems().add(pointer, "must be a string: the name of a file sent with the scene");
+        return {};
+    }
+    const std::string& name = value->get_ref<const std::string&>();
+    if (auto problem = fileNameProblem(name)) {
+        reader.problems().add(pointer, "the name " + *problem);
+        return {};
+    }
+    std::string extension = name.substr(std::min(name.size(), name.rfind('.')));
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (extension != ".gltf" && extension != ".glb" && extension != ".obj") {
+        reader.problems().add(pointer, "must name a .gltf, .glb or .obj file");
+        return {};
+    }
+    const FileSet& files = t_files ? *t_files : static_cast<const FileSet&>(kNoFiles);
+    std::string why;
+    const std::string* bytes = files.find(name, why);
+    if (!bytes) {
+        reader.problems().add(pointer, "names the file \"" + name + "\", which is not among the scene's files" +
+                                           (why.empty() ? "" : ": " + why));
+        return {};
+    }
+    LoadedMesh loaded = extension == ".obj" ? loadObj(*bytes, files, name, limits) : loadGltf(*bytes, files, name, limits);
+    if (loaded.problem) {
+        reader.problems().add(pointer, name + " " + loaded.problem->detail);
+        return {};
+    }
+    if (loaded.material) material = *loaded.material;
+    return std::move(loaded.mesh);
+}
+
 TriangleMesh readMesh(FieldReader& reader, const Limits& limits, Material& material) {
+    if (reader.has("file")) return readNamedMeshFile(reader, limits, material);
     if (reader.has("gltf") || reader.has("obj")) return readMeshFile(reader, limits, material);
     if (reader.field("mtl")) reader.problems().add(reader.pointerOf("mtl"), "belongs with obj");
     TriangleMesh mesh;
@@ -670,6 +742,11 @@ void readScene(const json& document, Scene& scene, const Limits& limits, Problem
 }  // namespace
 
 ParseResult parseScene(std::string_view text, const Limits& limits, std::string_view digestContext) {
+    return parseScene(text, limits, digestContext, kNoFiles);
+}
+
+ParseResult parseScene(std::string_view text, const Limits& limits, std::string_view digestContext,
+                       const FileSet& files) {
     ParseResult result;
     if (auto tooDeep = checkDepth(text, limits.maxJsonDepth)) {
         result.syntax = std::move(tooDeep);
@@ -694,10 +771,17 @@ ParseResult parseScene(std::string_view text, const Limits& limits, std::string_
         explicit DocumentScope(const CompactDocument& d) { t_document = &d; }
         ~DocumentScope() { t_document = nullptr; }
     } scope(*parsed.document);
+    const RecordedFileSet recorded(files);
+    struct FilesScope {
+        explicit FilesScope(const FileSet& f) { t_files = &f; }
+        ~FilesScope() { t_files = nullptr; }
+    } filesScope(recorded);
     readScene(parsed.document->root, scene, limits, problems);
     if (problems.empty()) {
         result.scene = std::move(scene);
-        if (!digestContext.empty()) result.digest = sceneDigest(*parsed.document, digestContext);
+        if (!digestContext.empty()) {
+            result.digest = sceneDigest(*parsed.document, std::string(digestContext) + recorded.digests());
+        }
     } else {
         result.problems = problems.list();
         result.problemsTruncated = problems.truncated();

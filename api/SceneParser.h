@@ -1,6 +1,7 @@
 #pragma once
 // Scene JSON (docs/design.md §3) → Scene. Parses first, then validates every field,
 // collecting all problems (up to Limits::maxErrors) instead of stopping at one.
+#include "FileSet.h"
 #include "Limits.h"
 #include "Problems.h"
 #include "Scene.h"
@@ -34,6 +35,12 @@ struct ParseResult {
 // digestContext: what beside the document decides the pixels (the service's
 // build and GL renderer); empty: no digest is computed.
 ParseResult parseScene(std::string_view text, const Limits& limits, std::string_view digestContext = {});
+
+// A scene that comes with named files (FileSet.h): a mesh's "file" and every
+// file it refers to are read from `files`. The digest covers the bytes of
+// every file read, so a changed file is a changed scene.
+ParseResult parseScene(std::string_view text, const Limits& limits, std::string_view digestContext,
+                       const FileSet& files);
 
 // "flat", "phong", … as they are written in the JSON.
 const char* toString(ShadingMethod method);

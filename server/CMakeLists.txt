@@ -68,6 +68,7 @@ add_library(phongd_server STATIC
   BenchCommand.cpp
   BenchProgress.cpp
   BenchRows.cpp
+  MultipartScene.cpp
   CliSupport.cpp
   CompareCommand.cpp
   ComparisonJson.cpp

@@ -1,6 +1,7 @@
 #include "CliSupport.h"
 
 #include "ExitCodes.h"
+#include "FolderFileSet.h"
 #include "RenderError.h"
 
 #include <cstdio>
@@ -25,7 +26,10 @@ std::optional<Scene> loadScene(const std::string& path, const Limits& limits, in
         }
         text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
     }
-    ParseResult parsed = parseScene(text, limits);
+    // A mesh's "file" is read from the scene's folder (the current one for standard input).
+    const std::size_t slash = path.rfind('/');
+    const FolderFileSet files(path == "-" ? "." : slash == std::string::npos ? "." : path.substr(0, slash + 1), limits);
+    ParseResult parsed = parseScene(text, limits, {}, files);
     if (parsed.syntax) {
         std::cerr << sceneName(path) << ":" << parsed.syntax->line << ":" << parsed.syntax->column << ": "
                   << parsed.syntax->message << "\n";

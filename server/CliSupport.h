@@ -14,7 +14,8 @@ namespace phongd {
 // How a scene's problems name it: its path, or <stdin> for "-".
 std::string sceneName(const std::string& path);
 
-// Reads and parses the scene at path ("-": standard input). On failure prints
+// Reads and parses the scene at path ("-": standard input), a mesh's "file"
+// from the scene's folder (FolderFileSet.h). On failure prints
 // the problems (SCENE: /pointer: detail, or SCENE:LINE:COLUMN: message for
 // malformed JSON) on stderr and returns nullopt; exitCode is then
 // kExitNoInput or kExitInvalidScene (ExitCodes.h).

@@ -10,6 +10,7 @@
 #include "ImageEncoder.h"
 #include "Log.h"
 #include "Metrics.h"
+#include "MultipartScene.h"
 #include "Milliseconds.h"
 #include "OpenImageIOPlugin.h"
 #include "PlanJson.h"
@@ -190,6 +191,7 @@ json limitsJson(const ServiceConfig& config, std::optional<int> glMaxSamples) {
             {"max_width", l.maxWidth}, {"max_height", l.maxHeight}, {"max_pixels", l.maxPixels},
             {"max_objects", l.maxObjects}, {"max_triangles", l.maxTriangles},
             {"max_mesh_vertices", l.maxMeshVertices}, {"max_lights", l.maxLights},
+            {"max_files", l.maxFiles}, {"max_file_bytes", l.maxFileBytes},
             {"max_samples", maxSamples}, {"max_tessellation_level", l.maxTessellationLevel},
             {"render_deadline_ms", config.renderDeadlineMs}, {"queue_capacity", config.queueCapacity},
             {"read_timeout_s", config.readTimeoutSeconds}, {"write_timeout_s", config.writeTimeoutSeconds},
@@ -571,13 +573,22 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
     const SteadyClock::time_point arrival = SteadyClock::now();
     const SteadyClock::time_point deadline = requestStart() + std::chrono::milliseconds(config.renderDeadlineMs);
     context.deadline = deadline;
-    if (!isJsonContentType(req.get_header_value("Content-Type"))) {
-        answer(res, problem(415, "the body must be a scene as application/json"));
+    // The scene alone (application/json), or with its files (multipart/form-data, MultipartScene.h).
+    MemoryFileSet files(config.limits);
+    const std::string* sceneText = &req.body;
+    if (req.is_multipart_form_data()) {
+        if (auto refused = readMultipartScene(req.form, files, sceneText)) {
+            answer(res, *refused);
+            return std::nullopt;
+        }
+    } else if (!isJsonContentType(req.get_header_value("Content-Type"))) {
+        answer(res, problem(415, "the body must be a scene as application/json, or multipart/form-data with "
+                                 "the scene in a part named \"scene\" and its files in parts named by their names"));
         return std::nullopt;
     }
 
     const std::string digestFor = kind == JobKind::Render ? digestContext() : std::string();
-    ParseResult parsed = parseScene(req.body, config.limits, digestFor);
+    ParseResult parsed = parseScene(*sceneText, config.limits, digestFor, files);
     context.parseMs = millisecondsBetween(arrival, SteadyClock::now());
     if (parsed.syntax) {
         Problem p = problem(400, "malformed JSON: " + parsed.syntax->message, "urn:phongd:problem:malformed-json");

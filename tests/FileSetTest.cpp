@@ -74,10 +74,10 @@ TEST(MemoryFileSet, RefusesBadNamesDuplicatesAndWhatPassesItsLimits) {
     EXPECT_TRUE(files.add("../a", "x"));
     EXPECT_FALSE(files.add("a", "0123456789"));
     EXPECT_TRUE(files.add("a", "x")) << "a second file of one name";
-    EXPECT_TRUE(files.add("b", "01234567890")) << "over the per-file limit";
-    EXPECT_TRUE(files.add("b", "012345")) << "over the per-set limit";
+    EXPECT_TRUE(files.add("b", "01234567890")->overSize) << "over the per-file limit";
+    EXPECT_TRUE(files.add("b", "012345")->overSize) << "over the per-set limit";
     EXPECT_FALSE(files.add("b", "01234"));
-    EXPECT_TRUE(files.add("c", "")) << "over the file count";
+    EXPECT_FALSE(files.add("c", "")->overSize) << "over the file count";
     EXPECT_EQ(files.count(), 2u);
     EXPECT_EQ(files.totalBytes(), 15u);
     std::string problem;
