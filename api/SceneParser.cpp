@@ -1,6 +1,7 @@
 #include "SceneParser.h"
 
 #include "Base64.h"
+#include "CameraFit.h"
 #include "CompactJson.h"
 #include "SceneDigest.h"
 #include "FieldReader.h"
@@ -169,7 +170,34 @@ void readImage(FieldReader reader, Scene& scene, const Limits& limits) {
     reader.finish();
 }
 
-void readCamera(FieldReader reader, Camera& camera) {
+// "fit" (CameraFit.h): set, the camera is moved once the objects are read.
+struct CameraFitRequest {
+    std::optional<double> margin;
+    bool positionGiven = false;
+};
+
+void readCameraFit(FieldReader& reader, CameraFitRequest& fit) {
+    const json* value = reader.field("fit");
+    if (!value) return;
+    if (value->is_boolean()) {
+        if (reader.boolean("fit", false)) fit.margin = kFitMargin;
+    } else {
+        fit.margin = reader.number("fit", kFitMargin, {0.0, 100.0});
+    }
+    if (!fit.margin) return;
+    fit.positionGiven = reader.has("position");
+    for (const char* decided : {"near", "far", "height"}) {
+        if (reader.has(decided)) reader.problems().add(reader.pointerOf(decided), "is set by fit, from the bounds: leave it out");
+    }
+    if (!fit.positionGiven && reader.has("target")) {
+        reader.problems().add(reader.pointerOf("target"),
+                              "needs a position beside it with fit (they give the direction to keep); without "
+                              "either, fit looks along its default direction");
+    }
+}
+
+void readCamera(FieldReader reader, Camera& camera, CameraFitRequest& fit) {
+    readCameraFit(reader, fit);
     camera.projection =
         static_cast<Projection>(reader.choice("projection", {"perspective", "orthographic"}, 0));
     camera.position = reader.vec3("position", camera.position);
@@ -686,7 +714,8 @@ void readScene(const json& document, Scene& scene, const Limits& limits, Problem
     }
     FieldReader root(document, "", problems);
     readSection(root, "image", [&](FieldReader r) { readImage(std::move(r), scene, limits); });
-    readSection(root, "camera", [&](FieldReader r) { readCamera(std::move(r), scene.camera); });
+    CameraFitRequest fit;
+    readSection(root, "camera", [&](FieldReader r) { readCamera(std::move(r), scene.camera, fit); });
     scene.ambient = root.color("ambient", scene.ambient, kIntensity);
 
     if (const json* lights = root.field("lights")) {
@@ -737,6 +766,10 @@ void readScene(const json& document, Scene& scene, const Limits& limits, Problem
     }
     readSection(root, "render", [&](FieldReader r) { readRender(std::move(r), scene.render, limits); });
     root.finish();
+    if (fit.margin && problems.empty()) {
+        fitCamera(scene.camera, sceneBounds(scene.objects), *fit.margin, fit.positionGiven,
+                  double(scene.image.width) / double(scene.image.height));
+    }
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ add_executable(phongd_unit_tests
   BenchRowsTest.cpp
   MeshFileTest.cpp
   FileSetTest.cpp
+  CameraFitTest.cpp
   HighlightResolutionTest.cpp
   DepthRiskTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
