@@ -1,6 +1,7 @@
 #include "CameraFit.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
@@ -52,7 +53,9 @@ FitBounds sceneBounds(const std::vector<Object>& objects) {
     glm::dvec3 lo(inf), hi(-inf);
     for (const Object& object : objects) {
         if (const auto* mesh = std::get_if<TriangleMesh>(&object.shape)) {
-            for (std::size_t i = 0; i + 2 < mesh->positions.size(); i += 3) {
+            // The vertices the triangles use: a file may list others it never draws.
+            for (std::uint32_t index : mesh->indices) {
+                const std::size_t i = 3 * std::size_t(index);
                 const glm::dvec3 p(mesh->positions[i], mesh->positions[i + 1], mesh->positions[i + 2]);
                 include(lo, hi, glm::dvec3(object.worldFromObject * glm::dvec4(p, 1.0)));
             }

@@ -112,8 +112,12 @@ public:
     }
 
     // The bytes of a file the OBJ or its MTL names (`what`: the keyword naming it).
+    // OBJ and MTL name files by paths of the system that wrote them: a '\'
+    // (Windows) separates folders as a '/' does.
     std::optional<std::string> read(const char* what, const std::string& reference) {
-        const ResolvedName resolved = resolveReference(m_objName, reference);
+        std::string path = reference;
+        std::replace(path.begin(), path.end(), '\\', '/');
+        const ResolvedName resolved = resolveReference(m_objName, path);
         if (resolved.problem) {
             problem = std::string(what) + " \"" + reference.substr(0, 200) + "\" " + *resolved.problem;
             return std::nullopt;

@@ -569,6 +569,22 @@ TriangleMesh readNamedMeshFile(FieldReader& reader, const Limits& limits, Materi
         reader.problems().add(pointer, name + " " + loaded.problem->detail);
         return {};
     }
+    // A file whose every face is a line or a point (collinear corners) draws
+    // nothing: refused as a file of points and lines is.
+    const std::vector<float>& p = loaded.mesh.positions;
+    const std::vector<std::uint32_t>& corners = loaded.mesh.indices;
+    bool anyArea = false;
+    for (std::size_t t = 0; t + 2 < corners.size() && !anyArea; t += 3) {
+        auto at = [&](std::size_t k) {
+            const std::size_t i = 3 * std::size_t(corners[t + k]);
+            return glm::dvec3(p[i], p[i + 1], p[i + 2]);
+        };
+        anyArea = glm::length(glm::cross(at(1) - at(0), at(2) - at(0))) > 0.0;
+    }
+    if (!anyArea) {
+        reader.problems().add(pointer, name + " has no face of non-zero area (its faces are lines or points)");
+        return {};
+    }
     if (loaded.material) material = *loaded.material;
     return std::move(loaded.mesh);
 }

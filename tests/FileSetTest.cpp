@@ -6,6 +6,7 @@
 #include "GltfLoader.h"
 #include "MeshFileWriters.h"
 #include "ObjLoader.h"
+#include "SceneParser.h"
 
 #include <gtest/gtest.h>
 
@@ -150,6 +151,27 @@ TEST(ObjFileSet, MtllibAndMapKdAreReadFromTheSet) {
     ASSERT_TRUE(loaded.ok()) << loaded.problem->detail;
     ASSERT_TRUE(loaded.material);
     EXPECT_NEAR(loaded.material->kd, 0.8, 1e-6);
+}
+
+TEST(ObjFileSet, ABackslashInAnObjOrMtlPathSeparatesFolders) {
+    const std::string obj = test::objOf(unitCube(), "red");
+    MemoryFileSet files{Limits{}};
+    ASSERT_FALSE(files.add("scene.mtl", "newmtl red\nKd 0.8 0.1 0.1\nmap_Kd .\\tex\\red.png\n"));
+    ASSERT_FALSE(files.add("tex/red.png", "\x89PNG"));
+    const LoadedMesh loaded = loadObj(obj, files, "cube.obj", Limits{});
+    EXPECT_TRUE(loaded.ok()) << loaded.problem->detail;
+}
+
+TEST(FileSetScenes, AFileOfOnlyDegenerateFacesIsRefusedAtItsField) {
+    MemoryFileSet files{Limits{}};
+    ASSERT_FALSE(files.add("line.obj", "v 0 0 0\nv 1 2 3\nv -1 -2 -3\nf 1 2 3\n"));
+    ASSERT_FALSE(files.add("cube.obj", test::objOf(unitCube())));
+    ParseResult result = parseScene(R"({"objects": [{"type": "mesh", "file": "line.obj"}]})", Limits{}, {}, files);
+    ASSERT_FALSE(result.ok());
+    EXPECT_EQ(result.problems.at(0).pointer, "/objects/0/file");
+    EXPECT_NE(result.problems.at(0).detail.find("no face of non-zero area"), std::string::npos);
+    result = parseScene(R"({"objects": [{"type": "mesh", "file": "cube.obj"}]})", Limits{}, {}, files);
+    EXPECT_TRUE(result.ok());
 }
 
 TEST(ObjFileSet, AMissingOrEscapingMaterialLibraryIsRefused) {
