@@ -40,6 +40,7 @@ packages=(
   gnuplot-nox  # phongd bench --chart (docs/accuracy.md)
   podman runc debootstrap  # the container image's test (docker/test/container_image.sh)
   chromium  # the playground's browser test (tests/browser), headless
+  assimp-testmodels  # the asset corpus test (AssetCorpusGLTest): its glTF 2.0 and OBJ models
 )
 
 missing=()

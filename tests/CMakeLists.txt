@@ -68,18 +68,21 @@ gtest_discover_tests(phongd_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROP
 # The real server, started per suite and driven with curl and raw sockets.
 find_program(CURL_PROGRAM curl REQUIRED)
 add_executable(phongd_http_tests HttpGLTest.cpp HttpContractGLTest.cpp LoadGLTest.cpp QueueGLTest.cpp HttpLimitsGLTest.cpp MetricsGLTest.cpp UnreadyGLTest.cpp
-               ServerProcess.cpp CliProcess.cpp HighlightWarningGLTest.cpp FileSetGLTest.cpp)
+               ServerProcess.cpp CliProcess.cpp HighlightWarningGLTest.cpp FileSetGLTest.cpp
+               AssetCorpusGLTest.cpp)
 target_link_libraries(phongd_http_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO
                       phongd::api phongd_warnings)  # api: the mesh files the tests write
 target_include_directories(phongd_http_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"
                           PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json"
                           PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
-                          PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
+                          PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
+                          PHONGD_ASSET_CORPUS="/usr/share/assimp/models")
 add_dependencies(phongd_http_tests phongd)
 foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest
               LoadCancelGLTest LoadProtocolGLTest LoadShutdownGLTest HttpQueueGLTest HttpLimitsGLTest
-              MetricsGLTest LoadUnreadyGLTest HighlightWarningGLTest FileSetHttpGLTest FileSetCliGLTest)
+              MetricsGLTest LoadUnreadyGLTest HighlightWarningGLTest FileSetHttpGLTest FileSetCliGLTest
+              AssetCorpusGLTest)
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)
   set_tests_properties(${suite} PROPERTIES TIMEOUT 300)
 endforeach()
