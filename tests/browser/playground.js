@@ -85,6 +85,26 @@ async function readImage(page, selector, what) {
   }, { selector, what });
 }
 
+// A unit cube as a .gltf whose buffer is the file cube.bin (8 corners as
+// floats, 36 uint16 indices), as {name, bytes} for the page.
+function cubeGltfFiles() {
+  const positions = new Float32Array(24);
+  for (let i = 0; i < 8; ++i) positions.set([i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5], 3 * i);
+  const indices = new Uint16Array([0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 4, 6, 0, 6, 2,
+                                   1, 3, 7, 1, 7, 5, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3]);
+  const bin = Buffer.concat([Buffer.from(positions.buffer), Buffer.from(indices.buffer)]);
+  const gltf = {
+    asset: { version: "2.0" }, scene: 0, scenes: [{ nodes: [0] }], nodes: [{ mesh: 0 }],
+    meshes: [{ primitives: [{ attributes: { POSITION: 0 }, indices: 1 }] }],
+    accessors: [
+      { bufferView: 0, componentType: 5126, count: 8, type: "VEC3", min: [-0.5, -0.5, -0.5], max: [0.5, 0.5, 0.5] },
+      { bufferView: 1, componentType: 5123, count: 36, type: "SCALAR" }],
+    bufferViews: [{ buffer: 0, byteOffset: 0, byteLength: 96 }, { buffer: 0, byteOffset: 96, byteLength: 72 }],
+    buffers: [{ uri: "cube.bin", byteLength: bin.length }],
+  };
+  return [{ name: "cube.gltf", bytes: [...Buffer.from(JSON.stringify(gltf))] }, { name: "cube.bin", bytes: [...bin] }];
+}
+
 const pixelOf = (page, selector, where) => readImage(page, selector, where);
 const coverageOf = (page, selector) => readImage(page, selector, "coverage");
 
@@ -308,6 +328,27 @@ async function main() {
     check(chartInk > 10, `the chart is drawn (${chartInk} colours on the canvas)`);
     await page.locator("#chart-panel").scrollIntoViewIfNeeded();
     await shoot(page, options, "7-chart");
+
+    // 8. A file set dropped on the scene panel: a .gltf and its .bin, which
+    // the scene names by "file"; every request then carries them (multipart).
+    const cube = cubeGltfFiles();
+    await page.evaluate(({ files }) => {
+      const transfer = new DataTransfer();
+      for (const { name, bytes } of files) transfer.items.add(new File([new Uint8Array(bytes)], name));
+      const panel = document.getElementById("scene-panel");
+      panel.dispatchEvent(new DragEvent("drop", { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    }, { files: cube });
+    const listed = await page.$$eval("#files li", (lis) => lis.map((li) => li.textContent));
+    check(listed.length === 2 && listed.some((t) => t.startsWith("cube.bin")), `the dropped files are listed (${listed})`);
+    await page.fill("#editor", JSON.stringify({
+      image: { width: 96, height: 96 }, camera: { fit: true },
+      lights: [{ type: "directional", direction: [-1, -1, -2] }],
+      objects: [{ type: "mesh", file: "cube.gltf" }] }, null, 2));
+    generation = await settled(page, generation);
+    const cubeCoverage = await coverageOf(page, "#render");
+    check(cubeCoverage.fraction > 0.1 && cubeCoverage.max > 100,
+          `the dropped .gltf and .bin render a framed cube (${(cubeCoverage.fraction * 100).toFixed(0)} % lit)`);
+    await shoot(page, options, "8-file-set");
 
     check(pageErrors.length === 0, `no script errors on the page${pageErrors.length ? `: ${pageErrors.join("; ")}` : ""}`);
     console.log(`playground: ${checks} checks passed`);

@@ -37,13 +37,26 @@ export function parseServerTiming(header) {
   }).filter((e) => e.name);
 }
 
-// POSTs the scene text to route; onBusy(seconds, attempt) is told of each 503 wait.
-export async function postScene(route, sceneText, { signal, onBusy } = {}) {
+// The request body: the scene alone, or, with files (a Map of name → File or
+// Blob), multipart/form-data with the scene in the part "scene" and each file
+// in a part named by its name (docs/scene-format.md, "File sets").
+function sceneRequest(sceneText, files) {
+  if (!files || files.size === 0) {
+    return { headers: { "Content-Type": "application/json" }, body: sceneText };
+  }
+  const form = new FormData();
+  form.append("scene", new Blob([sceneText], { type: "application/json" }), "scene.json");
+  for (const [name, file] of files) form.append(name, file, name);
+  return { headers: {}, body: form };  // the browser writes the multipart boundary
+}
+
+// POSTs the scene text (and its files) to route; onBusy(seconds, attempt) is
+// told of each 503 wait.
+export async function postScene(route, sceneText, { signal, onBusy, files } = {}) {
   for (let attempt = 0; ; ++attempt) {
     const response = await fetch(route, {
       method: "POST",
-      headers: { "Content-Type": "application/json" },
-      body: sceneText,
+      ...sceneRequest(sceneText, files),
       signal,
     });
     if (response.status === 503 && attempt < kMaxRetries) {

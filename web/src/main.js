@@ -14,6 +14,10 @@ const kSliderDelayMs = 120;  // dragging: a frame now and then, not one per pixe
 // The defaults of docs/scene-format.md, for members a scene leaves out.
 const kMaterialDefaults = { ka: 0.1, kd: 0.7, ks: 0.5, shininess: 32 };
 
+// Files dropped on the scene panel, by name: sent with every request, so a
+// mesh's "file" can name them.
+const droppedFiles = new Map();
+
 let renderController = null;
 let renderTimer = null;
 let imageUrl = null;
@@ -182,6 +186,7 @@ async function renderNow() {
   const started = performance.now();
   try {
     const result = await render(text, {
+      files: droppedFiles,
       signal: controller.signal,
       onBusy: (s, attempt) => setStatus(`the server is busy (503): trying again in ${s} s (${attempt})`),
     });
@@ -238,6 +243,7 @@ async function runCompare() {
   $("heatmap-figure").dataset.state = "comparing";
   try {
     const { comparison, timing } = await compare(text, {
+      files: droppedFiles,
       onBusy: (s) => setStatus(`the server is busy (503): trying again in ${s} s`),
     });
     $("heatmap").src = `data:image/png;base64,${comparison.heatmap_png_base64}`;
@@ -336,6 +342,48 @@ function loadScene(text) {
   renderNow();
 }
 
+// --- a file set: files dropped on the scene panel ---
+
+function showFiles() {
+  const list = $("files");
+  list.replaceChildren();
+  for (const [name, file] of droppedFiles) {
+    const li = document.createElement("li");
+    li.textContent = `${name} (${file.size} bytes)`;
+    list.append(li);
+  }
+  $("clear-files").hidden = droppedFiles.size === 0;
+}
+
+function wireFileDrop() {
+  const panel = $("scene-panel");
+  panel.addEventListener("dragover", (event) => {
+    event.preventDefault();
+    panel.classList.add("dropping");
+  });
+  panel.addEventListener("dragleave", () => panel.classList.remove("dropping"));
+  panel.addEventListener("drop", (event) => {
+    event.preventDefault();
+    panel.classList.remove("dropping");
+    // A file's name is its name in the set; a .json dropped alone is a scene.
+    const files = [...(event.dataTransfer?.files || [])];
+    for (const file of files) {
+      if (file.name.toLowerCase().endsWith(".json")) {
+        file.text().then(loadScene);
+      } else {
+        droppedFiles.set(file.name, file);
+      }
+    }
+    showFiles();
+    scheduleRender(0);
+  });
+  $("clear-files").addEventListener("click", () => {
+    droppedFiles.clear();
+    showFiles();
+    scheduleRender(0);
+  });
+}
+
 function start() {
   const select = $("gallery");
   const groups = new Map();
@@ -358,6 +406,7 @@ function start() {
   });
   editor.addEventListener("scroll", () => { $("gutter").scrollTop = editor.scrollTop; });
   wireControls();
+  wireFileDrop();
   $("compare").addEventListener("click", runCompare);
   $("sweep").addEventListener("click", runSweep);
   $("textbook").addEventListener("click", renderTextbook);
