@@ -132,6 +132,10 @@ int main(int argc, char** argv) {
         ->envname("PHONGD_MAX_TRIANGLES")->capture_default_str();
     serveCommand->add_option("--max-mesh-vertices", serve.limits.maxMeshVertices, "most vertices of one mesh")
         ->envname("PHONGD_MAX_MESH_VERTICES")->capture_default_str();
+    serveCommand->add_option("--max-files", serve.limits.maxFiles, "most files sent with a multipart scene")
+        ->envname("PHONGD_MAX_FILES")->check(CLI::Range(0, 4096))->capture_default_str();
+    serveCommand->add_option("--max-file-bytes", serve.limits.maxFileBytes, "largest file sent with a scene")
+        ->envname("PHONGD_MAX_FILE_BYTES")->capture_default_str();
     serveCommand->add_option("--max-lights", serve.limits.maxLights, "most lights in a scene")
         ->envname("PHONGD_MAX_LIGHTS")->check(CLI::Range(1, 64))->capture_default_str();
     serveCommand->add_option("--max-samples", serve.limits.maxSamples, "most MSAA samples per pixel")

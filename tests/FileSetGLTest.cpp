@@ -56,13 +56,15 @@ bool hasPointer(const json& problem, const std::string& pointer, const std::stri
 class FileSetHttpGLTest : public testing::Test {
 protected:
     static void SetUpTestSuite() {
-        server = new ServerProcess({"--workers", "1", "--max-body-bytes", "1048576"});
+        server = new ServerProcess(
+            {"--workers", "1", "--max-body-bytes", "1048576", "--max-files", "4", "--max-file-bytes", "4096"});
         folder = fs::temp_directory_path() / ("phongd-fileset-" + std::to_string(::getpid()));
         fs::create_directories(folder / "outside");
         const test::GltfFiles cube = test::gltfWithBufferFile(test::gltfModel(test::unitCube()), "cube.bin");
         write("cube.gltf", cube.gltf);
         write("cube.bin", cube.bin);
         write("cube.glb", test::glbOf(test::gltfModel(test::unitCube())));
+        write("large.bin", std::string(5000, 'x'));
         // The same asset, a cube moved by half its size: other bytes in cube.bin.
         test::MeshGeometry moved = test::unitCube();
         for (std::size_t i = 0; i < moved.positions.size(); i += 3) moved.positions[i] += 0.5f;
@@ -179,6 +181,21 @@ TEST_F(FileSetHttpGLTest, AMultipartRequestWithoutASceneIs422) {
         server->curl({"-F", "cube.bin=@" + (folder / "cube.bin").string(), server->url("/v1/render")});
     ASSERT_EQ(answer.status, 422) << answer.body;
     EXPECT_NE(problemOf(answer).value("detail", "").find("a part named \"scene\""), std::string::npos);
+    expectStillRenders();
+}
+
+TEST_F(FileSetHttpGLTest, AFileOverTheLimitIs413AndOneFileTooManyIs422) {
+    // --max-file-bytes 4096: 5000 bytes is over; --max-files 4: five files are one too many.
+    HttpAnswer answer = post(cubeScene(R"("file": "cube.gltf")"),
+                             {{"cube.gltf", "cube.gltf"}, {"cube.bin", "cube.bin"}, {"large.bin", "large.bin"}});
+    ASSERT_EQ(answer.status, 413) << answer.body;
+    EXPECT_NE(problemOf(answer).value("detail", "").find("the part \"large.bin\" has 5000 bytes"), std::string::npos)
+        << answer.body;
+    answer = post(cubeScene(R"("file": "cube.gltf")"), {{"cube.gltf", "cube.gltf"}, {"cube.bin", "cube.bin"},
+                                                         {"a.bin", "cube.bin"}, {"b.bin", "cube.bin"},
+                                                         {"c.bin", "cube.bin"}});
+    ASSERT_EQ(answer.status, 422) << answer.body;
+    EXPECT_NE(problemOf(answer).value("detail", "").find("one file too many"), std::string::npos) << answer.body;
     expectStillRenders();
 }
 
