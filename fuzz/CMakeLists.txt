@@ -22,8 +22,10 @@ if(_fuzz_ok)
   set(_sources
     ${CMAKE_CURRENT_SOURCE_DIR}/SceneFuzzer.cpp
     ${PROJECT_SOURCE_DIR}/api/Base64.cpp
+    ${PROJECT_SOURCE_DIR}/api/CameraFit.cpp
     ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
     ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
+    ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp

@@ -573,11 +573,11 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
     const SteadyClock::time_point arrival = SteadyClock::now();
     const SteadyClock::time_point deadline = requestStart() + std::chrono::milliseconds(config.renderDeadlineMs);
     context.deadline = deadline;
-    // The scene alone (application/json), or with its files (multipart/form-data, MultipartScene.h).
     // The files of one request are bounded by its body, whatever the set's default.
     Limits fileLimits = config.limits;
     fileLimits.maxFileSetBytes = config.maxBodyBytes;
     MemoryFileSet files(fileLimits);
+    // The scene alone (application/json), or with its files (multipart/form-data, MultipartScene.h).
     const std::string* sceneText = &req.body;
     if (req.is_multipart_form_data()) {
         if (auto refused = readMultipartScene(req.form, files, sceneText)) {
