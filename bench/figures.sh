@@ -33,6 +33,7 @@
 #   bench/doc_pictures.py                every other picture of README.md and docs/
 #                                        (docs/images/pictures.json); with the two
 #                                        above, every file of docs/images/
+#   bench/asset_corpus.sh                docs/assets.md's table: assimp-testmodels as file sets
 #   bench/reference_times.sh, bench/area_light_samples.sh   the docs' tables
 #   bench/budget_calibration.py          the error model against the reference
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
@@ -315,8 +316,10 @@ if [ "$write" -eq 1 ]; then
   bench/stability_catalogue.sh --no-build
   log "bench/doc_pictures.py: the pictures of README.md and docs/ (docs/images/pictures.json)"
   python3 bench/doc_pictures.py
+  log "bench/asset_corpus.sh: assimp-testmodels as file sets (docs/assets.md)"
+  bench/asset_corpus.sh
 else
-  log "--no-write: bench/accuracy_charts.sh, bench/stability_catalogue.sh and bench/doc_pictures.py skipped (they write docs/ themselves)"
+  log "--no-write: bench/accuracy_charts.sh, bench/stability_catalogue.sh, bench/doc_pictures.py and bench/asset_corpus.sh skipped (they write docs/ themselves)"
 fi
 PHONGD_BENCH_QUICK=$quick bench/area_light_samples.sh egl > "$raw/area-light-samples.txt"
 log "bench/budget_calibration.py, build/bench/phongd_budget_bench (EGL)"

@@ -44,6 +44,7 @@ packages=(
   slirp4netns uidmap  # podman run by a user who is not root
   git  # the commit the container test and bench/figures.sh build and report
   chromium fonts-liberation  # the playground's browser test (tests/browser), headless, with its fonts
+  assimp-testmodels  # the asset corpus test (AssetCorpusGLTest): its glTF 2.0 and OBJ models
 )
 # Each of these came only as a recommend before the set-up took none (apt-get
 # -s in a bare bookworm: 272 packages, none of the rest used by a test, a

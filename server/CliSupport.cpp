@@ -1,6 +1,7 @@
 #include "CliSupport.h"
 
 #include "ExitCodes.h"
+#include "FolderFileSet.h"
 #include "RenderError.h"
 
 #include <fcntl.h>
@@ -72,7 +73,10 @@ std::optional<Scene> loadScene(const std::string& path, const Limits& limits, in
         return std::nullopt;
     }
     const std::string& text = *read;
-    ParseResult parsed = parseScene(text, limits);
+    // A mesh's "file" is read from the scene's folder (the current one for standard input).
+    const std::size_t slash = path.rfind('/');
+    const FolderFileSet files(path == "-" ? "." : slash == std::string::npos ? "." : path.substr(0, slash + 1), limits);
+    ParseResult parsed = parseScene(text, limits, {}, files);
     if (parsed.syntax) {
         std::cerr << sceneName(path) << ":" << parsed.syntax->line << ":" << parsed.syntax->column << ": "
                   << parsed.syntax->message << "\n";

@@ -17,6 +17,8 @@ add_executable(phongd_unit_tests
   BenchRowsTest.cpp
   MeshFileTest.cpp
   MeshFileHardeningTest.cpp
+  FileSetTest.cpp
+  CameraFitTest.cpp
   HighlightResolutionTest.cpp
   DepthRiskTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
@@ -68,14 +70,16 @@ gtest_discover_tests(phongd_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROP
 # The real server, started per suite and driven with curl and raw sockets.
 find_program(CURL_PROGRAM curl REQUIRED)
 add_executable(phongd_http_tests HttpGLTest.cpp HttpContractGLTest.cpp LoadGLTest.cpp QueueGLTest.cpp HttpLimitsGLTest.cpp MetricsGLTest.cpp UnreadyGLTest.cpp
-               ServerProcess.cpp CliProcess.cpp HighlightWarningGLTest.cpp ServeStartGLTest.cpp)
+               ServerProcess.cpp CliProcess.cpp HighlightWarningGLTest.cpp ServeStartGLTest.cpp FileSetGLTest.cpp
+               AssetCorpusGLTest.cpp)
 target_link_libraries(phongd_http_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO
                       phongd::api phongd_warnings)  # api: the mesh files the tests write
 target_include_directories(phongd_http_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"
                           PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json"
                           PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
-                          PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
+                          PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
+                          PHONGD_ASSET_CORPUS="/usr/share/assimp/models")
 add_dependencies(phongd_http_tests phongd)
 # A hostile client's requests: labels, conditional POSTs, the protocol's corners.
 target_sources(phongd_http_tests PRIVATE HardeningGLTest.cpp)
@@ -83,7 +87,8 @@ add_test(NAME HardeningGLTest COMMAND phongd_http_tests --gtest_filter=Hardening
 set_tests_properties(HardeningGLTest PROPERTIES TIMEOUT 300)
 foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest
               LoadCancelGLTest LoadProtocolGLTest LoadShutdownGLTest HttpQueueGLTest HttpLimitsGLTest
-              MetricsGLTest LoadUnreadyGLTest HighlightWarningGLTest ServeStartGLTest)
+              MetricsGLTest LoadUnreadyGLTest HighlightWarningGLTest ServeStartGLTest FileSetHttpGLTest
+              FileSetCliGLTest AssetCorpusGLTest)
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)
   set_tests_properties(${suite} PROPERTIES TIMEOUT 300)
 endforeach()
