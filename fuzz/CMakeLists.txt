@@ -53,6 +53,7 @@ if(_fuzz_ok)
   # The mesh-file loaders alone, fuzzed at request sizes (MeshFileFuzzer.cpp).
   set(_mesh_sources
     ${CMAKE_CURRENT_SOURCE_DIR}/MeshFileFuzzer.cpp
+    ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
