@@ -1,5 +1,7 @@
 #include "GltfLoader.h"
 
+#include "GltfTextures.h"
+#include "MaterialMapping.h"
 #include "TinyGltf.h"
 
 #include <glm/gtc/matrix_access.hpp>
@@ -177,11 +179,6 @@ bool writeNoFile(std::string* error, const std::string&, const std::vector<unsig
     return false;
 }
 
-// The images are not decoded: the illumination model has no textures.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-    return true;
-}
-
 std::string firstLine(const std::string& text) {
     std::string line = text.substr(0, text.find('\n'));
     if (line.size() > 200) line = line.substr(0, 200) + "…";
@@ -208,7 +205,8 @@ std::size_t componentSize(int componentType) {
 
 class GltfMesh {
 public:
-    GltfMesh(const tinygltf::Model& model, const Limits& limits) : m_model(model), m_limits(limits) {}
+    GltfMesh(const tinygltf::Model& model, const GltfImageBytes& images, const Limits& limits)
+        : m_model(model), m_limits(limits), m_textures(model, images, limits) {}
 
     LoadedMesh build();
 
@@ -219,6 +217,7 @@ private:
         glm::dmat4 world;
         AccessorView positions;
         AccessorView normals;  // count 0: none
+        AccessorView texcoords;  // TEXCOORD_0; count 0: none
         AccessorView indices;  // count 0: none, the vertices in order
         std::size_t triangles = 0;
     };
@@ -234,11 +233,14 @@ private:
                   const std::string& limit, const std::string& role, AccessorView& view);
     bool emit(const Instance& instance, TriangleMesh& mesh);
     bool material(LoadedMesh& loaded);
+    bool baseColorTexture(int materialIndex, Material& material);
 
     const tinygltf::Model& m_model;
     const Limits& m_limits;
+    GltfTextures m_textures;
     std::vector<std::pair<int, glm::dmat4>> m_meshNodes;  // mesh index, world from mesh
     std::vector<Instance> m_instances;
+    bool m_anyTexcoords = false;  // some primitive has TEXCOORD_0: the mesh carries texture coordinates
     std::optional<std::string> m_problem;
 };
 
@@ -353,13 +355,14 @@ bool GltfMesh::accessor(int index, int type, std::initializer_list<int> componen
     const tinygltf::Accessor& a = m_model.accessors[index];
     if (a.sparse.isSparse) return fail(name + " is sparse, which phongd does not read");
     if (a.type != type) {
-        return fail(name + " must be " + (type == TINYGLTF_TYPE_VEC3 ? "VEC3" : "SCALAR"));
+        return fail(name + " must be " + (type == TINYGLTF_TYPE_VEC3 ? "VEC3" : type == TINYGLTF_TYPE_VEC2 ? "VEC2" : "SCALAR"));
     }
     bool componentOk = false;
     for (int c : componentTypes) componentOk = componentOk || a.componentType == c;
     if (!componentOk) {
-        return fail(name + (type == TINYGLTF_TYPE_VEC3 ? " must hold 32-bit floats"
-                                                       : " must hold unsigned bytes, shorts or ints"));
+        return fail(name + (type == TINYGLTF_TYPE_VEC3   ? " must hold 32-bit floats"
+                            : type == TINYGLTF_TYPE_VEC2 ? " must hold 32-bit floats, or normalized unsigned bytes or shorts"
+                                                         : " must hold unsigned bytes, shorts or ints"));
     }
     if (a.count == 0) return fail(name + " is empty");
     if (a.count > maxCount) {
@@ -378,7 +381,8 @@ bool GltfMesh::accessor(int index, int type, std::initializer_list<int> componen
         return fail("bufferViews[" + std::to_string(a.bufferView) + "] reaches past the end of buffers[" +
                     std::to_string(bv.buffer) + "] (" + plural(buffer.size(), "byte") + ")");
     }
-    const std::size_t element = componentSize(a.componentType) * (type == TINYGLTF_TYPE_VEC3 ? 3 : 1);
+    const std::size_t element =
+        componentSize(a.componentType) * (type == TINYGLTF_TYPE_VEC3 ? 3 : type == TINYGLTF_TYPE_VEC2 ? 2 : 1);
     const std::size_t stride = bv.byteStride != 0 ? bv.byteStride : element;
     if (stride < element || stride > bv.byteLength) {
         return fail("bufferViews[" + std::to_string(a.bufferView) + "].byteStride " + std::to_string(stride) +
@@ -408,7 +412,7 @@ bool GltfMesh::planPrimitive(const tinygltf::Primitive& primitive, const std::st
     case TINYGLTF_MODE_LINE_STRIP: return true;  // no surface to light: skipped
     default: return fail(where + ".mode " + std::to_string(primitive.mode) + " is not a glTF primitive mode");
     }
-    Instance instance{&primitive, where, world, {}, {}, {}, 0};
+    Instance instance{&primitive, where, world, {}, {}, {}, {}, 0};
     const auto position = primitive.attributes.find("POSITION");
     if (position == primitive.attributes.end()) return fail(where + " has no POSITION attribute");
     const std::size_t maxVertices = static_cast<std::size_t>(m_limits.maxMeshVertices);
@@ -424,6 +428,17 @@ bool GltfMesh::planPrimitive(const tinygltf::Primitive& primitive, const std::st
         }
         if (instance.normals.count != instance.positions.count) {
             return fail(where + " NORMAL must have as many elements as POSITION");
+        }
+    }
+    if (const auto uv = primitive.attributes.find("TEXCOORD_0"); uv != primitive.attributes.end()) {
+        if (!accessor(uv->second, TINYGLTF_TYPE_VEC2,
+                      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                       TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                      maxVertices, vertexLimit, where + " TEXCOORD_0", instance.texcoords)) {
+            return false;
+        }
+        if (instance.texcoords.count != instance.positions.count) {
+            return fail(where + " TEXCOORD_0 must have as many elements as POSITION");
         }
     }
     std::size_t corners = instance.positions.count;
@@ -446,6 +461,23 @@ bool GltfMesh::planPrimitive(const tinygltf::Primitive& primitive, const std::st
     }
     m_instances.push_back(instance);
     return true;
+}
+
+// TEXCOORD_0's component c: a float, or a normalized unsigned byte or short.
+float readTexcoord(int componentType, const unsigned char* at, int c) {
+    switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return float(at[c]) / 255.0f;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        std::uint16_t value;
+        std::memcpy(&value, at + 2 * c, sizeof value);
+        return float(value) / 65535.0f;
+    }
+    default: {
+        float value;
+        std::memcpy(&value, at + 4 * c, sizeof value);
+        return value;
+    }
+    }
 }
 
 float readFloat(const unsigned char* at) {
@@ -498,6 +530,17 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
             if (length > 0.0) normal /= length;  // a zero normal stays zero: it faces the viewer
             for (int c = 0; c < 3; ++c) mesh.normals.push_back(static_cast<float>(normal[c]));
         }
+        if (m_anyTexcoords) {  // a primitive without TEXCOORD_0 reads (0, 0): it has no texture (material())
+            float uv[2] = {0.0f, 0.0f};
+            if (instance.texcoords.count > 0) {
+                const unsigned char* t = instance.texcoords.data + i * instance.texcoords.stride;
+                for (int c = 0; c < 2; ++c) uv[c] = readTexcoord(instance.texcoords.componentType, t, c);
+                if (!std::isfinite(uv[0]) || !std::isfinite(uv[1])) {
+                    return fail(instance.where + " TEXCOORD_0 " + std::to_string(i) + " is not finite");
+                }
+            }
+            mesh.texcoords.insert(mesh.texcoords.end(), {uv[0], uv[1]});
+        }
     }
     auto corner = [&](std::size_t i, std::uint32_t& out) {
         const std::uint32_t index = instance.indices.count > 0 ? readIndex(instance.indices, i) : static_cast<std::uint32_t>(i);
@@ -530,31 +573,49 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
     return true;
 }
 
-// baseColorFactor is the model's Od: both are the linear reflectance of the
-// surface's colour. Metallic, roughness, emission and textures have no term in
-// the illumination model and are not mapped.
+// materials[i]'s baseColorTexture, where it has one, as the part's Od texture.
+bool GltfMesh::baseColorTexture(int materialIndex, Material& material) {
+    const tinygltf::TextureInfo& info = m_model.materials[std::size_t(materialIndex)].pbrMetallicRoughness.baseColorTexture;
+    if (info.index < 0) return true;
+    const std::string where = "materials[" + std::to_string(materialIndex) + "].pbrMetallicRoughness.baseColorTexture";
+    if (info.texCoord != 0) return fail(where + " reads TEXCOORD_" + std::to_string(info.texCoord) + ": phongd reads TEXCOORD_0 only");
+    std::string problem;
+    material.colorTexture = m_textures.texture(info.index, problem);
+    if (!material.colorTexture) return fail(where + ": " + problem);
+    return true;
+}
+
+// Each primitive keeps its own material (MaterialMapping.h), one part per run
+// of primitives that name the same; the first part's is the object's base.
 bool GltfMesh::material(LoadedMesh& loaded) {
+    std::size_t firstTriangle = 0;
+    int previous = -2;
     for (const Instance& instance : m_instances) {
         const int index = instance.primitive->material;
-        if (index < 0) continue;
-        if (static_cast<std::size_t>(index) >= m_model.materials.size()) {
+        if (index >= 0 && static_cast<std::size_t>(index) >= m_model.materials.size()) {
             return fail(instance.where + ".material: material " + std::to_string(index) + " does not exist");
         }
-        const std::vector<double>& factor = m_model.materials[index].pbrMetallicRoughness.baseColorFactor;
-        if (factor.size() != 4) {
-            return fail("materials[" + std::to_string(index) + "].pbrMetallicRoughness.baseColorFactor must have 4 numbers");
+        std::vector<MeshPart>& parts = loaded.mesh.parts;
+        if (index >= 0 && m_model.materials[std::size_t(index)].pbrMetallicRoughness.baseColorTexture.index >= 0 &&
+            instance.texcoords.count == 0) {
+            return fail(instance.where + " has no TEXCOORD_0 to read materials[" + std::to_string(index) +
+                        "]'s baseColorTexture by");
         }
-        Material material;
-        for (int c = 0; c < 3; ++c) {
-            if (!(factor[c] >= 0.0 && factor[c] <= 1.0)) {
-                return fail("materials[" + std::to_string(index) +
-                            "].pbrMetallicRoughness.baseColorFactor must be in [0, 1]");
+        if (index == previous) {
+            parts.back().triangleCount += instance.triangles;
+        } else {
+            MeshPart part{firstTriangle, instance.triangles, Material{}};
+            if (index >= 0) {
+                if (auto bad = mapGltfMaterial(m_model, index, part.material)) return fail(*bad);
+                if (!baseColorTexture(index, part.material)) return false;
             }
-            material.color[c] = factor[c];
+            parts.push_back(part);
+            previous = index;
         }
-        loaded.material = material;
-        return true;
+        firstTriangle += instance.triangles;
     }
+    if (!loaded.mesh.parts.empty()) loaded.material = loaded.mesh.parts.front().material;
+    if (loaded.mesh.parts.size() == 1) loaded.mesh.parts.clear();  // one material: the object's own
     return true;
 }
 
@@ -604,6 +665,8 @@ LoadedMesh GltfMesh::build() {
     // Normals come from the file only where every primitive has them; else all
     // are computed (area-weighted), as for an inline mesh without normals.
     if (everyNormal) mesh.normals.reserve(3 * vertices);
+    for (const Instance& instance : m_instances) m_anyTexcoords = m_anyTexcoords || instance.texcoords.count > 0;
+    if (m_anyTexcoords) mesh.texcoords.reserve(2 * vertices);
     for (Instance& instance : m_instances) {
         if (!everyNormal) instance.normals.count = 0;
         if (!emit(instance, mesh)) {
@@ -675,7 +738,8 @@ LoadedMesh loadGltf(std::string_view bytes, const FileSet& files, std::string_vi
     }
 
     tinygltf::TinyGLTF reader;
-    reader.SetImageLoader(&skipImage, nullptr);
+    GltfImageBytes images;  // decoded later, only those a material uses (GltfTextures.h)
+    reader.SetImageLoader(&keepImageBytes, &images);
     reader.SetFsCallbacks({&externalFileExists, &externalFilePath, &readExternalFile, &writeNoFile, &external});
     tinygltf::Model model;
     std::string error, warning;
@@ -685,7 +749,7 @@ LoadedMesh loadGltf(std::string_view bytes, const FileSet& files, std::string_vi
                : reader.LoadASCIIFromString(&model, &error, &warning, bytes.data(),
                                             static_cast<unsigned int>(bytes.size()), "");
     if (!ok) return refuse("is not a glTF 2.0 asset phongd can read: " + firstLine(error.empty() ? warning : error));
-    return GltfMesh(model, limits).build();
+    return GltfMesh(model, images, limits).build();
 }
 
 }  // namespace phongd

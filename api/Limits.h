@@ -12,6 +12,11 @@ struct Limits {
     int maxObjects = 256;
     long long maxTriangles = 4'000'000;  // after tessellation, over the whole scene
     long long maxMeshVertices = 1'000'000;  // per inline mesh
+    // A texture file (api/TextureDecoding.h): its bytes, and its pixels, read
+    // from its header before it is decoded; decoded, a pixel costs 12 bytes.
+    std::size_t maxTextureBytes = std::size_t(32) << 20;  // 32 MiB
+    long long maxTexturePixels = 4'194'304;               // 2048 × 2048
+    long long maxTexturePixelsTotal = 16'777'216;         // over one mesh file's textures
     int maxLights = 16;                     // the shaders' MAX_LIGHTS
     int maxSamples = 8;                     // MSAA
     int maxAreaLightSamples = 256;          // points of one area light on the GL path

@@ -89,6 +89,49 @@ std::optional<std::string> mapMaterial(const tinyobj::material_t& source, Materi
     return std::nullopt;
 }
 
+// Reorders the triangles so that each material's are one run, and gives each
+// run its part; a face without a material takes phongd's default.
+std::optional<std::string> groupByMaterial(const std::vector<int>& faceMaterial,
+                                           const std::vector<tinyobj::material_t>& materials, LoadedMesh& loaded) {
+    // rank[id + 1]: the material's place in the order of first appearance (a
+    // counting sort, linear in the faces however many materials there are).
+    std::vector<int> rank(materials.size() + 1, -1);
+    std::vector<int> order;  // material ids by first appearance
+    std::vector<std::size_t> counts;
+    for (int id : faceMaterial) {
+        int& r = rank[std::size_t(id + 1)];
+        if (r < 0) {
+            r = static_cast<int>(order.size());
+            order.push_back(id);
+            counts.push_back(0);
+        }
+        ++counts[std::size_t(r)];
+    }
+    TriangleMesh& mesh = loaded.mesh;
+    std::vector<std::size_t> next(order.size(), 0);
+    std::size_t first = 0;
+    for (std::size_t r = 0; r < order.size(); ++r) {
+        MeshPart part{first, counts[r], Material{}};
+        if (order[r] >= 0) {
+            if (auto bad = mapMaterial(materials[std::size_t(order[r])], part.material)) return bad;
+        }
+        mesh.parts.push_back(part);
+        next[r] = first;
+        first += counts[r];
+    }
+    std::vector<std::uint32_t> grouped(mesh.indices.size());
+    for (std::size_t t = 0; t < faceMaterial.size(); ++t) {
+        const std::size_t to = next[std::size_t(rank[std::size_t(faceMaterial[t] + 1)])]++;
+        std::copy_n(mesh.indices.begin() + std::ptrdiff_t(3 * t), 3, grouped.begin() + std::ptrdiff_t(3 * to));
+    }
+    mesh.indices = std::move(grouped);
+    // The first material named is the object's base, as for a file of one.
+    const auto named = std::find_if(order.begin(), order.end(), [](int id) { return id >= 0; });
+    if (named != order.end()) loaded.material = mesh.parts[std::size_t(named - order.begin())].material;
+    if (mesh.parts.size() == 1) mesh.parts.clear();  // one material: the object's own
+    return std::nullopt;
+}
+
 // Reads the material library each "mtllib" names from the file set, by its
 // name relative to the OBJ's folder. The first name that cannot be read stops
 // the reading of materials and is the OBJ's problem (tinyobjloader itself only
@@ -239,16 +282,17 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
         }
     }
 
-    // One material per object: the first face's, where it has one.
-        for (const tinyobj::shape_t& shape : shapes) {
-        const auto first = std::find_if(shape.mesh.material_ids.begin(), shape.mesh.material_ids.end(),
-                                        [&](int id) { return id >= 0 && static_cast<std::size_t>(id) < materials.size(); });
-        if (first == shape.mesh.material_ids.end()) continue;
-        Material material;
-        if (auto bad = mapMaterial(materials[*first], material)) return refuse("mtl", *bad);
-        loaded.material = material;
-        break;
+    // Each usemtl group its MTL material: the triangles regrouped by material,
+    // in the order each material first appears, one part per material.
+    std::vector<int> faceMaterial;
+    faceMaterial.reserve(corners / 3);
+    for (const tinyobj::shape_t& shape : shapes) {
+        for (int id : shape.mesh.material_ids) {
+            faceMaterial.push_back(id >= 0 && static_cast<std::size_t>(id) < materials.size() ? id : -1);
+        }
     }
+    if (faceMaterial.size() != corners / 3) return refuse("obj", "has faces without a material slot");
+    if (auto bad = groupByMaterial(faceMaterial, materials, loaded)) return refuse("mtl", *bad);
     return loaded;
 }
 

@@ -3,7 +3,10 @@
 // Every default here is the default of docs/design.md §3. No GL, no HTTP, no JSON.
 #include <glm/glm.hpp>
 
+#include "Texture.h"
+
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -99,6 +102,9 @@ struct Material {
     double ks = 0.5;           // specular reflection coefficient
     double shininess = 32.0;   // n
     Color specularColor{1.0};  // Os
+    // Od is color × the texel at the surface point where set (Texture.h);
+    // shared, as one texture may serve many parts and every copy of a scene.
+    std::shared_ptr<const Texture> colorTexture;
 };
 
 // Tessellation level: "auto" (nullopt) or a forced level ≥ 1.
@@ -128,10 +134,24 @@ struct Torus {  // axis along +y
     double majorRadius = 1.0;
     double minorRadius = 0.25;
 };
+// A run of a mesh's triangles drawn in one material: a glTF primitive, an OBJ
+// usemtl group. Its material is final: the scene's overrides are applied.
+struct MeshPart {
+    std::size_t firstTriangle = 0;
+    std::size_t triangleCount = 0;
+    Material material;
+};
+
 struct TriangleMesh {
     std::vector<float> positions;  // x, y, z per vertex
     std::vector<float> normals;    // empty: area-weighted averages are computed
     std::vector<std::uint32_t> indices;  // three per triangle
+    // u, v per vertex, in glTF's convention (v = 0 at a texture's first row);
+    // empty where the mesh has none.
+    std::vector<float> texcoords{};
+    // Empty: the whole mesh is one part, in the object's material. Else they
+    // follow each other in triangle order and cover every triangle once.
+    std::vector<MeshPart> parts{};
 };
 
 using Shape = std::variant<Sphere, Plane, Box, Cylinder, Torus, TriangleMesh>;

@@ -288,6 +288,7 @@ std::optional<Light> readLight(FieldReader reader, const Limits& limits) {
 Material readMaterial(FieldReader reader, Material base) {
     Material material = base;
     material.color = reader.color("color", material.color, kReflectance);
+    if (reader.has("color")) material.colorTexture = nullptr;  // the colour asked for, not the file's texture
     material.ka = reader.number("ka", material.ka, kReflectance);
     material.kd = reader.number("kd", material.kd, kReflectance);
     material.ks = reader.number("ks", material.ks, kReflectance);
@@ -295,6 +296,24 @@ Material readMaterial(FieldReader reader, Material base) {
     material.specularColor = reader.color("specular_color", material.specularColor, kReflectance);
     reader.finish();
     return material;
+}
+
+// A scene's "material" on a mesh of several parts: each field it gives
+// replaces that field in every part (`given` holds the fields read). A colour
+// given replaces the base-colour texture too: the scene asked for that colour.
+void overrideParts(const json& fields, const Material& given, std::vector<MeshPart>& parts) {
+    for (MeshPart& part : parts) {
+        Material& m = part.material;
+        if (fields.contains("color")) {
+            m.color = given.color;
+            m.colorTexture = nullptr;
+        }
+        if (fields.contains("ka")) m.ka = given.ka;
+        if (fields.contains("kd")) m.kd = given.kd;
+        if (fields.contains("ks")) m.ks = given.ks;
+        if (fields.contains("shininess")) m.shininess = given.shininess;
+        if (fields.contains("specular_color")) m.specularColor = given.specularColor;
+    }
 }
 
 // "transform": {"translate", "rotate" (degrees about x, then y, then z), "scale"}
@@ -642,7 +661,10 @@ std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
     }
 
     if (const json* material = reader.field("material")) {
-        if (material->is_object()) object.material = readMaterial({*material, reader.pointerOf("material"), reader.problems()}, object.material);
+        if (material->is_object()) {
+            object.material = readMaterial({*material, reader.pointerOf("material"), reader.problems()}, object.material);
+            if (auto* mesh = std::get_if<TriangleMesh>(&object.shape)) overrideParts(*material, object.material, mesh->parts);
+        }
         else reader.problems().add(reader.pointerOf("material"), "must be an object");
     }
     if (const json* transform = reader.field("transform")) {

@@ -14,6 +14,7 @@ add_library(phongd_renderer STATIC
   GLObjects.cpp
   GLRenderer.cpp
   GpuMesh.cpp
+  GpuTexture.cpp
   ImageCompare.cpp
   ImageEncoder.cpp
   OpenImageIOPlugin.cpp

@@ -74,7 +74,13 @@ class GLContext;
     X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                               \
     X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)                         \
     X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                               \
-    X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample)
+    X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample)  \
+    X(PFNGLGENTEXTURESPROC, GenTextures)                                         \
+    X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                   \
+    X(PFNGLBINDTEXTUREPROC, BindTexture)                                         \
+    X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                     \
+    X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                           \
+    X(PFNGLTEXPARAMETERIPROC, TexParameteri)
 
 struct GLFunctions {
 #define PHONGD_GL_MEMBER(type, name) type name = nullptr;

@@ -13,6 +13,7 @@ GLuint createGLObject(const GLFunctions& gl, GLObjectKind kind, GLenum shaderTyp
     case GLObjectKind::Renderbuffer: gl.GenRenderbuffers(1, &id); break;
     case GLObjectKind::Program: id = gl.CreateProgram(); break;
     case GLObjectKind::Shader: id = gl.CreateShader(shaderType); break;
+    case GLObjectKind::Texture: gl.GenTextures(1, &id); break;
     }
     if (id == 0) throw RenderError(RenderError::Kind::Internal, "could not create a GL object");
     return id;
@@ -26,6 +27,7 @@ void destroyGLObject(const GLFunctions& gl, GLObjectKind kind, GLuint id) {
     case GLObjectKind::Renderbuffer: gl.DeleteRenderbuffers(1, &id); break;
     case GLObjectKind::Program: gl.DeleteProgram(id); break;
     case GLObjectKind::Shader: gl.DeleteShader(id); break;
+    case GLObjectKind::Texture: gl.DeleteTextures(1, &id); break;
     }
 }
 

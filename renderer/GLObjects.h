@@ -8,7 +8,7 @@
 
 namespace phongd {
 
-enum class GLObjectKind { Buffer, VertexArray, Framebuffer, Renderbuffer, Program, Shader };
+enum class GLObjectKind { Buffer, VertexArray, Framebuffer, Renderbuffer, Program, Shader, Texture };
 
 GLuint createGLObject(const GLFunctions& gl, GLObjectKind kind, GLenum shaderType = 0);
 void destroyGLObject(const GLFunctions& gl, GLObjectKind kind, GLuint id);
@@ -53,5 +53,6 @@ using GLFramebuffer = GLObject<GLObjectKind::Framebuffer>;
 using GLRenderbuffer = GLObject<GLObjectKind::Renderbuffer>;
 using GLProgramObject = GLObject<GLObjectKind::Program>;
 using GLShaderObject = GLObject<GLObjectKind::Shader>;
+using GLTextureObject = GLObject<GLObjectKind::Texture>;
 
 }  // namespace phongd

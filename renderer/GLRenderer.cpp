@@ -7,8 +7,11 @@
 #include "FaceCulling.h"
 #include "GLFunctions.h"
 #include "GpuMesh.h"
+#include "GpuTexture.h"
 #include "Overloaded.h"
 #include "Milliseconds.h"
+#include "OpenImageIOPlugin.h"
+#include "ObjectMaterials.h"
 #include "RenderError.h"
 #include "RenderTarget.h"
 #include "SurfaceProgram.h"
@@ -126,6 +129,7 @@ GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits, cons
       m_gl(std::make_unique<GLFunctions>(*m_context)),
       m_limits(limits),
       m_options(rendererOptions) {
+    installTextureDecoder();  // where scenes are drawn, their texture files decode
     const GLFunctions& gl = *m_gl;
     auto text = [&](GLenum name) {
         const GLubyte* value = gl.GetString(name);
@@ -301,7 +305,8 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     refuseIfHopeless(cost.glMs, cost.glPointer, control, "the render");
     const int bands = std::clamp(int(std::ceil(cost.glFragmentMs / kChunkMs)), 1, std::max(options.height / 16, 1));
     double sinceCheckMs = 0.0;
-    auto drawChunked = [&](const GpuMesh& mesh, std::size_t objectIndex) {
+    // Triangles [rangeFirst, rangeFirst + rangeCount) of the mesh: all of it, or one part.
+    auto drawChunked = [&](const GpuMesh& mesh, std::size_t objectIndex, std::size_t rangeFirst, std::size_t rangeCount) {
         // Each band redoes the object's vertex work and a share of its fragments.
         const double vertexMs = cost.objectVertexMs[objectIndex];
         const double bandMs = vertexMs + (cost.objectGlMs[objectIndex] - vertexMs) / bands;
@@ -314,8 +319,8 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
                 gl.Enable(GL_SCISSOR_TEST);
                 gl.Scissor(0, y0, options.width, y1 - y0);
             }
-            for (std::size_t first = 0; first < total; first += batch) {
-                const std::size_t count = std::min(batch, total - first);
+            for (std::size_t first = rangeFirst; first < rangeFirst + rangeCount; first += batch) {
+                const std::size_t count = std::min(batch, rangeFirst + rangeCount - first);
                 mesh.draw(first, count);
                 sinceCheckMs += bandMs * double(count) / double(std::max<std::size_t>(total, 1));
                 if (sinceCheckMs >= kChunkMs) {
@@ -440,33 +445,56 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
 
     std::map<GLuint, bool> frameUniformsSet;
     for (const PreparedObject& item : prepared) {
-        const Material& m = item.object->material;
         ProgramVariant variant{item.shading, scene.render.specular, !m_options.specialise};
         if (m_options.specialise) {
             variant.lightCounts = lightCounts;
-            variant.specularTerm = m.ks > 0.0 && m.specularColor != Color(0.0);  // else ks·Os·S = 0 for any S
+            variant.specularTerm = false;  // where no part has one, ks·Os·S = 0 for any S
+            for (const Material* part : surfaceMaterials(*item.object)) {
+                variant.specularTerm = variant.specularTerm || (part->ks > 0.0 && part->specularColor != Color(0.0));
+            }
             // With back faces culled, only front faces show, and two-sided lighting
             // never flips their N; a mesh wound inward shows its back faces, which it does.
             variant.twoSided = scene.render.twoSided && item.hidden != HiddenFaces::Back;
             variant.orthographic = view.orthographic;
             variant.attenuated = attenuated;
         }
-        SurfaceProgram& surface = program(variant);
-        const SurfaceUniforms& u = surface.uniforms();
-        gl.UseProgram(surface.id());
-        if (!frameUniformsSet[surface.id()]) {
-            setFrameUniforms(u);
-            frameUniformsSet[surface.id()] = true;
-        }
-        const glm::vec3 color = toFloat(m.color), specularColor = toFloat(m.specularColor);
-        gl.UniformMatrix4fv(u.worldFromObject, 1, GL_FALSE, glm::value_ptr(item.relativeFromUnit));
-        gl.UniformMatrix3fv(u.worldNormalFromObject, 1, GL_FALSE, glm::value_ptr(item.worldNormalFromUnit));
-        gl.Uniform3fv(u.color, 1, glm::value_ptr(color));
-        gl.Uniform3fv(u.specularColor, 1, glm::value_ptr(specularColor));
-        gl.Uniform1f(u.ka, float(m.ka));
-        gl.Uniform1f(u.kd, float(m.kd));
-        gl.Uniform1f(u.ks, float(m.ks));
-        gl.Uniform1f(u.shininess, float(m.shininess));
+        // The program of a part: the object's variant, with or without Od's texture.
+        const SurfaceUniforms* bound = nullptr;
+        GLuint boundProgram = 0;
+        auto useProgram = [&](bool textured) {
+            ProgramVariant partVariant = variant;
+            partVariant.colorTexture = textured;
+            SurfaceProgram& surface = program(partVariant);
+            if (surface.id() == boundProgram) return;
+            boundProgram = surface.id();
+            bound = &surface.uniforms();
+            gl.UseProgram(surface.id());
+            if (!frameUniformsSet[surface.id()]) {
+                setFrameUniforms(*bound);
+                frameUniformsSet[surface.id()] = true;
+            }
+            gl.UniformMatrix4fv(bound->worldFromObject, 1, GL_FALSE, glm::value_ptr(item.relativeFromUnit));
+            gl.UniformMatrix3fv(bound->worldNormalFromObject, 1, GL_FALSE, glm::value_ptr(item.worldNormalFromUnit));
+        };
+        const bool hasTexcoords = item.inlineMesh && !item.inlineMesh->texcoords.empty();
+        std::optional<GpuTexture> texture;  // the part's, uploaded for this frame
+        auto setMaterial = [&](const Material& material) {
+            const bool textured = material.colorTexture && hasTexcoords;
+            useProgram(textured);
+            if (textured) {
+                texture.reset();
+                texture.emplace(gl, *material.colorTexture);
+                texture->bind();
+            }
+            const SurfaceUniforms& u = *bound;
+            const glm::vec3 color = toFloat(material.color), specularColor = toFloat(material.specularColor);
+            gl.Uniform3fv(u.color, 1, glm::value_ptr(color));
+            gl.Uniform3fv(u.specularColor, 1, glm::value_ptr(specularColor));
+            gl.Uniform1f(u.ka, float(material.ka));
+            gl.Uniform1f(u.kd, float(material.kd));
+            gl.Uniform1f(u.ks, float(material.ks));
+            gl.Uniform1f(u.shininess, float(material.shininess));
+        };
         gl.FrontFace(item.mirrored ? GL_CW : GL_CCW);
         if (item.hidden == HiddenFaces::None) {
             gl.Disable(GL_CULL_FACE);
@@ -478,9 +506,20 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         const bool flat = item.shading == ShadingMethod::Flat;
         const std::size_t objectIndex = std::size_t(item.object - scene.objects.data());
         if (item.inlineMesh) {
-            drawChunked(GpuMesh(gl, flat ? flatten(*item.inlineMesh) : *item.inlineMesh), objectIndex);
+            const GpuMesh mesh(gl, flat ? flatten(*item.inlineMesh) : *item.inlineMesh);
+            const std::vector<MeshPart>& parts = std::get<TriangleMesh>(item.object->shape).parts;
+            if (parts.empty()) {
+                setMaterial(item.object->material);
+                drawChunked(mesh, objectIndex, 0, mesh.triangleCount());
+            }
+            for (const MeshPart& part : parts) {  // each in its own material
+                setMaterial(part.material);
+                drawChunked(mesh, objectIndex, part.firstTriangle, part.triangleCount);
+            }
         } else {
-            drawChunked(primitiveMesh(*item.object, item.level, flat), objectIndex);
+            setMaterial(item.object->material);
+            const GpuMesh& mesh = primitiveMesh(*item.object, item.level, flat);
+            drawChunked(mesh, objectIndex, 0, mesh.triangleCount());
         }
         PHONGD_GL_CHECK(gl, "drawing an object");
     }

@@ -7,12 +7,12 @@ namespace phongd {
 namespace {
 
 void uploadAttribute(const GLFunctions& gl, const GLBuffer& buffer, GLuint location,
-                     const std::vector<float>& data) {
+                     const std::vector<float>& data, GLint components = 3) {
     gl.BindBuffer(GL_ARRAY_BUFFER, buffer.id());
     gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
                   GL_STATIC_DRAW);
     gl.EnableVertexAttribArray(location);
-    gl.VertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl.VertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
 }
 
 }  // namespace
@@ -26,11 +26,15 @@ GpuMesh::GpuMesh(const GLFunctions& gl, const MeshData& mesh)
         m_faceCenters = GLBuffer(gl);
         uploadAttribute(gl, m_faceCenters, 2, mesh.faceCenters);
     }
+    if (!mesh.texcoords.empty()) {
+        m_texcoords = GLBuffer(gl);
+        uploadAttribute(gl, m_texcoords, 3, mesh.texcoords, 2);
+    }
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_indices.id());
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
                   mesh.indices.data(), GL_STATIC_DRAW);
     gl.BindVertexArray(0);
-    m_bytes = (mesh.positions.size() + mesh.normals.size() + mesh.faceCenters.size()) * sizeof(float) +
+    m_bytes = (mesh.positions.size() + mesh.normals.size() + mesh.faceCenters.size() + mesh.texcoords.size()) * sizeof(float) +
               mesh.indices.size() * sizeof(std::uint32_t);
     checkGLError(gl, "uploading a mesh");  // a large inline mesh can exhaust memory
 }

@@ -8,7 +8,7 @@ namespace phongd {
 class GpuMesh {
 public:
     // Uploads on the current context. Attribute locations follow surface.vert:
-    // 0 position, 1 normal, 2 face centre (flat meshes only).
+    // 0 position, 1 normal, 2 face centre (flat meshes only), 3 texture coordinates (where given).
     GpuMesh(const GLFunctions& gl, const MeshData& mesh);
 
     void draw() const;
@@ -24,6 +24,7 @@ private:
     GLBuffer m_positions;
     GLBuffer m_normals;
     GLBuffer m_faceCenters;
+    GLBuffer m_texcoords;
     GLBuffer m_indices;
     std::size_t m_indexCount = 0;
     std::size_t m_bytes = 0;

@@ -1,5 +1,7 @@
 #include "OpenImageIOPlugin.h"
 
+#include "TextureDecoding.h"
+
 #include <dlfcn.h>
 #include <unistd.h>
 
@@ -77,7 +79,29 @@ void check(int status, const char* error) {
     if (status != 0) throw std::runtime_error(error);
 }
 
+// api/TextureDecoding.h's ImageDecoder: answers, never throws.
+bool decodeImage(std::string_view bytes, const ImageHeader& header, DecodedImage& image, std::string& problem) {
+    try {
+        image.width = header.width;
+        image.height = header.height;
+        image.rgb.assign(std::size_t(header.width) * std::size_t(header.height) * 3, 0);
+        char error[512] = {};
+        const char* format = header.format == ImageFileFormat::Png ? "png" : "jpeg";
+        if (plugin().decodeImage(bytes.data(), bytes.size(), format, header.width, header.height, image.rgb.data(),
+                                 error, sizeof error) != 0) {
+            problem = std::string("is an image that ") + error;
+            return false;
+        }
+        return true;
+    } catch (const std::exception&) {
+        problem = "is an image, and this program cannot decode images (its OpenImageIO plugin is missing)";
+        return false;
+    }
+}
+
 }  // namespace
+
+void installTextureDecoder() { installImageDecoder(&decodeImage); }
 
 std::vector<std::uint8_t> writeExrWithOpenImageIO(const float* rgba, int width, int height) {
     std::vector<std::uint8_t> bytes;

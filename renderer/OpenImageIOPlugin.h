@@ -24,4 +24,8 @@ PhongdOiioCompareResult compareWithOpenImageIO(const float* a, const float* b, i
 
 std::string base64WithOpenImageIO(const std::uint8_t* data, std::size_t size);
 
+// Makes OpenImageIO the decoder of every scene's texture files
+// (api/TextureDecoding.h). Idempotent; the plugin loads at the first decode.
+void installTextureDecoder();
+
 }  // namespace phongd

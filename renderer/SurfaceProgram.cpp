@@ -1,5 +1,6 @@
 #include "SurfaceProgram.h"
 
+#include "GpuTexture.h"
 #include "RenderError.h"
 #include "ShaderSources.h"
 
@@ -27,6 +28,7 @@ std::string preamble(const ProgramVariant& variant, int maxLights, int maxAreaSa
         throw RenderError(RenderError::Kind::Internal, "the reference and \"auto\" have no GL program");
     }
     if (variant.specular == SpecularModel::Blinn) text += "#define SPECULAR_BLINN 1\n";
+    if (variant.colorTexture) text += "#define COLOR_TEXTURE 1\n";
     if (variant.general) {
         text += "#define GENERAL_PROGRAM 1\n";
         text += define("LIGHT_SLOTS", std::max(maxLights, 1));
@@ -119,6 +121,11 @@ SurfaceProgram::SurfaceProgram(const GLFunctions& gl, const ProgramVariant& vari
         at("u_color"), at("u_specularColor"), at("u_ka"), at("u_kd"), at("u_ks"), at("u_shininess"),
         at("u_lightEnd"), at("u_orthographic"), at("u_twoSided"),
     };
+    if (variant.colorTexture) {
+        gl.UseProgram(m_program.id());
+        gl.Uniform1i(at("u_colorTexture"), kColorTextureUnit);
+        gl.UseProgram(0);
+    }
     const GLuint block = gl.GetUniformBlockIndex(m_program.id(), "AreaSamples");
     if (block != GL_INVALID_INDEX) gl.UniformBlockBinding(m_program.id(), block, kAreaSamplesBinding);
     PHONGD_GL_CHECK(gl, "SurfaceProgram");

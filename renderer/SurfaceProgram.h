@@ -28,6 +28,7 @@ struct ProgramVariant {
     ShadingMethod shading = ShadingMethod::Phong;
     SpecularModel specular = SpecularModel::Phong;
     bool general = false;
+    bool colorTexture = false;  // Od = color × a texel (both kinds of program)
     // The rest is ignored (left at its default) when general.
     std::array<int, kShaderLightTypes> lightCounts{};  // by ShaderLightType
     bool specularTerm = true;
@@ -38,7 +39,7 @@ struct ProgramVariant {
     int lightCount() const { return lightCounts[0] + lightCounts[1] + lightCounts[2] + lightCounts[3]; }
 
     auto key() const {
-        return std::tie(shading, specular, general, lightCounts, specularTerm, twoSided, orthographic, attenuated);
+        return std::tie(shading, specular, general, colorTexture, lightCounts, specularTerm, twoSided, orthographic, attenuated);
     }
     bool operator<(const ProgramVariant& other) const { return key() < other.key(); }
     bool operator==(const ProgramVariant& other) const { return key() == other.key(); }

@@ -178,6 +178,7 @@ MeshData inlineMesh(const TriangleMesh& source) {
     MeshData mesh;
     mesh.positions = source.positions;
     mesh.indices = source.indices;
+    mesh.texcoords = source.texcoords;
     if (source.normals.empty()) {
         mesh.normals = areaWeightedNormals(mesh.positions, mesh.indices);
     } else {
@@ -315,6 +316,11 @@ MeshData flatten(const MeshData& mesh) {
             flat.positions.insert(flat.positions.end(), {corner.x, corner.y, corner.z});
             flat.normals.insert(flat.normals.end(), {normal.x, normal.y, normal.z});
             flat.faceCenters.insert(flat.faceCenters.end(), {centre.x, centre.y, centre.z});
+        }
+        // Texture coordinates stay per corner: only the lighting is per face.
+        for (int k = 0; k < 3 && !mesh.texcoords.empty(); ++k) {
+            const std::uint32_t corner = mesh.indices[3 * t + std::size_t(k)];
+            flat.texcoords.insert(flat.texcoords.end(), {mesh.texcoords[2 * corner], mesh.texcoords[2 * corner + 1]});
         }
     }
     return flat;

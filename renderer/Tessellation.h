@@ -13,6 +13,7 @@ struct MeshData {
     std::vector<float> positions;    // x, y, z per vertex
     std::vector<float> normals;      // x, y, z per vertex, unit (or zero where degenerate)
     std::vector<float> faceCenters;  // flat meshes only: the triangle's centroid per vertex
+    std::vector<float> texcoords;    // u, v per vertex, where the mesh has them (TriangleMesh::texcoords)
     std::vector<std::uint32_t> indices;
 
     std::size_t vertexCount() const { return positions.size() / 3; }

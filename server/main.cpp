@@ -5,6 +5,7 @@
 #include "ExitCodes.h"
 #include "CompareCommand.h"
 #include "FrameMemory.h"
+#include "OpenImageIOPlugin.h"
 #include "PlanCommand.h"
 #include "RenderCommand.h"
 #include "ServeCommand.h"
@@ -31,6 +32,7 @@ void addContextOptions(CLI::App* command, phongd::ContextOptions& context, int& 
 
 int main(int argc, char** argv) {
     phongd::retainFreedFrameMemory();
+    phongd::installTextureDecoder();  // a scene's texture files decode when it is parsed
     CLI::App app{"phongd: a headless shading service (Phong illumination, flat/Gouraud/Phong shading)"};
     app.require_subcommand(1);
     app.set_version_flag("--version", std::string("phongd ") + phongd::buildVersion() + " (commit " +

@@ -10,6 +10,9 @@
 //   TWO_SIDED         1 where a back face can be seen and is lit with −N
 //   ORTHOGRAPHIC      1 for an orthographic camera (V constant)
 //   ATTENUATED        1 where some light has f_rad ≠ 1 (attenuation other than [1, 0, 0])
+// and, in either kind of program:
+//   COLOR_TEXTURE     Od is u_color × a texel: illuminate() reads Od from
+//                     g_surfaceColor, which the stage that lights sets first
 // or it is the general program, for any scene, with those as uniforms:
 //   GENERAL_PROGRAM
 // and always:
@@ -81,6 +84,13 @@ uniform float u_kd;
 uniform float u_ks;
 uniform float u_shininess;      // n
 
+#ifdef COLOR_TEXTURE
+vec3 g_surfaceColor = vec3(1.0);  // Od at the point being lit
+#define SURFACE_COLOR g_surfaceColor
+#else
+#define SURFACE_COLOR u_color
+#endif
+
 // A unit vector, or fallback where v is zero (a degenerate normal, a light or
 // camera exactly on the surface): never the NaN that normalize(0) gives.
 vec3 safeNormalize(vec3 v, vec3 fallback) {
@@ -130,7 +140,7 @@ vec3 reflected(vec3 N, vec3 V, vec3 L) {
     vec3 result = vec3(0.0);
     if (NdotL > 0.0) {
         // Diffuse (Lambert): kd · Od · N·L.
-        result = u_kd * u_color * NdotL;
+        result = u_kd * SURFACE_COLOR * NdotL;
 #if HAS_SPECULAR_TERM
 #ifdef SPECULAR_BLINN
         // Blinn: S = max(N·H, 0)^n, H = normalize(L + V); a zero L + V gives N·H = 0.
@@ -150,7 +160,7 @@ vec3 reflected(vec3 N, vec3 V, vec3 L) {
 // I at world point P with unit normal N, seen along unit V.
 vec3 illuminate(vec3 P, vec3 N, vec3 V) {
     // Ambient: ka · Ia · Od.
-    vec3 I = u_ka * u_ambient * u_color;
+    vec3 I = u_ka * u_ambient * SURFACE_COLOR;
 
 #if HAS_POINT_LIGHTS
     // Point lights: f_rad · Il · [kd·Od·max(N·L, 0) + ks·Os·S], f_ang = 1.

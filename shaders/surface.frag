@@ -6,6 +6,14 @@ in vec3 v_worldNormal;
 #else
 SHADED_QUALIFIER in vec3 v_frontColor;
 SHADED_QUALIFIER in vec3 v_backColor;
+#ifdef COLOR_TEXTURE
+SHADED_QUALIFIER in vec3 v_frontSpecular;
+SHADED_QUALIFIER in vec3 v_backSpecular;
+#endif
+#endif
+#ifdef COLOR_TEXTURE
+in vec2 v_texcoord;
+uniform sampler2D u_colorTexture;  // linear RGB, sampled by the rules of api/Texture.h
 #endif
 
 out vec4 o_color;
@@ -16,7 +24,15 @@ void main() {
     vec3 V = towardViewer(v_worldPosition);
     vec3 N = safeNormalize(v_worldNormal, V);  // a zero normal faces the viewer
     if (TWO_SIDED_LIGHTING && !gl_FrontFacing) N = -N;
+#ifdef COLOR_TEXTURE
+    g_surfaceColor = u_color * texture(u_colorTexture, v_texcoord).rgb;  // Od
+#endif
     vec3 I = illuminate(v_worldPosition, N, V);
+#elif defined(COLOR_TEXTURE)
+    // Lit per vertex for Od = 1 (A) and apart from Od (B): I = Od ⊙ A + B.
+    bool back = TWO_SIDED_LIGHTING && !gl_FrontFacing;
+    vec3 Od = u_color * texture(u_colorTexture, v_texcoord).rgb;
+    vec3 I = Od * (back ? v_backColor : v_frontColor) + (back ? v_backSpecular : v_frontSpecular);
 #else
     // Without two-sided lighting the back colour is never read, so the linker
     // drops it and the vertex stage lights each vertex once.

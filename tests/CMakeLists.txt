@@ -17,6 +17,8 @@ add_executable(phongd_unit_tests
   BenchRowsTest.cpp
   MeshFileTest.cpp
   FileSetTest.cpp
+  MeshPartsTest.cpp
+  TextureTest.cpp
   HighlightResolutionTest.cpp
   DepthRiskTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
@@ -36,6 +38,8 @@ add_executable(phongd_gl_tests
   MeshCacheGLTest.cpp
   CostControlGLTest.cpp
   MeshFileGLTest.cpp
+  MeshPartsGLTest.cpp
+  TextureGLTest.cpp
   NumericalStabilityGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -145,7 +145,8 @@ TEST(MeshFiles, BaseColorFactorIsTheColourAndTheSceneOverridesIt) {
     ParseResult result = parseScene(gltfScene(glb), Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);
     EXPECT_EQ(result.scene->objects[0].material.color, glm::dvec3(0.8, 0.4, 0.2));
-    EXPECT_DOUBLE_EQ(result.scene->objects[0].material.kd, 0.7) << "phongd's default";
+    // glTF's metallicFactor defaults to 1: a metal, with no diffuse term (tests/MeshPartsTest.cpp).
+    EXPECT_DOUBLE_EQ(result.scene->objects[0].material.kd, 0.0);
 
     result = parseScene(gltfScene(glb, R"(, "material": {"ks": 0.1})"), Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);

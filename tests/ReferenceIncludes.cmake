@@ -2,13 +2,15 @@
 # code with it that decides a pixel: every quoted #include in
 # renderer/reference/ is either the reference's own header or one of these.
 #   Scene.h, Overloaded.h: the scene model, plain data both paths read.
+#   Texture.h: the scene's textures and how a texel is looked up: a
+#     specification both paths follow (the GL path through its sampler).
 #   Image.h: the frame it returns.
 #   RenderControl.h, RenderError.h, CostEstimate.h: when to stop, and in what
 #     chunks to work (a deadline, a cancel, refusing a hopeless scene); none of
 #     them touches a value.
 # Run by ctest as ReferenceSharesNoCodeWithTheGLPath: cmake -DREFERENCE_DIR=… -P this file.
 cmake_minimum_required(VERSION 3.16)  # IN_LIST
-set(allowed Scene.h Overloaded.h Image.h RenderControl.h RenderError.h CostEstimate.h
+set(allowed Scene.h Overloaded.h Texture.h Image.h RenderControl.h RenderError.h CostEstimate.h
             Illumination.h RayGeometry.h ReferenceRenderer.h)
 file(GLOB sources "${REFERENCE_DIR}/*.h" "${REFERENCE_DIR}/*.cpp")
 if(NOT sources)

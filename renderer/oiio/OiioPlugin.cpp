@@ -8,6 +8,7 @@
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/strutil.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -84,7 +85,40 @@ int base64Encode(const void* data, size_t size, PhongdOiioSink sink, void* conte
         error, errorSize);
 }
 
-const PhongdOiioApi kApi = {PHONGD_OIIO_API_VERSION, writeExr, compare, base64Encode};
+int decodeImage(const void* data, size_t size, const char* format, int width, int height, unsigned char* rgb,
+                char* error, size_t errorSize) {
+    return guarded(
+        [&] {
+            OIIO::Filesystem::IOMemReader proxy(data, size);
+            // The format is named by the file name's extension; nothing is read from disk.
+            const std::string name = std::string("texture.") + format;
+            OIIO::ImageSpec config;
+            OIIO::Filesystem::IOProxy* proxyPointer = &proxy;
+            config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxyPointer);
+            auto input = OIIO::ImageInput::create(name, false, &config, &proxy);
+            if (!input) throw std::runtime_error("OpenImageIO has no reader for " + std::string(format));
+            input->set_ioproxy(&proxy);
+            OIIO::ImageSpec spec;
+            if (!input->open(name, spec, config)) throw std::runtime_error("does not decode: " + input->geterror());
+            // The header phongd checked must be the image decoded, or the limits meant nothing.
+            if (spec.width != width || spec.height != height || spec.depth > 1 || spec.nchannels < 1) {
+                throw std::runtime_error("decodes to another size than its header declares");
+            }
+            const int channels = spec.nchannels >= 3 ? 3 : 1;  // RGB(A), or grey (with alpha)
+            std::vector<unsigned char> pixels(std::size_t(width) * std::size_t(height) * std::size_t(channels));
+            if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data())) {
+                throw std::runtime_error("does not decode: " + input->geterror());
+            }
+            input->close();
+            const std::size_t count = std::size_t(width) * std::size_t(height);
+            for (std::size_t i = 0; i < count; ++i) {
+                for (int c = 0; c < 3; ++c) rgb[3 * i + std::size_t(c)] = pixels[i * std::size_t(channels) + std::size_t(channels == 3 ? c : 0)];
+            }
+        },
+        error, errorSize);
+}
+
+const PhongdOiioApi kApi = {PHONGD_OIIO_API_VERSION, writeExr, compare, base64Encode, decodeImage};
 
 }  // namespace
 

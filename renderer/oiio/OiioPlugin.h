@@ -29,7 +29,7 @@ struct PhongdOiioCompareResult {
 };
 
 // Bumped whenever a member below changes; phongd refuses a plugin of another version.
-#define PHONGD_OIIO_API_VERSION 1
+#define PHONGD_OIIO_API_VERSION 2
 
 struct PhongdOiioApi {
     int version;
@@ -43,6 +43,12 @@ struct PhongdOiioApi {
     // Standard base64 (RFC 4648, with padding) of the bytes.
     int (*base64Encode)(const void* data, size_t size, PhongdOiioSink sink, void* context, char* error,
                         size_t errorSize);
+    // Decodes a PNG or JPEG file (format "png" or "jpeg") of the given size,
+    // which the caller read from its header and checked, into rgb: width ×
+    // height × 3 bytes, rows top-down, 8-bit as stored (grey repeated into
+    // each channel). A file of another size, or that does not decode, fails.
+    int (*decodeImage)(const void* data, size_t size, const char* format, int width, int height, unsigned char* rgb,
+                       char* error, size_t errorSize);
 };
 
 // The one symbol the plugin exports.

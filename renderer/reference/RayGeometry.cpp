@@ -234,6 +234,9 @@ public:
                 m_normals.emplace_back(source.normals[i], source.normals[i + 1], source.normals[i + 2]);
             }
         }
+        for (std::size_t i = 0; i + 1 < source.texcoords.size(); i += 2) {
+            m_texcoords.emplace_back(source.texcoords[i], source.texcoords[i + 1]);
+        }
         const std::size_t triangles = m_indices.size() / 3;
         m_order.resize(triangles);
         std::iota(m_order.begin(), m_order.end(), 0u);
@@ -247,8 +250,15 @@ public:
         }
     }
 
+    // The mesh's surface at a hit, beside UnitHit's t and normal.
+    struct SurfacePoint {
+        glm::dvec3 shadingNormal{0.0};
+        std::size_t triangle = 0;
+        glm::dvec2 texcoord{0.0};
+    };
+
     std::optional<UnitHit> intersect(const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax,
-                                     glm::dvec3& shadingNormal) const {
+                                     SurfacePoint& surface) const {
         if (m_nodes.empty()) return std::nullopt;
         std::optional<UnitHit> best;
         const glm::dvec3 inverse(1.0 / d.x, 1.0 / d.y, 1.0 / d.z);
@@ -260,7 +270,7 @@ public:
             if (!hitsBox(node, o, inverse, tMin, best ? best->t : tMax)) continue;
             if (node.count > 0) {
                 for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-                    triangle(m_order[i], o, d, tMin, best ? best->t : tMax, best, shadingNormal);
+                    triangle(m_order[i], o, d, tMin, best ? best->t : tMax, best, surface);
                 }
             } else if (depth + 2 <= stack.size()) {
                 stack[depth++] = node.first;
@@ -327,7 +337,7 @@ private:
 
     // Möller–Trumbore, with the shading normal interpolated barycentrically.
     void triangle(std::uint32_t t, const glm::dvec3& o, const glm::dvec3& d, double tMin, double tMax,
-                  std::optional<UnitHit>& best, glm::dvec3& shadingNormal) const {
+                  std::optional<UnitHit>& best, SurfacePoint& surface) const {
         const glm::dvec3 a = vertex(t, 0), b = vertex(t, 1), c = vertex(t, 2);
         const glm::dvec3 e1 = b - a, e2 = c - a;
         const glm::dvec3 p = glm::cross(d, e2);
@@ -343,12 +353,18 @@ private:
         const double hitT = glm::dot(e2, q) * inverseDet;
         if (!(hitT > tMin && hitT < tMax)) return;
         best = UnitHit{hitT, glm::cross(e1, e2)};
-        shadingNormal = (1.0 - u - v) * m_normals[m_indices[3 * t]] + u * m_normals[m_indices[3 * t + 1]] +
-                        v * m_normals[m_indices[3 * t + 2]];
+        surface.shadingNormal = (1.0 - u - v) * m_normals[m_indices[3 * t]] + u * m_normals[m_indices[3 * t + 1]] +
+                                v * m_normals[m_indices[3 * t + 2]];
+        surface.triangle = t;
+        if (!m_texcoords.empty()) {
+            surface.texcoord = (1.0 - u - v) * m_texcoords[m_indices[3 * t]] + u * m_texcoords[m_indices[3 * t + 1]] +
+                               v * m_texcoords[m_indices[3 * t + 2]];
+        }
     }
 
     std::vector<glm::dvec3> m_positions;
     std::vector<glm::dvec3> m_normals;
+    std::vector<glm::dvec2> m_texcoords;  // empty: none
     std::vector<std::uint32_t> m_indices;
     std::vector<std::uint32_t> m_order;
     std::vector<glm::dvec3> m_centroids;
@@ -379,7 +395,7 @@ std::optional<Hit> RayGeometry::intersect(const Ray& ray, double tMin, double tM
         const glm::dvec3 o(placed.objectFromWorld * glm::dvec4(ray.origin, 1.0));
         const glm::dvec3 d(glm::dmat3(placed.objectFromWorld) * ray.direction);
         const double limit = best ? best->t : tMax;
-        glm::dvec3 shading(0.0);
+        MeshBvh::SurfacePoint shading;
         const std::optional<UnitHit> hit = std::visit(
             Overloaded{[&](const Sphere& sphere) { return sphereHit(sphere, o, d, tMin, limit); },
                        [&](const Plane& plane) { return planeHit(plane, o, d, tMin, limit); },
@@ -397,9 +413,11 @@ std::optional<Hit> RayGeometry::intersect(const Ray& ray, double tMin, double tM
         const glm::dvec3 geometric = placed.worldNormalFromObject * hit->normal;
         world.geometricNormal = glm::normalize(geometric);
         if (placed.mesh) {
-            const glm::dvec3 n = placed.worldNormalFromObject * shading;
+            const glm::dvec3 n = placed.worldNormalFromObject * shading.shadingNormal;
             const double length = glm::length(n);
             world.normal = length > 0.0 ? n / length : glm::dvec3(0.0);
+            world.triangle = shading.triangle;
+            world.texcoord = shading.texcoord;
         } else {
             world.normal = world.geometricNormal;  // analytic: the exact normal
         }

@@ -21,6 +21,10 @@ struct Hit {
     glm::dvec3 position{0.0};
     glm::dvec3 normal{0.0};           // shading normal, world, unit (zero: degenerate mesh normals)
     glm::dvec3 geometricNormal{0.0};  // the surface's own orientation, world, unit: decides facing
+    // Meshes: the triangle hit (its index in the mesh's triangle order, which
+    // decides its part) and its texture coordinates, barycentric (zero without any).
+    std::size_t triangle = 0;
+    glm::dvec2 texcoord{0.0};
 };
 
 class MeshBvh;

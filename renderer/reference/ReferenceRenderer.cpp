@@ -4,6 +4,7 @@
 #include "RayGeometry.h"
 #include "CostEstimate.h"
 #include "RenderError.h"
+#include "Texture.h"
 
 #include <algorithm>
 #include <atomic>
@@ -57,13 +58,40 @@ struct RayCamera {
     }
 };
 
+// The part of a mesh that holds a triangle: the last that starts at or before it.
+std::size_t partOf(const std::vector<MeshPart>& parts, std::size_t triangle) {
+    const auto after = std::upper_bound(parts.begin(), parts.end(), triangle,
+                                        [](std::size_t t, const MeshPart& part) { return t < part.firstTriangle; });
+    return after == parts.begin() ? 0 : std::size_t(after - parts.begin()) - 1;
+}
+
+// The material at the hit: its part's, with Od = color × the texel there
+// (sampled by the specification of Texture.h).
+Material surfaceMaterial(const Object& object, const Hit& hit) {
+    Material material = object.material;
+    const auto* mesh = std::get_if<TriangleMesh>(&object.shape);
+    if (mesh && !mesh->parts.empty()) material = mesh->parts[partOf(mesh->parts, hit.triangle)].material;
+    // A texture without texture coordinates to read it by is not drawn.
+    if (material.colorTexture && mesh && !mesh->texcoords.empty()) {
+        material.color *= sampleTexture(*material.colorTexture, hit.texcoord);
+    }
+    return material;
+}
+
+// Which part of its object a hit is on: 0 for a shape of one part.
+int partAt(const Scene& scene, const Hit& hit) {
+    const auto* mesh = std::get_if<TriangleMesh>(&scene.objects[std::size_t(hit.object)].shape);
+    return mesh && !mesh->parts.empty() ? int(partOf(mesh->parts, hit.triangle)) : 0;
+}
+
 glm::dvec3 shade(const Scene& scene, const RayCamera& camera, const Hit& hit) {
     const glm::dvec3 V = camera.orthographic ? -camera.forward : glm::normalize(camera.eye - hit.position);
     // A zero (degenerate) mesh normal faces the viewer, as on the GL path.
     glm::dvec3 N = glm::length(hit.normal) > 0.0 ? hit.normal : V;
     // Seen from its back: two-sided lighting flips N.
     if (scene.render.twoSided && glm::dot(hit.geometricNormal, V) < 0.0) N = -N;
-    return reference::illuminate(scene, scene.objects[static_cast<std::size_t>(hit.object)].material, hit.position, N, V);
+    return reference::illuminate(scene, surfaceMaterial(scene.objects[static_cast<std::size_t>(hit.object)], hit),
+                                 hit.position, N, V);
 }
 
 }  // namespace
@@ -82,7 +110,7 @@ std::vector<bool> ReferenceFrame::silhouetteMask() const {
                     const int nx = x + dx, ny = row + dy;
                     if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
                     const std::size_t there = static_cast<std::size_t>(ny) * w + nx;
-                    edge = objectAtCentre[there] != objectAtCentre[here] ||
+                    edge = objectAtCentre[there] != objectAtCentre[here] || partAtCentre[there] != partAtCentre[here] ||
                            glm::dot(normalAtCentre[there], normalAtCentre[here]) < creaseCosine;
                 }
             }
@@ -115,6 +143,7 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
     frame.image.pixels = Image::Pixels::RgbaFloat;
     frame.image.floats.assign(static_cast<std::size_t>(w) * h * 4, 1.0f);
     frame.objectAtCentre.assign(static_cast<std::size_t>(w) * h, -1);
+    frame.partAtCentre.assign(static_cast<std::size_t>(w) * h, 0);
     frame.normalAtCentre.assign(static_cast<std::size_t>(w) * h, glm::vec3(0.0f));
 
     auto trace = [&](double px, double py) {
@@ -133,6 +162,7 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
         const auto centre = trace(x + 0.5, row + 0.5);
         frame.objectAtCentre[static_cast<std::size_t>(row) * w + x] = centre ? centre->object : -1;
         if (centre) frame.normalAtCentre[static_cast<std::size_t>(row) * w + x] = glm::vec3(centre->geometricNormal);
+        if (centre) frame.partAtCentre[static_cast<std::size_t>(row) * w + x] = partAt(scene, *centre);
         glm::dvec3 I;
         if (n == 1) {
             I = sample(centre);

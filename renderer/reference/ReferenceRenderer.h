@@ -17,11 +17,13 @@ struct ReferenceFrame {
     Image image;                   // RgbaFloat, rows bottom-up like a GL readback, clamped to [0, 1]
     std::vector<int> objectAtCentre;  // per pixel, rows top-down: the object hit at the centre, −1 for none
     std::vector<glm::vec3> normalAtCentre;  // per pixel, rows top-down: the surface's normal there (zero: none)
+    std::vector<int> partAtCentre;  // per pixel, rows top-down: the mesh part hit at the centre (0: one part)
     double renderMs = 0.0;
 
     // True where the pixel sees no object at its centre, or one of its 8
     // neighbours sees another object (or the background), or a surface turned
-    // more than 25° from this one (a crease: a box's edge, a cylinder's rim):
+    // more than 25° from this one (a crease: a box's edge, a cylinder's rim),
+    // or another part of the same mesh (a material's edge):
     // coverage, not shading, decides there. The rest is the surfaces' interior.
     std::vector<bool> silhouetteMask() const;
 };

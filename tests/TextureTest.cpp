@@ -1,0 +1,151 @@
+// The texel lookup's specification (api/Texture.h) in closed form, and the
+// decoding of texture files: limits read from the header before decoding,
+// PNG and JPEG through OpenImageIO, a clear problem for anything else.
+#include "OpenImageIOPlugin.h"
+#include "TextureDecoding.h"
+#include "TextureImages.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace phongd {
+namespace {
+
+Texture twoByTwo(TextureFilter filter, TextureWrap wrap) {
+    Texture t;
+    t.width = 2;
+    t.height = 2;
+    // Red channel 0, 1, 2, 3 in row order; green 10× that; blue constant.
+    t.texels = {0, 0, 1, 1, 10, 1, 2, 20, 1, 3, 30, 1};
+    t.filter = filter;
+    t.wrapU = t.wrapV = wrap;
+    return t;
+}
+
+TEST(TextureSpecification, WrapsIndicesAsGLDoes) {
+    EXPECT_EQ(wrapTexelIndex(-1, 4, TextureWrap::Repeat), 3);
+    EXPECT_EQ(wrapTexelIndex(9, 4, TextureWrap::Repeat), 1);
+    EXPECT_EQ(wrapTexelIndex(-1, 4, TextureWrap::ClampToEdge), 0);
+    EXPECT_EQ(wrapTexelIndex(7, 4, TextureWrap::ClampToEdge), 3);
+    // Mirrored: 0 1 2 3 | 3 2 1 0 | 0 1 …, and −1 is 0, −5 is 3.
+    EXPECT_EQ(wrapTexelIndex(4, 4, TextureWrap::MirroredRepeat), 3);
+    EXPECT_EQ(wrapTexelIndex(6, 4, TextureWrap::MirroredRepeat), 1);
+    EXPECT_EQ(wrapTexelIndex(8, 4, TextureWrap::MirroredRepeat), 0);
+    EXPECT_EQ(wrapTexelIndex(-1, 4, TextureWrap::MirroredRepeat), 0);
+    EXPECT_EQ(wrapTexelIndex(-5, 4, TextureWrap::MirroredRepeat), 3);
+}
+
+TEST(TextureSpecification, NearestTakesTheTexelUnderTheCoordinate) {
+    const Texture t = twoByTwo(TextureFilter::Nearest, TextureWrap::Repeat);
+    EXPECT_EQ(sampleTexture(t, {0.25, 0.25}).r, 0.0);
+    EXPECT_EQ(sampleTexture(t, {0.75, 0.25}).r, 1.0);
+    EXPECT_EQ(sampleTexture(t, {0.25, 0.75}).r, 2.0) << "v grows down the rows";
+    EXPECT_EQ(sampleTexture(t, {0.5, 0.5}).r, 3.0) << "a texel's lower edge belongs to it";
+    EXPECT_EQ(sampleTexture(t, {1.25, -0.25}).r, 2.0) << "repeat: u 0.25, v 0.75";
+}
+
+TEST(TextureSpecification, LinearBlendsTheFourNearestTexelCentres) {
+    const Texture t = twoByTwo(TextureFilter::Linear, TextureWrap::ClampToEdge);
+    EXPECT_DOUBLE_EQ(sampleTexture(t, {0.25, 0.25}).r, 0.0) << "a texel's centre is the texel";
+    EXPECT_DOUBLE_EQ(sampleTexture(t, {0.5, 0.25}).r, 0.5);
+    EXPECT_DOUBLE_EQ(sampleTexture(t, {0.5, 0.5}).r, 1.5) << "the four texels' mean";
+    EXPECT_DOUBLE_EQ(sampleTexture(t, {0.5, 0.5}).g, 15.0);
+    EXPECT_DOUBLE_EQ(sampleTexture(t, {0.0, 0.25}).r, 0.0) << "clamped: the edge texel alone";
+    const Texture repeat = twoByTwo(TextureFilter::Linear, TextureWrap::Repeat);
+    EXPECT_DOUBLE_EQ(sampleTexture(repeat, {0.0, 0.25}).r, 0.5) << "repeat: half texel 1, half texel 0";
+}
+
+TEST(TextureSpecification, SrgbCurveAtItsKnownPoints) {
+    EXPECT_EQ(srgbToLinear(0), 0.0f);
+    EXPECT_EQ(srgbToLinear(255), 1.0f);
+    EXPECT_NEAR(srgbToLinear(10), 10.0 / 255.0 / 12.92, 1e-7) << "the linear toe";
+    EXPECT_NEAR(srgbToLinear(128), 0.2158605, 1e-6);
+}
+
+class TextureDecodingTest : public testing::Test {
+protected:
+    void SetUp() override { installTextureDecoder(); }
+};
+
+TEST_F(TextureDecodingTest, PngAndJpegDecodeToLinearTexels) {
+    const std::vector<std::uint8_t> rgb = test::distinctTexels();
+    std::string problem;
+    const std::optional<Texture> png = decodeTexture(test::encodeImage(rgb, 4, 4, "png"), Limits{}, problem);
+    ASSERT_TRUE(png) << problem;
+    EXPECT_EQ(png->width, 4);
+    EXPECT_EQ(png->height, 4);
+    ASSERT_EQ(png->texels.size(), 48u);
+    for (std::size_t i = 0; i < rgb.size(); ++i) EXPECT_EQ(png->texels[i], srgbToLinear(rgb[i])) << i;
+    // JPEG is lossy, and subsamples colour: one flat colour, 8 × 8 (one
+    // block), comes back within a few levels of 255.
+    std::vector<std::uint8_t> flat;
+    for (int i = 0; i < 64; ++i) flat.insert(flat.end(), {200, 100, 50});
+    const std::optional<Texture> jpeg = decodeTexture(test::encodeImage(flat, 8, 8, "jpeg"), Limits{}, problem);
+    ASSERT_TRUE(jpeg) << problem;
+    ASSERT_EQ(jpeg->texels.size(), 192u);
+    for (std::size_t i = 0; i < flat.size(); ++i) {
+        EXPECT_NEAR(jpeg->texels[i], srgbToLinear(flat[i]), 0.02) << i;
+    }
+}
+
+TEST_F(TextureDecodingTest, HeadersGiveTheSizeWithoutDecoding) {
+    std::string problem;
+    const auto png = readImageHeader(test::encodeImage(std::vector<std::uint8_t>(5 * 3 * 3, 7), 5, 3, "png"), problem);
+    ASSERT_TRUE(png) << problem;
+    EXPECT_EQ(png->format, ImageFileFormat::Png);
+    EXPECT_EQ(png->width, 5);
+    EXPECT_EQ(png->height, 3);
+    const auto jpeg = readImageHeader(test::encodeImage(std::vector<std::uint8_t>(5 * 3 * 3, 7), 5, 3, "jpeg"), problem);
+    ASSERT_TRUE(jpeg) << problem;
+    EXPECT_EQ(jpeg->format, ImageFileFormat::Jpeg);
+    EXPECT_EQ(jpeg->width, 5);
+    EXPECT_EQ(jpeg->height, 3);
+}
+
+int g_decodes = 0;
+bool countingDecoder(std::string_view, const ImageHeader&, DecodedImage&, std::string& problem) {
+    ++g_decodes;
+    problem = "was decoded";
+    return false;
+}
+
+// A PNG whose header declares 5000 × 5000 pixels is refused from the header:
+// the decoder is never called.
+TEST_F(TextureDecodingTest, PixelsAndBytesOverTheLimitsAreRefusedBeforeDecoding) {
+    std::string png = test::encodeImage(std::vector<std::uint8_t>(4 * 4 * 3, 1), 4, 4, "png");
+    auto bigEndian = [&](std::size_t at, std::uint32_t value) {
+        for (int i = 0; i < 4; ++i) png[at + std::size_t(i)] = char(value >> (24 - 8 * i));
+    };
+    bigEndian(16, 5000);
+    bigEndian(20, 5000);
+    installImageDecoder(&countingDecoder);
+    g_decodes = 0;
+    std::string problem;
+    EXPECT_FALSE(decodeTexture(png, Limits{}, problem));
+    EXPECT_NE(problem.find("5000 × 5000"), std::string::npos) << problem;
+    Limits small;
+    small.maxTextureBytes = 16;
+    EXPECT_FALSE(decodeTexture(test::encodeImage(std::vector<std::uint8_t>(12, 1), 2, 2, "png"), small, problem));
+    EXPECT_NE(problem.find("at most 16"), std::string::npos) << problem;
+    EXPECT_EQ(g_decodes, 0) << "refused from the header and the size alone";
+    EXPECT_FALSE(decodeTexture(test::encodeImage(std::vector<std::uint8_t>(12, 1), 2, 2, "png"), Limits{}, problem));
+    EXPECT_EQ(g_decodes, 1) << "a file within the limits reaches the decoder";
+    installTextureDecoder();
+}
+
+TEST_F(TextureDecodingTest, WhatIsNoImageOrIsCorruptIsAProblem) {
+    std::string problem;
+    EXPECT_FALSE(decodeTexture("GIF89a......", Limits{}, problem));
+    EXPECT_NE(problem.find("neither a PNG nor a JPEG"), std::string::npos) << problem;
+    std::string png = test::encodeImage(test::distinctTexels(), 4, 4, "png");
+    EXPECT_FALSE(decodeTexture(png.substr(0, 20), Limits{}, problem)) << "the header cut short";
+    std::string corrupt = png.substr(0, 40) + std::string(png.size() - 40, '\x55');
+    EXPECT_FALSE(decodeTexture(corrupt, Limits{}, problem)) << "the image data overwritten";
+    EXPECT_FALSE(problem.empty());
+    std::string jpeg = test::encodeImage(test::distinctTexels(), 4, 4, "jpeg");
+    EXPECT_FALSE(decodeTexture(jpeg.substr(0, jpeg.size() / 3), Limits{}, problem)) << "a JPEG cut short";
+}
+
+}  // namespace
+}  // namespace phongd
