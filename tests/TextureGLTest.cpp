@@ -3,6 +3,7 @@
 // so every wrap mode is exercised, drawn by GL (its sampler) and by the
 // reference (sampleTexture), for each filter and wrap.
 #include "GLTestSupport.h"
+#include "OpenImageIOPlugin.h"
 #include "MeshFileWriters.h"
 #include "SceneComparison.h"
 #include "TestSupport.h"
@@ -57,7 +58,11 @@ std::string texturedQuad(int wrap, int filter) {
 
 using Param = std::tuple<int, int, Backend>;  // wrap, filter, backend
 
-class TextureGLTest : public testing::TestWithParam<Param> {};
+class TextureGLTest : public testing::TestWithParam<Param> {
+protected:
+    // The scene is parsed before any renderer (which installs it) is made.
+    void SetUp() override { installTextureDecoder(); }
+};
 
 TEST_P(TextureGLTest, GLSamplesAsTheSpecificationSays) {
     const auto [wrap, filter, backend] = GetParam();
@@ -70,6 +75,7 @@ TEST_P(TextureGLTest, GLSamplesAsTheSpecificationSays) {
             "objects": [{"type": "mesh", "gltf": ")" + texturedQuad(wrap, filter) + R"(",
                          "material": {"ks": 0, "ka": 0.2, "kd": 0.8}}],
             "render": {"shading": ")" + shading + R"("}})");
+        ASSERT_EQ(scene.objects.size(), 1u);
         const TriangleMesh& mesh = std::get<TriangleMesh>(scene.objects[0].shape);
         ASSERT_EQ(mesh.texcoords.size(), 8u);
         ASSERT_TRUE(scene.objects[0].material.colorTexture);
