@@ -10,6 +10,13 @@ namespace phongd {
 
 std::vector<const Material*> surfaceMaterials(const Object& object);
 
+// A material no part exceeds in any term: per channel the largest colour and
+// specular colour, and the largest ka, kd, ks and shininess over the parts.
+// For the error model, which bounds each term: a texel scales Od by at most
+// 1, and both renderers read it by one rule (Texture.h), so a texture's
+// contrast adds no shading error of its own; the envelope's colour bounds it.
+Material envelopeMaterial(const Object& object);
+
 // Whether some part of the object is drawn with a base-colour texture.
 bool hasColorTexture(const Object& object);
 

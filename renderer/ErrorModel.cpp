@@ -1,5 +1,7 @@
 #include "ErrorModel.h"
 
+#include "ObjectMaterials.h"
+
 #include "AreaLightSampling.h"
 #include "Overloaded.h"
 #include "ViewTransform.h"
@@ -145,8 +147,10 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLev
     const BoundingSphere bound = worldBoundingSphere(object);
     view.visible = transform.mayBeVisible(bound.center, bound.radius);
     view.worldScale = largestScale(object);
-    view.shininess = object.material.shininess;
-    view.ambient = object.material.ka * maxChannel(scene.ambient) * maxChannel(object.material.color);
+    // Every part's terms at once, each at its largest (ObjectMaterials.h).
+    const Material m = envelopeMaterial(object);
+    view.shininess = m.shininess;
+    view.ambient = m.ka * maxChannel(scene.ambient) * maxChannel(m.color);
     view.background = maxChannel(scene.image.background);
     view.blinn = scene.render.specular == SpecularModel::Blinn;
     view.orthographic = scene.camera.projection == Projection::Orthographic;
@@ -168,7 +172,6 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLev
     const double imagePixels = double(scene.image.width) * scene.image.height;
     view.coveredPixels = std::min(kPi * view.radiusPixels * view.radiusPixels, imagePixels);
 
-    const Material& m = object.material;
     const double diffuseReflectance = m.kd * maxChannel(m.color);
     const double specularReflectance = m.ks * maxChannel(m.specularColor);
     auto atDistance = [&](const Color& intensity, const Attenuation& attenuation, double d) {
@@ -355,7 +358,7 @@ double predictAreaLightError(const Scene& scene, const AreaLight& light, int sam
     const double extent = light.shape == AreaLight::Shape::Rect ? std::max(glm::length(light.u), glm::length(light.v))
                                                                 : 2.0 * light.radius;
     const double spread = std::min(extent / d, 8.0);  // the light's angular size at the object, bounded
-    const Material& m = object.material;
+    const Material m = envelopeMaterial(object);  // every part's terms at their largest
     const double f = attenuationAt(light.attenuation, d);
     const double n = std::max(m.shininess, 1.0);
     const double weight = scene.render.specular == SpecularModel::Blinn ? 1.0 : 2.0;

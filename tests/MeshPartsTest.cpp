@@ -1,7 +1,9 @@
 // Materials per part: each glTF primitive and each OBJ usemtl group keeps its
 // own material, mapped as docs/scene-format.md says; a scene's "material"
 // overrides the fields it gives in every part.
+#include "ErrorModel.h"
 #include "MeshFileWriters.h"
+#include "ObjectMaterials.h"
 #include "SceneParser.h"
 #include "TestSupport.h"
 
@@ -162,6 +164,33 @@ TEST(MeshParts, ObjUsemtlGroupsAreRegroupedIntoParts) {
     EXPECT_NEAR(mesh.parts[1].material.kd, 0.5, 1e-6);
     EXPECT_EQ(mesh.parts[1].material.color, glm::dvec3(0, 0, 1));
     EXPECT_DOUBLE_EQ(mesh.parts[2].material.kd, Material{}.kd) << "a name the library lacks: phongd's default";
+}
+
+// The error model sees every part: a mesh of a matte part and a shiny one is
+// predicted as the shiny one alone, not as its first (matte) part.
+TEST(MeshParts, TheErrorModelTakesEachTermAtItsLargestPart) {
+    const auto model = twoMaterialCube(metallicRoughness({0.8, 0.1, 0.1, 1}, 0.0, 1.0),
+                                       metallicRoughness({0.1, 0.2, 0.9, 1}, 1.0, 0.3));
+    const std::string camera = R"(, "camera": {"position": [1.5, 1.2, 2.5]}})";
+    Scene scene = *parseScene(gltfScene(test::glbOf(model)).substr(0, gltfScene(test::glbOf(model)).size() - 1) + camera,
+                              Limits{}).scene;
+    Object& object = scene.objects[0];
+    TriangleMesh& mesh = std::get<TriangleMesh>(object.shape);
+    ASSERT_EQ(mesh.parts.size(), 2u);
+    const Material shiny = mesh.parts[1].material;
+    EXPECT_EQ(envelopeMaterial(object).shininess, shiny.shininess);
+    EXPECT_EQ(envelopeMaterial(object).ks, shiny.ks);
+    EXPECT_DOUBLE_EQ(envelopeMaterial(object).kd, 1.0) << "the matte part's";
+    // What the error model reads of the object: its highlight's sharpness and
+    // the specular light it reflects, the shiny part's.
+    const ObjectAtView withParts = describeObject(scene, object, 64);
+    Object firstOnly = object;
+    std::get<TriangleMesh>(firstOnly.shape).parts.clear();  // as if drawn all in the first part's material
+    const ObjectAtView firstPart = describeObject(scene, firstOnly, 64);
+    EXPECT_EQ(withParts.shininess, shiny.shininess);
+    EXPECT_LT(firstPart.shininess, withParts.shininess);
+    ASSERT_EQ(withParts.lights.size(), 1u);
+    EXPECT_GT(withParts.lights[0].specular, firstPart.lights[0].specular) << "the shiny part's highlight must count";
 }
 
 }  // namespace
