@@ -17,6 +17,7 @@ if(PHONGD_CLANGXX)
 endif()
 
 set(PHONGD_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_scene_fuzzer")
+set(PHONGD_TEXTURE_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_texture_fuzzer")
 if(_fuzz_ok)
   message(STATUS "libFuzzer target: ${PHONGD_CLANGXX}")
   set(_sources
@@ -24,12 +25,18 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/Base64.cpp
     ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
     ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
+    ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/GltfTextures.cpp
+    ${PROJECT_SOURCE_DIR}/api/MaterialMapping.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/ObjectMaterials.cpp
     ${PROJECT_SOURCE_DIR}/api/Problems.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneDigest.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneParser.cpp
+    ${PROJECT_SOURCE_DIR}/api/Texture.cpp
+    ${PROJECT_SOURCE_DIR}/api/TextureDecoding.cpp
     ${PROJECT_SOURCE_DIR}/renderer/AreaLightSampling.cpp
     ${PROJECT_SOURCE_DIR}/renderer/CostEstimate.cpp
     ${PROJECT_SOURCE_DIR}/renderer/DepthMapping.cpp
@@ -45,6 +52,22 @@ if(_fuzz_ok)
     COMMENT "Building the libFuzzer target with clang, ASan and UBSan"
     VERBATIM)
   add_custom_target(phongd_scene_fuzzer ALL DEPENDS "${PHONGD_FUZZER}")
+
+  # Texture files: the decoding interface and OpenImageIO's readers behind it.
+  set(_texture_sources
+    ${CMAKE_CURRENT_SOURCE_DIR}/TextureFuzzer.cpp
+    ${PROJECT_SOURCE_DIR}/api/Texture.cpp
+    ${PROJECT_SOURCE_DIR}/api/TextureDecoding.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/oiio/OiioPlugin.cpp)
+  add_custom_command(OUTPUT "${PHONGD_TEXTURE_FUZZER}"
+    COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
+            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -I${PROJECT_SOURCE_DIR}/api -I${PROJECT_SOURCE_DIR}/renderer ${_texture_sources}
+            -lOpenImageIO -lOpenImageIO_Util -o "${PHONGD_TEXTURE_FUZZER}"
+    DEPENDS ${_texture_sources}
+    COMMENT "Building the texture-decoding libFuzzer target with clang, ASan and UBSan"
+    VERBATIM)
+  add_custom_target(phongd_texture_fuzzer ALL DEPENDS "${PHONGD_TEXTURE_FUZZER}")
 else()
   message(STATUS "libFuzzer target: not built (no clang++ with libFuzzer); its test will be skipped")
 endif()
@@ -56,4 +79,10 @@ if(PHONGD_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/tests/golden ${PROJECT_SOURCE_DIR}/docs/scenes ${PROJECT_SOURCE_DIR}/docs
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
   set_tests_properties(SceneParserLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # Seeded with fuzz/corpus/textures: small PNG and JPEG files made by oiiotool
+  # (--pattern checker 8x8, RGB; --pattern constant 3x2, grey).
+  add_test(NAME TextureDecodingLibFuzzer
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh "${PHONGD_TEXTURE_FUZZER}" ${PHONGD_FUZZ_SECONDS}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/textures)
+  set_tests_properties(TextureDecodingLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

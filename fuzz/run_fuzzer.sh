@@ -15,7 +15,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/corpus" "$work/artifacts"
 for dir in "$@"; do
-  for kind in json glb gltf obj; do cp "$dir"/*."$kind" "$work/corpus/" 2>/dev/null || true; done
+  for kind in json glb gltf obj png jpg; do cp "$dir"/*."$kind" "$work/corpus/" 2>/dev/null || true; done
 done
 cd "$work"
 # Two jobs would halve each one's time on a two-core machine; one, bounded.
