@@ -31,6 +31,7 @@
 #   bench/stability_catalogue.sh         the stability catalogue's table and pictures
 #                                        (docs/stability.md, docs/images/stability/)
 #   bench/asset_corpus.sh                docs/assets.md's table: assimp-testmodels as file sets
+#   bench/asset_pictures.sh              docs/assets.md's pictures: per-part materials, a texture
 #   bench/reference_times.sh, bench/area_light_samples.sh   the docs' tables
 #   bench/budget_calibration.py          the error model against the reference
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
@@ -313,8 +314,10 @@ if [ "$write" -eq 1 ]; then
   bench/stability_catalogue.sh --no-build
   log "bench/asset_corpus.sh: assimp-testmodels as file sets (docs/assets.md)"
   bench/asset_corpus.sh
+  log "bench/asset_pictures.sh: real assets' pictures against the reference (docs/assets.md)"
+  bench/asset_pictures.sh
 else
-  log "--no-write: bench/accuracy_charts.sh, bench/stability_catalogue.sh and bench/asset_corpus.sh skipped (they write docs/ themselves)"
+  log "--no-write: bench/accuracy_charts.sh, bench/stability_catalogue.sh, bench/asset_corpus.sh and bench/asset_pictures.sh skipped (they write docs/ themselves)"
 fi
 PHONGD_BENCH_QUICK=$quick bench/area_light_samples.sh egl > "$raw/area-light-samples.txt"
 log "bench/budget_calibration.py, build/bench/phongd_budget_bench (EGL)"
