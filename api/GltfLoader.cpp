@@ -596,21 +596,20 @@ bool GltfMesh::material(LoadedMesh& loaded) {
             return fail(instance.where + ".material: material " + std::to_string(index) + " does not exist");
         }
         std::vector<MeshPart>& parts = loaded.mesh.parts;
-        if (index >= 0 && m_model.materials[std::size_t(index)].pbrMetallicRoughness.baseColorTexture.index >= 0 &&
-            instance.texcoords.count == 0) {
-            return fail(instance.where + " has no TEXCOORD_0 to read materials[" + std::to_string(index) +
-                        "]'s baseColorTexture by");
-        }
-        if (index == previous) {
+        // A primitive without TEXCOORD_0 has nothing to read its material's
+        // texture by: drawn in the material without it, a part of its own.
+        const bool textured = instance.texcoords.count > 0;
+        const int key = index < 0 ? -1 : 2 * index + (textured ? 1 : 0);
+        if (key == previous) {
             parts.back().triangleCount += instance.triangles;
         } else {
             MeshPart part{firstTriangle, instance.triangles, Material{}};
             if (index >= 0) {
                 if (auto bad = mapGltfMaterial(m_model, index, part.material)) return fail(*bad);
-                if (!baseColorTexture(index, part.material)) return false;
+                if (textured && !baseColorTexture(index, part.material)) return false;
             }
             parts.push_back(part);
-            previous = index;
+            previous = key;
         }
         firstTriangle += instance.triangles;
     }
