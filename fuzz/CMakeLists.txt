@@ -18,6 +18,7 @@ endif()
 
 set(PHONGD_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_scene_fuzzer")
 set(PHONGD_MESH_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_mesh_file_fuzzer")
+set(PHONGD_TEXTURE_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_texture_fuzzer")
 if(_fuzz_ok)
   message(STATUS "libFuzzer target: ${PHONGD_CLANGXX}")
   set(_sources
@@ -28,12 +29,17 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
     ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/GltfTextures.cpp
+    ${PROJECT_SOURCE_DIR}/api/MaterialMapping.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjNumbers.cpp
+    ${PROJECT_SOURCE_DIR}/api/ObjectMaterials.cpp
     ${PROJECT_SOURCE_DIR}/api/Problems.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneDigest.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneParser.cpp
+    ${PROJECT_SOURCE_DIR}/api/Texture.cpp
+    ${PROJECT_SOURCE_DIR}/api/TextureDecoding.cpp
     ${PROJECT_SOURCE_DIR}/renderer/AreaLightSampling.cpp
     ${PROJECT_SOURCE_DIR}/renderer/CostEstimate.cpp
     ${PROJECT_SOURCE_DIR}/renderer/DepthMapping.cpp
@@ -55,9 +61,14 @@ if(_fuzz_ok)
     ${CMAKE_CURRENT_SOURCE_DIR}/MeshFileFuzzer.cpp
     ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/GltfTextures.cpp
+    ${PROJECT_SOURCE_DIR}/api/MaterialMapping.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
-    ${PROJECT_SOURCE_DIR}/api/ObjNumbers.cpp)
+    ${PROJECT_SOURCE_DIR}/api/ObjNumbers.cpp
+    ${PROJECT_SOURCE_DIR}/api/ObjectMaterials.cpp
+    ${PROJECT_SOURCE_DIR}/api/Texture.cpp
+    ${PROJECT_SOURCE_DIR}/api/TextureDecoding.cpp)
   add_custom_command(OUTPUT "${PHONGD_MESH_FUZZER}"
     COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
             -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
@@ -66,6 +77,22 @@ if(_fuzz_ok)
     COMMENT "Building the mesh-file libFuzzer target with clang, ASan and UBSan"
     VERBATIM)
   add_custom_target(phongd_mesh_file_fuzzer ALL DEPENDS "${PHONGD_MESH_FUZZER}")
+
+  # Texture files: the decoding interface and OpenImageIO's readers behind it.
+  set(_texture_sources
+    ${CMAKE_CURRENT_SOURCE_DIR}/TextureFuzzer.cpp
+    ${PROJECT_SOURCE_DIR}/api/Texture.cpp
+    ${PROJECT_SOURCE_DIR}/api/TextureDecoding.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/oiio/OiioPlugin.cpp)
+  add_custom_command(OUTPUT "${PHONGD_TEXTURE_FUZZER}"
+    COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
+            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -I${PROJECT_SOURCE_DIR}/api -I${PROJECT_SOURCE_DIR}/renderer ${_texture_sources}
+            -lOpenImageIO -lOpenImageIO_Util -o "${PHONGD_TEXTURE_FUZZER}"
+    DEPENDS ${_texture_sources}
+    COMMENT "Building the texture-decoding libFuzzer target with clang, ASan and UBSan"
+    VERBATIM)
+  add_custom_target(phongd_texture_fuzzer ALL DEPENDS "${PHONGD_TEXTURE_FUZZER}")
 else()
   message(STATUS "libFuzzer target: not built (no clang++ with libFuzzer); its test will be skipped")
 endif()
@@ -81,4 +108,10 @@ if(PHONGD_BUILD_TESTS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh --mesh "${PHONGD_MESH_FUZZER}" ${PHONGD_FUZZ_SECONDS}
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
   set_tests_properties(MeshFileLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # Seeded with fuzz/corpus/textures: small PNG and JPEG files made by oiiotool
+  # (--pattern checker 8x8, RGB; --pattern constant 3x2, grey).
+  add_test(NAME TextureDecodingLibFuzzer
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh "${PHONGD_TEXTURE_FUZZER}" ${PHONGD_FUZZ_SECONDS}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/textures)
+  set_tests_properties(TextureDecodingLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

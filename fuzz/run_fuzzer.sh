@@ -26,7 +26,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/corpus" "$work/artifacts"
 for dir in "$@"; do
-  for kind in json glb gltf obj; do cp "$dir"/*."$kind" "$work/corpus/" 2>/dev/null || true; done
+  for kind in json glb gltf obj png jpg; do cp "$dir"/*."$kind" "$work/corpus/" 2>/dev/null || true; done
 done
 if [ "$max_len" -gt 65536 ]; then
   # A seed at the sizes the target is for (about 0.5 MB): one face of 2,000

@@ -18,6 +18,8 @@ add_executable(phongd_unit_tests
   MeshFileTest.cpp
   MeshFileHardeningTest.cpp
   FileSetTest.cpp
+  MeshPartsTest.cpp
+  TextureTest.cpp
   CameraFitTest.cpp
   HighlightResolutionTest.cpp
   DepthRiskTest.cpp)
@@ -39,6 +41,8 @@ add_executable(phongd_gl_tests
   CostControlGLTest.cpp
   OverdrawGLTest.cpp
   MeshFileGLTest.cpp
+  MeshPartsGLTest.cpp
+  TextureGLTest.cpp
   NumericalStabilityGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
