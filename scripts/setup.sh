@@ -68,12 +68,14 @@ command -v npm > /dev/null || missing+=(npm)
 #      reviewed header you put there yourself): used as it is;
 #   2. the tarball cached in .deps/ by an earlier run (the container build's
 #      context carries it), verified;
-#   3. Debian's pool on this machine's mirror, where it stays while any suite
-#      (unstable, testing, trixie-backports) holds this version; then
-#      snapshot.debian.org, Debian's permanent archive, by the file's SHA-1.
+#   3. Debian's pool on this machine's own mirror (the one its apt sources
+#      name), where it stays while any suite (unstable, testing,
+#      trixie-backports) holds this version; then, where PHONGD_DEBIAN_ARCHIVE
+#      names one, that archive's file by its SHA-1 (Debian's snapshot archive
+#      keeps every file Debian ever had: PHONGD_DEBIAN_ARCHIVE=<its URL>/file).
 # Whichever it is, the bytes must have the pinned SHA-256, so a new upload to
-# Debian never changes a build, and a mirror that no longer has the file only
-# sends the set-up to the archive that keeps every file Debian ever had.
+# Debian never changes a build; where none has the file any more, the set-up
+# stops and says which file to put in .deps/.
 httplib_tarball=cpp-httplib_0.41.0+ds.orig.tar.xz
 httplib_tarball_sha256=7acb492bffdd95165677d22145c2c4890e6432c5ef53d0f781defe8dec48f567
 httplib_tarball_sha1=8141d1f941015425d6499b93f2291401802fa7c3
@@ -111,10 +113,12 @@ if [ "$need_httplib" -eq 1 ]; then
   fi
   if [ ! -f "$httplib_cache" ]; then
     mkdir -p .deps
-    # The machine's own mirror where apt names one, else Debian's CDN.
-    mirror=$(scripts/debian_mirror.sh 2> /dev/null || echo http://deb.debian.org/debian)
-    urls=("${mirror%/}/pool/main/c/cpp-httplib/$httplib_tarball"
-          "https://snapshot.debian.org/file/$httplib_tarball_sha1")
+    # The machine's own mirror, as its apt sources name it.
+    urls=()
+    if mirror=$(scripts/debian_mirror.sh 2> /dev/null); then
+      urls+=("${mirror%/}/pool/main/c/cpp-httplib/$httplib_tarball")
+    fi
+    [ -z "${PHONGD_DEBIAN_ARCHIVE:-}" ] || urls+=("${PHONGD_DEBIAN_ARCHIVE%/}/$httplib_tarball_sha1")
     for url in "${urls[@]}"; do
       echo "setup: fetching $url"
       if curl -fsSL --retry 2 -o "$httplib_cache.partial" "$url" && verified "$httplib_cache.partial"; then
@@ -126,8 +130,8 @@ if [ "$need_httplib" -eq 1 ]; then
     if [ ! -f "$httplib_cache" ]; then
       cat >&2 <<MESSAGE
 setup: cpp-httplib's source $httplib_tarball (SHA-256 $httplib_tarball_sha256)
-could not be fetched from ${urls[*]}.
-Put that file, from any Debian mirror or snapshot.debian.org, at $httplib_cache,
+could not be fetched from ${urls[*]:-anywhere: apt names no mirror and PHONGD_DEBIAN_ARCHIVE is unset}.
+Put that file, from any Debian mirror or Debian's snapshot archive, at $httplib_cache,
 or a reviewed httplib.h (0.41 or newer) in $httplib_dir/, and run this again.
 MESSAGE
       exit 1
