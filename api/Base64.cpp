@@ -1,5 +1,7 @@
 #include "Base64.h"
 
+#include "WorkBudget.h"
+
 #include <array>
 #include <cstdint>
 
@@ -59,6 +61,7 @@ std::optional<std::string> decodeBase64(std::string_view text) {
         if (sextet == kInvalid) return std::nullopt;
         bits = (bits << 6) | sextet;
         if (++count == 4) {
+            checkWorkBudget();
             out.push_back(static_cast<char>((bits >> 16) & 0xff));
             out.push_back(static_cast<char>((bits >> 8) & 0xff));
             out.push_back(static_cast<char>(bits & 0xff));

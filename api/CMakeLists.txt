@@ -14,8 +14,8 @@ target_include_directories(phongd_mesh_file_libraries SYSTEM PRIVATE ${PHONGD_TI
                            ${PHONGD_TINYOBJLOADER_INCLUDE})
 target_link_libraries(phongd_mesh_file_libraries PRIVATE nlohmann_json::nlohmann_json)
 
-add_library(phongd_api STATIC Base64.cpp CompactJson.cpp FieldReader.cpp GltfLoader.cpp ObjLoader.cpp ObjNumbers.cpp Problems.cpp
-            SceneDigest.cpp SceneParser.cpp $<TARGET_OBJECTS:phongd_mesh_file_libraries>)
+add_library(phongd_api STATIC Base64.cpp BudgetedObjReader.cpp CompactJson.cpp FieldReader.cpp GltfBufferUse.cpp GltfLoader.cpp ObjLoader.cpp ObjNumbers.cpp Problems.cpp
+            SceneDigest.cpp SceneParser.cpp WorkBudget.cpp $<TARGET_OBJECTS:phongd_mesh_file_libraries>)
 target_include_directories(phongd_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(phongd_api SYSTEM PUBLIC ${PHONGD_TINYGLTF_INCLUDE} ${PHONGD_TINYOBJLOADER_INCLUDE})
 # OpenSSL's libcrypto for SHA-256 (SceneDigest.cpp).

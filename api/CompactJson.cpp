@@ -1,5 +1,7 @@
 #include "CompactJson.h"
 
+#include "WorkBudget.h"
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -148,6 +150,7 @@ private:
     }
 
     bool number(json n, bool isIndex, double asDouble) {
+        checkWorkBudget();
         if (!m_stack.empty() && m_stack.back().isArray) {
             Frame& frame = m_stack.back();
             if (frame.packed) {
@@ -198,6 +201,7 @@ private:
 
     // A value in an array, as a member, or as the root.
     bool value(json v, std::size_t bytes) {
+        checkWorkBudget();
         if (!m_stack.empty() && m_stack.back().isArray) {
             Frame& frame = m_stack.back();
             if (frame.packed) {

@@ -1,6 +1,8 @@
 #include "GltfLoader.h"
+#include "GltfBufferUse.h"
 
 #include "TinyGltf.h"
+#include "WorkBudget.h"
 
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -51,7 +53,10 @@ public:
     bool null() { return value(kValueBytes); }
     bool boolean(bool) { return value(kValueBytes); }
     bool number_integer(json::number_integer_t v) { return value(kValueBytes) && countOrIndex(v >= 0); }
-    bool number_unsigned(json::number_unsigned_t) { return value(kValueBytes); }
+    bool number_unsigned(json::number_unsigned_t v) {
+        if (inRecord()) use.number(m_keys[0], m_index[1] - 1, m_keys[2], v);
+        return value(kValueBytes);
+    }
     bool number_float(json::number_float_t, const json::string_t&) { return value(kValueBytes) && countOrIndex(false); }
     bool binary(json::binary_t&) { return value(kValueBytes); }
     bool string(json::string_t& s) {
@@ -61,6 +66,7 @@ public:
                       "] refers to a file by its uri: phongd reads only buffers embedded as data: URIs or in a .glb";
             return false;
         }
+        if (inRecord()) use.string(m_keys[0], m_index[1] - 1, m_keys[2], s);
         return value(kStringBytes);
     }
     bool start_object(std::size_t) {
@@ -80,8 +86,12 @@ public:
     }
 
     std::string problem;
+    GltfBufferUse use;
 
 private:
+    // A member of a top-level record, as accessors[3].count: root object
+    // (depth 1), the section's array (2), the record (3).
+    bool inRecord() const { return m_keys.size() == 3 && m_array[1] && !m_array[2] && m_index[1] > 0; }
     // The schema's offsets, lengths, counts and indices are integers >= 0;
     // tinygltf reads any other number there as 0, so an asset that says
     // "byteOffset": -12 would be read at offset 0 instead of refused.
@@ -454,6 +464,7 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
     const glm::dmat3 normalFromMesh = glm::transpose(glm::inverse(glm::dmat3(instance.world)));
     const double floatMax = double(std::numeric_limits<float>::max());
     for (std::size_t i = 0; i < vertices; ++i) {
+        checkWorkBudget();
         const unsigned char* at = instance.positions.data + i * instance.positions.stride;
         const glm::dvec3 p(readFloat(at), readFloat(at + 4), readFloat(at + 8));
         const glm::dvec3 placed = glm::dvec3(instance.world * glm::dvec4(p, 1.0));
@@ -629,6 +640,8 @@ LoadedMesh loadGltf(std::string_view bytes, const Limits& limits) {
     if (!json::sax_parse(description.begin(), description.end(), &check) || !check.problem.empty()) {
         return refuse(check.problem.empty() ? "is not valid JSON" : check.problem);
     }
+    // Before tinygltf decodes a data: buffer whole.
+    if (auto unused = check.use.unusedDataBuffer()) return refuse(*unused);
 
     tinygltf::TinyGLTF reader;
     reader.SetImageLoader(&skipImage, nullptr);

@@ -1,6 +1,8 @@
 #include "ObjLoader.h"
 
+#include "BudgetedObjReader.h"
 #include "ObjNumbers.h"
+#include "WorkBudget.h"
 
 #include <tiny_obj_loader.h>
 
@@ -32,6 +34,7 @@ ObjCounts countObj(std::string_view text) {
     ObjCounts counts;
     std::size_t at = 0;
     while (at < text.size()) {
+        checkWorkBudget();
         std::size_t end = text.find_first_of("\r\n", at);
         if (end == std::string_view::npos) end = text.size();
         std::string_view line = text.substr(at, end - at);
@@ -127,11 +130,8 @@ LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, co
         if (auto bad = checkMtlNumbers(*mtl)) return refuse("mtl", *bad);
     }
 
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromString(std::string(obj), mtl ? std::string(*mtl) : std::string(), config)) {
+    BudgetedObjReader reader;
+    if (!reader.parse(obj, mtl, true)) {
         return refuse("obj", "is not an OBJ document phongd can read: " + firstLine(reader.Error()));
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
@@ -147,6 +147,7 @@ LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, co
             return refuse("obj", "has a face that could not be cut into triangles");
         }
         for (const tinyobj::index_t& index : shape.mesh.indices) {
+            checkWorkBudget();
             const std::string where = "face " + std::to_string(corners / 3 + 1);
             if (index.vertex_index < 0 || static_cast<std::size_t>(index.vertex_index) >= vertexCount) {
                 return refuse("obj", where + " uses vertex " + std::to_string(index.vertex_index + 1) +

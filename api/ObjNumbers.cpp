@@ -1,5 +1,7 @@
 #include "ObjNumbers.h"
 
+#include "WorkBudget.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -75,6 +77,7 @@ template <typename Check>
 std::optional<std::string> eachToken(std::string_view text, Check check) {
     std::size_t lineNumber = 0;
     for (std::size_t at = 0; at < text.size();) {
+        checkWorkBudget();
         std::size_t end = text.find('\n', at);
         if (end == std::string_view::npos) end = text.size();
         std::string_view line = text.substr(at, end - at);

@@ -16,6 +16,7 @@
 #include "Playground.h"
 #include "Problem.h"
 #include "SceneParser.h"
+#include "WorkBudget.h"
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -629,7 +630,24 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
     }
 
     const std::string digestFor = kind == JobKind::Render ? digestContext() : std::string();
-    ParseResult parsed = parseScene(req.body, config.limits, digestFor);
+    // The parse runs under the request's deadline too, and stops when its client leaves.
+    WorkBudget budget(deadline, [&req] { return req.is_connection_closed(); });
+    ParseResult parsed;
+    try {
+        WorkBudget::Scope scope(budget);
+        parsed = parseScene(req.body, config.limits, digestFor);
+    } catch (const WorkBudgetSpent& spent) {
+        context.parseMs = millisecondsBetween(arrival, SteadyClock::now());
+        if (spent.reason == WorkBudgetSpent::Reason::ClientGone) {
+            if (t_request) t_request->clientGone = true;
+            answer(res, problem(503, "the client closed the connection; reading its scene was stopped"));
+        } else {
+            answer(res, problem(504, "the scene was not read within the deadline of " +
+                                         std::to_string(config.renderDeadlineMs) + " ms",
+                                "urn:phongd:problem:deadline"));
+        }
+        return std::nullopt;
+    }
     context.parseMs = millisecondsBetween(arrival, SteadyClock::now());
     if (parsed.syntax) {
         Problem p = problem(400, "malformed JSON: " + parsed.syntax->message, "urn:phongd:problem:malformed-json");

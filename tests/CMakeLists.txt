@@ -17,6 +17,7 @@ add_executable(phongd_unit_tests
   BenchRowsTest.cpp
   MeshFileTest.cpp
   MeshFileHardeningTest.cpp
+  WorkBudgetTest.cpp
   HighlightResolutionTest.cpp
   DepthRiskTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
@@ -81,6 +82,10 @@ add_dependencies(phongd_http_tests phongd)
 target_sources(phongd_http_tests PRIVATE HardeningGLTest.cpp)
 add_test(NAME HardeningGLTest COMMAND phongd_http_tests --gtest_filter=HardeningGLTest.*:HardeningPerClientGLTest.*)
 set_tests_properties(HardeningGLTest PROPERTIES TIMEOUT 300)
+# The parse under the request's deadline.
+target_sources(phongd_http_tests PRIVATE ParseBudgetGLTest.cpp)
+add_test(NAME ParseBudgetGLTest COMMAND phongd_http_tests --gtest_filter=ParseBudgetGLTest.*)
+set_tests_properties(ParseBudgetGLTest PROPERTIES TIMEOUT 120)
 foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest
               LoadCancelGLTest LoadProtocolGLTest LoadShutdownGLTest HttpQueueGLTest HttpLimitsGLTest
               MetricsGLTest LoadUnreadyGLTest HighlightWarningGLTest)

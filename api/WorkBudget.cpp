@@ -1,0 +1,36 @@
+#include "WorkBudget.h"
+
+namespace phongd {
+
+namespace {
+thread_local WorkBudget* t_budget = nullptr;
+}
+
+WorkBudgetSpent::WorkBudgetSpent(Reason why)
+    : std::runtime_error(why == Reason::Deadline ? "the request's deadline passed" : "the client went away"),
+      reason(why) {}
+
+WorkBudget::WorkBudget(Clock::time_point deadline, std::function<bool()> clientGone)
+    : m_deadline(deadline), m_clientGone(std::move(clientGone)) {}
+
+void WorkBudget::check() {
+    if (++m_checks % kStride != 0) return;
+    const Clock::time_point now = Clock::now();
+    if (now >= m_deadline) throw WorkBudgetSpent(WorkBudgetSpent::Reason::Deadline);
+    // The first stride asks at once; later ones at most every kClientCheck.
+    if (m_clientGone && (!m_askedClient || now - m_lastClientCheck >= kClientCheck)) {
+        m_askedClient = true;
+        m_lastClientCheck = now;
+        if (m_clientGone()) throw WorkBudgetSpent(WorkBudgetSpent::Reason::ClientGone);
+    }
+}
+
+WorkBudget::Scope::Scope(WorkBudget& budget) : m_previous(t_budget) { t_budget = &budget; }
+
+WorkBudget::Scope::~Scope() { t_budget = m_previous; }
+
+void checkWorkBudget() {
+    if (t_budget) t_budget->check();
+}
+
+}  // namespace phongd

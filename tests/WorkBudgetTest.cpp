@@ -1,0 +1,116 @@
+// The parse's budget: a scene's JSON, its base64 and its mesh files stop at
+// the request's deadline, or when the client goes away, within one stride of
+// counted work; and a glTF's data: buffers are refused, before they are
+// decoded, where they hold far more than the asset's accessors read.
+#include "GltfBufferUse.h"
+#include "MeshFileWriters.h"
+#include "SceneParser.h"
+#include "TestSupport.h"
+#include "WorkBudget.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace phongd {
+namespace {
+
+using test::jsonString;
+using test::pointersOf;
+
+using Clock = WorkBudget::Clock;
+
+// Many more units of work than one stride: every line is one for the OBJ
+// passes, every number one for the JSON reader.
+std::string manyFacesObj(int faces) {
+    std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (int i = 0; i < faces; ++i) obj += "f 1 2 3\n";
+    return R"({"objects": [{"type": "mesh", "obj": )" + jsonString(obj) + "}]}";
+}
+
+std::string manyNumbersInline(int triangles) {
+    std::string positions, indices;
+    for (int i = 0; i < triangles; ++i) {
+        positions += std::string(i ? "," : "") + "0,0,0,1,0,0,0,1,0";
+        const int b = 3 * i;
+        indices += std::string(i ? "," : "") + std::to_string(b) + "," + std::to_string(b + 1) + "," + std::to_string(b + 2);
+    }
+    return R"({"objects": [{"type": "mesh", "positions": [)" + positions + R"(], "indices": [)" + indices + "]}]}";
+}
+
+// Parses text under budget; the reason it stopped, or nullopt if it finished.
+std::optional<WorkBudgetSpent::Reason> parseUnder(WorkBudget& budget, const std::string& text) {
+    WorkBudget::Scope scope(budget);
+    try {
+        parseScene(text, Limits{});
+    } catch (const WorkBudgetSpent& spent) {
+        return spent.reason;
+    }
+    return std::nullopt;
+}
+
+TEST(WorkBudget, APassedDeadlineStopsTheJsonReaderAtItsFirstStride) {
+    WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    EXPECT_EQ(parseUnder(budget, manyNumbersInline(20'000)), WorkBudgetSpent::Reason::Deadline);
+    // 180,000 numbers to read; stopped at the first look at the clock.
+    EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+TEST(WorkBudget, APassedDeadlineStopsTheObjPassesAtTheirFirstStride) {
+    WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    // The JSON holds a handful of values; the 100,000 lines are the OBJ passes' work.
+    EXPECT_EQ(parseUnder(budget, manyFacesObj(100'000)), WorkBudgetSpent::Reason::Deadline);
+    EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+TEST(WorkBudget, AClientThatLeftStopsTheParse) {
+    int asked = 0;
+    WorkBudget budget(Clock::now() + std::chrono::hours(1), [&] { return ++asked > 0; });
+    EXPECT_EQ(parseUnder(budget, manyFacesObj(100'000)), WorkBudgetSpent::Reason::ClientGone);
+    EXPECT_EQ(asked, 1);
+    EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+TEST(WorkBudget, AParseWithinItsBudgetCountsItsWorkAndFinishes) {
+    int asked = 0;
+    WorkBudget budget(Clock::now() + std::chrono::hours(1), [&] { return ++asked < 0; });
+    const std::string text = manyFacesObj(100'000);
+    WorkBudget::Scope scope(budget);
+    const ParseResult result = parseScene(text, Limits{});
+    ASSERT_TRUE(result.ok()) << pointersOf(result);
+    // At least a unit per line in each OBJ pass and per corner: the stride is looked at often.
+    EXPECT_GE(budget.checks(), 3u * 100'000u);
+    EXPECT_GE(asked, 1);
+}
+
+TEST(WorkBudget, AScopeEndsWithItsBlock) {
+    WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    EXPECT_EQ(parseUnder(budget, manyFacesObj(10'000)), WorkBudgetSpent::Reason::Deadline);
+    // Its scope has ended: the next parse on this thread has no budget.
+    EXPECT_TRUE(parseScene(manyFacesObj(10'000), Limits{}).ok());
+    EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+// --- glTF: declared buffers against the bytes the accessors use -------------
+
+std::string gltfSceneWithUnusedBytes(std::size_t unused) {
+    tinygltf::Model model = test::gltfModel(test::unitCube());
+    model.buffers[0].data.resize(model.buffers[0].data.size() + unused, 0);
+    return R"({"objects": [{"type": "mesh", "gltf": ")" + encodeBase64(test::gltfTextOf(model)) + "\"}]}";
+}
+
+TEST(WorkBudget, AGltfDataBufferFarLargerThanItsUseIsRefusedAtItsField) {
+    const ParseResult result = parseScene(gltfSceneWithUnusedBytes(kGltfUnusedBufferSlack + 4096), Limits{});
+    ASSERT_FALSE(result.ok());
+    ASSERT_EQ(result.problems.size(), 1u) << pointersOf(result);
+    EXPECT_EQ(result.problems[0].pointer, "/objects/0/gltf");
+    EXPECT_NE(result.problems[0].detail.find("buffers[0] holds"), std::string::npos) << result.problems[0].detail;
+}
+
+TEST(WorkBudget, AGltfDataBufferWithinTheSlackIsRead) {
+    const ParseResult result = parseScene(gltfSceneWithUnusedBytes(kGltfUnusedBufferSlack / 2), Limits{});
+    EXPECT_TRUE(result.ok()) << pointersOf(result);
+}
+
+}  // namespace
+}  // namespace phongd
