@@ -38,12 +38,31 @@ def many_triangles_obj(faces):
     return json.dumps({"objects": [{"type": "mesh", "obj": "v 0 0 0\nv 1 0 0\nv 0 1 0\n" + "f 1 2 3\n" * faces}]}).encode()
 
 
+def gltf_unused_buffer(unused_bytes):
+    # One triangle, and a second data: buffer that nothing reads.
+    import base64, struct
+    triangle = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+    def data(raw):
+        return "data:application/octet-stream;base64," + base64.b64encode(raw).decode()
+    asset = {"asset": {"version": "2.0"},
+             "buffers": [{"byteLength": len(triangle), "uri": data(triangle)},
+                         {"byteLength": unused_bytes, "uri": data(bytes(unused_bytes))}],
+             "bufferViews": [{"buffer": 0, "byteLength": len(triangle)}],
+             "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                            "min": [0, 0, 0], "max": [1, 1, 0]}],
+             "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+             "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0}
+    gltf = base64.b64encode(json.dumps(asset).encode()).decode()
+    return json.dumps({"objects": [{"type": "mesh", "gltf": gltf}]}).encode()
+
+
 REQUESTS = {
     "obj-face-256000": ("one OBJ face of 256,000 corners", lambda: circle_face(256_000)),
     "stacked-200000": ("200,000 stacked full-image triangles, inline", lambda: stacked(200_000)),
     "stacked-admitted": ("10,000 stacked full-image triangles (admitted: predicted under 3x the deadline)",
                          lambda: stacked(10_000)),
     "obj-3990000-faces": ("3,990,000 OBJ faces `f 1 2 3`", lambda: many_triangles_obj(3_990_000)),
+    "gltf-unused-buffer": ("a .gltf with an unused 69 MB data: buffer", lambda: gltf_unused_buffer(69_000_000)),
 }
 
 
