@@ -43,6 +43,10 @@ bool BudgetedObjReader::parse(std::string_view obj, std::optional<std::string_vi
     BudgetedTextBuffer mtlBuffer(mtl.value_or(std::string_view()));
     std::istream objStream(&objBuffer);
     std::istream mtlStream(&mtlBuffer);
+    // istream::peek(), which the reader's line loop calls, would otherwise
+    // swallow the budget's exception and read it as the end of the text.
+    objStream.exceptions(std::ios::badbit);
+    mtlStream.exceptions(std::ios::badbit);
     tinyobj::MaterialStreamReader materials(mtlStream);
     // As ObjReader::ParseFromString does it, vertex colours off.
     return tinyobj::LoadObj(&m_attrib, &m_shapes, &m_materials, &m_warning, &m_error, &objStream, &materials,

@@ -140,6 +140,7 @@ private:
         return true;
     }
     bool value(std::size_t bytes) {
+        checkWorkBudget();
         if (!m_array.empty() && m_array.back()) {
             ++m_index.back();
             bytes += kArrayElementBytes;

@@ -14,15 +14,18 @@ WorkBudget::WorkBudget(Clock::time_point deadline, std::function<bool()> clientG
     : m_deadline(deadline), m_clientGone(std::move(clientGone)) {}
 
 void WorkBudget::check() {
+    // Once spent, spent: a caller that swallowed the first throw gets the next.
+    if (m_spent) throw WorkBudgetSpent(*m_spent);
     if (++m_checks % kStride != 0) return;
     const Clock::time_point now = Clock::now();
-    if (now >= m_deadline) throw WorkBudgetSpent(WorkBudgetSpent::Reason::Deadline);
+    if (now >= m_deadline) m_spent = WorkBudgetSpent::Reason::Deadline;
     // The first stride asks at once; later ones at most every kClientCheck.
     if (m_clientGone && (!m_askedClient || now - m_lastClientCheck >= kClientCheck)) {
         m_askedClient = true;
         m_lastClientCheck = now;
-        if (m_clientGone()) throw WorkBudgetSpent(WorkBudgetSpent::Reason::ClientGone);
+        if (m_clientGone()) m_spent = WorkBudgetSpent::Reason::ClientGone;
     }
+    if (m_spent) throw WorkBudgetSpent(*m_spent);
 }
 
 WorkBudget::Scope::Scope(WorkBudget& budget) : m_previous(t_budget) { t_budget = &budget; }

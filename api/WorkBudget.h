@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 
 namespace phongd {
@@ -58,6 +59,7 @@ private:
     std::function<bool()> m_clientGone;
     Clock::time_point m_lastClientCheck;
     bool m_askedClient = false;
+    std::optional<WorkBudgetSpent::Reason> m_spent;
     std::uint64_t m_checks = 0;
 };
 

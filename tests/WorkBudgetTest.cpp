@@ -2,6 +2,7 @@
 // the request's deadline, or when the client goes away, within one stride of
 // counted work; and a glTF's data: buffers are refused, before they are
 // decoded, where they hold far more than the asset's accessors read.
+#include "BudgetedObjReader.h"
 #include "GltfBufferUse.h"
 #include "MeshFileWriters.h"
 #include "SceneParser.h"
@@ -61,6 +62,26 @@ TEST(WorkBudget, APassedDeadlineStopsTheObjPassesAtTheirFirstStride) {
     // The JSON holds a handful of values; the 100,000 lines are the OBJ passes' work.
     EXPECT_EQ(parseUnder(budget, manyFacesObj(100'000)), WorkBudgetSpent::Reason::Deadline);
     EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+// tinyobjloader's own line loop, reached directly: its istream must not take
+// the budget's exception for the end of the text and return half a mesh.
+TEST(WorkBudget, APassedDeadlineStopsTinyobjloadersLineLoop) {
+    std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (int i = 0; i < 200'000; ++i) obj += "f 1 2 3\n";  // 1.6 MB: over 6,000 refills of 256 bytes
+    WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    WorkBudget::Scope scope(budget);
+    BudgetedObjReader reader;
+    EXPECT_THROW(reader.parse(obj, std::nullopt, true), WorkBudgetSpent);
+    EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+TEST(WorkBudget, ASpentBudgetStaysSpent) {
+    WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    for (std::uint64_t i = 1; i < WorkBudget::kStride; ++i) budget.check();
+    EXPECT_THROW(budget.check(), WorkBudgetSpent);
+    // A caller that caught it (an istream, say) gets it again at the next unit.
+    EXPECT_THROW(budget.check(), WorkBudgetSpent);
 }
 
 TEST(WorkBudget, AClientThatLeftStopsTheParse) {
