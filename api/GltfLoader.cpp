@@ -1,6 +1,6 @@
 #include "GltfLoader.h"
-#include "GltfBufferUse.h"
 
+#include "GltfBufferUse.h"
 #include "TinyGltf.h"
 #include "WorkBudget.h"
 
