@@ -1,6 +1,8 @@
 #include "ObjLoader.h"
 
+#include "BudgetedObjReader.h"
 #include "ObjNumbers.h"
+#include "WorkBudget.h"
 
 #include <tiny_obj_loader.h>
 
@@ -35,6 +37,7 @@ ObjCounts countObj(std::string_view text) {
     ObjCounts counts;
     std::size_t at = 0;
     while (at < text.size()) {
+        checkWorkBudget();
         std::size_t end = text.find_first_of("\r\n", at);
         if (end == std::string_view::npos) end = text.size();
         std::string_view line = text.substr(at, end - at);
@@ -227,18 +230,16 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
     }
     if (auto bad = checkObjNumbers(obj)) return refuse("obj", *bad);
 
-    std::istringstream text{std::string(obj)};
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> materials;
-    std::string warning, error;
-    const bool parsed = tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &text, materialReader,
-                                         /*triangulate*/ true, /*default_vcols_fallback*/ false);
+    BudgetedObjReader reader;
+    const bool parsed = reader.parse(obj, materialReader, /*triangulate*/ true);
     if (files && files->problem) {
         loaded.problem = MeshFileProblem{"obj", *files->problem, files->missingFile};
         return loaded;
     }
-    if (!parsed) return refuse("obj", "is not an OBJ document phongd can read: " + firstLine(error));
+    if (!parsed) return refuse("obj", "is not an OBJ document phongd can read: " + firstLine(reader.Error()));
+    const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    const std::vector<tinyobj::shape_t>& shapes = reader.GetShapes();
+    const std::vector<tinyobj::material_t>& materials = reader.GetMaterials();
     const std::size_t vertexCount = attrib.vertices.size() / 3;
     const std::size_t normalCount = attrib.normals.size() / 3;
 
@@ -251,6 +252,7 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
             return refuse("obj", "has a face that could not be cut into triangles");
         }
         for (const tinyobj::index_t& index : shape.mesh.indices) {
+            checkWorkBudget();
             const std::string where = "face " + std::to_string(corners / 3 + 1);
             if (index.vertex_index < 0 || static_cast<std::size_t>(index.vertex_index) >= vertexCount) {
                 return refuse("obj", where + " uses vertex " + std::to_string(index.vertex_index + 1) +

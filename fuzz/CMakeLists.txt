@@ -28,7 +28,10 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
     ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
     ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
+    ${PROJECT_SOURCE_DIR}/api/BudgetedObjReader.cpp
+    ${PROJECT_SOURCE_DIR}/api/GltfBufferUse.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/WorkBudget.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfTextures.cpp
     ${PROJECT_SOURCE_DIR}/api/MaterialMapping.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
@@ -60,7 +63,10 @@ if(_fuzz_ok)
   set(_mesh_sources
     ${CMAKE_CURRENT_SOURCE_DIR}/MeshFileFuzzer.cpp
     ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
+    ${PROJECT_SOURCE_DIR}/api/BudgetedObjReader.cpp
+    ${PROJECT_SOURCE_DIR}/api/GltfBufferUse.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/WorkBudget.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfTextures.cpp
     ${PROJECT_SOURCE_DIR}/api/MaterialMapping.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp

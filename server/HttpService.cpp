@@ -18,6 +18,7 @@
 #include "Problem.h"
 #include "SceneParser.h"
 #include "TraceContext.h"
+#include "WorkBudget.h"
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -677,7 +678,24 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
     }
 
     const std::string digestFor = kind == JobKind::Render ? digestContext() : std::string();
-    ParseResult parsed = parseScene(*sceneText, config.limits, digestFor, files);
+    // The parse runs under the request's deadline too, and stops when its client leaves.
+    WorkBudget budget(deadline, [&req] { return req.is_connection_closed(); });
+    ParseResult parsed;
+    try {
+        WorkBudget::Scope scope(budget);
+        parsed = parseScene(*sceneText, config.limits, digestFor, files);
+    } catch (const WorkBudgetSpent& spent) {
+        context.parseMs = millisecondsBetween(arrival, SteadyClock::now());
+        if (spent.reason == WorkBudgetSpent::Reason::ClientGone) {
+            if (t_request) t_request->clientGone = true;
+            answer(res, problem(503, "the client closed the connection; reading its scene was stopped"));
+        } else {
+            answer(res, problem(504, "the scene was not read within the deadline of " +
+                                         std::to_string(config.renderDeadlineMs) + " ms",
+                                "urn:phongd:problem:deadline"));
+        }
+        return std::nullopt;
+    }
     context.parseMs = millisecondsBetween(arrival, SteadyClock::now());
     if (parsed.syntax) {
         Problem p = problem(400, "malformed JSON: " + parsed.syntax->message, "urn:phongd:problem:malformed-json");
