@@ -62,4 +62,18 @@ std::string sha256Hex(std::string_view bytes) {
     return sha.hex();
 }
 
+std::string meshDigest(const TriangleMesh& mesh) {
+    Sha256 sha;
+    // One update per array, length first: hashing element by element would cost more than the hash.
+    auto add = [&](const auto& values) {
+        const std::uint64_t size = values.size();
+        sha.add(&size, sizeof size);
+        sha.add(values.data(), values.size() * sizeof(values[0]));
+    };
+    add(mesh.positions);
+    add(mesh.normals);
+    add(mesh.indices);
+    return sha.hex();
+}
+
 }  // namespace phongd

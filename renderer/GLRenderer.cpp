@@ -11,6 +11,7 @@
 #include "Milliseconds.h"
 #include "RenderError.h"
 #include "RenderTarget.h"
+#include "SceneDigest.h"
 #include "SurfaceProgram.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
@@ -39,7 +40,8 @@ std::size_t targetBytes(const RenderTargetFormat& f) {
     return std::size_t(f.width) * f.height * std::max(f.samples, 1) * (colorBytes + 4);
 }
 
-// The tessellated primitive meshes kept between frames, by the bytes of their
+// The tessellated primitive meshes and the inline meshes (by content) kept
+// between frames, by the bytes of their
 // buffers: one box at level 512 is some 150 MB, so a cap by count let a worker
 // hold gigabytes. The least recently drawn go first; a frame's own meshes stay
 // until it is done, so one frame may pass the cap (up to the triangle limit).
@@ -118,7 +120,7 @@ struct GLRenderer::PreparedObject {
     glm::mat3 worldNormalFromUnit;
     bool mirrored;  // negative determinant: the winding, and so the front face, flips
     HiddenFaces hidden;
-    std::optional<MeshData> inlineMesh;
+    const GpuMesh* inlineMesh;  // an inline mesh's, from the cache; nullptr for a primitive
 };
 
 GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits, const GLRendererOptions& rendererOptions)
@@ -207,12 +209,34 @@ const GpuMesh& GLRenderer::primitiveMesh(const Object& object, int level, bool f
         MeshData mesh = tessellate(object.shape, level);
         if (flat) mesh = flatten(mesh);
         CachedMesh entry{std::make_unique<GpuMesh>(*m_gl, mesh), m_frame};
+        ++m_meshUploads;
         m_meshBytes += entry.mesh->bytes();
         found = m_primitiveMeshes.emplace(key, std::move(entry)).first;
         trimMeshCache(m_frame);
     }
     found->second.lastFrame = m_frame;
     return *found->second.mesh;
+}
+
+const GLRenderer::CachedMesh& GLRenderer::contentMesh(const TriangleMesh& source, bool flat) {
+    // The same map as the primitives', so one byte cap bounds both; "mesh:"
+    // keeps the keys apart (a primitive's starts with its shape's index).
+    const std::string key = "mesh:" + meshDigest(source) + (flat ? "f" : "s");
+    auto found = m_primitiveMeshes.find(key);
+    if (found == m_primitiveMeshes.end()) {
+        MeshData mesh = tessellate(Shape(source), 1);
+        CachedMesh entry;
+        entry.offset = recentre(mesh);
+        if (m_options.specialise) entry.closure = meshClosure(mesh);
+        entry.mesh = std::make_unique<GpuMesh>(*m_gl, flat ? flatten(mesh) : mesh);
+        entry.lastFrame = m_frame;
+        ++m_meshUploads;
+        m_meshBytes += entry.mesh->bytes();
+        found = m_primitiveMeshes.emplace(key, std::move(entry)).first;
+        trimMeshCache(m_frame);
+    }
+    found->second.lastFrame = m_frame;
+    return found->second;
 }
 
 void GLRenderer::trimMeshCache(unsigned long long keepFrame) {
@@ -281,16 +305,17 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         }
         glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
         const glm::dmat3 linear(worldFromUnit);
-        std::optional<MeshData> inlineMesh;
-        if (std::holds_alternative<TriangleMesh>(object.shape)) {
-            inlineMesh = tessellate(object.shape, 1);
-            worldFromUnit = worldFromUnit * glm::translate(glm::dmat4(1.0), recentre(*inlineMesh));
+        const GpuMesh* inlineMesh = nullptr;
+        MeshClosure closure = MeshClosure::Open;
+        if (const auto* mesh = std::get_if<TriangleMesh>(&object.shape)) {
+            const CachedMesh& cached = contentMesh(*mesh, m_lastPlan.objects[i].method == ShadingMethod::Flat);
+            inlineMesh = cached.mesh.get();
+            closure = cached.closure;
+            worldFromUnit = worldFromUnit * glm::translate(glm::dmat4(1.0), cached.offset);
         }
         PreparedObject item{&object, m_lastPlan.objects[i].method, level,
                             glm::mat4(relativeFromWorld * worldFromUnit), normalMatrix(linear),
-                            glm::determinant(linear) < 0.0, HiddenFaces::None, std::move(inlineMesh)};
-        MeshClosure closure = MeshClosure::Open;
-        if (item.inlineMesh && m_options.specialise) closure = meshClosure(*item.inlineMesh);
+                            glm::determinant(linear) < 0.0, HiddenFaces::None, inlineMesh};
         if (m_options.specialise) item.hidden = hiddenFaces(object, closure, bound, view, scene.camera);
         prepared.push_back(std::move(item));
     }
@@ -478,7 +503,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         const bool flat = item.shading == ShadingMethod::Flat;
         const std::size_t objectIndex = std::size_t(item.object - scene.objects.data());
         if (item.inlineMesh) {
-            drawChunked(GpuMesh(gl, flat ? flatten(*item.inlineMesh) : *item.inlineMesh), objectIndex);
+            drawChunked(*item.inlineMesh, objectIndex);
         } else {
             drawChunked(primitiveMesh(*item.object, item.level, flat), objectIndex);
         }

@@ -9,7 +9,10 @@
 // It keeps, across frames: the context, a cache of programs specialised to
 // the scenes drawn (compiled at first use; the commonest warmed at
 // construction, since llvmpipe JIT-compiles a program at its first draw), the
-// meshes of tessellated primitives, and the framebuffers of the last size.
+// meshes of tessellated primitives and of inline meshes (by their content
+// digest, so a mesh sent again is not uploaded again), and the framebuffers
+// of the last size.
+#include "FaceCulling.h"
 #include "Image.h"
 #include "Limits.h"
 #include "Planner.h"
@@ -92,6 +95,8 @@ public:
     // Bytes of the tessellated meshes kept between frames, and their cap.
     std::size_t cachedMeshBytes() const { return m_meshBytes; }
     static constexpr std::size_t kMeshCacheBytes = std::size_t(96) << 20;
+    // Meshes prepared and uploaded so far (a cache miss each): for tests.
+    std::size_t meshUploadCount() const { return m_meshUploads; }
 
 private:
     struct PreparedObject;
@@ -105,9 +110,15 @@ private:
     struct CachedMesh {
         std::unique_ptr<GpuMesh> mesh;
         unsigned long long lastFrame = 0;
+        // Inline meshes only: what preparing it found, so a cache hit skips that too.
+        glm::dvec3 offset{0.0};  // recentre()'s: into the object's matrix
+        MeshClosure closure = MeshClosure::Open;
     };
 
     const GpuMesh& primitiveMesh(const Object& object, int level, bool flat);
+    // An inline mesh prepared (normals, recentred, flattened where flat) and
+    // uploaded, by its content digest; valid for this frame.
+    const CachedMesh& contentMesh(const TriangleMesh& mesh, bool flat);
     // Drops the meshes drawn longest ago, none drawn in keepFrame or later,
     // until the cache is within its byte cap.
     void trimMeshCache(unsigned long long keepFrame);
@@ -123,6 +134,7 @@ private:
     ScenePlan m_lastPlan;
     std::map<std::string, CachedMesh> m_primitiveMeshes;
     std::size_t m_meshBytes = 0;
+    std::size_t m_meshUploads = 0;
     std::unique_ptr<RenderTarget> m_target;
     std::unique_ptr<GLBuffer> m_areaSamples;  // the AreaSamples uniform block, full size
     PFNGLCLIPCONTROLPROC m_clipControl = nullptr;  // set where GLInfo::clipControl
