@@ -2,6 +2,7 @@
 
 #include <openssl/evp.h>
 
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 
@@ -50,7 +51,18 @@ std::string sceneDigest(const CompactDocument& document, std::string_view contex
     for (const PackedNumbers& packed : document.packed) {
         const std::uint64_t header[2] = {packed.asIndices ? 1u : 0u, packed.size()};
         sha.add(header, sizeof header);
-        for (std::uint32_t cell : packed.cells) sha.add(&cell, sizeof cell);
+        // In blocks, the same bytes in the same order (so the same digest): one
+        // update per 4-byte cell was a library call for every number of a mesh.
+        std::uint32_t block[4096];
+        std::size_t filled = 0;
+        for (std::uint32_t cell : packed.cells) {
+            block[filled++] = cell;
+            if (filled == std::size(block)) {
+                sha.add(block, sizeof block);
+                filled = 0;
+            }
+        }
+        sha.add(block, filled * sizeof block[0]);
     }
     sha.add(context);
     return sha.hex();
