@@ -102,7 +102,9 @@ double nearestDistance(const Object& object, const BoundingSphere& bound, const 
 // The angle between the largest and smallest vertex normals of any triangle.
 double largestMeshNormalTurn(const TriangleMesh& mesh) {
     if (mesh.normals.size() != mesh.positions.size()) return 0.0;  // computed normals: smooth enough, see docs
-    double turn = 0.0;
+    // acos falls as its argument grows, so the largest angle is the acos of the
+    // smallest cosine: one acos per mesh, not three per triangle.
+    double smallestCos = 1.0;
     auto normal = [&](std::uint32_t i) {
         return glm::dvec3(mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]);
     };
@@ -111,10 +113,10 @@ double largestMeshNormalTurn(const TriangleMesh& mesh) {
         for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
             const double lp = glm::length(p), lq = glm::length(q);
             if (lp == 0.0 || lq == 0.0) return kPi;  // a zero normal: nothing is predictable
-            turn = std::max(turn, std::acos(std::clamp(glm::dot(p, q) / (lp * lq), -1.0, 1.0)));
+            smallestCos = std::min(smallestCos, std::clamp(glm::dot(p, q) / (lp * lq), -1.0, 1.0));
         }
     }
-    return turn;
+    return std::acos(smallestCos);
 }
 
 }  // namespace
