@@ -14,7 +14,7 @@ target_include_directories(phongd_mesh_file_libraries SYSTEM PRIVATE ${PHONGD_TI
                            ${PHONGD_TINYOBJLOADER_INCLUDE})
 target_link_libraries(phongd_mesh_file_libraries PRIVATE nlohmann_json::nlohmann_json)
 
-add_library(phongd_api STATIC Base64.cpp CompactJson.cpp CameraFit.cpp FieldReader.cpp FileSet.cpp FolderFileSet.cpp GltfLoader.cpp ObjLoader.cpp Problems.cpp
+add_library(phongd_api STATIC Base64.cpp CompactJson.cpp CameraFit.cpp FastArrays.cpp FieldReader.cpp FileSet.cpp FolderFileSet.cpp GltfLoader.cpp ObjLoader.cpp Problems.cpp
             SceneDigest.cpp SceneParser.cpp $<TARGET_OBJECTS:phongd_mesh_file_libraries>)
 target_include_directories(phongd_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(phongd_api SYSTEM PUBLIC ${PHONGD_TINYGLTF_INCLUDE} ${PHONGD_TINYOBJLOADER_INCLUDE})

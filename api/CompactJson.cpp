@@ -1,5 +1,7 @@
 #include "CompactJson.h"
 
+#include "FastArrays.h"
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -31,22 +33,10 @@ constexpr std::size_t kContainerBytes = 64;
 constexpr std::size_t kMemberBytes = 96;  // map node, key string, value
 constexpr std::size_t kStringBytes = 48;
 
-float floatBits(double value) {
-    if (std::fabs(value) > double(std::numeric_limits<float>::max())) {
-        return value > 0 ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
-    }
-    return static_cast<float>(value);
-}
-
-std::uint32_t cellOf(float value) {
-    std::uint32_t cell;
-    std::memcpy(&cell, &value, sizeof cell);
-    return cell;
-}
-
 class CompactBuilder {
 public:
-    CompactBuilder(CompactDocument& document, std::size_t budget) : m_document(document), m_budget(budget) {}
+    CompactBuilder(CompactDocument& document, std::size_t budget, std::vector<PackedNumbers>* prepacked)
+        : m_document(document), m_budget(budget), m_prepacked(prepacked) {}
 
     bool null() { return value(json(nullptr), kValueBytes); }
     bool boolean(bool b) { return value(json(b), kValueBytes); }
@@ -56,6 +46,9 @@ public:
     bool number_unsigned(json::number_unsigned_t n) { return number(json(n), n <= UINT32_MAX, double(n)); }
     bool number_float(json::number_float_t x, const json::string_t& /*text*/) { return number(json(x), false, x); }
     bool string(json::string_t& s) {
+        if (m_prepacked) {
+            if (const auto index = placeholderIndex(s); index && *index < m_prepacked->size()) return prepacked(*index);
+        }
         const std::size_t bytes = kStringBytes + s.size();
         return value(json(std::move(s)), bytes);
     }
@@ -147,6 +140,17 @@ private:
         return text;
     }
 
+    // An array read ahead (FastArrays.h), charged as the packed reader would
+    // have: the array, its first kInlineElements as values, then a cell each.
+    bool prepacked(std::size_t index) {
+        PackedNumbers& packed = (*m_prepacked)[index];
+        const auto id = m_document.packed.size();
+        if (!value(json::binary({}, static_cast<std::uint64_t>(id)), kContainerBytes)) return false;
+        if (!charge(kInlineElements * kArrayElementBytes + packed.size() * sizeof(std::uint32_t))) return false;
+        m_document.packed.push_back(std::move(packed));
+        return true;
+    }
+
     bool number(json n, bool isIndex, double asDouble) {
         if (!m_stack.empty() && m_stack.back().isArray) {
             Frame& frame = m_stack.back();
@@ -183,16 +187,7 @@ private:
 
     bool pack(PackedNumbers& packed, bool isIndex, double asDouble) {
         if (!charge(sizeof(std::uint32_t))) return false;
-        if (packed.asIndices && !isIndex) {
-            // The first element that is no index: every cell becomes a float.
-            for (std::uint32_t& cell : packed.cells) cell = cellOf(static_cast<float>(cell));
-            packed.asIndices = false;
-        }
-        if (!isIndex) {
-            if (packed.nonIndices.size() < 64) packed.nonIndices.push_back(packed.cells.size());
-            ++packed.nonIndexCount;
-        }
-        packed.cells.push_back(packed.asIndices ? static_cast<std::uint32_t>(asDouble) : cellOf(floatBits(asDouble)));
+        appendPacked(packed, isIndex, asDouble);
         return true;
     }
 
@@ -230,6 +225,7 @@ private:
     CompactDocument& m_document;
     std::size_t m_budget;
     std::size_t m_used = 0;
+    std::vector<PackedNumbers>* m_prepacked;  // nullptr: no array was read ahead
     std::vector<Frame> m_stack;
     json* m_current = nullptr;
     std::optional<CompactParseError> m_error;
@@ -238,11 +234,20 @@ private:
 
 }  // namespace
 
-CompactParse parseCompactJson(std::string_view text) {
+CompactParse parseCompactJson(std::string_view text, bool readArraysAhead) {
     CompactParse result;
     CompactDocument document;
-    CompactBuilder builder(document, kBudgetFactor * text.size() + kBudgetSlack);
-    const bool ok = json::sax_parse(text.begin(), text.end(), &builder);
+    // The long number arrays read ahead; nlohmann reads the rest, the same length.
+    std::optional<PrepackedText> prepacked = readArraysAhead ? prepackNumberArrays(text) : std::nullopt;
+    const std::string_view input = prepacked ? std::string_view(prepacked->text) : text;
+    CompactBuilder builder(document, kBudgetFactor * text.size() + kBudgetSlack, prepacked ? &prepacked->arrays : nullptr);
+    const bool ok = json::sax_parse(input.begin(), input.end(), &builder);
+    if (prepacked && (!ok || builder.error() || builder.problem())) {
+        // A document refused is read again the plain way, so that its error
+        // says what it said before: nlohmann's "last read" quotes the text,
+        // placeholders and all, and the memory budget stops at another place.
+        return parseCompactJson(text, false);
+    }
     if (builder.error()) {
         result.error = builder.error();
     } else if (builder.problem()) {

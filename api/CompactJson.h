@@ -62,6 +62,8 @@ struct CompactParse {
     std::optional<FieldProblem> problem;
 };
 
-CompactParse parseCompactJson(std::string_view text);
+// readArraysAhead: the long number arrays read first (FastArrays.h); false
+// leaves them all to nlohmann, the baseline that path is tested against.
+CompactParse parseCompactJson(std::string_view text, bool readArraysAhead = true);
 
 }  // namespace phongd

@@ -24,6 +24,7 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/Base64.cpp
     ${PROJECT_SOURCE_DIR}/api/CameraFit.cpp
     ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
+    ${PROJECT_SOURCE_DIR}/api/FastArrays.cpp
     ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
     ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp

@@ -5,6 +5,7 @@ include(GoogleTest)
 
 add_executable(phongd_unit_tests
   SceneParserTest.cpp
+  FastArraysTest.cpp
   TessellationTest.cpp
   TransformTest.cpp
   ImageEncoderTest.cpp

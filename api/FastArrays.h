@@ -1,0 +1,44 @@
+#pragma once
+// The long number arrays of a JSON document (mesh positions, normals,
+// indices) read straight into packed cells with std::from_chars, before
+// nlohmann's SAX reader sees the document: its lexer copies every number's
+// characters into a token and calls strtod on it, which made it most of the
+// cost of an inline mesh.
+//
+// Each array taken here is one nlohmann would have packed (CompactJson.h):
+// more than kInlineElements elements, numbers only, every one valid JSON and
+// within range; it must also be a member's value (after ':'), so that a
+// string in its place leaves the document's grammar as it was. Anything else,
+// or any doubt (a number that overflows or underflows, an integer past 64
+// bits), is left in the text for nlohmann to read and to refuse, as before;
+// and a document refused is read again without this (parseCompactJson), so
+// that every error and problem is word for word what it was.
+#include "CompactJson.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace phongd {
+
+// The document with every array taken replaced by a placeholder string of the
+// same length (a JSON string: \u0000 and its index in `arrays`; then spaces,
+// new lines kept), so that every byte position nlohmann reports is the original's.
+struct PrepackedText {
+    std::string text;
+    std::vector<PackedNumbers> arrays;  // in document order
+};
+
+// nullopt when no array was taken, or when the document spells a NUL
+// (\u0000) anywhere, so that no string of its own can pass for a placeholder.
+std::optional<PrepackedText> prepackNumberArrays(std::string_view text);
+
+// A placeholder's index, or nullopt for any other string.
+std::optional<std::size_t> placeholderIndex(const std::string& text);
+
+// Appends one element as the packed reader does: an index while every element
+// so far is one, else every cell a float (±infinity where it overflows one).
+void appendPacked(PackedNumbers& packed, bool isIndex, double asDouble);
+
+}  // namespace phongd

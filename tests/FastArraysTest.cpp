@@ -1,0 +1,101 @@
+// The long number arrays read ahead of nlohmann (FastArrays.h) give the
+// document, the problems and the errors that nlohmann's reading gives alone.
+#include "CompactJson.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+namespace phongd {
+namespace {
+
+std::string elements(const std::vector<std::string>& values) {
+    std::string text;
+    for (std::size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + values[i];
+    return text;
+}
+
+// 20 elements: `special` at index 17, the rest small integers.
+std::string arrayWith(const std::string& special) {
+    std::vector<std::string> values;
+    for (int i = 0; i < 20; ++i) values.push_back(i == 17 ? special : std::to_string(i));
+    return "[" + elements(values) + "]";
+}
+
+void expectSameReading(const std::string& text) {
+    SCOPED_TRACE(text.size() > 300 ? text.substr(0, 300) + "…" : text);
+    const CompactParse fast = parseCompactJson(text);
+    const CompactParse slow = parseCompactJson(text, false);
+    ASSERT_EQ(fast.error.has_value(), slow.error.has_value());
+    if (slow.error) {
+        EXPECT_EQ(fast.error->position, slow.error->position);
+        EXPECT_EQ(fast.error->message, slow.error->message);
+    }
+    ASSERT_EQ(fast.problem.has_value(), slow.problem.has_value());
+    if (slow.problem) EXPECT_EQ(fast.problem->pointer, slow.problem->pointer);
+    ASSERT_EQ(fast.document.has_value(), slow.document.has_value());
+    if (!slow.document) return;
+    EXPECT_EQ(fast.document->root.dump(), slow.document->root.dump());
+    ASSERT_EQ(fast.document->packed.size(), slow.document->packed.size());
+    for (std::size_t i = 0; i < slow.document->packed.size(); ++i) {
+        const PackedNumbers& f = fast.document->packed[i];
+        const PackedNumbers& s = slow.document->packed[i];
+        EXPECT_EQ(f.asIndices, s.asIndices) << "array " << i;
+        EXPECT_EQ(f.cells, s.cells) << "array " << i;
+        EXPECT_EQ(f.nonIndices, s.nonIndices) << "array " << i;
+        EXPECT_EQ(f.nonIndexCount, s.nonIndexCount) << "array " << i;
+    }
+}
+
+TEST(FastArrays, EveryKindOfElementReadsAsNlohmannReadsIt) {
+    for (const char* special :
+         {"17", "-0", "-17", "0.5", "-0.0", "1e3", "1E+3", "2.5e-3", "4294967295", "4294967296", "-4294967296",
+          "18446744073709551615", "18446744073709551616", "123456789012345678901234567890", "1e38", "3.5e38", "-1e39",
+          "1e308", "1e400", "-1e400", "1e-400", "4.9e-324", "0.1", "16777217", "1.00000001"}) {
+        expectSameReading(std::string(R"({"positions": )") + arrayWith(special) + "}");
+    }
+}
+
+TEST(FastArrays, BadNumbersAndBadArraysAreRefusedWhereNlohmannRefusesThem) {
+    for (const char* special : {"01", "1.", ".5", "+1", "1e", "1e+", "-", "--1", "0x10", "1 2", "NaN", "Infinity", "",
+                                "\"7\"", "null", "[1]", "{}", "true"}) {
+        expectSameReading(std::string(R"({"positions": )") + arrayWith(special) + "}");
+    }
+    // Unclosed, trailing comma, an error after an array read ahead (its position must not move).
+    expectSameReading(R"({"positions": [1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18)");
+    expectSameReading(R"({"positions": [1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,]})");
+    expectSameReading(R"({"positions": [1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18], x})");
+    expectSameReading(R"({"positions": [1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18],
+                          "positions": [1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18]})");
+}
+
+TEST(FastArrays, OnlyAMembersValueIsReadAhead) {
+    const std::string a = arrayWith("0.5");
+    for (const std::string& text :
+         {"[" + a + ", " + a + "]", a, "{" + a + "}", "{\"k\" " + a + "}", "{\"a\": [" + a + "]}",
+          "{\"s\": \"" + a + "\", \"t\": \":" + a + "\"}", "{\"s\": \"\\\"\", \"a\": " + a + "}",
+          "{\"s\": \"\\\": " + a + "\"}", "{\"s\": \"\\\\\", \"a\": " + a + "}",
+          "{\"nul\": \"\\u0000\", \"a\": " + a + "}", "{\"a\":\n" + a + "\n, \"b\": [1, 2]}"}) {
+        expectSameReading(text);
+    }
+}
+
+TEST(FastArrays, ARandomMeshReadsAlike) {
+    std::mt19937 random(24);
+    std::uniform_real_distribution<double> coordinate(-1e3, 1e3);
+    std::uniform_int_distribution<int> index(0, 5000);
+    std::vector<std::string> positions, indices;
+    for (int i = 0; i < 3000; ++i) {
+        char text[40];
+        std::snprintf(text, sizeof text, "%.*g", 1 + i % 17, coordinate(random));
+        positions.push_back(text);
+        indices.push_back(std::to_string(index(random)));
+    }
+    expectSameReading("{\"objects\": [{\"type\": \"mesh\",\n \"positions\": [" + elements(positions) +
+                      "],\n \"indices\": [\n" + elements(indices) + "\n]}]}");
+}
+
+}  // namespace
+}  // namespace phongd
