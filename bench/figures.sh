@@ -35,6 +35,7 @@
 #   bench/budget_calibration.py          the error model against the reference
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
 #   build/bench/phongd_mesh_file_bench   a mesh inline, as .glb, .gltf and OBJ: parse + render
+#   bench/mesh_path_speed.py             the same triangles as a primitive, inline and as a .glb, served
 #   docker/test/compose_failover.sh      docs/containers.md's compose block (where podman-compose is)
 #   docker/test/image_sizes.sh           docs/containers.md's image sizes (the same)
 #   bench/numeric_errors.sh, bench/depth_cost.sh   docs/stability.md's numerical fixes against
@@ -324,6 +325,12 @@ PHONGD_BACKEND=egl build/bench/phongd_budget_bench --repeats "$budgetRepeats" > 
 log "build/bench/phongd_mesh_file_bench (EGL): a mesh inline, as .glb, .gltf and OBJ"
 if [ "$quick" -eq 1 ]; then meshRepeats=1; else meshRepeats=11; fi
 build/bench/phongd_mesh_file_bench --repeats "$meshRepeats" --backend egl > "$raw/mesh-file.txt"
+log "bench/mesh_path_speed.py: the textbook primitive against the same triangles inline and as a .glb, served"
+if [ "$quick" -eq 1 ]; then
+  bench/mesh_path_speed.py --alternations 1 --requests 3 > "$raw/mesh-path-speed.txt"
+else
+  bench/mesh_path_speed.py > "$raw/mesh-path-speed.txt"
+fi
 
 # The reference through a BVH: a 101,760-triangle inline UV sphere (level 160
 # of the tessellation's layout, no normals given) in the textbook's place.
@@ -746,6 +753,7 @@ blocks["png-settings"] = png_table.rstrip("\n")
 blocks["reference-times"] = reference_times
 blocks["area-light-samples"] = area_table
 mesh_lines = open(f"{raw}/mesh-file.txt").read().splitlines()
+mesh_path = open(f"{raw}/mesh-path-speed.txt").read()
 blocks["mesh-file-speed"] = (next((l for l in mesh_lines if "triangles" in l), "") +
                              f" (`phongd_mesh_file_bench` at {commit}):\n\n" +
                              "\n".join(l for l in mesh_lines if l.startswith("|")))
@@ -837,6 +845,11 @@ The reference ray caster itself:
 `bench/area_light_samples.sh egl` (render time: median of {draws} draws + readbacks).
 
 {area_table}
+
+## The mesh path against the primitive path
+
+<!-- figures:mesh-path-speed:begin -->
+{mesh_path}<!-- figures:mesh-path-speed:end -->
 """
 for name, text in blocks.items():
     if quick and name != "figures":  # that one says so in its text already

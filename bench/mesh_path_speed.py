@@ -1,0 +1,199 @@
+#!/usr/bin/env python3
+"""The mesh path against the primitive path, served: one `build/phongd serve`
+(image cache off), one kept-alive connection per form, the forms alternated in
+one run, each alternation sending --requests requests of each form in turn.
+
+The forms draw the same 35,720 triangles at the same 512x512 pixels, Phong:
+  - the textbook sphere primitive (docs/textbook-sphere.json) at tessellation 95;
+  - the same triangles (the tessellation's own layout, with their normals) as an
+    inline mesh of JSON numbers;
+  - the same as a .glb, sent as a file set (multipart/form-data, `"file"`).
+It prints a Markdown table: req/s (median over the alternations), the ratio of
+each form's time per request to the primitive's, and Server-Timing's median
+parse and render. With --write it puts the table into docs/speed.md between
+<!-- figures:mesh-path-speed:begin --> and <!-- figures:mesh-path-speed:end -->.
+
+    bench/mesh_path_speed.py [--alternations 5] [--requests 20] [--write]
+"""
+import argparse, http.client, json, math, os, re, statistics, struct, subprocess, sys, time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from phongd_server import PhongdServer  # noqa: E402
+
+LEVEL = 95  # stacks; slices are twice as many: 190 · (2 · 95 − 2) = 35,720 triangles
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def sphere(stacks):
+    """The sphere tessellation's triangles (its layout, as bench/figures.sh's inline sphere), unit
+    radius, with the vertices it repeats (each pole, the seam at phi = 2 pi) given once: a closed
+    mesh, as the renderer sees its own primitive (FaceCulling.h matches vertices by index)."""
+    slices = 2 * stacks
+    positions, ids = [0.0, 1.0, 0.0], {}
+    for j in range(1, stacks):
+        theta = math.pi * j / stacks
+        for i in range(slices):
+            phi = 2 * math.pi * i / slices
+            ids[j, i] = len(positions) // 3
+            positions += [math.sin(theta) * math.sin(phi), math.cos(theta), math.sin(theta) * math.cos(phi)]
+    south = len(positions) // 3
+    positions += [0.0, -1.0, 0.0]
+
+    def vertex(j, i):
+        return 0 if j == 0 else south if j == stacks else ids[j, i % slices]
+
+    indices = []
+    for j in range(stacks):
+        for i in range(slices):
+            a, b, c, d = vertex(j, i), vertex(j, i + 1), vertex(j + 1, i), vertex(j + 1, i + 1)
+            if j != 0:
+                indices += [a, c, b]
+            if j != stacks - 1:
+                indices += [b, c, d]
+    positions = [round(p, 6) for p in positions]
+    return positions, list(positions), indices  # a unit sphere's normal is its position
+
+
+def glb(positions, normals, indices):
+    """A glTF 2.0 binary of one mesh: positions, normals, uint32 indices."""
+    def pad(data, fill):
+        return data + fill * (-len(data) % 4)
+    pos = struct.pack(f"<{len(positions)}f", *positions)
+    nrm = struct.pack(f"<{len(normals)}f", *normals)
+    idx = struct.pack(f"<{len(indices)}I", *indices)
+    binary = pos + nrm + idx
+    count = len(positions) // 3
+    lows = [min(positions[k::3]) for k in range(3)]
+    highs = [max(positions[k::3]) for k in range(3)]
+    doc = {
+        "asset": {"version": "2.0"},
+        "buffers": [{"byteLength": len(binary)}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(pos), "target": 34962},
+                        {"buffer": 0, "byteOffset": len(pos), "byteLength": len(nrm), "target": 34962},
+                        {"buffer": 0, "byteOffset": len(pos) + len(nrm), "byteLength": len(idx), "target": 34963}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": count, "type": "VEC3", "min": lows, "max": highs},
+                      {"bufferView": 1, "componentType": 5126, "count": count, "type": "VEC3"},
+                      {"bufferView": 2, "componentType": 5125, "count": len(indices), "type": "SCALAR"}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}]}],
+        "nodes": [{"mesh": 0}],
+        "scenes": [{"nodes": [0]}],
+        "scene": 0,
+    }
+    text = pad(json.dumps(doc, separators=(",", ":")).encode(), b" ")
+    binary = pad(binary, b"\0")
+    chunks = struct.pack("<II", len(text), 0x4E4F534A) + text + struct.pack("<II", len(binary), 0x004E4942) + binary
+    return struct.pack("<III", 0x46546C67, 2, 12 + len(chunks)) + chunks
+
+
+def multipart(scene, files):
+    boundary = "phongd-mesh-path-speed"
+    body = b""
+    for name, data, kind in [("scene", scene, "application/json")] + files:
+        body += (f"--{boundary}\r\nContent-Disposition: form-data; name=\"{name}\"; filename=\"{name}\"\r\n"
+                 f"Content-Type: {kind}\r\n\r\n").encode() + data + b"\r\n"
+    return body + f"--{boundary}--\r\n".encode(), f"multipart/form-data; boundary={boundary}"
+
+
+def forms():
+    textbook = json.load(open(os.path.join(ROOT, "docs", "textbook-sphere.json")))
+    material = textbook["objects"][0]["material"]
+    primitive = dict(textbook, render={"shading": "phong", "tessellation": LEVEL})
+    positions, normals, indices = sphere(LEVEL)
+    inline = dict(primitive, objects=[{"type": "mesh", "positions": positions, "normals": normals,
+                                       "indices": indices, "material": material}])
+    file_scene = dict(primitive, objects=[{"type": "mesh", "file": "sphere.glb", "material": material}])
+    file_body, file_type = multipart(json.dumps(file_scene).encode(),
+                                     [("sphere.glb", glb(positions, normals, indices), "model/gltf-binary")])
+    compact = (",", ":")
+    return [
+        ("textbook primitive (sphere, tessellation 95)", json.dumps(primitive, separators=compact).encode(),
+         "application/json"),
+        ("the same triangles inline (positions, normals, indices)", json.dumps(inline, separators=compact).encode(),
+         "application/json"),
+        (".glb file set (multipart)", file_body, file_type),
+    ], len(indices) // 3
+
+
+def timing(header, name):
+    found = re.search(rf"(?:^|, ){name};dur=([0-9.]+)", header or "")
+    return float(found.group(1)) if found else float("nan")
+
+
+def measure(port, body, kind, requests):
+    """req/s of `requests` requests on one kept-alive connection, and their Server-Timing parse and render."""
+    connection = http.client.HTTPConnection("127.0.0.1", port, timeout=120)
+    parse, render = [], []
+    try:
+        start = time.monotonic()
+        for _ in range(requests):
+            connection.request("POST", "/v1/render", body=body, headers={"Content-Type": kind})
+            answer = connection.getresponse()
+            image = answer.read()
+            if answer.status != 200 or not image.startswith(b"\x89PNG"):
+                raise RuntimeError(f"HTTP {answer.status}: {image[:300]!r}")
+            parse.append(timing(answer.getheader("Server-Timing"), "parse"))
+            render.append(timing(answer.getheader("Server-Timing"), "render"))
+        seconds = time.monotonic() - start
+    finally:
+        connection.close()
+    return requests / seconds, statistics.median(parse), statistics.median(render)
+
+
+def table(alternations, requests):
+    binary = os.path.join(ROOT, "build", "phongd")
+    cases, triangles = forms()
+    rates = {name: [] for name, _, _ in cases}
+    parse = {name: [] for name, _, _ in cases}
+    render = {name: [] for name, _, _ in cases}
+    with PhongdServer(binary, "--workers", "1") as server:
+        for name, body, kind in cases:  # one warm-up request each: programs compiled, meshes cached
+            measure(server.port, body, kind, 1)
+        for _ in range(alternations):
+            for name, body, kind in cases:
+                rate, p, r = measure(server.port, body, kind, requests)
+                rates[name].append(rate)
+                parse[name].append(p)
+                render[name].append(r)
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
+                            text=True).stdout.strip()
+    base = statistics.median(rates[cases[0][0]])
+    lines = [f"`bench/mesh_path_speed.py --alternations {alternations} --requests {requests}` at {commit}: "
+             f"{triangles:,} triangles, 512×512, Phong, `phongd serve --workers 1 --cache-bytes 0`, one kept-alive "
+             f"connection per form, {alternations} alternations of {requests} requests each; req/s is the median "
+             f"over the alternations, the ratio is the form's time per request over the primitive's "
+             f"(the target: at most 1.3), parse and render are Server-Timing's medians.",
+             "",
+             "| form | bytes | req/s | time ÷ primitive | parse | render |",
+             "|---|---|---|---|---|---|"]
+    for name, body, _ in cases:
+        rate = statistics.median(rates[name])
+        lines.append(f"| {name} | {len(body):,} | {rate:.1f} | {base / rate:.2f} | "
+                     f"{statistics.median(parse[name]):.1f} ms | {statistics.median(render[name]):.1f} ms |")
+    return "\n".join(lines) + "\n"
+
+
+def write(text):
+    path = os.path.join(ROOT, "docs", "speed.md")
+    begin, end = "<!-- figures:mesh-path-speed:begin -->", "<!-- figures:mesh-path-speed:end -->"
+    doc = open(path).read()
+    doc, n = re.subn(re.escape(begin) + ".*?" + re.escape(end), lambda _: f"{begin}\n{text}{end}", doc, flags=re.S)
+    if n != 1:
+        sys.exit(f"{path}: no figures:mesh-path-speed markers")
+    open(path, "w").write(doc)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--alternations", type=int, default=5)
+    parser.add_argument("--requests", type=int, default=20)
+    parser.add_argument("--write", action="store_true", help="put the table into docs/speed.md")
+    args = parser.parse_args()
+    text = table(args.alternations, args.requests)
+    sys.stdout.write(text)
+    if args.write:
+        write(text)
+        print("docs/speed.md: mesh path speed table updated", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
