@@ -14,6 +14,7 @@
 #include "ObjectMaterials.h"
 #include "RenderError.h"
 #include "RenderTarget.h"
+#include "SceneDigest.h"
 #include "SurfaceProgram.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
@@ -42,7 +43,8 @@ std::size_t targetBytes(const RenderTargetFormat& f) {
     return std::size_t(f.width) * f.height * std::max(f.samples, 1) * (colorBytes + 4);
 }
 
-// The tessellated primitive meshes kept between frames, by the bytes of their
+// The tessellated primitive meshes and the inline meshes (by content) kept
+// between frames, by the bytes of their
 // buffers: one box at level 512 is some 150 MB, so a cap by count let a worker
 // hold gigabytes. The least recently drawn go first; a frame's own meshes stay
 // until it is done, so one frame may pass the cap (up to the triangle limit).
@@ -121,7 +123,7 @@ struct GLRenderer::PreparedObject {
     glm::mat3 worldNormalFromUnit;
     bool mirrored;  // negative determinant: the winding, and so the front face, flips
     HiddenFaces hidden;
-    std::optional<MeshData> inlineMesh;
+    const GpuMesh* inlineMesh;  // an inline mesh's, from the cache; nullptr for a primitive
 };
 
 GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits, const GLRendererOptions& rendererOptions)
@@ -211,12 +213,34 @@ const GpuMesh& GLRenderer::primitiveMesh(const Object& object, int level, bool f
         MeshData mesh = tessellate(object.shape, level);
         if (flat) mesh = flatten(mesh);
         CachedMesh entry{std::make_unique<GpuMesh>(*m_gl, mesh), m_frame};
+        ++m_meshUploads;
         m_meshBytes += entry.mesh->bytes();
         found = m_primitiveMeshes.emplace(key, std::move(entry)).first;
         trimMeshCache(m_frame);
     }
     found->second.lastFrame = m_frame;
     return *found->second.mesh;
+}
+
+const GLRenderer::CachedMesh& GLRenderer::contentMesh(const TriangleMesh& source, bool flat) {
+    // The same map as the primitives', so one byte cap bounds both; "mesh:"
+    // keeps the keys apart (a primitive's starts with its shape's index).
+    const std::string key = "mesh:" + meshDigest(source) + (flat ? "f" : "s");
+    auto found = m_primitiveMeshes.find(key);
+    if (found == m_primitiveMeshes.end()) {
+        MeshData mesh = tessellate(Shape(source), 1);
+        CachedMesh entry;
+        entry.offset = recentre(mesh);
+        if (m_options.specialise) entry.closure = meshClosure(mesh);
+        entry.mesh = std::make_unique<GpuMesh>(*m_gl, flat ? flatten(mesh) : mesh);
+        entry.lastFrame = m_frame;
+        ++m_meshUploads;
+        m_meshBytes += entry.mesh->bytes();
+        found = m_primitiveMeshes.emplace(key, std::move(entry)).first;
+        trimMeshCache(m_frame);
+    }
+    found->second.lastFrame = m_frame;
+    return found->second;
 }
 
 void GLRenderer::trimMeshCache(unsigned long long keepFrame) {
@@ -285,16 +309,17 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         }
         glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
         const glm::dmat3 linear(worldFromUnit);
-        std::optional<MeshData> inlineMesh;
-        if (std::holds_alternative<TriangleMesh>(object.shape)) {
-            inlineMesh = tessellate(object.shape, 1);
-            worldFromUnit = worldFromUnit * glm::translate(glm::dmat4(1.0), recentre(*inlineMesh));
+        const GpuMesh* inlineMesh = nullptr;
+        MeshClosure closure = MeshClosure::Open;
+        if (const auto* mesh = std::get_if<TriangleMesh>(&object.shape)) {
+            const CachedMesh& cached = contentMesh(*mesh, m_lastPlan.objects[i].method == ShadingMethod::Flat);
+            inlineMesh = cached.mesh.get();
+            closure = cached.closure;
+            worldFromUnit = worldFromUnit * glm::translate(glm::dmat4(1.0), cached.offset);
         }
         PreparedObject item{&object, m_lastPlan.objects[i].method, level,
                             glm::mat4(relativeFromWorld * worldFromUnit), normalMatrix(linear),
-                            glm::determinant(linear) < 0.0, HiddenFaces::None, std::move(inlineMesh)};
-        MeshClosure closure = MeshClosure::Open;
-        if (item.inlineMesh && m_options.specialise) closure = meshClosure(*item.inlineMesh);
+                            glm::determinant(linear) < 0.0, HiddenFaces::None, inlineMesh};
         if (m_options.specialise) item.hidden = hiddenFaces(object, closure, bound, view, scene.camera);
         prepared.push_back(std::move(item));
     }
@@ -478,7 +503,8 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
             gl.UniformMatrix4fv(bound->worldFromObject, 1, GL_FALSE, glm::value_ptr(item.relativeFromUnit));
             gl.UniformMatrix3fv(bound->worldNormalFromObject, 1, GL_FALSE, glm::value_ptr(item.worldNormalFromUnit));
         };
-        const bool hasTexcoords = item.inlineMesh && !item.inlineMesh->texcoords.empty();
+        const auto* sourceMesh = std::get_if<TriangleMesh>(&item.object->shape);
+        const bool hasTexcoords = sourceMesh && !sourceMesh->texcoords.empty();
         std::optional<GpuTexture> texture;  // the part's, uploaded for this frame
         auto setMaterial = [&](const Material& material) {
             const bool textured = material.colorTexture && hasTexcoords;
@@ -508,7 +534,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         const bool flat = item.shading == ShadingMethod::Flat;
         const std::size_t objectIndex = std::size_t(item.object - scene.objects.data());
         if (item.inlineMesh) {
-            const GpuMesh mesh(gl, flat ? flatten(*item.inlineMesh) : *item.inlineMesh);
+            const GpuMesh& mesh = *item.inlineMesh;
             const std::vector<MeshPart>& parts = std::get<TriangleMesh>(item.object->shape).parts;
             if (parts.empty()) {
                 setMaterial(item.object->material);
