@@ -4,6 +4,7 @@
 #include "ErrorModel.h"
 #include "MeshFileWriters.h"
 #include "ObjectMaterials.h"
+#include "SceneDigest.h"
 #include "SceneParser.h"
 #include "TestSupport.h"
 
@@ -193,5 +194,20 @@ TEST(MeshParts, TheErrorModelTakesEachTermAtItsLargestPart) {
     EXPECT_GT(withParts.lights[0].specular, firstPart.lights[0].specular) << "the shiny part's highlight must count";
 }
 
+// The GL renderer keeps one GPU mesh per meshDigest: texture coordinates are
+// part of what it uploads, so two meshes that differ only there must not share one.
+TEST(MeshParts, MeshesThatDifferOnlyInTextureCoordinatesHaveTwoDigests) {
+    TriangleMesh a;
+    a.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    a.indices = {0, 1, 2};
+    a.texcoords = {0, 0, 1, 0, 0, 1};
+    TriangleMesh b = a;
+    b.texcoords = {0, 0, 0.5f, 0, 0, 0.5f};
+    EXPECT_NE(meshDigest(a), meshDigest(b));
+    b.texcoords = a.texcoords;
+    EXPECT_EQ(meshDigest(a), meshDigest(b));
+}
+
 }  // namespace
 }  // namespace phongd
+

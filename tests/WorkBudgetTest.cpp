@@ -72,7 +72,7 @@ TEST(WorkBudget, APassedDeadlineStopsTinyobjloadersLineLoop) {
     WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
     WorkBudget::Scope scope(budget);
     BudgetedObjReader reader;
-    EXPECT_THROW(reader.parse(obj, std::nullopt, true), WorkBudgetSpent);
+    EXPECT_THROW(reader.parse(obj, /*materials*/ nullptr, true), WorkBudgetSpent);
     EXPECT_EQ(budget.checks(), WorkBudget::kStride);
 }
 
