@@ -1,5 +1,7 @@
 #include "ObjLoader.h"
 
+#include "ObjTextures.h"
+
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -91,8 +94,11 @@ std::optional<std::string> mapMaterial(const tinyobj::material_t& source, Materi
 
 // Reorders the triangles so that each material's are one run, and gives each
 // run its part; a face without a material takes phongd's default.
+// textures[id]: material id's diffuse map, where it is drawn (else nullptr).
 std::optional<std::string> groupByMaterial(const std::vector<int>& faceMaterial,
-                                           const std::vector<tinyobj::material_t>& materials, LoadedMesh& loaded) {
+                                           const std::vector<tinyobj::material_t>& materials,
+                                           const std::vector<std::shared_ptr<const Texture>>& textures,
+                                           LoadedMesh& loaded) {
     // rank[id + 1]: the material's place in the order of first appearance (a
     // counting sort, linear in the faces however many materials there are).
     std::vector<int> rank(materials.size() + 1, -1);
@@ -114,6 +120,7 @@ std::optional<std::string> groupByMaterial(const std::vector<int>& faceMaterial,
         MeshPart part{first, counts[r], Material{}};
         if (order[r] >= 0) {
             if (auto bad = mapMaterial(materials[std::size_t(order[r])], part.material)) return bad;
+            part.material.colorTexture = textures[std::size_t(order[r])];
         }
         mesh.parts.push_back(part);
         next[r] = first;
@@ -138,7 +145,8 @@ std::optional<std::string> groupByMaterial(const std::vector<int>& faceMaterial,
 // warns of a missing library).
 class FileSetMaterials final : public tinyobj::MaterialReader {
 public:
-    FileSetMaterials(const FileSet& files, std::string_view objName) : m_files(files), m_objName(objName) {}
+    FileSetMaterials(const FileSet& files, std::string_view objName, const Limits& limits)
+        : m_files(files), m_objName(objName), m_textures(limits) {}
 
     bool operator()(const std::string& library, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* materialOfName, std::string* warning, std::string* error) override {
@@ -146,12 +154,22 @@ public:
         const std::optional<std::string> bytes = read("mtllib", library);
         if (!bytes) return false;
         std::istringstream stream(*bytes);
-        const std::size_t first = materials->size();
         tinyobj::LoadMtl(materialOfName, materials, &stream, warning, error);
-        for (std::size_t i = first; i < materials->size(); ++i) {
-            if (!(*materials)[i].diffuse_texname.empty()) diffuseMaps.push_back((*materials)[i].diffuse_texname);
-        }
         return true;
+    }
+
+    // The diffuse map (map_Kd) a material names, read from the set and
+    // decoded; nullptr with `problem` set where it cannot be.
+    std::shared_ptr<const Texture> texture(const std::string& reference) {
+        const std::optional<std::string> bytes = read("map_Kd", reference);
+        if (!bytes) return nullptr;
+        std::string path = reference;
+        std::replace(path.begin(), path.end(), '\\', '/');
+        const std::string name = resolveReference(m_objName, path).name;
+        std::string why;
+        auto decoded = m_textures.texture(name, *bytes, why);
+        if (!decoded) problem = "map_Kd \"" + reference.substr(0, 200) + "\" (the file \"" + name + "\") " + why;
+        return decoded;
     }
 
     // The bytes of a file the OBJ or its MTL names (`what`: the keyword naming it).
@@ -178,17 +196,47 @@ public:
 
     std::optional<std::string> problem;
     std::string missingFile;
-    std::vector<std::string> diffuseMaps;  // the map_Kd of every material read, as written
 
 private:
     const FileSet& m_files;
     std::string m_objName;
+    ObjTextures m_textures;
 };
+
+// Normals for vertices split by their vt, computed as for the file's own
+// vertices: area-weighted over every face that shares the file's position
+// (as for an inline mesh), so a vt seam is no seam in the shading.
+// vertexPosition[k]: the file's position index of vertex k.
+std::vector<float> sharedNormals(const std::vector<tinyobj::real_t>& filePositions,
+                                 const std::vector<std::uint32_t>& vertexPosition,
+                                 const std::vector<std::uint32_t>& indices) {
+    std::vector<glm::dvec3> sums(filePositions.size() / 3, glm::dvec3(0.0));
+    auto at = [&](std::uint32_t p) {
+        return glm::dvec3(filePositions[3 * p], filePositions[3 * p + 1], filePositions[3 * p + 2]);
+    };
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+        const std::uint32_t a = vertexPosition[indices[t]], b = vertexPosition[indices[t + 1]],
+                            c = vertexPosition[indices[t + 2]];
+        const glm::dvec3 weighted = glm::cross(at(b) - at(a), at(c) - at(a));
+        sums[a] += weighted;
+        sums[b] += weighted;
+        sums[c] += weighted;
+    }
+    std::vector<float> normals;
+    normals.reserve(3 * vertexPosition.size());
+    for (std::uint32_t p : vertexPosition) {
+        const double length = glm::length(sums[p]);
+        const glm::dvec3 n = length > 0.0 ? sums[p] / length : glm::dvec3(0.0);  // degenerate
+        normals.insert(normals.end(), {float(n.x), float(n.y), float(n.z)});
+    }
+    return normals;
+}
 
 // One OBJ document read (its materials through `materialReader`) and
 // checked; `files`, where the materials come from a file set, is asked after
-// the library has read the text whether a file it names was refused.
-LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader, const FileSetMaterials* files,
+// the library has read the text whether a file it names was refused, and
+// gives each material's diffuse map.
+LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader, FileSetMaterials* files,
                    const Limits& limits) {
     LoadedMesh loaded;
     auto refuse = [&](const char* field, std::string detail) {
@@ -220,10 +268,12 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
     if (!parsed) return refuse("obj", "is not an OBJ document phongd can read: " + firstLine(error));
     const std::size_t vertexCount = attrib.vertices.size() / 3;
     const std::size_t normalCount = attrib.normals.size() / 3;
+    const std::size_t texcoordCount = attrib.texcoords.size() / 2;
 
-    // Every corner checked, and whether every one has a normal.
+    // Every corner checked, and whether every one has a normal and a vt.
     std::size_t corners = 0;
     bool everyNormal = true;
+    bool everyTexcoord = true;
     for (const tinyobj::shape_t& shape : shapes) {
         const auto& faces = shape.mesh.num_face_vertices;
         if (std::any_of(faces.begin(), faces.end(), [](unsigned char n) { return n != 3; })) {
@@ -240,7 +290,13 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
                                          " of " + std::to_string(normalCount));
             }
             if (index.normal_index < -1) return refuse("obj", where + " uses a normal before the first");
+            if (index.texcoord_index >= 0 && static_cast<std::size_t>(index.texcoord_index) >= texcoordCount) {
+                return refuse("obj", where + " uses texture coordinate " + std::to_string(index.texcoord_index + 1) +
+                                         " of " + std::to_string(texcoordCount));
+            }
+            if (index.texcoord_index < -1) return refuse("obj", where + " uses a texture coordinate before the first");
             everyNormal = everyNormal && index.normal_index >= 0;
+            everyTexcoord = everyTexcoord && index.texcoord_index >= 0;
             ++corners;
         }
     }
@@ -249,9 +305,29 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
         if (!std::isfinite(value)) return refuse("obj", "has a vertex that is not finite as a 32-bit float");
     }
 
+    // Each material's diffuse map (ObjTextures.h), from a file set only: an
+    // inline OBJ has no files to name. Every map a material names must be a
+    // file of the set and decode, drawn or not.
+    std::vector<std::shared_ptr<const Texture>> textures(materials.size());
+    if (files) {
+        for (std::size_t i = 0; i < materials.size(); ++i) {
+            if (materials[i].diffuse_texname.empty()) continue;
+            textures[i] = files->texture(materials[i].diffuse_texname);
+            if (!textures[i]) {
+                loaded.problem = MeshFileProblem{"obj", *files->problem, files->missingFile};
+                return loaded;
+            }
+        }
+    }
+    // A map is read by the corners' vt: where some corner has none, the maps
+    // are not drawn (as a glTF primitive without TEXCOORD_0), and no vertex
+    // is split for them.
+    const bool drawMaps = everyTexcoord && std::any_of(textures.begin(), textures.end(), [](const auto& t) { return t; });
+    if (!drawMaps) std::fill(textures.begin(), textures.end(), nullptr);
+
     TriangleMesh& mesh = loaded.mesh;
     mesh.indices.reserve(corners);
-    if (!everyNormal) {
+    if (!everyNormal && !drawMaps) {
         // Positions as the file numbers them; normals computed (area-weighted)
         // over the faces that share each vertex, as for an inline mesh.
         mesh.positions.assign(attrib.vertices.begin(), attrib.vertices.end());
@@ -261,29 +337,54 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
             }
         }
     } else {
-        // OBJ indexes positions and normals apart; a mesh vertex is one pair.
-        std::unordered_map<std::uint64_t, std::uint32_t> vertexOfPair;
-        vertexOfPair.reserve(std::min(corners, static_cast<std::size_t>(limits.maxMeshVertices)));
+        // OBJ indexes positions, normals and vt apart; a mesh vertex is one
+        // distinct corner: its position, its normal (where every corner has
+        // one) and its vt (where maps are drawn). Corners of one position and
+        // different vt become separate vertices.
+        struct Corner {
+            std::uint32_t position, normal, texcoord;
+            bool operator==(const Corner& o) const { return position == o.position && normal == o.normal && texcoord == o.texcoord; }
+        };
+        struct CornerHash {
+            std::size_t operator()(const Corner& c) const {
+                return std::hash<std::uint64_t>()(std::uint64_t(c.position) << 32 | c.normal) ^ (std::size_t(c.texcoord) * 0x9e3779b97f4a7c15ull);
+            }
+        };
+        std::unordered_map<Corner, std::uint32_t, CornerHash> vertexOfCorner;
+        vertexOfCorner.reserve(std::min(corners, static_cast<std::size_t>(limits.maxMeshVertices)));
+        std::vector<std::uint32_t> positionOfVertex;  // the file's position index of each mesh vertex
         for (const tinyobj::shape_t& shape : shapes) {
             for (const tinyobj::index_t& index : shape.mesh.indices) {
-                const std::uint64_t pair = std::uint64_t(std::uint32_t(index.vertex_index)) << 32 |
-                                           std::uint32_t(index.normal_index);
-                auto [it, added] = vertexOfPair.emplace(pair, static_cast<std::uint32_t>(vertexOfPair.size()));
+                const Corner corner{std::uint32_t(index.vertex_index), everyNormal ? std::uint32_t(index.normal_index) : 0u,
+                                    drawMaps ? std::uint32_t(index.texcoord_index) : 0u};
+                auto [it, added] = vertexOfCorner.emplace(corner, static_cast<std::uint32_t>(vertexOfCorner.size()));
                 if (added) {
-                    if (vertexOfPair.size() > static_cast<std::size_t>(limits.maxMeshVertices)) {
+                    if (vertexOfCorner.size() > static_cast<std::size_t>(limits.maxMeshVertices)) {
                         return refuse("obj", "has more than " + std::to_string(limits.maxMeshVertices) +
-                                                 " distinct vertex and normal pairs: a mesh may have at most that many vertices");
+                                                 " distinct corners (position, normal, vt): a mesh may have at most that many vertices");
                     }
+                    positionOfVertex.push_back(corner.position);
                     for (int c = 0; c < 3; ++c) {
                         mesh.positions.push_back(attrib.vertices[3 * std::size_t(index.vertex_index) + c]);
+                        if (!everyNormal) continue;
                         const float n = attrib.normals[3 * std::size_t(index.normal_index) + c];
                         if (!std::isfinite(n)) return refuse("obj", "has a normal that is not finite as a 32-bit float");
                         mesh.normals.push_back(n);
+                    }
+                    if (drawMaps) {
+                        const float u = attrib.texcoords[2 * std::size_t(index.texcoord_index)];
+                        const float v = attrib.texcoords[2 * std::size_t(index.texcoord_index) + 1];
+                        if (!std::isfinite(u) || !std::isfinite(v)) {
+                            return refuse("obj", "has a texture coordinate that is not finite as a 32-bit float");
+                        }
+                        // OBJ's v = 0 is the image's bottom row, Texture.h's its top (ObjTextures.h).
+                        mesh.texcoords.insert(mesh.texcoords.end(), {u, 1.0f - v});
                     }
                 }
                 mesh.indices.push_back(it->second);
             }
         }
+        if (!everyNormal) mesh.normals = sharedNormals(attrib.vertices, positionOfVertex, mesh.indices);
     }
 
     // Each usemtl group its MTL material: the triangles regrouped by material,
@@ -296,7 +397,7 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
         }
     }
     if (faceMaterial.size() != corners / 3) return refuse("obj", "has faces without a material slot");
-    if (auto bad = groupByMaterial(faceMaterial, materials, loaded)) return refuse("mtl", *bad);
+    if (auto bad = groupByMaterial(faceMaterial, materials, textures, loaded)) return refuse("mtl", *bad);
     return loaded;
 }
 
@@ -314,21 +415,10 @@ LoadedMesh loadObj(std::string_view obj, std::optional<std::string_view> mtl, co
 }
 
 LoadedMesh loadObj(std::string_view obj, const FileSet& files, std::string_view name, const Limits& limits) {
-    FileSetMaterials materials(files, name);
-    LoadedMesh loaded = readObj(obj, &materials, &materials, limits);
-    if (!loaded.ok()) return loaded;
-    // The diffuse colour maps (map_Kd) the materials name: each must be a file
-    // of the set, named relative to the OBJ's folder, as its MTL libraries are.
-    // They are looked up here, and refused here when missing, so that an OBJ
-    // is read alike whether or not its texture is drawn.
-    for (const std::string& map : materials.diffuseMaps) {
-        if (!materials.read("map_Kd", map)) {
-            loaded.mesh = TriangleMesh{};
-            loaded.problem = MeshFileProblem{"obj", *materials.problem, materials.missingFile};
-            return loaded;
-        }
-    }
-    return loaded;
+    // The MTL libraries and the diffuse colour maps (map_Kd) are files of the
+    // set, named relative to the OBJ's folder; readObj reads and decodes them.
+    FileSetMaterials materials(files, name, limits);
+    return readObj(obj, &materials, &materials, limits);
 }
 
 }  // namespace phongd

@@ -32,6 +32,7 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/MaterialMapping.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/ObjTextures.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjectMaterials.cpp
     ${PROJECT_SOURCE_DIR}/api/Problems.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneDigest.cpp

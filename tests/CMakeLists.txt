@@ -19,6 +19,7 @@ add_executable(phongd_unit_tests
   FileSetTest.cpp
   MeshPartsTest.cpp
   TextureTest.cpp
+  ObjTextureTest.cpp
   CameraFitTest.cpp
   HighlightResolutionTest.cpp
   DepthRiskTest.cpp)
@@ -41,6 +42,7 @@ add_executable(phongd_gl_tests
   MeshFileGLTest.cpp
   MeshPartsGLTest.cpp
   TextureGLTest.cpp
+  ObjTextureGLTest.cpp
   NumericalStabilityGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,7 +6,9 @@
 #include "GltfLoader.h"
 #include "MeshFileWriters.h"
 #include "ObjLoader.h"
+#include "OpenImageIOPlugin.h"
 #include "SceneParser.h"
+#include "TextureImages.h"
 
 #include <gtest/gtest.h>
 
@@ -146,7 +148,9 @@ TEST(ObjFileSet, MtllibAndMapKdAreReadFromTheSet) {
     LoadedMesh loaded = loadObj(obj, files, "box/cube.obj", Limits{});
     ASSERT_FALSE(loaded.ok()) << "map_Kd's file is not there yet";
     EXPECT_EQ(loaded.problem->missingFile, "box/tex/red.png");
-    ASSERT_FALSE(files.add("box/tex/red.png", "\x89PNG"));
+    // The map is decoded as well as found (a real PNG).
+    installTextureDecoder();
+    ASSERT_FALSE(files.add("box/tex/red.png", test::encodeImage(test::distinctTexels(), 4, 4, "png")));
     loaded = loadObj(obj, files, "box/cube.obj", Limits{});
     ASSERT_TRUE(loaded.ok()) << loaded.problem->detail;
     ASSERT_TRUE(loaded.material);
@@ -157,7 +161,8 @@ TEST(ObjFileSet, ABackslashInAnObjOrMtlPathSeparatesFolders) {
     const std::string obj = test::objOf(unitCube(), "red");
     MemoryFileSet files{Limits{}};
     ASSERT_FALSE(files.add("scene.mtl", "newmtl red\nKd 0.8 0.1 0.1\nmap_Kd .\\tex\\red.png\n"));
-    ASSERT_FALSE(files.add("tex/red.png", "\x89PNG"));
+    installTextureDecoder();
+    ASSERT_FALSE(files.add("tex/red.png", test::encodeImage(test::distinctTexels(), 4, 4, "png")));
     const LoadedMesh loaded = loadObj(obj, files, "cube.obj", Limits{});
     EXPECT_TRUE(loaded.ok()) << loaded.problem->detail;
 }
