@@ -56,6 +56,10 @@ picture cube-usemtl OBJ cube_usemtl.obj "-1.4, 0.9, -1.2" \
   "3 usemtl groups, one naming no material" ', "material": {"ka": 0.05}' cube_usemtl.mtl
 picture box-textured glTF2/BoxTextured-glTF BoxTextured.gltf "1, 0.8, 1.4" \
   "baseColorTexture (PNG, its .bin beside)" "" BoxTextured0.bin CesiumLogoFlat.png
+# Its MTL names its five JPEG maps with Windows paths (".\SpiderTex.jpg").
+picture spider OBJ spider.obj "1, 0.7, 1.3" \
+  "map_Kd with vt (5 JPEG maps, its .mtl beside)" "" spider.mtl SpiderTex.jpg drkwood2.jpg engineflare1.jpg \
+  wal67ar_small.jpg wal69ar_small.jpg
 
 commit=$(git rev-parse --short HEAD)
 python3 - "$rows" "$commit" <<'PY'
