@@ -3,11 +3,13 @@
 // one, median of --repeat frames after one warm frame. The constants of
 // renderer/CostEstimate.cpp were fitted from this table (docs/programs.md).
 //   build/bench/phongd_cost_bench [--reference] [--repeat N] scene.json ...
+// A scene's mesh files are read from its folder (as `phongd render` does).
 // With --cancel-after-ms N, each scene is instead rendered (GL, or the
 // reference with --reference) with its cancel flag set N ms in: it prints how
 // long the render went on after the flag, and how many chunks it had done.
 //   build/bench/phongd_cost_bench --reference --cancel-after-ms 3000 scene.json
 #include "CostEstimate.h"
+#include "FolderFileSet.h"
 #include "FrameMemory.h"
 #include "GLRenderer.h"
 #include "RenderError.h"
@@ -56,7 +58,10 @@ int main(int argc, char** argv) {
     for (const std::string& path : files) {
         std::ifstream file(path);
         const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-        const ParseResult parsed = parseScene(text, limits);
+        // A mesh's "file" (and its textures) resolve in the scene file's folder, as for `phongd render`.
+        const std::string folder = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
+        const FolderFileSet sceneFiles(folder, limits);
+        const ParseResult parsed = parseScene(text, limits, {}, sceneFiles);
         if (!parsed.ok()) {
             std::printf("%-44s does not parse\n", path.c_str());
             continue;

@@ -22,6 +22,14 @@ constexpr double kFragmentLightNs = 7.0;   // one light evaluation in a Phong fr
 constexpr double kVertexLightNs = 3.0;     // one light evaluation at a Gouraud or flat vertex
 constexpr double kTriangleNs = 45.0;       // set-up, binning and the vertex shader's fixed part
 constexpr double kPixelNs = 8.0;           // clear, resolve and readback of a pixel
+// A mesh's parts and textures (measured with bench/CostBench.cpp on OBJ file
+// sets, docs/programs.md): a draw call and its uniforms per part after the
+// first; a textured part's texture uploaded (the GL path uploads it for each
+// part, each frame), per texel; a fragment that samples a texture, beyond an
+// untextured one's.
+constexpr double kPartNs = 2000.0;
+constexpr double kTexelUploadNs = 1.0;
+constexpr double kTexturedFragmentNs = 2.0;
 
 // The reference, per core: a pixel's fixed cost (its centre ray, the
 // silhouette data), a ray's, its test against one primitive (a mesh: per BVH
@@ -74,6 +82,25 @@ double projectedPixels(const Object& object, const BoundingSphere& bound, const 
     return std::min(disk, image) * layers;
 }
 
+// What a mesh's parts and base-colour textures add to its frame: `pixels`
+// are the fragments it may cover, shared among its parts by their triangles.
+// A texture is drawn only where the mesh has texture coordinates.
+double partsAndTexturesNs(const Object& object, double pixels) {
+    const auto* mesh = std::get_if<TriangleMesh>(&object.shape);
+    if (!mesh) return 0.0;
+    double ns = kPartNs * double(std::max<std::size_t>(mesh->parts.size(), 1) - 1);
+    if (mesh->texcoords.empty()) return ns;
+    const double triangles = double(mesh->indices.size() / 3);
+    auto textured = [&](const Material& material, double share) {
+        if (!material.colorTexture) return;
+        const Texture& texture = *material.colorTexture;
+        ns += kTexelUploadNs * double(texture.width) * double(texture.height) + kTexturedFragmentNs * pixels * share;
+    };
+    if (mesh->parts.empty()) textured(object.material, 1.0);
+    for (const MeshPart& part : mesh->parts) textured(part.material, triangles > 0.0 ? double(part.triangleCount) / triangles : 0.0);
+    return ns;
+}
+
 }  // namespace
 
 CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads, int referenceSamples,
@@ -122,8 +149,10 @@ CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenc
         const bool perFragment = method == ShadingMethod::Phong;
         const double fragmentNs = pixels * (kFragmentNs + (perFragment ? kFragmentLightNs * evaluations : 0.0));
         const double vertexNs = double(triangles) * (kTriangleNs + (perFragment ? 0.0 : 3.0 * kVertexLightNs * evaluations));
+        const double partNs = partsAndTexturesNs(object, pixels);
         cost.objectVertexMs[i] = vertexNs * 1e-6;
-        cost.objectGlMs[i] = (fragmentNs + vertexNs) * 1e-6;
+        cost.objectGlMs[i] = (fragmentNs + vertexNs + partNs) * 1e-6;
+        cost.glPartMs += partNs * 1e-6;
         cost.glFragmentMs += fragmentNs * 1e-6;
         cost.glVertexMs += vertexNs * 1e-6;
         if (cost.objectVertexMs[i] > heaviestVertexMs) {
@@ -133,7 +162,7 @@ CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenc
         const auto* mesh = std::get_if<TriangleMesh>(&object.shape);
         rayObjectNs += kRayObjectNs * (mesh ? 2.0 * std::log2(double(std::max<long long>(triangles, 2))) : 1.0);
     }
-    cost.glMs = cost.glFragmentMs + cost.glVertexMs + cost.pixels * kPixelNs * 1e-6;
+    cost.glMs = cost.glFragmentMs + cost.glVertexMs + cost.glPartMs + cost.pixels * kPixelNs * 1e-6;
 
     // The pointer names what to reduce: the triangles where they dominate,
     // else the area light with the most samples where lights dominate the

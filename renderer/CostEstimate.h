@@ -30,7 +30,8 @@ struct CostEstimate {
 
     double glFragmentMs = 0.0;
     double glVertexMs = 0.0;
-    double glMs = 0.0;               // fragment + vertex + readback
+    double glPartMs = 0.0;           // meshes' parts and textures: draw calls, uploads, sampling
+    double glMs = 0.0;               // fragment + vertex + parts + readback
     std::vector<double> objectGlMs;  // per scene object, 0 where not drawn
     std::vector<double> objectVertexMs;
     std::string glPointer;  // what dominates the GL cost: "/image", "/lights/3/samples", "/objects/2"

@@ -91,5 +91,38 @@ TEST(CostControlTest, TheEstimateGrowsWithPixelsLightsAndTriangles) {
     EXPECT_EQ(estimateCost(behind, limits).triangles, 0);
 }
 
+// A mesh's parts and textures enter the GL estimate (renderer/CostEstimate.cpp):
+// a draw call per part after the first, a textured part's upload per texel
+// and its fragments' sampling, all only where the texture is drawn (the mesh
+// has texture coordinates).
+TEST(CostControlTest, AMeshsPartsAndTexturesAreCounted) {
+    const Scene plain = test::sceneFrom(R"({"image": {"width": 256, "height": 256},
+        "objects": [{"type": "mesh", "positions": [-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0],
+                     "indices": [0, 1, 2, 0, 2, 3]}], "render": {"shading": "phong"}})");
+    const Limits limits;
+    const CostEstimate base = estimateCost(plain, limits);
+    EXPECT_EQ(base.glPartMs, 0.0);
+
+    Scene parted = plain;
+    auto& mesh = std::get<TriangleMesh>(parted.objects[0].shape);
+    mesh.parts = {MeshPart{0, 1, Material{}}, MeshPart{1, 1, Material{}}};
+    const CostEstimate twoParts = estimateCost(parted, limits);
+    EXPECT_NEAR(twoParts.glPartMs, 0.002, 1e-9) << "one draw call beyond the first, 2 µs";
+    EXPECT_NEAR(twoParts.glMs - base.glMs, twoParts.glPartMs, 1e-9);
+
+    auto texture = std::make_shared<Texture>();
+    texture->width = texture->height = 1024;
+    mesh.parts[1].material.colorTexture = texture;
+    EXPECT_NEAR(estimateCost(parted, limits).glPartMs, twoParts.glPartMs, 1e-9)
+        << "no texture coordinates: the texture is not drawn, nor counted";
+    mesh.texcoords = {0, 0, 1, 0, 1, 1, 0, 1};
+    const CostEstimate textured = estimateCost(parted, limits);
+    // 1024² texels uploaded at 1 ns, and half the fragments (one part of
+    // two triangles) sampled at 2 ns.
+    const double upload = 1024.0 * 1024.0 * 1e-6;
+    EXPECT_NEAR(textured.glPartMs, twoParts.glPartMs + upload + 2e-6 * textured.fragments / 2.0, 1e-9);
+    EXPECT_NEAR(textured.objectGlMs[0] - twoParts.objectGlMs[0], textured.glPartMs - twoParts.glPartMs, 1e-9);
+}
+
 }  // namespace
 }  // namespace phongd
