@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the scenes that bench/CostBench.cpp times and the heavy-scene checks
 use: full-screen planes under more and more light evaluations, a finely
-tessellated sphere, a stack of meshes.
+tessellated sphere, a stack of meshes, an OBJ square in parts with textures.
   bench/cost_scenes.py [DIR]   (default: build/cost-scenes)"""
 import json, os, sys
 
@@ -75,3 +75,47 @@ scenes = {
 for name, scene in scenes.items():
     with open(os.path.join(here, name + ".json"), "w") as f:
         json.dump(scene, f, separators=(",", ":"))
+
+
+# A mesh's parts and textures: an OBJ square of 32 × 32 cells (2,048
+# triangles) filling a 512² image, in PARTS usemtl groups, each with the map
+# TEXTURE (a checker PNG) or none; its file set beside the scene.
+def checker_png(path, size):
+    import struct, zlib
+    rows = b"".join(b"\0" + bytes(((200, 40, 20) if ((x // 16 + y // 16) % 2) else (20, 60, 200))[c]
+                                   for x in range(size) for c in range(3)) for y in range(size))
+    chunk = lambda kind, data: (struct.pack(">I", len(data)) + kind + data +
+                                struct.pack(">I", zlib.crc32(kind + data) & 0xffffffff))
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", size, size, 8, 2, 0, 0, 0)) +
+                chunk(b"IDAT", zlib.compress(rows, 6)) + chunk(b"IEND", b""))
+
+
+def parted_square(name, parts, texture):
+    n = 32
+    lines = [f"mtllib {name}.mtl"]
+    lines += [f"v {-1 + 2 * i / n} {-1 + 2 * j / n} 0" for j in range(n + 1) for i in range(n + 1)]
+    lines += [f"vt {4 * i / n} {4 * j / n}" for j in range(n + 1) for i in range(n + 1)]
+    lines.append("vn 0 0 1")
+    for c in range(n * n):
+        if c % (n * n // parts) == 0:
+            lines.append(f"usemtl m{c // (n * n // parts)}")
+        a = (c // n) * (n + 1) + c % n + 1
+        b, d = a + 1, a + n + 1
+        lines += [f"f {a}/{a}/1 {b}/{b}/1 {d + 1}/{d + 1}/1", f"f {a}/{a}/1 {d + 1}/{d + 1}/1 {d}/{d}/1"]
+    with open(os.path.join(here, name + ".obj"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(here, name + ".mtl"), "w") as f:
+        for p in range(parts):
+            f.write(f"newmtl m{p}\nKd 0.8 0.6 0.5\nKs 0.3 0.3 0.3\nNs 20\n" + (f"map_Kd {texture}\n" if texture else ""))
+    scene = {"image": {"width": 512, "height": 512}, "camera": {"position": [0, 0, 2.2], "target": [0, 0, 0], "fov_y": 50},
+             "lights": [{"type": "point", "position": [1, 1, 2]}],
+             "objects": [{"type": "mesh", "file": name + ".obj"}], "render": {"shading": "phong"}}
+    with open(os.path.join(here, name + ".json"), "w") as f:
+        json.dump(scene, f, separators=(",", ":"))
+
+
+for size in (256, 1024):
+    checker_png(os.path.join(here, f"checker-{size}.png"), size)
+for parts, size in ((1, 0), (64, 0), (1024, 0), (1, 256), (1024, 256), (1, 1024), (4, 1024)):
+    parted_square(f"parts-{parts}" + (f"-tex{size}" if size else ""), parts, f"checker-{size}.png" if size else "")
