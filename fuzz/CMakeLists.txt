@@ -38,6 +38,7 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjNumbers.cpp
+    ${PROJECT_SOURCE_DIR}/api/ObjTextures.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjectMaterials.cpp
     ${PROJECT_SOURCE_DIR}/api/Problems.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneDigest.cpp
@@ -72,6 +73,7 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/MaterialMapping.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
+    ${PROJECT_SOURCE_DIR}/api/ObjTextures.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjNumbers.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjectMaterials.cpp
     ${PROJECT_SOURCE_DIR}/api/Texture.cpp
