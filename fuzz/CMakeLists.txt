@@ -21,18 +21,12 @@ set(PHONGD_MESH_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_mesh_file_fuzzer")
 set(PHONGD_TEXTURE_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_texture_fuzzer")
 if(_fuzz_ok)
   message(STATUS "libFuzzer target: ${PHONGD_CLANGXX}")
-  set(_sources
-    ${CMAKE_CURRENT_SOURCE_DIR}/SceneFuzzer.cpp
-    ${PROJECT_SOURCE_DIR}/api/Base64.cpp
-    ${PROJECT_SOURCE_DIR}/api/CameraFit.cpp
-    ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
-    ${PROJECT_SOURCE_DIR}/api/FastArrays.cpp
-    ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
-    ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
+  # The mesh-file loaders and what they use: both targets below fuzz them.
+  set(_loader_sources
     ${PROJECT_SOURCE_DIR}/api/BudgetedObjReader.cpp
+    ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfBufferUse.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
-    ${PROJECT_SOURCE_DIR}/api/WorkBudget.cpp
     ${PROJECT_SOURCE_DIR}/api/GltfTextures.cpp
     ${PROJECT_SOURCE_DIR}/api/MaterialMapping.cpp
     ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
@@ -40,18 +34,27 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/ObjNumbers.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjTextures.cpp
     ${PROJECT_SOURCE_DIR}/api/ObjectMaterials.cpp
+    ${PROJECT_SOURCE_DIR}/api/Texture.cpp
+    ${PROJECT_SOURCE_DIR}/api/TextureDecoding.cpp
+    ${PROJECT_SOURCE_DIR}/api/WorkBudget.cpp)
+  set(_sources
+    ${CMAKE_CURRENT_SOURCE_DIR}/SceneFuzzer.cpp
+    ${PROJECT_SOURCE_DIR}/api/Base64.cpp
+    ${PROJECT_SOURCE_DIR}/api/CameraFit.cpp
+    ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
+    ${PROJECT_SOURCE_DIR}/api/FastArrays.cpp
+    ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
     ${PROJECT_SOURCE_DIR}/api/Problems.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneDigest.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneParser.cpp
-    ${PROJECT_SOURCE_DIR}/api/Texture.cpp
-    ${PROJECT_SOURCE_DIR}/api/TextureDecoding.cpp
     ${PROJECT_SOURCE_DIR}/renderer/AreaLightSampling.cpp
     ${PROJECT_SOURCE_DIR}/renderer/CostEstimate.cpp
     ${PROJECT_SOURCE_DIR}/renderer/DepthMapping.cpp
     ${PROJECT_SOURCE_DIR}/renderer/ErrorModel.cpp
     ${PROJECT_SOURCE_DIR}/renderer/Planner.cpp
     ${PROJECT_SOURCE_DIR}/renderer/Tessellation.cpp
-    ${PROJECT_SOURCE_DIR}/renderer/ViewTransform.cpp)
+    ${PROJECT_SOURCE_DIR}/renderer/ViewTransform.cpp
+    ${_loader_sources})
   add_custom_command(OUTPUT "${PHONGD_FUZZER}"
     COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
             -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
@@ -62,22 +65,7 @@ if(_fuzz_ok)
   add_custom_target(phongd_scene_fuzzer ALL DEPENDS "${PHONGD_FUZZER}")
 
   # The mesh-file loaders alone, fuzzed at request sizes (MeshFileFuzzer.cpp).
-  set(_mesh_sources
-    ${CMAKE_CURRENT_SOURCE_DIR}/MeshFileFuzzer.cpp
-    ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
-    ${PROJECT_SOURCE_DIR}/api/BudgetedObjReader.cpp
-    ${PROJECT_SOURCE_DIR}/api/GltfBufferUse.cpp
-    ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
-    ${PROJECT_SOURCE_DIR}/api/WorkBudget.cpp
-    ${PROJECT_SOURCE_DIR}/api/GltfTextures.cpp
-    ${PROJECT_SOURCE_DIR}/api/MaterialMapping.cpp
-    ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
-    ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
-    ${PROJECT_SOURCE_DIR}/api/ObjTextures.cpp
-    ${PROJECT_SOURCE_DIR}/api/ObjNumbers.cpp
-    ${PROJECT_SOURCE_DIR}/api/ObjectMaterials.cpp
-    ${PROJECT_SOURCE_DIR}/api/Texture.cpp
-    ${PROJECT_SOURCE_DIR}/api/TextureDecoding.cpp)
+  set(_mesh_sources ${CMAKE_CURRENT_SOURCE_DIR}/MeshFileFuzzer.cpp ${_loader_sources})
   add_custom_command(OUTPUT "${PHONGD_MESH_FUZZER}"
     COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
             -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
