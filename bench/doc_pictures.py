@@ -14,8 +14,10 @@ renders every entry with build/phongd and
 
 --check also fails for a file in docs/images/ that nothing regenerates: not in
 the manifest, not a stability catalogue picture (bench/stability_catalogue.sh,
-from tests/stability/catalogue.json), not a bench chart
-(bench/accuracy_charts.sh).
+from tests/stability/catalogue.json), not a model picture of docs/assets.md
+(bench/asset_pictures.sh), not a bench chart (bench/accuracy_charts.sh). The
+stability and model pictures are checked for their generator, not pixel by
+pixel.
 
 How exact, and why. On Mesa's llvmpipe the same code renders the same pixels
 on one machine (the container test finds them identical); another build of
@@ -89,6 +91,11 @@ def unregenerated():
     for case in catalogue["cases"]:
         for suffix in ("", "-reference", "-error"):
             listed.add(f"docs/images/stability/{case['id']}{suffix}.png")
+    # The model pictures of docs/assets.md: one `picture NAME ...` line each in
+    # bench/asset_pictures.sh, which renders them from assimp-testmodels' files.
+    for line in open(os.path.join(ROOT, "bench/asset_pictures.sh")):
+        if line.startswith("picture "):
+            listed.add(f"docs/images/asset-{line.split()[1]}.png")
     bench_scenes = open(os.path.join(ROOT, "bench/accuracy_charts.sh")).read()
     orphans = []
     for folder, _, files in os.walk(os.path.join(ROOT, "docs/images")):
