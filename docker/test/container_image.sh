@@ -98,12 +98,16 @@ label=$("${podman[@]}" image inspect --format '{{index .Labels "org.opencontaine
 [ "$label" = "$commit" ] || fail "the image's revision label is '$label', not $commit"
 info_commit=$(curl -fsS "$url/v1/info" | python3 -c 'import json, sys; print(json.load(sys.stdin)["commit"])')
 [ "$info_commit" = "$commit" ] || fail "/v1/info says commit '$info_commit', not $commit"
-curl -fsS "$url/metrics" | grep -q "^phongd_build_info{.*commit=\"$commit\"" || fail "phongd_build_info names no commit $commit"
+# The scrape read whole first: `curl | grep -q` under pipefail fails when grep
+# stops reading at its match before curl has written the rest.
+metrics=$(curl -fsS "$url/metrics") || fail "/metrics did not answer"
+grep -q "^phongd_build_info{.*commit=\"$commit\"" <<< "$metrics" || fail "phongd_build_info names no commit $commit"
 "${podman[@]}" run --rm "$image" --version | grep -qF "(commit $commit)" || fail "phongd --version in the image names no commit $commit"
 echo "ContainerImageGLTest: the image says commit $commit (label, /v1/info, phongd_build_info, --version)"
 
 "${podman[@]}" healthcheck run "$name" > /dev/null || fail "the image's HEALTHCHECK failed"
-curl -fsS "$url/metrics" | grep -q '^phongd_http_requests_total{method="POST",route="/v1/render",status="200"} 1$' ||
+metrics=$(curl -fsS "$url/metrics") || fail "/metrics did not answer"
+grep -q '^phongd_http_requests_total{method="POST",route="/v1/render",status="200"} 1$' <<< "$metrics" ||
   fail "/metrics does not count the one render"
 
 "${podman[@]}" kill --signal TERM "$name" > /dev/null
