@@ -1,5 +1,7 @@
 #include "FastArrays.h"
 
+#include "WorkBudget.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -85,6 +87,7 @@ std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packe
     while (true) {
         bool isIndex = false;
         double value = 0.0;
+        checkWorkBudget();  // a unit of the request's work, as each number the plain reader reads is
         i = readNumber(text, i, isIndex, value);
         if (i == 0) return 0;
         appendPacked(packed, isIndex, value);
