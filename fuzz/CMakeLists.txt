@@ -51,6 +51,7 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/renderer/CostEstimate.cpp
     ${PROJECT_SOURCE_DIR}/renderer/DepthMapping.cpp
     ${PROJECT_SOURCE_DIR}/renderer/ErrorModel.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/FrameAnalysis.cpp
     ${PROJECT_SOURCE_DIR}/renderer/Planner.cpp
     ${PROJECT_SOURCE_DIR}/renderer/Tessellation.cpp
     ${PROJECT_SOURCE_DIR}/renderer/ViewTransform.cpp

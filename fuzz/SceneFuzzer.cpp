@@ -7,6 +7,7 @@
 // Built with clang, ASan and UBSan by fuzz/CMakeLists.txt; run by ctest as
 // SceneParserLibFuzzer for a bounded time (fuzz/run_fuzzer.sh).
 #include "CostEstimate.h"
+#include "FrameAnalysis.h"
 #include "GltfLoader.h"
 #include "ObjLoader.h"
 #include "SceneParser.h"
@@ -29,12 +30,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     const phongd::ParseResult result = phongd::parseScene(bytes, limits);
     if (result.ok()) {
-        const phongd::ScenePlan plan = phongd::planScene(*result.scene, limits);
+        const phongd::PlannedFrame frame = phongd::planFrame(*result.scene, limits);
+        const phongd::ScenePlan& plan = frame.plan;
         if (!(plan.predictedError >= 0.0)) __builtin_trap();  // NaN or negative
         for (const phongd::ObjectPlan& object : plan.objects) {
             if (object.level < 1 || object.level > limits.maxTessellationLevel) __builtin_trap();
         }
-        const phongd::CostEstimate cost = phongd::estimateCost(*result.scene, limits, 2, 0, &plan);
+        const phongd::CostEstimate cost = phongd::estimateCost(*result.scene, frame.analysis, plan, 2, 0);
         if (!(cost.glMs >= 0.0) || !(cost.referenceMs >= 0.0)) __builtin_trap();  // NaN or negative
     }
     return 0;

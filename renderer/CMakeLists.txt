@@ -9,6 +9,7 @@ add_library(phongd_renderer STATIC
   context/OsMesaContext.cpp
   ErrorModel.cpp
   FaceCulling.cpp
+  FrameAnalysis.cpp
   FrameMemory.cpp
   GLFunctions.cpp
   GLObjects.cpp

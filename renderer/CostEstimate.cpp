@@ -1,5 +1,7 @@
 #include "CostEstimate.h"
 
+#include "FrameAnalysis.h"
+
 #include "RenderError.h"
 #include "AreaLightSampling.h"
 #include "Tessellation.h"
@@ -42,11 +44,8 @@ constexpr double kRayObjectNs = 20.0;
 constexpr double kRayShadeLightNs = 100.0;
 constexpr double kRayShadeAreaLightNs = 60000.0;
 
-int lightEvaluations(const Light& light, std::size_t index, const ScenePlan* plan) {
-    if (auto area = std::get_if<AreaLight>(&light)) {
-        return plan ? plan->areaSamples(index) : area->samples.value_or(kUnplannedAreaSamples);
-    }
-    return 1;
+int lightEvaluations(const Light& light, std::size_t index, const ScenePlan& plan) {
+    return std::holds_alternative<AreaLight>(light) ? plan.areaSamples(index) : 1;
 }
 
 // The pixels a mesh's triangles cover, each counted as often as it is drawn:
@@ -119,16 +118,6 @@ double boundPixels(const Object& object, const BoundingSphere& bound, const Came
     return std::min(disk, image) * layers;
 }
 
-// The bound's pixels, or for a mesh its triangles' own pixels on screen where those say more.
-double projectedPixels(const Object& object, const BoundingSphere& bound, const Camera& camera,
-                       const ViewTransform& transform, int width, int height) {
-    const double estimate = boundPixels(object, bound, camera, width, height);
-    if (auto mesh = std::get_if<TriangleMesh>(&object.shape)) {
-        return std::max(estimate, drawnMeshPixels(*mesh, object.worldFromObject, transform, width, height));
-    }
-    return estimate;
-}
-
 // What a mesh's parts and base-colour textures add to its frame: `pixels`
 // are the fragments it may cover, shared among its parts by their triangles.
 // A texture is drawn only where the mesh has texture coordinates.
@@ -150,14 +139,25 @@ double partsAndTexturesNs(const Object& object, double pixels) {
 
 }  // namespace
 
-CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads, int referenceSamples,
-                          const ScenePlan* given) {
-    const ScenePlan planned = given ? ScenePlan{} : planScene(scene, limits);
-    const ScenePlan* plan = given ? given : &planned;
+double projectedPixels(const Object& object, const BoundingSphere& bound, const Camera& camera,
+                       const ViewTransform& transform, int width, int height) {
+    const double estimate = boundPixels(object, bound, camera, width, height);
+    if (auto mesh = std::get_if<TriangleMesh>(&object.shape)) {
+        return std::max(estimate, drawnMeshPixels(*mesh, object.worldFromObject, transform, width, height));
+    }
+    return estimate;
+}
+
+CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads, int referenceSamples) {
+    const FrameAnalysis analysis = analyseFrame(scene, limits);
+    return estimateCost(scene, analysis, planScene(scene, analysis), referenceThreads, referenceSamples);
+}
+
+CostEstimate estimateCost(const Scene& scene, const FrameAnalysis& analysis, const ScenePlan& plan,
+                          int referenceThreads, int referenceSamples) {
     CostEstimate cost;
     const int width = scene.image.width, height = scene.image.height;
     cost.pixels = double(width) * height;
-    const ViewTransform view = makeViewTransform(scene.camera, width, height);
 
     double evaluations = 0.0;
     std::size_t heaviestLight = 0;
@@ -180,19 +180,15 @@ CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenc
     double heaviestVertexMs = 0.0;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& object = scene.objects[i];
-        const BoundingSphere bound = worldBoundingSphere(object);
-        if (!view.mayBeVisible(bound.center, bound.radius)) continue;
-        const TessellationLevel forced = object.tessellation.value_or(scene.render.tessellation);
-        const int level = plan ? plan->objects[i].level
-                        : forced ? *forced
-                                 : autoTessellationLevel(object, scene.camera, height, limits.maxTessellationLevel);
+        if (!analysis.objects[i].visible) continue;
+        const int level = plan.objects[i].level;
         const long long triangles = triangleCount(object.shape, level);
         cost.triangles += triangles;
-        const double pixels = projectedPixels(object, bound, scene.camera, view, width, height);
+        const double pixels = analysis.objects[i].pixels;
         cost.fragments += pixels;
         coverage += std::min(pixels / cost.pixels, 1.0);
 
-        const ShadingMethod method = plan ? plan->objects[i].method : object.shading.value_or(scene.render.shading);
+        const ShadingMethod method = plan.objects[i].method;
         const bool perFragment = method == ShadingMethod::Phong;
         const double fragmentNs = pixels * (kFragmentNs + (perFragment ? kFragmentLightNs * evaluations : 0.0));
         const double vertexNs = double(triangles) * (kTriangleNs + (perFragment ? 0.0 : 3.0 * kVertexLightNs * evaluations));

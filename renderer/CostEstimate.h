@@ -14,6 +14,8 @@
 #include "Planner.h"
 #include "RenderControl.h"
 #include "Scene.h"
+#include "Tessellation.h"
+#include "ViewTransform.h"
 
 #include <string>
 #include <vector>
@@ -40,12 +42,24 @@ struct CostEstimate {
     std::string referencePointer;  // "/image" or "/render/reference_samples"
 };
 
-// Methods, levels and area samples as the plan resolves them: the one given
-// (the GL path's), else planScene()'s. Objects wholly outside the view
-// cost nothing. The reference's threads (0: every core) and rays a pixel per
-// axis (0: the scene's render.reference_samples).
+struct FrameAnalysis;
+
+// The plan's methods, levels and area samples priced from the frame's
+// analysis (FrameAnalysis.h), which the plan was made from. Objects wholly
+// outside the view cost nothing. The reference's threads (0: every core) and
+// rays a pixel per axis (0: the scene's render.reference_samples).
+CostEstimate estimateCost(const Scene& scene, const FrameAnalysis& analysis, const ScenePlan& plan,
+                          int referenceThreads = 0, int referenceSamples = 0);
+// The same for a scene alone, analysed and planned here with these limits:
+// for tools and tests; a frame being drawn has its PlannedFrame's.
 CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads = 0,
-                          int referenceSamples = 0, const ScenePlan* plan = nullptr);
+                          int referenceSamples = 0);
+
+// Pixels the object may cover, each layer counted: from its bounding
+// sphere's projection (the whole image where the camera is in it or near),
+// and for a mesh from its triangles' own areas on screen where those say more.
+double projectedPixels(const Object& object, const BoundingSphere& bound, const Camera& camera,
+                       const ViewTransform& transform, int width, int height);
 
 // A render is refused only when its prediction exceeds this many times the
 // time left before the control's deadline, and a second: under that, load

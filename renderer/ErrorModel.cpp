@@ -136,6 +136,12 @@ double normalTurn(const Shape& shape, int level) {
 }
 
 ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLevel) {
+    return describeObject(scene, object, makeViewTransform(scene.camera, scene.image.width, scene.image.height),
+                          worldBoundingSphere(object), maxLevel);
+}
+
+ObjectAtView describeObject(const Scene& scene, const Object& object, const ViewTransform& transform,
+                            const BoundingSphere& bound, int maxLevel) {
     ObjectAtView view;
     std::visit(Overloaded{[](const Sphere&) {}, [](const Cylinder&) {}, [](const Torus&) {},  // Form::Curved
                           [&](const Plane&) { view.form = ObjectAtView::Form::Planar; },
@@ -145,8 +151,6 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLev
                               view.meshNormalTurn = largestMeshNormalTurn(mesh);
                           }},
                object.shape);
-    const ViewTransform transform = makeViewTransform(scene.camera, scene.image.width, scene.image.height);
-    const BoundingSphere bound = worldBoundingSphere(object);
     view.visible = transform.mayBeVisible(bound.center, bound.radius);
     view.worldScale = largestScale(object);
     // Every part's terms at once, each at its largest (ObjectMaterials.h).
@@ -187,6 +191,7 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLev
         return light;
     };
     for (const Light& light : scene.lights) {
+        const std::size_t before = view.lights.size();
         std::visit(
             Overloaded{
                 [&](const PointLight& point) {
@@ -223,6 +228,7 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLev
                     view.lights.push_back(at);
                 }},
             light);
+        if (view.lights.size() > before) view.lights.back().light = static_cast<int>(&light - scene.lights.data());
     }
     return view;
 }

@@ -14,6 +14,7 @@
 // measured on; only their ratios steer the choice.
 #include "Scene.h"
 #include "Tessellation.h"
+#include "ViewTransform.h"
 
 #include <vector>
 
@@ -29,6 +30,7 @@ struct LightAtObject {
     double spotExponent = 0.0;     // spot lights: e of (cos α)^e
     double spotEdgeJump = 0.0;     // the step at the cone's edge where it crosses the object, else 0
     int samples = 1;               // points the GL path evaluates: M for an area light
+    int light = 0;                 // its index in scene.lights
 };
 
 // An object as the model sees it: its shape class, its size on screen, and
@@ -55,6 +57,10 @@ struct ObjectAtView {
     std::vector<LightAtObject> lights;
 };
 
+// The view and the object's world bound as the frame's analysis has them
+// (FrameAnalysis.h); the second form works them out, for tests and tools.
+ObjectAtView describeObject(const Scene& scene, const Object& object, const ViewTransform& transform,
+                            const BoundingSphere& bound, int maxLevel);
 ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLevel);
 
 // The predicted error in its parts: what the chord (a curved surface's

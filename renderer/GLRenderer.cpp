@@ -260,6 +260,12 @@ void GLRenderer::trimMeshCache(unsigned long long keepFrame) {
 
 Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* timings, const RenderControl& control) {
     control.throwIfStopped("the render");
+    return render(scene, planFrame(scene, m_limits), readback, timings, control);
+}
+
+Image GLRenderer::render(const Scene& scene, const PlannedFrame& frame, Readback readback, FrameTimings* timings,
+                         const RenderControl& control) {
+    control.throwIfStopped("the render");
     const GLFunctions& gl = *m_gl;
     const Clock::time_point drawStart = Clock::now();
     m_context->makeCurrent();  // cheap when it already is; another renderer may have been
@@ -276,13 +282,13 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
                           "/image/samples");
     }
 
-    // Every "auto" becomes a method, a level, a number of samples.
-    m_lastPlan = planScene(scene, m_limits);
+    // Every "auto" is a method, a level, a number of samples in the frame's plan.
+    m_lastPlan = frame.plan;
 
     // Resolve every object first, so a scene over the triangle limit fails
     // before anything is drawn. Objects wholly outside the view are not drawn
     // and not tessellated, so they count toward no limit either.
-    const ViewTransform view = makeViewTransform(scene.camera, options.width, options.height);
+    const ViewTransform& view = frame.analysis.view;
     // Camera-relative coordinates: every position the GPU sees is world − eye,
     // composed in double here, so a scene 10⁵ from the origin keeps the float
     // precision it has at the origin (float spacing at 10⁵ is 0.008).
@@ -296,8 +302,8 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     long long triangles = 0;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& object = scene.objects[i];
-        const BoundingSphere bound = worldBoundingSphere(object);
-        if (!view.mayBeVisible(bound.center, bound.radius)) continue;
+        const BoundingSphere& bound = frame.analysis.objects[i].bound;
+        if (!frame.analysis.objects[i].visible) continue;
         visibleBounds.push_back(bound);
         const int level = m_lastPlan.objects[i].level;
         triangles += triangleCount(object.shape, level);
@@ -326,7 +332,7 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     // A scene that clearly cannot finish by its deadline is refused before any
     // work; the rest is drawn in chunks of about kChunkMs, the control checked
     // between them: scissored bands of the image, each drawn in batches of triangles.
-    const CostEstimate cost = estimateCost(scene, m_limits, 0, 0, &m_lastPlan);
+    const CostEstimate& cost = frame.cost;
     refuseIfHopeless(cost.glMs, cost.glPointer, control, "the render");
     const int bands = std::clamp(int(std::ceil(cost.glFragmentMs / kChunkMs)), 1, std::max(options.height / 16, 1));
     double sinceCheckMs = 0.0;

@@ -13,6 +13,7 @@
 // digest, so a mesh sent again is not uploaded again), and the framebuffers
 // of the last size.
 #include "FaceCulling.h"
+#include "FrameAnalysis.h"
 #include "Image.h"
 #include "Limits.h"
 #include "Planner.h"
@@ -83,8 +84,14 @@ public:
 
     // Throws RenderError: Scene (over a limit: pointer and detail), OutOfMemory,
     // Internal; Expired or Cancelled when the control says stop.
+    // The first form plans the frame with this renderer's limits; the second
+    // draws a frame already planned (planFrame, with the same limits), so a
+    // caller that needs the plan or its cost first works it out only once.
     Image render(const Scene& scene, Readback readback = Readback::ForOutput, FrameTimings* timings = nullptr,
                  const RenderControl& control = {});
+    Image render(const Scene& scene, const PlannedFrame& frame, Readback readback = Readback::ForOutput,
+                 FrameTimings* timings = nullptr, const RenderControl& control = {});
+    const Limits& limits() const { return m_limits; }
 
     const GLInfo& info() const { return m_info; }
     // What the last frame drew: the planner's choices for its "auto" fields

@@ -1,6 +1,7 @@
 #include "Planner.h"
 
 #include "ErrorModel.h"
+#include "FrameAnalysis.h"
 #include "Milliseconds.h"
 
 #include <algorithm>
@@ -88,18 +89,17 @@ std::string ScenePlan::header() const {
     return text;
 }
 
-ScenePlan planScene(const Scene& scene, const Limits& limits) {
+ScenePlan planScene(const Scene& scene, const Limits& limits) { return planScene(scene, analyseFrame(scene, limits)); }
+
+ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
     const auto start = std::chrono::steady_clock::now();
+    const Limits& limits = analysis.limits;
     ScenePlan plan;
     plan.budget = scene.render.maxError;
 
-    std::vector<ObjectAtView> views;
-    views.reserve(scene.objects.size());
     int visibleObjects = 0;
-    for (const Object& object : scene.objects) {
-        views.push_back(describeObject(scene, object, limits.maxTessellationLevel));
-        visibleObjects += views.back().visible ? 1 : 0;
-    }
+    for (const ObjectAnalysis& object : analysis.objects) visibleObjects += object.visible ? 1 : 0;
+    auto viewOf = [&](std::size_t o) -> const ObjectAtView& { return analysis.objects[o].view; };
 
     // Area lights first: each auto one takes the fewest points that keep it
     // within its share at every visible object, within the limits.
@@ -119,7 +119,7 @@ ScenePlan planScene(const Scene& scene, const Limits& limits) {
     auto worstAtObjects = [&](const AreaLight& light, int samples) {
         double worst = 0.0;
         for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-            if (views[o].visible) worst = std::max(worst, predictAreaLightError(scene, light, samples, scene.objects[o]));
+            if (viewOf(o).visible) worst = std::max(worst, predictAreaLightError(scene, light, samples, scene.objects[o]));
         }
         return worst;
     };
@@ -150,10 +150,14 @@ ScenePlan planScene(const Scene& scene, const Limits& limits) {
     const long long triangleShare = limits.maxTriangles / std::max(visibleObjects, 1);
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const Object& object = scene.objects[o];
-        // Described again only where the planner changed an area light's
-        // samples (they weigh in the cost); otherwise the first description holds.
-        ObjectAtView view = views[o];
-        if (view.visible && !autoAreaLights.empty()) view = describeObject(planned, object, limits.maxTessellationLevel);
+        // The analysis describes it with unplanned area-light samples: the
+        // planned ones weigh in its cost.
+        ObjectAtView view = viewOf(o);
+        for (LightAtObject& light : view.lights) {
+            if (std::holds_alternative<AreaLight>(planned.lights[std::size_t(light.light)])) {
+                light.samples = plan.areaSamples(std::size_t(light.light));
+            }
+        }
         ObjectPlan entry;
         entry.visible = view.visible;
         double areaError = 0.0;

@@ -57,6 +57,11 @@ struct ScenePlan {
     int areaSamples(std::size_t light) const;
 };
 
+struct FrameAnalysis;
+
+// From the frame's analysis (FrameAnalysis.h), with its limits.
+ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis);
+// The scene analysed here with these limits first: for tools and tests.
 ScenePlan planScene(const Scene& scene, const Limits& limits);
 
 }  // namespace phongd

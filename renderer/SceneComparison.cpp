@@ -7,11 +7,14 @@
 
 namespace phongd {
 
-Comparison renderMethodForComparison(GLRenderer& renderer, const Scene& scene, const RenderControl& control) {
+Comparison renderMethodForComparison(GLRenderer& renderer, const Scene& scene, const RenderControl& control,
+                                     std::shared_ptr<const PlannedFrame> frame) {
+    control.throwIfStopped("the render");
     Comparison comparison;
     comparison.method = scene.render.shading;
+    comparison.frame = frame ? std::move(frame) : std::make_shared<const PlannedFrame>(planFrame(scene, renderer.limits()));
     FrameTimings timings;
-    comparison.methodImage = renderer.render(scene, Readback::Float, &timings, control);
+    comparison.methodImage = renderer.render(scene, *comparison.frame, Readback::Float, &timings, control);
     comparison.methodMs = timings.drawMs + timings.readbackMs;
     comparison.plan = renderer.lastPlan();
     return comparison;
@@ -46,16 +49,22 @@ void measureAgainstReference(Comparison& comparison, const ReferenceFrame& refer
 
 void completeComparison(Comparison& comparison, const Scene& scene, int referenceThreads,
                         const RenderControl& control) {
-    measureAgainstReference(comparison, renderReference(scene, 0, referenceThreads, control));
+    if (!comparison.frame) {
+        measureAgainstReference(comparison, renderReference(scene, 0, referenceThreads, control));
+        return;
+    }
+    const CostEstimate cost = estimateCost(scene, comparison.frame->analysis, comparison.frame->plan, referenceThreads);
+    measureAgainstReference(comparison, renderReference(scene, 0, referenceThreads, control, &cost));
 }
 
 Comparison compareWithReference(GLRenderer& renderer, const Scene& scene, const RenderControl& control) {
     // Both renders must fit the deadline: refuse before the first when they can't.
-    const ScenePlan plan = planScene(scene, Limits{});
-    const CostEstimate cost = estimateCost(scene, Limits{}, 0, 0, &plan);
+    // One frame for both, planned with the renderer's limits: what is admitted is what is drawn.
+    auto frame = std::make_shared<const PlannedFrame>(planFrame(scene, renderer.limits()));
+    const CostEstimate& cost = frame->cost;
     refuseIfHopeless(cost.glMs + cost.referenceMs, cost.referenceMs > cost.glMs ? cost.referencePointer : cost.glPointer,
                      control, "the comparison");
-    Comparison comparison = renderMethodForComparison(renderer, scene, control);
+    Comparison comparison = renderMethodForComparison(renderer, scene, control, std::move(frame));
     completeComparison(comparison, scene, 0, control);
     return comparison;
 }

@@ -3,8 +3,11 @@
 // apart the two are: over every pixel, and over interior pixels only (not
 // within one pixel of a silhouette in the reference, where coverage decides).
 #include "GLRenderer.h"
+#include "FrameAnalysis.h"
 #include "ImageCompare.h"
 #include "reference/ReferenceRenderer.h"
+
+#include <memory>
 
 namespace phongd {
 
@@ -17,6 +20,9 @@ struct Comparison {
     Image methodImage;         // float
     Image referenceImage;      // float
     ScenePlan plan;            // what the GL frame drew, with its predicted errors
+    // The frame both halves use: the GL half draws its plan, the reference
+    // is chunked and admitted on its cost. Shared: the halves may run on two threads.
+    std::shared_ptr<const PlannedFrame> frame;
     // Per scene object: the interior max error over the pixels whose centre
     // sees it in the reference; -1 where it shows in no interior pixel.
     std::vector<double> objectInteriorMax;
@@ -29,8 +35,10 @@ Comparison compareWithReference(GLRenderer& renderer, const Scene& scene,
 
 // The same in two halves, so that a service can keep its GL thread for the
 // short GL frame and cast the reference's rays elsewhere:
-// the GL half (methodImage, methodMs, plan), on the renderer's thread;
-Comparison renderMethodForComparison(GLRenderer& renderer, const Scene& scene, const RenderControl& control = {});
+// the GL half (methodImage, methodMs, plan, frame), on the renderer's thread,
+// of the frame given or else planned with the renderer's limits;
+Comparison renderMethodForComparison(GLRenderer& renderer, const Scene& scene, const RenderControl& control = {},
+                                     std::shared_ptr<const PlannedFrame> frame = nullptr);
 // the reference and the metrics, on any thread, with referenceThreads threads (0: every core).
 void completeComparison(Comparison& comparison, const Scene& scene, int referenceThreads,
                         const RenderControl& control = {});

@@ -303,7 +303,9 @@ RenderOutcome RenderQueue::runReference(Job& job) {
             completeComparison(*job.comparison, job.scene, 1, control);
             outcome.comparison = std::move(job.comparison);
         } else {
-            ReferenceFrame frame = renderReference(job.scene, 0, 1, control);
+            // Priced with the service's limits, as every frame it draws.
+            const CostEstimate cost = estimateCost(job.scene, m_config.limits, 1);
+            ReferenceFrame frame = renderReference(job.scene, 0, 1, control, &cost);
             outcome.timings = FrameTimings{frame.renderMs, 0.0, 0};
             outcome.image = std::move(frame.image);
         }

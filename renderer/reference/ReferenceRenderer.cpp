@@ -121,14 +121,14 @@ std::vector<bool> ReferenceFrame::silhouetteMask() const {
 }
 
 ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threads,
-                               const RenderControl& control) {
+                               const RenderControl& control, const CostEstimate* given) {
     const auto start = std::chrono::steady_clock::now();
     const int w = scene.image.width, h = scene.image.height;
     const int n = samplesPerAxis > 0 ? samplesPerAxis : std::max(scene.render.referenceSamples, 1);
     const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     int tile = kMaxTile;
     {
-        const CostEstimate cost = estimateCost(scene, Limits{}, workers, n);
+        const CostEstimate cost = given ? *given : estimateCost(scene, Limits{}, workers, n);
         refuseIfHopeless(cost.referenceMs, samplesPerAxis > 0 ? "/image" : cost.referencePointer, control,
                          "the reference render");
         const double pixelMsPerCore = cost.referenceMs * workers / std::max(double(w) * h, 1.0);

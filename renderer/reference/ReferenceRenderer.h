@@ -32,7 +32,13 @@ struct ReferenceFrame {
 // when 0); threads 0 uses every core. Past the control's deadline, or once it
 // is cancelled, the render stops between tiles and throws RenderError: a large reference frame can take
 // far longer than any GL frame, and must not hold a render worker past it.
+//
+// The cost, where given, is the request's estimate for these samples and
+// threads (estimateCost on its PlannedFrame, FrameAnalysis.h): it admits and
+// chunks the rays. Without one the scene is priced here with the default
+// limits: for tools and tests.
+struct CostEstimate;
 ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis = 0, int threads = 0,
-                               const RenderControl& control = {});
+                               const RenderControl& control = {}, const CostEstimate* cost = nullptr);
 
 }  // namespace phongd
