@@ -47,7 +47,8 @@ add_executable(phongd_gl_tests
   MeshPartsGLTest.cpp
   TextureGLTest.cpp
   ObjTextureGLTest.cpp
-  NumericalStabilityGLTest.cpp)
+  NumericalStabilityGLTest.cpp
+  FramePlanGLTest.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
