@@ -139,6 +139,20 @@ double partsAndTexturesNs(const Object& object, double pixels) {
 
 }  // namespace
 
+ObjectCost objectGlCost(const Object& object, double pixels, ShadingMethod method, long long triangles,
+                        double evaluations) {
+    const bool perFragment = method == ShadingMethod::Phong;
+    const double fragmentNs = pixels * (kFragmentNs + (perFragment ? kFragmentLightNs * evaluations : 0.0));
+    const double vertexNs = double(triangles) * (kTriangleNs + (perFragment ? 0.0 : 3.0 * kVertexLightNs * evaluations));
+    const double partNs = partsAndTexturesNs(object, pixels);
+    ObjectCost cost;
+    cost.vertexMs = vertexNs * 1e-6;
+    cost.fragmentMs = fragmentNs * 1e-6;
+    cost.partMs = partNs * 1e-6;
+    cost.totalMs = (fragmentNs + vertexNs + partNs) * 1e-6;
+    return cost;
+}
+
 double projectedPixels(const Object& object, const BoundingSphere& bound, const Camera& camera,
                        const ViewTransform& transform, int width, int height) {
     const double estimate = boundPixels(object, bound, camera, width, height);
@@ -188,16 +202,12 @@ CostEstimate estimateCost(const Scene& scene, const FrameAnalysis& analysis, con
         cost.fragments += pixels;
         coverage += std::min(pixels / cost.pixels, 1.0);
 
-        const ShadingMethod method = plan.objects[i].method;
-        const bool perFragment = method == ShadingMethod::Phong;
-        const double fragmentNs = pixels * (kFragmentNs + (perFragment ? kFragmentLightNs * evaluations : 0.0));
-        const double vertexNs = double(triangles) * (kTriangleNs + (perFragment ? 0.0 : 3.0 * kVertexLightNs * evaluations));
-        const double partNs = partsAndTexturesNs(object, pixels);
-        cost.objectVertexMs[i] = vertexNs * 1e-6;
-        cost.objectGlMs[i] = (fragmentNs + vertexNs + partNs) * 1e-6;
-        cost.glPartMs += partNs * 1e-6;
-        cost.glFragmentMs += fragmentNs * 1e-6;
-        cost.glVertexMs += vertexNs * 1e-6;
+        const ObjectCost drawn = objectGlCost(object, pixels, plan.objects[i].method, triangles, evaluations);
+        cost.objectVertexMs[i] = drawn.vertexMs;
+        cost.objectGlMs[i] = drawn.totalMs;
+        cost.glPartMs += drawn.partMs;
+        cost.glFragmentMs += drawn.fragmentMs;
+        cost.glVertexMs += drawn.vertexMs;
         if (cost.objectVertexMs[i] > heaviestVertexMs) {
             heaviestVertexMs = cost.objectVertexMs[i];
             heaviestObject = i;

@@ -55,6 +55,19 @@ CostEstimate estimateCost(const Scene& scene, const FrameAnalysis& analysis, con
 CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads = 0,
                           int referenceSamples = 0);
 
+// One object's GL milliseconds: its triangles set up and lit per vertex
+// (flat, Gouraud) and its pixels shaded (per light where Phong), with its
+// parts and textures; `lightEvaluations` counts an area light's samples. The
+// planner prices its choices with it, estimateCost sums it.
+struct ObjectCost {
+    double vertexMs = 0.0;
+    double totalMs = 0.0;  // vertex, fragment, parts
+    double partMs = 0.0;
+    double fragmentMs = 0.0;
+};
+ObjectCost objectGlCost(const Object& object, double pixels, ShadingMethod method, long long triangles,
+                        double lightEvaluations);
+
 // Pixels the object may cover, each layer counted: from its bounding
 // sphere's projection (the whole image where the camera is in it or near),
 // and for a mesh from its triangles' own areas on screen where those say more.

@@ -59,16 +59,6 @@ struct Calibration {
 };
 constexpr Calibration kCalibration;
 
-// Milliseconds of llvmpipe work (the textbook sphere at levels 16 … 256 with 1
-// and 16 lights, bench/budget_calibration.py --cost): per triangle drawn, per
-// vertex and light lit (Gouraud, flat), per pixel and light lit (Phong).
-struct CostConstants {
-    double perTriangle = 1.5e-4;
-    double perVertexLight = 1.2e-5;
-    double perPixelLight = 1.5e-5;
-    double perPixel = 2.0e-5;  // every method's rasterisation and output
-};
-constexpr CostConstants kCost;
 
 double maxChannel(const Color& c) { return std::max({c.r, c.g, c.b}); }
 
@@ -101,24 +91,45 @@ double nearestDistance(const Object& object, const BoundingSphere& bound, const 
     return std::max(glm::length(p - bound.center) - bound.radius, 1e-3 * bound.radius);
 }
 
-// The angle between the largest and smallest vertex normals of any triangle.
-double largestMeshNormalTurn(const TriangleMesh& mesh) {
-    if (mesh.normals.size() != mesh.positions.size()) return 0.0;  // computed normals: smooth enough, see docs
+// A bound over a mesh's triangles, as the GL path and the reference draw
+// them: the largest angle between two vertex normals of one triangle (the
+// area-weighted ones where the mesh gives none), and the longest edge in
+// world units. One pass over the triangles.
+struct MeshSummary {
+    double normalTurn = 0.0;
+    double edge = 0.0;
+};
+MeshSummary summariseMesh(const TriangleMesh& mesh, const glm::dmat4& worldFromObject) {
+    MeshSummary summary;
+    const std::vector<float> computed =
+        mesh.normals.size() == mesh.positions.size() ? std::vector<float>{} : areaWeightedNormals(mesh.positions, mesh.indices);
+    const std::vector<float>& normals = computed.empty() ? mesh.normals : computed;
+    auto normal = [&](std::uint32_t i) { return glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]); };
+    auto position = [&](std::uint32_t i) {
+        return glm::dvec3(worldFromObject * glm::dvec4(mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2], 1.0));
+    };
     // acos falls as its argument grows, so the largest angle is the acos of the
     // smallest cosine: one acos per mesh, not three per triangle.
-    double smallestCos = 1.0;
-    auto normal = [&](std::uint32_t i) {
-        return glm::dvec3(mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]);
-    };
+    double smallestCos = 1.0, longestSquared = 0.0;
+    bool zeroNormal = false;
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const glm::dvec3 a = normal(mesh.indices[t]), b = normal(mesh.indices[t + 1]), c = normal(mesh.indices[t + 2]);
+        const std::uint32_t ia = mesh.indices[t], ib = mesh.indices[t + 1], ic = mesh.indices[t + 2];
+        const glm::dvec3 a = normal(ia), b = normal(ib), c = normal(ic);
         for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
             const double lp = glm::length(p), lq = glm::length(q);
-            if (lp == 0.0 || lq == 0.0) return kPi;  // a zero normal: nothing is predictable
+            if (lp == 0.0 || lq == 0.0) {
+                zeroNormal = true;  // nothing about its shading is predictable
+                continue;
+            }
             smallestCos = std::min(smallestCos, std::clamp(glm::dot(p, q) / (lp * lq), -1.0, 1.0));
         }
+        const glm::dvec3 pa = position(ia), pb = position(ib), pc = position(ic);
+        longestSquared = std::max({longestSquared, glm::dot(pb - pa, pb - pa), glm::dot(pc - pb, pc - pb),
+                                   glm::dot(pa - pc, pa - pc)});
     }
-    return std::acos(smallestCos);
+    summary.normalTurn = zeroNormal ? kPi : std::acos(smallestCos);
+    summary.edge = std::sqrt(longestSquared);
+    return summary;
 }
 
 }  // namespace
@@ -131,7 +142,7 @@ double normalTurn(const Shape& shape, int level) {
                    [](const Box&) { return 0.0; },
                    [&](const Cylinder&) { return 2.0 * kPi / std::max(2.0 * L, 3.0); },
                    [&](const Torus&) { return std::max(2.0 * kPi / std::max(L, 3.0), 2.0 * kPi / std::max(2.0 * L, 3.0)); },
-                   [](const TriangleMesh&) { return 0.0; }},  // as given: its own normals, largestMeshNormalTurn
+                   [](const TriangleMesh&) { return 0.0; }},  // as given: its own normals, MeshSummary
         shape);
 }
 
@@ -148,7 +159,9 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
                           [&](const Box&) { view.form = ObjectAtView::Form::Planar; },
                           [&](const TriangleMesh& mesh) {
                               view.form = ObjectAtView::Form::Mesh;
-                              view.meshNormalTurn = largestMeshNormalTurn(mesh);
+                              const MeshSummary summary = summariseMesh(mesh, object.worldFromObject);
+                              view.meshNormalTurn = summary.normalTurn;
+                              view.meshEdge = summary.edge;
                           }},
                object.shape);
     view.visible = transform.mayBeVisible(bound.center, bound.radius);
@@ -220,11 +233,11 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
                         at.spotEdgeJump = (at.diffuse + at.specular) * std::pow(std::cos(cutoff), spot.exponent);
                     }
                     at.spotExponent = spot.exponent;
+                    at.spotRadius = d * std::tan(cutoff);
                     view.lights.push_back(at);
                 },
                 [&](const AreaLight& area) {
                     LightAtObject at = atDistance(area.intensity, area.attenuation, nearestDistance(object, bound, area.center));
-                    at.samples = area.samples.value_or(kUnplannedAreaSamples);
                     view.lights.push_back(at);
                 }},
             light);
@@ -233,6 +246,102 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
     return view;
 }
 
+namespace {
+
+// The derivatives of the lit intensity the terms scale, summed over the
+// lights (index 0 diffuse, 1 specular): per radian of normal turn, and per
+// world unit across a face (how L, V, f_rad and the spot falloff change).
+struct IntensityRates {
+    double slopeAngle[2] = {}, curvatureAngle[2] = {}, slopeWorld[2] = {}, curvatureWorld[2] = {};
+    double edgeJump = 0.0, brightest = 0.0;
+};
+
+IntensityRates intensityRates(const ObjectAtView& view) {
+    IntensityRates r;
+    const double n = std::max(view.shininess, 1.0);
+    // The highlight turns twice as fast as the normal for Phong's R·V, as fast
+    // for Blinn's N·H; the half-vector turns at half L's and V's rate.
+    const double normalWeight = view.blinn ? 1.0 : 2.0;
+    const double directionWeight = view.blinn ? 0.5 : 1.0;
+    for (const LightAtObject& light : view.lights) {
+        const double lit = light.diffuse + light.specular;
+        r.brightest += lit;
+        // max |d/dα cos^n α| ≈ 0.61 √n.
+        r.slopeAngle[0] += light.diffuse;
+        r.slopeAngle[1] += 0.61 * std::sqrt(n) * normalWeight * light.specular;
+        r.curvatureAngle[0] += light.diffuse;
+        r.curvatureAngle[1] += n * normalWeight * normalWeight * light.specular;
+        // Across a planar face N·L follows L alone, the highlight L and V, the
+        // spot's falloff the direction from the light (counted with diffuse).
+        const double highlightRate = directionWeight * (light.lightRate + light.viewRate);
+        r.slopeWorld[0] += light.diffuse * (light.lightRate + light.attenuationRate) +
+                           lit * 0.61 * std::sqrt(light.spotExponent) * light.lightRate;
+        r.slopeWorld[1] += 0.61 * std::sqrt(n) * highlightRate * light.specular;
+        r.curvatureWorld[0] += light.diffuse * (2.0 * light.lightRate * light.lightRate +
+                                                2.0 * light.attenuationRate * light.attenuationRate) +
+                               lit * light.spotExponent * light.lightRate * light.lightRate;
+        r.curvatureWorld[1] += n * highlightRate * highlightRate * light.specular;
+        r.edgeJump += light.spotEdgeJump;
+    }
+    return r;
+}
+
+// What per-vertex shading can lose whole on a mesh: a spot's lit disc, or a
+// highlight, narrower than one of its triangles falls between the vertices
+// (the vertices see none of it, or draw it in the triangle's shape), an error
+// of the feature's full height that no smooth term foresees.
+double lostBetweenVertices(const ObjectAtView& view) {
+    const double halfAngle = std::acos(std::pow(0.5, 1.0 / std::max(view.shininess, 1.0)));
+    const double normalWeight = view.blinn ? 1.0 : 2.0;
+    const double directionWeight = view.blinn ? 0.5 : 1.0;
+    double lost = 0.0;
+    for (const LightAtObject& light : view.lights) {
+        // The disc within the cone is 2 r across; a triangle whose edge is
+        // over half of r may hold it, or most of it, between its vertices.
+        if (light.spotRadius > 0.0 && view.meshEdge > 0.5 * light.spotRadius) lost += light.diffuse + light.specular;
+        // The lobe's argument turns with the normal and, across the triangle,
+        // with L and V: past the lobe's full width at half height, the peak
+        // may lie between the vertices.
+        const double lobeTurn = normalWeight * view.meshNormalTurn +
+                                directionWeight * (light.lightRate + light.viewRate) * view.meshEdge;
+        if (light.specular > 0.0 && lobeTurn > 2.0 * halfAngle) lost += light.specular;
+    }
+    return lost;
+}
+
+// A mesh is its own surface: the reference intersects the same triangles and
+// interpolates the same normals, so there is no chord, and per-fragment
+// shading leaves float rounding alone. Per-vertex shading misses what changes
+// within a triangle: the normal's turn (a curved surface's terms at θ) and L,
+// V, f_rad and the spot's falloff across its world size (a planar face's
+// terms at its longest edge), and whatever a triangle can hold whole.
+ErrorTerms meshTerms(const ObjectAtView& view, ShadingMethod method, bool calibrated) {
+    ErrorTerms terms;
+    auto k = [calibrated](double constant) { return calibrated ? constant : 1.0; };
+    const Calibration& c = kCalibration;
+    if (method == ShadingMethod::Phong) {
+        terms.fixed = c.phongPlanar;
+        return terms;
+    }
+    const IntensityRates r = intensityRates(view);
+    const double theta = view.meshNormalTurn, h = view.meshEdge;
+    if (method == ShadingMethod::Gouraud) {
+        terms.methodDiffuse = k(c.gouraud.diffuse) * theta * r.slopeAngle[0] +
+                              k(c.gouraudPlanar.diffuse) * h * h * r.curvatureWorld[0];
+        terms.methodSpecular = k(c.gouraud.specular) * theta * theta * r.curvatureAngle[1] +
+                               k(c.gouraudPlanar.specular) * h * h * r.curvatureWorld[1];
+    } else {
+        terms.methodDiffuse = k(c.flatSlope.diffuse) * theta * r.slopeAngle[0] + k(c.flatPlanar.diffuse) * h * r.slopeWorld[0];
+        terms.methodSpecular =
+            k(c.flatSlope.specular) * theta * r.slopeAngle[1] + k(c.flatPlanar.specular) * h * r.slopeWorld[1];
+    }
+    // The cone's edge crosses triangles wherever it crosses the mesh.
+    terms.fixed = r.edgeJump + lostBetweenVertices(view);
+    return terms;
+}
+
+}  // namespace
+
 ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMethod method, int level,
                       bool calibrated) {
     ErrorTerms terms;
@@ -240,36 +349,9 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
     // Uncalibrated: every constant 1, so that the sweep can fit them.
     auto k = [calibrated](double constant) { return calibrated ? constant : 1.0; };
     const Calibration& c = kCalibration;
-    const double n = std::max(view.shininess, 1.0);
-    // The highlight turns twice as fast as the normal for Phong's R·V, as fast
-    // for Blinn's N·H; the half-vector turns at half L's and V's rate.
-    const double normalWeight = view.blinn ? 1.0 : 2.0;
-    const double directionWeight = view.blinn ? 0.5 : 1.0;
-
-    // First and second derivatives of the lit intensity: per radian of normal
-    // turn (curved), per world unit (planar). max |d/dα cos^n α| ≈ 0.61 √n.
-    // Each size twice: the diffuse part (index 0) and the specular part (1).
-    double slopeAngle[2] = {}, curvatureAngle[2] = {}, slopeWorld[2] = {}, curvatureWorld[2] = {};
-    double edgeJump = 0.0, brightest = 0.0;
-    for (const LightAtObject& light : view.lights) {
-        const double lit = light.diffuse + light.specular;
-        brightest += lit;
-        slopeAngle[0] += light.diffuse;
-        slopeAngle[1] += 0.61 * std::sqrt(n) * normalWeight * light.specular;
-        curvatureAngle[0] += light.diffuse;
-        curvatureAngle[1] += n * normalWeight * normalWeight * light.specular;
-        // Across a planar face N·L follows L alone, the highlight L and V, the
-        // spot's falloff the direction from the light (counted with diffuse).
-        const double highlightRate = directionWeight * (light.lightRate + light.viewRate);
-        slopeWorld[0] += light.diffuse * (light.lightRate + light.attenuationRate) +
-                         lit * 0.61 * std::sqrt(light.spotExponent) * light.lightRate;
-        slopeWorld[1] += 0.61 * std::sqrt(n) * highlightRate * light.specular;
-        curvatureWorld[0] += light.diffuse * (2.0 * light.lightRate * light.lightRate +
-                                              2.0 * light.attenuationRate * light.attenuationRate) +
-                             lit * light.spotExponent * light.lightRate * light.lightRate;
-        curvatureWorld[1] += n * highlightRate * highlightRate * light.specular;
-        edgeJump += light.spotEdgeJump;
-    }
+    if (view.form == ObjectAtView::Form::Mesh) return meshTerms(view, method, calibrated);
+    const IntensityRates rates = intensityRates(view);
+    const auto& [slopeAngle, curvatureAngle, slopeWorld, curvatureWorld, edgeJump, brightest] = rates;
 
     if (view.form == ObjectAtView::Form::Planar) {
         const double cell = view.worldScale / std::max(level, 1);
@@ -295,7 +377,7 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         terms.fixed = std::max(brightest + view.ambient, view.background);
         return terms;
     }
-    const double theta = view.form == ObjectAtView::Form::Mesh ? view.meshNormalTurn : normalTurn(object.shape, level);
+    const double theta = normalTurn(object.shape, level);
     const double grazing = std::pow(std::max(view.radiusPixels, 1.0), 0.25);
     const double shape = std::holds_alternative<Cylinder>(object.shape) ? k(c.cylinderChord) : 1.0;
     terms.chordDiffuse = shape * k(c.chord.diffuse) * theta * theta * grazing * slopeAngle[0];
@@ -343,21 +425,6 @@ HighlightResolution highlightResolution(const ObjectAtView& view, const Object& 
 
 double predictObjectError(const ObjectAtView& view, const Object& object, ShadingMethod method, int level) {
     return errorTerms(view, object, method, level).total();
-}
-
-double predictObjectCostMs(const ObjectAtView& view, const Object& object, ShadingMethod method, int level) {
-    if (!view.visible) return 0.0;
-    double lightWork = 0.0;
-    for (const LightAtObject& light : view.lights) lightWork += light.samples;
-    lightWork = std::max(lightWork, 1.0);
-    const double triangles = double(triangleCount(object.shape, level));
-    // Gouraud lights each shared vertex (about half a vertex per triangle);
-    // flat lights the three of each triangle's own.
-    const double vertices = method == ShadingMethod::Flat ? 3.0 * triangles : 0.5 * triangles + 2.0;
-    double cost = kCost.perTriangle * triangles + kCost.perPixel * view.coveredPixels;
-    if (method == ShadingMethod::Phong) cost += kCost.perPixelLight * view.coveredPixels * lightWork;
-    else cost += kCost.perVertexLight * vertices * lightWork;
-    return cost;
 }
 
 double predictAreaLightError(const Scene& scene, const AreaLight& light, int samples, const Object& object) {

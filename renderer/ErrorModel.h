@@ -1,7 +1,7 @@
 #pragma once
 // How far an object drawn with a method at a tessellation level will be from
-// the reference, and what it costs — predicted from the scene alone, without
-// rendering anything. The planner (Planner.h) searches these predictions.
+// the reference — predicted from the scene alone, without rendering anything
+// (what it costs is CostEstimate.h's, the one cost model). The planner (Planner.h) searches these predictions.
 //
 // Errors are the interior max error `phongd compare` measures (linear
 // intensity, worst channel, silhouettes excluded), as upper bounds. Each term
@@ -9,9 +9,6 @@
 // diffuse, highlight, spot falloff and attenuation vary across it — times a
 // constant calibrated against the reference (docs/error-budget.md; the sweep
 // that measures them is bench/budget_calibration.py).
-//
-// Costs are milliseconds of llvmpipe time on the machine the constants were
-// measured on; only their ratios steer the choice.
 #include "Scene.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
@@ -29,7 +26,7 @@ struct LightAtObject {
     double attenuationRate = 0.0;  // |d f_rad/dd| / f_rad: the relative change of f_rad per world unit
     double spotExponent = 0.0;     // spot lights: e of (cos α)^e
     double spotEdgeJump = 0.0;     // the step at the cone's edge where it crosses the object, else 0
-    int samples = 1;               // points the GL path evaluates: M for an area light
+    double spotRadius = 0.0;       // spot lights: the cone's radius at the object's nearest distance (0: none)
     int light = 0;                 // its index in scene.lights
 };
 
@@ -53,7 +50,11 @@ struct ObjectAtView {
     bool blinn = false;
     bool orthographic = false;
     int silhouetteLevel = 1;  // the coarsest level whose silhouette is within half a pixel
-    double meshNormalTurn = 0.0;  // Mesh: the largest angle between a triangle's vertex normals
+    // Mesh: a bound that holds for each of its triangles, as drawn (computed
+    // normals included, MeshSummary): the largest angle between two of a
+    // triangle's vertex normals, and its longest edge in world units.
+    double meshNormalTurn = 0.0;
+    double meshEdge = 0.0;
     std::vector<LightAtObject> lights;
 };
 
@@ -79,7 +80,6 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
 
 // Method must be Flat, Gouraud or Phong: the sum of errorTerms().
 double predictObjectError(const ObjectAtView& view, const Object& object, ShadingMethod method, int level);
-double predictObjectCostMs(const ObjectAtView& view, const Object& object, ShadingMethod method, int level);
 
 // How far M points of the area light stray from the light's integral at a
 // visible object.

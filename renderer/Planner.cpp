@@ -146,18 +146,18 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
         plan.areaLights.push_back(entry);
     }
 
+    // Every light is evaluated once a lit point, an area light at each of its planned samples.
+    double lightEvaluations = 0.0;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        lightEvaluations += std::holds_alternative<AreaLight>(scene.lights[i]) ? plan.areaSamples(i) : 1;
+    }
+
     // Then each object: the cheapest method and level within what is left.
     const long long triangleShare = limits.maxTriangles / std::max(visibleObjects, 1);
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const Object& object = scene.objects[o];
-        // The analysis describes it with unplanned area-light samples: the
-        // planned ones weigh in its cost.
-        ObjectAtView view = viewOf(o);
-        for (LightAtObject& light : view.lights) {
-            if (std::holds_alternative<AreaLight>(planned.lights[std::size_t(light.light)])) {
-                light.samples = plan.areaSamples(std::size_t(light.light));
-            }
-        }
+        const ObjectAtView& view = viewOf(o);
+        const double pixels = analysis.objects[o].pixels;
         ObjectPlan entry;
         entry.visible = view.visible;
         double areaError = 0.0;
@@ -192,7 +192,9 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
             for (int level : levels) {
                 if (!forced && level > 1 && triangleCount(object.shape, level) > triangleShare) break;
                 const double error = predictObjectError(view, object, method, level);
-                const double cost = predictObjectCostMs(view, object, method, level);
+                const double cost =
+                    view.visible ? objectGlCost(object, pixels, method, triangleCount(object.shape, level), lightEvaluations).totalMs
+                                 : 0.0;
                 const bool meets = error <= objectTarget;
                 const bool bestMeets = found && bestError <= objectTarget;
                 // Prefer meeting the budget; among those the cheapest; else the most accurate.
@@ -220,6 +222,7 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
         if (entry.visible && entry.predictedError > plan.budget && plan.withinBudget) {
             plan.withinBudget = false;
             plan.overBudgetPointer = "/objects/" + std::to_string(o);
+            plan.overBudgetObject = static_cast<int>(o);
         }
         plan.objects.push_back(entry);
     }

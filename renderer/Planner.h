@@ -43,6 +43,7 @@ struct ScenePlan {
     double predictedCostMs = 0.0;
     bool withinBudget = true;     // false: the limits allow no plan that meets max_error
     std::string overBudgetPointer;  // the first object over it, as a JSON Pointer
+    int overBudgetObject = -1;      // its index
     // Risks in what the scene forced, one line each (Phongd-Warning): e.g. a
     // highlight narrower than a triangle under forced flat or Gouraud shading.
     std::vector<std::string> warnings;

@@ -56,10 +56,23 @@ std::string planWarning(const ScenePlan& plan) {
 
 std::string budgetWarning(const ScenePlan& plan) {
     if (plan.withinBudget) return "";
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "max_error %.3g cannot be met within the limits: predicted %.3g at %s; rendered the best they allow",
-                  plan.budget, plan.predictedError, plan.overBudgetPointer.c_str());
+    char text[300];
+    const ObjectPlan* over = plan.overBudgetObject >= 0 && std::size_t(plan.overBudgetObject) < plan.objects.size()
+                                 ? &plan.objects[std::size_t(plan.overBudgetObject)]
+                                 : nullptr;
+    if (!over || (over->methodChosen && over->levelChosen)) {
+        // Every choice at that object was the planner's: none within the limits does better.
+        std::snprintf(text, sizeof text,
+                      "max_error %.3g cannot be met within the limits: predicted %.3g at %s; rendered the best they allow",
+                      plan.budget, plan.predictedError, plan.overBudgetPointer.c_str());
+        return text;
+    }
+    // The scene forced the method, the level or both there: name what it forced.
+    std::string forced;
+    if (!over->methodChosen) forced = toString(over->method);
+    if (!over->levelChosen) forced += (forced.empty() ? "level " : " at level ") + std::to_string(over->level);
+    std::snprintf(text, sizeof text, "max_error %.3g cannot be met: %s forced at %s predicts %.3g > %.3g", plan.budget,
+                  forced.c_str(), plan.overBudgetPointer.c_str(), over->predictedError, plan.budget);
     return text;
 }
 

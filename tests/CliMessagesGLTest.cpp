@@ -135,11 +135,25 @@ TEST_F(CliMessagesGLTest, RenderAndCompareSayTheLostHighlightWarning) {
         << err();
 }
 
-TEST_F(CliMessagesGLTest, RenderSaysTheBudgetCannotBeMet) {
+TEST_F(CliMessagesGLTest, RenderSaysTheBudgetCannotBeMetAndNamesWhatTheSceneForced) {
+    // The scene forces flat shading, the level is the planner's.
     EXPECT_EQ(run({"render", write("over.json", kOverBudget), "-o", path("over.png")}), 0) << err();
     EXPECT_NE(err().find("(over budget)"), std::string::npos) << err();
-    EXPECT_NE(err().find("phongd: warning: max_error 1e-09 cannot be met within the limits"), std::string::npos)
+    EXPECT_NE(err().find("phongd: warning: max_error 1e-09 cannot be met: flat forced at /objects/0 predicts "),
+              std::string::npos)
         << err();
+    // Method and level forced.
+    EXPECT_EQ(run({"render", write("lost.json", kLostHighlight), "-o", path("lost.png")}), 0) << err();
+    EXPECT_NE(err().find("cannot be met: gouraud at level 8 forced at /objects/0 predicts "), std::string::npos)
+        << err();
+    // Nothing forced: the planner's best within the limits, and only then is it said so.
+    std::string everyChoiceAuto = kOverBudget;
+    everyChoiceAuto.replace(everyChoiceAuto.find("\"flat\""), 6, "\"auto\"");
+    EXPECT_EQ(run({"render", write("auto.json", everyChoiceAuto), "-o", path("auto.png")}), 0) << err();
+    EXPECT_NE(err().find("phongd: warning: max_error 1e-09 cannot be met within the limits: predicted "),
+              std::string::npos)
+        << err();
+    EXPECT_NE(err().find("rendered the best they allow"), std::string::npos) << err();
 }
 
 TEST_F(CliMessagesGLTest, PlanTextIsForPeopleAndPlanJsonWarnsOnStderr) {
