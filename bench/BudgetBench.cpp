@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     for (const char* name : kScenes) {
         const Scene scene = load(std::string(PHONGD_BUDGET_DIR) + "/" + name + ".json");
         const ReferenceFrame reference = renderReference(scene);
-        const std::vector<bool> mask = reference.silhouetteMask();
+        const std::vector<bool> mask = reference.notInteriorMask();
 
         // Every fixed setting's error, once: it does not depend on the budget.
         std::vector<Fixed> fixed;
@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
     for (const std::string& path : {std::string(PHONGD_TEXTBOOK_SCENE), std::string(PHONGD_BUDGET_DIR) + "/table.json"}) {
         const Scene scene = load(path);
         const ReferenceFrame reference = renderReference(scene);
-        const std::vector<bool> mask = reference.silhouetteMask();
+        const std::vector<bool> mask = reference.notInteriorMask();
         Scene before = scene;
         before.render.shading = ShadingMethod::Phong;
         for (Object& o : before.objects) {

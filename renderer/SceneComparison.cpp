@@ -22,7 +22,15 @@ Comparison renderMethodForComparison(GLRenderer& renderer, const Scene& scene, c
 
 void measureAgainstReference(Comparison& comparison, const ReferenceFrame& reference) {
     comparison.referenceMs = reference.renderMs;
-    const std::vector<bool> silhouette = reference.silhouetteMask();
+    std::vector<bool> silhouette = reference.silhouetteMask();
+    const std::vector<bool> lightEdges = reference.lightEdgeMask();
+    comparison.lightEdgePixels = 0;
+    for (std::size_t i = 0; i < silhouette.size(); ++i) {
+        if (lightEdges[i] && !silhouette[i]) {
+            silhouette[i] = true;
+            ++comparison.lightEdgePixels;
+        }
+    }
     comparison.all = compareImages(comparison.methodImage, reference.image);
     comparison.interior = compareImages(comparison.methodImage, reference.image, &silhouette);
 

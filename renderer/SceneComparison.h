@@ -14,7 +14,8 @@ namespace phongd {
 struct Comparison {
     ShadingMethod method = ShadingMethod::Phong;
     CompareMetrics all;
-    CompareMetrics interior;
+    CompareMetrics interior;   // silhouettes and spot cones' edges left out
+    long long lightEdgePixels = 0;  // left out of the interior for a cone's edge alone
     double methodMs = 0.0;     // draw + readback
     double referenceMs = 0.0;
     Image methodImage;         // float

@@ -30,6 +30,7 @@ nlohmann::json comparisonJson(const Comparison& c) {
             {"units", "linear intensity in [0, 1], before 8-bit quantisation; worst_pixel row 0 at the top"},
             {"all", metricsJson(c.all)},
             {"interior", metricsJson(c.interior)},
+            {"light_edge_pixels", c.lightEdgePixels},
             {"time_ms", {{"method", c.methodMs}, {"reference", c.referenceMs}}},
             {"plan", planJson(c.plan, c.objectInteriorMax)}};
 }

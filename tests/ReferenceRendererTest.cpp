@@ -101,6 +101,37 @@ TEST(ReferenceRenderer, InteriorMaskLeavesOutBackgroundSilhouettesAndCreases) {
     EXPECT_LT(excludedOnObject, interior);
 }
 
+TEST(ReferenceRenderer, LightEdgeMaskIsTheRingOfTheSpotsConeEdge) {
+    // A spot straight down onto a plane seen from above: the cone meets the
+    // plane in a circle of radius 2·tan(20°) ≈ 0.73 around the origin.
+    const Scene scene = sceneFrom(R"({"image": {"width": 64, "height": 64},
+        "camera": {"position": [0, 4, 0.001], "target": [0, 0, 0], "fov_y": 40},
+        "lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "cutoff": 20}],
+        "objects": [{"type": "plane", "size": 4}]})");
+    const ReferenceFrame frame = renderReference(scene);
+    const std::vector<bool> edges = frame.lightEdgeMask();
+    // Pixels per world unit on the plane, seen from 4 above with a 40° field.
+    const double pixelsPerUnit = 32.0 / (4.0 * std::tan(glm::radians(20.0)));
+    const double ring = 2.0 * std::tan(glm::radians(20.0)) * pixelsPerUnit;
+    int onRing = 0;
+    for (int row = 0; row < 64; ++row) {
+        for (int x = 0; x < 64; ++x) {
+            const double r = std::hypot(x + 0.5 - 32.0, row + 0.5 - 32.0);
+            const bool masked = edges[std::size_t(row) * 64 + x];
+            if (masked) {
+                ++onRing;
+                EXPECT_NEAR(r, ring, 2.0) << "at (" << x << ", " << row << ")";
+            }
+        }
+    }
+    // A ring about two pixels wide around a circle of radius `ring`.
+    EXPECT_GT(onRing, 2.0 * 3.14159 * ring);
+    EXPECT_LT(onRing, 4.0 * 2.0 * 3.14159 * ring);
+    // A scene without spot lights leaves nothing out for them.
+    const Scene unlit = sceneFrom(R"({"image": {"width": 16, "height": 16}, "objects": [{"type": "plane"}]})");
+    for (bool masked : renderReference(unlit).lightEdgeMask()) EXPECT_FALSE(masked);
+}
+
 TEST(ImageCompare, MetricsFollowTheirDefinitions) {
     Image a, b;
     a.width = b.width = 4;

@@ -94,7 +94,56 @@ glm::dvec3 shade(const Scene& scene, const RayCamera& camera, const Hit& hit) {
                                  hit.position, N, V);
 }
 
+// Which spot lights' cones hold the point, a bit per spot light in the
+// order of scene.lights (the first 64): the light's own discontinuity. Only
+// what the comparison leaves out depends on it, never a pixel's value.
+std::uint64_t conesHolding(const Scene& scene, const glm::dvec3& P) {
+    std::uint64_t cones = 0;
+    int bit = 0;
+    for (const Light& light : scene.lights) {
+        const auto* spot = std::get_if<SpotLight>(&light);
+        if (!spot) continue;
+        if (bit < 64) {
+            const glm::dvec3 toPoint = P - spot->position;
+            const double length = glm::length(toPoint);
+            const bool inside = length > 0.0 && glm::dot(toPoint / length, glm::normalize(spot->direction)) >=
+                                                    std::cos(glm::radians(spot->cutoff));
+            if (inside) cones |= std::uint64_t(1) << bit;
+        }
+        ++bit;
+    }
+    return cones;
+}
+
 }  // namespace
+
+std::vector<bool> ReferenceFrame::lightEdgeMask() const {
+    const int w = image.width, h = image.height;
+    std::vector<bool> mask(static_cast<std::size_t>(w) * h, false);
+    if (conesAtCentre.empty()) return mask;
+    for (int row = 0; row < h; ++row) {
+        for (int x = 0; x < w; ++x) {
+            const std::size_t here = static_cast<std::size_t>(row) * w + x;
+            bool edge = false;
+            for (int dy = -1; dy <= 1 && !edge; ++dy) {
+                for (int dx = -1; dx <= 1 && !edge; ++dx) {
+                    const int nx = x + dx, ny = row + dy;
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                    edge = conesAtCentre[static_cast<std::size_t>(ny) * w + nx] != conesAtCentre[here];
+                }
+            }
+            mask[here] = edge;
+        }
+    }
+    return mask;
+}
+
+std::vector<bool> ReferenceFrame::notInteriorMask() const {
+    std::vector<bool> mask = silhouetteMask();
+    const std::vector<bool> edges = lightEdgeMask();
+    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = mask[i] || edges[i];
+    return mask;
+}
 
 std::vector<bool> ReferenceFrame::silhouetteMask() const {
     const int w = image.width, h = image.height;
@@ -145,6 +194,9 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
     frame.objectAtCentre.assign(static_cast<std::size_t>(w) * h, -1);
     frame.partAtCentre.assign(static_cast<std::size_t>(w) * h, 0);
     frame.normalAtCentre.assign(static_cast<std::size_t>(w) * h, glm::vec3(0.0f));
+    const bool spotLights = std::any_of(scene.lights.begin(), scene.lights.end(),
+                                        [](const Light& light) { return std::holds_alternative<SpotLight>(light); });
+    if (spotLights) frame.conesAtCentre.assign(static_cast<std::size_t>(w) * h, 0);
 
     auto trace = [&](double px, double py) {
         const Ray ray = camera.ray(2.0 * px / w - 1.0, 1.0 - 2.0 * py / h);
@@ -163,6 +215,7 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
         frame.objectAtCentre[static_cast<std::size_t>(row) * w + x] = centre ? centre->object : -1;
         if (centre) frame.normalAtCentre[static_cast<std::size_t>(row) * w + x] = glm::vec3(centre->geometricNormal);
         if (centre) frame.partAtCentre[static_cast<std::size_t>(row) * w + x] = partAt(scene, *centre);
+        if (centre && spotLights) frame.conesAtCentre[static_cast<std::size_t>(row) * w + x] = conesHolding(scene, centre->position);
         glm::dvec3 I;
         if (n == 1) {
             I = sample(centre);

@@ -8,6 +8,7 @@
 #include "Scene.h"
 
 #include <chrono>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct ReferenceFrame {
     std::vector<int> objectAtCentre;  // per pixel, rows top-down: the object hit at the centre, −1 for none
     std::vector<glm::vec3> normalAtCentre;  // per pixel, rows top-down: the surface's normal there (zero: none)
     std::vector<int> partAtCentre;  // per pixel, rows top-down: the mesh part hit at the centre (0: one part)
+    // Per pixel, rows top-down: the spot lights whose cone holds the centre's
+    // surface point, a bit each (empty: the scene has no spot light).
+    std::vector<std::uint64_t> conesAtCentre;
     double renderMs = 0.0;
 
     // True where the pixel sees no object at its centre, or one of its 8
@@ -26,6 +30,14 @@ struct ReferenceFrame {
     // or another part of the same mesh (a material's edge):
     // coverage, not shading, decides there. The rest is the surfaces' interior.
     std::vector<bool> silhouetteMask() const;
+    // True where one of the 8 neighbours is lit by another set of spot cones:
+    // on a light's own discontinuity, the cone's edge, where a pixel's centre
+    // falls inside the cone on one path and outside on the other by a float
+    // rounding, a whole step apart. Left out of the interior like silhouettes,
+    // and counted (docs/error-budget.md).
+    std::vector<bool> lightEdgeMask() const;
+    // Both: what `phongd compare`'s interior leaves out.
+    std::vector<bool> notInteriorMask() const;
 };
 
 // samplesPerAxis N gives N×N stratified rays per pixel (scene.render.referenceSamples
