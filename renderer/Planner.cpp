@@ -29,6 +29,10 @@ std::vector<int> levelLadder(int coarsest, int finest) {
 // Area lights get half the budget between them when any is "auto"; the
 // objects what is left at each.
 constexpr double kAreaShare = 0.5;
+// The fewest points an auto area light gets: the model's M^-¾ law was
+// measured over 4 … 256 points, and below 4 the sampling error of a near or
+// large light is far above it (one point is a point light at its centre).
+constexpr int kFewestAutoSamples = 4;
 
 const char* methodName(ShadingMethod method) {
     switch (method) {
@@ -134,7 +138,7 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
             entry.samples = *area->samples;
         } else {
             entry.samples = std::max(sampleLimit, 1);
-            for (int samples = 1; samples <= sampleLimit; samples *= 2) {
+            for (int samples = std::min(kFewestAutoSamples, std::max(sampleLimit, 1)); samples <= sampleLimit; samples *= 2) {
                 if (worstAtObjects(*area, samples) <= areaShare) {
                     entry.samples = samples;
                     break;
