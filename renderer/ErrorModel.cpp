@@ -256,9 +256,33 @@ struct IntensityRates {
     double edgeJump = 0.0, brightest = 0.0;
 };
 
+// Per vertex, across a cell of h world units: where a light is nearer than
+// the cell is wide (h · 1/d over kNearLightCell), L swings across the cell by
+// tens of degrees and f_rad by a large factor, the Taylor terms above no
+// longer bound what interpolation misses, and the bound is the light's whole
+// contribution there.
+constexpr double kNearLightCell = 0.25;
+double nearLightBound(const ObjectAtView& view, double cell) {
+    double bound = 0.0;
+    for (const LightAtObject& light : view.lights) {
+        if (cell * std::max(light.lightRate, light.attenuationRate) > kNearLightCell) bound += light.diffuse + light.specular;
+    }
+    return bound;
+}
+
+// The steepest slope of the lobe, max over α of |d/dα cos^n α|: at
+// cos²α = (n−1)/n it is n·cos^(n−1)α·sin α (1 for n = 1), about 0.61 √n
+// for large n, which falls short by up to 1.6× for the small n of a broad lobe.
+double lobeSlope(double n) {
+    if (n <= 1.0) return 1.0;
+    const double c = std::sqrt((n - 1.0) / n), sine = std::sqrt(1.0 / n);
+    return n * std::pow(c, n - 1.0) * sine;
+}
+
 IntensityRates intensityRates(const ObjectAtView& view) {
     IntensityRates r;
     const double n = std::max(view.shininess, 1.0);
+    const double slope = lobeSlope(n);
     // The highlight turns twice as fast as the normal for Phong's R·V, as fast
     // for Blinn's N·H; the half-vector turns at half L's and V's rate.
     const double normalWeight = view.blinn ? 1.0 : 2.0;
@@ -266,17 +290,16 @@ IntensityRates intensityRates(const ObjectAtView& view) {
     for (const LightAtObject& light : view.lights) {
         const double lit = light.diffuse + light.specular;
         r.brightest += lit;
-        // max |d/dα cos^n α| ≈ 0.61 √n.
         r.slopeAngle[0] += light.diffuse;
-        r.slopeAngle[1] += 0.61 * std::sqrt(n) * normalWeight * light.specular;
+        r.slopeAngle[1] += slope * normalWeight * light.specular;
         r.curvatureAngle[0] += light.diffuse;
         r.curvatureAngle[1] += n * normalWeight * normalWeight * light.specular;
         // Across a planar face N·L follows L alone, the highlight L and V, the
         // spot's falloff the direction from the light (counted with diffuse).
         const double highlightRate = directionWeight * (light.lightRate + light.viewRate);
         r.slopeWorld[0] += light.diffuse * (light.lightRate + light.attenuationRate) +
-                           lit * 0.61 * std::sqrt(light.spotExponent) * light.lightRate;
-        r.slopeWorld[1] += 0.61 * std::sqrt(n) * highlightRate * light.specular;
+                           lit * (light.spotExponent > 0.0 ? lobeSlope(light.spotExponent) : 0.0) * light.lightRate;
+        r.slopeWorld[1] += slope * highlightRate * light.specular;
         r.curvatureWorld[0] += light.diffuse * (2.0 * light.lightRate * light.lightRate +
                                                 2.0 * light.attenuationRate * light.attenuationRate) +
                                lit * light.spotExponent * light.lightRate * light.lightRate;
@@ -336,7 +359,7 @@ ErrorTerms meshTerms(const ObjectAtView& view, ShadingMethod method, bool calibr
             k(c.flatSlope.specular) * theta * r.slopeAngle[1] + k(c.flatPlanar.specular) * h * r.slopeWorld[1];
     }
     // The cone's edge crosses triangles wherever it crosses the mesh.
-    terms.fixed = r.edgeJump + lostBetweenVertices(view);
+    terms.fixed = r.edgeJump + lostBetweenVertices(view) + nearLightBound(view, h);
     return terms;
 }
 
@@ -360,12 +383,12 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         case ShadingMethod::Gouraud:
             terms.methodDiffuse = k(c.gouraudPlanar.diffuse) * cell * cell * curvatureWorld[0];
             terms.methodSpecular = k(c.gouraudPlanar.specular) * cell * cell * curvatureWorld[1];
-            terms.fixed = edgeJump;
+            terms.fixed = edgeJump + nearLightBound(view, cell);
             break;
         default:
             terms.methodDiffuse = k(c.flatPlanar.diffuse) * cell * slopeWorld[0];
             terms.methodSpecular = k(c.flatPlanar.specular) * cell * slopeWorld[1];
-            terms.fixed = edgeJump;
+            terms.fixed = edgeJump + nearLightBound(view, cell);
             break;
         }
         return terms;
@@ -382,8 +405,11 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
     const double shape = std::holds_alternative<Cylinder>(object.shape) ? k(c.cylinderChord) : 1.0;
     terms.chordDiffuse = shape * k(c.chord.diffuse) * theta * theta * grazing * slopeAngle[0];
     terms.chordSpecular = shape * k(c.chord.specular) * theta * theta * grazing * slopeAngle[1];
-    // A curved surface's triangles move the cone's edge off its true place.
-    terms.fixed = theta > 0.0 ? edgeJump : 0.0;
+    // Per-vertex shading draws the cone's edge in its triangles' shape. Per
+    // fragment, the chord moves it by what it moves the silhouette, under half
+    // a pixel at these levels: onto the pixels next to the edge, which the
+    // comparison leaves out (ReferenceFrame::lightEdgeMask).
+    terms.fixed = theta > 0.0 && method != ShadingMethod::Phong ? edgeJump : 0.0;
     switch (method) {
     case ShadingMethod::Phong: break;
     case ShadingMethod::Gouraud:
