@@ -51,6 +51,7 @@ add_executable(phongd_gl_tests
   ObjTextureGLTest.cpp
   NumericalStabilityGLTest.cpp
   FramePlanGLTest.cpp
+  MeshTermsGLTest.cpp
   AutoPromiseGLTest.cpp
   AutoPromiseCase.cpp
   RandomScenes.cpp)

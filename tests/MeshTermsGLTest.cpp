@@ -1,0 +1,78 @@
+// The error model's mesh terms, each on a scene where it alone decides: a
+// floor of two triangles whose vertices lie outside what lights it. Per-vertex
+// shading would lose the lit shape whole; auto must see that, choose per-fragment
+// shading (or say the budget cannot be met), and the measurement must agree.
+#include "GLTestSupport.h"
+#include "SceneComparison.h"
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <tuple>
+
+namespace phongd {
+namespace {
+
+using test::rendererFor;
+using test::sceneFrom;
+
+// A 4 × 4 floor in y = 0 as one quad: vertices at (±2, 0, ±2), normals up.
+const char* kQuadFloor = R"({"type": "mesh", "positions": [-2, 0, -2, 2, 0, -2, 2, 0, 2, -2, 0, 2],
+    "normals": [0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0], "indices": [0, 2, 1, 0, 3, 2],
+    "material": {"ka": 0.1, "kd": 0.8, "ks": 0.6, "shininess": 200}})";
+
+std::string floorUnder(const std::string& light) {
+    return R"({"image": {"width": 96, "height": 72},
+        "camera": {"position": [0, 3, 3], "target": [0, 0, 0], "fov_y": 50}, "ambient": 0.2,
+        "lights": [)" + light + R"(], "objects": [)" + kQuadFloor + "]}";
+}
+
+// A narrow spot of steep falloff: its cone's edge is dark ((cos 30°)^60 ≈ 2e-4
+// of its peak), so the edge's step alone does not foresee what is lost; the
+// disc, 0.9 across, lies between vertices 4 apart.
+const std::string kSteepSpot = R"({"type": "spot", "position": [0.3, 1.5, 0.2], "direction": [0, -1, 0],
+    "cutoff": 30, "exponent": 60})";
+// A highlight of shininess 200 from a directional light, seen where R·V peaks
+// in the middle of the floor: about 0.17 rad wide at half height, against a
+// floor whose L and V turn by over a radian between its vertices.
+const std::string kHighlight = R"({"type": "point", "position": [0, 3, -3], "attenuation": [1, 0, 0]})";
+
+using Param = std::tuple<std::string, Backend>;
+class MeshTermsGLTest : public testing::TestWithParam<Param> {};
+
+TEST_P(MeshTermsGLTest, AutoKeepsWhatLiesBetweenTheVertices) {
+    const auto& [name, backend] = GetParam();
+    const Scene scene = sceneFrom(floorUnder(name == "steep_spot" ? kSteepSpot : kHighlight));
+    const Comparison comparison = compareWithReference(rendererFor(backend), scene);
+    float peak = 0.0f;
+    for (float value : comparison.referenceImage.floats) peak = std::max(peak, value);
+    ASSERT_GT(peak, 0.4f) << "the lit shape must be in the reference";
+    const ScenePlan& plan = comparison.plan;
+    ASSERT_EQ(plan.objects.size(), 1u);
+    EXPECT_NE(plan.objects[0].method, ShadingMethod::Gouraud) << plan.header();
+    EXPECT_NE(plan.objects[0].method, ShadingMethod::Flat) << plan.header();
+    if (plan.withinBudget) {
+        EXPECT_LE(comparison.interior.maxError, scene.render.maxError)
+            << "predicted " << plan.predictedError * 255.0 << "/255, measured "
+            << comparison.interior.maxError * 255.0 << "/255; plan " << plan.header();
+    }
+    // Forced per vertex, the floor loses it: the model must say so too.
+    Scene gouraud = scene;
+    gouraud.render.shading = ShadingMethod::Gouraud;
+    const Comparison forced = compareWithReference(rendererFor(backend), gouraud);
+    EXPECT_GT(forced.interior.maxError, 0.1) << "per-vertex shading should lose the lit shape";
+    EXPECT_GE(forced.plan.predictedError, forced.interior.maxError)
+        << "gouraud predicted " << forced.plan.predictedError * 255.0 << "/255, measured "
+        << forced.interior.maxError * 255.0 << "/255";
+}
+
+INSTANTIATE_TEST_SUITE_P(Lights, MeshTermsGLTest,
+                         testing::Combine(testing::Values("steep_spot", "highlight"),
+                                          testing::Values(Backend::Egl, Backend::OsMesa)),
+                         [](const testing::TestParamInfo<Param>& p) {
+                             return std::get<0>(p.param) + "_" + toString(std::get<1>(p.param));
+                         });
+
+}  // namespace
+}  // namespace phongd
