@@ -233,7 +233,6 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
                         at.spotEdgeJump = (at.diffuse + at.specular) * std::pow(std::cos(cutoff), spot.exponent);
                     }
                     at.spotExponent = spot.exponent;
-                    at.spotRadius = d * std::tan(cutoff);
                     view.lights.push_back(at);
                 },
                 [&](const AreaLight& area) {
@@ -309,35 +308,15 @@ IntensityRates intensityRates(const ObjectAtView& view) {
     return r;
 }
 
-// What per-vertex shading can lose whole on a mesh: a spot's lit disc, or a
-// highlight, narrower than one of its triangles falls between the vertices
-// (the vertices see none of it, or draw it in the triangle's shape), an error
-// of the feature's full height that no smooth term foresees.
-double lostBetweenVertices(const ObjectAtView& view) {
-    const double halfAngle = std::acos(std::pow(0.5, 1.0 / std::max(view.shininess, 1.0)));
-    const double normalWeight = view.blinn ? 1.0 : 2.0;
-    const double directionWeight = view.blinn ? 0.5 : 1.0;
-    double lost = 0.0;
-    for (const LightAtObject& light : view.lights) {
-        // The disc within the cone is 2 r across; a triangle whose edge is
-        // over half of r may hold it, or most of it, between its vertices.
-        if (light.spotRadius > 0.0 && view.meshEdge > 0.5 * light.spotRadius) lost += light.diffuse + light.specular;
-        // The lobe's argument turns with the normal and, across the triangle,
-        // with L and V: past the lobe's full width at half height, the peak
-        // may lie between the vertices.
-        const double lobeTurn = normalWeight * view.meshNormalTurn +
-                                directionWeight * (light.lightRate + light.viewRate) * view.meshEdge;
-        if (light.specular > 0.0 && lobeTurn > 2.0 * halfAngle) lost += light.specular;
-    }
-    return lost;
-}
-
 // A mesh is its own surface: the reference intersects the same triangles and
 // interpolates the same normals, so there is no chord, and per-fragment
 // shading leaves float rounding alone. Per-vertex shading misses what changes
 // within a triangle: the normal's turn (a curved surface's terms at θ) and L,
 // V, f_rad and the spot's falloff across its world size (a planar face's
-// terms at its longest edge), and whatever a triangle can hold whole.
+// terms at its longest edge). Those grow with the lobe's and the falloff's
+// exponents, so a spot's disc or a highlight narrower than a triangle is
+// predicted far over any budget: no separate "lost" term is needed
+// (MeshTermsGLTest has a scene of each).
 ErrorTerms meshTerms(const ObjectAtView& view, ShadingMethod method, bool calibrated) {
     ErrorTerms terms;
     auto k = [calibrated](double constant) { return calibrated ? constant : 1.0; };
@@ -359,7 +338,7 @@ ErrorTerms meshTerms(const ObjectAtView& view, ShadingMethod method, bool calibr
             k(c.flatSlope.specular) * theta * r.slopeAngle[1] + k(c.flatPlanar.specular) * h * r.slopeWorld[1];
     }
     // The cone's edge crosses triangles wherever it crosses the mesh.
-    terms.fixed = r.edgeJump + lostBetweenVertices(view) + nearLightBound(view, h);
+    terms.fixed = r.edgeJump + nearLightBound(view, h);
     return terms;
 }
 

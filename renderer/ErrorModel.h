@@ -26,7 +26,6 @@ struct LightAtObject {
     double attenuationRate = 0.0;  // |d f_rad/dd| / f_rad: the relative change of f_rad per world unit
     double spotExponent = 0.0;     // spot lights: e of (cos α)^e
     double spotEdgeJump = 0.0;     // the step at the cone's edge where it crosses the object, else 0
-    double spotRadius = 0.0;       // spot lights: the cone's radius at the object's nearest distance (0: none)
     int light = 0;                 // its index in scene.lights
 };
 

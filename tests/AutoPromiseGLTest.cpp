@@ -34,12 +34,10 @@ namespace {
 using test::PromiseCase;
 using test::rendererFor;
 
-// On llvmpipe at 64 × 48 a case costs about 0.28 s on today's error model:
-// the GL frame (0.22 s on average, most of it frames the planner draws at
-// level 512) and the reference (0.04 s, most of it area lights). 100 cases
-// keep the test under 30 s on a loaded 2-core machine; 300 is the goal once a
-// frame costs what its budget needs (PHONGD_PROPERTY_CASES=300 runs it now).
-constexpr long kDefaultCases = 100;
+// On llvmpipe at 64 × 48 a case costs about 0.1 s (the GL frame 25 ms, the
+// reference 60 ms, most of it area lights): the 300 cases, half on
+// each backend, are some 15 s a backend on a loaded 2-core machine.
+constexpr long kDefaultCases = 300;
 
 long environmentNumber(const char* name, long fallback) {
     const char* text = std::getenv(name);
