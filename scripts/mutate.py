@@ -161,6 +161,26 @@ MUTATIONS = [
     m("planner_takes_the_dearest", "renderer/Planner.cpp",
       "(meets && (!bestMeets || cost < bestCost))", "(meets && (!bestMeets || cost > bestCost))",
       "among the choices within budget, the costliest"),
+    # --- One frame, one plan; the mesh terms; the metric at a cone's edge ---
+    m("comparison_admits_on_default_limits", "renderer/SceneComparison.cpp",
+      "auto frame = std::make_shared<const PlannedFrame>(planFrame(scene, renderer.limits()));",
+      "auto frame = std::make_shared<const PlannedFrame>(planFrame(scene, Limits{}));",
+      "a comparison planned and admitted with the default limits, not the renderer's"),
+    m("mesh_cell_terms_dropped", "renderer/ErrorModel.cpp",
+      "k(c.gouraudPlanar.diffuse) * h * h * r.curvatureWorld[0];",
+      "k(c.gouraudPlanar.diffuse) * 0.0 * h * h * r.curvatureWorld[0];",
+      "a mesh's Gouraud error blind to L, V and the falloff across its triangles"),
+    m("mesh_cone_edge_dropped", "renderer/ErrorModel.cpp",
+      "terms.fixed = r.edgeJump + nearLightBound(view, h);", "terms.fixed = nearLightBound(view, h);",
+      "a spot's cone edge across a mesh predicted 0 (the disc lost between a quad's vertices)"),
+    m("near_light_bound_dropped", "renderer/ErrorModel.cpp",
+      "if (cell * std::max(light.lightRate, light.attenuationRate) > kNearLightCell)",
+      "if (false && cell * std::max(light.lightRate, light.attenuationRate) > kNearLightCell)",
+      "a light nearer than a cell trusted to the Taylor terms"),
+    m("cone_edges_not_left_out", "renderer/reference/ReferenceRenderer.cpp",
+      "edge = conesAtCentre[static_cast<std::size_t>(ny) * w + nx] != conesAtCentre[here];",
+      "edge = false;",
+      "compare's interior keeps the pixels on a spot cone's edge"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
