@@ -33,6 +33,10 @@ std::string floorUnder(const std::string& light) {
 // disc, 0.9 across, lies between vertices 4 apart.
 const std::string kSteepSpot = R"({"type": "spot", "position": [0.3, 1.5, 0.2], "direction": [0, -1, 0],
     "cutoff": 30, "exponent": 60})";
+// A hard-edged spot (no falloff): only the step at its cone's edge says
+// what per-vertex shading loses, since the falloff's terms are 0.
+const std::string kHardSpot = R"({"type": "spot", "position": [0.3, 1.5, 0.2], "direction": [0, -1, 0],
+    "cutoff": 20, "exponent": 0})";
 // A highlight of shininess 200 from a directional light, seen where R·V peaks
 // in the middle of the floor: about 0.17 rad wide at half height, against a
 // floor whose L and V turn by over a radian between its vertices.
@@ -43,7 +47,10 @@ class MeshTermsGLTest : public testing::TestWithParam<Param> {};
 
 TEST_P(MeshTermsGLTest, AutoKeepsWhatLiesBetweenTheVertices) {
     const auto& [name, backend] = GetParam();
-    const Scene scene = sceneFrom(floorUnder(name == "steep_spot" ? kSteepSpot : kHighlight));
+    std::string json = floorUnder(name == "steep_spot" ? kSteepSpot : name == "hard_spot" ? kHardSpot : kHighlight);
+    // Matte under the hard spot: no highlight term to stand in for its edge's.
+    if (name == "hard_spot") json.replace(json.find("\"ks\": 0.6"), 10, "\"ks\": 0.0");
+    const Scene scene = sceneFrom(json);
     const Comparison comparison = compareWithReference(rendererFor(backend), scene);
     float peak = 0.0f;
     for (float value : comparison.referenceImage.floats) peak = std::max(peak, value);
@@ -68,7 +75,7 @@ TEST_P(MeshTermsGLTest, AutoKeepsWhatLiesBetweenTheVertices) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lights, MeshTermsGLTest,
-                         testing::Combine(testing::Values("steep_spot", "highlight"),
+                         testing::Combine(testing::Values("steep_spot", "hard_spot", "highlight"),
                                           testing::Values(Backend::Egl, Backend::OsMesa)),
                          [](const testing::TestParamInfo<Param>& p) {
                              return std::get<0>(p.param) + "_" + toString(std::get<1>(p.param));
