@@ -33,10 +33,16 @@ std::string floorUnder(const std::string& light) {
 // disc, 0.9 across, lies between vertices 4 apart.
 const std::string kSteepSpot = R"({"type": "spot", "position": [0.3, 1.5, 0.2], "direction": [0, -1, 0],
     "cutoff": 30, "exponent": 60})";
-// A hard-edged spot (no falloff): only the step at its cone's edge says
-// what per-vertex shading loses, since the falloff's terms are 0.
-const std::string kHardSpot = R"({"type": "spot", "position": [0.3, 1.5, 0.2], "direction": [0, -1, 0],
-    "cutoff": 20, "exponent": 0})";
+// A far, narrow, hard-edged spot (no falloff) over a small matte quad: L
+// turns by under 0.1 rad across it, so the smooth terms are within the
+// budget, and only the step at the cone's edge says what per-vertex shading
+// loses: the disc, 0.7 across, between corners 0.5 from its centre.
+const char* kHardSpotScene = R"({"image": {"width": 96, "height": 72},
+    "camera": {"position": [0, 0.9, 0.9], "target": [0, 0, 0], "fov_y": 50}, "ambient": 0.2,
+    "lights": [{"type": "spot", "position": [0.03, 10, 0.02], "direction": [0, -1, 0], "cutoff": 2, "exponent": 0}],
+    "objects": [{"type": "mesh", "positions": [-0.35, 0, -0.35, 0.35, 0, -0.35, 0.35, 0, 0.35, -0.35, 0, 0.35],
+        "normals": [0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0], "indices": [0, 2, 1, 0, 3, 2],
+        "material": {"ka": 0.1, "kd": 0.8, "ks": 0}}]})";
 // A highlight of shininess 200 from a directional light, seen where R·V peaks
 // in the middle of the floor: about 0.17 rad wide at half height, against a
 // floor whose L and V turn by over a radian between its vertices.
@@ -47,10 +53,8 @@ class MeshTermsGLTest : public testing::TestWithParam<Param> {};
 
 TEST_P(MeshTermsGLTest, AutoKeepsWhatLiesBetweenTheVertices) {
     const auto& [name, backend] = GetParam();
-    std::string json = floorUnder(name == "steep_spot" ? kSteepSpot : name == "hard_spot" ? kHardSpot : kHighlight);
-    // Matte under the hard spot: no highlight term to stand in for its edge's.
-    if (name == "hard_spot") json.replace(json.find("\"ks\": 0.6"), 10, "\"ks\": 0.0");
-    const Scene scene = sceneFrom(json);
+    const Scene scene =
+        sceneFrom(name == "hard_spot" ? std::string(kHardSpotScene) : floorUnder(name == "steep_spot" ? kSteepSpot : kHighlight));
     const Comparison comparison = compareWithReference(rendererFor(backend), scene);
     float peak = 0.0f;
     for (float value : comparison.referenceImage.floats) peak = std::max(peak, value);
