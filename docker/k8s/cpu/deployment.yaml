@@ -66,6 +66,13 @@ spec:
               value: "5000"
             - name: PHONGD_DRAIN_MS
               value: "10000"
+            # Off: in a cluster phongd sees an ingress controller's pod, or a
+            # node's address (a Service's SNAT), not the client's, so a bound
+            # per address would bound every client behind it together. Bound
+            # each client at the ingress, by its real address (ingress-nginx:
+            # nginx.ingress.kubernetes.io/limit-connections). docs/operations.md
+            - name: PHONGD_MAX_CONNECTIONS_PER_CLIENT
+              value: "0"
           resources:
             requests:
               cpu: "2"
