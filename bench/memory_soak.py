@@ -11,6 +11,13 @@ level 400 being tessellated), so windows' peaks are compared, not samples.
 
   bench/memory_soak.py [--binary build/phongd] [--seconds 600] [--clients 3]
                        [--warmup 0.2] [--window 60] [--tolerance 0.10] [--seed 1]
+  bench/memory_soak.py --levels 20 [--binary build/phongd]
+
+With --levels N it measures the mesh cache's worst case instead: one client
+posts N flat-shaded boxes at tessellation levels 512, 511, ... (64x64 images),
+one after another, to a server with one render worker, and prints the answers,
+the server's peak resident memory (VmHWM) above its peak before them, and its
+resident memory once the worker is idle.
 
 Only 127.0.0.1 is ever contacted; every loop is bounded in time and count."""
 import argparse, json, os, random, sys, threading, time, urllib.error, urllib.request
@@ -59,6 +66,35 @@ def body(rng):
     return kind, json.dumps(scene).encode()
 
 
+def fine_levels(binary, count):
+    """The --levels mode: N distinct fine levels of a flat box, one request each."""
+    with PhongdServer(binary, "--workers", "1") as server:
+        before = server.status_mib("VmHWM")
+        answers = {}
+        for level in range(512, 512 - count, -1):
+            scene = {"image": {"width": 64, "height": 64}, "render": {"shading": "flat", "tessellation": level},
+                     "objects": [{"type": "box"}]}
+            status, _, _ = server.post("/v1/render", json.dumps(scene).encode(), 300)
+            answers[status] = answers.get(status, 0) + 1
+        # A box answered 504 may still be tessellating: wait for the worker to be
+        # free (a probe render would draw, and so change what is resident).
+        while True:
+            metrics = urllib.request.urlopen(server.url + "/metrics", timeout=10).read().decode()
+            busy = [line for line in metrics.splitlines() if line.startswith("phongd_workers_busy")]
+            if busy and float(busy[0].split()[-1]) == 0:
+                break
+            time.sleep(0.2)
+        peak = server.status_mib("VmHWM")
+        time.sleep(3.0)  # the allocator's idle trim runs within a second or two
+        idle = server.status_mib("VmRSS")
+        print(f"{count} flat boxes at levels 512..{512 - count + 1} (64x64): answers "
+              + ", ".join(f"{count} x {status}" for status, count in sorted(answers.items())))
+        print(f"peak resident memory above the peak before them: {peak - before:.0f} MiB "
+              f"(before {before:.0f} MiB, peak {peak:.0f} MiB)")
+        print(f"resident memory 3 s after the worker was free: {idle:.0f} MiB")
+    return 0
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -70,7 +106,11 @@ def main():
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--sample", type=float, default=2.0, help="seconds between RSS samples")
     parser.add_argument("--window", type=float, default=60.0, help="seconds of each window after warm-up")
+    parser.add_argument("--levels", type=int, default=0,
+                        help="instead of the soak: this many flat boxes at levels 512, 511, ...")
     args = parser.parse_args()
+    if args.levels:
+        return fine_levels(args.binary, args.levels)
 
     with PhongdServer(args.binary) as server:
         url = server.url

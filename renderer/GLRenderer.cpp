@@ -155,6 +155,11 @@ GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits, cons
     gl.BindBuffer(GL_UNIFORM_BUFFER, m_areaSamples->id());
     gl.BufferData(GL_UNIFORM_BUFFER, GLsizeiptr(m_limits.maxAreaSamplesTotal) * 16, nullptr, GL_DYNAMIC_DRAW);
     checkGLError(gl, "allocating the area light samples");
+    MeshData empty;  // one triangle of zero area at the origin
+    empty.positions.assign(9, 0.0f);
+    empty.normals.assign(9, 0.0f);
+    empty.indices = {0, 1, 2};
+    m_releaseMesh = std::make_unique<GpuMesh>(gl, empty);
     if (m_options.warmUp) warmUp();
 }
 
@@ -163,6 +168,7 @@ GLRenderer::~GLRenderer() {
     m_context->makeCurrent();
     m_target.reset();
     m_areaSamples.reset();
+    m_releaseMesh.reset();
     m_primitiveMeshes.clear();
     m_programs.clear();
 }
@@ -210,11 +216,8 @@ const GpuMesh& GLRenderer::primitiveMesh(const Object& object, int level, bool f
     const std::string key = meshKey(object.shape, level, flat);
     auto found = m_primitiveMeshes.find(key);
     if (found == m_primitiveMeshes.end()) {
-        MeshData mesh = tessellate(object.shape, level);
-        if (flat) mesh = flatten(mesh);
-        CachedMesh entry{std::make_unique<GpuMesh>(*m_gl, mesh), m_frame};
-        ++m_meshUploads;
-        m_meshBytes += entry.mesh->bytes();
+        const MeshData mesh = tessellate(object.shape, level);
+        CachedMesh entry{upload(mesh, flat ? MeshForm::Flat : MeshForm::AsGiven), m_frame};
         found = m_primitiveMeshes.emplace(key, std::move(entry)).first;
         trimMeshCache(m_frame);
     }
@@ -232,10 +235,8 @@ const GLRenderer::CachedMesh& GLRenderer::contentMesh(const TriangleMesh& source
         CachedMesh entry;
         entry.offset = recentre(mesh);
         if (m_options.specialise) entry.closure = meshClosure(mesh);
-        entry.mesh = std::make_unique<GpuMesh>(*m_gl, flat ? flatten(mesh) : mesh);
+        entry.mesh = upload(mesh, flat ? MeshForm::Flat : MeshForm::AsGiven);
         entry.lastFrame = m_frame;
-        ++m_meshUploads;
-        m_meshBytes += entry.mesh->bytes();
         found = m_primitiveMeshes.emplace(key, std::move(entry)).first;
         trimMeshCache(m_frame);
     }
@@ -243,8 +244,47 @@ const GLRenderer::CachedMesh& GLRenderer::contentMesh(const TriangleMesh& source
     return found->second;
 }
 
-void GLRenderer::trimMeshCache(unsigned long long keepFrame) {
-    while (m_meshBytes > kMaxCachedMeshBytes) {
+std::unique_ptr<GpuMesh> GLRenderer::upload(const MeshData& mesh, MeshForm form) {
+    // What this costs while it is made: the CPU-side mesh, GL's copy and one
+    // chunk of staging. Older meshes make room for all of it first, so the
+    // cache and a mesh coming in stay within the cap together where the new
+    // one fits; one that does not fit alone is still drawn (the triangle
+    // limit bounds it), with nothing else kept beside it.
+    const std::size_t cpuBytes = heapBytes(mesh);
+    const std::size_t incoming = cpuBytes + GpuMesh::bytesFor(mesh, form);
+    noteMeshBytes(m_meshBytes + cpuBytes);
+    trimMeshCache(m_frame, incoming);
+    auto uploaded = std::make_unique<GpuMesh>(*m_gl, mesh, form);
+    noteMeshBytes(m_meshBytes + incoming + uploaded->stagingBytes());
+    ++m_meshUploads;
+    m_meshBytes += uploaded->bytes();
+    return uploaded;
+}
+
+void GLRenderer::noteMeshBytes(std::size_t bytes) { m_frameMeshPeakBytes = std::max(m_frameMeshPeakBytes, bytes); }
+
+void GLRenderer::finishFrame() {
+    trimMeshCache(m_frame + 1);
+    if (!m_droppedSinceDraw || !m_target) return;
+    // The driver holds the buffers of the last draw (Mesa's llvmpipe: the
+    // vertex buffers bound to its pipe context) until a later draw binds
+    // others, so a dropped mesh would stay resident while the worker is idle:
+    // a box at level 512, 377 MB. A draw of the empty mesh, rasterising
+    // nothing, makes it let go of them now.
+    GLint program = 0;
+    m_gl->GetIntegerv(GL_CURRENT_PROGRAM, &program);
+    if (program == 0) return;  // nothing was drawn with one either
+    m_target->bindForDrawing();
+    m_gl->Enable(GL_RASTERIZER_DISCARD);
+    m_releaseMesh->draw();
+    m_gl->Disable(GL_RASTERIZER_DISCARD);
+    m_gl->BindVertexArray(0);
+    m_gl->Finish();
+    m_droppedSinceDraw = false;
+}
+
+void GLRenderer::trimMeshCache(unsigned long long keepFrame, std::size_t reserveBytes) {
+    while (m_meshBytes + reserveBytes > kMaxCachedMeshBytes) {
         auto oldest = m_primitiveMeshes.end();
         for (auto it = m_primitiveMeshes.begin(); it != m_primitiveMeshes.end(); ++it) {
             if (it->second.lastFrame < keepFrame &&
@@ -255,6 +295,7 @@ void GLRenderer::trimMeshCache(unsigned long long keepFrame) {
         if (oldest == m_primitiveMeshes.end()) return;
         m_meshBytes -= oldest->second.mesh->bytes();
         m_primitiveMeshes.erase(oldest);
+        m_droppedSinceDraw = true;
     }
 }
 
@@ -265,6 +306,13 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
     m_context->makeCurrent();  // cheap when it already is; another renderer may have been
     trimMeshCache(m_frame + 1);  // a frame that stopped early may have left the cache over its cap
     ++m_frame;
+    m_frameMeshPeakBytes = m_meshBytes;
+    // However the frame ends (drawn, stopped at its deadline, refused), the
+    // cache is back within its cap before the worker waits for the next one.
+    struct FrameEnd {
+        GLRenderer& renderer;
+        ~FrameEnd() { renderer.finishFrame(); }
+    } frameEnd{*this};
     const ImageOptions& options = scene.image;
     if (scene.render.shading == ShadingMethod::Reference) {
         throw RenderError(RenderError::Kind::Internal, "GLRenderer asked for the reference method");
@@ -578,8 +626,8 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         gl.ReadPixels(0, 0, options.width, options.height, GL_RGBA, GL_UNSIGNED_BYTE, image.bytes.data());
     }
     checkGLError(gl, "reading the frame back");
+    finishFrame();  // while the target is there to draw the release into
     if (targetBytes(format) > kKeptTargetBytes) m_target.reset();
-    trimMeshCache(m_frame + 1);
     if (timings) timings->readbackMs = millisecondsSince(readStart);
     return image;
 }

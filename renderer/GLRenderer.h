@@ -29,6 +29,8 @@
 namespace phongd {
 
 class GpuMesh;
+enum class MeshForm;
+struct MeshData;
 class RenderTarget;
 
 struct FrameTimings {
@@ -97,6 +99,10 @@ public:
     static constexpr std::size_t kMeshCacheBytes = std::size_t(96) << 20;
     // Meshes prepared and uploaded so far (a cache miss each): for tests.
     std::size_t meshUploadCount() const { return m_meshUploads; }
+    // The most mesh memory the last frame held at once, counted: the cached
+    // meshes' GL bytes, and, while a mesh was made, its CPU-side form, its GL
+    // copy and its upload's staging (GpuMesh::stagingBytes()).
+    std::size_t lastFrameMeshPeakBytes() const { return m_frameMeshPeakBytes; }
 
 private:
     struct PreparedObject;
@@ -119,9 +125,16 @@ private:
     // An inline mesh prepared (normals, recentred, flattened where flat) and
     // uploaded, by its content digest; valid for this frame.
     const CachedMesh& contentMesh(const TriangleMesh& mesh, bool flat);
+    // Uploads a mesh for the cache, older meshes first making room for it
+    // (trimMeshCache), its bytes counted.
+    std::unique_ptr<GpuMesh> upload(const MeshData& mesh, MeshForm form);
+    void noteMeshBytes(std::size_t bytes);
     // Drops the meshes drawn longest ago, none drawn in keepFrame or later,
-    // until the cache is within its byte cap.
-    void trimMeshCache(unsigned long long keepFrame);
+    // until the cache, with reserveBytes more, is within its byte cap.
+    void trimMeshCache(unsigned long long keepFrame, std::size_t reserveBytes = 0);
+    // The end of every frame: the cache trimmed to its cap, and GL made to let
+    // go of the meshes dropped from it.
+    void finishFrame();
     void warmUp();
 
     std::unique_ptr<GLContext> m_context;
@@ -135,6 +148,9 @@ private:
     std::map<std::string, CachedMesh> m_primitiveMeshes;
     std::size_t m_meshBytes = 0;
     std::size_t m_meshUploads = 0;
+    std::size_t m_frameMeshPeakBytes = 0;
+    bool m_droppedSinceDraw = false;      // a mesh dropped from the cache since GL last let go of buffers
+    std::unique_ptr<GpuMesh> m_releaseMesh;  // drawn to make it let go (finishFrame)
     std::unique_ptr<RenderTarget> m_target;
     std::unique_ptr<GLBuffer> m_areaSamples;  // the AreaSamples uniform block, full size
     PFNGLCLIPCONTROLPROC m_clipControl = nullptr;  // set where GLInfo::clipControl

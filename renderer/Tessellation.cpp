@@ -294,19 +294,23 @@ long long triangleCount(const Shape& shape, int level) {
                       shape);
 }
 
-MeshData flatten(const MeshData& mesh) {
+MeshData flatten(const MeshData& mesh) { return flatten(mesh, 0, mesh.triangleCount()); }
+
+MeshData flatten(const MeshData& mesh, std::size_t firstTriangle, std::size_t count) {
     MeshData flat;
-    const std::size_t triangles = mesh.triangleCount();
+    const std::size_t triangles = count;
     flat.positions.reserve(triangles * 9);
     flat.normals.reserve(triangles * 9);
     flat.faceCenters.reserve(triangles * 9);
     flat.indices.reserve(triangles * 3);
+    if (!mesh.texcoords.empty()) flat.texcoords.reserve(triangles * 6);
     auto position = [&](std::uint32_t index) {
         return glm::vec3(mesh.positions[3 * index], mesh.positions[3 * index + 1], mesh.positions[3 * index + 2]);
     };
     for (std::size_t t = 0; t < triangles; ++t) {
-        const glm::vec3 p[3] = {position(mesh.indices[3 * t]), position(mesh.indices[3 * t + 1]),
-                                position(mesh.indices[3 * t + 2])};
+        const std::size_t first = 3 * (firstTriangle + t);
+        const glm::vec3 p[3] = {position(mesh.indices[first]), position(mesh.indices[first + 1]),
+                                position(mesh.indices[first + 2])};
         const glm::vec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
         const float length = glm::length(cross);
         const glm::vec3 normal = length > 0.0f ? cross / length : glm::vec3(0.0f);  // degenerate: zero
@@ -319,11 +323,17 @@ MeshData flatten(const MeshData& mesh) {
         }
         // Texture coordinates stay per corner: only the lighting is per face.
         for (int k = 0; k < 3 && !mesh.texcoords.empty(); ++k) {
-            const std::uint32_t corner = mesh.indices[3 * t + std::size_t(k)];
+            const std::uint32_t corner = mesh.indices[3 * (firstTriangle + t) + std::size_t(k)];
             flat.texcoords.insert(flat.texcoords.end(), {mesh.texcoords[2 * corner], mesh.texcoords[2 * corner + 1]});
         }
     }
     return flat;
+}
+
+std::size_t heapBytes(const MeshData& mesh) {
+    return (mesh.positions.capacity() + mesh.normals.capacity() + mesh.faceCenters.capacity() +
+            mesh.texcoords.capacity()) * sizeof(float) +
+           mesh.indices.capacity() * sizeof(std::uint32_t);
 }
 
 std::vector<float> areaWeightedNormals(const std::vector<float>& positions,

@@ -51,6 +51,13 @@ long long triangleCount(const Shape& shape, int level);
 
 // Each triangle with its own three vertices, the face normal and the centroid.
 MeshData flatten(const MeshData& mesh);
+// The same for triangles [firstTriangle, firstTriangle + count) alone, indexed
+// from 0: a part of the flat form, so it can be built and uploaded a part at a
+// time (GpuMesh) instead of whole beside the mesh it comes from.
+MeshData flatten(const MeshData& mesh, std::size_t firstTriangle, std::size_t count);
+
+// Bytes a MeshData holds on the heap (its vectors' capacities).
+std::size_t heapBytes(const MeshData& mesh);
 
 // Area-weighted vertex normals: each triangle adds its unnormalised cross
 // product (twice its area) to its corners.
