@@ -1,5 +1,6 @@
 #include "CompactJson.h"
 
+#include "BudgetedChars.h"
 #include "FastArrays.h"
 #include "WorkBudget.h"
 
@@ -251,7 +252,7 @@ CompactParse parseCompactJson(std::string_view text, bool readArraysAhead) {
     std::optional<PrepackedText> prepacked = readArraysAhead ? prepackNumberArrays(text) : std::nullopt;
     const std::string_view input = prepacked ? std::string_view(prepacked->text) : text;
     CompactBuilder builder(document, kBudgetFactor * text.size() + kBudgetSlack, prepacked ? &prepacked->arrays : nullptr);
-    const bool ok = json::sax_parse(input.begin(), input.end(), &builder);
+    const bool ok = json::sax_parse(budgetedBegin(input), budgetedEnd(input), &builder);
     if (prepacked && (!ok || builder.error() || builder.problem())) {
         // A document refused is read again the plain way, so that its error
         // says what it said before: nlohmann's "last read" quotes the text,

@@ -1,5 +1,6 @@
 #include "GltfLoader.h"
 
+#include "BudgetedChars.h"
 #include "GltfTextures.h"
 #include "MaterialMapping.h"
 #include "GltfBufferUse.h"
@@ -758,7 +759,7 @@ LoadedMesh loadGltf(std::string_view bytes, const FileSet& files, std::string_vi
         return refuse("is neither a .glb (magic \"glTF\") nor a .gltf (a JSON object)");
     }
     DescriptionCheck check(limits.maxJsonDepth);
-    if (!json::sax_parse(description.begin(), description.end(), &check) || !check.problem.empty()) {
+    if (!json::sax_parse(budgetedBegin(description), budgetedEnd(description), &check) || !check.problem.empty()) {
         return refuse(check.problem.empty() ? "is not valid JSON" : check.problem);
     }
     // Before tinygltf decodes a data: buffer whole.

@@ -2,8 +2,10 @@
 // the request's deadline, or when the client goes away, within one stride of
 // counted work; and a glTF's data: buffers are refused, before they are
 // decoded, where they hold far more than the asset's accessors read.
+#include "BudgetedChars.h"
 #include "BudgetedObjReader.h"
 #include "GltfBufferUse.h"
+#include "GltfLoader.h"
 #include "MeshFileWriters.h"
 #include "SceneParser.h"
 #include "TestSupport.h"
@@ -73,6 +75,36 @@ TEST(WorkBudget, APassedDeadlineStopsTinyobjloadersLineLoop) {
     WorkBudget::Scope scope(budget);
     BudgetedObjReader reader;
     EXPECT_THROW(reader.parse(obj, /*materials*/ nullptr, true), WorkBudgetSpent);
+    EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+// nlohmann's lexer reads a whole string inside itself, with no SAX event in
+// between: a mesh file is one string, up to the body limit. Its bytes are
+// units of work too (BudgetedChars.h), 256 a unit.
+TEST(WorkBudget, APassedDeadlineStopsTheLexingOfOneLongString) {
+    const std::string text = R"({"objects": [{"type": "sphere"}], "note": ")" + std::string(4 << 20, 'a') + "\"}";
+    WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    EXPECT_EQ(parseUnder(budget, text), WorkBudgetSpent::Reason::Deadline);
+    // 16,384 units of 256 bytes in the string; stopped at the first look at the clock.
+    EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+TEST(WorkBudget, ALongStringIsCountedByItsBytes) {
+    const std::string text = R"({"objects": [{"type": "sphere"}], "note": ")" + std::string(4 << 20, 'a') + "\"}";
+    WorkBudget budget(Clock::now() + std::chrono::hours(1), nullptr);
+    EXPECT_EQ(parseUnder(budget, text), std::nullopt);
+    EXPECT_GE(budget.checks(), (4u << 20) / BudgetedChars::kBytesPerUnit);
+}
+
+// The pass over a glTF's own JSON (before tinygltf reads it) likewise: here a
+// 4 MiB name of its mesh, reached through the loader directly.
+TEST(WorkBudget, APassedDeadlineStopsThePassOverAGltfsJson) {
+    tinygltf::Model model = test::gltfModel(test::unitCube());
+    model.meshes[0].name = std::string(4 << 20, 'a');
+    const std::string gltf = test::gltfTextOf(model);
+    WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    WorkBudget::Scope scope(budget);
+    EXPECT_THROW(loadGltf(gltf, Limits{}), WorkBudgetSpent);
     EXPECT_EQ(budget.checks(), WorkBudget::kStride);
 }
 
