@@ -20,6 +20,10 @@ public:
     // library an "mtllib" line names (an inline "mtl", or a file set's).
     bool parse(std::string_view obj, tinyobj::MaterialReader* materials, bool triangulate);
 
+    // The most faces tinyobjloader gathers in one group before it turns them
+    // into a shape (an unchecked stretch): longer groups are split.
+    static std::size_t facesPerGroup();
+
     const tinyobj::attrib_t& GetAttrib() const { return m_attrib; }
     const std::vector<tinyobj::shape_t>& GetShapes() const { return m_shapes; }
     const std::vector<tinyobj::material_t>& GetMaterials() const { return m_materials; }

@@ -13,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace phongd {
 namespace {
@@ -106,6 +108,31 @@ TEST(WorkBudget, APassedDeadlineStopsThePassOverAGltfsJson) {
     WorkBudget::Scope scope(budget);
     EXPECT_THROW(loadGltf(gltf, Limits{}), WorkBudgetSpent);
     EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+// tinyobjloader turns a group's faces into its shape with no read of the text
+// (so no look at the budget) in between: a long group is split, every
+// BudgetedObjReader::facesPerGroup() faces, and nothing else changes.
+TEST(WorkBudget, ALongObjGroupIsSplitBeforeTinyobjloaderExportsItWhole) {
+    const int faces = 150'000;
+    std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\ng one\n";
+    const char* corners[3] = {"1 2 3", "2 3 1", "3 1 2"};
+    for (int i = 0; i < faces; ++i) obj += std::string(i % 2 ? " \tf " : "f ") + corners[i % 3] + "\r\n";
+    BudgetedObjReader reader;
+    ASSERT_TRUE(reader.parse(obj, nullptr, true)) << reader.Error();
+    std::size_t total = 0, largest = 0;
+    std::vector<int> firstCorners;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        total += shape.mesh.num_face_vertices.size();
+        largest = std::max(largest, shape.mesh.num_face_vertices.size());
+        for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+            firstCorners.push_back(shape.mesh.indices[3 * f].vertex_index);
+        }
+    }
+    EXPECT_EQ(total, std::size_t(faces));
+    EXPECT_LE(largest, BudgetedObjReader::facesPerGroup());
+    ASSERT_EQ(firstCorners.size(), std::size_t(faces));
+    for (int i = 0; i < faces; ++i) ASSERT_EQ(firstCorners[std::size_t(i)], i % 3) << "face " << i;
 }
 
 TEST(WorkBudget, ASpentBudgetStaysSpent) {
