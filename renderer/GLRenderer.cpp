@@ -326,6 +326,11 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
 
     // Every "auto" becomes a method, a level, a number of samples.
     m_lastPlan = planScene(scene, m_limits);
+    // A scene that clearly cannot finish by its deadline is refused before any
+    // work, preparing its meshes included (an inline mesh of millions of
+    // triangles takes seconds to prepare and upload, with no look at the control).
+    const CostEstimate cost = estimateCost(scene, m_limits, 0, 0, &m_lastPlan);
+    refuseIfHopeless(cost.glMs, cost.glPointer, control, "the render");
 
     // Resolve every object first, so a scene over the triangle limit fails
     // before anything is drawn. Objects wholly outside the view are not drawn
@@ -371,11 +376,8 @@ Image GLRenderer::render(const Scene& scene, Readback readback, FrameTimings* ti
         if (m_options.specialise) item.hidden = hiddenFaces(object, closure, bound, view, scene.camera);
         prepared.push_back(std::move(item));
     }
-    // A scene that clearly cannot finish by its deadline is refused before any
-    // work; the rest is drawn in chunks of about kChunkMs, the control checked
+    // The rest is drawn in chunks of about kChunkMs, the control checked
     // between them: scissored bands of the image, each drawn in batches of triangles.
-    const CostEstimate cost = estimateCost(scene, m_limits, 0, 0, &m_lastPlan);
-    refuseIfHopeless(cost.glMs, cost.glPointer, control, "the render");
     const int bands = std::clamp(int(std::ceil(cost.glFragmentMs / kChunkMs)), 1, std::max(options.height / 16, 1));
     double sinceCheckMs = 0.0;
     // Triangles [rangeFirst, rangeFirst + rangeCount) of the mesh: all of it, or one part.
