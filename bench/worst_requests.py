@@ -6,7 +6,7 @@ server's peak resident memory above its idle peak, and what /v1/health and
 /v1/ready said meanwhile (polled every 100 ms). Prints a Markdown table
 (docs/hardening.md).
 
-  bench/worst_requests.py [--binary build/phongd] [--only NAME ...]
+  bench/worst_requests.py [--binary build/phongd] [--only NAME ...] [--deadlines-ms MS ...]
 
 Only 127.0.0.1 is contacted."""
 import argparse, json, math, os, socket, sys, threading, time, urllib.error, urllib.request
@@ -56,6 +56,33 @@ def gltf_unused_buffer(unused_bytes):
     return json.dumps({"objects": [{"type": "mesh", "gltf": gltf}]}).encode()
 
 
+def long_json_string(length):
+    # One string the scene does not use (an unknown member: 422 once read):
+    # nlohmann's lexer reads all of it at once, inside itself.
+    return b'{"objects": [{"type": "sphere"}], "note": "' + b"a" * length + b'"}'
+
+
+def gltf_used_buffer(vertices):
+    # A triangle soup of `vertices` corners, all read: what tinygltf parses and decodes.
+    import base64, random, struct
+    rng = random.Random(1)
+    points = [rng.uniform(-1, 1) for _ in range(3 * vertices)]
+    raw = struct.pack(f"<{3 * vertices}f", *points) + struct.pack(f"<{vertices}I", *range(vertices))
+    asset = {"asset": {"version": "2.0"},
+             "buffers": [{"byteLength": len(raw),
+                          "uri": "data:application/octet-stream;base64," + base64.b64encode(raw).decode()}],
+             "bufferViews": [{"buffer": 0, "byteLength": 12 * vertices},
+                             {"buffer": 0, "byteOffset": 12 * vertices, "byteLength": 4 * vertices}],
+             "accessors": [{"bufferView": 0, "componentType": 5126, "count": vertices, "type": "VEC3",
+                            "min": [min(points[k::3]) for k in range(3)], "max": [max(points[k::3]) for k in range(3)]},
+                           {"bufferView": 1, "componentType": 5125, "count": vertices, "type": "SCALAR"}],
+             "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+             "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0}
+    gltf = base64.b64encode(json.dumps(asset).encode()).decode()
+    return json.dumps({"objects": [{"type": "mesh", "gltf": gltf}]}).encode()
+
+
+# name: (words, body, the server's options beyond the defaults)
 REQUESTS = {
     "obj-face-256000": ("one OBJ face of 256,000 corners", lambda: circle_face(256_000)),
     "stacked-200000": ("200,000 stacked full-image triangles, inline", lambda: stacked(200_000)),
@@ -63,6 +90,10 @@ REQUESTS = {
                          lambda: stacked(10_000)),
     "obj-3990000-faces": ("3,990,000 OBJ faces `f 1 2 3`", lambda: many_triangles_obj(3_990_000)),
     "gltf-unused-buffer": ("a .gltf with an unused 69 MB data: buffer", lambda: gltf_unused_buffer(69_000_000)),
+    "json-string-127mb": ("one JSON string of 127 MB, `--deadline-ms 1000`", lambda: long_json_string(127_000_000),
+                          ["--deadline-ms", "1000"]),
+    "gltf-used-999999": ("a .gltf whose data: buffer holds 999,999 vertices, all read",
+                         lambda: gltf_used_buffer(999_999)),
 }
 
 
@@ -79,9 +110,12 @@ def watch_probes(server, stop, seen):
         time.sleep(0.1)
 
 
-def run(binary, name, words, make):
+def run(binary, name, words, make, options=()):
     body = make()
-    with PhongdServer(binary, "--workers", "1") as server:
+    deadline_s = DEADLINE_S
+    if "--deadline-ms" in options:
+        deadline_s = float(options[list(options).index("--deadline-ms") + 1]) / 1000
+    with PhongdServer(binary, "--workers", "1", *options) as server:
         server.post("/v1/render", PROBE, 60)
         idle_peak = server.status_mib("VmHWM")
         seen, stop = {}, threading.Event()
@@ -104,7 +138,7 @@ def run(binary, name, words, make):
         detail = (problem.get("errors") or [{}])[0].get("detail", problem.get("detail", ""))[:160]
     except (ValueError, AttributeError):
         pass
-    past = max(seconds - DEADLINE_S, 0.0)
+    past = max(seconds - deadline_s, 0.0)
     return (f"| {words} | {len(body) / 1e6:.1f} MB | {status} {detail} | {seconds:.2f} s | "
             f"{past:.2f} s | {busy_after:.2f} s | {peak:.0f} MiB | "
             f"{'/'.join(map(str, sorted(seen.get('/v1/health', []), key=str)))} | "
@@ -116,13 +150,20 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--binary", default=os.path.join(here, "..", "build", "phongd"))
     parser.add_argument("--only", nargs="*", default=list(REQUESTS))
+    parser.add_argument("--deadlines-ms", nargs="*", type=int, default=[],
+                        help="run each request once per deadline: where a deadline falls in a stretch "
+                             "that is not checked, its row shows how far past it the answer came")
     args = parser.parse_args()
     print("| request | body | answer | answered after | past the deadline | worker busy after the answer "
           "| peak memory above idle | /v1/health meanwhile | /v1/ready meanwhile |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name in args.only:
-        words, make = REQUESTS[name]
-        print(run(args.binary, name, words, make), flush=True)
+        words, make, *options = REQUESTS[name]
+        if not args.deadlines_ms:
+            print(run(args.binary, name, words, make, *options), flush=True)
+        for deadline in args.deadlines_ms:
+            print(run(args.binary, name, f"{words}, `--deadline-ms {deadline}`", make,
+                      [*(options[0] if options else []), "--deadline-ms", str(deadline)]), flush=True)
 
 
 if __name__ == "__main__":
