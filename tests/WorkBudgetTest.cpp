@@ -2,8 +2,10 @@
 // the request's deadline, or when the client goes away, within one stride of
 // counted work; and a glTF's data: buffers are refused, before they are
 // decoded, where they hold far more than the asset's accessors read.
+#include "BudgetedChars.h"
 #include "BudgetedObjReader.h"
 #include "GltfBufferUse.h"
+#include "GltfLoader.h"
 #include "MeshFileWriters.h"
 #include "SceneParser.h"
 #include "TestSupport.h"
@@ -11,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace phongd {
 namespace {
@@ -74,6 +78,61 @@ TEST(WorkBudget, APassedDeadlineStopsTinyobjloadersLineLoop) {
     BudgetedObjReader reader;
     EXPECT_THROW(reader.parse(obj, /*materials*/ nullptr, true), WorkBudgetSpent);
     EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+// nlohmann's lexer reads a whole string inside itself, with no SAX event in
+// between: a mesh file is one string, up to the body limit. Its bytes are
+// units of work too (BudgetedChars.h), 256 a unit.
+TEST(WorkBudget, APassedDeadlineStopsTheLexingOfOneLongString) {
+    const std::string text = R"({"objects": [{"type": "sphere"}], "note": ")" + std::string(4 << 20, 'a') + "\"}";
+    WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    EXPECT_EQ(parseUnder(budget, text), WorkBudgetSpent::Reason::Deadline);
+    // 16,384 units of 256 bytes in the string; stopped at the first look at the clock.
+    EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+TEST(WorkBudget, ALongStringIsCountedByItsBytes) {
+    const std::string text = R"({"objects": [{"type": "sphere"}], "note": ")" + std::string(4 << 20, 'a') + "\"}";
+    WorkBudget budget(Clock::now() + std::chrono::hours(1), nullptr);
+    EXPECT_EQ(parseUnder(budget, text), std::nullopt);
+    EXPECT_GE(budget.checks(), (4u << 20) / BudgetedChars::kBytesPerUnit);
+}
+
+// The pass over a glTF's own JSON (before tinygltf reads it) likewise: here a
+// 4 MiB name of its mesh, reached through the loader directly.
+TEST(WorkBudget, APassedDeadlineStopsThePassOverAGltfsJson) {
+    tinygltf::Model model = test::gltfModel(test::unitCube());
+    model.meshes[0].name = std::string(4 << 20, 'a');
+    const std::string gltf = test::gltfTextOf(model);
+    WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    WorkBudget::Scope scope(budget);
+    EXPECT_THROW(loadGltf(gltf, Limits{}), WorkBudgetSpent);
+    EXPECT_EQ(budget.checks(), WorkBudget::kStride);
+}
+
+// tinyobjloader turns a group's faces into its shape with no read of the text
+// (so no look at the budget) in between: a long group is split, every
+// BudgetedObjReader::facesPerGroup() faces, and nothing else changes.
+TEST(WorkBudget, ALongObjGroupIsSplitBeforeTinyobjloaderExportsItWhole) {
+    const int faces = 150'000;
+    std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\ng one\n";
+    const char* corners[3] = {"1 2 3", "2 3 1", "3 1 2"};
+    for (int i = 0; i < faces; ++i) obj += std::string(i % 2 ? " \tf " : "f ") + corners[i % 3] + "\r\n";
+    BudgetedObjReader reader;
+    ASSERT_TRUE(reader.parse(obj, nullptr, true)) << reader.Error();
+    std::size_t total = 0, largest = 0;
+    std::vector<int> firstCorners;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        total += shape.mesh.num_face_vertices.size();
+        largest = std::max(largest, shape.mesh.num_face_vertices.size());
+        for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+            firstCorners.push_back(shape.mesh.indices[3 * f].vertex_index);
+        }
+    }
+    EXPECT_EQ(total, std::size_t(faces));
+    EXPECT_LE(largest, BudgetedObjReader::facesPerGroup());
+    ASSERT_EQ(firstCorners.size(), std::size_t(faces));
+    for (int i = 0; i < faces; ++i) ASSERT_EQ(firstCorners[std::size_t(i)], i % 3) << "face " << i;
 }
 
 TEST(WorkBudget, ASpentBudgetStaysSpent) {
