@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace phongd {
 namespace {
@@ -177,6 +179,87 @@ TEST_P(ClosedFormTest, PointLightAttenuatesWithDistance) {
             expectPixel(image, x, row, {I, I, I}, what.str());
         }
     }
+}
+
+// f_rad = min(1, 1/denominator) where the denominator falls below 1: near the
+// light the clamp holds f_rad at 1, farther out 1/denominator takes over. A
+// light with a1 = a2 = 0 and a0 < 1 alone is drawn by a program that knows
+// f_rad = 1 and never evaluates it; beside an attenuated light it goes
+// through the same f_rad(d) as the other. Each scene is drawn by the
+// specialised program and, on GL, by the general one too.
+TEST_P(ClosedFormTest, AttenuationIsClampedWhereTheDenominatorIsBelowOne) {
+    struct PointAt {
+        double x, intensity;
+        Attenuation a;
+    };
+    const std::vector<std::vector<PointAt>> cases = {
+        {{0.0, 1.0, {0.0, 0.0, 0.5}}},                                  // 0.5 under the light, 4.5 at the corners
+        {{0.0, 0.8, {0.1, 0.3, 0.0}}},                                  // 0.4 under it, 1 at the corners
+        {{0.0, 0.4, {0.25, 0.0, 0.0}}, {1.0, 0.5, {0.0, 0.0, 0.5}}},  // a0 = 0.25 beside an attenuated light
+    };
+    const double h = 1.0;
+    for (const std::vector<PointAt>& lights : cases) {
+        std::ostringstream json, what;
+        json << R"({"image": {"width": 64, "height": 64},
+            "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 4}, "lights": [)";
+        for (const PointAt& light : lights) {
+            json << (&light == &lights[0] ? "" : ", ") << R"({"type": "point", "position": [)" << light.x << ", 0, "
+                 << h << R"(], "intensity": )" << light.intensity << R"(, "attenuation": [)" << light.a.constant << ", "
+                 << light.a.linear << ", " << light.a.quadratic << "]}";
+            what << "[" << light.a.constant << ", " << light.a.linear << ", " << light.a.quadratic << "] ";
+        }
+        json << R"(], "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 8,
+                         "material": {"ka": 0, "kd": 1, "ks": 0}}], "render": {"shading": "phong"}})";
+        std::vector<std::pair<std::string, Image>> images{{"specialised", render(json.str())}};
+        if (!isReference()) {
+            GLRenderer& general = test::generalRendererFor(*parseBackend(GetParam()));
+            images.emplace_back("general", general.render(sceneFrom(json.str()), Readback::Float));
+        }
+        for (const auto& [program, image] : images) {
+            int clamped = 0;
+            for (auto [x, row] : {std::pair{32, 32}, {36, 30}, {47, 33}, {0, 0}, {63, 10}, {20, 50}}) {
+                // The pixel centre in world units: 64 pixels span [-2, 2].
+                const double wx = (x + 0.5) / 64.0 * 4.0 - 2.0;
+                const double wy = 2.0 - (row + 0.5) / 64.0 * 4.0;
+                double I = 0.0;
+                for (const PointAt& light : lights) {
+                    const double d = std::sqrt((wx - light.x) * (wx - light.x) + wy * wy + h * h);
+                    const double denominator = light.a.constant + light.a.linear * d + light.a.quadratic * d * d;
+                    clamped += denominator < 1.0;
+                    I += std::min(1.0, 1.0 / denominator) * light.intensity * (h / d);
+                }
+                expectPixel(image, x, row, {I, I, I}, what.str() + program);
+            }
+            EXPECT_GT(clamped, 1) << "the picks must reach where the clamp holds";
+        }
+    }
+}
+
+// Warn's f_ang = (cos α)^e for a fractional e: 2.5 is neither 2 nor 3. A plane
+// under a spot straight above it at height h, diffuse only: inside the cone
+// I = ka + (h/d)^e · kd · (h/d), cos α = N·L = h/d.
+TEST_P(ClosedFormTest, SpotExponentMayBeFractional) {
+    const double h = 2.0, e = 2.5, ka = 0.1, kd = 0.8;
+    const Image image = render(R"({"image": {"width": 33, "height": 33},
+        "camera": {"projection": "orthographic", "position": [0, 5, 0], "up": [0, 0, -1], "height": 4},
+        "ambient": 1,
+        "lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "cutoff": 40, "exponent": 2.5}],
+        "objects": [{"type": "plane", "size": 6, "material": {"ka": 0.1, "kd": 0.8, "ks": 0}}],
+        "render": {"shading": "phong"}})");
+    const double radius = h * std::tan(glm::radians(40.0)), pixel = 4.0 / 33.0;
+    int inside = 0;
+    for (int row = 0; row < 33; ++row) {
+        for (int x = 0; x < 33; ++x) {
+            const double wx = (x + 0.5) * pixel - 2.0, wz = (row + 0.5) * pixel - 2.0;
+            const double r = std::sqrt(wx * wx + wz * wz);
+            if (r > radius - pixel) continue;  // the cone's edge is SpotConeEndsAtHTanCutoff's
+            const double cosAlpha = h / std::sqrt(r * r + h * h);
+            const double I = ka + std::pow(cosAlpha, e) * kd * cosAlpha;
+            ++inside;
+            ASSERT_NEAR(image.at(x, row, 0), I, tolerance()) << "pixel (" << x << ", " << row << "), r = " << r;
+        }
+    }
+    EXPECT_GT(inside, 300);  // π · ((1.678 − 0.121) / 0.121)² ≈ 520 pixels
 }
 
 // The light at the eye, looking at the sphere's centre: N = L = V = R = H, so

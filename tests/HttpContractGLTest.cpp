@@ -79,6 +79,39 @@ TEST_F(HttpContractGLTest, TheSameSceneHasOneStrongETagAndIsRenderedOnce) {
     EXPECT_GT(after.value("bytes", 0), before.value("bytes", 0));
 }
 
+// An octahedron as an inline mesh, its six vertices at ±size on each axis
+// (18 positions and 24 indices: arrays long enough to be read as packed
+// numbers, not as JSON values).
+std::string octahedronScene(double size) {
+    const std::string s = std::to_string(size), m = "-" + s;
+    const std::string positions = s + ",0,0, " + m + ",0,0, 0," + s + ",0, 0," + m + ",0, 0,0," + s + ", 0,0," + m;
+    return R"({"image": {"width": 48, "height": 48}, "camera": {"position": [0, 1, 4]},
+        "objects": [{"type": "mesh", "positions": [)" + positions +
+           R"(], "indices": [0,2,4, 2,1,4, 1,3,4, 3,0,4, 2,0,5, 1,2,5, 3,1,5, 0,3,5]}]})";
+}
+
+// Two meshes of the same size whose numbers differ are two scenes: two tags,
+// two renders, two cache entries; the first sent again is the first's.
+TEST_F(HttpContractGLTest, MeshesOfOneSizeWithOtherNumbersHaveOtherETags) {
+    const json before = info()["cache"];
+    const HttpAnswer small = post(octahedronScene(0.6));
+    const HttpAnswer large = post(octahedronScene(0.9));
+    ASSERT_EQ(small.status, 200) << small.body;
+    ASSERT_EQ(large.status, 200) << large.body;
+    EXPECT_NE(small.header("etag"), large.header("etag"));
+    EXPECT_NE(small.body, large.body);
+    EXPECT_EQ(large.header("server-timing").find("cache;desc=\"hit\""), std::string::npos)
+        << "the larger mesh was answered with the smaller's image";
+
+    const HttpAnswer again = post(octahedronScene(0.6));
+    ASSERT_EQ(again.status, 200);
+    EXPECT_EQ(again.header("etag"), small.header("etag"));
+    EXPECT_EQ(again.body, small.body);
+    const json after = info()["cache"];
+    EXPECT_EQ(after.value("misses", 0) - before.value("misses", 0), 2);
+    EXPECT_EQ(after.value("hits", 0) - before.value("hits", 0), 1);
+}
+
 TEST_F(HttpContractGLTest, IfNoneMatchIs304WithoutABody) {
     const std::string etag = post(kScene).header("etag");
     ASSERT_FALSE(etag.empty());

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -107,6 +110,34 @@ TEST(MeshFiles, AMirroringNodeKeepsTheFrontFaces) {
     EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 2, 1}));
     // Normals go through the inverse transpose: a z normal stays z.
     EXPECT_FLOAT_EQ(mesh.normals[2], 1.0f);
+}
+
+// A node that scales unevenly turns a face's normal: the normal of the
+// triangle (1,0,0), (0,1,0), (0,0,1) is (1,1,1)/√3; scaled [2, 1, 1] the
+// triangle lies in x/2 + y + z = 1, whose normal is (1,2,2)/3. The given
+// normals must come out as the normal of the triangle as placed (M⁻ᵀ·n), not
+// as M·n ∝ (2,1,1).
+TEST(MeshFiles, AnUnevenScaleTurnsTheNormalsByTheInverseTranspose) {
+    tinygltf::Node stretch;
+    stretch.scale = {2.0, 1.0, 1.0};
+    const float n = float(1.0 / std::sqrt(3.0));
+    MeshGeometry triangle{{1, 0, 0, 0, 1, 0, 0, 0, 1}, {n, n, n, n, n, n, n, n, n}, {0, 1, 2}};
+    const ParseResult result = parseScene(gltfScene(test::glbOf(gltfModel(triangle, stretch))), Limits{});
+    ASSERT_TRUE(result.ok()) << pointersOf(result);
+    const TriangleMesh& mesh = meshOf(result);
+    ASSERT_EQ(mesh.normals.size(), 9u);
+    // The analytic normal, and the one of the triangle as the file placed it.
+    const glm::dvec3 analytic = glm::dvec3(1.0, 2.0, 2.0) / 3.0;
+    auto position = [&](int i) {
+        return glm::dvec3(mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]);
+    };
+    const glm::dvec3 placed = glm::normalize(glm::cross(position(1) - position(0), position(2) - position(0)));
+    EXPECT_NEAR(glm::dot(placed, analytic), 1.0, 1e-6) << "the positions are scaled as the file says";
+    for (int v = 0; v < 3; ++v) {
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(mesh.normals[3 * v + c], analytic[c], 1e-6) << "vertex " << v << ", component " << c;
+        }
+    }
 }
 
 TEST(MeshFiles, StripsAndFansAreCutIntoTriangles) {

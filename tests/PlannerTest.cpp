@@ -1,10 +1,12 @@
 // The planner (renderer/Planner.h) without rendering: the choices it must
 // make on scenes whose answer is known, and how they follow the budget.
+#include "ErrorModel.h"
 #include "Planner.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 
 #ifndef PHONGD_BUDGET_DIR
 #error "PHONGD_BUDGET_DIR must name tests/budget"
@@ -63,6 +65,30 @@ TEST(PlannerTest, AreaLightSamplesFollowTheBudget) {
     ASSERT_EQ(loose.areaLights.size(), 1u);
     EXPECT_LT(loose.areaLights[0].samples, tight.areaLights[0].samples);
     EXPECT_LE(tight.areaLights[0].samples, Limits{}.maxAreaLightSamples);
+}
+
+// A mesh with its own normals is planned on the largest angle between two
+// vertex normals of one triangle: the error terms and the highlight's
+// resolution are sized by it, so the prediction must be that angle, not a
+// fraction or a multiple of it.
+TEST(PlannerTest, AMeshsNormalTurnIsItsLargestVertexNormalAngle) {
+    Scene scene = sceneFrom(R"({
+        "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+        "objects": [{"type": "mesh",
+                     "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0],
+                     "normals": [0, 0, 1, 0.8660254037844386, 0, 0.5, 0, 0, 1, 0, 0.5, 0.8660254037844386],
+                     "indices": [0, 1, 2, 2, 1, 3]}]})");
+    ASSERT_EQ(scene.objects.size(), 1u);
+    const Object& mesh = scene.objects[0];
+    const ObjectAtView view = describeObject(scene, mesh, Limits{}.maxTessellationLevel);
+    ASSERT_EQ(view.form, ObjectAtView::Form::Mesh);
+    // The normals: n0 = n2 = z, n1 = (sin 60°, 0, cos 60°), n3 = (0, sin 30°, cos 30°).
+    // Triangle 0 (0, 1, 2) turns 60°; triangle 1 (2, 1, 3) turns 60° (n2, n1),
+    // 30° (n3, n2) and, largest of all, acos(n1·n3) = acos(cos 60° · cos 30°), 64.3°.
+    const double expected = std::acos(0.5 * 0.8660254037844386);
+    EXPECT_NEAR(view.meshNormalTurn, expected, 1e-6);
+    EXPECT_NEAR(highlightResolution(view, mesh, 1).triangleSpan, expected, 1e-6)
+        << "the highlight's test sees the same angle";
 }
 
 }  // namespace
