@@ -21,6 +21,7 @@ hang counts as caught by that stage.
     scripts/mutate.py --list          # their names
     scripts/mutate.py rotation_order_reversed queue_never_full
     scripts/mutate.py --full --keep   # every stage for every mutation; keep the scratch copy
+    scripts/mutate.py --define PHONGD_TEST_CONTAINERS=OFF spot_exponent_floored  # without the container test
 
 Builds use -j2 (PHONGD_MUTATE_JOBS to change it); mutations run one at a time.
 """
@@ -270,6 +271,8 @@ def main():
     parser.add_argument("--timeout", type=int, default=900, help="seconds per stage (default 900)")
     parser.add_argument("--keep", action="store_true", help="keep the scratch copy")
     parser.add_argument("--scratch", help="reuse this scratch folder (already copied and built)")
+    parser.add_argument("--define", action="append", default=[], metavar="NAME=VALUE",
+                        help="a cache entry for the scratch build, e.g. PHONGD_TEST_CONTAINERS=OFF (repeatable)")
     args = parser.parse_args()
 
     if args.list:
@@ -300,7 +303,8 @@ def main():
     def build(label):
         log = os.path.join(logs, f"{label}.build.log")
         if not os.path.exists(os.path.join(scratch, "build/CMakeCache.txt")):
-            if run(["cmake", "-S", ".", "-B", "build", "-DCMAKE_BUILD_TYPE=Release"], scratch, args.timeout, log) != 0:
+            configure = ["cmake", "-S", ".", "-B", "build", "-DCMAKE_BUILD_TYPE=Release"] + ["-D" + d for d in args.define]
+            if run(configure, scratch, args.timeout, log) != 0:
                 return False
         return run(["cmake", "--build", "build", "-j" + JOBS, "--target"] + TARGETS, scratch, args.timeout, log) == 0
 

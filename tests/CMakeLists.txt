@@ -3,6 +3,36 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests that drive tools besides the compiler and the libraries: each is
+# added where its tool is found (scripts/setup.sh installs them all), and the
+# two that take longest may be turned off by hand.
+find_program(CURL_PROGRAM curl)
+find_program(NODE_PROGRAM node)
+find_program(PODMAN_PROGRAM podman)
+find_program(IDIFF_PROGRAM idiff)
+find_package(Python3 COMPONENTS Interpreter)
+set(_phongd_containers_default OFF)
+if(PODMAN_PROGRAM AND IDIFF_PROGRAM)
+  set(_phongd_containers_default ON)
+endif()
+set(_phongd_browser_default OFF)
+if(NODE_PROGRAM)
+  set(_phongd_browser_default ON)
+endif()
+option(PHONGD_TEST_CONTAINERS "Test the container image with podman (needs podman and idiff)" ${_phongd_containers_default})
+option(PHONGD_TEST_BROWSER "Test the playground page in headless Chromium (needs node)" ${_phongd_browser_default})
+foreach(tool CURL_PROGRAM NODE_PROGRAM Python3_EXECUTABLE)
+  if(NOT ${tool})
+    message(STATUS "phongd tests: ${tool} not found; the tests that need it are left out")
+  endif()
+endforeach()
+if(PHONGD_TEST_CONTAINERS AND NOT (PODMAN_PROGRAM AND IDIFF_PROGRAM))
+  message(FATAL_ERROR "PHONGD_TEST_CONTAINERS needs podman and idiff")
+endif()
+if(PHONGD_TEST_BROWSER AND NOT NODE_PROGRAM)
+  message(FATAL_ERROR "PHONGD_TEST_BROWSER needs node")
+endif()
+
 add_executable(phongd_unit_tests
   SceneParserTest.cpp
   FastArraysTest.cpp
@@ -76,7 +106,7 @@ add_dependencies(phongd_cli_tests phongd)
 gtest_discover_tests(phongd_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 180)
 
 # The real server, started per suite and driven with curl and raw sockets.
-find_program(CURL_PROGRAM curl REQUIRED)
+if(CURL_PROGRAM)
 add_executable(phongd_http_tests HttpGLTest.cpp HttpContractGLTest.cpp LoadGLTest.cpp QueueGLTest.cpp HttpLimitsGLTest.cpp MetricsGLTest.cpp UnreadyGLTest.cpp
                ServerProcess.cpp CliProcess.cpp HighlightWarningGLTest.cpp ServeStartGLTest.cpp FileSetGLTest.cpp
                AssetCorpusGLTest.cpp)
@@ -104,24 +134,28 @@ foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlin
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)
   set_tests_properties(${suite} PROPERTIES TIMEOUT 300)
 endforeach()
+endif()  # CURL_PROGRAM
 
 # The API contract: api/openapi.json (valid OpenAPI 3.1) and its scene schema
 # against the parser (without --serve, through `phongd plan`). node and
 # tests/contract/node_modules come from scripts/setup.sh.
-find_program(NODE_PROGRAM node REQUIRED)
 # Through a real `phongd serve` (its 422s, and the documents it serves), so
 # "GL" in the name: the server makes GL contexts.
-add_test(NAME SceneContractGLTest
-         COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/contract/contract.js --phongd $<TARGET_FILE:phongd> --serve)
-set_tests_properties(SceneContractGLTest PROPERTIES TIMEOUT 300)
+if(NODE_PROGRAM)
+  add_test(NAME SceneContractGLTest
+           COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/contract/contract.js --phongd $<TARGET_FILE:phongd> --serve)
+  set_tests_properties(SceneContractGLTest PROPERTIES TIMEOUT 300)
+endif()
 
 # The playground page in headless Chromium (Debian's, driven by playwright-core
 # from web/node_modules; both from scripts/setup.sh), against a real phongd
 # serve. Screenshots of each step land in the build folder.
-add_test(NAME PlaygroundBrowserGLTest
-         COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/browser/playground.js --phongd $<TARGET_FILE:phongd>
-                 --screenshots ${CMAKE_CURRENT_BINARY_DIR}/playground-screenshots)
-set_tests_properties(PlaygroundBrowserGLTest PROPERTIES TIMEOUT 300)
+if(PHONGD_TEST_BROWSER)
+  add_test(NAME PlaygroundBrowserGLTest
+           COMMAND ${NODE_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/browser/playground.js --phongd $<TARGET_FILE:phongd>
+                   --screenshots ${CMAKE_CURRENT_BINARY_DIR}/playground-screenshots)
+  set_tests_properties(PlaygroundBrowserGLTest PROPERTIES TIMEOUT 300)
+endif()
 
 # The oracle shares no code with what it judges (tests/ReferenceIncludes.cmake).
 add_test(NAME ReferenceSharesNoCodeWithTheGLPath
@@ -132,10 +166,11 @@ add_test(NAME ReferenceSharesNoCodeWithTheGLPath
 # llvmpipe, with their PNG colour tags, and a generator for every file of
 # docs/images/ (bench/doc_pictures.py says how exact, and why). Skipped (77)
 # where the renderer is not llvmpipe.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME DocPicturesGLTest
-         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/doc_pictures.py --check --phongd $<TARGET_FILE:phongd>)
-set_tests_properties(DocPicturesGLTest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+if(Python3_EXECUTABLE)
+  add_test(NAME DocPicturesGLTest
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/doc_pictures.py --check --phongd $<TARGET_FILE:phongd>)
+  set_tests_properties(DocPicturesGLTest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 
 # The commit a build outside git reports (the container's PHONGD_COMMIT): in
 # a folder outside this checkout (/tmp), one per build folder.
@@ -149,7 +184,7 @@ add_test(NAME BuildCommitOutsideGit
 # (docker/test/container_image.sh). Its time is mostly building phongd again
 # inside the image (downloads, then the compiler): a high COST starts it first,
 # so that the rest of the suite runs beside it rather than after it.
-find_program(PODMAN_PROGRAM podman REQUIRED)
-find_program(IDIFF_PROGRAM idiff REQUIRED)
-add_test(NAME ContainerImageGLTest COMMAND ${PROJECT_SOURCE_DIR}/docker/test/container_image.sh $<TARGET_FILE:phongd>)
-set_tests_properties(ContainerImageGLTest PROPERTIES TIMEOUT 1500 COST 100000)
+if(PHONGD_TEST_CONTAINERS)
+  add_test(NAME ContainerImageGLTest COMMAND ${PROJECT_SOURCE_DIR}/docker/test/container_image.sh $<TARGET_FILE:phongd>)
+  set_tests_properties(ContainerImageGLTest PROPERTIES TIMEOUT 1500 COST 100000)
+endif()
