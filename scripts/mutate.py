@@ -22,6 +22,8 @@ hang counts as caught by that stage.
     scripts/mutate.py rotation_order_reversed queue_never_full
     scripts/mutate.py --full --keep   # every stage for every mutation; keep the scratch copy
     scripts/mutate.py --define PHONGD_TEST_CONTAINERS=OFF spot_exponent_floored  # without the container test
+    scripts/mutate.py --stages unit,ctest --ctest-regex HttpContractGLTest digest_ignores_packed_numbers
+    scripts/mutate.py --gtest-filter '*ClosedForm*' spot_exponent_floored  # only those cases
 
 Builds use -j2 (PHONGD_MUTATE_JOBS to change it); mutations run one at a time.
 """
@@ -271,10 +273,40 @@ def main():
     parser.add_argument("--timeout", type=int, default=900, help="seconds per stage (default 900)")
     parser.add_argument("--keep", action="store_true", help="keep the scratch copy")
     parser.add_argument("--scratch", help="reuse this scratch folder (already copied and built)")
+    parser.add_argument("--stages", help="only these stages, comma-separated (default: all): " +
+                        ", ".join(name for name, _ in STAGES))
+    parser.add_argument("--ctest-regex", help="the ctest stage's -R (default: every GL test, as the suite)")
+    parser.add_argument("--gtest-filter", help="only the GoogleTest cases matching this positive filter, in each "
+                        "GoogleTest stage (for a quick look at the tests written for a mutation)")
     parser.add_argument("--define", action="append", default=[], metavar="NAME=VALUE",
                         help="a cache entry for the scratch build, e.g. PHONGD_TEST_CONTAINERS=OFF (repeatable)")
     args = parser.parse_args()
 
+    if args.stages:
+        wanted = args.stages.split(",")
+        unknown_stages = set(wanted) - {name for name, _ in STAGES}
+        if unknown_stages:
+            print("unknown stages: " + ", ".join(sorted(unknown_stages)), file=sys.stderr)
+            return 2
+        STAGES[:] = [stage for stage in STAGES if stage[0] in wanted]
+    if args.ctest_regex:
+        for _, command in STAGES:
+            if command[0] == "ctest":
+                command[command.index("-R") + 1] = args.ctest_regex
+    if args.gtest_filter:
+        for stage, command in STAGES:
+            if command[0] == "ctest":
+                continue
+            given = [a for a in command if a.startswith("--gtest_filter=")]
+            own = given[0][len("--gtest_filter="):] if given else ""
+            if own and not own.startswith("-"):
+                # GoogleTest cannot intersect two positive filters.
+                print(f"--gtest-filter cannot narrow stage {stage} ({own}); leave it out with --stages", file=sys.stderr)
+                return 2
+            if given:
+                command[command.index(given[0])] = "--gtest_filter=" + args.gtest_filter + own
+            else:
+                command.append("--gtest_filter=" + args.gtest_filter)
     if args.list:
         for mutation in MUTATIONS:
             print(f"{mutation['name']:40} {mutation['file']:36} {mutation['why']}")
