@@ -1,5 +1,6 @@
 #pragma once
-// Limits on what one scene may ask for. The service sets them from flags; the
+// Limits on what one scene may ask for. Every subcommand sets them from the
+// flags that LimitTable.h describes (a new member gets a row there); the
 // parser and the renderer enforce them, each where the quantity is known.
 #include <cstddef>
 

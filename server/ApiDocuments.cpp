@@ -1,5 +1,7 @@
 #include "ApiDocuments.h"
 
+#include "LimitTable.h"
+
 #include <nlohmann/json.hpp>
 
 namespace phongd {
@@ -21,20 +23,31 @@ void rewriteReferences(nlohmann::json& j, const std::string& from, const std::st
     }
 }
 
+// The scene's schema drawn from an OpenAPI document.
+std::string sceneSchemaOf(const nlohmann::json& document) {
+    nlohmann::json defs = document.at("components").at("schemas");
+    rewriteReferences(defs, "#/components/schemas/", "#/$defs/");
+    nlohmann::json schema = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+                             {"title", "phongd scene"},
+                             {"$ref", "#/$defs/Scene"},
+                             {"$defs", defs}};
+    return schema.dump(2);
+}
+
 }  // namespace
 
 const std::string& sceneSchemaText() {
-    static const std::string text = [] {
-        const nlohmann::json document = nlohmann::json::parse(openApiDocumentText());
-        nlohmann::json defs = document.at("components").at("schemas");
-        rewriteReferences(defs, "#/components/schemas/", "#/$defs/");
-        nlohmann::json schema = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
-                                 {"title", "phongd scene"},
-                                 {"$ref", "#/$defs/Scene"},
-                                 {"$defs", defs}};
-        return schema.dump(2);
-    }();
+    static const std::string text = sceneSchemaOf(nlohmann::json::parse(openApiDocumentText()));
     return text;
+}
+
+ServedApiDocuments servedApiDocuments(const Limits& limits) {
+    const nlohmann::ordered_json kept = nlohmann::ordered_json::parse(openApiDocumentText());
+    nlohmann::ordered_json document = kept;
+    applyLimitsToOpenApi(document, limits);
+    // Under the limits the file states, the file as it is, byte for byte.
+    if (document == kept) return {std::string(openApiDocumentText()), sceneSchemaText()};
+    return {document.dump(2) + "\n", sceneSchemaOf(nlohmann::json(document))};
 }
 
 }  // namespace phongd

@@ -140,7 +140,7 @@ std::string benchChartPathFor(const std::string& chartPath, const std::string& s
 }
 
 int runBenchCommand(const BenchCommandOptions& options) {
-    const Limits limits;
+    const Limits& limits = options.limits;
     std::vector<BenchScene> scenes;
     const std::vector<std::string> names = sceneNames(options.scenePaths);
     int total = 0;

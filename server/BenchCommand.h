@@ -3,6 +3,7 @@
 // combination of method, tessellation level and area-light samples (and, for
 // "auto", each budget) drawn, timed and measured against the reference; one
 // CSV row per run, and the speed-versus-accuracy chart (docs/accuracy.md).
+#include "Limits.h"
 #include "context/GLContext.h"
 
 #include <string>
@@ -20,6 +21,7 @@ struct BenchCommandOptions {
     std::string csvPath;
     std::string chartPath;  // empty: no chart; with several scenes, one per scene (OUT-scene.svg)
     ContextOptions context;
+    Limits limits;  // the limit flags (LimitTable.h), as `phongd serve` takes them
 };
 
 // ExitCodes.h: kExitOk, kExitInvalidScene, kExitNoInput, kExitCantCreate (the

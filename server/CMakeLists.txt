@@ -104,6 +104,6 @@ target_link_libraries(phongd_server
   PRIVATE phongd_httplib phongd_warnings prometheus-cpp::core)
 add_library(phongd::server ALIAS phongd_server)
 
-add_executable(phongd main.cpp)
+add_executable(phongd main.cpp LimitOptions.cpp)
 target_link_libraries(phongd PRIVATE phongd::server CLI11::CLI11 phongd_warnings)
 set_target_properties(phongd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -8,6 +8,7 @@
 #include "Cors.h"
 #include "ImageCache.h"
 #include "ImageEncoder.h"
+#include "LimitTable.h"
 #include "Log.h"
 #include "Metrics.h"
 #include "MultipartScene.h"
@@ -204,24 +205,21 @@ void answerBodyOverLimit(httplib::Response& res, std::size_t limit) {
 // glMaxSamples: the driver's GL_MAX_SAMPLES where a worker has reported it:
 // the limit in force is the smaller of it and the configured one.
 json limitsJson(const ServiceConfig& config, std::optional<int> glMaxSamples) {
-    const Limits& l = config.limits;
-    const int maxSamples = glMaxSamples ? std::min(l.maxSamples, *glMaxSamples) : l.maxSamples;
-    return {{"max_body_bytes", config.maxBodyBytes},
-            {"max_body_bytes_in_flight", std::max(config.maxBodyBytesInFlight, config.maxBodyBytes)},
-            {"max_json_depth", l.maxJsonDepth},
-            {"max_width", l.maxWidth}, {"max_height", l.maxHeight}, {"max_pixels", l.maxPixels},
-            {"max_objects", l.maxObjects}, {"max_triangles", l.maxTriangles},
-            {"max_mesh_vertices", l.maxMeshVertices}, {"max_lights", l.maxLights},
-            {"max_files", l.maxFiles}, {"max_file_bytes", l.maxFileBytes},
-            {"max_samples", maxSamples}, {"max_tessellation_level", l.maxTessellationLevel},
-            {"render_deadline_ms", config.renderDeadlineMs}, {"queue_capacity", config.queueCapacity},
-            {"read_timeout_s", config.readTimeoutSeconds}, {"write_timeout_s", config.writeTimeoutSeconds},
-            {"keep_alive_timeout_s", config.keepAliveTimeoutSeconds},
-            {"keep_alive_max_requests", config.keepAliveMaxRequests},
-            {"max_connections", config.maxConnections},
-            {"max_connections_per_client", config.maxConnectionsPerClient},
-            {"request_timeout_ms", config.requestTimeoutMs},
-            {"drain_ms", config.drainMs}};
+    json limits = {{"max_body_bytes", config.maxBodyBytes},
+                   {"max_body_bytes_in_flight", std::max(config.maxBodyBytesInFlight, config.maxBodyBytes)}};
+    for (const LimitDescriptor& limit : limitTable()) {
+        if (limit.inInfo) limits[limit.name] = limitValue(config.limits, limit);
+    }
+    if (glMaxSamples) limits["max_samples"] = std::min(config.limits.maxSamples, *glMaxSamples);
+    limits.update({{"render_deadline_ms", config.renderDeadlineMs}, {"queue_capacity", config.queueCapacity},
+                   {"read_timeout_s", config.readTimeoutSeconds}, {"write_timeout_s", config.writeTimeoutSeconds},
+                   {"keep_alive_timeout_s", config.keepAliveTimeoutSeconds},
+                   {"keep_alive_max_requests", config.keepAliveMaxRequests},
+                   {"max_connections", config.maxConnections},
+                   {"max_connections_per_client", config.maxConnectionsPerClient},
+                   {"request_timeout_ms", config.requestTimeoutMs},
+                   {"drain_ms", config.drainMs}});
+    return limits;
 }
 
 }  // namespace
@@ -330,6 +328,7 @@ struct HttpService::Impl {
     void logRequest(const httplib::Request& req, const httplib::Response& res);
 
     ServiceConfig config;
+    const ServedApiDocuments documents = servedApiDocuments(config.limits);  // the schema with the limits in force
     RenderQueue& queue;
     ConnectionGuard connections;
     std::atomic<std::size_t> bodyBytesInFlight{0};
@@ -835,8 +834,9 @@ void HttpService::Impl::setValidators(httplib::Response& res, const JobContext& 
 std::string HttpService::Impl::digestContext() const {
     const auto info = queue.info();
     if (!info) return {};
+    // The limits the planner reads change the image of one scene (LimitTable.h).
     return std::string("phongd ") + PHONGD_VERSION + " " + buildCommit() + "\n" + info->backend + "\n" + info->vendor +
-           "\n" + info->renderer + "\n" + info->version;
+           "\n" + info->renderer + "\n" + info->version + "\n" + limitsDigestContext(config.limits);
 }
 
 bool HttpService::Impl::answerFromCache(const httplib::Request& req, httplib::Response& res,
@@ -1001,12 +1001,11 @@ void HttpService::Impl::install() {
         }
         res.set_content(body.dump(), "application/json");
     });
-    server.Get("/v1/openapi.json", [](const httplib::Request&, httplib::Response& res) {
-        const std::string_view text = openApiDocumentText();
-        res.set_content(text.data(), text.size(), "application/json");
+    server.Get("/v1/openapi.json", [this](const httplib::Request&, httplib::Response& res) {
+        res.set_content(documents.openApi, "application/json");
     });
-    server.Get("/v1/scene.schema.json", [](const httplib::Request&, httplib::Response& res) {
-        res.set_content(sceneSchemaText(), "application/schema+json");
+    server.Get("/v1/scene.schema.json", [this](const httplib::Request&, httplib::Response& res) {
+        res.set_content(documents.sceneSchema, "application/schema+json");
     });
     server.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
         MetricsSnapshot now;

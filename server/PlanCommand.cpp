@@ -9,7 +9,7 @@
 namespace phongd {
 
 int runPlanCommand(const PlanCommandOptions& options) {
-    const Limits limits;
+    const Limits& limits = options.limits;
     int exitCode = 0;
     const std::optional<Scene> scene = loadScene(options.scenePath, limits, exitCode);
     if (!scene) return exitCode;

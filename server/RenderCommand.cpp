@@ -47,7 +47,7 @@ std::string fitFormatToOutput(Scene& scene, const std::string& outputPath) {
 }  // namespace
 
 int runRenderCommand(const RenderCommandOptions& options) {
-    const Limits limits;
+    const Limits& limits = options.limits;
     int exitCode = 0;
     std::optional<Scene> scene = loadScene(options.scenePath, limits, exitCode);
     if (!scene) return exitCode;

@@ -1,5 +1,6 @@
 #pragma once
 // `phongd render SCENE.json -o OUT.png`: one scene, one image, no server.
+#include "Limits.h"
 #include "context/GLContext.h"
 
 #include <string>
@@ -11,6 +12,7 @@ struct RenderCommandOptions {
     std::string outputPath;  // "-" writes standard output
     ContextOptions context;
     bool verbose = false;  // also the backend, the timings and the plan of each object
+    Limits limits;  // the limit flags (LimitTable.h), as `phongd serve` takes them
 };
 
 // The format is the scene's /image/format, else the output's extension (.png,

@@ -5,6 +5,7 @@
 #include "ExitCodes.h"
 #include "CompareCommand.h"
 #include "FrameMemory.h"
+#include "LimitOptions.h"
 #include "OpenImageIOPlugin.h"
 #include "PlanCommand.h"
 #include "RenderCommand.h"
@@ -120,6 +121,7 @@ int main(int argc, char** argv) {
     addContextOptions(renderCommand, render.context, renderEglDevice);
     renderCommand->add_flag("-v,--verbose", render.verbose,
                             "also print the plan of each object, the backend and the stage timings");
+    phongd::addLimitOptions(renderCommand, render.limits);
 
     phongd::CompareCommandOptions compare;
     int compareEglDevice = -1;
@@ -130,12 +132,14 @@ int main(int argc, char** argv) {
     compareCommand->add_option("--repeat", compare.repeat, "render the method this many times; report the median time")
         ->check(CLI::Range(1, 1000));
     addContextOptions(compareCommand, compare.context, compareEglDevice);
+    phongd::addLimitOptions(compareCommand, compare.limits);
 
     phongd::PlanCommandOptions plan;
     CLI::App* planCommand = app.add_subcommand(
         "plan", "print what \"auto\" chooses for SCENE.json (methods, levels, samples) and the predicted error");
     planCommand->add_option("scene", plan.scenePath, "scene JSON file, or - for standard input")->required();
     planCommand->add_flag("--text", plan.text, "print the plan as lines for people instead of JSON");
+    phongd::addLimitOptions(planCommand, plan.limits);
 
     phongd::BenchCommandOptions bench;
     int benchEglDevice = -1;
@@ -162,6 +166,7 @@ int main(int argc, char** argv) {
             return phongd::isBenchChartPath(path) ? std::string() : "the chart is an .svg or a .png file";
         });
     addContextOptions(benchCommand, bench.context, benchEglDevice);
+    phongd::addLimitOptions(benchCommand, bench.limits);
 
     phongd::ServiceConfig serve;
     int serveEglDevice = -1;
@@ -198,28 +203,7 @@ int main(int argc, char** argv) {
     serveCommand->add_option("--max-body-bytes-in-flight", serve.maxBodyBytesInFlight,
                              "request bodies read or held at once, by Content-Length; beyond: 503")
         ->envname("PHONGD_MAX_BODY_BYTES_IN_FLIGHT")->capture_default_str();
-    serveCommand->add_option("--max-json-depth", serve.limits.maxJsonDepth, "deepest JSON nesting")
-        ->envname("PHONGD_MAX_JSON_DEPTH")->check(CLI::Range(2, 10000))->capture_default_str();
-    serveCommand->add_option("--max-width", serve.limits.maxWidth, "widest image")
-        ->envname("PHONGD_MAX_WIDTH")->check(CLI::Range(1, 32768))->capture_default_str();
-    serveCommand->add_option("--max-height", serve.limits.maxHeight, "tallest image")
-        ->envname("PHONGD_MAX_HEIGHT")->check(CLI::Range(1, 32768))->capture_default_str();
-    serveCommand->add_option("--max-pixels", serve.limits.maxPixels, "largest width × height")
-        ->envname("PHONGD_MAX_PIXELS")->capture_default_str();
-    serveCommand->add_option("--max-objects", serve.limits.maxObjects, "most objects in a scene")
-        ->envname("PHONGD_MAX_OBJECTS")->capture_default_str();
-    serveCommand->add_option("--max-triangles", serve.limits.maxTriangles, "most triangles after tessellation")
-        ->envname("PHONGD_MAX_TRIANGLES")->capture_default_str();
-    serveCommand->add_option("--max-mesh-vertices", serve.limits.maxMeshVertices, "most vertices of one mesh")
-        ->envname("PHONGD_MAX_MESH_VERTICES")->capture_default_str();
-    serveCommand->add_option("--max-files", serve.limits.maxFiles, "most files sent with a multipart scene")
-        ->envname("PHONGD_MAX_FILES")->check(CLI::Range(0, 4096))->capture_default_str();
-    serveCommand->add_option("--max-file-bytes", serve.limits.maxFileBytes, "largest file sent with a scene")
-        ->envname("PHONGD_MAX_FILE_BYTES")->capture_default_str();
-    serveCommand->add_option("--max-lights", serve.limits.maxLights, "most lights in a scene")
-        ->envname("PHONGD_MAX_LIGHTS")->check(CLI::Range(1, 64))->capture_default_str();
-    serveCommand->add_option("--max-samples", serve.limits.maxSamples, "most MSAA samples per pixel")
-        ->envname("PHONGD_MAX_SAMPLES")->check(CLI::IsMember({1, 2, 4, 8}))->capture_default_str();
+    phongd::addLimitOptions(serveCommand, serve.limits);
     serveCommand->add_option("--read-timeout", serve.readTimeoutSeconds, "seconds to read a request")
         ->envname("PHONGD_READ_TIMEOUT")->check(CLI::Range(1, 3600))->capture_default_str();
     serveCommand->add_option("--write-timeout", serve.writeTimeoutSeconds, "seconds to write an answer")

@@ -55,12 +55,15 @@ add_executable(phongd_unit_tests
   CameraFitTest.cpp
   WorkBudgetTest.cpp
   HighlightResolutionTest.cpp
-  DepthRiskTest.cpp)
+  DepthRiskTest.cpp
+  LimitTableTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget"
-                                                     PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
+                                                     PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
+                                                     PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
+                                                     PHONGD_README="${PROJECT_SOURCE_DIR}/README.md")
 gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 add_executable(phongd_gl_tests

@@ -3,6 +3,7 @@
 #include "CliProcess.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -65,6 +66,36 @@ TEST_F(CliGLTest, TwoForAnInvalidSceneWithOneLinePerProblem) {
     // A key given twice is refused at its pointer.
     EXPECT_EQ(run({"plan", "-"}, R"({"render": {"shading": "flat", "shading": "phong"}})"), 2);
     EXPECT_NE(err().find("<stdin>: /render/shading: is given twice"), std::string::npos) << err();
+}
+
+// Every subcommand takes the limit flags `phongd serve` takes. A Gouraud
+// plane under a near point light needs a fine grid for a tight budget; with
+// --max-triangles 1000 the plan keeps under it: a plane at level L is 2·L²
+// triangles (renderer/Tessellation.cpp).
+TEST_F(CliGLTest, EveryCommandHonoursTheLimitFlags) {
+    const std::string scene = write("plane.json", R"({"image": {"width": 256, "height": 256},
+        "camera": {"position": [0, 3, 4], "target": [0, 0, 0]},
+        "lights": [{"type": "point", "position": [0.5, 1.5, 0.5], "intensity": 1.2, "attenuation": [1, 0.2, 0.3]}],
+        "objects": [{"type": "plane", "size": 5, "shading": "gouraud", "material": {"kd": 0.8, "ks": 0.4}}],
+        "render": {"max_error": 0.002}})");
+    auto plannedLevel = [&](const std::vector<std::string>& flags) {
+        std::vector<std::string> arguments{"plan", scene};
+        arguments.insert(arguments.end(), flags.begin(), flags.end());
+        EXPECT_EQ(run(arguments), 0) << err();
+        return nlohmann::json::parse(out()).at("objects").at(0).at("level").get<long long>();
+    };
+    const long long unlimited = plannedLevel({});
+    ASSERT_GT(2 * unlimited * unlimited, 1000) << "the scene must need more than the cap for the test to mean anything";
+    const long long capped = plannedLevel({"--max-triangles", "1000"});
+    EXPECT_GE(capped, 1);
+    EXPECT_LT(2 * capped * capped, 1000) << "level " << capped;
+    EXPECT_EQ(run({"plan", "--max-triangles", "0", scene}), 64) << "the table's range: at least 1";
+
+    // render and compare refuse a scene over a limit as the service would.
+    EXPECT_EQ(run({"render", "--max-width", "8", write("s.json", kSphere), "-o", path("s.png")}), 2);
+    EXPECT_NE(err().find("/image/width"), std::string::npos) << err();
+    EXPECT_EQ(run({"compare", "--max-objects", "0", path("s.json")}), 2);
+    EXPECT_NE(err().find("/objects"), std::string::npos) << err();
 }
 
 TEST_F(CliGLTest, SixtyFourForBadUsage) {
