@@ -17,6 +17,7 @@ add_library(phongd_renderer STATIC
   GpuTexture.cpp
   ImageCompare.cpp
   ImageEncoder.cpp
+  LightUniforms.cpp
   OpenImageIOPlugin.cpp
   Planner.cpp
   PngWriter.cpp

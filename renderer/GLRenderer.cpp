@@ -8,6 +8,7 @@
 #include "GLFunctions.h"
 #include "GpuMesh.h"
 #include "GpuTexture.h"
+#include "LightUniforms.h"
 #include "Overloaded.h"
 #include "Milliseconds.h"
 #include "OpenImageIOPlugin.h"
@@ -144,6 +145,7 @@ GLRenderer::GLRenderer(const ContextOptions& options, const Limits& limits, cons
     GLint maxSamples = 1;
     gl.GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     m_info.maxSamples = std::max(maxSamples, 1);
+    checkLightUniforms(gl, m_limits.maxLights);  // the general program's arrays hold --max-lights
     m_info.clipControl = hasClipControl(gl);
     if (m_info.clipControl) {
         m_clipControl = reinterpret_cast<PFNGLCLIPCONTROLPROC>(m_context->procAddress("glClipControl"));

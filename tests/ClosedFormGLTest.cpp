@@ -561,6 +561,44 @@ TEST_P(ClosedFormGLTest, TooManyTrianglesIsASceneError) {
 
 // An object outside the view is neither drawn nor tessellated: a sphere far
 // behind the camera at a level that alone would break the triangle limit.
+// --max-lights sizes the general program's light arrays: a renderer checks
+// at its start that the driver's uniform components hold them, and then
+// draws that many. 64 lights of 0.01 along −z on a plane facing +z, kd = 1:
+// I = 64 · 0.01 = 0.64 everywhere. A limit no driver holds is refused at the
+// start, naming the flag, not when a program first fails to link.
+TEST_P(ClosedFormGLTest, MaxLightsIsCheckedAgainstTheDriversUniforms) {
+    ContextOptions options;
+    options.backend = GetParam();
+    GLRendererOptions general;
+    general.specialise = false;
+    general.warmUp = false;
+    Limits limits;
+    limits.maxLights = 64;
+    GLRenderer renderer(options, limits, general);
+    std::string lights;
+    for (int i = 0; i < 64; ++i) {
+        lights += std::string(i ? ", " : "") + R"({"type": "directional", "direction": [0, 0, -1], "intensity": 0.01})";
+    }
+    Limits parseLimits;
+    parseLimits.maxLights = 64;
+    ParseResult parsed = parseScene(R"({"image": {"width": 8, "height": 8},
+        "camera": {"projection": "orthographic", "position": [0, 0, 5], "height": 1}, "lights": [)" + lights +
+                                        R"(], "objects": [{"type": "plane", "normal": [0, 0, 1], "size": 4,
+                                        "material": {"ka": 0, "kd": 1, "ks": 0}}], "render": {"shading": "phong"}})",
+                                    parseLimits);
+    ASSERT_TRUE(parsed.ok());
+    const Image image = renderer.render(*parsed.scene, Readback::Float);
+    expectPixel(image, 4, 4, {0.64, 0.64, 0.64}, "64 lights", kGlTolerance);
+
+    limits.maxLights = 100000;
+    try {
+        GLRenderer tooMany(options, limits, general);
+        ADD_FAILURE() << "a renderer started with light arrays no driver holds";
+    } catch (const ContextError& error) {
+        EXPECT_NE(std::string(error.what()).find("--max-lights 100000"), std::string::npos) << error.what();
+    }
+}
+
 TEST_P(ClosedFormGLTest, ObjectsOutsideTheViewAreCulled) {
     const std::unique_ptr<GLRenderer> small = rendererWithTriangleLimit(20000);
     const Image image = small->render(sceneFrom(R"({"image": {"width": 16, "height": 16}, "lights": [],
