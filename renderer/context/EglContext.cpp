@@ -109,31 +109,27 @@ EglContext::EglContext(std::optional<int> deviceIndex) {
         EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
         EGL_NONE};
-    m_context = eglCreateContext(m_display, config, EGL_NO_CONTEXT, contextAttributes);
-    if (m_context == EGL_NO_CONTEXT) throw ContextError(eglErrorText("eglCreateContext (OpenGL 3.3 core)"));
+    m_context = {eglCreateContext(m_display, config, EGL_NO_CONTEXT, contextAttributes), DestroyContext{m_display}};
+    if (!m_context) throw ContextError(eglErrorText("eglCreateContext (OpenGL 3.3 core)"));
 
     if (!surfaceless) {
         const EGLint pbufferAttributes[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
-        m_surface = eglCreatePbufferSurface(m_display, config, pbufferAttributes);
-        if (m_surface == EGL_NO_SURFACE) {
-            eglDestroyContext(m_display, m_context);
-            throw ContextError(eglErrorText("eglCreatePbufferSurface"));
-        }
+        m_surface = {eglCreatePbufferSurface(m_display, config, pbufferAttributes), DestroySurface{m_display}};
+        if (!m_surface) throw ContextError(eglErrorText("eglCreatePbufferSurface"));
     }
-    makeCurrent();
+    makeCurrent();  // may throw: the members above are destroyed then
 }
 
 EglContext::~EglContext() {
     eglMakeCurrent(m_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (m_surface != EGL_NO_SURFACE) eglDestroySurface(m_display, m_surface);
-    eglDestroyContext(m_display, m_context);
-    // No eglTerminate: the display of a device is shared by every context made
-    // on it in this process (one per render worker), and terminating it would
-    // pull the others' contexts away.
+    // The surface and the context go with their members. No eglTerminate: the
+    // display of a device is shared by every context made on it in this
+    // process (one per render worker), and terminating it would pull the
+    // others' contexts away.
 }
 
 void EglContext::makeCurrent() {
-    if (!eglMakeCurrent(m_display, m_surface, m_surface, m_context)) {
+    if (!eglMakeCurrent(m_display, m_surface.get(), m_surface.get(), m_context.get())) {
         throw ContextError(eglErrorText("eglMakeCurrent"));
     }
 }

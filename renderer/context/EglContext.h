@@ -5,6 +5,8 @@
 
 #include <EGL/egl.h>
 
+#include <memory>
+
 namespace phongd {
 
 class EglContext final : public GLContext {
@@ -19,9 +21,21 @@ public:
     Backend backend() const override { return Backend::Egl; }
 
 private:
+    // Each destroyed with its display, also when the constructor throws after
+    // making it (the surface before the context: members go in reverse order).
+    struct DestroyContext {
+        EGLDisplay display;
+        void operator()(void* context) const { eglDestroyContext(display, context); }
+    };
+    struct DestroySurface {
+        EGLDisplay display;
+        void operator()(void* surface) const { eglDestroySurface(display, surface); }
+    };
+
     EGLDisplay m_display = EGL_NO_DISPLAY;
-    EGLContext m_context = EGL_NO_CONTEXT;
-    EGLSurface m_surface = EGL_NO_SURFACE;  // a 1×1 pbuffer, only without surfaceless support
+    std::unique_ptr<void, DestroyContext> m_context{nullptr, DestroyContext{EGL_NO_DISPLAY}};
+    // A 1×1 pbuffer, only without surfaceless support.
+    std::unique_ptr<void, DestroySurface> m_surface{nullptr, DestroySurface{EGL_NO_DISPLAY}};
     std::string m_description;
 };
 
