@@ -13,7 +13,8 @@ namespace phongd {
 // Padding ("=") is optional; ASCII whitespace is not accepted.
 std::optional<std::string> decodeBase64(std::string_view text);
 
-// The padded base64 text of bytes (tests and benches write scenes with it).
+// The padded base64 text of bytes: the heat map in a compare answer; tests
+// and benches write scenes with it.
 std::string encodeBase64(std::string_view bytes);
 
 }  // namespace phongd

@@ -71,10 +71,6 @@ void appendToVector(void* context, const void* data, size_t size) {
     out->insert(out->end(), bytes, bytes + size);
 }
 
-void appendToString(void* context, const void* data, size_t size) {
-    static_cast<std::string*>(context)->append(static_cast<const char*>(data), size);
-}
-
 void check(int status, const char* error) {
     if (status != 0) throw std::runtime_error(error);
 }
@@ -116,13 +112,6 @@ PhongdOiioCompareResult compareWithOpenImageIO(const float* a, const float* b, i
     char error[512] = {};
     check(plugin().compare(a, b, width, height, failThreshold, warnThreshold, &result, error, sizeof error), error);
     return result;
-}
-
-std::string base64WithOpenImageIO(const std::uint8_t* data, std::size_t size) {
-    std::string text;
-    char error[512] = {};
-    check(plugin().base64Encode(data, size, appendToString, &text, error, sizeof error), error);
-    return text;
 }
 
 }  // namespace phongd

@@ -22,8 +22,6 @@ std::vector<std::uint8_t> writeExrWithOpenImageIO(const float* rgba, int width, 
 PhongdOiioCompareResult compareWithOpenImageIO(const float* a, const float* b, int width, int height,
                                                float failThreshold, float warnThreshold);
 
-std::string base64WithOpenImageIO(const std::uint8_t* data, std::size_t size);
-
 // Makes OpenImageIO the decoder of every scene's texture files
 // (api/TextureDecoding.h). Idempotent; the plugin loads at the first decode.
 void installTextureDecoder();

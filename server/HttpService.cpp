@@ -1,6 +1,7 @@
 #include "HttpService.h"
 
 #include "ApiDocuments.h"
+#include "Base64.h"
 #include "BuildInfo.h"
 #include "ComparisonJson.h"
 #include "ConnectionGuard.h"
@@ -880,8 +881,9 @@ void HttpService::Impl::compare(const httplib::Request& req, httplib::Response& 
     const std::string heatmap = req.get_param_value("heatmap");
     if (heatmap == "1" || heatmap == "true") {
         const std::vector<std::uint8_t> png = heatmapPng(comparison);
+        // api/Base64's encoder: the OpenImageIO plugin is not loaded for it.
         body["heatmap_png_base64"] =
-            base64WithOpenImageIO(png.data(), png.size());
+            encodeBase64(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
     }
     char timing[200];
     std::snprintf(timing, sizeof timing, "parse;dur=%.3f, queue;dur=%.3f, render;dur=%.3f, reference;dur=%.3f",

@@ -76,15 +76,6 @@ int compare(const float* a, const float* b, int width, int height, float failThr
         error, errorSize);
 }
 
-int base64Encode(const void* data, size_t size, PhongdOiioSink sink, void* context, char* error, size_t errorSize) {
-    return guarded(
-        [&] {
-            const std::string text = OIIO::Strutil::base64_encode(std::string_view(static_cast<const char*>(data), size));
-            sink(context, text.data(), text.size());
-        },
-        error, errorSize);
-}
-
 int decodeImage(const void* data, size_t size, const char* format, int width, int height, unsigned char* rgb,
                 char* error, size_t errorSize) {
     return guarded(
@@ -118,7 +109,7 @@ int decodeImage(const void* data, size_t size, const char* format, int width, in
         error, errorSize);
 }
 
-const PhongdOiioApi kApi = {PHONGD_OIIO_API_VERSION, writeExr, compare, base64Encode, decodeImage};
+const PhongdOiioApi kApi = {PHONGD_OIIO_API_VERSION, writeExr, compare, decodeImage};
 
 }  // namespace
 

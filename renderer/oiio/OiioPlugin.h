@@ -5,7 +5,7 @@
 // libheif …): loading them costs a process about 0.3 s on this machine, more
 // than drawing and encoding a PNG frame, which needs none of them. So phongd
 // does not link OpenImageIO; the few jobs that do need it (EXR output, image
-// comparison, base64 of a heat map) go through this plugin, which phongd
+// comparison, texture decoding) go through this plugin, which phongd
 // loads at their first use (OpenImageIOPlugin.h).
 //
 // A plain C interface, so that no C++ exception or standard-library type
@@ -29,7 +29,7 @@ struct PhongdOiioCompareResult {
 };
 
 // Bumped whenever a member below changes; phongd refuses a plugin of another version.
-#define PHONGD_OIIO_API_VERSION 2
+#define PHONGD_OIIO_API_VERSION 3
 
 struct PhongdOiioApi {
     int version;
@@ -40,9 +40,6 @@ struct PhongdOiioApi {
     // Compares two RGB float images (rows top-down, 3 floats a pixel).
     int (*compare)(const float* a, const float* b, int width, int height, float failThreshold, float warnThreshold,
                    PhongdOiioCompareResult* result, char* error, size_t errorSize);
-    // Standard base64 (RFC 4648, with padding) of the bytes.
-    int (*base64Encode)(const void* data, size_t size, PhongdOiioSink sink, void* context, char* error,
-                        size_t errorSize);
     // Decodes a PNG or JPEG file (format "png" or "jpeg") of the given size,
     // which the caller read from its header and checked, into rgb: width ×
     // height × 3 bytes, rows top-down, 8-bit as stored (grey repeated into
