@@ -18,6 +18,7 @@ add_library(phongd_renderer STATIC
   GpuTexture.cpp
   ImageCompare.cpp
   ImageEncoder.cpp
+  LightUniforms.cpp
   OpenImageIOPlugin.cpp
   Planner.cpp
   PngWriter.cpp

@@ -21,6 +21,9 @@ hang counts as caught by that stage.
     scripts/mutate.py --list          # their names
     scripts/mutate.py rotation_order_reversed queue_never_full
     scripts/mutate.py --full --keep   # every stage for every mutation; keep the scratch copy
+    scripts/mutate.py --define PHONGD_TEST_CONTAINERS=OFF spot_exponent_floored  # without the container test
+    scripts/mutate.py --stages unit,ctest --ctest-regex HttpContractGLTest digest_ignores_packed_numbers
+    scripts/mutate.py --gtest-filter '*ClosedForm*' spot_exponent_floored  # only those cases
 
 Builds use -j2 (PHONGD_MUTATE_JOBS to change it); mutations run one at a time.
 """
@@ -157,7 +160,27 @@ MUTATIONS = [
     m("pointer_tokens_unescaped", "api/FieldReader.cpp",
       'return m_pointer + "/" + escapePointerToken(key);', 'return m_pointer + "/" + key;',
       "422 pointers without ~0 / ~1 escapes"),
+    # --- Where the data was thin: each of these survived every test once ---
+    m("digest_ignores_packed_numbers", "api/SceneDigest.cpp",
+      "block[filled++] = cell;", "block[filled++] = 0 * cell;",
+      "the ETag ignores what every array over 16 numbers holds"),
+    m("gltf_normals_not_inverse_transpose", "api/GltfLoader.cpp",
+      "glm::transpose(glm::inverse(glm::dmat3(instance.world)))", "glm::dmat3(instance.world)",
+      "a glTF node's normals by M, not M⁻ᵀ"),
+    m("gl_attenuation_clamp_dropped", "shaders/lighting.glsl",
+      "return denominator > 1.0 ? 1.0 / denominator : 1.0;", "return 1.0 / denominator;",
+      "f_rad = 1/denominator, above 1 near the light"),
+    m("spot_exponent_floored", "shaders/lighting.glsl",
+      "float fAng = specularPower(cosAlpha, u_lightParameters[i].y);",
+      "float fAng = specularPower(cosAlpha, floor(u_lightParameters[i].y));", "e = 2.5 drawn as 2"),
+    m("reference_spot_exponent_floored", "renderer/reference/Illumination.cpp",
+      "return power(cosAlpha, spot.exponent)", "return power(cosAlpha, std::floor(spot.exponent))",
+      "the reference's e = 2.5 as 2"),
     # --- Planner ---
+    m("mesh_normal_turn_halved", "renderer/ErrorModel.cpp",
+      "summary.normalTurn = zeroNormal ? kPi : std::acos(smallestCos);",
+      "summary.normalTurn = zeroNormal ? kPi : 0.5 * std::acos(smallestCos);",
+      "a mesh's normals predicted to turn half as far"),
     m("planner_takes_the_dearest", "renderer/Planner.cpp",
       "(meets && (!bestMeets || cost < bestCost))", "(meets && (!bestMeets || cost > bestCost))",
       "among the choices within budget, the costliest"),
@@ -184,11 +207,16 @@ MUTATIONS = [
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
-# phongd_gl_tests runs as two processes, one per backend: one process holding
-# both EGL's and OSMesa's contexts sees spurious GL errors after many frames
-# (ctest runs each test in its own process, so the suite never does). The
-# tests that need both backends at once (BackendAgreementGLTest) run in the
-# ctest stage, one process each.
+# phongd_gl_tests runs as two processes, one per backend: in one process that
+# holds both EGL's and OSMesa's contexts, EGL's frames fail with GL error
+# 0x0502 (GL_INVALID_OPERATION) once an EGL context is made after an OSMesa
+# one has drawn. `phongd_gl_tests --gtest_filter='*ClosedFormTest.*'` shows it
+# every time: the first test that makes a second EGL renderer (the general
+# one, in AttenuationIsClampedWhereTheDenominatorIsBelowOne/egl) and the EGL
+# tests after it fail; either backend alone passes. ctest runs each test in
+# its own process, so the suite never meets it; phongd serve makes its
+# workers on one backend. The tests that need both backends at once
+# (BackendAgreementGLTest) run in the ctest stage, one process each.
 GL_TESTS = "build/tests/phongd_gl_tests"
 STAGES = [
     ("unit", ["build/tests/phongd_unit_tests"]),
@@ -271,8 +299,40 @@ def main():
     parser.add_argument("--timeout", type=int, default=900, help="seconds per stage (default 900)")
     parser.add_argument("--keep", action="store_true", help="keep the scratch copy")
     parser.add_argument("--scratch", help="reuse this scratch folder (already copied and built)")
+    parser.add_argument("--stages", help="only these stages, comma-separated (default: all): " +
+                        ", ".join(name for name, _ in STAGES))
+    parser.add_argument("--ctest-regex", help="the ctest stage's -R (default: every GL test, as the suite)")
+    parser.add_argument("--gtest-filter", help="only the GoogleTest cases matching this positive filter, in each "
+                        "GoogleTest stage (for a quick look at the tests written for a mutation)")
+    parser.add_argument("--define", action="append", default=[], metavar="NAME=VALUE",
+                        help="a cache entry for the scratch build, e.g. PHONGD_TEST_CONTAINERS=OFF (repeatable)")
     args = parser.parse_args()
 
+    if args.stages:
+        wanted = args.stages.split(",")
+        unknown_stages = set(wanted) - {name for name, _ in STAGES}
+        if unknown_stages:
+            print("unknown stages: " + ", ".join(sorted(unknown_stages)), file=sys.stderr)
+            return 2
+        STAGES[:] = [stage for stage in STAGES if stage[0] in wanted]
+    if args.ctest_regex:
+        for _, command in STAGES:
+            if command[0] == "ctest":
+                command[command.index("-R") + 1] = args.ctest_regex
+    if args.gtest_filter:
+        for stage, command in STAGES:
+            if command[0] == "ctest":
+                continue
+            given = [a for a in command if a.startswith("--gtest_filter=")]
+            own = given[0][len("--gtest_filter="):] if given else ""
+            if own and not own.startswith("-"):
+                # GoogleTest cannot intersect two positive filters.
+                print(f"--gtest-filter cannot narrow stage {stage} ({own}); leave it out with --stages", file=sys.stderr)
+                return 2
+            if given:
+                command[command.index(given[0])] = "--gtest_filter=" + args.gtest_filter + own
+            else:
+                command.append("--gtest_filter=" + args.gtest_filter)
     if args.list:
         for mutation in MUTATIONS:
             print(f"{mutation['name']:40} {mutation['file']:36} {mutation['why']}")
@@ -301,7 +361,8 @@ def main():
     def build(label):
         log = os.path.join(logs, f"{label}.build.log")
         if not os.path.exists(os.path.join(scratch, "build/CMakeCache.txt")):
-            if run(["cmake", "-S", ".", "-B", "build", "-DCMAKE_BUILD_TYPE=Release"], scratch, args.timeout, log) != 0:
+            configure = ["cmake", "-S", ".", "-B", "build", "-DCMAKE_BUILD_TYPE=Release"] + ["-D" + d for d in args.define]
+            if run(configure, scratch, args.timeout, log) != 0:
                 return False
         return run(["cmake", "--build", "build", "-j" + JOBS, "--target"] + TARGETS, scratch, args.timeout, log) == 0
 
