@@ -42,7 +42,9 @@ ServerProcess* HttpLimitsGLTest::server = nullptr;
 
 TEST_F(HttpLimitsGLTest, ABodyOfExactlyTheLimitIsRead) {
     const std::string body = documentOf(kLimit);
-    const HttpAnswer answer = server->raw(headers(body.size()) + body, 20000);
+    // Not half-closed: phongd takes a client that shuts down its sending side
+    // for one that has gone (docs/operations.md), and the parse now looks.
+    const HttpAnswer answer = server->raw(headers(body.size()) + body, 20000, nullptr, /*halfClose=*/false);
     EXPECT_EQ(answer.status, 422) << answer.body.substr(0, 300);
     EXPECT_NE(answer.body.find("/pad"), std::string::npos) << "the scene was read and judged";
 }

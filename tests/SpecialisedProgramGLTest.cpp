@@ -7,6 +7,7 @@
 #include "GLTestSupport.h"
 #include "Tessellation.h"
 #include "ImageCompare.h"
+#include "reference/ReferenceRenderer.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
@@ -70,12 +71,30 @@ std::vector<bool> silhouetteOf(const Image& image, const Color& background) {
 // scenes are compared on every pixel.
 void expectSpecialisedMatchesGeneral(Scene scene, Backend backend, const std::string& what,
                                      bool silhouettes = true) {
+    // Where one object is seen against another the two meet at a silhouette
+    // too, and at a coarse level a culled back face may have won it: the
+    // reference's object boundaries (rows top-down) are left out as well.
+    std::vector<bool> objectEdges;
+    if (!silhouettes) {
+        const ReferenceFrame reference = renderReference(scene);
+        objectEdges = reference.silhouetteMask();
+    }
     for (ShadingMethod method : {ShadingMethod::Flat, ShadingMethod::Gouraud, ShadingMethod::Phong}) {
         scene.render.shading = method;
         const Image specialised = rendererFor(backend).render(scene, Readback::Float);
         const Image general = generalRendererFor(backend).render(scene, Readback::Float);
         EXPECT_GT(litShare(general), 0.02) << what << ": the general frame is almost empty";
-        const std::vector<bool> mask = silhouetteOf(general, scene.image.background);
+        // compareImages takes its mask rows top-down; silhouetteOf's follow the
+        // image's, bottom-up.
+        const std::vector<bool> background = silhouetteOf(general, scene.image.background);
+        const int w = general.width, h = general.height;
+        std::vector<bool> mask(background.size(), false);
+        for (int row = 0; row < h; ++row) {
+            for (int x = 0; x < w; ++x) {
+                const std::size_t top = std::size_t(row) * w + x, bottom = std::size_t(h - 1 - row) * w + x;
+                mask[top] = background[bottom] || (!objectEdges.empty() && objectEdges[top]);
+            }
+        }
         const CompareMetrics difference = compareImages(specialised, general, silhouettes ? nullptr : &mask);
         EXPECT_LE(difference.maxError, kAgreement)
             << what << ", " << toString(method) << ": worst at (" << difference.worstX << ", "
