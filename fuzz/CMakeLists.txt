@@ -106,15 +106,13 @@ if(PHONGD_BUILD_TESTS)
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
   set_tests_properties(MeshFileLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   # Seeded with fuzz/corpus/textures: small PNG and JPEG files made by oiiotool
-  # (--pattern checker 8x8, RGB; --pattern constant 3x2, grey).
+  # (--pattern checker 8x8, RGB; --pattern constant 3x2, grey; and
+  # rows-per-strip.png, the grey 3x2 with --sattrib tiff:RowsPerStrip 1000000000:
+  # a text chunk that once made OpenImageIO's read_image ask for 3 GB, see
+  # TextureDecodingTest.ATextChunkDoesNotSizeTheDecodersBuffers). --texture
+  # fails on any one allocation over 64 MB (run_fuzzer.sh says why).
   add_test(NAME TextureDecodingLibFuzzer
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh "${PHONGD_TEXTURE_FUZZER}" ${PHONGD_FUZZ_SECONDS}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh --texture "${PHONGD_TEXTURE_FUZZER}" ${PHONGD_FUZZ_SECONDS}
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/textures)
-  # DISABLED, as a known open bug, not a pass: in one of two 30 s runs it found
-  # an input that takes the decoding past libFuzzer's 2048 MB (2116 MB, after
-  # 710 inputs, from a peak of 243 MB), where the header checks should bound a
-  # texture at 2048² pixels. Until that is found and fixed it would fail the
-  # suite by chance; ctest lists it as "Disabled" in every run. To hunt it:
-  #   fuzz/run_fuzzer.sh build/fuzz/phongd_texture_fuzzer 600 $PWD/fuzz/corpus/textures
-  set_tests_properties(TextureDecodingLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 DISABLED TRUE)
+  set_tests_properties(TextureDecodingLibFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

@@ -3,15 +3,22 @@
 # corpus (the golden scenes, the documented ones, and fuzz/corpus: mesh files
 # and scenes that carry them), and fails on any
 # finding. Exits 77 (ctest: skipped) when the target could not be built.
-#   fuzz/run_fuzzer.sh [--mesh] FUZZER SECONDS SEED_DIR...
+#   fuzz/run_fuzzer.sh [--mesh | --texture] FUZZER SECONDS SEED_DIR...
 # --mesh: the mesh-file target, at request sizes: inputs up to 4 MiB, each
 # allowed 30 s of wall time (the costliest input the limits admit takes a few
 # seconds with the sanitizers on a loaded machine; work quadratic in a file's
 # counts, such as one face of 400,000 corners, takes most of an hour).
+# --texture: the texture-decoding target, where no single allocation may pass
+# 64 MB: the target decodes at most 2^20 pixels (at most 8 MB a buffer), so a
+# larger one is memory the pixel limit did not bound, found at once instead of
+# only when it happens to pass the 2048 MB of the whole process.
 set -euo pipefail
-max_len=65536 timeout=10
+max_len=65536 timeout=10 malloc_limit=2048
 if [ "${1:-}" = "--mesh" ]; then
   max_len=4194304 timeout=30
+  shift
+elif [ "${1:-}" = "--texture" ]; then
+  malloc_limit=64
   shift
 fi
 fuzzer=$1 seconds=$2
@@ -40,7 +47,7 @@ cd "$work"
 # Two jobs would halve each one's time on a two-core machine; one, bounded.
 # A unit is reported slow (an artifact, a finding) only at the per-input
 # limit: on a loaded machine wall time runs far ahead of the work.
-"$fuzzer" -max_total_time="$seconds" -timeout="$timeout" -report_slow_units="$timeout" -rss_limit_mb=2048 -max_len="$max_len" \
+"$fuzzer" -max_total_time="$seconds" -timeout="$timeout" -report_slow_units="$timeout" -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" -max_len="$max_len" \
   -dict="$here/scene.dict" -artifact_prefix="$work/artifacts/" -print_final_stats=1 \
   "$work/corpus" 2>&1 | grep -E "^#|INFO: seed|stat::|ERROR|SUMMARY|Done" | tail -n 25
 status=${PIPESTATUS[0]}

@@ -6,23 +6,35 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace phongd::test {
 
-// rgb: width × height × 3 bytes, rows top-down; format "png" or "jpeg".
-inline std::string encodeImage(const std::vector<std::uint8_t>& rgb, int width, int height, const char* format = "png") {
+// pixels: width × height × channels values of `type`, rows top-down; format
+// "png" or "jpeg"; each text attribute is written as the format keeps it (a
+// PNG: a tEXt chunk).
+inline std::string encodeRawImage(const void* pixels, int width, int height, int channels, OIIO::TypeDesc type,
+                                  const char* format,
+                                  const std::vector<std::pair<std::string, std::string>>& text = {}) {
     std::vector<unsigned char> bytes;
     OIIO::Filesystem::IOVecOutput proxy(bytes);
     const std::string name = std::string("texture.") + format;
     auto output = OIIO::ImageOutput::create(name);
-    OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+    OIIO::ImageSpec spec(width, height, channels, type);
     if (std::string(format) == "jpeg") spec.attribute("Compression", "jpeg:100");
+    for (const auto& [key, value] : text) spec.attribute(key, value);
     output->set_ioproxy(&proxy);
     output->open(name, spec);
-    output->write_image(OIIO::TypeDesc::UINT8, rgb.data());
+    output->write_image(type, pixels);
     output->close();
     return std::string(bytes.begin(), bytes.end());
+}
+
+// rgb: width × height × 3 bytes, rows top-down; format "png" or "jpeg".
+inline std::string encodeImage(const std::vector<std::uint8_t>& rgb, int width, int height, const char* format = "png",
+                               const std::vector<std::pair<std::string, std::string>>& text = {}) {
+    return encodeRawImage(rgb.data(), width, height, 3, OIIO::TypeDesc::UINT8, format, text);
 }
 
 // A 4 × 4 texture of 16 distinct colours: texel (i, j) is (60·i + 10, 60·j + 10, 200 − 40·(i ^ j)).

@@ -147,5 +147,45 @@ TEST_F(TextureDecodingTest, WhatIsNoImageOrIsCorruptIsAProblem) {
     EXPECT_FALSE(decodeTexture(jpeg.substr(0, jpeg.size() / 3), Limits{}, problem)) << "a JPEG cut short";
 }
 
+// A PNG may carry any text chunk, and OpenImageIO makes each an attribute of
+// the image. One named "tiff:RowsPerStrip" once set the size of the scratch
+// buffer OpenImageIO's read_image converts through (rows × the row's bytes,
+// and never less than 64 MB whatever the image's size): a 3 × 2 PNG of 411
+// bytes asked for 3 GB, past every pixel and byte limit (the texture fuzzer's
+// finding). Here 2·10⁹ rows of a 1000-pixel row ask for 2 TB, which no
+// allocator gives (the decode failed with std::bad_alloc); decoded in the
+// file's own layout, the image is its 1000 × 1 pixels and nothing more.
+TEST_F(TextureDecodingTest, ATextChunkDoesNotSizeTheDecodersBuffers) {
+    std::vector<std::uint8_t> rgb;
+    for (int i = 0; i < 1000; ++i) rgb.insert(rgb.end(), {std::uint8_t(i % 256), 100, 7});
+    const std::string png = test::encodeImage(rgb, 1000, 1, "png", {{"tiff:RowsPerStrip", "2000000000"}});
+    ASSERT_NE(png.find("tiff:RowsPerStrip"), std::string::npos) << "the text chunk is in the file";
+    std::string problem;
+    const std::optional<Texture> texture = decodeTexture(png, Limits{}, problem);
+    ASSERT_TRUE(texture) << problem;
+    ASSERT_EQ(texture->texels.size(), rgb.size());
+    for (std::size_t i = 0; i < rgb.size(); i += 37) EXPECT_EQ(texture->texels[i], srgbToLinear(rgb[i])) << i;
+}
+
+// 16-bit and grey-with-alpha files are read in their own layout and narrowed
+// by phongd: 16 bits to the nearest 8-bit level, grey to three equal channels.
+TEST_F(TextureDecodingTest, SixteenBitAndGreyAlphaFilesNarrowToEightBitRgb) {
+    std::vector<unsigned short> wide = {0, 65535, 257 * 128, 257 * 128 + 128, 1000, 30000};
+    std::string png = test::encodeRawImage(wide.data(), 6, 1, 1, OIIO::TypeDesc::UINT16, "png");
+    std::string problem;
+    std::optional<Texture> texture = decodeTexture(png, Limits{}, problem);
+    ASSERT_TRUE(texture) << problem;
+    const std::uint8_t expected[] = {0, 255, 128, 128, 4, 117};  // round(v · 255 / 65535)
+    for (int i = 0; i < 6; ++i) {
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(texture->texels[3 * i + c], srgbToLinear(expected[i])) << i << " " << c;
+    }
+    const std::vector<std::uint8_t> greyAlpha = {10, 255, 200, 255};
+    png = test::encodeRawImage(greyAlpha.data(), 2, 1, 2, OIIO::TypeDesc::UINT8, "png");
+    texture = decodeTexture(png, Limits{}, problem);
+    ASSERT_TRUE(texture) << problem;
+    EXPECT_EQ(texture->texels, (std::vector<float>{srgbToLinear(10), srgbToLinear(10), srgbToLinear(10),
+                                                   srgbToLinear(200), srgbToLinear(200), srgbToLinear(200)}));
+}
+
 }  // namespace
 }  // namespace phongd

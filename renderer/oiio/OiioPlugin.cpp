@@ -104,15 +104,35 @@ int decodeImage(const void* data, size_t size, const char* format, int width, in
             if (spec.width != width || spec.height != height || spec.depth > 1 || spec.nchannels < 1) {
                 throw std::runtime_error("decodes to another size than its header declares");
             }
-            const int channels = spec.nchannels >= 3 ? 3 : 1;  // RGB(A), or grey (with alpha)
-            std::vector<unsigned char> pixels(std::size_t(width) * std::size_t(height) * std::size_t(channels));
-            if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data())) {
+            // Read in the file's own layout, every channel, into a buffer of the
+            // image's size, then narrowed here. Not read_image: its
+            // read_scanlines reads through a scratch buffer of at least 64 MB
+            // whatever the image's size, which a text chunk naming
+            // "tiff:RowsPerStrip" makes as large as it likes (3 GB for a 3 × 2 PNG
+            // of 411 bytes: fuzz/corpus/textures), past every pixel limit.
+            const int fileChannels = spec.nchannels;
+            if (fileChannels > 4) throw std::runtime_error("has " + std::to_string(fileChannels) + " channels: a texture has 1 to 4");
+            const OIIO::TypeDesc native = spec.format;
+            if (native != OIIO::TypeDesc::UINT8 && native != OIIO::TypeDesc::UINT16) {
+                throw std::runtime_error("has " + std::string(native.c_str()) + " channels: a texture has 8 or 16 bits a channel");
+            }
+            if (!spec.channelformats.empty()) throw std::runtime_error("has channels of several types");
+            const std::size_t count = std::size_t(width) * std::size_t(height);
+            std::vector<unsigned char> pixels(count * std::size_t(fileChannels) * native.size());
+            if (!input->read_native_scanlines(0, 0, 0, height, 0, pixels.data())) {
                 throw std::runtime_error("does not decode: " + input->geterror());
             }
             input->close();
-            const std::size_t count = std::size_t(width) * std::size_t(height);
+            // RGB(A): its first three channels; grey (with alpha): its first, three times.
+            const bool wide = native == OIIO::TypeDesc::UINT16;
+            const auto* wideValues = reinterpret_cast<const unsigned short*>(pixels.data());
             for (std::size_t i = 0; i < count; ++i) {
-                for (int c = 0; c < 3; ++c) rgb[3 * i + std::size_t(c)] = pixels[i * std::size_t(channels) + std::size_t(channels == 3 ? c : 0)];
+                for (int c = 0; c < 3; ++c) {
+                    const std::size_t at = i * std::size_t(fileChannels) + std::size_t(fileChannels >= 3 ? c : 0);
+                    // 16 bits to 8 as OpenImageIO rounds: the nearest of 255 steps.
+                    rgb[3 * i + std::size_t(c)] =
+                        wide ? static_cast<unsigned char>((unsigned(wideValues[at]) * 255u + 32767u) / 65535u) : pixels[at];
+                }
             }
         },
         error, errorSize);
