@@ -1,5 +1,6 @@
 #include "TextureDecoding.h"
 
+#include <algorithm>
 #include <atomic>
 
 namespace phongd {
@@ -22,6 +23,35 @@ std::optional<ImageHeader> pngHeader(std::string_view bytes, std::string& proble
     }
     return ImageHeader{ImageFileFormat::Png, int(std::min<std::uint32_t>(bigEndian(bytes, 16, 4), 1u << 30)),
                        int(std::min<std::uint32_t>(bigEndian(bytes, 20, 4), 1u << 30))};
+}
+
+// What of a PNG the decoder is given: the chunks that make its pixels (IHDR,
+// PLTE, IDAT, IEND, and tRNS, which makes alpha) and any critical chunk the
+// decoder must refuse; no text, colour profile or other metadata, which
+// phongd does not read and which libpng holds in memory of its own: a text
+// chunk's buffer is allocated at the length it declares (1.2 GB, from a
+// 411-byte file, before reading a byte of it), and a compressed one's is what
+// it inflates to. Each chunk must lie whole within the file, so what the
+// decoder reads is bounded by the file's size and the pixels its header
+// declares. nullopt with a problem where a chunk runs past the file's end.
+std::optional<std::string> pngPixelChunks(std::string_view bytes, std::string& problem) {
+    std::string kept(bytes.substr(0, 8));
+    std::size_t at = 8;
+    while (at + 12 <= bytes.size()) {
+        const std::uint32_t length = bigEndian(bytes, at, 4);
+        const std::string_view type = bytes.substr(at + 4, 4);
+        if (length > bytes.size() - at - 12) {
+            problem = "is a PNG whose chunk at byte " + std::to_string(at) + " declares " + std::to_string(length) +
+                      " bytes, past the end of the file (" + std::to_string(bytes.size()) + " bytes)";
+            return std::nullopt;
+        }
+        const bool ancillary = type[0] >= 'a' && type[0] <= 'z';
+        if (!ancillary || type == "tRNS") kept.append(bytes.substr(at, 12 + std::size_t(length)));
+        at += 12 + std::size_t(length);
+        if (type == "IEND") return kept;  // what follows it is no part of the image
+    }
+    kept.append(bytes.substr(at));  // a file cut short: the decoder says so
+    return kept;
 }
 
 std::optional<ImageHeader> jpegHeader(std::string_view bytes, std::string& problem) {
@@ -63,6 +93,8 @@ std::optional<ImageHeader> readImageHeader(std::string_view bytes, std::string& 
 
 void installImageDecoder(ImageDecoder decoder) { g_decoder.store(decoder); }
 
+ImageDecoder installedImageDecoder() { return g_decoder.load(); }
+
 std::optional<Texture> decodeTexture(std::string_view bytes, const Limits& limits, std::string& problem) {
     if (bytes.size() > limits.maxTextureBytes) {
         problem = "is " + std::to_string(bytes.size()) + " bytes: a texture file may have at most " +
@@ -82,8 +114,13 @@ std::optional<Texture> decodeTexture(std::string_view bytes, const Limits& limit
         problem = "is an image, and this program has no image decoder installed";
         return std::nullopt;
     }
+    std::optional<std::string> pixelChunks;
+    if (header->format == ImageFileFormat::Png) {
+        pixelChunks = pngPixelChunks(bytes, problem);
+        if (!pixelChunks) return std::nullopt;
+    }
     DecodedImage image;
-    if (!decoder(bytes, *header, image, problem)) return std::nullopt;
+    if (!decoder(pixelChunks ? std::string_view(*pixelChunks) : bytes, *header, image, problem)) return std::nullopt;
     // The decoder must give what the header said: the limits were checked on it.
     if (image.width != header->width || image.height != header->height ||
         image.rgb.size() != std::size_t(pixels) * 3) {

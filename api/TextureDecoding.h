@@ -43,10 +43,14 @@ using ImageDecoder = bool (*)(std::string_view bytes, const ImageHeader& header,
 
 // Installs the decoder every later decodeTexture uses (nullptr: none).
 void installImageDecoder(ImageDecoder decoder);
+// The decoder installed now (nullptr: none).
+ImageDecoder installedImageDecoder();
 
 // The texture of an image file, sampled by `wrapU`, `wrapV`, `filter`; nullopt
 // with a problem where the file is not PNG or JPEG, is over
-// Limits::maxTextureBytes or maxTexturePixels, or does not decode.
+// Limits::maxTextureBytes or maxTexturePixels, is a PNG with a chunk that
+// runs past its end, or does not decode. A PNG reaches the decoder as the
+// chunks of its pixels alone (no text or other metadata: TextureDecoding.cpp).
 std::optional<Texture> decodeTexture(std::string_view bytes, const Limits& limits, std::string& problem);
 
 }  // namespace phongd

@@ -43,16 +43,23 @@ if [ "$max_len" -gt 65536 ]; then
                for (i = 0; i < 30000; i++) printf "f %d %d %d\n", i % n + 1, (i + 1) % n + 1, (i + 2) % n + 1 }' \
     > "$work/corpus/large.obj"
 fi
+started_in=$PWD
 cd "$work"
 # Two jobs would halve each one's time on a two-core machine; one, bounded.
 # A unit is reported slow (an artifact, a finding) only at the per-input
 # limit: on a loaded machine wall time runs far ahead of the work.
+# Not under -e: a finding makes the fuzzer exit non-zero, and the findings
+# must still be shown and kept (the scratch folder goes at exit).
+set +e
 "$fuzzer" -max_total_time="$seconds" -timeout="$timeout" -report_slow_units="$timeout" -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" -max_len="$max_len" \
   -dict="$here/scene.dict" -artifact_prefix="$work/artifacts/" -print_final_stats=1 \
-  "$work/corpus" 2>&1 | grep -E "^#|INFO: seed|stat::|ERROR|SUMMARY|Done" | tail -n 25
+  "$work/corpus" 2>&1 | grep -E "^#|INFO: seed|stat::|ERROR|SUMMARY|Done|^    #[0-9]+ .* in " | tail -n 60
 status=${PIPESTATUS[0]}
+set -e
 if ls "$work/artifacts/"* > /dev/null 2>&1; then
-  echo "findings:"; ls -l "$work/artifacts/"
+  mkdir -p "$started_in/fuzz-findings"
+  cp "$work/artifacts/"* "$started_in/fuzz-findings/"
+  echo "findings (kept in $started_in/fuzz-findings):"; ls -l "$work/artifacts/"
   for f in "$work/artifacts/"*; do head -c 2000 "$f" | od -c | head -20; done
   exit 1
 fi

@@ -152,19 +152,78 @@ TEST_F(TextureDecodingTest, WhatIsNoImageOrIsCorruptIsAProblem) {
 // buffer OpenImageIO's read_image converts through (rows × the row's bytes,
 // and never less than 64 MB whatever the image's size): a 3 × 2 PNG of 411
 // bytes asked for 3 GB, past every pixel and byte limit (the texture fuzzer's
-// finding). Here 2·10⁹ rows of a 1000-pixel row ask for 2 TB, which no
-// allocator gives (the decode failed with std::bad_alloc); decoded in the
-// file's own layout, the image is its 1000 × 1 pixels and nothing more.
+// finding). decodeTexture no longer hands text chunks on (the test below), so
+// this asks the decoder itself, with the whole file: 2·10⁹ rows of a
+// 1000-pixel row ask for 2 TB, which no allocator gives (the decode failed
+// with std::bad_alloc); read in the file's own layout, the image is its
+// 1000 × 1 pixels and nothing more.
 TEST_F(TextureDecodingTest, ATextChunkDoesNotSizeTheDecodersBuffers) {
     std::vector<std::uint8_t> rgb;
     for (int i = 0; i < 1000; ++i) rgb.insert(rgb.end(), {std::uint8_t(i % 256), 100, 7});
     const std::string png = test::encodeImage(rgb, 1000, 1, "png", {{"tiff:RowsPerStrip", "2000000000"}});
     ASSERT_NE(png.find("tiff:RowsPerStrip"), std::string::npos) << "the text chunk is in the file";
     std::string problem;
+    const std::optional<ImageHeader> header = readImageHeader(png, problem);
+    ASSERT_TRUE(header) << problem;
+    const ImageDecoder decoder = installedImageDecoder();
+    ASSERT_NE(decoder, nullptr);
+    DecodedImage image;
+    ASSERT_TRUE(decoder(png, *header, image, problem)) << problem;
+    ASSERT_EQ(image.rgb, rgb);
     const std::optional<Texture> texture = decodeTexture(png, Limits{}, problem);
     ASSERT_TRUE(texture) << problem;
-    ASSERT_EQ(texture->texels.size(), rgb.size());
     for (std::size_t i = 0; i < rgb.size(); i += 37) EXPECT_EQ(texture->texels[i], srgbToLinear(rgb[i])) << i;
+}
+
+std::string g_decoded;  // the bytes the decoder below was given
+bool capturingDecoder(std::string_view bytes, const ImageHeader&, DecodedImage&, std::string& problem) {
+    ++g_decodes;
+    g_decoded = std::string(bytes);
+    problem = "was decoded";
+    return false;
+}
+
+// libpng allocates a text chunk's buffer at the length the chunk declares,
+// before reading it: a 411-byte PNG whose tEXt said 1,258,306,181 bytes asked
+// for 1.2 GB (the texture fuzzer's finding). A chunk that runs past the end of
+// the file is refused from the file's structure, before any decoding.
+TEST_F(TextureDecodingTest, APngChunkPastTheEndOfTheFileIsRefusedBeforeDecoding) {
+    std::string png = test::encodeImage(std::vector<std::uint8_t>(3 * 2 * 3, 128), 3, 2, "png", {{"Comment", "a note"}});
+    const std::size_t text = png.find("tEXt");
+    ASSERT_NE(text, std::string::npos);
+    const std::uint32_t declared = 1258306181;
+    for (int i = 0; i < 4; ++i) png[text - 4 + std::size_t(i)] = char(declared >> (24 - 8 * i));
+    installImageDecoder(&capturingDecoder);
+    g_decodes = 0;
+    std::string problem;
+    EXPECT_FALSE(decodeTexture(png, Limits{}, problem));
+    EXPECT_NE(problem.find("declares 1258306181 bytes, past the end of the file"), std::string::npos) << problem;
+    EXPECT_EQ(g_decodes, 0) << "refused from the chunks' lengths alone";
+    installTextureDecoder();
+}
+
+// What phongd does not read (text, colour profiles, any ancillary chunk but
+// tRNS) never reaches the decoder; the pixels are the same without it.
+TEST_F(TextureDecodingTest, TheDecoderIsGivenOnlyThePngChunksOfThePixels) {
+    const std::vector<std::uint8_t> rgb = test::distinctTexels();
+    const std::string plain = test::encodeImage(rgb, 4, 4, "png");
+    const std::string annotated = test::encodeImage(rgb, 4, 4, "png", {{"Comment", "a note"}, {"Author", "phongd"}});
+    ASSERT_NE(annotated.find("tEXt"), std::string::npos);
+    installImageDecoder(&capturingDecoder);
+    g_decodes = 0;
+    std::string problem;
+    decodeTexture(annotated, Limits{}, problem);
+    ASSERT_EQ(g_decodes, 1);
+    EXPECT_EQ(g_decoded.find("tEXt"), std::string::npos) << "no text chunk is handed on";
+    EXPECT_NE(g_decoded.find("IHDR"), std::string::npos);
+    EXPECT_NE(g_decoded.find("IDAT"), std::string::npos);
+    EXPECT_NE(g_decoded.find("IEND"), std::string::npos);
+    installTextureDecoder();
+    const std::optional<Texture> a = decodeTexture(plain, Limits{}, problem);
+    ASSERT_TRUE(a) << problem;
+    const std::optional<Texture> b = decodeTexture(annotated, Limits{}, problem);
+    ASSERT_TRUE(b) << problem;
+    EXPECT_EQ(a->texels, b->texels);
 }
 
 // 16-bit and grey-with-alpha files are read in their own layout and narrowed
