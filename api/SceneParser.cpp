@@ -6,6 +6,7 @@
 #include "SceneDigest.h"
 #include "FieldReader.h"
 #include "GltfLoader.h"
+#include "MeshStore.h"
 #include "ObjLoader.h"
 
 #include <glm/gtc/matrix_access.hpp>
@@ -609,6 +610,7 @@ TriangleMesh readNamedMeshFile(FieldReader& reader, const Limits& limits, Materi
 }
 
 TriangleMesh readMesh(FieldReader& reader, const Limits& limits, Material& material) {
+    if (reader.has("mesh")) return readStoredMesh(reader, material);
     if (reader.has("file")) return readNamedMeshFile(reader, limits, material);
     if (reader.has("gltf") || reader.has("obj")) return readMeshFile(reader, limits, material);
     if (reader.field("mtl")) reader.problems().add(reader.pointerOf("mtl"), "belongs with obj");

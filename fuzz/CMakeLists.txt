@@ -44,6 +44,7 @@ if(_fuzz_ok)
     ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
     ${PROJECT_SOURCE_DIR}/api/FastArrays.cpp
     ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
+    ${PROJECT_SOURCE_DIR}/api/MeshStore.cpp
     ${PROJECT_SOURCE_DIR}/api/Problems.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneDigest.cpp
     ${PROJECT_SOURCE_DIR}/api/SceneParser.cpp

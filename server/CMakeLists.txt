@@ -70,6 +70,7 @@ add_library(phongd_server STATIC
   BenchCommand.cpp
   BenchProgress.cpp
   BenchRows.cpp
+  MeshUpload.cpp
   MultipartScene.cpp
   CliSupport.cpp
   CompareCommand.cpp

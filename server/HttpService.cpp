@@ -9,6 +9,7 @@
 #include "ImageCache.h"
 #include "ImageEncoder.h"
 #include "Log.h"
+#include "MeshUpload.h"
 #include "Metrics.h"
 #include "MultipartScene.h"
 #include "Milliseconds.h"
@@ -138,6 +139,7 @@ struct Route {
 };
 constexpr Route kRoutes[] = {
     {"/v1/render", "POST, OPTIONS"},           {"/v1/compare", "POST, OPTIONS"},
+    {"/v1/meshes", "PUT, OPTIONS"},
     {"/v1/health", "GET, HEAD, OPTIONS"},      {"/v1/ready", "GET, HEAD, OPTIONS"},
     {"/v1/info", "GET, HEAD, OPTIONS"},        {"/v1/openapi.json", "GET, HEAD, OPTIONS"},
     {"/v1/scene.schema.json", "GET, HEAD, OPTIONS"}, {"/metrics", "GET, HEAD, OPTIONS"},
@@ -282,7 +284,7 @@ public:
 struct HttpService::Impl {
     Impl(const ServiceConfig& c, RenderQueue& q)
         : config(c), queue(q), connections(c.maxConnections, c.maxConnectionsPerClient), cache(c.cacheBytes),
-          cors(c.corsOrigins) {}
+          meshes(c.meshStoreBytes), cors(c.corsOrigins) {}
     ~Impl() {
         // No connection thread may outlive the server it calls.
         connections.closeAll();
@@ -335,6 +337,7 @@ struct HttpService::Impl {
     std::atomic<std::size_t> bodyBytesInFlight{0};
     std::atomic<bool> stopping{false};  // markStopping() or stop() was called
     ImageCache cache;
+    MeshStore meshes;  // PUT /v1/meshes (MeshUpload.h)
     CorsPolicy cors;
     ServiceMetrics metrics;
     ServerCore server;
@@ -437,8 +440,8 @@ httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::
         answer(res, problem(415, "compressed request bodies are not accepted"));
         return httplib::Server::HandlerResponse::Handled;
     }
-    if (req.method == "POST" && lengths == 0) {
-        answer(res, problem(411, "a POST must carry Content-Length"));
+    if ((req.method == "POST" || req.method == "PUT") && lengths == 0) {
+        answer(res, problem(411, "a " + req.method + " must carry Content-Length"));
         return httplib::Server::HandlerResponse::Handled;
     }
     if (declaresBodyOver(req, config.maxBodyBytes)) {
@@ -683,6 +686,7 @@ std::optional<RenderOutcome> HttpService::Impl::execute(const httplib::Request& 
     ParseResult parsed;
     try {
         WorkBudget::Scope scope(budget);
+        MeshStore::Use uploaded(meshes);  // "mesh": "sha256:…" names one of these
         parsed = parseScene(*sceneText, config.limits, digestFor, files);
     } catch (const WorkBudgetSpent& spent) {
         context.parseMs = millisecondsBetween(arrival, SteadyClock::now());
@@ -962,6 +966,16 @@ void HttpService::Impl::install() {
 
     server.Post("/v1/render", [this](const httplib::Request& req, httplib::Response& res) { render(req, res); });
     server.Post("/v1/compare", [this](const httplib::Request& req, httplib::Response& res) { compare(req, res); });
+    server.Put("/v1/meshes", [this](const httplib::Request& req, httplib::Response& res) {
+        const MeshUploadAnswer uploaded = uploadMesh(req, meshes, config.limits, config.maxBodyBytes,
+                                                     requestStart() + std::chrono::milliseconds(config.renderDeadlineMs));
+        if (uploaded.problem) {
+            answer(res, *uploaded.problem);
+            return;
+        }
+        res.status = uploaded.status;
+        res.set_content(uploaded.body, "application/json");
+    });
     // Alive unless a render is stuck far past its deadline: only a restart helps then.
     server.Get("/v1/health", [this](const httplib::Request&, httplib::Response& res) {
         const QueueReadiness r = queue.readiness();
@@ -1015,6 +1029,7 @@ void HttpService::Impl::install() {
         now.workers = queue.workerCount() + queue.referenceThreadCount();
         now.connections = connections.open();
         now.cache = cache.stats();
+        now.meshes = meshes.stats();
         now.bodyBytesInFlight = bodyBytesInFlight.load();
         if (const auto info = queue.info()) {
             now.backend = info->backend;

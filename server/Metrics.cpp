@@ -66,6 +66,19 @@ struct ServiceMetrics::Impl {
         prometheus::BuildGauge().Name("phongd_cache_entries").Help("images in the cache").Register(registry).Add({});
     prometheus::Gauge& cacheBytes =
         prometheus::BuildGauge().Name("phongd_cache_bytes").Help("bytes of the images in the cache").Register(registry).Add({});
+    // The uploaded meshes' counts (PUT /v1/meshes), copied from the store's own at each scrape.
+    prometheus::Counter& meshUploads =
+        prometheus::BuildCounter().Name("phongd_mesh_uploads_total").Help("meshes uploaded and stored (one already held is not counted)").Register(registry).Add({});
+    prometheus::Counter& meshHits =
+        prometheus::BuildCounter().Name("phongd_mesh_store_hits_total").Help("scene references to an uploaded mesh found in the store").Register(registry).Add({});
+    prometheus::Counter& meshMisses =
+        prometheus::BuildCounter().Name("phongd_mesh_store_misses_total").Help("scene references to a mesh not in the store (refused: unknown mesh)").Register(registry).Add({});
+    prometheus::Counter& meshEvictions =
+        prometheus::BuildCounter().Name("phongd_mesh_store_evictions_total").Help("uploaded meshes dropped for room").Register(registry).Add({});
+    prometheus::Gauge& meshEntries =
+        prometheus::BuildGauge().Name("phongd_mesh_store_entries").Help("uploaded meshes in the store").Register(registry).Add({});
+    prometheus::Gauge& meshBytes =
+        prometheus::BuildGauge().Name("phongd_mesh_store_bytes").Help("bytes of the uploaded meshes in the store (--mesh-store-bytes bounds it)").Register(registry).Add({});
     std::mutex scrapeMutex;  // one scrape at a time: the cache counters move by a difference
     std::once_flag buildInfoSet;
 };
@@ -122,6 +135,12 @@ std::string ServiceMetrics::scrape(const MetricsSnapshot& now) {
     catchUp(impl.cacheEvictions, now.cache.evictions);
     impl.cacheEntries.Set(double(now.cache.entries));
     impl.cacheBytes.Set(double(now.cache.bytes));
+    catchUp(impl.meshUploads, now.meshes.uploads);
+    catchUp(impl.meshHits, now.meshes.hits);
+    catchUp(impl.meshMisses, now.meshes.misses);
+    catchUp(impl.meshEvictions, now.meshes.evictions);
+    impl.meshEntries.Set(double(now.meshes.entries));
+    impl.meshBytes.Set(double(now.meshes.bytes));
     // The backend is known once a worker has started, which is before the
     // service listens: the labels are set once, at the first scrape.
     std::call_once(impl.buildInfoSet, [&] {

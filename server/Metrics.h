@@ -7,6 +7,7 @@
 //
 // Threads: every member may be called from any thread.
 #include "ImageCache.h"
+#include "MeshStore.h"
 
 #include <memory>
 #include <string>
@@ -23,6 +24,7 @@ struct MetricsSnapshot {
     std::string backend;     // empty until a worker has started
     std::string glRenderer;
     ImageCacheStats cache;   // the image cache's counts since the start
+    MeshStoreStats meshes;   // the uploaded meshes' counts since the start
 };
 
 // What became of a request, for the duration histogram's "result" label: a

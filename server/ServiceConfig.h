@@ -42,6 +42,7 @@ struct ServiceConfig {
     // stop only from the probe (a Kubernetes Service's endpoints).
     int unreadyMs = 0;
     std::size_t cacheBytes = 64 * 1024 * 1024;  // encoded images kept by scene digest; 0: no cache
+    std::size_t meshStoreBytes = 256 * 1024 * 1024;  // meshes uploaded by PUT /v1/meshes; 0: none kept
     std::vector<std::string> corsOrigins;       // origins whose pages may call the service; empty: none
     std::string logLevel = "info";              // the least level logged: info, warning or error
 };

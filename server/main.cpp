@@ -231,6 +231,9 @@ int main(int argc, char** argv) {
     serveCommand->add_option("--cache-bytes", serve.cacheBytes,
                              "encoded images kept by scene digest, answered without a render (0: none)")
         ->envname("PHONGD_CACHE_BYTES")->capture_default_str();
+    serveCommand->add_option("--mesh-store-bytes", serve.meshStoreBytes,
+                             "meshes uploaded by PUT /v1/meshes, kept for scenes to name by id (0: none)")
+        ->envname("PHONGD_MESH_STORE_BYTES")->capture_default_str();
     serveCommand->add_option("--cors-origin", serve.corsOrigins,
                              "an origin whose pages may call the service (repeat, or comma-separated; * for any; "
                              "default: none)")

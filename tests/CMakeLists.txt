@@ -93,6 +93,10 @@ add_dependencies(phongd_http_tests phongd)
 target_sources(phongd_http_tests PRIVATE HardeningGLTest.cpp)
 add_test(NAME HardeningGLTest COMMAND phongd_http_tests --gtest_filter=HardeningGLTest.*:HardeningPerClientGLTest.*)
 set_tests_properties(HardeningGLTest PROPERTIES TIMEOUT 300)
+# Meshes uploaded once (PUT /v1/meshes) and named by id.
+target_sources(phongd_http_tests PRIVATE MeshUploadGLTest.cpp)
+add_test(NAME MeshUploadGLTest COMMAND phongd_http_tests --gtest_filter=MeshUploadGLTest.*)
+set_tests_properties(MeshUploadGLTest PROPERTIES TIMEOUT 120)
 # The parse under the request's deadline.
 target_sources(phongd_http_tests PRIVATE ParseBudgetGLTest.cpp)
 add_test(NAME ParseBudgetGLTest COMMAND phongd_http_tests --gtest_filter=ParseBudgetGLTest.*)
