@@ -152,6 +152,9 @@ struct TriangleMesh {
     // Empty: the whole mesh is one part, in the object's material. Else they
     // follow each other in triangle order and cover every triangle once.
     std::vector<MeshPart> parts{};
+    // meshDigest(*this) (SceneDigest.h) where it is known already: an uploaded
+    // mesh's, computed once at its upload (MeshStore.h). Empty: computed where needed.
+    std::string contentDigest{};
 };
 
 using Shape = std::variant<Sphere, Plane, Box, Cylinder, Torus, TriangleMesh>;

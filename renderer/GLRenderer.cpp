@@ -225,7 +225,8 @@ const GpuMesh& GLRenderer::primitiveMesh(const Object& object, int level, bool f
 const GLRenderer::CachedMesh& GLRenderer::contentMesh(const TriangleMesh& source, bool flat) {
     // The same map as the primitives', so one byte cap bounds both; "mesh:"
     // keeps the keys apart (a primitive's starts with its shape's index).
-    const std::string key = "mesh:" + meshDigest(source) + (flat ? "f" : "s");
+    const std::string key =
+        "mesh:" + (source.contentDigest.empty() ? meshDigest(source) : source.contentDigest) + (flat ? "f" : "s");
     auto found = m_primitiveMeshes.find(key);
     if (found == m_primitiveMeshes.end()) {
         MeshData mesh = tessellate(Shape(source), 1);

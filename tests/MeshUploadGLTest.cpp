@@ -152,6 +152,12 @@ TEST_F(MeshUploadGLTest, AGlbUploadedOnceIsNamedByItsSha256AndDrawsAsTheFileDoes
     const test::DecodedImage named = imageOf(server->render(cubeScene(meshField(id))));
     ASSERT_TRUE(named.ok);
     EXPECT_EQ(named.pixels, sent.pixels) << "the same triangles, the same pixels";
+    // Another mesh is another id, and other pixels (not the first one's GPU mesh again).
+    const std::string movedId = idOf(put(*server, "moved.glb", "model/gltf-binary"));
+    ASSERT_NE(movedId, id);
+    const test::DecodedImage moved = imageOf(server->render(cubeScene(meshField(movedId))));
+    ASSERT_TRUE(moved.ok);
+    EXPECT_NE(moved.pixels, named.pixels);
     // The scene's material still overrides the file's, as for a "file".
     const test::DecodedImage red =
         imageOf(server->render(cubeScene(meshField(id) + R"(, "material": {"color": [1, 0, 0]})")));
