@@ -7,7 +7,9 @@ The forms draw the same 35,720 triangles at the same 512x512 pixels, Phong:
   - the textbook sphere primitive (docs/textbook-sphere.json) at tessellation 95;
   - the same triangles (the tessellation's own layout, with their normals) as an
     inline mesh of JSON numbers;
-  - the same as a .glb, sent as a file set (multipart/form-data, `"file"`).
+  - the same as a .glb, sent as a file set (multipart/form-data, `"file"`);
+  - the same .glb uploaded once (PUT /v1/meshes, before the runs), each scene
+    naming it by its id (`"mesh": "sha256:…"`).
 It prints a Markdown table: req/s (median over the alternations), the ratio of
 each form's time per request to the primitive's, and Server-Timing's median
 parse and render. With --write it puts the table into docs/speed.md between
@@ -15,7 +17,7 @@ parse and render. With --write it puts the table into docs/speed.md between
 
     bench/mesh_path_speed.py [--alternations 5] [--requests 20] [--write]
 """
-import argparse, http.client, json, math, os, re, statistics, struct, subprocess, sys, time
+import argparse, hashlib, http.client, json, math, os, re, statistics, struct, subprocess, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from phongd_server import PhongdServer  # noqa: E402
@@ -102,8 +104,11 @@ def forms():
     inline = dict(primitive, objects=[{"type": "mesh", "positions": positions, "normals": normals,
                                        "indices": indices, "material": material}])
     file_scene = dict(primitive, objects=[{"type": "mesh", "file": "sphere.glb", "material": material}])
-    file_body, file_type = multipart(json.dumps(file_scene).encode(),
-                                     [("sphere.glb", glb(positions, normals, indices), "model/gltf-binary")])
+    sphere_glb = glb(positions, normals, indices)
+    file_body, file_type = multipart(json.dumps(file_scene).encode(), [("sphere.glb", sphere_glb, "model/gltf-binary")])
+    # Named by the id PUT /v1/meshes answers for these bytes: their SHA-256 (table() uploads them first).
+    uploaded = dict(primitive, objects=[{"type": "mesh", "mesh": "sha256:" + hashlib.sha256(sphere_glb).hexdigest(),
+                                         "material": material}])
     compact = (",", ":")
     return [
         ("textbook primitive (sphere, tessellation 95)", json.dumps(primitive, separators=compact).encode(),
@@ -111,7 +116,23 @@ def forms():
         ("the same triangles inline (positions, normals, indices)", json.dumps(inline, separators=compact).encode(),
          "application/json"),
         (".glb file set (multipart)", file_body, file_type),
-    ], len(indices) // 3
+        ("the same .glb uploaded once, named by its id", json.dumps(uploaded, separators=compact).encode(),
+         "application/json"),
+    ], len(indices) // 3, sphere_glb
+
+
+def upload(port, data):
+    """PUT /v1/meshes of a .glb; its id."""
+    connection = http.client.HTTPConnection("127.0.0.1", port, timeout=120)
+    try:
+        connection.request("PUT", "/v1/meshes", body=data, headers={"Content-Type": "model/gltf-binary"})
+        answer = connection.getresponse()
+        body = answer.read()
+        if answer.status not in (200, 201):
+            raise RuntimeError(f"PUT /v1/meshes: HTTP {answer.status}: {body[:300]!r}")
+        return json.loads(body)["mesh"]
+    finally:
+        connection.close()
 
 
 def timing(header, name):
@@ -141,11 +162,12 @@ def measure(port, body, kind, requests):
 
 def table(alternations, requests):
     binary = os.path.join(ROOT, "build", "phongd")
-    cases, triangles = forms()
+    cases, triangles, sphere_glb = forms()
     rates = {name: [] for name, _, _ in cases}
     parse = {name: [] for name, _, _ in cases}
     render = {name: [] for name, _, _ in cases}
     with PhongdServer(binary, "--workers", "1") as server:
+        upload(server.port, sphere_glb)
         for name, body, kind in cases:  # one warm-up request each: programs compiled, meshes cached
             measure(server.port, body, kind, 1)
         for _ in range(alternations):
