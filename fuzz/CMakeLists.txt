@@ -21,75 +21,20 @@ set(PHONGD_MESH_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_mesh_file_fuzzer")
 set(PHONGD_TEXTURE_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_texture_fuzzer")
 if(_fuzz_ok)
   message(STATUS "libFuzzer target: ${PHONGD_CLANGXX}")
-  # The mesh-file loaders and what they use: both targets below fuzz them.
-  set(_loader_sources
-    ${PROJECT_SOURCE_DIR}/api/BudgetedObjReader.cpp
-    ${PROJECT_SOURCE_DIR}/api/FileSet.cpp
-    ${PROJECT_SOURCE_DIR}/api/GltfBufferUse.cpp
-    ${PROJECT_SOURCE_DIR}/api/GltfLoader.cpp
-    ${PROJECT_SOURCE_DIR}/api/GltfTextures.cpp
-    ${PROJECT_SOURCE_DIR}/api/MaterialMapping.cpp
-    ${PROJECT_SOURCE_DIR}/api/MeshFileLibraries.cpp
-    ${PROJECT_SOURCE_DIR}/api/ObjLoader.cpp
-    ${PROJECT_SOURCE_DIR}/api/ObjNumbers.cpp
-    ${PROJECT_SOURCE_DIR}/api/ObjTextures.cpp
-    ${PROJECT_SOURCE_DIR}/api/ObjectMaterials.cpp
-    ${PROJECT_SOURCE_DIR}/api/Texture.cpp
-    ${PROJECT_SOURCE_DIR}/api/TextureDecoding.cpp
-    ${PROJECT_SOURCE_DIR}/api/WorkBudget.cpp)
-  set(_sources
-    ${CMAKE_CURRENT_SOURCE_DIR}/SceneFuzzer.cpp
-    ${PROJECT_SOURCE_DIR}/api/Base64.cpp
-    ${PROJECT_SOURCE_DIR}/api/CameraFit.cpp
-    ${PROJECT_SOURCE_DIR}/api/CompactJson.cpp
-    ${PROJECT_SOURCE_DIR}/api/FastArrays.cpp
-    ${PROJECT_SOURCE_DIR}/api/FieldReader.cpp
-    ${PROJECT_SOURCE_DIR}/api/Problems.cpp
-    ${PROJECT_SOURCE_DIR}/api/SceneDigest.cpp
-    ${PROJECT_SOURCE_DIR}/api/SceneParser.cpp
-    ${PROJECT_SOURCE_DIR}/renderer/AreaLightSampling.cpp
-    ${PROJECT_SOURCE_DIR}/renderer/CostEstimate.cpp
-    ${PROJECT_SOURCE_DIR}/renderer/DepthMapping.cpp
-    ${PROJECT_SOURCE_DIR}/renderer/ErrorModel.cpp
-    ${PROJECT_SOURCE_DIR}/renderer/Planner.cpp
-    ${PROJECT_SOURCE_DIR}/renderer/Tessellation.cpp
-    ${PROJECT_SOURCE_DIR}/renderer/ViewTransform.cpp
-    ${_loader_sources})
-  add_custom_command(OUTPUT "${PHONGD_FUZZER}"
-    COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
-            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -I${PROJECT_SOURCE_DIR}/api -I${PROJECT_SOURCE_DIR}/renderer ${_sources} -lcrypto -o "${PHONGD_FUZZER}"
-    DEPENDS ${_sources}
-    COMMENT "Building the libFuzzer target with clang, ASan and UBSan"
-    VERBATIM)
-  add_custom_target(phongd_scene_fuzzer ALL DEPENDS "${PHONGD_FUZZER}")
-
-  # The mesh-file loaders alone, fuzzed at request sizes (MeshFileFuzzer.cpp).
-  set(_mesh_sources ${CMAKE_CURRENT_SOURCE_DIR}/MeshFileFuzzer.cpp ${_loader_sources})
-  add_custom_command(OUTPUT "${PHONGD_MESH_FUZZER}"
-    COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
-            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -I${PROJECT_SOURCE_DIR}/api ${_mesh_sources} -o "${PHONGD_MESH_FUZZER}"
-    DEPENDS ${_mesh_sources}
-    COMMENT "Building the mesh-file libFuzzer target with clang, ASan and UBSan"
-    VERBATIM)
-  add_custom_target(phongd_mesh_file_fuzzer ALL DEPENDS "${PHONGD_MESH_FUZZER}")
-
-  # Texture files: the decoding interface and OpenImageIO's readers behind it.
-  set(_texture_sources
-    ${CMAKE_CURRENT_SOURCE_DIR}/TextureFuzzer.cpp
-    ${PROJECT_SOURCE_DIR}/api/Texture.cpp
-    ${PROJECT_SOURCE_DIR}/api/TextureDecoding.cpp
-    ${PROJECT_SOURCE_DIR}/renderer/oiio/OiioPlugin.cpp)
-  add_custom_command(OUTPUT "${PHONGD_TEXTURE_FUZZER}"
-    COMMAND "${PHONGD_CLANGXX}" -std=c++17 -O1 -g -fno-omit-frame-pointer
-            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -I${PROJECT_SOURCE_DIR}/api -I${PROJECT_SOURCE_DIR}/renderer ${_texture_sources}
-            -lOpenImageIO -lOpenImageIO_Util -o "${PHONGD_TEXTURE_FUZZER}"
-    DEPENDS ${_texture_sources}
-    COMMENT "Building the texture-decoding libFuzzer target with clang, ASan and UBSan"
-    VERBATIM)
-  add_custom_target(phongd_texture_fuzzer ALL DEPENDS "${PHONGD_TEXTURE_FUZZER}")
+  # The targets and their sources: fuzz/clang/CMakeLists.txt, configured
+  # with clang at build time and built as a step of this build (BUILD_ALWAYS:
+  # its own build decides what is out of date).
+  include(ExternalProject)
+  ExternalProject_Add(phongd_fuzzers
+    SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/clang"
+    BINARY_DIR "${CMAKE_CURRENT_BINARY_DIR}/clang"
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${PHONGD_CLANGXX}
+               -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+               -DPHONGD_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+               -DPHONGD_FUZZ_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS TRUE
+    BUILD_BYPRODUCTS "${PHONGD_FUZZER}" "${PHONGD_MESH_FUZZER}" "${PHONGD_TEXTURE_FUZZER}")
 else()
   message(STATUS "libFuzzer target: not built (no clang++ with libFuzzer); its test will be skipped")
 endif()
