@@ -40,7 +40,9 @@ else()
 endif()
 
 if(PHONGD_BUILD_TESTS)
-  set(PHONGD_FUZZ_SECONDS 30 CACHE STRING "Seconds the ctest run of the libFuzzer target lasts")
+  # A short run in the suite (it is two of the suite's longest tests, each
+  # on a core of its own); the long runs: bench/fuzz.sh.
+  set(PHONGD_FUZZ_SECONDS 10 CACHE STRING "Seconds the ctest run of each libFuzzer target lasts")
   add_test(NAME SceneParserLibFuzzer
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh "${PHONGD_FUZZER}" ${PHONGD_FUZZ_SECONDS}
                    ${PROJECT_SOURCE_DIR}/tests/golden ${PROJECT_SOURCE_DIR}/docs/scenes ${PROJECT_SOURCE_DIR}/docs

@@ -12,8 +12,8 @@ build fails: then it is reported as such).
 The tests are the suite ctest runs, stage by stage, cheapest first: each
 GoogleTest binary in full (the same tests ctest discovers in it; the GL tests
 once per backend), then the HTTP suites, the backend agreement and the
-include check through ctest. The 30-second libFuzzer run
-(SceneParserLibFuzzer) is left out. A mutation stops at the first stage that
+include check through ctest. The libFuzzer runs
+(SceneParserLibFuzzer, MeshFileLibFuzzer) are left out. A mutation stops at the first stage that
 catches it, unless --full. Each stage has a timeout (--timeout, seconds): a
 hang counts as caught by that stage.
 
@@ -166,7 +166,7 @@ MUTATIONS = [
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
 # phongd_gl_tests runs as two processes, one per backend: one process holding
 # both EGL's and OSMesa's contexts sees spurious GL errors after many frames
-# (ctest runs each test in its own process, so the suite never does). The
+# (ctest's shards of it hold one backend each, so the suite never does). The
 # tests that need both backends at once (BackendAgreementGLTest) run in the
 # ctest stage, one process each.
 GL_TESTS = "build/tests/phongd_gl_tests"
