@@ -10,7 +10,7 @@ tests, restore the file. A mutation is caught when some test fails (or the
 build fails: then it is reported as such).
 
 The tests are the suite ctest runs, stage by stage, cheapest first: each
-GoogleTest binary in full (the same tests ctest discovers in it; the GL tests
+GoogleTest binary in full (the same tests ctest runs in its shards; the GL tests
 once per backend), then the HTTP suites, the backend agreement and the
 include check through ctest. The libFuzzer runs
 (SceneParserLibFuzzer, MeshFileLibFuzzer) are left out. A mutation stops at the first stage that

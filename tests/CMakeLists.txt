@@ -2,6 +2,7 @@
 # OpenGL context (ctest -R GL runs those, ctest -E GL the rest).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(GTestShards.cmake)
 
 add_executable(phongd_unit_tests
   SceneParserTest.cpp
@@ -31,7 +32,7 @@ target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget"
                                                      PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
-gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+phongd_add_gtest_shards(NAME UnitTests TARGET phongd_unit_tests SHARDS 3)
 
 add_executable(phongd_gl_tests
   ClosedFormGLTest.cpp
@@ -53,7 +54,14 @@ target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                    PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
-gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
+# One backend per process: a process holding both EGL's and OSMesa's
+# contexts sees spurious GL errors after many frames. The tests that need
+# both at once (BackendAgreementGLTest) run one per process.
+phongd_add_gtest_shards(NAME GLTests.egl TARGET phongd_gl_tests SHARDS 6
+                        FILTER "-*osmesa*:Scenes/BackendAgreementGLTest.*")
+phongd_add_gtest_shards(NAME GLTests.osmesa TARGET phongd_gl_tests SHARDS 6 FILTER "*osmesa*")
+gtest_discover_tests(phongd_gl_tests TEST_FILTER "Scenes/BackendAgreementGLTest.*" DISCOVERY_TIMEOUT 60
+                     NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
 
 # The stability catalogue (tests/stability/catalogue.json): listed when ctest
 # runs (PRE_TEST), so that a case added to the catalogue is a test without a rebuild.
@@ -73,7 +81,7 @@ target_compile_definitions(phongd_cli_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE
                           PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json"
                           PHONGD_ACCURACY_DOC="${PROJECT_SOURCE_DIR}/docs/accuracy.md")
 add_dependencies(phongd_cli_tests phongd)
-gtest_discover_tests(phongd_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 180)
+phongd_add_gtest_shards(NAME CliGLTests TARGET phongd_cli_tests SHARDS 3)
 
 # The real server, started per suite and driven with curl and raw sockets.
 find_program(CURL_PROGRAM curl REQUIRED)
