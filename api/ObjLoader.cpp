@@ -1,6 +1,7 @@
 #include "ObjLoader.h"
 
 #include "BudgetedObjReader.h"
+#include "CreasedNormals.h"
 #include "ObjNumbers.h"
 #include "WorkBudget.h"
 #include "ObjTextures.h"
@@ -218,35 +219,6 @@ private:
     ObjTextures m_textures;
 };
 
-// Normals for vertices split by their vt, computed as for the file's own
-// vertices: area-weighted over every face that shares the file's position
-// (as for an inline mesh), so a vt seam is no seam in the shading.
-// vertexPosition[k]: the file's position index of vertex k.
-std::vector<float> sharedNormals(const std::vector<tinyobj::real_t>& filePositions,
-                                 const std::vector<std::uint32_t>& vertexPosition,
-                                 const std::vector<std::uint32_t>& indices) {
-    std::vector<glm::dvec3> sums(filePositions.size() / 3, glm::dvec3(0.0));
-    auto at = [&](std::uint32_t p) {
-        return glm::dvec3(filePositions[3 * p], filePositions[3 * p + 1], filePositions[3 * p + 2]);
-    };
-    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-        const std::uint32_t a = vertexPosition[indices[t]], b = vertexPosition[indices[t + 1]],
-                            c = vertexPosition[indices[t + 2]];
-        const glm::dvec3 weighted = glm::cross(at(b) - at(a), at(c) - at(a));
-        sums[a] += weighted;
-        sums[b] += weighted;
-        sums[c] += weighted;
-    }
-    std::vector<float> normals;
-    normals.reserve(3 * vertexPosition.size());
-    for (std::uint32_t p : vertexPosition) {
-        const double length = glm::length(sums[p]);
-        const glm::dvec3 n = length > 0.0 ? sums[p] / length : glm::dvec3(0.0);  // degenerate
-        normals.insert(normals.end(), {float(n.x), float(n.y), float(n.z)});
-    }
-    return normals;
-}
-
 // One OBJ document read (its materials through `materialReader`) and
 // checked; `files`, where the materials come from a file set, is asked after
 // the library has read the text whether a file it names was refused, and
@@ -349,20 +321,25 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
 
     TriangleMesh& mesh = loaded.mesh;
     mesh.indices.reserve(corners);
-    if (!everyNormal && !drawMaps) {
-        // Positions as the file numbers them; normals computed (area-weighted)
-        // over the faces that share each vertex, as for an inline mesh.
-        mesh.positions.assign(attrib.vertices.begin(), attrib.vertices.end());
+    // Without a normal at every corner, every normal is computed: smooth
+    // across soft edges, apart across hard ones (CreasedNormals.h), over the
+    // file's positions, so that a vt seam is no seam in the shading.
+    CreasedNormals creased;
+    if (!everyNormal) {
+        std::vector<std::uint32_t> cornerPositions;
+        cornerPositions.reserve(corners);
         for (const tinyobj::shape_t& shape : shapes) {
             for (const tinyobj::index_t& index : shape.mesh.indices) {
-                mesh.indices.push_back(static_cast<std::uint32_t>(index.vertex_index));
+                cornerPositions.push_back(static_cast<std::uint32_t>(index.vertex_index));
             }
         }
-    } else {
+        creased = creasedNormals(attrib.vertices, cornerPositions);
+    }
+    {
         // OBJ indexes positions, normals and vt apart; a mesh vertex is one
-        // distinct corner: its position, its normal (where every corner has
-        // one) and its vt (where maps are drawn). Corners of one position and
-        // different vt become separate vertices.
+        // distinct corner: its position, its normal (the file's, or the one
+        // computed for it) and its vt (where maps are drawn). Corners of one
+        // position and different vt become separate vertices.
         struct Corner {
             std::uint32_t position, normal, texcoord;
             bool operator==(const Corner& o) const { return position == o.position && normal == o.normal && texcoord == o.texcoord; }
@@ -374,10 +351,13 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
         };
         std::unordered_map<Corner, std::uint32_t, CornerHash> vertexOfCorner;
         vertexOfCorner.reserve(std::min(corners, static_cast<std::size_t>(limits.maxMeshVertices)));
-        std::vector<std::uint32_t> positionOfVertex;  // the file's position index of each mesh vertex
+        std::size_t cornerIndex = 0;
         for (const tinyobj::shape_t& shape : shapes) {
             for (const tinyobj::index_t& index : shape.mesh.indices) {
-                const Corner corner{std::uint32_t(index.vertex_index), everyNormal ? std::uint32_t(index.normal_index) : 0u,
+                const std::uint32_t normal =
+                    everyNormal ? std::uint32_t(index.normal_index) : creased.normalOfCorner[cornerIndex];
+                ++cornerIndex;
+                const Corner corner{std::uint32_t(index.vertex_index), normal,
                                     drawMaps ? std::uint32_t(index.texcoord_index) : 0u};
                 auto [it, added] = vertexOfCorner.emplace(corner, static_cast<std::uint32_t>(vertexOfCorner.size()));
                 if (added) {
@@ -385,10 +365,12 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
                         return refuse("obj", "has more than " + std::to_string(limits.maxMeshVertices) +
                                                  " distinct corners (position, normal, vt): a mesh may have at most that many vertices");
                     }
-                    positionOfVertex.push_back(corner.position);
                     for (int c = 0; c < 3; ++c) {
                         mesh.positions.push_back(attrib.vertices[3 * std::size_t(index.vertex_index) + c]);
-                        if (!everyNormal) continue;
+                        if (!everyNormal) {
+                            mesh.normals.push_back(creased.normals[3 * std::size_t(normal) + c]);
+                            continue;
+                        }
                         const float n = attrib.normals[3 * std::size_t(index.normal_index) + c];
                         if (!std::isfinite(n)) return refuse("obj", "has a normal that is not finite as a 32-bit float");
                         mesh.normals.push_back(n);
@@ -406,7 +388,6 @@ LoadedMesh readObj(std::string_view obj, tinyobj::MaterialReader* materialReader
                 mesh.indices.push_back(it->second);
             }
         }
-        if (!everyNormal) mesh.normals = sharedNormals(attrib.vertices, positionOfVertex, mesh.indices);
     }
 
     // Each usemtl group its MTL material: the triangles regrouped by material,

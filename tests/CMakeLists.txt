@@ -26,7 +26,8 @@ add_executable(phongd_unit_tests
   CameraFitTest.cpp
   WorkBudgetTest.cpp
   HighlightResolutionTest.cpp
-  DepthRiskTest.cpp)
+  DepthRiskTest.cpp
+  CreasedNormalsTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

@@ -1,7 +1,8 @@
 // Meshes read from glTF and OBJ files render on both GL backends and on the
 // reference, within the bounds of an inline mesh; a glTF node's transform
-// places the mesh as the scene's own transform would; and an OBJ mesh draws
-// the very pixels of the same inline mesh.
+// places the mesh as the scene's own transform would; and an OBJ mesh without
+// normals draws flat faces across hard edges and the very pixels of the same
+// inline mesh across soft ones.
 #include "GLTestSupport.h"
 #include "ImageCompare.h"
 #include "MeshFileWriters.h"
@@ -132,14 +133,52 @@ TEST_P(MeshFilePlacementGLTest, TheNodeTransformPlacesTheMeshAsTheSceneTransform
               << metrics.fractionOver4 * 100.0 << " % of pixels over 4/255\n";
 }
 
-// An OBJ cube, and the same positions and indices inline: the same mesh, so
-// the very same pixels.
-TEST_P(MeshFilePlacementGLTest, AnObjCubeDrawsTheInlineCubesPixels) {
+// Each triangle of `geometry` on its own three vertices, with its face's normal.
+test::MeshGeometry flatFaced(const test::MeshGeometry& geometry) {
+    test::MeshGeometry flat;
+    for (std::size_t t = 0; t < geometry.indices.size(); t += 3) {
+        glm::vec3 corner[3];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t p = geometry.indices[t + k];
+            corner[k] = {geometry.positions[3 * p], geometry.positions[3 * p + 1], geometry.positions[3 * p + 2]};
+        }
+        const glm::vec3 normal = glm::normalize(glm::cross(corner[1] - corner[0], corner[2] - corner[0]));
+        for (int k = 0; k < 3; ++k) {
+            flat.positions.insert(flat.positions.end(), {corner[k].x, corner[k].y, corner[k].z});
+            flat.normals.insert(flat.normals.end(), {normal.x, normal.y, normal.z});
+            flat.indices.push_back(std::uint32_t(t + k));
+        }
+    }
+    return flat;
+}
+
+// An OBJ cube without normals has hard edges (faces 90° apart, past the
+// crease angle): it draws the very pixels of the inline cube with a normal
+// per face, and not those of the inline cube without normals, which averages
+// each corner's normal over its three faces (one smooth blob).
+TEST_P(MeshFilePlacementGLTest, AnObjCubeWithoutNormalsDrawsFlatFaces) {
     const test::MeshGeometry cube = test::unitCube();
+    ASSERT_TRUE(cube.normals.empty());
     const std::string transform = R"(, "transform": {"rotate": [10, 20, 0]})";
     GLRenderer& renderer = rendererFor(GetParam());
     const Image obj = renderer.render(sceneFrom(sceneWith(meshField(FileKind::Obj, cube), transform)), Readback::Float);
-    const Image inlineImage = renderer.render(sceneFrom(sceneWith(inlineFields(cube), transform)), Readback::Float);
+    const Image flat = renderer.render(sceneFrom(sceneWith(inlineFields(flatFaced(cube)), transform)), Readback::Float);
+    const Image smooth = renderer.render(sceneFrom(sceneWith(inlineFields(cube), transform)), Readback::Float);
+    ASSERT_EQ(obj.floats.size(), flat.floats.size());
+    EXPECT_EQ(obj.floats, flat.floats);
+    EXPECT_GT(*std::max_element(obj.floats.begin(), obj.floats.end()), 0.5f) << "not black";
+    EXPECT_GT(largestDifference(obj, smooth), 0.1) << "smooth corners would shade the faces differently";
+}
+
+// A fine surface without normals (the UV sphere: neighbouring faces 11.25°
+// apart, well within the crease angle) stays smooth: the OBJ draws the very
+// pixels of the same positions and indices inline.
+TEST_P(MeshFilePlacementGLTest, AnObjSphereWithoutNormalsDrawsTheInlineSpheresPixels) {
+    test::MeshGeometry sphere = test::uvSphere(16);
+    sphere.normals.clear();
+    GLRenderer& renderer = rendererFor(GetParam());
+    const Image obj = renderer.render(sceneFrom(sceneWith(meshField(FileKind::Obj, sphere))), Readback::Float);
+    const Image inlineImage = renderer.render(sceneFrom(sceneWith(inlineFields(sphere))), Readback::Float);
     ASSERT_EQ(obj.floats.size(), inlineImage.floats.size());
     EXPECT_EQ(obj.floats, inlineImage.floats);
     EXPECT_GT(*std::max_element(obj.floats.begin(), obj.floats.end()), 0.5f) << "not black";

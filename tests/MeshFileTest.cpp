@@ -157,12 +157,21 @@ TEST(MeshFiles, BaseColorFactorIsTheColourAndTheSceneOverridesIt) {
 }
 
 TEST(MeshFiles, ObjGivesItsFacesZeroBased) {
-    const MeshGeometry cube = unitCube();
+    // With vn, so that each file position is one vertex (without, a cube's
+    // corners split at its hard edges: CreasedNormalsTest).
+    MeshGeometry cube = unitCube();
+    for (std::size_t i = 0; i < cube.positions.size(); ++i) cube.normals.push_back(cube.positions[i] * 2.0f);
     const ParseResult result = parseScene(objScene(test::objOf(cube)), Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);
-    EXPECT_EQ(meshOf(result).positions, cube.positions);
-    EXPECT_EQ(meshOf(result).indices, cube.indices);
-    EXPECT_TRUE(meshOf(result).normals.empty());
+    const TriangleMesh& mesh = meshOf(result);
+    EXPECT_EQ(mesh.positions.size(), cube.positions.size());
+    ASSERT_EQ(mesh.indices.size(), cube.indices.size());
+    for (std::size_t k = 0; k < cube.indices.size(); ++k) {
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(mesh.positions[3 * mesh.indices[k] + c], cube.positions[3 * cube.indices[k] + c]) << "corner " << k;
+            EXPECT_EQ(mesh.normals[3 * mesh.indices[k] + c], cube.normals[3 * cube.indices[k] + c]) << "corner " << k;
+        }
+    }
 }
 
 TEST(MeshFiles, ObjNormalsMakeOneVertexPerPositionAndNormalPair) {

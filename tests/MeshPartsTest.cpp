@@ -158,7 +158,15 @@ TEST(MeshParts, ObjUsemtlGroupsAreRegroupedIntoParts) {
     EXPECT_EQ(mesh.parts[0].triangleCount, 2u) << "both red faces, first";
     EXPECT_EQ(mesh.parts[1].triangleCount, 1u);
     EXPECT_EQ(mesh.parts[2].triangleCount, 1u);
-    EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 1, 3, 1, 3, 2, 0, 2, 3}));
+    // The faces in part order, by the file's positions (the vertices are the
+    // corners' positions and normals: the "missing" face, wound the other way,
+    // meets the others at a hard edge and has vertices of its own).
+    const std::vector<std::uint32_t> filePositions = {0, 1, 2, 0, 1, 3, 1, 3, 2, 0, 2, 3};
+    ASSERT_EQ(mesh.indices.size(), filePositions.size());
+    for (std::size_t k = 0; k < filePositions.size(); ++k) {
+        const float expected[3] = {float(filePositions[k] & 1), float(filePositions[k] >> 1), 0.0f};  // v lines 1-4
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(mesh.positions[3 * mesh.indices[k] + c], expected[c]) << "corner " << k;
+    }
     EXPECT_NEAR(mesh.parts[0].material.kd, 0.8, 1e-6);
     EXPECT_EQ(mesh.parts[0].material.color, glm::dvec3(1, 0, 0));
     EXPECT_NEAR(mesh.parts[0].material.ks, 0.2, 1e-6);

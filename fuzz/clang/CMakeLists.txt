@@ -29,6 +29,7 @@ add_library(fuzz_texture_decoding OBJECT "${api}/Texture.cpp" "${api}/TextureDec
 # The mesh-file loaders and what they use (the scene and mesh-file targets).
 add_library(fuzz_loaders OBJECT
   "${api}/BudgetedObjReader.cpp"
+  "${api}/CreasedNormals.cpp"
   "${api}/FileSet.cpp"
   "${api}/GltfBufferUse.cpp"
   "${api}/GltfLoader.cpp"
