@@ -5,10 +5,21 @@
 # docs/images/asset-NAME.png and measured by `phongd compare` against the
 # reference; the interior max of each goes between the figures:asset-pictures
 # markers of docs/assets.md.
-#   bench/asset_pictures.sh [PHONGD]        (default build/phongd)
+#   bench/asset_pictures.sh [PHONGD] [--pictures-to DIR]   (default build/phongd)
+# --pictures-to DIR: only the pictures, written to DIR, not docs/ (no compare, no
+# table; bench/doc_pictures.py --check compares them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-phongd=$(realpath "${1:-build/phongd}")
+phongd=build/phongd pictures=docs/images only_pictures=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --pictures-to) pictures=${2:?--pictures-to needs a folder}; only_pictures=1; shift ;;
+    *) phongd=$1 ;;
+  esac
+  shift
+done
+phongd=$(realpath "$phongd")
+mkdir -p "$pictures"
 models=/usr/share/assimp/models
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -35,7 +46,8 @@ picture() {
  "objects": [{"type": "mesh", "file": "$file"$fields}],
  "render": {"shading": "phong"}}
 JSON
-  "$phongd" render "$dir/scene.json" -o "docs/images/asset-$name.png"
+  "$phongd" render "$dir/scene.json" -o "$pictures/asset-$name.png"
+  [ "$only_pictures" -eq 0 ] || return 0
   "$phongd" compare "$dir/scene.json" > "$dir/compare.json"
   python3 - "$dir/compare.json" "$name" "$what" "$file" >> "$rows" <<'PY'
 import json, sys
@@ -60,6 +72,7 @@ picture box-textured glTF2/BoxTextured-glTF BoxTextured.gltf "1, 0.8, 1.4" \
 picture spider OBJ spider.obj "1, 0.7, 1.3" \
   "map_Kd with vt (5 JPEG maps, its .mtl beside)" "" spider.mtl SpiderTex.jpg drkwood2.jpg engineflare1.jpg \
   wal67ar_small.jpg wal69ar_small.jpg
+[ "$only_pictures" -eq 0 ] || exit 0
 
 commit=$(git rev-parse --short HEAD)
 python3 - "$rows" "$commit" <<'PY'

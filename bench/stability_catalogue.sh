@@ -13,16 +13,23 @@
 # records (--gtest_output=json), so the table is what CI asserts against. A case
 # whose block is missing is reported and skipped.
 #
-#   bench/stability_catalogue.sh [--no-build]
+#   bench/stability_catalogue.sh [--no-build] [--pictures-to DIR [--cases ID,…]] [--phongd PATH]
 #
-#   --no-build  use build/ as it is
+#   --no-build         use build/ as it is
+#   --pictures-to DIR  only the pictures, written to DIR, not docs/: no build, no
+#                      harness, no table (bench/doc_pictures.py --check compares them)
+#   --cases ID,…       with --pictures-to: only these cases' pictures
+#   --phongd PATH      the phongd that renders the pictures (build/phongd)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-build=1
+build=1 pictures=docs/images/stability phongd=build/phongd only_pictures=0 cases=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --no-build) build=0 ;;
+    --pictures-to) pictures=${2:?--pictures-to needs a folder}; only_pictures=1 build=0; shift ;;
+    --phongd) phongd=${2:?--phongd needs a path}; shift ;;
+    --cases) cases=${2:?--cases needs case ids}; shift ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     *) echo "stability_catalogue.sh: unknown option $1 (--help lists them)" >&2; exit 2 ;;
   esac
@@ -40,17 +47,24 @@ start=$(date +%s)
 
 # The harness: every case × run × backend, as CI runs it (a failing bound is
 # reported in the table, not hidden: the script carries on).
-build/tests/phongd_stability_tests --gtest_filter='Catalogue/*' --gtest_output="json:$raw/results.json" \
-    > "$raw/tests.log" 2>&1 || echo "stability_catalogue.sh: some runs are over their bound (see the table)" >&2
+if [ "$only_pictures" -eq 0 ]; then
+  build/tests/phongd_stability_tests --gtest_filter='Catalogue/*' --gtest_output="json:$raw/results.json" \
+      > "$raw/tests.log" 2>&1 || echo "stability_catalogue.sh: some runs are over their bound (see the table)" >&2
+fi
 
 # The pictures: each case's first run, rendered and compared.
-mkdir -p docs/images/stability
-python3 - "$raw" <<'PY'
+mkdir -p "$pictures"
+python3 - "$raw" "$cases" <<'PY'
 import json, sys
-raw = sys.argv[1]
+raw, only = sys.argv[1], set(filter(None, sys.argv[2].split(",")))
 catalogue = json.load(open("tests/stability/catalogue.json"))
+unknown = only - {case["id"] for case in catalogue["cases"]}
+if unknown:
+    sys.exit(f"stability_catalogue.sh: no case {', '.join(sorted(unknown))} in tests/stability/catalogue.json")
 with open(f"{raw}/pictures.txt", "w") as listing:
     for case in catalogue["cases"]:
+        if only and case["id"] not in only:
+            continue
         scene = json.load(open(f"tests/stability/{case['scene']}"))
         run = case["runs"][0]
         for pointer, value in run.get("set", {}).items():  # JSON Pointer -> value, as the harness
@@ -70,11 +84,12 @@ with open(f"{raw}/pictures.txt", "w") as listing:
         listing.write(f"{case['id']} {path}\n")
 PY
 while read -r id scene; do
-  build/phongd render "$scene" -o "docs/images/stability/$id.png"
-  build/phongd render "${scene%.json}-reference.json" -o "docs/images/stability/$id-reference.png"
-  build/phongd compare "$scene" --heatmap "docs/images/stability/$id-error.png" > /dev/null
+  "$phongd" render "$scene" -o "$pictures/$id.png"
+  "$phongd" render "${scene%.json}-reference.json" -o "$pictures/$id-reference.png"
+  "$phongd" compare "$scene" --heatmap "$pictures/$id-error.png" > /dev/null
 done < "$raw/pictures.txt"
 seconds=$(( $(date +%s) - start ))
+[ "$only_pictures" -eq 0 ] || exit 0
 
 python3 - "$raw" "$seconds" "$(git rev-parse --short HEAD)" <<'PY'
 import json, sys

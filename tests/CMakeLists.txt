@@ -137,14 +137,17 @@ add_test(NAME ReferenceSharesNoCodeWithTheGLPath
          COMMAND ${CMAKE_COMMAND} -DREFERENCE_DIR=${PROJECT_SOURCE_DIR}/renderer/reference
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ReferenceIncludes.cmake)
 
-# The docs' pictures (docs/images/pictures.json) as the code renders them on
-# llvmpipe, with their PNG colour tags, and a generator for every file of
-# docs/images/ (bench/doc_pictures.py says how exact, and why). Skipped (77)
-# where the renderer is not llvmpipe.
+# The docs' pictures as the code renders them on llvmpipe, with their PNG
+# colour tags: those of docs/images/pictures.json and the model pictures of
+# docs/assets.md, every one, and a sample of the stability catalogue's drawn
+# afresh each run from a seed the output prints (bench/doc_pictures.py --check
+# --all compares them all); and a generator for every file of docs/images/
+# (bench/doc_pictures.py says how exact, and why). Skipped (77) where the
+# renderer is not llvmpipe.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME DocPicturesGLTest
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/doc_pictures.py --check --phongd $<TARGET_FILE:phongd>)
-set_tests_properties(DocPicturesGLTest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(DocPicturesGLTest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 # The commit a build outside git reports (the container's PHONGD_COMMIT): in
 # a folder outside this checkout (/tmp), one per build folder.
