@@ -113,6 +113,7 @@ foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlin
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)
   set_tests_properties(${suite} PROPERTIES TIMEOUT 300)
 endforeach()
+set_tests_properties(AssetCorpusGLTest PROPERTIES COST 1000)  # two minutes: started early, as DocPicturesGLTest
 
 # The API contract: api/openapi.json (valid OpenAPI 3.1) and its scene schema
 # against the parser (without --serve, through `phongd plan`). node and
@@ -147,7 +148,9 @@ add_test(NAME ReferenceSharesNoCodeWithTheGLPath
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME DocPicturesGLTest
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/doc_pictures.py --check --phongd $<TARGET_FILE:phongd>)
-set_tests_properties(DocPicturesGLTest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+# A minute or more on two cores: a high COST starts it early in a fresh build
+# folder (ctest has no times of its own yet), not last and alone.
+set_tests_properties(DocPicturesGLTest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 1000)
 
 # The commit a build outside git reports (the container's PHONGD_COMMIT): in
 # a folder outside this checkout (/tmp), one per build folder.
