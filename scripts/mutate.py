@@ -10,10 +10,10 @@ tests, restore the file. A mutation is caught when some test fails (or the
 build fails: then it is reported as such).
 
 The tests are the suite ctest runs, stage by stage, cheapest first: each
-GoogleTest binary in full (the same tests ctest discovers in it; the GL tests
+GoogleTest binary in full (the same tests ctest runs in its shards; the GL tests
 once per backend), then the HTTP suites, the backend agreement and the
-include check through ctest. The 30-second libFuzzer run
-(SceneParserLibFuzzer) is left out. A mutation stops at the first stage that
+include check through ctest. The libFuzzer runs
+(SceneParserLibFuzzer, MeshFileLibFuzzer) are left out. A mutation stops at the first stage that
 catches it, unless --full. Each stage has a timeout (--timeout, seconds): a
 hang counts as caught by that stage.
 
@@ -213,8 +213,8 @@ MUTATIONS = [
 # one has drawn. `phongd_gl_tests --gtest_filter='*ClosedFormTest.*'` shows it
 # every time: the first test that makes a second EGL renderer (the general
 # one, in AttenuationIsClampedWhereTheDenominatorIsBelowOne/egl) and the EGL
-# tests after it fail; either backend alone passes. ctest runs each test in
-# its own process, so the suite never meets it; phongd serve makes its
+# tests after it fail; either backend alone passes. ctest's shards of it hold
+# one backend each, so the suite never meets it; phongd serve makes its
 # workers on one backend. The tests that need both backends at once
 # (BackendAgreementGLTest) run in the ctest stage, one process each.
 GL_TESTS = "build/tests/phongd_gl_tests"

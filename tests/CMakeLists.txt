@@ -2,6 +2,7 @@
 # OpenGL context (ctest -R GL runs those, ctest -E GL the rest).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(GTestShards.cmake)
 
 # The tests that drive tools besides the compiler and the libraries: each is
 # added where its tool is found (scripts/setup.sh installs them all), and the
@@ -58,7 +59,8 @@ add_executable(phongd_unit_tests
   DepthRiskTest.cpp
   RandomScenesTest.cpp
   RandomScenes.cpp
-  LimitTableTest.cpp)
+  LimitTableTest.cpp
+  CreasedNormalsTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -66,7 +68,7 @@ target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_
                                                      PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
                                                      PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
                                                      PHONGD_README="${PROJECT_SOURCE_DIR}/README.md")
-gtest_discover_tests(phongd_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+phongd_add_gtest_shards(NAME UnitTests TARGET phongd_unit_tests SHARDS 3)
 
 add_executable(phongd_gl_tests
   ClosedFormGLTest.cpp
@@ -93,7 +95,14 @@ target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                    PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
-gtest_discover_tests(phongd_gl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
+# One backend per process: a process holding both EGL's and OSMesa's
+# contexts sees spurious GL errors after many frames. The tests that need
+# both at once (BackendAgreementGLTest) run one per process.
+phongd_add_gtest_shards(NAME GLTests.egl TARGET phongd_gl_tests SHARDS 6
+                        FILTER "-*osmesa*:Scenes/BackendAgreementGLTest.*")
+phongd_add_gtest_shards(NAME GLTests.osmesa TARGET phongd_gl_tests SHARDS 6 FILTER "*osmesa*")
+gtest_discover_tests(phongd_gl_tests TEST_FILTER "Scenes/BackendAgreementGLTest.*" DISCOVERY_TIMEOUT 60
+                     NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
 
 # The stability catalogue (tests/stability/catalogue.json): listed when ctest
 # runs (PRE_TEST), so that a case added to the catalogue is a test without a rebuild.
@@ -113,7 +122,7 @@ target_compile_definitions(phongd_cli_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE
                           PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json"
                           PHONGD_ACCURACY_DOC="${PROJECT_SOURCE_DIR}/docs/accuracy.md")
 add_dependencies(phongd_cli_tests phongd)
-gtest_discover_tests(phongd_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 180)
+phongd_add_gtest_shards(NAME CliGLTests TARGET phongd_cli_tests SHARDS 3)
 
 # The real server, started per suite and driven with curl and raw sockets.
 if(CURL_PROGRAM)
@@ -148,6 +157,7 @@ foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlin
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)
   set_tests_properties(${suite} PROPERTIES TIMEOUT 300)
 endforeach()
+set_tests_properties(AssetCorpusGLTest PROPERTIES COST 1000)  # two minutes: started early, as DocPicturesGLTest
 endif()  # CURL_PROGRAM
 
 # The API contract: api/openapi.json (valid OpenAPI 3.1) and its scene schema
@@ -176,14 +186,19 @@ add_test(NAME ReferenceSharesNoCodeWithTheGLPath
          COMMAND ${CMAKE_COMMAND} -DREFERENCE_DIR=${PROJECT_SOURCE_DIR}/renderer/reference
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ReferenceIncludes.cmake)
 
-# The docs' pictures (docs/images/pictures.json) as the code renders them on
-# llvmpipe, with their PNG colour tags, and a generator for every file of
-# docs/images/ (bench/doc_pictures.py says how exact, and why). Skipped (77)
-# where the renderer is not llvmpipe.
+# The docs' pictures as the code renders them on llvmpipe, with their PNG
+# colour tags: those of docs/images/pictures.json and the model pictures of
+# docs/assets.md, every one, and a sample of the stability catalogue's drawn
+# afresh each run from a seed the output prints (bench/doc_pictures.py --check
+# --all compares them all); and a generator for every file of docs/images/
+# (bench/doc_pictures.py says how exact, and why). Skipped (77) where the
+# renderer is not llvmpipe.
 if(Python3_EXECUTABLE)
   add_test(NAME DocPicturesGLTest
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/doc_pictures.py --check --phongd $<TARGET_FILE:phongd>)
-  set_tests_properties(DocPicturesGLTest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # A minute or more on two cores: a high COST starts it early in a fresh build
+  # folder (ctest has no times of its own yet), not last and alone.
+  set_tests_properties(DocPicturesGLTest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 1000)
 endif()
 
 # The commit a build outside git reports (the container's PHONGD_COMMIT): in
