@@ -25,7 +25,9 @@ add_executable(phongd_unit_tests
   CameraFitTest.cpp
   WorkBudgetTest.cpp
   HighlightResolutionTest.cpp
-  DepthRiskTest.cpp)
+  DepthRiskTest.cpp
+  RandomScenesTest.cpp
+  RandomScenes.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -47,7 +49,10 @@ add_executable(phongd_gl_tests
   MeshPartsGLTest.cpp
   TextureGLTest.cpp
   ObjTextureGLTest.cpp
-  NumericalStabilityGLTest.cpp)
+  NumericalStabilityGLTest.cpp
+  AutoPromiseGLTest.cpp
+  AutoPromiseCase.cpp
+  RandomScenes.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
