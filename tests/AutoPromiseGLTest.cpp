@@ -1,0 +1,169 @@
+// "auto" keeps its promise (docs/error-budget.md) on scenes nobody tuned the
+// model to: seeded random scenes (tests/RandomScenes.h) with every object
+// kind and light type, budgets 0.5, 2 and 8 per 255, everything on auto, half
+// of the cases on each backend. No case whose plan raises no warning may
+// measure over its budget, and no object predicted within the budget may
+// measure over it; "cannot be met" warnings the measurement does not confirm
+// (false alarms) are counted and printed. Every failing case is reported in
+// one line: seed, kinds, predicted, measured, the worst object's pointer, the plan.
+//
+//   PHONGD_PROPERTY_CASES  cases over both backends (default below)
+//   PHONGD_PROPERTY_SEED   the first seed (default 1); a case is re-run alone
+//                          with PHONGD_PROPERTY_SEED=<its seed> PHONGD_PROPERTY_CASES=2
+//   PHONGD_PROPERTY_VERBOSE=1  print every case's line, not only the failing ones
+//   PHONGD_PROPERTY_DUMP=dir   write each failing case's scene there as seed-<n>.json
+//                              (with PHONGD_PROPERTY_VERBOSE, every case's)
+//                              (`phongd compare dir/seed-<n>.json` measures it alone)
+//
+// The big run (thousands of cases, a fresh seed) is bench/AutoPromiseBench.cpp.
+#include "AutoPromiseCase.h"
+#include "GLTestSupport.h"
+#include "SceneComparison.h"
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <set>
+
+namespace phongd {
+namespace {
+
+using test::PromiseCase;
+using test::rendererFor;
+
+// On llvmpipe at 64 × 48 a case costs about 0.28 s on today's error model:
+// the GL frame (0.22 s on average, most of it frames the planner draws at
+// level 512) and the reference (0.04 s, most of it area lights). 100 cases
+// keep the test under 30 s on a loaded 2-core machine; 300 is the goal once a
+// frame costs what its budget needs (PHONGD_PROPERTY_CASES=300 runs it now).
+constexpr long kDefaultCases = 100;
+
+long environmentNumber(const char* name, long fallback) {
+    const char* text = std::getenv(name);
+    return text && *text ? std::strtol(text, nullptr, 10) : fallback;
+}
+
+class AutoPromiseGLTest : public testing::TestWithParam<Backend> {};
+
+TEST_P(AutoPromiseGLTest, NoPromisedCaseMeasuresOverItsBudget) {
+    const long cases = std::max(2L, environmentNumber("PHONGD_PROPERTY_CASES", kDefaultCases));
+    const long firstSeed = environmentNumber("PHONGD_PROPERTY_SEED", 1);
+    // The first half of the seeds on EGL, the second on OSMesa: each half is
+    // consecutive, so that (RandomScenes.h) it holds every object × light pair once it has 50.
+    const long half = cases / 2;
+    const long begin = firstSeed + (GetParam() == Backend::Egl ? 0 : half);
+    const long end = GetParam() == Backend::Egl ? firstSeed + half : firstSeed + cases;
+    GLRenderer& renderer = rendererFor(GetParam());
+
+    std::string broken, objectBroken, falseAlarms;
+    int brokenCount = 0, objectBrokenCount = 0, falseAlarmCount = 0, promisedCount = 0, darkCount = 0;
+    double planningMs = 0.0, frameMs = 0.0, referenceMs = 0.0;
+    const bool verbose = environmentNumber("PHONGD_PROPERTY_VERBOSE", 0) != 0;
+    std::set<std::string> objectKinds, lightKinds;
+    for (long seed = begin; seed < end; ++seed) {
+        const PromiseCase result = runPromiseCase(renderer, test::randomScene(std::uint64_t(seed)));
+        ASSERT_TRUE(result.parsed) << "the generator made an invalid scene: " << result.line();
+        objectKinds.insert(result.scene.objectKinds.begin(), result.scene.objectKinds.end());
+        lightKinds.insert(result.scene.lightKinds.begin(), result.scene.lightKinds.end());
+        // A case with almost no lit interior would meet any budget trivially
+        // (a small object far off keeps a few dozen interior pixels of 3072).
+        if (result.interiorPixels < 30 || result.referencePeak < 0.05) ++darkCount;
+        promisedCount += result.promised;
+        planningMs += result.planningMs;
+        frameMs += result.frameMs;
+        referenceMs += result.referenceMs;
+        if (verbose) {
+            std::printf("[ case     ] %s; interior %lld px, peak %.2f; plan %.2f ms, frame %.2f ms, reference %.1f ms\n",
+                        result.line().c_str(), result.interiorPixels, result.referencePeak, result.planningMs,
+                        result.frameMs, result.referenceMs);
+        }
+        const bool failing = result.brokenPromise() || result.objectOverPromise >= 0;
+        if ((failing || verbose) && std::getenv("PHONGD_PROPERTY_DUMP")) {
+            std::ofstream(std::string(std::getenv("PHONGD_PROPERTY_DUMP")) + "/seed-" + std::to_string(seed) + ".json")
+                << result.scene.json;
+        }
+        if (result.brokenPromise()) {
+            ++brokenCount;
+            broken += "  " + result.line() + "\n";
+        } else if (result.objectOverPromise >= 0) {
+            ++objectBrokenCount;
+            objectBroken += "  " + result.line() + " — /objects/" + std::to_string(result.objectOverPromise) +
+                            " was predicted within the budget\n";
+        }
+        if (result.falseAlarm()) {
+            ++falseAlarmCount;
+            falseAlarms += "  " + result.line() + "\n";
+        }
+    }
+    const long ran = end - begin;
+    std::printf("[ property ] %s: %ld cases (seeds %ld…%ld), %d promised, %d broken promises, %d objects over a "
+                "promise in warned scenes, %d false \"cannot be met\", %d dark or empty\n",
+                toString(GetParam()), ran, begin, end - 1, promisedCount, brokenCount, objectBrokenCount,
+                falseAlarmCount, darkCount);
+    std::printf("[ property ] per case: planning %.3f ms, GL frame %.2f ms, reference %.1f ms\n", planningMs / ran,
+                frameMs / ran, referenceMs / ran);
+    if (falseAlarmCount) std::printf("[ property ] false alarms (warned, measured within the budget):\n%s", falseAlarms.c_str());
+
+    // The generator's own promise: every kind is drawn, and the scenes show something.
+    if (ran >= 50) {
+        EXPECT_EQ(objectKinds.size(), test::kRandomObjectKinds.size());
+        EXPECT_EQ(lightKinds.size(), test::kRandomLightKinds.size());
+    }
+    EXPECT_LE(darkCount, ran / 10) << "too many cases with almost nothing lit to measure";
+
+    EXPECT_EQ(brokenCount, 0) << "promised (no warning) and measured over the budget:\n" << broken;
+    EXPECT_EQ(objectBrokenCount, 0) << "an object predicted within the budget measured over it:\n" << objectBroken;
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, AutoPromiseGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
+                         test::backendName);
+
+// Named regressions: a spot whose cone falls between the vertices of a
+// surface. Over a two-triangle mesh quad no vertex is lit, so per-vertex
+// shading loses the lit disc entirely; over a plane the planner tessellates.
+using NamedParam = std::tuple<std::string, Backend>;
+class AutoPromiseNamedGLTest : public testing::TestWithParam<NamedParam> {};
+
+TEST_P(AutoPromiseNamedGLTest, SpotConeBetweenVerticesKeepsThePromise) {
+    const auto& [name, backend] = GetParam();
+    const test::RandomSceneOptions size{128, 96};
+    const std::string json = name == "spot_over_mesh_quad" ? test::spotOverMeshQuadScene(size) : test::spotOverPlaneScene(size);
+    Scene scene = test::sceneFrom(json);
+    Comparison comparison = renderMethodForComparison(rendererFor(backend), scene);
+    const ReferenceFrame reference = renderReference(scene);
+    measureAgainstReference(comparison, reference);
+    // The lit disc is in the reference: kd·f_ang·Il reaches 0.8 at its centre,
+    // against 0.9·0.1·0.2 of ambient outside it.
+    float peak = 0.0f;
+    for (float value : reference.image.floats) peak = std::max(peak, value);
+    ASSERT_GT(peak, 0.5f) << "the spot's disc should be in the reference";
+    const ScenePlan& plan = comparison.plan;
+    if (plan.withinBudget) {
+        EXPECT_LE(comparison.interior.maxError, scene.render.maxError)
+            << "promised " << plan.predictedError * 255.0 << "/255, measured " << comparison.interior.maxError * 255.0
+            << "/255 at (" << comparison.interior.worstX << ", " << comparison.interior.worstRow << "); plan "
+            << plan.header();
+    } else {
+        // "Cannot be met" must be true: Phong shading (exact normals on a flat
+        // floor) is measured, and must not meet the budget either.
+        Scene phong = scene;
+        phong.render.shading = ShadingMethod::Phong;
+        Comparison forced = renderMethodForComparison(rendererFor(backend), phong);
+        measureAgainstReference(forced, reference);
+        EXPECT_GT(forced.interior.maxError, scene.render.maxError)
+            << "warned \"cannot be met\" (predicted " << plan.predictedError * 255.0 << "/255; plan " << plan.header()
+            << "), but Phong shading measures " << forced.interior.maxError * 255.0 << "/255";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, AutoPromiseNamedGLTest,
+                         testing::Combine(testing::Values("spot_over_mesh_quad", "spot_over_plane"),
+                                          testing::Values(Backend::Egl, Backend::OsMesa)),
+                         [](const testing::TestParamInfo<NamedParam>& p) {
+                             return std::get<0>(p.param) + "_" + toString(std::get<1>(p.param));
+                         });
+
+}  // namespace
+}  // namespace phongd
