@@ -43,3 +43,11 @@ target_link_libraries(phongd_cost_bench PRIVATE phongd::renderer phongd_warnings
 add_executable(phongd_mesh_file_bench MeshFileBench.cpp)
 target_link_libraries(phongd_mesh_file_bench PRIVATE phongd::renderer phongd_warnings)
 target_include_directories(phongd_mesh_file_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # the tests' file writers
+
+# "auto" keeps its promise over seeded random scenes (tests/RandomScenes.h, the
+# property test's generator), and auto's frame against the cheapest fixed setting.
+# Run: build/bench/phongd_auto_promise_bench [--cases 3000] [--seed S] [--cost-scenes 50]
+add_executable(phongd_auto_promise_bench AutoPromiseBench.cpp ${PROJECT_SOURCE_DIR}/tests/AutoPromiseCase.cpp
+               ${PROJECT_SOURCE_DIR}/tests/RandomScenes.cpp)
+target_link_libraries(phongd_auto_promise_bench PRIVATE phongd::renderer phongd_warnings)
+target_include_directories(phongd_auto_promise_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,0 +1,227 @@
+// "auto keeps its promise" over many seeded random scenes (tests/RandomScenes.h),
+// each measured as tests/AutoPromiseGLTest.cpp measures it, and what auto's
+// frame costs against the cheapest fixed single setting that meets the same
+// budget. Prints one JSON document.
+//
+//   build/bench/phongd_auto_promise_bench [--cases 3000] [--seed S] [--cost-scenes 50] [--repeats 5]
+//
+// Without --seed the first seed is drawn from the clock (and printed), so each
+// run tries scenes no earlier run tuned anything to. PHONGD_BACKEND picks the backend.
+//
+// The cost ratio is over the scenes where auto measures within its budget and
+// some fixed setting of {flat, gouraud, phong} × levels {8 … 128} (× area
+// samples {16, 64, 256}) does too; each of its coarsest levels is timed.
+//
+// Over-prediction is predicted ÷ measured interior max over the promised
+// cases, the measured value taken as at least 0.01/255 (a frame that matches
+// the reference to 1e-7 would otherwise make any prediction infinitely loose).
+#include "AutoPromiseCase.h"
+#include "FrameMemory.h"
+#include "ImageCompare.h"
+#include "RenderError.h"
+#include "SceneParser.h"
+#include "reference/ReferenceRenderer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+namespace {
+
+using namespace phongd;
+using Json = nlohmann::ordered_json;
+
+constexpr double kMeasuredFloor = 0.01 / 255.0;
+const ShadingMethod kMethods[] = {ShadingMethod::Flat, ShadingMethod::Gouraud, ShadingMethod::Phong};
+const int kLevels[] = {8, 16, 32, 64, 128};
+const int kAreaSamples[] = {16, 64, 256};
+
+double quantile(std::vector<double> values, double q) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    return values[std::min(values.size() - 1, std::size_t(q * double(values.size() - 1) + 0.5))];
+}
+
+Json summary(const std::vector<double>& values) {
+    return {{"median", quantile(values, 0.5)}, {"p90", quantile(values, 0.9)}, {"max", quantile(values, 1.0)},
+            {"count", values.size()}};
+}
+
+double medianFrameMs(GLRenderer& renderer, const Scene& scene, int repeats) {
+    std::vector<double> times;
+    for (int i = 0; i < repeats; ++i) {
+        FrameTimings timings;
+        renderer.render(scene, Readback::ForOutput, &timings);
+        times.push_back(timings.drawMs + timings.readbackMs);
+    }
+    return quantile(times, 0.5);
+}
+
+// One method, one level and (with area lights) one sample count for the whole scene.
+Scene withFixed(Scene scene, ShadingMethod method, int level, int samples) {
+    scene.render.shading = method;
+    scene.render.tessellation = level;
+    for (Object& o : scene.objects) {
+        o.shading.reset();
+        o.tessellation.reset();
+    }
+    for (Light& light : scene.lights) {
+        if (auto* area = std::get_if<AreaLight>(&light)) area->samples = samples;
+    }
+    return scene;
+}
+
+bool hasAreaLight(const Scene& scene) {
+    return std::any_of(scene.lights.begin(), scene.lights.end(),
+                       [](const Light& l) { return std::holds_alternative<AreaLight>(l); });
+}
+
+// Auto's frame against the cheapest fixed setting within the budget, both timed here.
+Json costCase(GLRenderer& renderer, const test::RandomScene& random, int repeats) {
+    const Scene scene = *parseScene(random.json, Limits{}).scene;
+    const ReferenceFrame reference = renderReference(scene);
+    const std::vector<bool> mask = reference.silhouetteMask();
+    Json row = {{"seed", random.seed}, {"budget_255", random.budget * 255.0}};
+    const double autoError = compareImages(renderer.render(scene, Readback::Float), reference.image, &mask).maxError;
+    row["auto_plan"] = renderer.lastPlan().header();
+    row["auto_promised"] = renderer.lastPlan().withinBudget;
+    row["auto_error_255"] = autoError * 255.0;
+    const std::vector<int> samples = hasAreaLight(scene) ? std::vector<int>(std::begin(kAreaSamples), std::end(kAreaSamples))
+                                                         : std::vector<int>{0};
+    std::optional<Scene> best;
+    double bestMs = 0.0;
+    std::string bestName;
+    for (ShadingMethod method : kMethods) {
+        for (int m : samples) {
+            // The coarsest level that meets the budget: finer ones cost more.
+            for (int level : kLevels) {
+                Scene fixed = withFixed(scene, method, level, m);
+                double error = 0.0;
+                try {
+                    error = compareImages(renderer.render(fixed, Readback::Float), reference.image, &mask).maxError;
+                } catch (const RenderError&) {
+                    continue;  // over a limit: not a setting
+                }
+                if (error > random.budget) continue;
+                const double ms = medianFrameMs(renderer, fixed, repeats);
+                if (!best || ms < bestMs) {
+                    best = fixed;
+                    bestMs = ms;
+                    bestName = std::string(toString(method)) + "/" + std::to_string(level) + (m ? " x" + std::to_string(m) : "");
+                }
+                break;
+            }
+        }
+    }
+    const double autoMs = medianFrameMs(renderer, scene, repeats);
+    row["auto_ms"] = autoMs;
+    if (best) {
+        row["fixed"] = bestName;
+        row["fixed_ms"] = bestMs;
+        row["ratio"] = autoMs / bestMs;
+    }
+    return row;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    retainFreedFrameMemory();
+    long cases = 3000, costScenes = 50;
+    int repeats = 5;
+    std::uint64_t firstSeed = std::uint64_t(std::chrono::system_clock::now().time_since_epoch().count()) % 1000000000u;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        if (!std::strcmp(argv[i], "--cases")) cases = std::max(1L, std::atol(argv[i + 1]));
+        else if (!std::strcmp(argv[i], "--seed")) firstSeed = std::strtoull(argv[i + 1], nullptr, 10);
+        else if (!std::strcmp(argv[i], "--cost-scenes")) costScenes = std::max(0L, std::atol(argv[i + 1]));
+        else if (!std::strcmp(argv[i], "--repeats")) repeats = std::max(1, std::atoi(argv[i + 1]));
+        else {
+            std::fprintf(stderr, "usage: %s [--cases N] [--seed S] [--cost-scenes N] [--repeats N]\n", argv[0]);
+            return 2;
+        }
+    }
+    ContextOptions options;
+    if (const char* name = std::getenv("PHONGD_BACKEND")) options.backend = parseBackend(name).value_or(Backend::Auto);
+    GLRenderer renderer(options, Limits{});
+
+    long promised = 0, broken = 0, objectBroken = 0, warned = 0, falseAlarms = 0, invalid = 0;
+    long underPredicted = 0;
+    std::vector<double> overPrediction, planningMs, planningShare;
+    Json brokenCases = Json::array(), falseAlarmCases = Json::array();
+    const auto start = std::chrono::steady_clock::now();
+    for (long i = 0; i < cases; ++i) {
+        const test::PromiseCase result = test::runPromiseCase(renderer, test::randomScene(firstSeed + std::uint64_t(i)));
+        if (!result.parsed) {
+            ++invalid;
+            continue;
+        }
+        planningMs.push_back(result.planningMs);
+        if (result.frameMs > 0.0) planningShare.push_back(result.planningMs / result.frameMs);
+        if (result.promised) {
+            ++promised;
+            overPrediction.push_back(result.predicted / std::max(result.measured, kMeasuredFloor));
+            underPredicted += overPrediction.back() < 1.0;
+        } else {
+            ++warned;
+        }
+        if (result.brokenPromise()) {
+            ++broken;
+            if (brokenCases.size() < 20) brokenCases.push_back(result.line());
+        } else if (result.objectOverPromise >= 0) {
+            ++objectBroken;
+        }
+        if (result.falseAlarm()) {
+            ++falseAlarms;
+            if (falseAlarmCases.size() < 20) falseAlarmCases.push_back(result.line());
+        }
+        if ((i + 1) % 250 == 0) std::fprintf(stderr, "%ld/%ld cases\n", i + 1, cases);
+    }
+    const double promiseSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    Json cost = Json::array();
+    std::vector<double> ratios;
+    long over125 = 0, noFixed = 0, autoOver = 0;
+    for (long i = 0; i < costScenes; ++i) {
+        Json row = costCase(renderer, test::randomScene(firstSeed + std::uint64_t(i)), repeats);
+        // Only where auto meets its budget: a frame that breaks it is cheap for the wrong reason.
+        const bool autoWithin = row["auto_error_255"].get<double>() <= row["budget_255"].get<double>();
+        if (!autoWithin) {
+            ++autoOver;
+        } else if (row.contains("ratio")) {
+            ratios.push_back(row["ratio"].get<double>());
+            over125 += ratios.back() > 1.25;
+        } else {
+            ++noFixed;
+        }
+        cost.push_back(row);
+    }
+
+    Json out;
+    out["command"] = "phongd_auto_promise_bench --cases " + std::to_string(cases) + " --seed " + std::to_string(firstSeed) +
+                     " --cost-scenes " + std::to_string(costScenes) + " --repeats " + std::to_string(repeats);
+    out["renderer"] = renderer.info().renderer;
+    out["cases"] = cases;
+    out["invalid_scenes"] = invalid;
+    out["promised"] = promised;
+    out["promised_and_over"] = broken;
+    out["objects_over_a_promise_in_warned_scenes"] = objectBroken;
+    out["warned_cannot_be_met"] = warned;
+    out["false_cannot_be_met"] = falseAlarms;
+    out["over_prediction_promised"] = summary(overPrediction);
+    out["under_predicted_promised"] = underPredicted;  // predicted < measured
+    out["planning_ms"] = summary(planningMs);
+    out["planning_share_of_frame"] = summary(planningShare);
+    out["promise_run_seconds"] = promiseSeconds;
+    out["first_broken"] = brokenCases;
+    out["first_false_alarms"] = falseAlarmCases;
+    out["cost"] = {{"scenes", costScenes}, {"auto_over_its_budget", autoOver}, {"no_fixed_setting_meets", noFixed},
+                   {"auto_over_cheapest_fixed", summary(ratios)}, {"over_1_25x", over125}, {"rows", cost}};
+    std::printf("%s\n", out.dump(2).c_str());
+    return 0;
+}
