@@ -102,8 +102,8 @@ TEST_P(AutoPromiseGLTest, NoPromisedCaseMeasuresOverItsBudget) {
                 "promise in warned scenes, %d false \"cannot be met\", %d dark or empty\n",
                 toString(GetParam()), ran, begin, end - 1, promisedCount, brokenCount, objectBrokenCount,
                 falseAlarmCount, darkCount);
-    std::printf("[ property ] per case: planning %.3f ms, GL frame %.2f ms, reference %.1f ms\n", planningMs / ran,
-                frameMs / ran, referenceMs / ran);
+    std::printf("[ property ] per case: planning %.3f ms, GL frame %.2f ms, reference %.1f ms\n", planningMs / double(ran),
+                frameMs / double(ran), referenceMs / double(ran));
     if (falseAlarmCount) std::printf("[ property ] false alarms (warned, measured within the budget):\n%s", falseAlarms.c_str());
 
     // The generator's own promise: every kind is drawn, and the scenes show something.
