@@ -171,6 +171,7 @@ struct RenderOptions {
     TessellationLevel tessellation;  // auto
     double maxError = 0.5 / 255.0;   // intensity units: the interior max error the planner aims at
     int referenceSamples = 1;        // N: the reference renderer's N×N rays per pixel
+    bool verify = false;  // "verify": "full": measured against the reference, escalated until met (VerifiedRender.h)
 };
 
 struct Scene {

@@ -730,6 +730,7 @@ void readRender(FieldReader reader, RenderOptions& render, const Limits& limits)
     render.twoSided = reader.boolean("two_sided", render.twoSided);
     render.tessellation = readTessellation(reader, "tessellation", limits, render.tessellation);
     render.maxError = reader.number("max_error", render.maxError, Range::above(0.0));
+    render.verify = reader.choice("verify", {"none", "full"}, 0) == 1;
     reader.finish();
 }
 

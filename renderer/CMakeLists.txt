@@ -27,6 +27,7 @@ add_library(phongd_renderer STATIC
   SceneComparison.cpp
   SurfaceProgram.cpp
   Tessellation.cpp
+  VerifiedRender.cpp
   ViewTransform.cpp)
 target_include_directories(phongd_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # libdeflate compresses PNG's zlib stream (PngWriter); Debian ships its

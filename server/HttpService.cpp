@@ -811,6 +811,8 @@ void HttpService::Impl::render(const httplib::Request& req, httplib::Response& r
         res.set_header("Phongd-Plan", cached.planHeader);
         if (!cached.planWarning.empty()) res.set_header("Phongd-Warning", cached.planWarning);
     }
+    cached.verifiedHeader = outcome->verifiedHeader;
+    if (!cached.verifiedHeader.empty()) res.set_header("Phongd-Verified-Error", cached.verifiedHeader);
     res.status = 200;
     res.set_content(reinterpret_cast<const char*>(encoded.bytes.data()), encoded.bytes.size(), encoded.contentType);
     if (context.digest.empty()) {
@@ -866,6 +868,7 @@ bool HttpService::Impl::answerFromCache(const httplib::Request& req, httplib::Re
     res.set_header("Server-Timing", timing);
     if (!hit->planHeader.empty()) res.set_header("Phongd-Plan", hit->planHeader);
     if (!hit->planWarning.empty()) res.set_header("Phongd-Warning", hit->planWarning);
+    if (!hit->verifiedHeader.empty()) res.set_header("Phongd-Verified-Error", hit->verifiedHeader);
     res.status = 200;
     res.set_content(reinterpret_cast<const char*>(hit->bytes.data()), hit->bytes.size(), hit->contentType);
     return true;

@@ -7,7 +7,7 @@ std::size_t ImageCache::cost(const Entry& entry) {
     constexpr std::size_t kOverhead = 256;
     const CachedImage& image = *entry.image;
     return image.bytes.size() + image.contentType.size() + image.planHeader.size() + image.planWarning.size() +
-           entry.digest.size() + kOverhead;
+           image.verifiedHeader.size() + entry.digest.size() + kOverhead;
 }
 
 std::shared_ptr<const CachedImage> ImageCache::find(const std::string& digest) {

@@ -20,6 +20,7 @@ struct CachedImage {
     std::string contentType;
     std::string planHeader;     // Phongd-Plan
     std::string planWarning;    // Phongd-Warning; empty: none
+    std::string verifiedHeader;  // Phongd-Verified-Error; empty: not verified
 };
 
 struct ImageCacheStats {

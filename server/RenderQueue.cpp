@@ -293,6 +293,7 @@ RenderOutcome RenderQueue::runGL(SceneRenderer& renderer, Job& job, bool& handed
         }
         outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings, control);
         outcome.plan = renderer.gl().lastPlan();
+        outcome.verifiedHeader = renderer.lastVerifiedHeader();
         outcome.status = RenderOutcome::Status::Rendered;
     });
 }

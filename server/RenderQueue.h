@@ -43,6 +43,7 @@ struct RenderOutcome {
     std::optional<Comparison> comparison;  // Compare
     FrameTimings timings;
     std::optional<ScenePlan> plan;        // Render with a GL method: what the planner chose
+    std::string verifiedHeader;           // Render with render.verify: Phongd-Verified-Error
     double queuedMs = 0.0;
     std::string pointer;  // SceneError: the field
     std::string detail;   // SceneError: for the client; otherwise for the log only

@@ -52,6 +52,7 @@ add_executable(phongd_gl_tests
   NumericalStabilityGLTest.cpp
   AutoPromiseGLTest.cpp
   AutoPromiseCase.cpp
+  VerifiedRenderGLTest.cpp
   RandomScenes.cpp)
 target_link_libraries(phongd_gl_tests PRIVATE phongd::renderer GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

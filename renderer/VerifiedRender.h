@@ -1,0 +1,33 @@
+#pragma once
+// `"render": {"verify": "full"}`: the closed loop of the error budget. The
+// frame is drawn as planned, the reference renders the same scene once, and
+// the interior max (as /v1/compare measures it) decides: over max_error, the
+// objects that measure over it are escalated — Phong shading first, then
+// twice the tessellation level — and every area light gets twice its samples,
+// until the frame is within the budget or the limits allow no further step
+// (at most 16 frames).
+//
+// Thread: the GL renderer's; the reference runs on `referenceThreads` threads
+// (0: every core) meanwhile, blocking this one. The control's deadline covers
+// the whole loop.
+#include "GLRenderer.h"
+#include "Limits.h"
+#include "RenderControl.h"
+#include "Scene.h"
+
+namespace phongd {
+
+struct VerifiedFrame {
+    Image image;              // float: the last frame drawn, the one within the budget when met
+    ScenePlan plan;           // that frame's plan
+    double measuredError = 0.0;  // its interior max against the reference
+    bool met = false;         // measuredError ≤ max_error
+    int frames = 0;           // GL frames drawn: 1 when the plan met the budget as it was
+    double glMs = 0.0;        // over every frame: draw + readback
+    double referenceMs = 0.0;
+};
+
+VerifiedFrame renderVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits, int referenceThreads = 0,
+                             const RenderControl& control = {});
+
+}  // namespace phongd

@@ -1,0 +1,85 @@
+// render.verify "full" (renderer/VerifiedRender.h): a frame whose prediction
+// is wrong is measured against the reference and escalated until it meets
+// its budget; one the plan gets right is drawn once.
+#include "GLTestSupport.h"
+#include "ImageCompare.h"
+#include "RandomScenes.h"
+#include "SceneRenderer.h"
+#include "TestSupport.h"
+#include "VerifiedRender.h"
+
+#include <gtest/gtest.h>
+
+namespace phongd {
+namespace {
+
+using test::rendererFor;
+
+class VerifiedRenderGLTest : public testing::TestWithParam<Backend> {};
+
+// A spot whose cone falls between the four vertices of a two-triangle floor:
+// per-vertex shading loses the lit disc, which the plan does not see coming.
+TEST_P(VerifiedRenderGLTest, AWrongPredictionIsEscalatedUntilItMeetsTheBudget) {
+    Scene scene = test::sceneFrom(test::spotOverMeshQuadScene({96, 72}));
+    const double budget = scene.render.maxError;
+    const ReferenceFrame reference = renderReference(scene);
+    const std::vector<bool> mask = reference.silhouetteMask();
+    GLRenderer& renderer = rendererFor(GetParam());
+
+    // Unverified, the frame is far over the budget (the whole disc is lost),
+    // or this scene tests nothing.
+    const double unverified = compareImages(renderer.render(scene, Readback::Float), reference.image, &mask).maxError;
+    ASSERT_GT(unverified, 10.0 * budget);
+
+    scene.render.verify = true;
+    const VerifiedFrame frame = renderVerified(renderer, scene, Limits{});
+    std::printf("[ verify   ] %s: %d frames, GL %.2f ms, reference %.1f ms, measured %.3g/255 (unverified %.3g/255), plan %s\n",
+                toString(GetParam()), frame.frames, frame.glMs, frame.referenceMs, frame.measuredError * 255.0,
+                unverified * 255.0, frame.plan.header().c_str());
+    EXPECT_TRUE(frame.met);
+    EXPECT_GE(frame.frames, 2) << "the first frame was over the budget";
+    EXPECT_LE(frame.measuredError, budget);
+    // Measured again here, independently of the loop's own figure.
+    EXPECT_LE(compareImages(frame.image, reference.image, &mask).maxError, budget);
+    EXPECT_EQ(frame.plan.objects.at(0).method, ShadingMethod::Phong);
+}
+
+TEST_P(VerifiedRenderGLTest, AFrameWithinItsBudgetIsDrawnOnce) {
+    Scene scene = test::sceneFrom(R"({"image": {"width": 64, "height": 48}, "camera": {"position": [0, 0, 3]},
+        "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
+        "objects": [{"type": "sphere", "material": {"ks": 0}}], "render": {"verify": "full", "max_error": 0.0314}})");
+    ASSERT_TRUE(scene.render.verify);
+    const VerifiedFrame frame = renderVerified(rendererFor(GetParam()), scene, Limits{});
+    EXPECT_TRUE(frame.met);
+    EXPECT_EQ(frame.frames, 1);
+    EXPECT_GT(frame.referenceMs, 0.0);
+}
+
+// Through SceneRenderer, the entry point of the CLI and the service: the
+// header line says what was measured, and an unverified render has none.
+TEST_P(VerifiedRenderGLTest, TheSceneRendererReportsTheMeasuredError) {
+    ContextOptions options;
+    options.backend = GetParam();
+    SceneRenderer renderer(options, Limits{});
+    Scene scene = test::sceneFrom(test::spotOverMeshQuadScene());
+    renderer.render(scene);
+    EXPECT_EQ(renderer.lastVerifiedHeader(), "");
+    scene.render.verify = true;
+    const Image image = renderer.render(scene);
+    EXPECT_EQ(image.width, 64);
+    EXPECT_NE(renderer.lastVerifiedHeader().find("met=true"), std::string::npos) << renderer.lastVerifiedHeader();
+}
+
+TEST(VerifiedRenderParseGLTest, VerifyIsNoneOrFull) {
+    EXPECT_FALSE(test::sceneFrom(R"({"objects": [{"type": "sphere"}]})").render.verify);
+    EXPECT_TRUE(test::sceneFrom(R"({"objects": [{"type": "sphere"}], "render": {"verify": "full"}})").render.verify);
+    const ParseResult bad = parseScene(R"({"objects": [{"type": "sphere"}], "render": {"verify": "yes"}})", Limits{});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.problems.at(0).pointer, "/render/verify");
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, VerifiedRenderGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
+                         test::backendName);
+
+}  // namespace
+}  // namespace phongd
