@@ -17,19 +17,25 @@ using test::rendererFor;
 
 class VerifiedRenderGLTest : public testing::TestWithParam<Backend> {};
 
-// A spot whose cone falls between the four vertices of a two-triangle floor:
-// per-vertex shading loses the lit disc, which the plan does not see coming.
+// A frame the model gets wrong: random scene 50 (tests/RandomScenes.h), a
+// sphere and a cylinder under a point light and a disk light near them, where
+// the area-light term under-predicts the sampling error (promised 8/255 at 4
+// points, measured 22.5/255). The loop must find it and add samples. (The
+// spot over a two-triangle quad, once this test's scene, the model now gets
+// right: MeshTermsGLTest.)
 TEST_P(VerifiedRenderGLTest, AWrongPredictionIsEscalatedUntilItMeetsTheBudget) {
-    Scene scene = test::sceneFrom(test::spotOverMeshQuadScene({96, 72}));
+    Scene scene = test::sceneFrom(test::randomScene(50).json);
     const double budget = scene.render.maxError;
     const ReferenceFrame reference = renderReference(scene);
-    const std::vector<bool> mask = reference.silhouetteMask();
+    const std::vector<bool> mask = reference.notInteriorMask();
     GLRenderer& renderer = rendererFor(GetParam());
 
-    // Unverified, the frame is far over the budget (the whole disc is lost),
-    // or this scene tests nothing.
+    // Unverified, the plan promises the budget and the frame is over it, or
+    // this scene tests nothing.
     const double unverified = compareImages(renderer.render(scene, Readback::Float), reference.image, &mask).maxError;
-    ASSERT_GT(unverified, 10.0 * budget);
+    ASSERT_TRUE(renderer.lastPlan().withinBudget) << renderer.lastPlan().header();
+    ASSERT_GT(unverified, 2.0 * budget) << renderer.lastPlan().header();
+    const std::string unverifiedPlan = renderer.lastPlan().header();
 
     scene.render.verify = true;
     const VerifiedFrame frame = renderVerified(renderer, scene, Limits{});
@@ -41,7 +47,7 @@ TEST_P(VerifiedRenderGLTest, AWrongPredictionIsEscalatedUntilItMeetsTheBudget) {
     EXPECT_LE(frame.measuredError, budget);
     // Measured again here, independently of the loop's own figure.
     EXPECT_LE(compareImages(frame.image, reference.image, &mask).maxError, budget);
-    EXPECT_EQ(frame.plan.objects.at(0).method, ShadingMethod::Phong);
+    EXPECT_NE(frame.plan.header(), unverifiedPlan) << "the loop changed nothing";
 }
 
 TEST_P(VerifiedRenderGLTest, AFrameWithinItsBudgetIsDrawnOnce) {
