@@ -93,7 +93,13 @@ std::string ScenePlan::header() const {
     return text;
 }
 
-ScenePlan planScene(const Scene& scene, const Limits& limits) { return planScene(scene, analyseFrame(scene, limits)); }
+ScenePlan planScene(const Scene& scene, const Limits& limits) {
+    // The plan's time is the whole of it, the analysis included, as planFrame's.
+    const auto start = std::chrono::steady_clock::now();
+    ScenePlan plan = planScene(scene, analyseFrame(scene, limits));
+    plan.planningMs = millisecondsBetween(start, std::chrono::steady_clock::now());
+    return plan;
+}
 
 ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
     const auto start = std::chrono::steady_clock::now();
