@@ -115,27 +115,36 @@ std::uint64_t conesHolding(const Scene& scene, const glm::dvec3& P) {
     return cones;
 }
 
-}  // namespace
-
-std::vector<bool> ReferenceFrame::lightEdgeMask() const {
-    const int w = image.width, h = image.height;
+// True at each pixel of a w × h frame (rows top-down) where `alone(here)`
+// holds, or `differs(here, there)` for one of its 8 neighbours: the edges
+// both masks below are made of.
+template <class Alone, class Differs>
+std::vector<bool> edgeMask(int w, int h, Alone alone, Differs differs) {
     std::vector<bool> mask(static_cast<std::size_t>(w) * h, false);
-    if (conesAtCentre.empty()) return mask;
     for (int row = 0; row < h; ++row) {
         for (int x = 0; x < w; ++x) {
             const std::size_t here = static_cast<std::size_t>(row) * w + x;
-            bool edge = false;
+            bool edge = alone(here);
             for (int dy = -1; dy <= 1 && !edge; ++dy) {
                 for (int dx = -1; dx <= 1 && !edge; ++dx) {
                     const int nx = x + dx, ny = row + dy;
                     if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-                    edge = conesAtCentre[static_cast<std::size_t>(ny) * w + nx] != conesAtCentre[here];
+                    edge = differs(here, static_cast<std::size_t>(ny) * w + nx);
                 }
             }
             mask[here] = edge;
         }
     }
     return mask;
+}
+
+}  // namespace
+
+std::vector<bool> ReferenceFrame::lightEdgeMask() const {
+    if (conesAtCentre.empty()) return std::vector<bool>(static_cast<std::size_t>(image.width) * image.height, false);
+    return edgeMask(
+        image.width, image.height, [](std::size_t) { return false; },
+        [&](std::size_t here, std::size_t there) { return conesAtCentre[there] != conesAtCentre[here]; });
 }
 
 std::vector<bool> ReferenceFrame::notInteriorMask() const {
@@ -146,27 +155,15 @@ std::vector<bool> ReferenceFrame::notInteriorMask() const {
 }
 
 std::vector<bool> ReferenceFrame::silhouetteMask() const {
-    const int w = image.width, h = image.height;
-    std::vector<bool> mask(static_cast<std::size_t>(w) * h, false);
-    for (int row = 0; row < h; ++row) {
-        for (int x = 0; x < w; ++x) {
-            const std::size_t here = static_cast<std::size_t>(row) * w + x;
-            const float creaseCosine = 0.9063f;  // cos 25°
-            // Background pixels are no surface's interior.
-            bool edge = objectAtCentre[here] < 0;
-            for (int dy = -1; dy <= 1 && !edge; ++dy) {
-                for (int dx = -1; dx <= 1 && !edge; ++dx) {
-                    const int nx = x + dx, ny = row + dy;
-                    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-                    const std::size_t there = static_cast<std::size_t>(ny) * w + nx;
-                    edge = objectAtCentre[there] != objectAtCentre[here] || partAtCentre[there] != partAtCentre[here] ||
-                           glm::dot(normalAtCentre[there], normalAtCentre[here]) < creaseCosine;
-                }
-            }
-            mask[static_cast<std::size_t>(row) * w + x] = edge;
-        }
-    }
-    return mask;
+    const float creaseCosine = 0.9063f;  // cos 25°
+    return edgeMask(
+        image.width, image.height,
+        // Background pixels are no surface's interior.
+        [&](std::size_t here) { return objectAtCentre[here] < 0; },
+        [&](std::size_t here, std::size_t there) {
+            return objectAtCentre[there] != objectAtCentre[here] || partAtCentre[there] != partAtCentre[here] ||
+                   glm::dot(normalAtCentre[there], normalAtCentre[here]) < creaseCosine;
+        });
 }
 
 ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threads,
