@@ -44,9 +44,6 @@ constexpr double kRayObjectNs = 20.0;
 constexpr double kRayShadeLightNs = 100.0;
 constexpr double kRayShadeAreaLightNs = 60000.0;
 
-int lightEvaluations(const Light& light, std::size_t index, const ScenePlan& plan) {
-    return std::holds_alternative<AreaLight>(light) ? plan.areaSamples(index) : 1;
-}
 
 // The pixels a mesh's triangles cover, each counted as often as it is drawn:
 // the sum over its triangles of each one's area on screen, bounded by the
@@ -138,6 +135,10 @@ double partsAndTexturesNs(const Object& object, double pixels) {
 }
 
 }  // namespace
+
+int lightEvaluations(const Light& light, std::size_t index, const ScenePlan& plan) {
+    return std::holds_alternative<AreaLight>(light) ? plan.areaSamples(index) : 1;
+}
 
 ObjectCost objectGlCost(const Object& object, double pixels, ShadingMethod method, long long triangles,
                         double evaluations) {

@@ -55,6 +55,10 @@ CostEstimate estimateCost(const Scene& scene, const FrameAnalysis& analysis, con
 CostEstimate estimateCost(const Scene& scene, const Limits& limits, int referenceThreads = 0,
                           int referenceSamples = 0);
 
+// The points at which scene light `index` is evaluated for each lit point:
+// an area light's planned samples, 1 for any other light.
+int lightEvaluations(const Light& light, std::size_t index, const ScenePlan& plan);
+
 // One object's GL milliseconds: its triangles set up and lit per vertex
 // (flat, Gouraud) and its pixels shaded (per light where Phong), with its
 // parts and textures; `lightEvaluations` counts an area light's samples. The

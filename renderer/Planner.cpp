@@ -1,5 +1,6 @@
 #include "Planner.h"
 
+#include "CostEstimate.h"
 #include "ErrorModel.h"
 #include "FrameAnalysis.h"
 #include "Milliseconds.h"
@@ -157,10 +158,8 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
     }
 
     // Every light is evaluated once a lit point, an area light at each of its planned samples.
-    double lightEvaluations = 0.0;
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        lightEvaluations += std::holds_alternative<AreaLight>(scene.lights[i]) ? plan.areaSamples(i) : 1;
-    }
+    double evaluations = 0.0;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) evaluations += lightEvaluations(scene.lights[i], i, plan);
 
     // Then each object: the cheapest method and level within what is left.
     const long long triangleShare = limits.maxTriangles / std::max(visibleObjects, 1);
@@ -203,7 +202,7 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
                 if (!forced && level > 1 && triangleCount(object.shape, level) > triangleShare) break;
                 const double error = predictObjectError(view, object, method, level);
                 const double cost =
-                    view.visible ? objectGlCost(object, pixels, method, triangleCount(object.shape, level), lightEvaluations).totalMs
+                    view.visible ? objectGlCost(object, pixels, method, triangleCount(object.shape, level), evaluations).totalMs
                                  : 0.0;
                 const bool meets = error <= objectTarget;
                 const bool bestMeets = found && bestError <= objectTarget;
