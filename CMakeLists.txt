@@ -55,10 +55,27 @@ add_library(phongd_httplib INTERFACE)
 target_include_directories(phongd_httplib SYSTEM INTERFACE "${PHONGD_HTTPLIB_DIR}")
 target_link_libraries(phongd_httplib INTERFACE Threads::Threads)
 
+# A frame's stages, one library each (README.md, "Layout").
 add_subdirectory(api)
+add_subdirectory(frame)
+add_subdirectory(geometry)
+add_subdirectory(plan)
+add_subdirectory(image)
+add_subdirectory(reference)
 add_subdirectory(shaders)
-add_subdirectory(renderer)
-add_subdirectory(server)
+add_subdirectory(gl)
+add_subdirectory(compare)
+add_subdirectory(http)
+add_subdirectory(cli)
+# Every stage of a frame, and the service with the command line, each as one
+# target: for the tests and benchmarks that use them all.
+add_library(phongd_renderer INTERFACE)
+target_link_libraries(phongd_renderer INTERFACE phongd::compare phongd::gl phongd::reference phongd::image
+                      phongd::plan phongd::geometry phongd::frame phongd::api)
+add_library(phongd::renderer ALIAS phongd_renderer)
+add_library(phongd_server INTERFACE)
+target_link_libraries(phongd_server INTERFACE phongd::http phongd::cli phongd::bench_command)
+add_library(phongd::server ALIAS phongd_server)
 
 if(PHONGD_BUILD_TESTS)
   enable_testing()

@@ -20,7 +20,7 @@
 #include "ImageCompare.h"
 #include "RenderError.h"
 #include "SceneParser.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <nlohmann/json.hpp>
 

@@ -16,7 +16,7 @@
 #include "ImageCompare.h"
 #include "RenderError.h"
 #include "SceneParser.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <algorithm>
 #include <chrono>

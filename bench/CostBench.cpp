@@ -13,7 +13,7 @@
 #include "FrameMemory.h"
 #include "GLRenderer.h"
 #include "RenderError.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 #include "SceneParser.h"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // closed form and against brute force, and the sampling pattern. No GL.
 #include "AreaLightSampling.h"
 #include "TestSupport.h"
-#include "reference/Illumination.h"
+#include "Illumination.h"
 
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>

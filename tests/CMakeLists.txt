@@ -184,7 +184,7 @@ endif()
 
 # The oracle shares no code with what it judges (tests/ReferenceIncludes.cmake).
 add_test(NAME ReferenceSharesNoCodeWithTheGLPath
-         COMMAND ${CMAKE_COMMAND} -DREFERENCE_DIR=${PROJECT_SOURCE_DIR}/renderer/reference
+         COMMAND ${CMAKE_COMMAND} -DREFERENCE_DIR=${PROJECT_SOURCE_DIR}/reference
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ReferenceIncludes.cmake)
 
 # The docs' pictures as the code renders them on llvmpipe, with their PNG

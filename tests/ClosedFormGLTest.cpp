@@ -6,7 +6,7 @@
 #include "ImageEncoder.h"
 #include "RenderError.h"
 #include "TestSupport.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>

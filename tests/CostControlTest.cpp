@@ -4,7 +4,7 @@
 #include "CostEstimate.h"
 #include "RenderError.h"
 #include "TestSupport.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 // form rather than hidden by their agreement.
 #include "GLTestSupport.h"
 #include "TestSupport.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>

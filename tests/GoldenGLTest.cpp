@@ -5,7 +5,7 @@
 #include "GLTestSupport.h"
 #include "ImageCompare.h"
 #include "TestSupport.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // interior mask. No GL.
 #include "ImageCompare.h"
 #include "TestSupport.h"
-#include "reference/RayGeometry.h"
-#include "reference/ReferenceRenderer.h"
+#include "RayGeometry.h"
+#include "ReferenceRenderer.h"
 
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>

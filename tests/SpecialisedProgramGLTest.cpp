@@ -7,7 +7,7 @@
 #include "GLTestSupport.h"
 #include "Tessellation.h"
 #include "ImageCompare.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>

@@ -16,7 +16,7 @@
 #include "PlanJson.h"
 #include "SceneComparison.h"
 #include "TestSupport.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -20,8 +20,11 @@ add_compile_options(-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,add
                     -fno-sanitize-recover=undefined)
 add_link_options(-fsanitize=fuzzer,address,undefined)
 set(api "${PHONGD_SOURCE_DIR}/api")
-set(renderer "${PHONGD_SOURCE_DIR}/renderer")
-include_directories("${api}" "${renderer}")
+set(frame "${PHONGD_SOURCE_DIR}/frame")
+set(geometry "${PHONGD_SOURCE_DIR}/geometry")
+set(plan "${PHONGD_SOURCE_DIR}/plan")
+set(image "${PHONGD_SOURCE_DIR}/image")
+include_directories("${api}" "${frame}" "${geometry}" "${plan}" "${image}")
 
 # Texture files: the decoding interface (all three targets).
 add_library(fuzz_texture_decoding OBJECT "${api}/Texture.cpp" "${api}/TextureDecoding.cpp")
@@ -54,14 +57,14 @@ add_executable(phongd_scene_fuzzer
   "${api}/Problems.cpp"
   "${api}/SceneDigest.cpp"
   "${api}/SceneParser.cpp"
-  "${renderer}/AreaLightSampling.cpp"
-  "${renderer}/CostEstimate.cpp"
-  "${renderer}/DepthMapping.cpp"
-  "${renderer}/ErrorModel.cpp"
-  "${renderer}/FrameAnalysis.cpp"
-  "${renderer}/Planner.cpp"
-  "${renderer}/Tessellation.cpp"
-  "${renderer}/ViewTransform.cpp")
+  "${geometry}/AreaLightSampling.cpp"
+  "${plan}/CostEstimate.cpp"
+  "${geometry}/DepthMapping.cpp"
+  "${plan}/ErrorModel.cpp"
+  "${plan}/FrameAnalysis.cpp"
+  "${plan}/Planner.cpp"
+  "${geometry}/Tessellation.cpp"
+  "${geometry}/ViewTransform.cpp")
 target_link_libraries(phongd_scene_fuzzer PRIVATE fuzz_loaders fuzz_texture_decoding crypto)
 
 # The mesh-file loaders alone, fuzzed at request sizes (MeshFileFuzzer.cpp).
@@ -70,5 +73,5 @@ target_link_libraries(phongd_mesh_file_fuzzer PRIVATE fuzz_loaders fuzz_texture_
 
 # Texture files: the decoding interface and OpenImageIO's readers behind it.
 add_executable(phongd_texture_fuzzer "${PHONGD_SOURCE_DIR}/fuzz/TextureFuzzer.cpp"
-               "${renderer}/oiio/OiioPlugin.cpp")
+               "${image}/oiio/OiioPlugin.cpp")
 target_link_libraries(phongd_texture_fuzzer PRIVATE fuzz_texture_decoding OpenImageIO OpenImageIO_Util)

@@ -4,7 +4,7 @@
 //   node tests/contract/contract.js --phongd build/phongd [--serve]
 //
 // 1. api/openapi.json is a valid OpenAPI 3.1 document (swagger-parser), and
-//    names every route that server/HttpService.cpp installs.
+//    names every route that http/HttpService.cpp installs.
 // 2. The scene's JSON Schema, the standalone form of components.schemas that
 //    the server serves at /v1/scene.schema.json, compiles under ajv's draft
 //    2020-12 (strict), and accepts every scene in the repository, which the
@@ -29,7 +29,7 @@ const { startPhongd } = require("../node/startPhongd");
 const Ajv2020 = require("ajv/dist/2020").default;
 
 
-// Routes documented ahead of server/HttpService.cpp. The check says so, and
+// Routes documented ahead of http/HttpService.cpp. The check says so, and
 // fails once the server installs one: take it off the list then.
 const NOT_SERVED_YET = new Set([]);
 
@@ -188,13 +188,13 @@ function validScenes(repo) {
   return files;
 }
 
-// The routes server/HttpService.cpp installs, as string literals, and the
-// playground's, as server/Playground.h lists them in kPlaygroundRoutes.
+// The routes http/HttpService.cpp installs, as string literals, and the
+// playground's, as http/Playground.h lists them in kPlaygroundRoutes.
 function serverRoutes(repo) {
-  const source = fs.readFileSync(path.join(repo, "server/HttpService.cpp"), "utf8");
+  const source = fs.readFileSync(path.join(repo, "http/HttpService.cpp"), "utf8");
   // The /v1/ routes, and /metrics where Prometheus looks for it.
   const routes = [...source.matchAll(/"(\/v1\/[A-Za-z0-9_.\/-]+|\/metrics)"/g)].map((m) => m[1]);
-  const playground = fs.readFileSync(path.join(repo, "server/Playground.h"), "utf8");
+  const playground = fs.readFileSync(path.join(repo, "http/Playground.h"), "utf8");
   const list = /kPlaygroundRoutes\[\]\s*=\s*\{(.*)\};/.exec(playground);
   if (list) routes.push(...[...list[1].matchAll(/"([^"]*)"/g)].map((m) => m[1]));
   return new Set(routes);
@@ -355,7 +355,7 @@ async function main() {
     console.log(`contract: api/openapi.json is valid OpenAPI ${openapi.openapi}; ${documented.size} routes, ` +
                 `${Object.keys(openapi.components.schemas).length} schemas, ${withDefaults.length} defaults valid by their own schema`);
     if (NOT_SERVED_YET.size > 0) {
-      console.log(`contract: documented, not yet installed by server/HttpService.cpp: ${[...NOT_SERVED_YET].join(", ")}`);
+      console.log(`contract: documented, not yet installed by http/HttpService.cpp: ${[...NOT_SERVED_YET].join(", ")}`);
     }
     console.log(`contract: valid scenes accepted by the schema and the parser: ${validAccepted} of ${scenes.length} ` +
                 `in the repository, ${edgesAccepted} of ${cases.valid.length} at the edges of the ranges`);

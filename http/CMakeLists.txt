@@ -1,4 +1,5 @@
-# The HTTP service (phongd_server) and the phongd executable (CLI + service).
+# The HTTP service (phongd_http): routes, request checks, the render queue,
+# metrics, logging and the documents it serves.
 # The commit the binary is built from, refreshed at every build; PHONGD_COMMIT
 # names it where the sources are not a git checkout (docker/Dockerfile).
 set(PHONGD_COMMIT "" CACHE STRING "The commit phongd is built from, where the sources are no git checkout")
@@ -61,27 +62,19 @@ foreach(file_and_name IN ITEMS "index.html|playgroundIndexHtml" "playground.js|p
   list(APPEND PHONGD_PLAYGROUND_SOURCES ${source})
 endforeach()
 
-add_library(phongd_server STATIC
+add_library(phongd_http STATIC
   ${PHONGD_BUILD_COMMIT_SOURCE}
   ${PHONGD_OPENAPI_SOURCE}
   ${PHONGD_PLAYGROUND_SOURCES}
   ApiDocuments.cpp
-  BenchChart.cpp
-  BenchCommand.cpp
-  BenchProgress.cpp
-  BenchRows.cpp
   MeshUpload.cpp
   MultipartScene.cpp
-  CliSupport.cpp
-  CompareCommand.cpp
   ComparisonJson.cpp
   ConnectionGuard.cpp
   ConnectionStream.cpp
   Cors.cpp
   ImageCache.cpp
-  PlanCommand.cpp
   PlanJson.cpp
-  PlanText.cpp
   Playground.cpp
   HttpService.cpp
   Log.cpp
@@ -89,22 +82,15 @@ add_library(phongd_server STATIC
   Metrics.cpp
   Problem.cpp
   ProcessMetrics.cpp
-  RenderCommand.cpp
   RenderQueue.cpp
-  ServeCommand.cpp
-  Shutdown.cpp
   TraceContext.cpp)
-add_dependencies(phongd_server phongd_build_commit)
-target_include_directories(phongd_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(phongd_http phongd_build_commit)
+target_include_directories(phongd_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # httplib listens with a backlog of 5: a burst of connections past it waits
 # for SYN retries (1 s, 3 s, ...) before phongd even sees it. The kernel caps
 # it at net.core.somaxconn.
-target_compile_definitions(phongd_server PRIVATE PHONGD_VERSION="${PROJECT_VERSION}" CPPHTTPLIB_LISTEN_BACKLOG=1024)
-target_link_libraries(phongd_server
-  PUBLIC phongd::renderer spdlog::spdlog
+target_compile_definitions(phongd_http PRIVATE PHONGD_VERSION="${PROJECT_VERSION}" CPPHTTPLIB_LISTEN_BACKLOG=1024)
+target_link_libraries(phongd_http
+  PUBLIC phongd::compare spdlog::spdlog
   PRIVATE phongd_httplib phongd_warnings prometheus-cpp::core)
-add_library(phongd::server ALIAS phongd_server)
-
-add_executable(phongd main.cpp LimitOptions.cpp)
-target_link_libraries(phongd PRIVATE phongd::server CLI11::CLI11 phongd_warnings)
-set_target_properties(phongd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_library(phongd::http ALIAS phongd_http)

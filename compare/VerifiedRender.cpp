@@ -1,7 +1,7 @@
 #include "VerifiedRender.h"
 
 #include "SceneComparison.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <algorithm>
 

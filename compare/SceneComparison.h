@@ -5,7 +5,7 @@
 #include "GLRenderer.h"
 #include "FrameAnalysis.h"
 #include "ImageCompare.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <memory>
 

@@ -6,7 +6,7 @@
 // Thread: as GLRenderer (the thread that constructs it owns its context).
 #include "GLRenderer.h"
 #include "VerifiedRender.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <cstdio>
 #include <optional>

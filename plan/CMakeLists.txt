@@ -1,0 +1,12 @@
+# From a scene to what will be drawn, and at what cost: the frame's analysis,
+# the planner and its error model, the cost estimate, the depth buffer's risk.
+# Links no GL stack (tests/LinkRules.cmake).
+add_library(phongd_plan STATIC
+  CostEstimate.cpp
+  DepthRisk.cpp
+  ErrorModel.cpp
+  FrameAnalysis.cpp
+  Planner.cpp)
+target_include_directories(phongd_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phongd_plan PUBLIC phongd::geometry phongd::frame phongd::api PRIVATE phongd_warnings)
+add_library(phongd::plan ALIAS phongd_plan)

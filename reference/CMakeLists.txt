@@ -1,0 +1,8 @@
+# The oracle: a CPU ray caster in double precision (ReferenceRenderer.h).
+add_library(phongd_reference STATIC
+  Illumination.cpp
+  RayGeometry.cpp
+  ReferenceRenderer.cpp)
+target_include_directories(phongd_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phongd_reference PUBLIC phongd::frame phongd::api PRIVATE phongd::plan phongd_warnings)
+add_library(phongd::reference ALIAS phongd_reference)
