@@ -248,7 +248,7 @@ CompactParse parseCompactJson(std::string_view text, bool readArraysAhead) {
         return result;
     }
     CompactDocument document;
-    // The long number arrays read ahead; nlohmann reads the rest, the same length.
+    // The long number arrays read ahead; nlohmann reads the rest, each array a short placeholder.
     std::optional<PrepackedText> prepacked = readArraysAhead ? prepackNumberArrays(text) : std::nullopt;
     const std::string_view input = prepacked ? std::string_view(prepacked->text) : text;
     CompactBuilder builder(document, kBudgetFactor * text.size() + kBudgetSlack, prepacked ? &prepacked->arrays : nullptr);

@@ -143,11 +143,9 @@ std::optional<PrepackedText> prepackNumberArrays(std::string_view text) {
             PackedNumbers packed;
             const std::size_t end = readArray(text, i, packed);
             const std::string placeholder = "\"\\u0000" + std::to_string(result.arrays.size()) + "\"";
-            if (end != 0 && packed.size() > kInlineElements && placeholder.size() <= end - i) {
-                if (result.text.empty()) result.text.reserve(n);
+            if (end != 0 && packed.size() > kInlineElements) {
                 result.text.append(text.substr(copied, i - copied));
                 result.text.append(placeholder);
-                for (std::size_t k = i + placeholder.size(); k < end; ++k) result.text += text[k] == '\n' ? '\n' : ' ';
                 copied = end;
                 result.arrays.push_back(std::move(packed));
                 i = end;

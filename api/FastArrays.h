@@ -22,9 +22,13 @@
 
 namespace phongd {
 
-// The document with every array taken replaced by a placeholder string of the
-// same length (a JSON string: \u0000 and its index in `arrays`; then spaces,
-// new lines kept), so that every byte position nlohmann reports is the original's.
+// The document with every array taken replaced by a placeholder string (a
+// JSON string: \u0000 and its index in `arrays`), nothing else: the numbers'
+// characters are not handed on as padding, which nlohmann's lexer would step
+// over one by one and keep as its "last read" token, most of what was left of
+// the cost. Byte positions past a placeholder are therefore not the
+// original's; they are never seen, since a document refused is read again
+// the plain way (parseCompactJson).
 struct PrepackedText {
     std::string text;
     std::vector<PackedNumbers> arrays;  // in document order

@@ -1,6 +1,7 @@
 // The long number arrays read ahead of nlohmann (FastArrays.h) give the
 // document, the problems and the errors that nlohmann's reading gives alone.
 #include "CompactJson.h"
+#include "FastArrays.h"
 
 #include <gtest/gtest.h>
 
@@ -95,6 +96,22 @@ TEST(FastArrays, ARandomMeshReadsAlike) {
     }
     expectSameReading("{\"objects\": [{\"type\": \"mesh\",\n \"positions\": [" + elements(positions) +
                       "],\n \"indices\": [\n" + elements(indices) + "\n]}]}");
+}
+
+// What is left for nlohmann is the document without the arrays' characters:
+// stepping over them one by one (as padding) was most of the read's cost.
+TEST(FastArrays, NlohmannIsLeftOnlyTheTextAroundTheArrays) {
+    std::string numbers;
+    for (int i = 0; i < 20000; ++i) numbers += (i ? ", " : "") + std::to_string(i) + ".25";
+    const std::string around = R"({"objects": [{"type": "mesh", "positions": [)";
+    const std::string text = around + numbers + "]}]}";
+    const std::optional<PrepackedText> prepacked = prepackNumberArrays(text);
+    ASSERT_TRUE(prepacked);
+    ASSERT_EQ(prepacked->arrays.size(), 1u);
+    EXPECT_EQ(prepacked->arrays[0].size(), 20000u);
+    // The text around the array and one placeholder ("\u0000" and its index, quoted).
+    EXPECT_EQ(prepacked->text, around.substr(0, around.size() - 1) + "\"\\u00000\"" + "}]}");
+    expectSameReading(text);
 }
 
 }  // namespace
