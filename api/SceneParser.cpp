@@ -852,6 +852,12 @@ ParseResult parseScene(std::string_view text, const Limits& limits, std::string_
     } filesScope(recorded);
     readScene(parsed.document->root, scene, limits, problems);
     if (problems.empty()) {
+        // Each mesh's digest, once: the GL mesh cache and the planner's mesh
+        // facts are keyed by it (an uploaded mesh comes with its own).
+        for (Object& object : scene.objects) {
+            auto* mesh = std::get_if<TriangleMesh>(&object.shape);
+            if (mesh && mesh->contentDigest.empty()) mesh->contentDigest = meshDigest(*mesh);
+        }
         result.scene = std::move(scene);
         if (!digestContext.empty()) {
             result.digest = sceneDigest(*parsed.document, std::string(digestContext) + recorded.digests());

@@ -19,6 +19,7 @@ add_library(phongd_renderer STATIC
   ImageCompare.cpp
   ImageEncoder.cpp
   LightUniforms.cpp
+  MeshFacts.cpp
   OpenImageIOPlugin.cpp
   Planner.cpp
   PngWriter.cpp

@@ -4,6 +4,7 @@
 
 #include "RenderError.h"
 #include "AreaLightSampling.h"
+#include "MeshFacts.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
 
@@ -100,15 +101,9 @@ double boundPixels(const Object& object, const BoundingSphere& bound, const Came
     }
     double layers = 1.0;
     if (auto mesh = std::get_if<TriangleMesh>(&object.shape)) {
-        double area = 0.0;
-        auto at = [&](std::uint32_t i) {
-            return glm::dvec3(object.worldFromObject *
-                              glm::dvec4(mesh->positions[3 * i], mesh->positions[3 * i + 1], mesh->positions[3 * i + 2], 1.0));
-        };
-        for (std::size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
-            const glm::dvec3 a = at(mesh->indices[t]), b = at(mesh->indices[t + 1]), c = at(mesh->indices[t + 2]);
-            area += 0.5 * glm::length(glm::cross(b - a, c - a));
-        }
+        // Its triangles' area, measured once per mesh and kept (MeshFacts.h).
+        const double area =
+            worldMeshFacts(MeshFactsCache::shared().facts(*mesh), *mesh, object.worldFromObject).area;
         if (bound.radius > 0.0) layers = std::max(1.0, area / (2.0 * 3.141592653589793 * bound.radius * bound.radius));
     }
     const double disk = 3.141592653589793 * radiusPixels * radiusPixels;
@@ -158,7 +153,12 @@ double projectedPixels(const Object& object, const BoundingSphere& bound, const 
                        const ViewTransform& transform, int width, int height) {
     const double estimate = boundPixels(object, bound, camera, width, height);
     if (auto mesh = std::get_if<TriangleMesh>(&object.shape)) {
-        return std::max(estimate, drawnMeshPixels(*mesh, object.worldFromObject, transform, width, height));
+        // Kept with the mesh for the views it was last seen in: a repeated
+        // frame does not walk its triangles again.
+        const double drawn = MeshFactsCache::shared().coveredPixels(
+            *mesh, transform.clipFromWorld() * object.worldFromObject, width, height,
+            [&] { return drawnMeshPixels(*mesh, object.worldFromObject, transform, width, height); });
+        return std::max(estimate, drawn);
     }
     return estimate;
 }

@@ -3,6 +3,7 @@
 #include "ObjectMaterials.h"
 
 #include "AreaLightSampling.h"
+#include "MeshFacts.h"
 #include "Overloaded.h"
 #include "ViewTransform.h"
 
@@ -91,47 +92,6 @@ double nearestDistance(const Object& object, const BoundingSphere& bound, const 
     return std::max(glm::length(p - bound.center) - bound.radius, 1e-3 * bound.radius);
 }
 
-// A bound over a mesh's triangles, as the GL path and the reference draw
-// them: the largest angle between two vertex normals of one triangle (the
-// area-weighted ones where the mesh gives none), and the longest edge in
-// world units. One pass over the triangles.
-struct MeshSummary {
-    double normalTurn = 0.0;
-    double edge = 0.0;
-};
-MeshSummary summariseMesh(const TriangleMesh& mesh, const glm::dmat4& worldFromObject) {
-    MeshSummary summary;
-    const std::vector<float> computed =
-        mesh.normals.size() == mesh.positions.size() ? std::vector<float>{} : areaWeightedNormals(mesh.positions, mesh.indices);
-    const std::vector<float>& normals = computed.empty() ? mesh.normals : computed;
-    auto normal = [&](std::uint32_t i) { return glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]); };
-    auto position = [&](std::uint32_t i) {
-        return glm::dvec3(worldFromObject * glm::dvec4(mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2], 1.0));
-    };
-    // acos falls as its argument grows, so the largest angle is the acos of the
-    // smallest cosine: one acos per mesh, not three per triangle.
-    double smallestCos = 1.0, longestSquared = 0.0;
-    bool zeroNormal = false;
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const std::uint32_t ia = mesh.indices[t], ib = mesh.indices[t + 1], ic = mesh.indices[t + 2];
-        const glm::dvec3 a = normal(ia), b = normal(ib), c = normal(ic);
-        for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
-            const double lp = glm::length(p), lq = glm::length(q);
-            if (lp == 0.0 || lq == 0.0) {
-                zeroNormal = true;  // nothing about its shading is predictable
-                continue;
-            }
-            smallestCos = std::min(smallestCos, std::clamp(glm::dot(p, q) / (lp * lq), -1.0, 1.0));
-        }
-        const glm::dvec3 pa = position(ia), pb = position(ib), pc = position(ic);
-        longestSquared = std::max({longestSquared, glm::dot(pb - pa, pb - pa), glm::dot(pc - pb, pc - pb),
-                                   glm::dot(pa - pc, pa - pc)});
-    }
-    summary.normalTurn = zeroNormal ? kPi : std::acos(smallestCos);
-    summary.edge = std::sqrt(longestSquared);
-    return summary;
-}
-
 }  // namespace
 
 double normalTurn(const Shape& shape, int level) {
@@ -159,9 +119,11 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
                           [&](const Box&) { view.form = ObjectAtView::Form::Planar; },
                           [&](const TriangleMesh& mesh) {
                               view.form = ObjectAtView::Form::Mesh;
-                              const MeshSummary summary = summariseMesh(mesh, object.worldFromObject);
-                              view.meshNormalTurn = summary.normalTurn;
-                              view.meshEdge = summary.edge;
+                              // Measured once per mesh and kept (MeshFacts.h).
+                              const MeshFacts facts =
+                                  worldMeshFacts(MeshFactsCache::shared().facts(mesh), mesh, object.worldFromObject);
+                              view.meshNormalTurn = facts.normalTurn;
+                              view.meshEdge = facts.longestEdge;
                           }},
                object.shape);
     view.visible = transform.mayBeVisible(bound.center, bound.radius);

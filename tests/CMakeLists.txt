@@ -57,6 +57,7 @@ add_executable(phongd_unit_tests
   WorkBudgetTest.cpp
   HighlightResolutionTest.cpp
   DepthRiskTest.cpp
+  MeshFactsTest.cpp
   RandomScenesTest.cpp
   RandomScenes.cpp
   LimitTableTest.cpp
