@@ -11,8 +11,9 @@ The forms draw the same 35,720 triangles at the same 512x512 pixels, Phong:
   - the same .glb uploaded once (PUT /v1/meshes, before the runs), each scene
     naming it by its id (`"mesh": "sha256:…"`).
 It prints a Markdown table: req/s (median over the alternations), the ratio of
-each form's time per request to the primitive's, and Server-Timing's median
-parse and render. With --write it puts the table into docs/speed.md between
+each form's time per request to the primitive's, Server-Timing's median
+parse and render, and the server's CPU time per request (all its threads,
+llvmpipe's included) with its ratio to the primitive's. With --write it puts the table into docs/speed.md between
 <!-- figures:mesh-path-speed:begin --> and <!-- figures:mesh-path-speed:end -->.
 
     bench/mesh_path_speed.py [--alternations 5] [--requests 20] [--write]
@@ -140,10 +141,22 @@ def timing(header, name):
     return float(found.group(1)) if found else float("nan")
 
 
-def measure(port, body, kind, requests):
-    """req/s of `requests` requests on one kept-alive connection, and their Server-Timing parse and render."""
+def server_cpu_ms(pid):
+    """The CPU time the server has run, all its threads (llvmpipe's, and those
+    that served a connection and ended): on a busy machine a request's wall
+    time is mostly a wait for a core, its CPU time is what it cost. Counted in
+    clock ticks (utime + stime, /proc/PID/stat), so summed over a whole run."""
+    with open(f"/proc/{pid}/stat") as stat:
+        fields = stat.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) * 1000.0 / os.sysconf("SC_CLK_TCK")
+
+
+def measure(port, body, kind, requests, pid=None):
+    """req/s of `requests` requests on one kept-alive connection, their Server-Timing parse and render,
+    and the server's CPU milliseconds over them all (where its pid is given)."""
     connection = http.client.HTTPConnection("127.0.0.1", port, timeout=120)
     parse, render = [], []
+    cpu_start = server_cpu_ms(pid) if pid else 0.0
     try:
         start = time.monotonic()
         for _ in range(requests):
@@ -157,7 +170,8 @@ def measure(port, body, kind, requests):
         seconds = time.monotonic() - start
     finally:
         connection.close()
-    return requests / seconds, statistics.median(parse), statistics.median(render)
+    cpu = server_cpu_ms(pid) - cpu_start if pid else float("nan")
+    return requests / seconds, statistics.median(parse), statistics.median(render), cpu
 
 
 def table(alternations, requests):
@@ -166,31 +180,41 @@ def table(alternations, requests):
     rates = {name: [] for name, _, _ in cases}
     parse = {name: [] for name, _, _ in cases}
     render = {name: [] for name, _, _ in cases}
+    cpu = {name: [] for name, _, _ in cases}
     with PhongdServer(binary, "--workers", "1") as server:
         upload(server.port, sphere_glb)
         for name, body, kind in cases:  # one warm-up request each: programs compiled, meshes cached
             measure(server.port, body, kind, 1)
         for _ in range(alternations):
             for name, body, kind in cases:
-                rate, p, r = measure(server.port, body, kind, requests)
+                rate, p, r, c = measure(server.port, body, kind, requests, server.pid)
                 rates[name].append(rate)
                 parse[name].append(p)
                 render[name].append(r)
+                cpu[name].append(c)
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
                             text=True).stdout.strip()
     base = statistics.median(rates[cases[0][0]])
+    def cpu_per_request(name):
+        return sum(cpu[name]) / (alternations * requests)
+    base_cpu = cpu_per_request(cases[0][0])
     lines = [f"`bench/mesh_path_speed.py --alternations {alternations} --requests {requests}` at {commit}: "
              f"{triangles:,} triangles, 512×512, Phong, `phongd serve --workers 1 --cache-bytes 0`, one kept-alive "
              f"connection per form, {alternations} alternations of {requests} requests each; req/s is the median "
              f"over the alternations, the ratio is the form's time per request over the primitive's "
-             f"(the target: at most 1.3), parse and render are Server-Timing's medians.",
+             f"(the target: at most 1.3), parse and render are Server-Timing's medians; server CPU is the "
+             f"CPU time of all the server's threads (llvmpipe's included) per request, over all the "
+             f"alternations, and its ratio to the primitive's: what a request costs, where a busy machine "
+             f"makes wall time mostly a wait for a core.",
              "",
-             "| form | bytes | req/s | time ÷ primitive | parse | render |",
-             "|---|---|---|---|---|---|"]
+             "| form | bytes | req/s | time ÷ primitive | parse | render | server CPU | CPU ÷ primitive |",
+             "|---|---|---|---|---|---|---|---|"]
     for name, body, _ in cases:
         rate = statistics.median(rates[name])
+        used = cpu_per_request(name)
         lines.append(f"| {name} | {len(body):,} | {rate:.1f} | {base / rate:.2f} | "
-                     f"{statistics.median(parse[name]):.1f} ms | {statistics.median(render[name]):.1f} ms |")
+                     f"{statistics.median(parse[name]):.1f} ms | {statistics.median(render[name]):.1f} ms | "
+                     f"{used:.1f} ms | {used / base_cpu:.2f} |")
     return "\n".join(lines) + "\n"
 
 

@@ -1,0 +1,91 @@
+// The reading of one large mesh, no GL: its JSON text by nlohmann alone (the
+// baseline: parseCompactJson(text, false)) and with the long number arrays
+// read ahead (FastArrays.h), the whole parseScene of that scene, and
+// loadGltf of the same mesh as a .glb. Thread CPU time, median of --repeats,
+// so that a busy machine's waits for a core are not counted; each read's
+// MB/s, and the read-ahead's speed-up over the baseline, measured in the same run.
+//   build/bench/phongd_mesh_parse_bench [--repeats 11] [--stacks 95]
+// The mesh is a UV sphere with its normals, --stacks × 2·stacks quads (95:
+// 36,100 triangles; the JSON numbers written with 9 significant digits).
+#include "CompactJson.h"
+#include "GltfLoader.h"
+#include "MeshFileWriters.h"
+#include "SceneParser.h"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace phongd;
+
+double threadCpuMs() {
+    timespec now;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return double(now.tv_sec) * 1e3 + double(now.tv_nsec) / 1e6;
+}
+
+template <typename Read>
+double medianMs(int repeats, Read read) {
+    std::vector<double> times;
+    for (int r = 0; r <= repeats; ++r) {  // r = 0: a warm-up, not counted
+        const double start = threadCpuMs();
+        if (!read()) {
+            std::fprintf(stderr, "a read failed\n");
+            std::exit(1);
+        }
+        if (r > 0) times.push_back(threadCpuMs() - start);
+    }
+    std::sort(times.begin(), times.end());
+    return times[times.size() / 2];
+}
+
+template <typename T>
+std::string joined(const std::vector<T>& values) {
+    std::ostringstream out;
+    out.precision(9);  // float round trip
+    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
+    return out.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int repeats = 11;
+    int stacks = 95;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
+        else if (!std::strcmp(argv[i], "--stacks") && i + 1 < argc) stacks = std::max(2, std::atoi(argv[++i]));
+    }
+    const test::MeshGeometry sphere = test::uvSphere(stacks);
+    const std::string scene = R"({"objects": [{"type": "mesh", "positions": [)" + joined(sphere.positions) +
+                              "], \"normals\": [" + joined(sphere.normals) + "], \"indices\": [" +
+                              joined(sphere.indices) + "]}]}";
+    const std::string glb = test::glbOf(test::gltfModel(sphere));
+    const Limits limits;
+
+    const double plain = medianMs(repeats, [&] { return parseCompactJson(scene, false).document.has_value(); });
+    const double ahead = medianMs(repeats, [&] { return parseCompactJson(scene, true).document.has_value(); });
+    const double whole = medianMs(repeats, [&] { return parseScene(scene, limits).ok(); });
+    const double binary = medianMs(repeats, [&] { return loadGltf(glb, limits).ok(); });
+    auto rate = [](std::size_t bytes, double ms) { return double(bytes) / 1e3 / ms; };
+
+    std::printf("%zu triangles, %zu vertices; thread CPU time, median of %d\n\n", sphere.indices.size() / 3,
+                sphere.positions.size() / 3, repeats);
+    std::printf("| read | bytes | CPU time | MB/s | ÷ nlohmann alone |\n|---|---|---|---|---|\n");
+    std::printf("| inline JSON, nlohmann alone | %zu | %.2f ms | %.0f | 1 |\n", scene.size(), plain,
+                rate(scene.size(), plain));
+    std::printf("| inline JSON, number arrays read ahead | %zu | %.2f ms | %.0f | %.2f× faster |\n", scene.size(),
+                ahead, rate(scene.size(), ahead), plain / ahead);
+    std::printf("| the whole parseScene of it (digests included) | %zu | %.2f ms | %.0f | |\n", scene.size(), whole,
+                rate(scene.size(), whole));
+    std::printf("| the same mesh as a .glb, loadGltf | %zu | %.2f ms | %.0f | |\n", glb.size(), binary,
+                rate(glb.size(), binary));
+    return 0;
+}
