@@ -78,7 +78,7 @@ public:
     MeshFactsStats stats() const;
 
     static constexpr std::size_t kViews = 4;
-    static constexpr std::size_t kSharedEntries = 1024;  // some 400 bytes each
+    static constexpr std::size_t kSharedEntries = 1024;  // under 1 kB each, its views included
 
 private:
     struct View {
