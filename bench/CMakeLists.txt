@@ -45,10 +45,11 @@ target_link_libraries(phongd_mesh_file_bench PRIVATE phongd::renderer phongd_war
 target_include_directories(phongd_mesh_file_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # the tests' file writers
 
 # The same mesh read as inline JSON (nlohmann alone, and with its number arrays
-# read ahead) and as a .glb, in CPU time, no GL (docs/speed.md, "The mesh path").
-# Run: build/bench/phongd_mesh_parse_bench [--repeats 11] [--stacks 95]
+# read ahead) and as a .glb, and a frame of a larger one planned, in CPU time,
+# no GL drawn (docs/speed.md, "The mesh path").
+# Run: build/bench/phongd_mesh_parse_bench [--repeats 11] [--stacks 95] [--plan-stacks 158]
 add_executable(phongd_mesh_parse_bench MeshParseBench.cpp)
-target_link_libraries(phongd_mesh_parse_bench PRIVATE phongd::api phongd_warnings)
+target_link_libraries(phongd_mesh_parse_bench PRIVATE phongd::renderer phongd_warnings)
 target_include_directories(phongd_mesh_parse_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # the tests' file writers
 
 # "auto" keeps its promise over seeded random scenes (tests/RandomScenes.h, the

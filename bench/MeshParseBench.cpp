@@ -4,10 +4,14 @@
 // loadGltf of the same mesh as a .glb. Thread CPU time, median of --repeats,
 // so that a busy machine's waits for a core are not counted; each read's
 // MB/s, and the read-ahead's speed-up over the baseline, measured in the same run.
-//   build/bench/phongd_mesh_parse_bench [--repeats 11] [--stacks 95]
+// Then the planning of a frame of a larger mesh (planFrame: the analysis, the
+// plan and its cost), the mesh not seen before (its facts measured,
+// MeshFacts.h) and seen before (its facts kept).
+//   build/bench/phongd_mesh_parse_bench [--repeats 11] [--stacks 95] [--plan-stacks 158]
 // The mesh is a UV sphere with its normals, --stacks × 2·stacks quads (95:
-// 36,100 triangles; the JSON numbers written with 9 significant digits).
+// 36,100 triangles, 158: 99,856; the JSON numbers written with 9 significant digits).
 #include "CompactJson.h"
+#include "FrameAnalysis.h"
 #include "GltfLoader.h"
 #include "MeshFileWriters.h"
 #include "SceneParser.h"
@@ -59,14 +63,18 @@ std::string joined(const std::vector<T>& values) {
 int main(int argc, char** argv) {
     int repeats = 11;
     int stacks = 95;
+    int planStacks = 158;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
         else if (!std::strcmp(argv[i], "--stacks") && i + 1 < argc) stacks = std::max(2, std::atoi(argv[++i]));
+        else if (!std::strcmp(argv[i], "--plan-stacks") && i + 1 < argc) planStacks = std::max(2, std::atoi(argv[++i]));
     }
+    auto sceneOf = [](const test::MeshGeometry& mesh) {
+        return R"({"objects": [{"type": "mesh", "positions": [)" + joined(mesh.positions) + "], \"normals\": [" +
+               joined(mesh.normals) + "], \"indices\": [" + joined(mesh.indices) + "]}]}";
+    };
     const test::MeshGeometry sphere = test::uvSphere(stacks);
-    const std::string scene = R"({"objects": [{"type": "mesh", "positions": [)" + joined(sphere.positions) +
-                              "], \"normals\": [" + joined(sphere.normals) + "], \"indices\": [" +
-                              joined(sphere.indices) + "]}]}";
+    const std::string scene = sceneOf(sphere);
     const std::string glb = test::glbOf(test::gltfModel(sphere));
     const Limits limits;
 
@@ -87,5 +95,20 @@ int main(int argc, char** argv) {
                 rate(scene.size(), whole));
     std::printf("| the same mesh as a .glb, loadGltf | %zu | %.2f ms | %.0f | |\n", glb.size(), binary,
                 rate(glb.size(), binary));
+
+    // Each "not seen before" frame names its mesh by a digest of its own, so
+    // that its facts are measured; "seen before" names the parsed mesh's.
+    const ParseResult parsed = parseScene(sceneOf(test::uvSphere(planStacks)), limits);
+    if (!parsed.ok()) return 1;
+    Scene fresh = *parsed.scene;
+    TriangleMesh& freshMesh = std::get<TriangleMesh>(fresh.objects[0].shape);
+    int frame = 0;
+    const double unseen = medianMs(repeats, [&] {
+        freshMesh.contentDigest = "not seen before " + std::to_string(frame++);
+        return planFrame(fresh, limits).analysis.objects[0].visible;
+    });
+    const double seen = medianMs(repeats, [&] { return planFrame(*parsed.scene, limits).analysis.objects[0].visible; });
+    std::printf("\n| planFrame of %zu triangles | CPU time |\n|---|---|\n", freshMesh.indices.size() / 3);
+    std::printf("| the mesh not seen before | %.2f ms |\n| the mesh seen before | %.2f ms |\n", unseen, seen);
     return 0;
 }
