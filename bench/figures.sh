@@ -40,6 +40,7 @@
 #   build/bench/phongd_budget_bench      "auto" against the cheapest fixed setting
 #   build/bench/phongd_mesh_file_bench   a mesh inline, as .glb, .gltf and OBJ: parse + render
 #   bench/mesh_path_speed.py             the same triangles as a primitive, inline and as a .glb, served
+#   build/bench/phongd_mesh_parse_bench  a mesh read as inline JSON and as a .glb, and planned: CPU time
 #   docker/test/compose_failover.sh      docs/containers.md's compose block (where podman-compose is)
 #   docker/test/image_sizes.sh           docs/containers.md's image sizes (the same)
 #   bench/numeric_errors.sh, bench/depth_cost.sh   docs/stability.md's numerical fixes against
@@ -115,7 +116,8 @@ if [ "$build" -eq 1 ]; then
   cmake --build build -j2 > /dev/null
 fi
 for binary in build/phongd build/bench/phongd_bare_loop_bench build/bench/phongd_render_bench build/bench/phongd_worker_bench \
-    build/bench/phongd_specialisation_bench build/bench/phongd_budget_bench build/bench/phongd_mesh_file_bench; do
+    build/bench/phongd_specialisation_bench build/bench/phongd_budget_bench build/bench/phongd_mesh_file_bench \
+    build/bench/phongd_mesh_parse_bench; do
   [ -x "$binary" ] || { log "no $binary: build phongd first"; exit 1; }
 done
 
@@ -339,6 +341,8 @@ if [ "$quick" -eq 1 ]; then
 else
   bench/mesh_path_speed.py > "$raw/mesh-path-speed.txt"
 fi
+log "build/bench/phongd_mesh_parse_bench: a mesh read as inline JSON and as a .glb, and planned"
+build/bench/phongd_mesh_parse_bench --repeats "$meshRepeats" > "$raw/mesh-parse.txt"
 
 # The reference through a BVH: a 101,760-triangle inline UV sphere (level 160
 # of the tessellation's layout, no normals given) in the textbook's place.
@@ -762,6 +766,10 @@ blocks["reference-times"] = reference_times
 blocks["area-light-samples"] = area_table
 mesh_lines = open(f"{raw}/mesh-file.txt").read().splitlines()
 mesh_path = open(f"{raw}/mesh-path-speed.txt").read()
+mesh_parse_lines = open(f"{raw}/mesh-parse.txt").read().splitlines()
+mesh_parse = (f"`build/bench/phongd_mesh_parse_bench --repeats {1 if quick else 11}` at {commit}: " +
+              next((l for l in mesh_parse_lines if "triangles" in l), "") + ".\n\n" +
+              "\n".join(l if l.startswith("|") else "" for l in mesh_parse_lines[1:]).strip("\n") + "\n")
 blocks["mesh-file-speed"] = (next((l for l in mesh_lines if "triangles" in l), "") +
                              f" (`phongd_mesh_file_bench` at {commit}):\n\n" +
                              "\n".join(l for l in mesh_lines if l.startswith("|")))
@@ -858,7 +866,26 @@ The reference ray caster itself:
 
 <!-- figures:mesh-path-speed:begin -->
 {mesh_path}<!-- figures:mesh-path-speed:end -->
-"""
+
+Where the time goes (`perf record` of the server while each form is sent, and the server CPU
+column): the primitive's CPU is mostly llvmpipe's rasteriser threads, then the render
+worker's draw calls and the PNG encoding. A mesh uploaded once (`PUT /v1/meshes`) costs about
+the same: its request is a 403-byte scene, its GL buffers are the mesh cache's, and the planner
+takes its facts (normal turn, longest edge, area, and the pixels it covered in this view) from
+the mesh-facts cache instead of walking its triangles. A `.glb` sent with each scene adds
+cpp-httplib's reading of the multipart body, two SHA-256 passes (the file's bytes for the
+scene's digest, the mesh's arrays for its content digest), copies of the file, and tinygltf's
+reading of it (below). An inline mesh adds the reading of its decimal numbers, the most of
+any form. The wall-time ratios move with the machine's load far more than the CPU ratios:
+on a busy machine a request's wall time is mostly a wait for a core.
+
+The same mesh read alone, and a frame of a larger one planned, in thread CPU time: the JSON by
+nlohmann's reader alone, and with its long number arrays read ahead; the whole `parseScene`
+(its depth check, the arrays' conversion and the mesh's digest besides); `loadGltf` of the
+same mesh as a `.glb`; `planFrame` with the mesh not seen before (its facts measured) and seen
+before (its facts kept).
+
+{mesh_parse}"""
 for name, text in blocks.items():
     if quick and name != "figures":  # that one says so in its text already
         text = "<!-- bench/figures.sh --quick: a smoke run, not figures to publish -->\n" + text
