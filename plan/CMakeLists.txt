@@ -6,6 +6,7 @@ add_library(phongd_plan STATIC
   DepthRisk.cpp
   ErrorModel.cpp
   FrameAnalysis.cpp
+  MeshFacts.cpp
   Planner.cpp)
 target_include_directories(phongd_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phongd_plan PUBLIC phongd::geometry phongd::frame phongd::api PRIVATE phongd_warnings)
