@@ -22,6 +22,7 @@ add_library(phongd_renderer STATIC
   OpenImageIOPlugin.cpp
   Planner.cpp
   PngWriter.cpp
+  reference/AreaLightIntegral.cpp
   reference/Illumination.cpp
   reference/RayGeometry.cpp
   reference/ReferenceRenderer.cpp

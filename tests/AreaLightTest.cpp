@@ -14,9 +14,9 @@ namespace {
 
 using test::sceneFrom;
 
-// The tolerance the reference's adaptive cubature is written to (kAreaTolerance
-// in reference/Illumination.cpp): 1e-4 in intensity, 1/40 of an 8-bit step.
-constexpr double kReferenceTolerance = 1e-4;
+// The tolerance the reference's area-light integral is written to (kAreaTolerance
+// in reference/Illumination.cpp): 1e-6 in intensity, 1/4000 of an 8-bit step.
+constexpr double kReferenceTolerance = 1e-6;
 
 // Lambert's formula for a polygon: ∫ cosθ_e cosθ_r / d² dA = ½ Σ β_i (N · n̂_i),
 // β_i the angle each edge subtends at P and n̂_i the unit normal of the plane
@@ -93,7 +93,7 @@ TEST(AreaLight, ReferenceMatchesBruteForceWithSpecularAndAHorizon) {
     const glm::dvec3 I = reference::illuminate(scene, m, P, N, V);
     ASSERT_GT(expected.x, 0.05);
     // The brute-force sum is itself good to about 1e-5 at this resolution.
-    EXPECT_NEAR(I.x, expected.x, kReferenceTolerance);
+    EXPECT_NEAR(I.x, expected.x, 1e-5);
 }
 
 TEST(AreaLight, SamplesAreSpreadUniformlyOverTheShape) {

@@ -42,6 +42,7 @@ add_executable(phongd_unit_tests
   ImageEncoderTest.cpp
   ReferenceRendererTest.cpp
   AreaLightTest.cpp
+  AreaLightIntegralTest.cpp
   PlannerTest.cpp
   SceneParserFuzzTest.cpp
   CostControlTest.cpp

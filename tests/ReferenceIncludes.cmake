@@ -11,7 +11,7 @@
 # Run by ctest as ReferenceSharesNoCodeWithTheGLPath: cmake -DREFERENCE_DIR=… -P this file.
 cmake_minimum_required(VERSION 3.16)  # IN_LIST
 set(allowed Scene.h Overloaded.h Texture.h Image.h RenderControl.h RenderError.h CostEstimate.h
-            Illumination.h RayGeometry.h ReferenceRenderer.h)
+            Illumination.h RayGeometry.h ReferenceRenderer.h AreaLightIntegral.h)
 file(GLOB sources "${REFERENCE_DIR}/*.h" "${REFERENCE_DIR}/*.cpp")
 if(NOT sources)
   message(FATAL_ERROR "no sources in ${REFERENCE_DIR}")

@@ -1,24 +1,50 @@
 #include "Illumination.h"
 
+#include "AreaLightIntegral.h"
 #include "Overloaded.h"
-
-#include <glm/gtc/constants.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 namespace phongd::reference {
 
 namespace {
 
-// x^n with x^0 = 1 for every x ≥ 0, 0^0 included.
-double power(double x, double n) { return n == 0.0 ? 1.0 : (x > 0.0 ? std::pow(x, n) : 0.0); }
+// x^n with x^0 = 1 for every x ≥ 0, 0^0 included. A whole n up to 256 by
+// squaring, within an ulp or two of std::pow and several times faster: an
+// area light's specular cubature calls it hundreds of times a point.
+double power(double x, double n) {
+    if (n == 0.0) return 1.0;
+    if (x <= 0.0) return 0.0;
+    if (n > 0.0 && n <= 256.0 && n == std::floor(n)) {
+        double result = 1.0;
+        for (unsigned e = unsigned(n); e != 0; e >>= 1, x *= x) {
+            if (e & 1u) result *= x;
+        }
+        return result;
+    }
+    return std::pow(x, n);
+}
 
 // f_rad(d) = min(1, 1 / (a0 + a1·d + a2·d²)); a zero denominator gives 1.
 double radialAttenuation(const Attenuation& a, double d) {
     const double denominator = a.constant + a.linear * d + a.quadratic * d * d;
     return denominator > 1.0 ? 1.0 / denominator : 1.0;
+}
+
+// S for one unit of light arriving along L, 0 where N·L ≤ 0.
+double specularFactor(const Scene& scene, const Material& m, const glm::dvec3& N, const glm::dvec3& V,
+                      const glm::dvec3& L) {
+    const double NdotL = glm::dot(N, L);
+    if (NdotL <= 0.0) return 0.0;  // no highlight through the back of a surface
+    if (scene.render.specular == SpecularModel::Blinn) {
+        const glm::dvec3 sum = L + V;
+        const double length = glm::length(sum);
+        const double NdotH = length > 0.0 ? glm::dot(N, sum / length) : 0.0;
+        return power(std::max(NdotH, 0.0), m.shininess);
+    }
+    const glm::dvec3 R = 2.0 * NdotL * N - L;
+    return power(std::max(glm::dot(R, V), 0.0), m.shininess);
 }
 
 // kd·Od·max(N·L, 0) + ks·Os·S for one unit of light arriving along L.
@@ -27,18 +53,7 @@ glm::dvec3 reflected(const Scene& scene, const Material& m, const glm::dvec3& N,
     const double NdotL = glm::dot(N, L);
     if (NdotL <= 0.0) return glm::dvec3(0.0);  // no diffuse, and S = 0
     // Diffuse: kd · Od · N·L.
-    const glm::dvec3 diffuse = m.kd * m.color * NdotL;
-    double S;
-    if (scene.render.specular == SpecularModel::Blinn) {
-        const glm::dvec3 sum = L + V;
-        const double length = glm::length(sum);
-        const double NdotH = length > 0.0 ? glm::dot(N, sum / length) : 0.0;
-        S = power(std::max(NdotH, 0.0), m.shininess);
-    } else {
-        const glm::dvec3 R = 2.0 * NdotL * N - L;
-        S = power(std::max(glm::dot(R, V), 0.0), m.shininess);
-    }
-    return diffuse + m.ks * m.specularColor * S;
+    return m.kd * m.color * NdotL + m.ks * m.specularColor * specularFactor(scene, m, N, V, L);
 }
 
 // f_rad · f_ang · [reflected light] for unit light from a point at `position`
@@ -52,82 +67,51 @@ glm::dvec3 fromPoint(const Scene& scene, const Material& m, const glm::dvec3& P,
     return radialAttenuation(attenuation, d) * reflected(scene, m, N, V, L);
 }
 
-// The emitter as the reference integrates it, from the light's own fields
-// (docs/design.md §1), not from the GL path's sample pattern: a map of the
-// parameter square (s, t) onto the surface, with the weight that makes it
-// uniform in area (its mean over the square is 1).
-struct EmitterPoint {
-    glm::dvec3 position;
-    double weight;
-};
-
-glm::dvec3 emitterNormal(const AreaLight& light) {
-    return glm::normalize(light.shape == AreaLight::Shape::Rect ? glm::cross(light.u, light.v) : light.normal);
-}
-
-// Rectangle: center + (s − ½)·u + (t − ½)·v, uniform as it is. Disk: polar,
-// radius R·s at angle 2π·t, weighted 2s (the ring at radius R·s holds a share
-// 2s ds of the area); the integrand stays smooth in s, unlike r = R·√s. The
-// disk's frame is any orthonormal pair across its normal: the integral does
-// not depend on which.
-EmitterPoint emitterPoint(const AreaLight& light, double s, double t) {
-    if (light.shape == AreaLight::Shape::Rect) return {light.center + (s - 0.5) * light.u + (t - 0.5) * light.v, 1.0};
-    const glm::dvec3 n = glm::normalize(light.normal);
-    const glm::dvec3 a = glm::abs(n);
-    const glm::dvec3 axis = a.x <= a.y && a.x <= a.z ? glm::dvec3(1, 0, 0) : (a.y <= a.z ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
-    const glm::dvec3 e = glm::normalize(axis - glm::dot(axis, n) * n), f = glm::cross(n, e);
-    const double phi = 2.0 * glm::pi<double>() * t, r = light.radius * s;
-    return {light.center + r * (std::cos(phi) * e + std::sin(phi) * f), 2.0 * s};
-}
-
 // The area light's contribution: the mean over its surface of
-//   Il · f_rad(d) · max(0, n_e·(−L)) · [reflected light],
-// by adaptive cubature over its (area-uniform) parameter square: each cell is
-// integrated by a 3×3 Gauss–Legendre rule, alone and as four quarters; where
-// the two disagree by more than the cell's share of kAreaTolerance the quarters
-// are refined in turn, down to cells of 1/2^kMaxDepth a side.
-constexpr double kAreaTolerance = 1e-4;  // intensity units, for the whole light
-constexpr int kMaxDepth = 6;
+//   Il · f_rad(d) · max(0, n_e·(−L)) · [kd·Od·max(N·L, 0) + ks·Os·S]
+// (docs/design.md §1), each part to kAreaTolerance in intensity units. The
+// diffuse part is a smooth integral along the boundary of the emitter's
+// part above P's horizon; the specular part is integrated over that part by
+// adaptive cubature (AreaLightIntegral.h), whose cells are split first where
+// the lobe is: it peaks where L is V mirrored about N, for R·V and N·H alike,
+// with a half width at half maximum of acos(2^(−1/n)) in R·V's angle, which
+// is L's. N·H's lobe is about twice as wide in L's angle (H turns half as fast
+// as L while L and V are under 120° apart), so for Blinn the width is
+// understated: more cells are split than need be, never fewer.
+constexpr double kAreaTolerance = 1e-6;
 
 glm::dvec3 fromArea(const Scene& scene, const Material& m, const glm::dvec3& P, const glm::dvec3& N,
                     const glm::dvec3& V, const AreaLight& light) {
-    const glm::dvec3 normal = emitterNormal(light);
-    auto integrand = [&](double s, double t) {
-        glm::dvec3 L;
-        const EmitterPoint point = emitterPoint(light, s, t);
-        const glm::dvec3 lit = fromPoint(scene, m, P, N, V, point.position, light.attenuation, L);
-        return point.weight * std::max(glm::dot(normal, -L), 0.0) * lit;
-    };
-    // 3-point Gauss–Legendre on [0, 1]: nodes ½ ± √(3/5)/2, weights 5/18, 8/18, 5/18.
-    static const double nodes[3] = {0.5 - std::sqrt(0.15), 0.5, 0.5 + std::sqrt(0.15)};
-    static const double weights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
-    auto cell = [&](double s0, double t0, double size) {
-        glm::dvec3 sum(0.0);
-        for (int i = 0; i < 3; ++i) {
-            for (int j = 0; j < 3; ++j) sum += weights[i] * weights[j] * integrand(s0 + nodes[i] * size, t0 + nodes[j] * size);
-        }
-        return sum * size * size;
-    };
-    std::function<glm::dvec3(double, double, double, const glm::dvec3&, int)> refine =
-        [&](double s0, double t0, double size, const glm::dvec3& whole, int depth) -> glm::dvec3 {
-        const double half = size / 2.0;
-        const glm::dvec3 q[4] = {cell(s0, t0, half), cell(s0 + half, t0, half), cell(s0, t0 + half, half),
-                                 cell(s0 + half, t0 + half, half)};
-        const glm::dvec3 quarters = q[0] + q[1] + q[2] + q[3];
-        const glm::dvec3 difference = glm::abs(quarters - whole);
-        if (depth >= kMaxDepth || std::max({difference.x, difference.y, difference.z}) <= kAreaTolerance * size * size) {
-            return quarters;
-        }
-        return refine(s0, t0, half, q[0], depth + 1) + refine(s0 + half, t0, half, q[1], depth + 1) +
-               refine(s0, t0 + half, half, q[2], depth + 1) + refine(s0 + half, t0 + half, half, q[3], depth + 1);
-    };
-    // Start from a 4×4 grid, so that a small lobe is not missed by the first estimate.
-    glm::dvec3 total(0.0);
-    const double size = 0.25;
-    for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 4; ++j) total += refine(i * size, j * size, size, cell(i * size, j * size, size), 1);
+    const double brightest = std::max({light.intensity.r, light.intensity.g, light.intensity.b});
+    if (brightest <= 0.0) return glm::dvec3(0.0);
+    glm::dvec3 I(0.0);
+    const double diffuse = m.kd * std::max({m.color.r, m.color.g, m.color.b});
+    if (diffuse > 0.0) {
+        const double mean = diffuseMeanOverEmitter(light, P, N, kAreaTolerance / (brightest * diffuse)).mean.x;
+        I += m.kd * m.color * mean;
     }
-    return light.intensity * total;
+    const double specular = m.ks * std::max({m.specularColor.r, m.specularColor.g, m.specularColor.b});
+    if (specular > 0.0) {
+        const glm::dvec3 normal =
+            glm::normalize(light.shape == AreaLight::Shape::Rect ? glm::cross(light.u, light.v) : light.normal);
+        SpecularLobe lobe;
+        if (m.shininess > 0.0) {
+            lobe.axis = 2.0 * glm::dot(N, V) * N - V;
+            lobe.halfWidth = std::acos(std::pow(0.5, 1.0 / m.shininess));
+            // R·V = L·R_V: Phong's lobe is zero wherever L·R_V ≤ 0 (for n > 0).
+            if (scene.render.specular == SpecularModel::Phong) lobe.support = lobe.axis;
+        }
+        auto integrand = [&](const glm::dvec3& x) {
+            const glm::dvec3 toLight = x - P;
+            const double d = glm::length(toLight);
+            const glm::dvec3 L = toLight / d;  // d > 0: P is off the emitter's plane
+            return glm::dvec3(radialAttenuation(light.attenuation, d) * std::max(glm::dot(normal, -L), 0.0) *
+                              specularFactor(scene, m, N, V, L));
+        };
+        const double mean = meanOverEmitter(light, P, N, lobe, kAreaTolerance / (brightest * specular), integrand).mean.x;
+        I += m.ks * m.specularColor * mean;
+    }
+    return light.intensity * I;
 }
 
 }  // namespace
