@@ -36,13 +36,15 @@ constexpr double kTexturedFragmentNs = 2.0;
 
 // The reference, per core: a pixel's fixed cost (its centre ray, the
 // silhouette data), a ray's, its test against one primitive (a mesh: per BVH
-// level), and the shading of a hit per light; an area light is integrated by
-// adaptive cubature, some thousand points a hit.
+// level), and the shading of a hit per light; an area light is integrated
+// along the boundary of its visible part and by cubature for its highlight,
+// some 100 to 300 points a hit (docs/scenes/light-*.json: 11 to 17 µs a hit
+// of one core's time on a loaded 2-core machine).
 constexpr double kReferencePixelNs = 300.0;
 constexpr double kRayNs = 30.0;
 constexpr double kRayObjectNs = 20.0;
 constexpr double kRayShadeLightNs = 100.0;
-constexpr double kRayShadeAreaLightNs = 60000.0;
+constexpr double kRayShadeAreaLightNs = 15000.0;
 
 
 // The pixels a mesh's triangles cover, each counted as often as it is drawn:
