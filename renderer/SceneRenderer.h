@@ -30,11 +30,7 @@ public:
         if (scene.render.verify && scene.render.shading != ShadingMethod::Reference) {
             VerifiedFrame frame = renderVerified(m_gl, scene, m_limits, 0, control);
             if (timings) *timings = FrameTimings{frame.glMs + frame.referenceMs, 0.0};
-            char header[160];
-            std::snprintf(header, sizeof header, "measured=%.3g; max_error=%.3g; met=%s; frames=%d; reference_ms=%.1f",
-                          frame.measuredError, scene.render.maxError, frame.met ? "true" : "false", frame.frames,
-                          frame.referenceMs);
-            m_lastVerifiedHeader = header;
+            m_lastVerifiedHeader = verifiedHeader(frame, scene.render.maxError);
             return std::move(frame.image);
         }
         if (scene.render.shading != ShadingMethod::Reference) return m_gl.render(scene, readback, timings, control);

@@ -1,9 +1,9 @@
 #include "VerifiedRender.h"
 
-#include "SceneComparison.h"
 #include "reference/ReferenceRenderer.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace phongd {
 namespace {
@@ -60,27 +60,42 @@ bool escalate(Scene& scene, const Comparison& measured, const Limits& limits) {
 
 }  // namespace
 
-VerifiedFrame renderVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits, int referenceThreads,
-                             const RenderControl& control) {
-    VerifiedFrame result;
+std::string verifiedHeader(const VerifiedFrame& frame, double maxError) {
+    char header[160];
+    std::snprintf(header, sizeof header, "measured=%.3g; max_error=%.3g; met=%s; frames=%d; reference_ms=%.1f",
+                  frame.measuredError, maxError, frame.met ? "true" : "false", frame.frames, frame.referenceMs);
+    return header;
+}
+
+VerifiedComparison compareVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits, int referenceThreads,
+                                   const RenderControl& control) {
+    VerifiedComparison result;
+    VerifiedFrame& frame = result.frame;
     // The budget changes nothing the reference draws: one frame for every step.
     const ReferenceFrame reference = renderReference(scene, 0, referenceThreads, control);
-    result.referenceMs = reference.renderMs;
+    frame.referenceMs = reference.renderMs;
     Scene current = scene;
     for (;;) {
         Comparison comparison = renderMethodForComparison(renderer, current, control);
         measureAgainstReference(comparison, reference);
-        ++result.frames;
-        result.glMs += comparison.methodMs;
-        result.measuredError = comparison.interior.maxError;
-        result.met = result.measuredError <= scene.render.maxError;
-        result.plan = std::move(comparison.plan);
-        result.image = std::move(comparison.methodImage);
-        if (result.met || result.frames >= kMaxFrames) break;
-        comparison.plan = result.plan;  // escalate reads the frame's plan
-        if (!escalate(current, comparison, limits)) break;
+        comparison.referenceMs = reference.renderMs;
+        ++frame.frames;
+        frame.glMs += comparison.methodMs;
+        frame.measuredError = comparison.interior.maxError;
+        frame.met = frame.measuredError <= scene.render.maxError;
+        frame.plan = comparison.plan;
+        result.comparison = std::move(comparison);
+        if (frame.met || frame.frames >= kMaxFrames) break;
+        if (!escalate(current, result.comparison, limits)) break;  // escalate reads the frame's plan
     }
     return result;
+}
+
+VerifiedFrame renderVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits, int referenceThreads,
+                             const RenderControl& control) {
+    VerifiedComparison verified = compareVerified(renderer, scene, limits, referenceThreads, control);
+    verified.frame.image = std::move(verified.comparison.methodImage);
+    return std::move(verified.frame);
 }
 
 }  // namespace phongd

@@ -13,7 +13,10 @@
 #include "GLRenderer.h"
 #include "Limits.h"
 #include "RenderControl.h"
+#include "SceneComparison.h"
 #include "Scene.h"
+
+#include <string>
 
 namespace phongd {
 
@@ -29,5 +32,20 @@ struct VerifiedFrame {
 
 VerifiedFrame renderVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits, int referenceThreads = 0,
                              const RenderControl& control = {});
+
+// The same loop for `phongd compare`: the last frame's comparison besides
+// (its metrics against the reference, both images, its plan with each
+// object's measured error), which is what the verified answer would be.
+struct VerifiedComparison {
+    VerifiedFrame frame;  // frame.image empty: it is comparison.methodImage
+    Comparison comparison;
+};
+
+// The Phongd-Verified-Error line: "measured=…; max_error=…; met=true|false;
+// frames=N; reference_ms=…".
+std::string verifiedHeader(const VerifiedFrame& frame, double maxError);
+
+VerifiedComparison compareVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits,
+                                   int referenceThreads = 0, const RenderControl& control = {});
 
 }  // namespace phongd

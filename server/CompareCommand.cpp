@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 namespace phongd {
@@ -24,10 +25,20 @@ int runCompareCommand(const CompareCommandOptions& options) {
     }
     return runReportingFailures(options.scenePath, "compare", [&] {
         GLRenderer renderer(options.context, limits, GLRendererOptions::oneFrame());
-        Comparison comparison = compareWithReference(renderer, *scene);
+        // With render.verify, the frame the loop ends on (VerifiedRender.h), as a render would answer it.
+        std::optional<VerifiedFrame> verified;
+        Comparison comparison;
+        if (scene->render.verify) {
+            VerifiedComparison loop = compareVerified(renderer, *scene, limits);
+            comparison = std::move(loop.comparison);
+            verified = std::move(loop.frame);
+        } else {
+            comparison = compareWithReference(renderer, *scene);
+        }
         // In the JSON too (plan.warning); on stderr for the person at the terminal.
         for (const std::string& line : planWarningLines(comparison.plan)) std::cerr << "phongd: warning: " << line << "\n";
-        if (options.repeat > 1) {
+        // Repeats time the scene as given; a verified frame's scene is the loop's own.
+        if (options.repeat > 1 && !verified) {
             std::vector<double> times;
             for (int i = 0; i < options.repeat; ++i) {
                 FrameTimings timings;
@@ -38,7 +49,8 @@ int runCompareCommand(const CompareCommandOptions& options) {
             comparison.methodMs = times[times.size() / 2];
         }
         nlohmann::json answer = comparisonJson(comparison);
-        answer["time_ms"]["method_runs"] = std::max(options.repeat, 1);
+        answer["time_ms"]["method_runs"] = verified ? 1 : std::max(options.repeat, 1);
+        if (verified) answer["verify"] = verificationJson(*verified, scene->render.maxError);
         std::cout << answer.dump(2) << "\n";
         std::string why;
         if (!options.heatmapPath.empty() && !writeOutput(options.heatmapPath, heatmapPng(comparison), &why)) {

@@ -35,6 +35,17 @@ nlohmann::json comparisonJson(const Comparison& c) {
             {"plan", planJson(c.plan, c.objectInteriorMax)}};
 }
 
+nlohmann::json verificationJson(const VerifiedFrame& frame, double maxError) {
+    return {{"measured_error", frame.measuredError},
+            {"max_error", maxError},
+            {"met", frame.met},
+            {"frames", frame.frames},
+            {"escalations", frame.frames - 1},
+            {"gl_ms", frame.glMs},
+            {"reference_ms", frame.referenceMs},
+            {"header", verifiedHeader(frame, maxError)}};
+}
+
 std::vector<std::uint8_t> heatmapPng(const Comparison& c) {
     // White at 8/255: interior shading errors show, silhouettes saturate.
     const Image map = errorHeatmap(c.methodImage, c.referenceImage, 8.0 / 255.0);

@@ -53,6 +53,32 @@ TEST_F(CliGLTest, ZeroWhenTheImageIsWritten) {
     EXPECT_EQ(read(path("s.png")).substr(1, 3), "PNG");
 }
 
+// `phongd compare` honours render.verify: a coarse Gouraud sphere with a
+// highlight, far over 2/255 as given (64/255), is escalated until it meets the
+// budget, and the answer is the last frame's, with what the loop did.
+TEST_F(CliGLTest, CompareReportsTheVerifiedFrame) {
+    const std::string coarse = R"({"image": {"width": 96, "height": 96}, "camera": {"position": [0, 0, 3]},
+        "lights": [{"type": "point", "position": [2, 2, 2]}],
+        "objects": [{"type": "sphere", "shading": "gouraud", "tessellation": 8, "material": {"ks": 0.5, "shininess": 40}}],
+        "render": {"max_error": 0.00784)";
+    ASSERT_EQ(run({"compare", write("plain.json", coarse + "}}")}), 0) << err();
+    const nlohmann::json plain = nlohmann::json::parse(out());
+    EXPECT_FALSE(plain.contains("verify"));
+    ASSERT_GT(plain["interior"]["max_error"].get<double>(), 0.00784);
+
+    ASSERT_EQ(run({"compare", write("verified.json", coarse + R"(, "verify": "full"}})")}), 0) << err();
+    const nlohmann::json verified = nlohmann::json::parse(out());
+    ASSERT_TRUE(verified.contains("verify")) << out();
+    EXPECT_TRUE(verified["verify"]["met"].get<bool>());
+    EXPECT_GE(verified["verify"]["escalations"].get<int>(), 1);
+    EXPECT_EQ(verified["verify"]["frames"].get<int>(), verified["verify"]["escalations"].get<int>() + 1);
+    // The comparison is the last frame's: its interior max is the loop's measurement.
+    EXPECT_EQ(verified["interior"]["max_error"].get<double>(), verified["verify"]["measured_error"].get<double>());
+    EXPECT_LE(verified["interior"]["max_error"].get<double>(), 0.00784);
+    EXPECT_EQ(verified["plan"]["objects"][0]["method"], "phong");
+    EXPECT_EQ(verified["verify"]["header"].get<std::string>().find("measured="), 0u);
+}
+
 TEST_F(CliGLTest, TwoForAnInvalidSceneWithOneLinePerProblem) {
     const std::string scene = write("bad.json", R"({"objects": [{"type": "sphere", "radius": -1, "center": [0, 0]}]})");
     EXPECT_EQ(run({"render", scene, "-o", path("x.png")}), 2);

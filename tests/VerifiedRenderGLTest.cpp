@@ -76,6 +76,26 @@ TEST_P(VerifiedRenderGLTest, TheSceneRendererReportsTheMeasuredError) {
     EXPECT_NE(renderer.lastVerifiedHeader().find("met=true"), std::string::npos) << renderer.lastVerifiedHeader();
 }
 
+// What `phongd compare` reports for a verified scene: the comparison of the
+// frame the loop ends on, so its interior max is the loop's measured error,
+// within the budget, and its plan is the escalated one, not the first.
+TEST_P(VerifiedRenderGLTest, TheComparisonIsTheLastFramesAgainstTheReference) {
+    Scene scene = test::sceneFrom(test::randomScene(50).json);
+    scene.render.verify = true;
+    GLRenderer& renderer = rendererFor(GetParam());
+    const std::string firstPlan = renderMethodForComparison(renderer, scene).plan.header();
+    const VerifiedComparison verified = compareVerified(renderer, scene, Limits{});
+    EXPECT_GE(verified.frame.frames, 2);
+    EXPECT_TRUE(verified.frame.met);
+    EXPECT_EQ(verified.comparison.interior.maxError, verified.frame.measuredError);
+    EXPECT_LE(verified.comparison.interior.maxError, scene.render.maxError);
+    EXPECT_EQ(verified.comparison.plan.header(), verified.frame.plan.header());
+    EXPECT_NE(verified.comparison.plan.header(), firstPlan);
+    EXPECT_EQ(verified.comparison.referenceImage.width, scene.image.width);
+    EXPECT_GT(verified.comparison.referenceMs, 0.0);
+    EXPECT_NE(verifiedHeader(verified.frame, scene.render.maxError).find("met=true"), std::string::npos);
+}
+
 TEST(VerifiedRenderParseGLTest, VerifyIsNoneOrFull) {
     EXPECT_FALSE(test::sceneFrom(R"({"objects": [{"type": "sphere"}]})").render.verify);
     EXPECT_TRUE(test::sceneFrom(R"({"objects": [{"type": "sphere"}], "render": {"verify": "full"}})").render.verify);
