@@ -1,5 +1,6 @@
 # The oracle: a CPU ray caster in double precision (ReferenceRenderer.h).
 add_library(phongd_reference STATIC
+  AreaLightIntegral.cpp
   Illumination.cpp
   RayGeometry.cpp
   ReferenceRenderer.cpp)
