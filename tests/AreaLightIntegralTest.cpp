@@ -4,8 +4,8 @@
 // closed form where it applies exactly, and elsewhere against the numeric
 // integral the reference used before, run here at a far tighter tolerance as
 // the slow path. No GL.
-#include "reference/AreaLightIntegral.h"
-#include "reference/Illumination.h"
+#include "AreaLightIntegral.h"
+#include "Illumination.h"
 
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
