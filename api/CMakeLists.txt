@@ -24,5 +24,7 @@ target_include_directories(phongd_api SYSTEM PUBLIC ${PHONGD_TINYGLTF_INCLUDE} $
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 target_link_libraries(phongd_api PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto phongd_warnings)
 add_library(phongd::api ALIAS phongd_api)
+# A glTF's data: URIs, decoded under the request's budget instead of by tinygltf.
+target_sources(phongd_api PRIVATE GltfDataUris.cpp)
 # Normals for the OBJ files that carry none, kept apart across hard edges.
 target_sources(phongd_api PRIVATE CreasedNormals.cpp)

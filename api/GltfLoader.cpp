@@ -1,6 +1,7 @@
 #include "GltfLoader.h"
 
 #include "BudgetedChars.h"
+#include "GltfDataUris.h"
 #include "GltfTextures.h"
 #include "MaterialMapping.h"
 #include "GltfBufferUse.h"
@@ -75,6 +76,10 @@ public:
             s.rfind("data:", 0) != 0) {
             references.push_back({m_keys[0] + "[" + std::to_string(m_index[1] - 1) + "].uri", s});
         }
+        if (m_keys.size() == 3 && (m_keys[0] == "buffers" || m_keys[0] == "images") && m_keys[2] == "uri" &&
+            isTinygltfDataUri(s)) {
+            ++dataUris;
+        }
         if (inRecord()) use.string(m_keys[0], m_index[1] - 1, m_keys[2], s);
         return value(kStringBytes);
     }
@@ -96,6 +101,7 @@ public:
 
     std::string problem;
     std::vector<FileReference> references;  // the uris that name another file, in order
+    std::size_t dataUris = 0;                // the data: uris tinygltf would decode itself
     GltfBufferUse use;
 
 private:
@@ -221,6 +227,22 @@ bool readExternalFile(std::vector<unsigned char>* out, std::string* error, const
 bool writeNoFile(std::string* error, const std::string&, const std::vector<unsigned char>&, void*) {
     if (error) *error = "phongd writes no files";
     return false;
+}
+
+// A .glb with its JSON chunk (ending at jsonEnd) replaced by text, padded with
+// spaces to 4 bytes as the format asks, and the chunks after it as they were,
+// up to the length its header declares (tinygltf reads no further).
+std::string glbWithJson(std::string_view glb, std::size_t jsonEnd, std::string text) {
+    text.append((4 - text.size() % 4) % 4, ' ');
+    std::uint32_t header[5];
+    std::memcpy(header, glb.data(), sizeof header);
+    const std::string_view rest = glb.substr(jsonEnd, header[2] - jsonEnd);
+    header[2] = static_cast<std::uint32_t>(sizeof header + text.size() + rest.size());
+    header[3] = static_cast<std::uint32_t>(text.size());
+    std::string out(reinterpret_cast<const char*>(header), sizeof header);
+    out += text;
+    out += rest;
+    return out;
 }
 
 std::string firstLine(const std::string& text) {
@@ -745,6 +767,7 @@ LoadedMesh loadGltf(std::string_view bytes, const FileSet& files, std::string_vi
         return magic == kGlbMagic;
     }();
     std::string_view description = bytes;
+    std::size_t jsonEnd = 0;  // a .glb's: where its JSON chunk ends
     if (binary) {
         std::uint32_t header[5];
         if (bytes.size() < sizeof header) return refuse("is a .glb too short for its header");
@@ -754,6 +777,8 @@ LoadedMesh loadGltf(std::string_view bytes, const FileSet& files, std::string_vi
             return refuse("is a .glb whose first chunk is not JSON within the file");
         }
         description = bytes.substr(sizeof header, header[3]);
+        // Its declared length within the file and past the JSON, or tinygltf refuses it at once.
+        if (header[2] >= sizeof header + header[3] && header[2] <= bytes.size()) jsonEnd = sizeof header + header[3];
     } else if (bytes.empty() || (bytes.front() != '{' && bytes.front() != ' ' && bytes.front() != '\n' &&
                                  bytes.front() != '\r' && bytes.front() != '\t')) {
         return refuse("is neither a .glb (magic \"glTF\") nor a .gltf (a JSON object)");
@@ -781,6 +806,18 @@ LoadedMesh loadGltf(std::string_view bytes, const FileSet& files, std::string_vi
             return loaded;
         }
         external.byPath.emplace(tinygltfPathOf(reference.uri), file);
+    }
+
+    // tinygltf would decode each data: URI inside itself, past any deadline:
+    // phongd decodes them under the budget, and tinygltf reads them as files.
+    DecodedDataUris decoded;
+    std::string rewritten;  // the asset with its data: URIs taken out
+    if (check.dataUris > 0 && (!binary || jsonEnd > 0)) {
+        decoded = decodeDataUris(description, [&](const std::string& file) { return external.byPath.count(file) != 0; });
+        if (!decoded.problem.empty()) return refuse(decoded.problem);
+        for (const auto& [file, content] : decoded.files) external.byPath.emplace(file, &content);
+        rewritten = binary ? glbWithJson(bytes, jsonEnd, std::move(decoded.description)) : std::move(decoded.description);
+        bytes = rewritten;
     }
 
     tinygltf::TinyGLTF reader;

@@ -55,6 +55,7 @@ add_executable(phongd_unit_tests
   ObjTextureTest.cpp
   CameraFitTest.cpp
   WorkBudgetTest.cpp
+  GltfDataUrisTest.cpp
   HighlightResolutionTest.cpp
   DepthRiskTest.cpp
   RandomScenesTest.cpp

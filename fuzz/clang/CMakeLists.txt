@@ -28,10 +28,12 @@ add_library(fuzz_texture_decoding OBJECT "${api}/Texture.cpp" "${api}/TextureDec
 
 # The mesh-file loaders and what they use (the scene and mesh-file targets).
 add_library(fuzz_loaders OBJECT
+  "${api}/Base64.cpp"
   "${api}/BudgetedObjReader.cpp"
   "${api}/CreasedNormals.cpp"
   "${api}/FileSet.cpp"
   "${api}/GltfBufferUse.cpp"
+  "${api}/GltfDataUris.cpp"
   "${api}/GltfLoader.cpp"
   "${api}/GltfTextures.cpp"
   "${api}/MaterialMapping.cpp"
@@ -45,7 +47,6 @@ add_library(fuzz_loaders OBJECT
 # The scene parser, with the planner, the cost estimate and what they use.
 add_executable(phongd_scene_fuzzer
   "${PHONGD_SOURCE_DIR}/fuzz/SceneFuzzer.cpp"
-  "${api}/Base64.cpp"
   "${api}/CameraFit.cpp"
   "${api}/CompactJson.cpp"
   "${api}/FastArrays.cpp"
