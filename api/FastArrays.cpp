@@ -1,5 +1,6 @@
 #include "FastArrays.h"
 
+#include "JsonStringScan.h"
 #include "WorkBudget.h"
 
 #include <charconv>
@@ -129,16 +130,15 @@ std::optional<PrepackedText> prepackNumberArrays(std::string_view text) {
     const std::size_t n = text.size();
     std::size_t copied = 0;  // text[0, copied) is in result.text
     char previous = 0;       // the last character outside strings and white space
+    SteppedBytes stepped;    // the request's work: every byte of the body
     for (std::size_t i = 0; i < n;) {
         const char c = text[i];
         if (c == '"') {
-            for (++i; i < n && text[i] != '"'; ++i) {
-                if (text[i] == '\\') ++i;
-            }
-            ++i;
+            i = jsonStringEnd(text, i + 1, stepped) + 1;
             previous = '"';
             continue;
         }
+        stepped.step(1);
         if (c == '[' && previous == ':') {
             PackedNumbers packed;
             const std::size_t end = readArray(text, i, packed);

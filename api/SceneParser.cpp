@@ -6,6 +6,7 @@
 #include "SceneDigest.h"
 #include "FieldReader.h"
 #include "GltfLoader.h"
+#include "JsonStringScan.h"
 #include "MeshStore.h"
 #include "ObjLoader.h"
 
@@ -91,15 +92,11 @@ private:
 // costs one linear scan and never reaches a recursive structure.
 std::optional<SyntaxError> checkDepth(std::string_view text, int maxDepth) {
     int depth = 0;
-    bool inString = false;
+    SteppedBytes stepped;  // the request's work: every byte of the body
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
-        if (inString) {
-            if (c == '\\') ++i;
-            else if (c == '"') inString = false;
-            continue;
-        }
-        if (c == '"') inString = true;
+        stepped.step(1);
+        if (c == '"') i = jsonStringEnd(text, i + 1, stepped);  // at its closing quote
         else if (c == '[' || c == '{') {
             if (++depth > maxDepth) {
                 SyntaxError error;
