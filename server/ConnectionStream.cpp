@@ -4,6 +4,7 @@
 #include <sys/socket.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 
 namespace phongd {
@@ -38,8 +39,29 @@ void ConnectionStream::beginRequest(Clock::time_point start, Clock::time_point d
     m_lineEnded = false;
     m_headEnded = false;
     m_bareLineFeed = false;
+    m_limited = false;
     m_previous = 0;
     m_headBreaks = 0;
+}
+
+void ConnectionStream::limitReadsTo(Clock::time_point deadline) {
+    if (m_readDeadline && deadline >= *m_readDeadline) return;
+    m_readDeadline = deadline;
+    m_limited = true;
+}
+
+void ConnectionStream::discardUntilClosed(std::chrono::milliseconds bound) {
+    m_buffer.clear();
+    m_offset = 0;
+    ::shutdown(m_fd, SHUT_WR);
+    const Clock::time_point end = Clock::now() + bound;
+    char scrap[64 * 1024];
+    for (;;) {
+        const auto left = std::chrono::ceil<std::chrono::milliseconds>(end - Clock::now()).count();
+        if (left <= 0 || pollFor(m_fd, POLLIN, static_cast<int>(left)) <= 0) return;
+        const ssize_t n = ::recv(m_fd, scrap, sizeof scrap, MSG_DONTWAIT);
+        if (n == 0 || (n < 0 && errno != EINTR && errno != EAGAIN && errno != EWOULDBLOCK)) return;
+    }
 }
 
 void ConnectionStream::endRequest() {
@@ -68,6 +90,11 @@ bool ConnectionStream::waitForRequest(std::chrono::milliseconds timeout) const {
     // Readable: a request's bytes, or the end (a peek of 0) of a closed connection.
     char byte;
     return ::recv(m_fd, &byte, 1, MSG_PEEK | MSG_DONTWAIT) > 0;
+}
+
+bool ConnectionStream::hasUnread() const {
+    char byte;
+    return hasReadAhead() || ::recv(m_fd, &byte, 1, MSG_PEEK | MSG_DONTWAIT) > 0;
 }
 
 bool ConnectionStream::wait_readable() const {

@@ -28,11 +28,23 @@ public:
     // A request begins (its reads must end by deadline) or ends.
     void beginRequest(Clock::time_point start, Clock::time_point deadline);
     void endRequest();
+    // The request's reads must end by this too (a render's deadline, which
+    // runs from the request's first byte): the earlier deadline holds.
+    void limitReadsTo(Clock::time_point deadline);
+    // The deadline that passed, if one did, was the one limitReadsTo set.
+    bool limitPassed() const { return m_deadlinePassed && m_limited; }
+    // Before the connection is closed with bytes of its client still coming
+    // (a body not read to its end): its sending side is shut, and what comes
+    // is read and dropped until the client closes, for at most `bound`, so
+    // that the close sends no reset that could overtake the answer.
+    void discardUntilClosed(std::chrono::milliseconds bound);
 
     // Waits for the first byte of the next request; false at the timeout, at
     // the end of the stream or on an error.
     bool waitForRequest(std::chrono::milliseconds timeout) const;
     bool hasReadAhead() const { return m_offset < m_buffer.size(); }
+    // Bytes of the client not read yet, here or in the socket.
+    bool hasUnread() const;
 
     bool deadlinePassed() const { return m_deadlinePassed; }
     std::size_t bytesOfRequest() const { return m_requestBytes; }  // handed to httplib since beginRequest
@@ -75,6 +87,7 @@ private:
     bool m_lineEnded = false;
     bool m_headEnded = false;  // its CR LF CR LF was handed over: the rest is body
     bool m_bareLineFeed = false;
+    bool m_limited = false;    // limitReadsTo moved the read deadline earlier
     char m_previous = 0;       // the head's byte before the ones being handed over
     int m_headBreaks = 0;      // CR LF pairs in a row at the end of the head so far
     bool m_writeFailed = false;

@@ -83,7 +83,7 @@ std::string requestIdFor(const httplib::Request& req) {
 // with the whole time and whether the answer reached the socket.
 struct RequestRecord {
     SteadyClock::time_point start;  // the first byte (a new connection: its accept)
-    const ConnectionStream* stream = nullptr;
+    ConnectionStream* stream = nullptr;
     std::optional<json> line;  // the log line, kept by the logger
     bool closes = false;       // the answer says Connection: close
     bool clientGone = false;   // the client went away before its answer
@@ -94,6 +94,11 @@ struct RequestRecord {
 thread_local RequestRecord* t_request = nullptr;
 
 SteadyClock::time_point requestStart() { return t_request ? t_request->start : SteadyClock::now(); }
+
+// How long a connection closed with its client still sending reads on before
+// it closes (ConnectionStream::discardUntilClosed): long enough for a body on
+// loopback or a fast network to end, short enough not to hold the slot.
+constexpr std::chrono::milliseconds kDiscardBeforeClose{2000};
 
 // Time kept back from a render's deadline for encoding its image: the encoders
 // run at a few ns a pixel (docs/speed.md); 20 ns a pixel leaves room for EXR
@@ -452,6 +457,16 @@ httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::
         answerBodyBudget(res);
         return httplib::Server::HandlerResponse::Handled;
     }
+    if (t_request && (req.method == "POST" || req.method == "PUT")) {
+        // Every route with a body answers within the render deadline, which
+        // runs from the request's first byte: a body still coming then is
+        // not read on (the error handler's 504).
+        t_request->stream->limitReadsTo(requestStart() + std::chrono::milliseconds(config.renderDeadlineMs));
+        // Room for the whole body at once (its length is within the limit and
+        // the budget): appended in 16 KiB reads, it was copied again each
+        // time the string grew, a second for the largest on a busy machine.
+        const_cast<httplib::Request&>(req).body.reserve(declaredLength(req));
+    }
     return httplib::Server::HandlerResponse::Unhandled;
 }
 
@@ -621,6 +636,9 @@ void HttpService::Impl::serveConnection(int fd, ConnectionGuard::Id id, SteadyCl
         if (!sent || connectionClosed || closeAfter || record.closes || !record.line || stream.bareLineFeed()) break;
         connections.setIdle(id);
     }
+    // A body left unread (past its deadline, or refused by its length) is
+    // still coming: read away, for a bounded time, so that the answer arrives.
+    if (stream.deadlinePassed() || stream.hasUnread()) stream.discardUntilClosed(kDiscardBeforeClose);
     connections.release(id);
     ::shutdown(fd, SHUT_RDWR);
     ::close(fd);
@@ -939,6 +957,13 @@ void HttpService::Impl::install() {
     // Any error answer without a body of ours (httplib's own 400, 404, 413, 431 …)
     // becomes a problem document too.
     server.set_error_handler([this](const httplib::Request&, httplib::Response& res) {
+        if (t_request && t_request->stream->limitPassed()) {
+            // httplib's 400 for a body still coming at the render deadline.
+            answer(res, problem(504, "the scene was not read within the deadline of " +
+                                         std::to_string(config.renderDeadlineMs) + " ms: its body was still arriving",
+                                "urn:phongd:problem:deadline"));
+            return httplib::Server::HandlerResponse::Handled;
+        }
         if (t_request && t_request->stream->deadlinePassed()) {
             // httplib's 400 for a body cut short by the request's deadline.
             answer(res, problem(408, "the request was not received within " + std::to_string(config.requestTimeoutMs) +

@@ -56,6 +56,7 @@ add_executable(phongd_unit_tests
   CameraFitTest.cpp
   WorkBudgetTest.cpp
   GltfDataUrisTest.cpp
+  JsonStringScanTest.cpp
   HighlightResolutionTest.cpp
   DepthRiskTest.cpp
   RandomScenesTest.cpp
@@ -148,6 +149,10 @@ set_tests_properties(HardeningGLTest PROPERTIES TIMEOUT 300)
 target_sources(phongd_http_tests PRIVATE MeshUploadGLTest.cpp)
 add_test(NAME MeshUploadGLTest COMMAND phongd_http_tests --gtest_filter=MeshUploadGLTest.*)
 set_tests_properties(MeshUploadGLTest PROPERTIES TIMEOUT 120)
+# A body read under the render deadline, refused by its length, read away once refused.
+target_sources(phongd_http_tests PRIVATE BodyDeadlineGLTest.cpp)
+add_test(NAME BodyDeadlineGLTest COMMAND phongd_http_tests --gtest_filter=BodyDeadlineGLTest.*)
+set_tests_properties(BodyDeadlineGLTest PROPERTIES TIMEOUT 120)
 # The parse under the request's deadline.
 target_sources(phongd_http_tests PRIVATE ParseBudgetGLTest.cpp)
 add_test(NAME ParseBudgetGLTest COMMAND phongd_http_tests --gtest_filter=ParseBudgetGLTest.*)
