@@ -207,16 +207,9 @@ MUTATIONS = [
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
-# phongd_gl_tests runs as two processes, one per backend: in one process that
-# holds both EGL's and OSMesa's contexts, EGL's frames fail with GL error
-# 0x0502 (GL_INVALID_OPERATION) once an EGL context is made after an OSMesa
-# one has drawn. `phongd_gl_tests --gtest_filter='*ClosedFormTest.*'` shows it
-# every time: the first test that makes a second EGL renderer (the general
-# one, in AttenuationIsClampedWhereTheDenominatorIsBelowOne/egl) and the EGL
-# tests after it fail; either backend alone passes. ctest's shards of it hold
-# one backend each, so the suite never meets it; phongd serve makes its
-# workers on one backend. The tests that need both backends at once
-# (BackendAgreementGLTest) run in the ctest stage, one process each.
+# phongd_gl_tests runs as two processes, one per backend, as ctest's shards
+# deal it out (so that a stage's failure names its backend); the backend
+# agreement runs in the ctest stage, one process per scene.
 GL_TESTS = "build/tests/phongd_gl_tests"
 STAGES = [
     ("unit", ["build/tests/phongd_unit_tests"]),

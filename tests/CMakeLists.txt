@@ -74,6 +74,7 @@ add_executable(phongd_gl_tests
   ClosedFormGLTest.cpp
   GeometryGLTest.cpp
   BackendAgreementGLTest.cpp
+  BackendSwitchGLTest.cpp
   BudgetGLTest.cpp
   GoldenGLTest.cpp
   SpecialisedProgramGLTest.cpp
@@ -96,9 +97,9 @@ target_include_directories(phongd_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                    PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
 target_compile_definitions(phongd_gl_tests PRIVATE PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability")
-# One backend per process: a process holding both EGL's and OSMesa's
-# contexts sees spurious GL errors after many frames. The tests that need
-# both at once (BackendAgreementGLTest) run one per process.
+# A set of shards per backend, and the backend agreement one test per
+# process, so that a failure names its backend. A process may hold both
+# backends' contexts (BackendSwitchGLTest, in the EGL shards, makes both).
 phongd_add_gtest_shards(NAME GLTests.egl TARGET phongd_gl_tests SHARDS 6
                         FILTER "-*osmesa*:Scenes/BackendAgreementGLTest.*")
 phongd_add_gtest_shards(NAME GLTests.osmesa TARGET phongd_gl_tests SHARDS 6 FILTER "*osmesa*")

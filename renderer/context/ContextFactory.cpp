@@ -21,6 +21,20 @@ std::optional<Backend> parseBackend(const std::string& name) {
     return std::nullopt;
 }
 
+namespace {
+thread_local Backend t_boundBackend = Backend::Auto;
+}  // namespace
+
+void switchThreadBackend(Backend next) {
+    if (t_boundBackend == Backend::Egl && next != Backend::Egl) EglContext::releaseCurrent();
+    if (t_boundBackend == Backend::OsMesa && next != Backend::OsMesa) OsMesaContext::releaseCurrent();
+    t_boundBackend = next;
+}
+
+void releaseThreadBackend(Backend backend) {
+    if (t_boundBackend == backend) switchThreadBackend(Backend::Auto);
+}
+
 std::unique_ptr<GLContext> createContext(const ContextOptions& options) {
     switch (options.backend) {
     case Backend::Egl: return std::make_unique<EglContext>(options.eglDevice);

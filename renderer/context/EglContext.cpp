@@ -121,7 +121,7 @@ EglContext::EglContext(std::optional<int> deviceIndex) {
 }
 
 EglContext::~EglContext() {
-    eglMakeCurrent(m_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    releaseThreadBackend(Backend::Egl);
     // The surface and the context go with their members. No eglTerminate: the
     // display of a device is shared by every context made on it in this
     // process (one per render worker), and terminating it would pull the
@@ -129,9 +129,15 @@ EglContext::~EglContext() {
 }
 
 void EglContext::makeCurrent() {
+    switchThreadBackend(Backend::Egl);
     if (!eglMakeCurrent(m_display, m_surface.get(), m_surface.get(), m_context.get())) {
         throw ContextError(eglErrorText("eglMakeCurrent"));
     }
+}
+
+void EglContext::releaseCurrent() {
+    const EGLDisplay display = eglGetCurrentDisplay();
+    if (display != EGL_NO_DISPLAY) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
 }
 
 GLProc EglContext::procAddress(const char* name) const {

@@ -16,6 +16,8 @@ public:
     ~EglContext() override;
 
     void makeCurrent() override;
+    // Unbinds the calling thread's current EGL context (switchThreadBackend).
+    static void releaseCurrent();
     GLProc procAddress(const char* name) const override;
     std::string description() const override { return m_description; }
     Backend backend() const override { return Backend::Egl; }

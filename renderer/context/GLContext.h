@@ -48,6 +48,24 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Records which backend's context the calling thread binds next (Auto: none),
+// first unbinding the other backend's where the thread last bound one: each
+// makeCurrent() calls it before it binds.
+// EGL and OSMesa keep their own records of a thread's current context, but
+// both bind theirs in the one GL dispatch of Mesa's libglapi, and neither sees
+// the other's. Without the unbind, an OSMesa context bound over an EGL one
+// leaves EGL's record pointing at the EGL context, and eglMakeCurrent of that
+// context, taken as already current, leaves the dispatch as it is: the EGL
+// renderer's calls then land in the OSMesa context (GL error 0x0502,
+// GL_INVALID_OPERATION, on names it never made; BackendSwitchGLTest). Nor can a backend ask
+// its own library what is current: OSMesaGetCurrentContext reads the shared
+// dispatch, and answers for an EGL context too.
+void switchThreadBackend(Backend next);
+// Unbinds `backend`'s context where it is what the calling thread bound last
+// (each destructor calls it); a context of the other backend bound since is
+// left bound.
+void releaseThreadBackend(Backend backend);
+
 // Auto tries EGL, then OSMesa. Throws ContextError when no backend can make a
 // GL 3.3 core context; the message says what each one answered.
 std::unique_ptr<GLContext> createContext(const ContextOptions& options);

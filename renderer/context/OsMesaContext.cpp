@@ -18,15 +18,18 @@ OsMesaContext::OsMesaContext() {
 }
 
 OsMesaContext::~OsMesaContext() {
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    releaseThreadBackend(Backend::OsMesa);
     OSMesaDestroyContext(m_context);
 }
 
 void OsMesaContext::makeCurrent() {
+    switchThreadBackend(Backend::OsMesa);
     if (!OSMesaMakeCurrent(m_context, m_pixel.data(), GL_UNSIGNED_BYTE, 1, 1)) {
         throw ContextError("OSMesa: OSMesaMakeCurrent failed");
     }
 }
+
+void OsMesaContext::releaseCurrent() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
 
 GLProc OsMesaContext::procAddress(const char* name) const {
     return reinterpret_cast<GLProc>(OSMesaGetProcAddress(name));

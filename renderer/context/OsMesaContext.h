@@ -17,6 +17,8 @@ public:
     ~OsMesaContext() override;
 
     void makeCurrent() override;
+    // Unbinds the calling thread's current OSMesa context (switchThreadBackend).
+    static void releaseCurrent();
     GLProc procAddress(const char* name) const override;
     std::string description() const override { return "osmesa"; }
     Backend backend() const override { return Backend::OsMesa; }
