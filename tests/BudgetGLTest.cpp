@@ -5,12 +5,14 @@
 // can, and the model must be conservative object by object: no object
 // predicted within the budget may measure over it.
 #include "GLTestSupport.h"
+#include "SceneCatalogue.h"
 #include "SceneComparison.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
+#include <vector>
 
 #ifndef PHONGD_BUDGET_DIR
 #error "PHONGD_BUDGET_DIR must name tests/budget"
@@ -22,16 +24,24 @@ namespace {
 using test::rendererFor;
 using test::sceneFrom;
 
-const std::string kScenes[] = {
-    "matte_sphere", "shiny_sphere", "small_far_spheres", "plane_point",      "plane_spot",   "plane_directional",
-    "thin_torus",   "boxes",        "area_rect_plane",   "area_disk_sphere", "depths",       "table",
-    "cylinder_spot",
-};
-
-// In intensity units: 0.5/255 is the default, 8/255 a draft.
-const double kBudgets[] = {0.5 / 255.0, 2.0 / 255.0, 8.0 / 255.0};
-
-std::string readScene(const std::string& name) { return test::readSceneFile(PHONGD_BUDGET_DIR, name); }
+// The scenes are the folder's *.json (SceneCatalogue.h); each one's budgets,
+// in 8-bit steps (1/255 of intensity), are in NAME.bounds beside it:
+// {"budgets": [0.5, 2, 8]} (0.5/255 is the default, 8/255 a draft).
+std::vector<double> budgetsOf(const std::string& name, const nlohmann::json& bounds) {
+    const std::string file = std::string(PHONGD_BUDGET_DIR) + "/" + name + ".bounds";
+    std::vector<double> budgets;
+    const auto found = bounds.find("budgets");
+    if (found == bounds.end() || !found->is_array() || found->empty()) {
+        ADD_FAILURE() << file << " has no list of budgets at /budgets";
+        return budgets;
+    }
+    for (std::size_t i = 0; i < found->size(); ++i) {
+        const double steps = test::boundAt(bounds, "/budgets/" + std::to_string(i), file);
+        if (steps <= 0.0) ADD_FAILURE() << file << ": budget " << i << " is not positive";
+        budgets.push_back(steps / 255.0);
+    }
+    return budgets;
+}
 
 using BudgetParam = std::tuple<std::string, Backend>;
 
@@ -39,14 +49,17 @@ class BudgetGLTest : public testing::TestWithParam<BudgetParam> {};
 
 TEST_P(BudgetGLTest, AutoMeetsEveryBudgetItPromises) {
     const auto& [name, backend] = GetParam();
-    Scene scene = sceneFrom(readScene(name));
+    const test::CatalogueEntry entry = test::readCatalogueEntry(PHONGD_BUDGET_DIR, name);
+    if (!entry.ok) return;  // failed, naming the file
+    const std::vector<double> budgets = budgetsOf(name, entry.bounds);
+    Scene scene = sceneFrom(entry.scene);
     ASSERT_EQ(scene.render.shading, ShadingMethod::Auto) << "the catalogue leaves the method to the planner";
     // The budget changes nothing the reference draws: one frame for all three
     // budgets and both backends (an area light's costs the reference seconds).
     static std::map<std::string, ReferenceFrame> references;
     if (!references.count(name)) references.emplace(name, renderReference(scene));
     const ReferenceFrame& reference = references.at(name);
-    for (double budget : kBudgets) {
+    for (double budget : budgets) {
         SCOPED_TRACE("max_error " + std::to_string(budget * 255.0) + "/255");
         scene.render.maxError = budget;
         Comparison comparison = renderMethodForComparison(rendererFor(backend), scene);
@@ -78,9 +91,10 @@ TEST_P(BudgetGLTest, AutoMeetsEveryBudgetItPromises) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BudgetGLTest,
-                         testing::Combine(testing::ValuesIn(kScenes), testing::Values(Backend::Egl, Backend::OsMesa)),
+                         testing::Combine(testing::ValuesIn(test::catalogueNames(PHONGD_BUDGET_DIR)),
+                                          testing::Values(Backend::Egl, Backend::OsMesa)),
                          [](const testing::TestParamInfo<BudgetParam>& p) {
-                             return std::get<0>(p.param) + "_" + toString(std::get<1>(p.param));
+                             return test::testNameFor(std::get<0>(p.param)) + "_" + toString(std::get<1>(p.param));
                          });
 
 }  // namespace

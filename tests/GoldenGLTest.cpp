@@ -4,6 +4,7 @@
 // where coverage decides), with a max and a mean bound per method.
 #include "GLTestSupport.h"
 #include "ImageCompare.h"
+#include "SceneCatalogue.h"
 #include "TestSupport.h"
 #include "reference/ReferenceRenderer.h"
 
@@ -31,7 +32,10 @@ struct Bound {
 // What each method measured against the reference over the interior of each
 // scene (at "auto" tessellation and the default budget), in 8-bit steps
 // (1/255 of linear intensity), rounded up to 0.01 step: on llvmpipe, where EGL
-// and OSMesa give identical floats.
+// and OSMesa give identical floats. Each scene's are in NAME.bounds beside
+// NAME.json: {"flat": {"max": …, "mean": …}, "gouraud": …, "phong": …}; the
+// scenes are the folder's *.json (SceneCatalogue.h), so a scene added with its
+// bounds file is a test, and one without fails.
 // `phongd_gl_tests --gtest_filter='Catalogue/*' --gtest_output=xml:FILE` measures
 // them again (each test records flat_max, flat_mean, … in FILE).
 //
@@ -44,32 +48,7 @@ struct Bound {
 // faces 40 pixels wide. A spot's cone edge is a discontinuity that flat
 // shading smears across whole triangles. Under area lights the GL path's
 // sampling error (docs/lights.md) adds the same few steps to every method.
-struct Measured {
-    double maxSteps;
-    double meanSteps;
-};
-struct SceneMeasurements {
-    Measured flat, gouraud, phong;
-};
-const std::map<std::string, SceneMeasurements> kMeasured = {
-    {"textbook_sphere", {{3.82, 0.20}, {0.31, 0.01}, {0.33, 0.02}}},
-    {"coloured_lights", {{2.75, 0.16}, {0.29, 0.01}, {0.11, 0.01}}},
-    {"directional_only", {{2.09, 0.15}, {0.26, 0.01}, {0.22, 0.02}}},
-    {"attenuation", {{2.77, 0.13}, {0.05, 0.01}, {0.31, 0.01}}},
-    {"box", {{0.05, 0.02}, {0.01, 0.01}, {0.00, 0.00}}},
-    {"cylinder", {{0.38, 0.06}, {0.12, 0.01}, {0.06, 0.01}}},
-    {"torus", {{4.95, 0.23}, {0.37, 0.01}, {0.14, 0.01}}},
-    {"inline_mesh", {{116.89, 34.59}, {159.90, 30.22}, {0.01, 0.00}}},
-    {"orthographic", {{2.51, 0.09}, {0.18, 0.02}, {0.16, 0.01}}},
-    {"two_sided_back", {{0.89, 0.07}, {0.63, 0.03}, {0.01, 0.00}}},
-    {"blinn", {{3.68, 0.21}, {0.31, 0.01}, {0.28, 0.02}}},
-    {"srgb", {{3.73, 0.13}, {0.25, 0.01}, {0.35, 0.01}}},
-    {"transformed_box", {{0.03, 0.01}, {0.01, 0.01}, {0.00, 0.00}}},
-    {"spot_on_plane", {{153.59, 0.27}, {0.01, 0.00}, {0.01, 0.00}}},
-    {"rect_over_plane", {{2.50, 0.58}, {1.63, 0.57}, {1.62, 0.57}}},
-    {"disk_over_sphere", {{5.37, 0.76}, {4.02, 0.74}, {3.99, 0.74}}},
-};
-
+//
 // The bound is the measurement plus what another driver may add: its float
 // arithmetic (fused multiply-add, its own pow and normalize) may move a value
 // by up to one 8-bit step and a tenth of one on average, the bounds
@@ -78,22 +57,17 @@ const std::map<std::string, SceneMeasurements> kMeasured = {
 // then refitted with the reason, or the change is a bug.
 constexpr double kDriverMaxSteps = 1.0, kDriverMeanSteps = 0.1;
 
-std::map<ShadingMethod, Bound> boundsFor(const std::string& scene) {
-    const auto found = kMeasured.find(scene);
-    EXPECT_NE(found, kMeasured.end()) << scene << " has no measurements";
-    if (found == kMeasured.end()) return {};
-    auto bound = [](const Measured& m) {
-        return Bound{(m.maxSteps + kDriverMaxSteps) / 255.0, (m.meanSteps + kDriverMeanSteps) / 255.0};
-    };
-    return {{ShadingMethod::Flat, bound(found->second.flat)},
-            {ShadingMethod::Gouraud, bound(found->second.gouraud)},
-            {ShadingMethod::Phong, bound(found->second.phong)}};
+std::map<ShadingMethod, Bound> boundsFor(const std::string& name, const nlohmann::json& measured) {
+    const std::string file = std::string(PHONGD_GOLDEN_DIR) + "/" + name + ".bounds";
+    std::map<ShadingMethod, Bound> bounds;
+    for (ShadingMethod method : {ShadingMethod::Flat, ShadingMethod::Gouraud, ShadingMethod::Phong}) {
+        const std::string key = std::string("/") + toString(method);
+        const double maxSteps = test::boundAt(measured, key + "/max", file);
+        const double meanSteps = test::boundAt(measured, key + "/mean", file);
+        bounds[method] = Bound{(maxSteps + kDriverMaxSteps) / 255.0, (meanSteps + kDriverMeanSteps) / 255.0};
+    }
+    return bounds;
 }
-
-const std::string kScenes[] = {"textbook_sphere", "coloured_lights", "directional_only", "attenuation",
-                               "box", "cylinder", "torus", "inline_mesh", "orthographic",
-                               "two_sided_back", "blinn", "srgb", "transformed_box",
-                               "spot_on_plane", "rect_over_plane", "disk_over_sphere"};
 
 std::string readScene(const std::string& name) {
     std::ifstream file(std::string(PHONGD_GOLDEN_DIR) + "/" + name + ".json");
@@ -107,10 +81,12 @@ class GoldenGLTest : public testing::TestWithParam<GoldenParam> {};
 
 TEST_P(GoldenGLTest, EveryMethodStaysWithinItsBounds) {
     const auto& [name, backend] = GetParam();
-    Scene scene = sceneFrom(readScene(name));
+    const test::CatalogueEntry entry = test::readCatalogueEntry(PHONGD_GOLDEN_DIR, name);
+    if (!entry.ok) return;  // failed, naming the file
+    Scene scene = sceneFrom(entry.scene);
     const ReferenceFrame reference = renderReference(scene);
     const std::vector<bool> mask = reference.silhouetteMask();
-    const auto bounds = boundsFor(name);
+    const auto bounds = boundsFor(name, entry.bounds);
     for (const auto& [method, bound] : bounds) {
         scene.render.shading = method;
         const Image image = rendererFor(backend).render(scene, Readback::Float);
@@ -126,9 +102,10 @@ TEST_P(GoldenGLTest, EveryMethodStaysWithinItsBounds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, GoldenGLTest,
-                         testing::Combine(testing::ValuesIn(kScenes), testing::Values(Backend::Egl, Backend::OsMesa)),
+                         testing::Combine(testing::ValuesIn(test::catalogueNames(PHONGD_GOLDEN_DIR)),
+                                          testing::Values(Backend::Egl, Backend::OsMesa)),
                          [](const testing::TestParamInfo<GoldenParam>& p) {
-                             return std::get<0>(p.param) + "_" + toString(std::get<1>(p.param));
+                             return test::testNameFor(std::get<0>(p.param)) + "_" + toString(std::get<1>(p.param));
                          });
 
 class MethodOrderingGLTest : public testing::TestWithParam<Backend> {

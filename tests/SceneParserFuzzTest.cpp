@@ -23,6 +23,7 @@ TEST(SceneParserFuzz, MutatedScenesNeverCrashTheParser) {
     const char interesting[] = "{}[]\",:0123456789-+.eE\\ntrufalsn \x00\xff";
     int files = 0, valid = 0, syntax = 0, invalid = 0;
     for (const auto& entry : std::filesystem::directory_iterator(PHONGD_GOLDEN_DIR)) {
+        if (entry.path().extension() != ".json") continue;  // a scene's bounds file is no scene
         std::ifstream file(entry.path());
         const std::string original((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
         ++files;
