@@ -196,24 +196,10 @@ glm::dvec2 FieldReader::vec2(const char* key, glm::dvec2 fallback, Range range) 
     return ab;
 }
 
-int FieldReader::choice(const char* key, std::initializer_list<const char*> names,
-                        int fallbackIndex) {
-    const json* value = take(key);
-    if (!value) return fallbackIndex;
+void FieldReader::notAName(const char* key, std::vector<const char*> names) {
     std::string allowed;
     for (const char* name : names) allowed += std::string(allowed.empty() ? "" : ", ") + '"' + name + '"';
-    if (!value->is_string()) {
-        problem(key, "must be one of " + allowed);
-        return fallbackIndex;
-    }
-    const std::string& text = value->get_ref<const std::string&>();
-    int index = 0;
-    for (const char* name : names) {
-        if (text == name) return index;
-        ++index;
-    }
     problem(key, "must be one of " + allowed);
-    return fallbackIndex;
 }
 
 void FieldReader::finish() {

@@ -8,6 +8,7 @@
 #include "GltfLoader.h"
 #include "MeshStore.h"
 #include "ObjLoader.h"
+#include "SceneNames.h"
 
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -26,14 +27,8 @@ namespace phongd {
 using nlohmann::json;
 
 const char* toString(ShadingMethod method) {
-    switch (method) {
-    case ShadingMethod::Flat: return "flat";
-    case ShadingMethod::Gouraud: return "gouraud";
-    case ShadingMethod::Phong: return "phong";
-    case ShadingMethod::Reference: return "reference";
-    case ShadingMethod::Auto: return "auto";
-    }
-    return "?";
+    const char* name = NameTable<ShadingMethod>(kShadingMethodNames).nameOf(method);
+    return name ? name : "?";
 }
 
 namespace {
@@ -143,9 +138,7 @@ std::optional<ShadingMethod> readObjectShading(FieldReader& reader) {
                               "\"reference\" renders the whole scene: set it in /render/shading");
         return std::nullopt;
     }
-    constexpr ShadingMethod methods[] = {ShadingMethod::Auto, ShadingMethod::Flat, ShadingMethod::Gouraud,
-                                         ShadingMethod::Phong};
-    return methods[reader.choice("shading", {"auto", "flat", "gouraud", "phong"}, 0)];
+    return reader.choice("shading", kObjectShadingNames, ShadingMethod::Auto);
 }
 
 void readImage(FieldReader reader, Scene& scene, const Limits& limits) {
@@ -162,8 +155,8 @@ void readImage(FieldReader reader, Scene& scene, const Limits& limits) {
         reader.problems().add(reader.pointerOf("samples"), "must be 1, 2, 4 or 8");
     }
     image.formatGiven = reader.has("format");
-    image.format = static_cast<ImageFormat>(reader.choice("format", {"png", "png16", "exr"}, 0));
-    image.encoding = static_cast<Encoding>(reader.choice("encoding", {"linear", "srgb"}, 0));
+    image.format = reader.choice<ImageFormat>("format", kImageFormatNames, image.format);
+    image.encoding = reader.choice<Encoding>("encoding", kEncodingNames, image.encoding);
     if (image.format == ImageFormat::Exr && image.encoding != Encoding::Linear) {
         reader.problems().add(reader.pointerOf("encoding"),
                               "EXR stores linear intensity: encoding must be \"linear\"");
@@ -199,8 +192,7 @@ void readCameraFit(FieldReader& reader, CameraFitRequest& fit) {
 
 void readCamera(FieldReader reader, Camera& camera, CameraFitRequest& fit) {
     readCameraFit(reader, fit);
-    camera.projection =
-        static_cast<Projection>(reader.choice("projection", {"perspective", "orthographic"}, 0));
+    camera.projection = reader.choice<Projection>("projection", kProjectionNames, camera.projection);
     camera.position = reader.vec3("position", camera.position);
     camera.target = reader.vec3("target", camera.target);
     camera.up = reader.vec3("up", camera.up);
@@ -251,11 +243,12 @@ glm::dvec3 readDirection(FieldReader& reader, const char* key, glm::dvec3 fallba
 }
 
 std::optional<Light> readLight(FieldReader reader, const Limits& limits) {
-    const int type = reader.choice("type", {"point", "directional", "spot", "area"}, -1);
+    const std::optional<LightType> type = reader.choice<LightType>("type", kLightTypeNames);
     if (!reader.has("type")) reader.problems().add(reader.pointerOf("type"), "is required");
+    if (!type) return std::nullopt;  // no type: its other fields cannot be checked
     std::optional<Light> light;
-    switch (type) {
-    case 0: {
+    switch (*type) {
+    case LightType::Point: {
         PointLight point;
         point.position = reader.vec3("position", point.position);
         point.intensity = reader.color("intensity", point.intensity, kIntensity);
@@ -263,14 +256,14 @@ std::optional<Light> readLight(FieldReader reader, const Limits& limits) {
         light = point;
         break;
     }
-    case 1: {
+    case LightType::Directional: {
         DirectionalLight directional;
         directional.direction = readDirection(reader, "direction", directional.direction);
         directional.intensity = reader.color("intensity", directional.intensity, kIntensity);
         light = directional;
         break;
     }
-    case 2: {
+    case LightType::Spot: {
         SpotLight spot;
         spot.position = reader.vec3("position", spot.position);
         spot.direction = readDirection(reader, "direction", spot.direction);
@@ -281,9 +274,9 @@ std::optional<Light> readLight(FieldReader reader, const Limits& limits) {
         light = spot;
         break;
     }
-    case 3: {
+    case LightType::Area: {
         AreaLight area;
-        area.shape = static_cast<AreaLight::Shape>(reader.choice("shape", {"rect", "disk"}, 0));
+        area.shape = reader.choice<AreaLight::Shape>("shape", kAreaShapeNames, area.shape);
         area.center = reader.vec3("center", area.center);
         if (area.shape == AreaLight::Shape::Rect) {
             area.u = reader.vec3("u", area.u);
@@ -306,8 +299,6 @@ std::optional<Light> readLight(FieldReader reader, const Limits& limits) {
         light = area;
         break;
     }
-    default:
-        return std::nullopt;  // no type: its other fields cannot be checked
     }
     reader.finish();
     return light;
@@ -653,21 +644,21 @@ TriangleMesh readMesh(FieldReader& reader, const Limits& limits, Material& mater
 }
 
 std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
-    const int type = reader.choice("type", {"sphere", "plane", "box", "cylinder", "torus", "mesh"}, -1);
+    const std::optional<ShapeType> type = reader.choice<ShapeType>("type", kShapeTypeNames);
     if (!reader.has("type")) reader.problems().add(reader.pointerOf("type"), "is required");
-    if (type < 0) return std::nullopt;
+    if (!type) return std::nullopt;
 
     Object object;
     const Range positive = Range::above(0.0);
-    switch (type) {
-    case 0: {
+    switch (*type) {
+    case ShapeType::Sphere: {
         Sphere sphere;
         sphere.center = reader.vec3("center", sphere.center);
         sphere.radius = reader.number("radius", sphere.radius, positive);
         object.shape = sphere;
         break;
     }
-    case 1: {
+    case ShapeType::Plane: {
         Plane plane;
         plane.center = reader.vec3("center", plane.center);
         plane.normal = readDirection(reader, "normal", plane.normal);
@@ -675,14 +666,14 @@ std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
         object.shape = plane;
         break;
     }
-    case 2: {
+    case ShapeType::Box: {
         Box box;
         box.center = reader.vec3("center", box.center);
         box.size = reader.color("size", box.size, positive);
         object.shape = box;
         break;
     }
-    case 3: {
+    case ShapeType::Cylinder: {
         Cylinder cylinder;
         cylinder.center = reader.vec3("center", cylinder.center);
         cylinder.radius = reader.number("radius", cylinder.radius, positive);
@@ -690,7 +681,7 @@ std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
         object.shape = cylinder;
         break;
     }
-    case 4: {
+    case ShapeType::Torus: {
         Torus torus;
         torus.center = reader.vec3("center", torus.center);
         torus.majorRadius = reader.number("major_radius", torus.majorRadius, positive);
@@ -701,7 +692,7 @@ std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
         object.shape = torus;
         break;
     }
-    default:
+    case ShapeType::Mesh:
         object.shape = readMesh(reader, limits, object.material);
         break;
     }
@@ -724,15 +715,13 @@ std::optional<Object> readObject(FieldReader reader, const Limits& limits) {
 }
 
 void readRender(FieldReader reader, RenderOptions& render, const Limits& limits) {
-    constexpr ShadingMethod methods[] = {ShadingMethod::Auto, ShadingMethod::Flat, ShadingMethod::Gouraud,
-                                         ShadingMethod::Phong, ShadingMethod::Reference};
-    render.shading = methods[reader.choice("shading", {"auto", "flat", "gouraud", "phong", "reference"}, 0)];
+    render.shading = reader.choice<ShadingMethod>("shading", kShadingMethodNames, ShadingMethod::Auto);
     render.referenceSamples = reader.integer("reference_samples", render.referenceSamples, 1, limits.maxReferenceSamples);
-    render.specular = static_cast<SpecularModel>(reader.choice("specular", {"phong", "blinn"}, 0));
+    render.specular = reader.choice<SpecularModel>("specular", kSpecularModelNames, render.specular);
     render.twoSided = reader.boolean("two_sided", render.twoSided);
     render.tessellation = readTessellation(reader, "tessellation", limits, render.tessellation);
     render.maxError = reader.number("max_error", render.maxError, Range::above(0.0));
-    render.verify = reader.choice("verify", {"none", "full"}, 0) == 1;
+    render.verify = reader.choice<bool>("verify", kVerifyNames, render.verify);
     reader.finish();
 }
 

@@ -1,6 +1,7 @@
 #include "ApiDocuments.h"
 
 #include "LimitTable.h"
+#include "SceneNames.h"
 
 #include <nlohmann/json.hpp>
 
@@ -45,6 +46,7 @@ ServedApiDocuments servedApiDocuments(const Limits& limits) {
     const nlohmann::ordered_json kept = nlohmann::ordered_json::parse(openApiDocumentText());
     nlohmann::ordered_json document = kept;
     applyLimitsToOpenApi(document, limits);
+    applyNamesToOpenApi(document);
     // Under the limits the file states, the file as it is, byte for byte.
     if (document == kept) return {std::string(openApiDocumentText()), sceneSchemaText()};
     return {document.dump(2) + "\n", sceneSchemaOf(nlohmann::json(document))};

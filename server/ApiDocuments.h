@@ -18,7 +18,8 @@ std::string_view openApiDocumentText();
 const std::string& sceneSchemaText();
 
 // The two documents as a service with these limits serves them: each limit's
-// "maximum" or "maxItems" (LimitTable.h) set to the value in force; the
+// "maximum" or "maxItems" (LimitTable.h) set to the value in force, and each
+// "enum" of the scene's choices set from its name table (SceneNames.h); the
 // documents above where that changes nothing. Built when the service starts.
 struct ServedApiDocuments {
     std::string openApi;
