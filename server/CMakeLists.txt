@@ -83,6 +83,7 @@ add_library(phongd_server STATIC
   PlanJson.cpp
   PlanText.cpp
   Playground.cpp
+  Routes.cpp
   HttpService.cpp
   Log.cpp
   MetricLabels.cpp

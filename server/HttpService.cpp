@@ -19,6 +19,7 @@
 #include "PlanJson.h"
 #include "Playground.h"
 #include "Problem.h"
+#include "Routes.h"
 #include "SceneParser.h"
 #include "TraceContext.h"
 #include "WorkBudget.h"
@@ -130,40 +131,6 @@ std::size_t declaredLength(const httplib::Request& req) {
     const std::string length = req.get_header_value("Content-Length");
     if (length.empty() || length.size() > 19 || length.find_first_not_of("0123456789") != std::string::npos) return 0;
     return static_cast<std::size_t>(std::stoull(length));
-}
-
-// Every route and the methods it answers, for 405's and OPTIONS' Allow. HEAD
-// is answered wherever GET is (httplib runs the GET handler and sends no body).
-struct Route {
-    const char* path;
-    const char* allow;
-    bool prefix = false;  // path ends in "/" and names everything under it
-};
-constexpr Route kRoutes[] = {
-    {"/v1/render", "POST, OPTIONS"},           {"/v1/compare", "POST, OPTIONS"},
-    {"/v1/meshes", "PUT, OPTIONS"},
-    {"/v1/health", "GET, HEAD, OPTIONS"},      {"/v1/ready", "GET, HEAD, OPTIONS"},
-    {"/v1/info", "GET, HEAD, OPTIONS"},        {"/v1/openapi.json", "GET, HEAD, OPTIONS"},
-    {"/v1/scene.schema.json", "GET, HEAD, OPTIONS"}, {"/metrics", "GET, HEAD, OPTIONS"},
-    {kPlaygroundRoutes[0], "GET, HEAD, OPTIONS"}, {kPlaygroundAssetPrefix.data(), "GET, HEAD, OPTIONS", true},
-    {kPlaygroundRoutes[2], "GET, HEAD, OPTIONS"},
-};
-
-const Route* routeFor(const std::string& path) {
-    for (const Route& route : kRoutes) {
-        if (route.prefix ? path.rfind(route.path, 0) == 0 : path == route.path) return &route;
-    }
-    return nullptr;
-}
-
-bool routeAllows(const Route& route, const std::string& method) {
-    const std::string allow = route.allow;
-    for (std::size_t at = 0; at < allow.size();) {
-        const std::size_t end = std::min(allow.find(", ", at), allow.size());
-        if (allow.compare(at, end - at, method) == 0) return true;
-        at = end + 2;
-    }
-    return false;
 }
 
 // Whether If-None-Match names the ETag (RFC 9110 §13.1.2: weak comparison,
@@ -280,7 +247,7 @@ public:
     void shutdown() override {}
 };
 
-struct HttpService::Impl {
+struct HttpService::Impl final : RouteHandlers {
     Impl(const ServiceConfig& c, RenderQueue& q)
         : config(c), queue(q), connections(c.maxConnections, c.maxConnectionsPerClient), cache(c.cacheBytes),
           meshes(c.meshStoreBytes), cors(c.corsOrigins) {}
@@ -321,8 +288,17 @@ struct HttpService::Impl {
     bool answerFromCache(const httplib::Request& req, httplib::Response& res, const JobContext& context);
     static std::string etagOf(const JobContext& context) { return "\"" + context.digest.substr(0, 32) + "\""; }
     static void setValidators(httplib::Response& res, const JobContext& context);
-    void render(const httplib::Request& req, httplib::Response& res);
-    void compare(const httplib::Request& req, httplib::Response& res);
+    // The routes' handlers (Routes.h).
+    void render(const httplib::Request& req, httplib::Response& res) override;
+    void compare(const httplib::Request& req, httplib::Response& res) override;
+    void uploadMesh(const httplib::Request& req, httplib::Response& res) override;
+    void health(const httplib::Request& req, httplib::Response& res) override;
+    void ready(const httplib::Request& req, httplib::Response& res) override;
+    void info(const httplib::Request& req, httplib::Response& res) override;
+    void openApi(const httplib::Request& req, httplib::Response& res) override;
+    void sceneSchema(const httplib::Request& req, httplib::Response& res) override;
+    void scrapeMetrics(const httplib::Request& req, httplib::Response& res) override;
+    void playground(const httplib::Request& req, httplib::Response& res) override;
     httplib::Server::HandlerResponse checkRequest(const httplib::Request& req, httplib::Response& res);
     // Reserves the request's declared body from the budget of bodies being
     // read or held at once; false (the caller answers 503) when it would pass it.
@@ -405,7 +381,7 @@ httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::
             cors.preflight(req, res, route->allow);
             return httplib::Server::HandlerResponse::Handled;
         }
-        if (!routeAllows(*route, req.method)) {
+        if (!route->allows(req.method)) {
             res.set_header("Allow", route->allow);
             answer(res, problem(405, req.method + " is not allowed on " + req.path + ": it answers " + route->allow));
             // A body sent with it is not read: the connection can't carry another request.
@@ -479,7 +455,7 @@ void HttpService::Impl::answerBodyBudget(httplib::Response& res) {
 // kept, and written by finishRequest once the answer has been sent.
 void HttpService::Impl::logRequest(const httplib::Request& req, const httplib::Response& res) {
     const Route* route = routeFor(req.path);
-    const std::string routeLabel = route ? route->path : "other";
+    const std::string routeLabel = route ? route->match : "other";
     metrics.countAnswer(routeLabel, req.method, res.status);
     if (res.status == 503) metrics.countRejection(routeLabel, t_request ? t_request->rejection : RejectReason::kOther);
     if (t_request) {
@@ -969,99 +945,103 @@ void HttpService::Impl::install() {
     });
     server.set_logger([this](const httplib::Request& req, const httplib::Response& res) { logRequest(req, res); });
 
-    server.Post("/v1/render", [this](const httplib::Request& req, httplib::Response& res) { render(req, res); });
-    server.Post("/v1/compare", [this](const httplib::Request& req, httplib::Response& res) { compare(req, res); });
-    server.Put("/v1/meshes", [this](const httplib::Request& req, httplib::Response& res) {
-        const MeshUploadAnswer uploaded = uploadMesh(req, meshes, config.limits, config.maxBodyBytes,
-                                                     requestStart() + std::chrono::milliseconds(config.renderDeadlineMs));
-        if (uploaded.problem) {
-            answer(res, *uploaded.problem);
-            return;
-        }
-        res.status = uploaded.status;
-        res.set_content(uploaded.body, "application/json");
-    });
-    // Alive unless a render is stuck far past its deadline: only a restart helps then.
-    server.Get("/v1/health", [this](const httplib::Request&, httplib::Response& res) {
-        const QueueReadiness r = queue.readiness();
-        if (r.wedged) {
-            answer(res, problem(503, r.reason, "urn:phongd:problem:wedged"));
-        } else {
-            res.set_content(R"({"status":"ok"})", "application/json");
-        }
-    });
-    // Whether to send this instance work now (docs/operations.md).
-    server.Get("/v1/ready", [this](const httplib::Request&, httplib::Response& res) {
-        QueueReadiness r = queue.readiness();
-        if (r.ready && (stopping || connections.draining())) r = {false, false, "the service is stopping"};
-        if (r.ready && connections.open() * 10 >= connections.limit() * 9) {
-            r = {false, false, "the connections are near their limit"};
-        }
-        if (r.ready) {
-            res.set_content(R"({"status":"ready"})", "application/json");
-        } else {
-            res.set_header("Retry-After", "1");
-            answer(res, problem(503, r.reason, "urn:phongd:problem:not-ready"));
-        }
-    });
-    server.Get("/v1/info", [this](const httplib::Request&, httplib::Response& res) {
-        const auto info = queue.info();
-        json body = {{"name", "phongd"}, {"version", PHONGD_VERSION}, {"workers", queue.workerCount()},
-                     {"reference_threads", queue.referenceThreadCount()}, {"connections", connections.open()},
-                     {"limits", limitsJson(config, info ? std::optional<int>(info->maxSamples) : std::nullopt)}};
-        const ImageCacheStats stats = cache.stats();
-        body["commit"] = buildCommit();
-        body["cache"] = {{"hits", stats.hits},       {"misses", stats.misses}, {"evictions", stats.evictions},
-                         {"entries", stats.entries}, {"bytes", stats.bytes},   {"limit_bytes", stats.limitBytes}};
-        if (info) {
-            body["backend"] = info->backend;
-            body["gl"] = {{"vendor", info->vendor}, {"renderer", info->renderer}, {"version", info->version},
-                          {"max_samples", info->maxSamples}};
-        }
-        res.set_content(body.dump(), "application/json");
-    });
-    server.Get("/v1/openapi.json", [this](const httplib::Request&, httplib::Response& res) {
-        res.set_content(documents.openApi, "application/json");
-    });
-    server.Get("/v1/scene.schema.json", [this](const httplib::Request&, httplib::Response& res) {
-        res.set_content(documents.sceneSchema, "application/schema+json");
-    });
-    server.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
-        MetricsSnapshot now;
-        now.queuedJobs = queue.queuedJobs();
-        now.busyWorkers = queue.busyWorkers();
-        now.workers = queue.workerCount() + queue.referenceThreadCount();
-        now.connections = connections.open();
-        now.cache = cache.stats();
-        now.meshes = meshes.stats();
-        now.bodyBytesInFlight = bodyBytesInFlight.load();
-        if (const auto info = queue.info()) {
-            now.backend = info->backend;
-            now.glRenderer = info->renderer;
-        }
-        res.set_header("Cache-Control", "no-store");
-        res.set_content(metrics.scrape(now), "text/plain; version=0.0.4; charset=utf-8");
-    });
-    // The playground page and its files (server/Playground.h): revalidated on
-    // every load, so a new binary's page is never mixed with an old script.
-    const auto playground = [](const httplib::Request& req, httplib::Response& res) {
-        const auto file = playgroundFile(req.path);
-        if (!file) {
-            answer(res, problem(404, req.path + " is not a file of the playground"));
-            return;
-        }
-        res.set_header("ETag", file->etag);
-        res.set_header("Cache-Control", "no-cache");
-        res.set_header("Content-Security-Policy", kPlaygroundContentSecurityPolicy);
-        if (ifNoneMatchMatches(req, file->etag)) {
-            res.status = 304;
-            return;
-        }
-        res.set_content(file->body.data(), file->body.size(), file->contentType);
-    };
-    server.Get(kPlaygroundRoutes[0], playground);
-    server.Get(kPlaygroundRoutes[2], playground);
-    server.Get(std::string(kPlaygroundAssetPrefix) + "[A-Za-z0-9._-]+", playground);
+    installRoutes(server, *this);
+}
+
+void HttpService::Impl::uploadMesh(const httplib::Request& req, httplib::Response& res) {
+    const MeshUploadAnswer uploaded = phongd::uploadMesh(req, meshes, config.limits, config.maxBodyBytes,
+                                                         requestStart() + std::chrono::milliseconds(config.renderDeadlineMs));
+    if (uploaded.problem) {
+        answer(res, *uploaded.problem);
+        return;
+    }
+    res.status = uploaded.status;
+    res.set_content(uploaded.body, "application/json");
+}
+
+// Alive unless a render is stuck far past its deadline: only a restart helps then.
+void HttpService::Impl::health(const httplib::Request&, httplib::Response& res) {
+    const QueueReadiness r = queue.readiness();
+    if (r.wedged) {
+        answer(res, problem(503, r.reason, "urn:phongd:problem:wedged"));
+    } else {
+        res.set_content(R"({"status":"ok"})", "application/json");
+    }
+}
+
+// Whether to send this instance work now (docs/operations.md).
+void HttpService::Impl::ready(const httplib::Request&, httplib::Response& res) {
+    QueueReadiness r = queue.readiness();
+    if (r.ready && (stopping || connections.draining())) r = {false, false, "the service is stopping"};
+    if (r.ready && connections.open() * 10 >= connections.limit() * 9) {
+        r = {false, false, "the connections are near their limit"};
+    }
+    if (r.ready) {
+        res.set_content(R"({"status":"ready"})", "application/json");
+    } else {
+        res.set_header("Retry-After", "1");
+        answer(res, problem(503, r.reason, "urn:phongd:problem:not-ready"));
+    }
+}
+
+void HttpService::Impl::info(const httplib::Request&, httplib::Response& res) {
+    const auto workerInfo = queue.info();
+    json body = {{"name", "phongd"}, {"version", PHONGD_VERSION}, {"workers", queue.workerCount()},
+                 {"reference_threads", queue.referenceThreadCount()}, {"connections", connections.open()},
+                 {"limits", limitsJson(config, workerInfo ? std::optional<int>(workerInfo->maxSamples) : std::nullopt)}};
+    const ImageCacheStats stats = cache.stats();
+    body["commit"] = buildCommit();
+    body["cache"] = {{"hits", stats.hits},       {"misses", stats.misses}, {"evictions", stats.evictions},
+                     {"entries", stats.entries}, {"bytes", stats.bytes},   {"limit_bytes", stats.limitBytes}};
+    if (workerInfo) {
+        body["backend"] = workerInfo->backend;
+        body["gl"] = {{"vendor", workerInfo->vendor}, {"renderer", workerInfo->renderer}, {"version", workerInfo->version},
+                      {"max_samples", workerInfo->maxSamples}};
+    }
+    res.set_content(body.dump(), "application/json");
+}
+
+void HttpService::Impl::openApi(const httplib::Request&, httplib::Response& res) {
+    res.set_content(documents.openApi, "application/json");
+}
+
+void HttpService::Impl::sceneSchema(const httplib::Request&, httplib::Response& res) {
+    res.set_content(documents.sceneSchema, "application/schema+json");
+}
+
+void HttpService::Impl::scrapeMetrics(const httplib::Request&, httplib::Response& res) {
+    MetricsSnapshot now;
+    now.queuedJobs = queue.queuedJobs();
+    now.busyWorkers = queue.busyWorkers();
+    now.workers = queue.workerCount() + queue.referenceThreadCount();
+    now.connections = connections.open();
+    now.cache = cache.stats();
+    now.meshes = meshes.stats();
+    now.bodyBytesInFlight = bodyBytesInFlight.load();
+    if (const auto workerInfo = queue.info()) {
+        now.backend = workerInfo->backend;
+        now.glRenderer = workerInfo->renderer;
+    }
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(metrics.scrape(now), "text/plain; version=0.0.4; charset=utf-8");
+}
+
+// The playground page and its files (server/Playground.h): revalidated on
+// every load, so a new binary's page is never mixed with an old script.
+void HttpService::Impl::playground(const httplib::Request& req, httplib::Response& res) {
+    const auto file = playgroundFile(req.path);
+    if (!file) {
+        answer(res, problem(404, req.path + " is not a file of the playground"));
+        return;
+    }
+    res.set_header("ETag", file->etag);
+    res.set_header("Cache-Control", "no-cache");
+    res.set_header("Content-Security-Policy", kPlaygroundContentSecurityPolicy);
+    if (ifNoneMatchMatches(req, file->etag)) {
+        res.status = 304;
+        return;
+    }
+    res.set_content(file->body.data(), file->body.size(), file->contentType);
 }
 
 }  // namespace phongd

@@ -61,6 +61,7 @@ add_executable(phongd_unit_tests
   RandomScenes.cpp
   LimitTableTest.cpp
   SceneNamesTest.cpp
+  RouteTableTest.cpp
   CreasedNormalsTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

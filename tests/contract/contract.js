@@ -188,10 +188,11 @@ function validScenes(repo) {
   return files;
 }
 
-// The routes server/HttpService.cpp installs, as string literals, and the
-// playground's, as server/Playground.h lists them in kPlaygroundRoutes.
+// The routes of server/Routes.cpp's table, as string literals, and the
+// playground's, as server/Playground.h lists them in kPlaygroundRoutes (the
+// methods of each are RouteTableTest's to check).
 function serverRoutes(repo) {
-  const source = fs.readFileSync(path.join(repo, "server/HttpService.cpp"), "utf8");
+  const source = fs.readFileSync(path.join(repo, "server/Routes.cpp"), "utf8");
   // The /v1/ routes, and /metrics where Prometheus looks for it.
   const routes = [...source.matchAll(/"(\/v1\/[A-Za-z0-9_.\/-]+|\/metrics)"/g)].map((m) => m[1]);
   const playground = fs.readFileSync(path.join(repo, "server/Playground.h"), "utf8");
@@ -355,7 +356,7 @@ async function main() {
     console.log(`contract: api/openapi.json is valid OpenAPI ${openapi.openapi}; ${documented.size} routes, ` +
                 `${Object.keys(openapi.components.schemas).length} schemas, ${withDefaults.length} defaults valid by their own schema`);
     if (NOT_SERVED_YET.size > 0) {
-      console.log(`contract: documented, not yet installed by server/HttpService.cpp: ${[...NOT_SERVED_YET].join(", ")}`);
+      console.log(`contract: documented, not yet in server/Routes.cpp: ${[...NOT_SERVED_YET].join(", ")}`);
     }
     console.log(`contract: valid scenes accepted by the schema and the parser: ${validAccepted} of ${scenes.length} ` +
                 `in the repository, ${edgesAccepted} of ${cases.valid.length} at the edges of the ranges`);
