@@ -76,6 +76,7 @@ add_library(phongd_http STATIC
   ImageCache.cpp
   PlanJson.cpp
   Playground.cpp
+  Routes.cpp
   HttpService.cpp
   Log.cpp
   MetricLabels.cpp
