@@ -11,7 +11,7 @@ the worker spent on the heavy scene after answering it.
 Only 127.0.0.1 is contacted; each scene is posted once."""
 import argparse, os, sys, time
 
-from phongd_server import PhongdServer
+from figures.server import Server
 
 PROBE = b'{"image": {"width": 16, "height": 16}, "objects": [{"type": "sphere"}]}'
 
@@ -24,7 +24,7 @@ def main():
     parser.add_argument("--probe-timeout", type=float, default=1800, help="seconds the probe may wait")
     parser.add_argument("scenes", nargs="+")
     args = parser.parse_args()
-    with PhongdServer(args.binary, "--workers", "1", "--deadline-ms", str(args.deadline_ms)) as server:
+    with Server(args.binary, "--workers", "1", "--deadline-ms", str(args.deadline_ms)) as server:
         _, alone, _ = server.post("/v1/render", PROBE, 60)
         for path in args.scenes:
             with open(path, "rb") as f:

@@ -11,11 +11,11 @@ turn (say an old build and a new one):
 Only 127.0.0.1 is contacted; each run sends 20 or 16 requests."""
 import json, sys, threading, time
 
-from phongd_server import PhongdServer
+from figures.server import Server
 
 
 def run(binary, check):
-    with PhongdServer(binary) as server:
+    with Server(binary) as server:
         start = server.status_mib("VmRSS")
         if check == "boxes":
             for level in range(100, 500, 20):

@@ -22,7 +22,7 @@ resident memory once the worker is idle.
 Only 127.0.0.1 is ever contacted; every loop is bounded in time and count."""
 import argparse, json, os, random, sys, threading, time, urllib.error, urllib.request
 
-from phongd_server import PhongdServer
+from figures.server import Server
 
 
 def mesh(rng, triangles):
@@ -68,7 +68,7 @@ def body(rng):
 
 def fine_levels(binary, count):
     """The --levels mode: N distinct fine levels of a flat box, one request each."""
-    with PhongdServer(binary, "--workers", "1") as server:
+    with Server(binary, "--workers", "1") as server:
         before = server.status_mib("VmHWM")
         answers = {}
         for level in range(512, 512 - count, -1):
@@ -112,7 +112,7 @@ def main():
     if args.levels:
         return fine_levels(args.binary, args.levels)
 
-    with PhongdServer(args.binary) as server:
+    with Server(args.binary) as server:
         url = server.url
         start = time.monotonic()
         stop_at = start + args.seconds

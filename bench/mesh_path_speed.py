@@ -20,7 +20,7 @@ parse and render. With --write it puts the table into docs/speed.md between
 import argparse, hashlib, http.client, json, math, os, re, statistics, struct, subprocess, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from phongd_server import PhongdServer  # noqa: E402
+from figures.server import Server as PhongdServer  # noqa: E402
 
 LEVEL = 95  # stacks; slices are twice as many: 190 · (2 · 95 − 2) = 35,720 triangles
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

@@ -11,7 +11,7 @@ server's peak resident memory above its idle peak, and what /v1/health and
 Only 127.0.0.1 is contacted."""
 import argparse, json, math, os, socket, sys, threading, time, urllib.error, urllib.request
 
-from phongd_server import PhongdServer
+from figures.server import Server as PhongdServer
 
 PROBE = b'{"image": {"width": 16, "height": 16}, "objects": [{"type": "sphere"}]}'
 DEADLINE_S = 10.0  # --deadline-ms's default
