@@ -202,6 +202,14 @@ if(Python3_EXECUTABLE)
   set_tests_properties(DocPicturesGLTest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 1000)
 endif()
 
+# The figures program's render step (bench/figures/render.py) on a stored
+# results file: the same results give the same docs, byte for byte, and only
+# the marked blocks change (python3 -m unittest, standard library only).
+if(Python3_EXECUTABLE)
+  add_test(NAME FiguresRenderTest COMMAND ${Python3_EXECUTABLE} -m unittest tests/FiguresRenderTest.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+
 # The commit a build outside git reports (the container's PHONGD_COMMIT): in
 # a folder outside this checkout (/tmp), one per build folder.
 string(MD5 _build_commit_work "${CMAKE_CURRENT_BINARY_DIR}")
