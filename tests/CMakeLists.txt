@@ -208,6 +208,10 @@ endif()
 if(Python3_EXECUTABLE)
   add_test(NAME FiguresRenderTest COMMAND ${Python3_EXECUTABLE} -m unittest tests/FiguresRenderTest.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The Server every bench program starts phongd with (bench/figures/server.py).
+  add_test(NAME FiguresServerGLTest COMMAND ${Python3_EXECUTABLE} -m unittest tests/FiguresServerGLTest.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(FiguresServerGLTest PROPERTIES ENVIRONMENT PHONGD=$<TARGET_FILE:phongd>)
 endif()
 
 # The commit a build outside git reports (the container's PHONGD_COMMIT): in
