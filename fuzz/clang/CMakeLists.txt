@@ -63,6 +63,7 @@ add_executable(phongd_scene_fuzzer
   "${geometry}/DepthMapping.cpp"
   "${plan}/ErrorModel.cpp"
   "${plan}/FrameAnalysis.cpp"
+  "${plan}/MeshFacts.cpp"
   "${plan}/Planner.cpp"
   "${geometry}/Tessellation.cpp"
   "${geometry}/ViewTransform.cpp")
