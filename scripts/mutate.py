@@ -154,7 +154,7 @@ MUTATIONS = [
       'sphere.radius = reader.number("radius", sphere.radius, positive);',
       'sphere.radius = reader.number("radius", sphere.radius, Range::atLeast(0.0));', "radius 0 accepted"),
     # --- HTTP limits ---
-    m("declared_body_limit_off", "server/HttpService.cpp",
+    m("declared_body_limit_off", "server/RequestChecks.cpp",
       "    return std::stoull(length) > limit;\n}", "    return std::stoull(length) > 2 * limit;\n}",
       "a declared body up to twice the limit read"),
     m("pointer_tokens_unescaped", "api/FieldReader.cpp",

@@ -85,6 +85,12 @@ add_library(phongd_server STATIC
   Playground.cpp
   Routes.cpp
   HttpService.cpp
+  HttpConnections.cpp
+  RequestChecks.cpp
+  RequestLog.cpp
+  RenderHandlers.cpp
+  ServiceHandlers.cpp
+  ServerCore.cpp
   Log.cpp
   MetricLabels.cpp
   Metrics.cpp

@@ -2,6 +2,11 @@
 // The HTTP face of phongd (docs/design.md §4): routes, request checks, problem
 // answers, request logs; the connection model is in docs/operations.md. Thin: it parses, hands the scene to the RenderQueue,
 // encodes what comes back, and never touches GL. Handlers do not throw.
+// Its parts, one file each beside this one: the routes (Routes.h), the
+// checks made before a route runs (RequestChecks.h), the request log
+// (RequestLog.cpp), the connection layer (HttpConnections.cpp, over
+// ServerCore.h), and the handlers (RenderHandlers.cpp, ServiceHandlers.cpp);
+// HttpServiceImpl.h holds the state they share.
 #include "RenderQueue.h"
 #include "ServiceConfig.h"
 
