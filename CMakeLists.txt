@@ -54,6 +54,11 @@ message(STATUS "cpp-httplib ${PHONGD_HTTPLIB_VERSION} from ${PHONGD_HTTPLIB_DIR}
 add_library(phongd_httplib INTERFACE)
 target_include_directories(phongd_httplib SYSTEM INTERFACE "${PHONGD_HTTPLIB_DIR}")
 target_link_libraries(phongd_httplib INTERFACE Threads::Threads)
+# httplib listens with a backlog of 5: a burst of connections past it waits
+# for SYN retries (1 s, 3 s, ...) before phongd even sees it. The kernel caps
+# it at net.core.somaxconn. Set for every user of the header, so that its
+# inline functions are the same in each (the service and its tests).
+target_compile_definitions(phongd_httplib INTERFACE CPPHTTPLIB_LISTEN_BACKLOG=1024)
 
 add_subdirectory(api)
 add_subdirectory(shaders)

@@ -103,10 +103,7 @@ add_library(phongd_server STATIC
   TraceContext.cpp)
 add_dependencies(phongd_server phongd_build_commit)
 target_include_directories(phongd_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# httplib listens with a backlog of 5: a burst of connections past it waits
-# for SYN retries (1 s, 3 s, ...) before phongd even sees it. The kernel caps
-# it at net.core.somaxconn.
-target_compile_definitions(phongd_server PRIVATE PHONGD_VERSION="${PROJECT_VERSION}" CPPHTTPLIB_LISTEN_BACKLOG=1024)
+target_compile_definitions(phongd_server PRIVATE PHONGD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(phongd_server
   PUBLIC phongd::renderer spdlog::spdlog
   PRIVATE phongd_httplib phongd_warnings prometheus-cpp::core)

@@ -62,8 +62,11 @@ add_executable(phongd_unit_tests
   LimitTableTest.cpp
   SceneNamesTest.cpp
   RouteTableTest.cpp
+  ServerCoreTest.cpp
   CreasedNormalsTest.cpp)
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
+# ServerCoreTest drives httplib's Server itself.
+target_link_libraries(phongd_unit_tests PRIVATE phongd_httplib)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget"
