@@ -121,16 +121,19 @@ def run(binary, name, words, make, options=()):
         seen, stop = {}, threading.Event()
         watcher = threading.Thread(target=watch_probes, args=(server, stop, seen))
         watcher.start()
-        status, seconds, answer = server.post("/v1/render", body, 600)
-        # The worker is free again once a probe render is drawn.
-        after = time.monotonic()
-        while True:
-            probe_status, _, _ = server.post("/v1/render", PROBE, 600)
-            if probe_status == 200:
-                break
-        busy_after = time.monotonic() - after
-        stop.set()
-        watcher.join()
+        try:
+            status, seconds, answer = server.post("/v1/render", body, 600)
+            # The worker is free again once a probe render is drawn.
+            after = time.monotonic()
+            while True:
+                probe_status, _, _ = server.post("/v1/render", PROBE, 600)
+                if probe_status == 200:
+                    break
+            busy_after = time.monotonic() - after
+        finally:
+            # A post that failed (a reset connection) must not leave the watcher running.
+            stop.set()
+            watcher.join()
         peak = server.status_mib("VmHWM") - idle_peak
     detail = ""
     try:
