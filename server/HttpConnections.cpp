@@ -84,6 +84,9 @@ void HttpService::Impl::serveConnection(int fd, ConnectionGuard::Id id, SteadyCl
         if (!sent || connectionClosed || closeAfter || record.closes || !record.line || stream.bareLineFeed()) break;
         connections.setIdle(id);
     }
+    // A body left unread (past its deadline, or refused by its length) is
+    // still coming: read away, for a bounded time, so that the answer arrives.
+    if (stream.deadlinePassed() || stream.hasUnread()) stream.discardUntilClosed(kDiscardBeforeClose);
     connections.release(id);
     ::shutdown(fd, SHUT_RDWR);
     ::close(fd);

@@ -90,6 +90,13 @@ void HttpService::Impl::install() {
     // Any error answer without a body of ours (httplib's own 400, 404, 413, 431 …)
     // becomes a problem document too.
     server.set_error_handler([this](const httplib::Request&, httplib::Response& res) {
+        if (t_request && t_request->stream->limitPassed()) {
+            // httplib's 400 for a body still coming at the render deadline.
+            answer(res, problem(504, "the scene was not read within the deadline of " +
+                                         std::to_string(config.renderDeadlineMs) + " ms: its body was still arriving",
+                                "urn:phongd:problem:deadline"));
+            return httplib::Server::HandlerResponse::Handled;
+        }
         if (t_request && t_request->stream->deadlinePassed()) {
             // httplib's 400 for a body cut short by the request's deadline.
             answer(res, problem(408, "the request was not received within " + std::to_string(config.requestTimeoutMs) +

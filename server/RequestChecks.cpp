@@ -147,6 +147,16 @@ httplib::Server::HandlerResponse HttpService::Impl::checkRequest(const httplib::
         answerBodyBudget(res);
         return httplib::Server::HandlerResponse::Handled;
     }
+    if (t_request && (req.method == "POST" || req.method == "PUT")) {
+        // Every route with a body answers within the render deadline, which
+        // runs from the request's first byte: a body still coming then is
+        // not read on (the error handler's 504).
+        t_request->stream->limitReadsTo(requestStart() + std::chrono::milliseconds(config.renderDeadlineMs));
+        // Room for the whole body at once (its length is within the limit and
+        // the budget): appended in 16 KiB reads, it was copied again each
+        // time the string grew, a second for the largest on a busy machine.
+        const_cast<httplib::Request&>(req).body.reserve(declaredLength(req));
+    }
     return httplib::Server::HandlerResponse::Unhandled;
 }
 

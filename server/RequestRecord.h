@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cstddef>
 #include <optional>
 
@@ -18,7 +19,7 @@ namespace phongd {
 
 struct RequestRecord {
     SteadyClock::time_point start;  // the first byte (a new connection: its accept)
-    const ConnectionStream* stream = nullptr;
+    ConnectionStream* stream = nullptr;
     std::optional<nlohmann::json> line;  // the log line, kept by the logger
     bool closes = false;       // the answer says Connection: close
     bool clientGone = false;   // the client went away before its answer
@@ -32,5 +33,10 @@ inline thread_local RequestRecord* t_request = nullptr;
 
 // When the request began: its record's start, or now outside one.
 inline SteadyClock::time_point requestStart() { return t_request ? t_request->start : SteadyClock::now(); }
+
+// How long a connection closed with its client still sending reads on before
+// it closes (ConnectionStream::discardUntilClosed): long enough for a body on
+// loopback or a fast network to end, short enough not to hold the slot.
+constexpr std::chrono::milliseconds kDiscardBeforeClose{2000};
 
 }  // namespace phongd
