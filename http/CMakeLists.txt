@@ -78,6 +78,12 @@ add_library(phongd_http STATIC
   Playground.cpp
   Routes.cpp
   HttpService.cpp
+  HttpConnections.cpp
+  RequestChecks.cpp
+  RequestLog.cpp
+  RenderHandlers.cpp
+  ServiceHandlers.cpp
+  ServerCore.cpp
   Log.cpp
   MetricLabels.cpp
   Metrics.cpp
@@ -87,10 +93,7 @@ add_library(phongd_http STATIC
   TraceContext.cpp)
 add_dependencies(phongd_http phongd_build_commit)
 target_include_directories(phongd_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# httplib listens with a backlog of 5: a burst of connections past it waits
-# for SYN retries (1 s, 3 s, ...) before phongd even sees it. The kernel caps
-# it at net.core.somaxconn.
-target_compile_definitions(phongd_http PRIVATE PHONGD_VERSION="${PROJECT_VERSION}" CPPHTTPLIB_LISTEN_BACKLOG=1024)
+target_compile_definitions(phongd_http PRIVATE PHONGD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(phongd_http
   PUBLIC phongd::compare spdlog::spdlog
   PRIVATE phongd_httplib phongd_warnings prometheus-cpp::core)
