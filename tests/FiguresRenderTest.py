@@ -85,6 +85,19 @@ class RenderTest(unittest.TestCase):
         self.assertIn(("README.md", "figures"), texts)
         self.assertIn(("docs/scene-format.md", "figures:png-settings"), texts)
 
+    def test_a_step_run_alone_gets_its_blocks(self):
+        # --only budget: no http step, so no /v1/info of its own; the GL renderer comes from the
+        # /v1/info read when measuring began.
+        results = load()
+        info = results.run("info")["info"]
+        results.data["runs"] = {n: r for n, r in results.data["runs"].items() if r["step"] == "budget"}
+        results.data["machine"]["phongd_info"] = info
+        texts, speed, _ = render.texts(results)
+        self.assertEqual(set(texts), {("docs/error-budget.md", "figures:budget-calibration"),
+                                      ("docs/error-budget.md", "figures:budget-cost")})
+        self.assertIn(f"EGL on {info['gl']['renderer']} (ms", texts[("docs/error-budget.md", "figures:budget-cost")])
+        self.assertIsNone(speed)
+
     def test_a_quick_run_says_so_in_every_block(self):
         results = load()
         self.assertTrue(results.options["quick"])

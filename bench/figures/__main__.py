@@ -24,7 +24,8 @@ import argparse, datetime, os, shutil, subprocess, sys, tempfile, time
 from . import blocks as doc_blocks
 from . import render
 from .results import Results
-from .steps import BY_NAME, STEPS, Context, StepFailed, log
+from .server import Server
+from .steps import BY_NAME, PHONGD, STEPS, Context, StepFailed, log
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 BINARIES = ["build/phongd", "build/bench/phongd_bare_loop_bench", "build/bench/phongd_render_bench",
@@ -128,6 +129,9 @@ def measure(args):
     raw = tempfile.mkdtemp(prefix="phongd-figures.")
     date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
     results = Results.new(commit, short, tree, options, date)
+    # The GL renderer and backend the blocks name, whichever steps run.
+    with Server(PHONGD) as server:
+        results.data["machine"]["phongd_info"] = server.get_json("/v1/info")
     ctx = Context(options, raw)
     started = time.monotonic()
     failed = []

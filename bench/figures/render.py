@@ -91,7 +91,10 @@ class Figures:
 
     @property
     def info(self):
-        return self.run("info")["info"]
+        """phongd's /v1/info: the http step's, else the one read when measuring began."""
+        if self.results.has("info") or "phongd_info" not in self.results.machine:
+            return self.run("info")["info"]
+        return self.results.machine["phongd_info"]
 
     @property
     def gl(self):

@@ -345,12 +345,16 @@ def collect_worst_requests(ctx, results):
 
 
 def measure_memory_soak(ctx):
-    ctx.run("memory-soak", ["python3", "bench/memory_soak.py", "--seconds", "20" if ctx.quick else "600"],
-            stdout="memory-soak.txt")
+    # Its exit status is its verdict (1: not flat), a figure like the others: recorded, not a failure of the step.
+    status = ctx.run("memory-soak", ["python3", "bench/memory_soak.py", "--seconds", "20" if ctx.quick else "600"],
+                     stdout="memory-soak.txt", check=False)
+    with open(ctx.path("memory-soak.status"), "w") as f:
+        f.write(f"{status}\n")
 
 
 def collect_memory_soak(ctx, results):
-    ctx.add_text(results, "memory-soak", "memory-soak", "memory-soak.txt")
+    results.add_run("memory-soak", "memory-soak", ctx.command("memory-soak"), {"RSS": "MiB"},
+                    text=ctx.read("memory-soak.txt"), flat=int(ctx.read("memory-soak.status")) == 0)
 
 
 # ---------------------------------------------------------------- the reference through a BVH
