@@ -3,7 +3,8 @@
     {
       "format": "phongd-figures/1",
       "commit": "<git rev-parse HEAD>", "commit_short": "…", "tree": "clean" | "dirty: N paths …",
-      "machine": {"cpu_model", "cores", "load_average_before", "load_average_after", "kernel"},
+      "machine": {"cpu_model", "cores", "load_average_before", "load_average_after", "kernel",
+                  "phongd_info": <phongd's /v1/info when measuring began: GL renderer, backend, workers>},
       "date": "<UTC, ISO 8601, when the run began>", "elapsed_s": …,
       "options": {"quick", "seconds", "alternations", "requests", "repetitions", …},
       "steps": {"<step>": {"elapsed_s", "commands": [...]}},
