@@ -16,7 +16,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -26,7 +25,12 @@ namespace phongd {
 
 // The elements of one packed number array.
 struct PackedNumbers {
-    std::deque<std::uint32_t> cells;  // uint32 while asIndices, else float bits
+    // uint32 while asIndices, else float bits. Contiguous, so that the digest
+    // hashes it in one call and a mesh's array is one copy of it; an array
+    // read ahead (FastArrays.h) reserves its exact length first, one read
+    // packed by the SAX reader grows as a vector does (at most twice what the
+    // memory budget counts for it).
+    std::vector<std::uint32_t> cells;
     bool asIndices = true;           // every element an integer literal in [0, 2^32)
     // Where asIndices is false: the first few elements that were not such an
     // integer (for the "must be an integer" problems), and how many there were.

@@ -2,7 +2,6 @@
 
 #include <openssl/evp.h>
 
-#include <iterator>
 #include <memory>
 #include <stdexcept>
 
@@ -51,18 +50,8 @@ std::string sceneDigest(const CompactDocument& document, std::string_view contex
     for (const PackedNumbers& packed : document.packed) {
         const std::uint64_t header[2] = {packed.asIndices ? 1u : 0u, packed.size()};
         sha.add(header, sizeof header);
-        // In blocks, the same bytes in the same order (so the same digest): one
-        // update per 4-byte cell was a library call for every number of a mesh.
-        std::uint32_t block[4096];
-        std::size_t filled = 0;
-        for (std::uint32_t cell : packed.cells) {
-            block[filled++] = cell;
-            if (filled == std::size(block)) {
-                sha.add(block, sizeof block);
-                filled = 0;
-            }
-        }
-        sha.add(block, filled * sizeof block[0]);
+        // The cells' bytes in one update: the same bytes as cell by cell, so the same digest.
+        sha.add(packed.cells.data(), packed.cells.size() * sizeof(packed.cells[0]));
     }
     sha.add(context);
     return sha.hex();
