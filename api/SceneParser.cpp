@@ -16,6 +16,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <string>
@@ -89,10 +91,25 @@ private:
 
 // Nesting is checked before parsing, so a hostile document of a million '['
 // costs one linear scan and never reaches a recursive structure.
+// 16 bytes of text that hold no quote, backslash or bracket: nothing in them
+// changes the scan's state, in a string or out of one. Most of a mesh's text
+// (its numbers) is such blocks, so the scan steps over them 16 at a time.
+bool plainBlock(const char* bytes) {
+    using Block = unsigned char __attribute__((vector_size(16)));
+    Block b;
+    std::memcpy(&b, bytes, sizeof b);
+    const auto hits = (b == '"') | (b == '\\') | (b == '[') | (b == ']') | (b == '{') | (b == '}');
+    std::uint64_t halves[2];
+    std::memcpy(halves, &hits, sizeof halves);
+    return (halves[0] | halves[1]) == 0;
+}
+
 std::optional<SyntaxError> checkDepth(std::string_view text, int maxDepth) {
     int depth = 0;
     bool inString = false;
     for (std::size_t i = 0; i < text.size(); ++i) {
+        while (i + 16 <= text.size() && plainBlock(text.data() + i)) i += 16;
+        if (i >= text.size()) break;
         const char c = text[i];
         if (inString) {
             if (c == '\\') ++i;

@@ -86,6 +86,34 @@ TEST(SceneParser, NestingDeeperThanTheLimitIsRejectedBeforeParsing) {
     EXPECT_FALSE(inString.syntax.has_value());
 }
 
+// The depth scan steps over blocks of text with no quote, backslash or
+// bracket: wherever an escaped quote or a bracket falls in a block, it is
+// counted as the byte-by-byte scan counts it.
+TEST(SceneParser, NestingIsCountedWhereverAnEscapeOrABracketFalls) {
+    Limits limits;
+    limits.maxJsonDepth = 8;
+    std::string numbers;
+    for (int i = 0; i < 100; ++i) numbers += (i ? ", " : "") + std::to_string(i % 7) + ".25";
+    for (std::size_t pad = 0; pad < 48; ++pad) {
+        SCOPED_TRACE("pad " + std::to_string(pad));
+        // Brackets after an escaped quote are in the string; the object and 7 arrays are 8 levels.
+        const std::string head = R"({"objects": [], "n": [)" + numbers + R"(], "s": ")" + std::string(pad, 'a') +
+                                 R"(\"[[[[[[[[[[", "x": )";
+        // A closing bracket alone in a block of spaces counts too, or "y" would be too deep.
+        std::string closing;
+        for (int i = 0; i < 7; ++i) closing += "]" + std::string(17, ' ');
+        const std::string within = head + "[[[[[[[" + closing + R"(, "y": [[[[[[[]]]]]]]})";
+        ParseResult fits = parse(within, limits);
+        EXPECT_FALSE(fits.syntax.has_value()) << fits.syntax->message << " at byte " << fits.syntax->byte;
+        // 8 arrays: the eighth '[' is the one too deep.
+        const std::string deep = head + R"([[[[[[[[]]]]]]]]})";
+        ParseResult tooDeep = parse(deep, limits);
+        ASSERT_TRUE(tooDeep.syntax.has_value());
+        EXPECT_EQ(tooDeep.syntax->byte, head.size() + 7);
+        EXPECT_NE(tooDeep.syntax->message.find("nesting deeper than 8 levels"), std::string::npos);
+    }
+}
+
 TEST(SceneParser, RootMustBeAnObject) {
     ParseResult result = parse("[1, 2]");
     EXPECT_TRUE(hasProblem(result, "", "JSON object"));
