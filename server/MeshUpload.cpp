@@ -175,8 +175,9 @@ MeshUploadAnswer uploadMesh(const httplib::Request& req, MeshStore& store, const
     auto stored = std::make_shared<StoredMesh>();
     stored->mesh = std::move(std::get<TriangleMesh>(object.shape));
     stored->material = object.material;
-    // Once here, not in every frame that draws it: the GL mesh cache's key.
-    stored->mesh.contentDigest = meshDigest(stored->mesh);
+    // The GL mesh cache's key, once here, not in every frame that draws it:
+    // parseScene has set it already, as for every mesh it reads.
+    if (stored->mesh.contentDigest.empty()) stored->mesh.contentDigest = meshDigest(stored->mesh);
     stored->bytes = storedMeshBytes(stored->mesh, stored->material);
     const std::size_t vertices = stored->mesh.positions.size() / 3;
     const std::size_t triangles = stored->mesh.indices.size() / 3;
