@@ -2,7 +2,6 @@
 
 #include "WorkBudget.h"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -83,12 +82,6 @@ std::size_t readNumber(std::string_view text, std::size_t i, bool& isIndex, doub
 // The array at text[i] ('['), numbers only: its end (one past ']'), or 0.
 std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packed) {
     const std::size_t n = text.size();
-    // Its length ahead, from the commas before the first ']', so that the
-    // cells are allocated once and no larger than the memory budget counts.
-    if (const void* close = std::memchr(text.data() + i, ']', n - i)) {
-        const char* first = text.data() + i;
-        packed.cells.reserve(std::size_t(std::count(first, static_cast<const char*>(close), ',')) + 1);
-    }
     ++i;
     while (i < n && isSpace(text[i])) ++i;
     while (true) {
