@@ -448,6 +448,14 @@ def worst_requests(f):
     return f.text("worst-requests")
 
 
+def mesh_parse(f):
+    """phongd_mesh_parse_bench's tables, with the line that names the mesh."""
+    lines = f.text("mesh-parse").splitlines()
+    return (f"`build/bench/phongd_mesh_parse_bench --repeats {1 if f.quick else 11}` at {f.commit}: " +
+            next((l for l in lines if "triangles" in l), "") + ".\n\n" +
+            "\n".join(l if l.startswith("|") else "" for l in lines[1:]).strip("\n") + "\n")
+
+
 # ---------------------------------------------------------------- docs/speed.md, whole
 def speed_md(f):
     fr, h, c, st, w = frame(f), http(f), cli(f), startup(f), workers(f)
@@ -543,7 +551,26 @@ The reference ray caster itself:
 
 <!-- figures:mesh-path-speed:begin -->
 {f.text('mesh-path-speed')}<!-- figures:mesh-path-speed:end -->
-"""
+
+Where the time goes (`perf record` of the server while each form is sent, and the server CPU
+column): the primitive's CPU is mostly llvmpipe's rasteriser threads, then the render
+worker's draw calls and the PNG encoding. A mesh uploaded once (`PUT /v1/meshes`) costs about
+the same: its request is a 403-byte scene, its GL buffers are the mesh cache's, and the planner
+takes its facts (normal turn, longest edge, area, and the pixels it covered in this view) from
+the mesh-facts cache instead of walking its triangles. A `.glb` sent with each scene adds
+cpp-httplib's reading of the multipart body, two SHA-256 passes (the file's bytes for the
+scene's digest, the mesh's arrays for its content digest), copies of the file, and tinygltf's
+reading of it (below). An inline mesh adds the reading of its decimal numbers, the most of
+any form. The wall-time ratios move with the machine's load far more than the CPU ratios:
+on a busy machine a request's wall time is mostly a wait for a core.
+
+The same mesh read alone, and a frame of a larger one planned, in thread CPU time: the JSON by
+nlohmann's reader alone, and with its long number arrays read ahead; the whole `parseScene`
+(its depth check, the arrays' conversion and the mesh's digest besides); `loadGltf` of the
+same mesh as a `.glb`; `planFrame` with the mesh not seen before (its facts measured) and seen
+before (its facts kept).
+
+{mesh_parse(f)}"""
 
 
 # ---------------------------------------------------------------- the blocks

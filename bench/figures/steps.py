@@ -326,6 +326,15 @@ def collect_mesh_file(ctx, results):
     ctx.add_text(results, "mesh-file", "mesh-file", "mesh-file.txt")
 
 
+def measure_mesh_parse(ctx):
+    ctx.run("mesh-parse", [BENCH + "phongd_mesh_parse_bench", "--repeats", str(1 if ctx.quick else 11)],
+            stdout="mesh-parse.txt")
+
+
+def collect_mesh_parse(ctx, results):
+    ctx.add_text(results, "mesh-parse", "mesh-parse", "mesh-parse.txt")
+
+
 def measure_mesh_path(ctx):
     quick = ["--alternations", "1", "--requests", "3"] if ctx.quick else []
     ctx.run("mesh-path-speed", ["bench/mesh_path_speed.py", *quick], stdout="mesh-path-speed.txt")
@@ -515,6 +524,8 @@ STEPS = [
          collect_mesh_file),
     Step("mesh-path", "bench/mesh_path_speed.py: primitive, inline, .glb, uploaded, served", measure_mesh_path,
          collect_mesh_path),
+    Step("mesh-parse", "phongd_mesh_parse_bench: a mesh read as inline JSON and as a .glb, and planned: CPU time",
+         measure_mesh_parse, collect_mesh_parse),
     Step("inline-mesh", "the reference through its BVH: a 101,760-triangle inline mesh", measure_inline_mesh,
          collect_inline_mesh),
     Step("worst-requests", "bench/worst_requests.py: docs/hardening.md's table", measure_worst_requests,
