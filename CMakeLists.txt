@@ -85,3 +85,7 @@ add_subdirectory(fuzz)
 if(PHONGD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Which libraries a stage may link: the reference no planner nor GL, the
+# planner no GL (cmake/LinkRules.cmake).
+include(cmake/LinkRules.cmake)

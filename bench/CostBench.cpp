@@ -1,7 +1,7 @@
 // The cost estimate against the time it predicts: for each scene file given,
 // the predicted GL (and, with --reference, reference) time beside the measured
 // one, median of --repeat frames after one warm frame. The constants of
-// renderer/CostEstimate.cpp were fitted from this table (docs/programs.md).
+// plan/CostEstimate.cpp were fitted from this table (docs/programs.md).
 //   build/bench/phongd_cost_bench [--reference] [--repeat N] scene.json ...
 // A scene's mesh files are read from its folder (as `phongd render` does).
 // With --cancel-after-ms N, each scene is instead rendered (GL, or the
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
             });
             const char* outcome = "finished";
             try {
-                if (reference) renderReference(scene, 0, 0, control);
+                if (reference) renderReference(scene, 0, 0, control, referenceWork(estimateCost(scene, Limits{})));
                 else renderer.render(scene, Readback::ForOutput, nullptr, control);
             } catch (const RenderError& error) {
                 outcome = error.kind() == RenderError::Kind::Cancelled ? "cancelled" : error.what();

@@ -58,11 +58,13 @@ void measureAgainstReference(Comparison& comparison, const ReferenceFrame& refer
 void completeComparison(Comparison& comparison, const Scene& scene, int referenceThreads,
                         const RenderControl& control) {
     if (!comparison.frame) {
-        measureAgainstReference(comparison, renderReference(scene, 0, referenceThreads, control));
+        // Priced with the default limits, as the reference priced itself before.
+        measureAgainstReference(comparison, renderReference(scene, 0, referenceThreads, control,
+                                                            referenceWork(estimateCost(scene, Limits{}, referenceThreads))));
         return;
     }
     const CostEstimate cost = estimateCost(scene, comparison.frame->analysis, comparison.frame->plan, referenceThreads);
-    measureAgainstReference(comparison, renderReference(scene, 0, referenceThreads, control, &cost));
+    measureAgainstReference(comparison, renderReference(scene, 0, referenceThreads, control, referenceWork(cost)));
 }
 
 Comparison compareWithReference(GLRenderer& renderer, const Scene& scene, const RenderControl& control) {

@@ -38,7 +38,7 @@ public:
             return std::move(frame.image);
         }
         if (scene.render.shading != ShadingMethod::Reference) return m_gl.render(scene, readback, timings, control);
-        ReferenceFrame frame = renderReference(scene, 0, 0, control);
+        ReferenceFrame frame = renderReference(scene, 0, 0, control, referenceWork(estimateCost(scene, m_limits)));
         if (timings) *timings = FrameTimings{frame.renderMs, 0.0};
         return std::move(frame.image);
     }

@@ -64,7 +64,8 @@ VerifiedFrame renderVerified(GLRenderer& renderer, const Scene& scene, const Lim
                              const RenderControl& control) {
     VerifiedFrame result;
     // The budget changes nothing the reference draws: one frame for every step.
-    const ReferenceFrame reference = renderReference(scene, 0, referenceThreads, control);
+    const ReferenceFrame reference = renderReference(scene, 0, referenceThreads, control,
+                                                     referenceWork(estimateCost(scene, limits, referenceThreads)));
     result.referenceMs = reference.renderMs;
     Scene current = scene;
     for (;;) {

@@ -306,7 +306,7 @@ RenderOutcome RenderQueue::runReference(Job& job) {
         } else {
             // Priced with the service's limits, as every frame it draws.
             const CostEstimate cost = estimateCost(job.scene, m_config.limits, 1);
-            ReferenceFrame frame = renderReference(job.scene, 0, 1, control, &cost);
+            ReferenceFrame frame = renderReference(job.scene, 0, 1, control, referenceWork(cost));
             outcome.timings = FrameTimings{frame.renderMs, 0.0, 0};
             outcome.image = std::move(frame.image);
         }

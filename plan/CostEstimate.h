@@ -10,6 +10,7 @@
 //    control about every kChunkMs however heavy the scene.
 // An estimate, not a promise: it errs low rather than high, so an ordinary
 // scene is never refused, and the chunks bound a scene it underrates.
+#include "Admission.h"
 #include "Limits.h"
 #include "Planner.h"
 #include "RenderControl.h"
@@ -41,6 +42,9 @@ struct CostEstimate {
     double referenceMs = 0.0;
     std::string referencePointer;  // "/image" or "/render/reference_samples"
 };
+
+// The reference's part, as renderReference takes it (reference/ReferenceRenderer.h).
+inline PredictedWork referenceWork(const CostEstimate& cost) { return {cost.referenceMs, cost.referencePointer}; }
 
 struct FrameAnalysis;
 
@@ -77,19 +81,5 @@ ObjectCost objectGlCost(const Object& object, double pixels, ShadingMethod metho
 // and for a mesh from its triangles' own areas on screen where those say more.
 double projectedPixels(const Object& object, const BoundingSphere& bound, const Camera& camera,
                        const ViewTransform& transform, int width, int height);
-
-// A render is refused only when its prediction exceeds this many times the
-// time left before the control's deadline, and a second: under that, load
-// and overheads the estimate leaves out make it too uncertain to refuse on.
-constexpr double kHopelessFactor = 3.0;
-constexpr double kHopelessFloorMs = 1000.0;
-// The predicted work between two checks of the control.
-constexpr double kChunkMs = 40.0;
-
-// Throws RenderError::Kind::Scene at `pointer` when predictedMs is beyond
-// kHopelessFactor × the time the control has left and beyond kHopelessFloorMs;
-// nothing without a deadline.
-void refuseIfHopeless(double predictedMs, const std::string& pointer, const RenderControl& control,
-                      const char* what);
 
 }  // namespace phongd

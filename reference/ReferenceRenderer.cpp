@@ -2,7 +2,6 @@
 
 #include "Illumination.h"
 #include "RayGeometry.h"
-#include "CostEstimate.h"
 #include "RenderError.h"
 #include "Texture.h"
 
@@ -167,17 +166,16 @@ std::vector<bool> ReferenceFrame::silhouetteMask() const {
 }
 
 ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threads,
-                               const RenderControl& control, const CostEstimate* given) {
+                               const RenderControl& control, std::optional<PredictedWork> predicted) {
     const auto start = std::chrono::steady_clock::now();
     const int w = scene.image.width, h = scene.image.height;
     const int n = samplesPerAxis > 0 ? samplesPerAxis : std::max(scene.render.referenceSamples, 1);
     const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     int tile = kMaxTile;
-    {
-        const CostEstimate cost = given ? *given : estimateCost(scene, Limits{}, workers, n);
-        refuseIfHopeless(cost.referenceMs, samplesPerAxis > 0 ? "/image" : cost.referencePointer, control,
+    if (predicted) {
+        refuseIfHopeless(predicted->ms, samplesPerAxis > 0 ? "/image" : predicted->pointer, control,
                          "the reference render");
-        const double pixelMsPerCore = cost.referenceMs * workers / std::max(double(w) * h, 1.0);
+        const double pixelMsPerCore = predicted->ms * workers / std::max(double(w) * h, 1.0);
         tile = std::clamp(int(std::sqrt(kChunkMs / std::max(pixelMsPerCore, 1e-9))), 1, kMaxTile);
     }
     const RayCamera camera(scene.camera, w, h);

@@ -3,8 +3,8 @@
 // camera and pixel centres as the GL path, exact geometry for the analytic
 // primitives, exact lighting (§1), N×N supersampling, spread over the cores.
 // Needs no GL context; safe to call from any thread.
+#include "Admission.h"
 #include "Image.h"
-#include "RenderControl.h"
 #include "Scene.h"
 
 #include <chrono>
@@ -45,12 +45,13 @@ struct ReferenceFrame {
 // is cancelled, the render stops between tiles and throws RenderError: a large reference frame can take
 // far longer than any GL frame, and must not hold a render worker past it.
 //
-// The cost, where given, is the request's estimate for these samples and
-// threads (estimateCost on its PlannedFrame, FrameAnalysis.h): it admits and
-// chunks the rays. Without one the scene is priced here with the default
-// limits: for tools and tests.
-struct CostEstimate;
+// The predicted work, where given, is the caller's estimate for these samples
+// and threads (referenceWork(estimateCost(...)) on the request's frame,
+// plan/CostEstimate.h): it admits the render against the control's deadline
+// and sizes its tiles. The reference prices nothing itself, so that it links
+// no planner (cmake/LinkRules.cmake). Without one nothing is refused and the
+// tiles are the largest: for tools and tests that set no deadline.
 ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis = 0, int threads = 0,
-                               const RenderControl& control = {}, const CostEstimate* cost = nullptr);
+                               const RenderControl& control = {}, std::optional<PredictedWork> predicted = {});
 
 }  // namespace phongd

@@ -42,7 +42,6 @@ add_executable(phongd_unit_tests
   ImageEncoderTest.cpp
   ReferenceRendererTest.cpp
   AreaLightTest.cpp
-  PlannerTest.cpp
   SceneParserFuzzTest.cpp
   CostControlTest.cpp
   FrameMemoryTest.cpp
@@ -56,7 +55,6 @@ add_executable(phongd_unit_tests
   CameraFitTest.cpp
   WorkBudgetTest.cpp
   HighlightResolutionTest.cpp
-  DepthRiskTest.cpp
   RandomScenesTest.cpp
   RandomScenes.cpp
   LimitTableTest.cpp
@@ -69,6 +67,19 @@ target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_
                                                      PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
                                                      PHONGD_README="${PROJECT_SOURCE_DIR}/README.md")
 phongd_add_gtest_shards(NAME UnitTests TARGET phongd_unit_tests SHARDS 3)
+
+# Stages linked alone, with what cmake/LinkRules.cmake lets them link and
+# nothing above: the planner without a GL stack, the reference without the
+# planner or GL. A call that reaches past its stage fails to link here.
+add_executable(phongd_plan_tests PlannerTest.cpp DepthRiskTest.cpp)
+target_link_libraries(phongd_plan_tests PRIVATE phongd::plan GTest::gtest_main phongd_warnings)
+target_include_directories(phongd_plan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(phongd_plan_tests PRIVATE PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
+add_test(NAME PlanAloneTests COMMAND phongd_plan_tests)
+add_executable(phongd_reference_tests ReferenceAloneTest.cpp)
+target_link_libraries(phongd_reference_tests PRIVATE phongd::reference GTest::gtest_main phongd_warnings)
+target_include_directories(phongd_reference_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME ReferenceAloneTests COMMAND phongd_reference_tests)
 
 add_executable(phongd_gl_tests
   ClosedFormGLTest.cpp

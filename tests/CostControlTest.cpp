@@ -32,7 +32,7 @@ TEST(CostControlTest, TheReferenceStopsWithinATileOfItsCancellation) {
         cancelled->store(true);
     });
     try {
-        renderReference(scene, 0, threads, control);
+        renderReference(scene, 0, threads, control, referenceWork(estimateCost(scene, Limits{}, threads)));
         ADD_FAILURE() << "the reference rendered every tile after its cancellation";
     } catch (const RenderError& error) {
         EXPECT_EQ(error.kind(), RenderError::Kind::Cancelled) << error.what();
@@ -50,7 +50,7 @@ TEST(CostControlTest, TheReferenceRefusesAHopelessSceneAtItsSamples) {
     RenderControl control(RenderControl::Clock::now() + 2s);
     control.chunksDone = std::make_shared<std::atomic<long long>>(0);
     try {
-        renderReference(scene, 0, 0, control);
+        renderReference(scene, 0, 0, control, referenceWork(estimateCost(scene, Limits{})));
         ADD_FAILURE() << "rendered";
     } catch (const RenderError& error) {
         EXPECT_EQ(error.kind(), RenderError::Kind::Scene) << error.what();
@@ -91,7 +91,7 @@ TEST(CostControlTest, TheEstimateGrowsWithPixelsLightsAndTriangles) {
     EXPECT_EQ(estimateCost(behind, limits).triangles, 0);
 }
 
-// A mesh's parts and textures enter the GL estimate (renderer/CostEstimate.cpp):
+// A mesh's parts and textures enter the GL estimate (plan/CostEstimate.cpp):
 // a draw call per part after the first, a textured part's upload per texel
 // and its fragments' sampling, all only where the texture is drawn (the mesh
 // has texture coordinates).

@@ -1,16 +1,16 @@
 # The reference ray caster is the oracle for the GL path, so it must share no
 # code with it that decides a pixel: every quoted #include in
-# renderer/reference/ is either the reference's own header or one of these.
+# reference/ is either the reference's own header or one of these.
 #   Scene.h, Overloaded.h: the scene model, plain data both paths read.
 #   Texture.h: the scene's textures and how a texel is looked up: a
 #     specification both paths follow (the GL path through its sampler).
 #   Image.h: the frame it returns.
-#   RenderControl.h, RenderError.h, CostEstimate.h: when to stop, and in what
+#   RenderControl.h, RenderError.h, Admission.h: when to stop, and in what
 #     chunks to work (a deadline, a cancel, refusing a hopeless scene); none of
 #     them touches a value.
 # Run by ctest as ReferenceSharesNoCodeWithTheGLPath: cmake -DREFERENCE_DIR=… -P this file.
 cmake_minimum_required(VERSION 3.16)  # IN_LIST
-set(allowed Scene.h Overloaded.h Texture.h Image.h RenderControl.h RenderError.h CostEstimate.h
+set(allowed Scene.h Overloaded.h Texture.h Image.h RenderControl.h RenderError.h Admission.h
             Illumination.h RayGeometry.h ReferenceRenderer.h)
 file(GLOB sources "${REFERENCE_DIR}/*.h" "${REFERENCE_DIR}/*.cpp")
 if(NOT sources)
@@ -29,7 +29,7 @@ foreach(source IN LISTS sources)
 endforeach()
 if(offending)
   list(JOIN offending "\n  " text)
-  message(FATAL_ERROR "renderer/reference/ includes a header of the GL path:\n  ${text}")
+  message(FATAL_ERROR "reference/ includes a header of the GL path:\n  ${text}")
 endif()
 list(LENGTH sources count)
-message(STATUS "${count} files of renderer/reference/ include only the scene model and the reference's own headers")
+message(STATUS "${count} files of reference/ include only the scene model and the reference's own headers")

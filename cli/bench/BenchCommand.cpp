@@ -201,7 +201,8 @@ int runBenchCommand(const BenchCommandOptions& options) {
             try {
                 // One reference per scene: no run changes what the reference draws.
                 progress.starting(bench.name + " reference");
-                const ReferenceFrame reference = renderReference(bench.scene, 0, 0, control);
+                const ReferenceFrame reference = renderReference(bench.scene, 0, 0, control,
+                                                                   referenceWork(estimateCost(bench.scene, limits)));
                 for (const RunSpec& run : bench.runs) {
                     if (interrupted->load()) break;
                     const std::string what = describeRun(bench.name, run);
