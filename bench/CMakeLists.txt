@@ -32,7 +32,7 @@ foreach(benchmark phongd_budget_bench phongd_render_bench phongd_worker_bench ph
   target_compile_definitions(${benchmark} PRIVATE PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json")
 endforeach()
 
-# The cost estimate (renderer/CostEstimate.cpp) against measured frames.
+# The cost estimate (plan/CostEstimate.cpp) against measured frames.
 # Run: build/bench/phongd_cost_bench [--reference] scene.json ...
 add_executable(phongd_cost_bench CostBench.cpp)
 target_link_libraries(phongd_cost_bench PRIVATE phongd::renderer phongd_warnings)

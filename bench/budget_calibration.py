@@ -10,7 +10,7 @@ the model under-predicted. The model is conservative where every ratio is
 at most 1; docs/error-budget.md gives the table this script printed.
 
     bench/budget_calibration.py [--phongd build/phongd] [--markdown] [--jobs 2]
-    bench/budget_calibration.py --fit   # the constants of renderer/ErrorModel.cpp
+    bench/budget_calibration.py --fit   # the constants of plan/ErrorModel.cpp
 
 --fit fits each constant of the model to the sweep: the largest ratio of
 what is left of the measured error, after the terms fitted before it, to the

@@ -1,6 +1,6 @@
 #pragma once
 // Everything `phongd serve` can be told, with its defaults. Each field has a
-// flag and a PHONGD_* environment variable (server/main.cpp).
+// flag and a PHONGD_* environment variable (cli/main.cpp).
 #include "Limits.h"
 #include "context/GLContext.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// OpenImageIO's jobs, through libphongd_oiio.so (renderer/oiio/OiioPlugin.h
+// OpenImageIO's jobs, through libphongd_oiio.so (image/oiio/OiioPlugin.h
 // says why it is a plugin), loaded at the first call of any of these.
 //
 // The plugin is looked for, in order: the file $PHONGD_OIIO_PLUGIN names;

@@ -1,4 +1,4 @@
-// The error budget (renderer/Planner.h) on the catalogue of tests/budget/:
+// The error budget (plan/Planner.h) on the catalogue of tests/budget/:
 // each scene, with every method, level and area-light sample count left to
 // "auto", at three budgets, on both backends. The measured interior max error
 // against the reference must stay within max_error wherever the plan says it

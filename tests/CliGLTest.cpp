@@ -71,7 +71,7 @@ TEST_F(CliGLTest, TwoForAnInvalidSceneWithOneLinePerProblem) {
 // Every subcommand takes the limit flags `phongd serve` takes. A Gouraud
 // plane under a near point light needs a fine grid for a tight budget; with
 // --max-triangles 1000 the plan keeps under it: a plane at level L is 2·L²
-// triangles (renderer/Tessellation.cpp).
+// triangles (geometry/Tessellation.cpp).
 TEST_F(CliGLTest, EveryCommandHonoursTheLimitFlags) {
     const std::string scene = write("plane.json", R"({"image": {"width": 256, "height": 256},
         "camera": {"position": [0, 3, 4], "target": [0, 0, 0]},

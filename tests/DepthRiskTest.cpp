@@ -1,4 +1,4 @@
-// When the depth buffer cannot hold a scene (renderer/DepthRisk.h): the
+// When the depth buffer cannot hold a scene (plan/DepthRisk.h): the
 // thresholds, from the depth step's formulas.
 #include "DepthRisk.h"
 

@@ -1,4 +1,4 @@
-// The planner (renderer/Planner.h) without rendering: the choices it must
+// The planner (plan/Planner.h) without rendering: the choices it must
 // make on scenes whose answer is known, and how they follow the budget.
 #include "ErrorModel.h"
 #include "Planner.h"

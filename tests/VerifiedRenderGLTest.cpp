@@ -1,4 +1,4 @@
-// render.verify "full" (renderer/VerifiedRender.h): a frame whose prediction
+// render.verify "full" (compare/VerifiedRender.h): a frame whose prediction
 // is wrong is measured against the reference and escalated until it meets
 // its budget; one the plan gets right is drawn once.
 #include "GLTestSupport.h"

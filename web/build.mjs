@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // Builds the playground (docs/playground.md) into OUT: index.html,
 // playground.js (web/src bundled with its npm packages by esbuild),
-// playground.css and favicon.svg. CMake runs it (server/CMakeLists.txt) and embeds the four
+// playground.css and favicon.svg. CMake runs it (http/CMakeLists.txt) and embeds the four
 // files into phongd.
 //
 //   node web/build.mjs --out DIR
