@@ -73,7 +73,8 @@ VerifiedComparison compareVerified(GLRenderer& renderer, const Scene& scene, con
     VerifiedComparison result;
     VerifiedFrame& frame = result.frame;
     // The budget changes nothing the reference draws: one frame for every step.
-    const ReferenceFrame reference = renderReference(scene, 0, referenceThreads, control);
+    const ReferenceFrame reference = renderReference(scene, 0, referenceThreads, control,
+                                                     referenceWork(estimateCost(scene, limits, referenceThreads)));
     frame.referenceMs = reference.renderMs;
     Scene current = scene;
     for (;;) {
