@@ -10,6 +10,9 @@ endif()
 
 option(PHONGD_BUILD_TESTS "Build phongd's tests" ON)
 option(PHONGD_BUILD_BENCH "Build phongd's benchmarks" ON)
+# The libFuzzer targets (fuzz/), a build of their own with clang: off for a
+# build that needs no fuzzing, such as CI's sanitizer build of the unit tests.
+option(PHONGD_BUILD_FUZZ "Build phongd's libFuzzer targets and their tests (needs clang++)" ON)
 # AddressSanitizer and UndefinedBehaviorSanitizer over every target, for a
 # Debug build of the tests: cmake -B build-asan -DCMAKE_BUILD_TYPE=Debug -DPHONGD_SANITIZE=ON
 option(PHONGD_SANITIZE "Build with ASan and UBSan (use with CMAKE_BUILD_TYPE=Debug)" OFF)
@@ -64,7 +67,9 @@ if(PHONGD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-add_subdirectory(fuzz)
+if(PHONGD_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(PHONGD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -61,15 +61,20 @@ foreach(file_and_name IN ITEMS "index.html|playgroundIndexHtml" "playground.js|p
   list(APPEND PHONGD_PLAYGROUND_SOURCES ${source})
 endforeach()
 
+# The bench command's rows and its charts: text in, text and gnuplot out, no
+# GL and no HTTP; a library of their own, so that the unit tests (and their
+# sanitizer build in CI) link them without the service.
+add_library(phongd_bench_rows STATIC BenchChart.cpp BenchRows.cpp)
+target_include_directories(phongd_bench_rows PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phongd_bench_rows PRIVATE phongd_warnings)
+
 add_library(phongd_server STATIC
   ${PHONGD_BUILD_COMMIT_SOURCE}
   ${PHONGD_OPENAPI_SOURCE}
   ${PHONGD_PLAYGROUND_SOURCES}
   ApiDocuments.cpp
-  BenchChart.cpp
   BenchCommand.cpp
   BenchProgress.cpp
-  BenchRows.cpp
   MeshUpload.cpp
   MultipartScene.cpp
   CliSupport.cpp
@@ -101,7 +106,7 @@ target_include_directories(phongd_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # it at net.core.somaxconn.
 target_compile_definitions(phongd_server PRIVATE PHONGD_VERSION="${PROJECT_VERSION}" CPPHTTPLIB_LISTEN_BACKLOG=1024)
 target_link_libraries(phongd_server
-  PUBLIC phongd::renderer spdlog::spdlog
+  PUBLIC phongd::renderer phongd_bench_rows spdlog::spdlog
   PRIVATE phongd_httplib phongd_warnings prometheus-cpp::core)
 add_library(phongd::server ALIAS phongd_server)
 

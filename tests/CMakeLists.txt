@@ -61,7 +61,10 @@ add_executable(phongd_unit_tests
   RandomScenes.cpp
   LimitTableTest.cpp
   CreasedNormalsTest.cpp)
-target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
+# No phongd::server: the unit tests need none of the service (and their
+# sanitizer build in .ci/run stays small); the bench rows are a library apart.
+target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd_bench_rows GTest::gtest_main PkgConfig::OIIO
+                      phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget"
