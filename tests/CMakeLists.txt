@@ -66,9 +66,11 @@ add_executable(phongd_unit_tests
   RouteTableTest.cpp
   ServerCoreTest.cpp
   CreasedNormalsTest.cpp)
-target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::server GTest::gtest_main PkgConfig::OIIO phongd_warnings)
-# ServerCoreTest drives httplib's Server itself.
-target_link_libraries(phongd_unit_tests PRIVATE phongd_httplib)
+# No phongd::cli: the unit tests need none of the command line (and their
+# sanitizer build in .ci/run stays smaller); the bench rows are a library apart.
+# ServerCoreTest and RouteTableTest drive the service's own pieces and httplib's Server.
+target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::http phongd_bench_rows phongd_httplib
+                      GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget"
