@@ -51,3 +51,9 @@ add_executable(phongd_auto_promise_bench AutoPromiseBench.cpp ${PROJECT_SOURCE_D
                ${PROJECT_SOURCE_DIR}/tests/RandomScenes.cpp)
 target_link_libraries(phongd_auto_promise_bench PRIVATE phongd::renderer phongd_warnings)
 target_include_directories(phongd_auto_promise_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The area-light term's calibration sweep over random scenes (bench/area_light_fit.py fits on it).
+# Run: build/bench/phongd_area_light_sweep [--scenes 200] [--seed S] > sweep.jsonl
+add_executable(phongd_area_light_sweep AreaLightSweep.cpp ${PROJECT_SOURCE_DIR}/tests/RandomScenes.cpp)
+target_link_libraries(phongd_area_light_sweep PRIVATE phongd::renderer phongd_warnings)
+target_include_directories(phongd_area_light_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
