@@ -52,10 +52,16 @@ struct Calibration {
     TermConstants flatPlanar{0.3721, 0.2195};
     // Per-fragment shading of a planar face: only float rounding remains.
     double phongPlanar = 0.05 / 255.0;
-    // Area lights: M Hammersley points against the light's integral; the
-    // error falls as M^-¾ over 4 … 256 points.
-    double areaLight = 0.0740;
-    double areaExponent = 0.75;
+    // Area lights: M Hammersley points against the light's integral, a
+    // diffuse and a specular part, each c · size · a^p / M^q with a the
+    // light's angular size at the object (bench/area_light_fit.py, on
+    // bench/AreaLightSweep.cpp's sweep of random scenes: near and far, small
+    // and large, rect and disk, 4 … 256 points).
+    struct AreaTerm {
+        double constant, angleExponent, samplesExponent;
+    };
+    AreaTerm areaDiffuse{0.1797, 0.51, 0.72};
+    AreaTerm areaSpecular{0.4371, 0.15, 0.72};
 };
 constexpr Calibration kCalibration;
 
@@ -237,10 +243,31 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
                 },
                 [&](const AreaLight& area) {
                     LightAtObject at = atDistance(area.intensity, area.attenuation, nearestDistance(object, bound, area.center));
+                    const double side = glm::dot(bound.center - area.center, areaLightNormal(area));
+                    if (std::abs(side) < bound.radius) at.emitterKink = at.diffuse;
                     view.lights.push_back(at);
                 }},
             light);
-        if (view.lights.size() > before) view.lights.back().light = static_cast<int>(&light - scene.lights.data());
+        if (view.lights.size() > before) {
+            LightAtObject& at = view.lights.back();
+            at.light = static_cast<int>(&light - scene.lights.data());
+            const glm::dvec3 toEye = view.orthographic ? -transform.viewDirection : transform.eye - bound.center;
+            const glm::dvec3 toLight = std::visit(
+                Overloaded{[&](const DirectionalLight& d) { return -d.direction; },
+                           [&](const PointLight& p) { return p.position - bound.center; },
+                           [&](const SpotLight& s) { return s.position - bound.center; },
+                           [&](const AreaLight& a) { return a.center - bound.center; }},
+                light);
+            if (glm::length(toEye) > 0.0 && glm::length(toLight) > 0.0) {
+                at.behind = std::max(0.0, -glm::dot(glm::normalize(toEye), glm::normalize(toLight)));
+            }
+            if (!std::holds_alternative<AreaLight>(light)) {
+                // At N·L = 0, R = −L, so R·V = −L·V, the light's "behind"; N·H
+                // is at most sin of half the angle between L and V.
+                const double atTerminator = view.blinn ? std::sqrt((1.0 + at.behind) / 2.0) : at.behind;
+                at.terminatorStep = at.specular * std::pow(atTerminator, std::max(view.shininess, 1.0));
+            }
+        }
     }
     return view;
 }
@@ -308,6 +335,24 @@ IntensityRates intensityRates(const ObjectAtView& view) {
     return r;
 }
 
+// Where an area light's plane cuts a flat face, the emitter's cosine turns
+// to 0 along a line with a kink: linear interpolation across it misses its
+// slope, the diffuse times how fast L turns, to first order as flat shading
+// does (tests/AutoPromiseGLTest's seed 134: a floor beside a small tilted rect).
+double emitterKinkSlope(const ObjectAtView& view) {
+    double slope = 0.0;
+    for (const LightAtObject& light : view.lights) slope += light.emitterKink * light.lightRate;
+    return slope;
+}
+
+// Where the lit intensity may pass 1, the output's clamp min(1, I) has its
+// kink on the face, which linear interpolation misses to first order
+// (tests/AutoPromiseGLTest's seed 44: a floor saturated under a disk light
+// and a directional one).
+double clampKinkSlope(const ObjectAtView& view, const IntensityRates& rates) {
+    return view.ambient + rates.brightest > 1.0 ? rates.slopeWorld[0] : 0.0;
+}
+
 // A mesh is its own surface: the reference intersects the same triangles and
 // interpolates the same normals, so there is no chord, and per-fragment
 // shading leaves float rounding alone. Per-vertex shading misses what changes
@@ -329,7 +374,8 @@ ErrorTerms meshTerms(const ObjectAtView& view, ShadingMethod method, bool calibr
     const double theta = view.meshNormalTurn, h = view.meshEdge;
     if (method == ShadingMethod::Gouraud) {
         terms.methodDiffuse = k(c.gouraud.diffuse) * theta * r.slopeAngle[0] +
-                              k(c.gouraudPlanar.diffuse) * h * h * r.curvatureWorld[0];
+                              k(c.gouraudPlanar.diffuse) * h * h * r.curvatureWorld[0] +
+                              k(c.flatPlanar.diffuse) * h * (emitterKinkSlope(view) + clampKinkSlope(view, r));
         terms.methodSpecular = k(c.gouraud.specular) * theta * theta * r.curvatureAngle[1] +
                                k(c.gouraudPlanar.specular) * h * h * r.curvatureWorld[1];
     } else {
@@ -360,7 +406,8 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         switch (method) {
         case ShadingMethod::Phong: terms.fixed = c.phongPlanar; break;
         case ShadingMethod::Gouraud:
-            terms.methodDiffuse = k(c.gouraudPlanar.diffuse) * cell * cell * curvatureWorld[0];
+            terms.methodDiffuse = k(c.gouraudPlanar.diffuse) * cell * cell * curvatureWorld[0] +
+                                  k(c.flatPlanar.diffuse) * cell * (emitterKinkSlope(view) + clampKinkSlope(view, rates));
             terms.methodSpecular = k(c.gouraudPlanar.specular) * cell * cell * curvatureWorld[1];
             terms.fixed = edgeJump + nearLightBound(view, cell);
             break;
@@ -380,15 +427,28 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         return terms;
     }
     const double theta = normalTurn(object.shape, level);
-    const double grazing = std::pow(std::max(view.radiusPixels, 1.0), 0.25);
+    // The grazing factor per light: (radius in pixels)^¼ as fitted, rising
+    // toward the rim's √(radius in pixels) as the light moves behind the
+    // object and lights only the rim (tests/AutoPromiseGLTest's seed 12450).
+    double grazedSlope[2] = {};
+    const double n = std::max(view.shininess, 1.0);
+    for (const LightAtObject& light : view.lights) {
+        const double grazing = std::pow(std::max(view.radiusPixels, 1.0), 0.25 * (1.0 + light.behind));
+        grazedSlope[0] += grazing * light.diffuse;
+        grazedSlope[1] += grazing * lobeSlope(n) * (view.blinn ? 1.0 : 2.0) * light.specular;
+    }
     const double shape = std::holds_alternative<Cylinder>(object.shape) ? k(c.cylinderChord) : 1.0;
-    terms.chordDiffuse = shape * k(c.chord.diffuse) * theta * theta * grazing * slopeAngle[0];
-    terms.chordSpecular = shape * k(c.chord.specular) * theta * theta * grazing * slopeAngle[1];
+    terms.chordDiffuse = shape * k(c.chord.diffuse) * theta * theta * grazedSlope[0];
+    terms.chordSpecular = shape * k(c.chord.specular) * theta * theta * grazedSlope[1];
     // Per-vertex shading draws the cone's edge in its triangles' shape. Per
     // fragment, the chord moves it by what it moves the silhouette, under half
     // a pixel at these levels: onto the pixels next to the edge, which the
     // comparison leaves out (ReferenceFrame::lightEdgeMask).
     terms.fixed = theta > 0.0 && method != ShadingMethod::Phong ? edgeJump : 0.0;
+    // The highlight's step at the terminator: the chord moves the terminator
+    // as it moves a cone's edge, and a pixel beside it flips between the
+    // highlight and nothing (a low shininess lit from behind: seeds 50, 212).
+    for (const LightAtObject& light : view.lights) terms.fixed += light.terminatorStep;
     switch (method) {
     case ShadingMethod::Phong: break;
     case ShadingMethod::Gouraud:
@@ -432,19 +492,38 @@ double predictObjectError(const ObjectAtView& view, const Object& object, Shadin
     return errorTerms(view, object, method, level).total();
 }
 
-double predictAreaLightError(const Scene& scene, const AreaLight& light, int samples, const Object& object) {
+AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, const Object& object) {
     const BoundingSphere bound = worldBoundingSphere(object);
     const double d = nearestDistance(object, bound, light.center);
     const double extent = light.shape == AreaLight::Shape::Rect ? std::max(glm::length(light.u), glm::length(light.v))
                                                                 : 2.0 * light.radius;
-    const double spread = std::min(extent / d, 8.0);  // the light's angular size at the object, bounded
     const Material m = envelopeMaterial(object);  // every part's terms at their largest
     const double f = attenuationAt(light.attenuation, d);
-    const double n = std::max(m.shininess, 1.0);
-    const double weight = scene.render.specular == SpecularModel::Blinn ? 1.0 : 2.0;
-    const double lit = (m.kd * maxChannel(m.color) + 0.25 * std::sqrt(n) * weight * m.ks * maxChannel(m.specularColor)) *
-                       maxChannel(light.intensity) * f;
-    return kCalibration.areaLight * lit * spread * spread / std::pow(double(std::max(samples, 1)), kCalibration.areaExponent);
+    const double il = maxChannel(light.intensity);
+    AreaLightAtObject at;
+    at.diffuse = m.kd * maxChannel(m.color) * il * f;
+    at.specular = m.ks * maxChannel(m.specularColor) * il * f;
+    at.whole = (m.kd * maxChannel(m.color) + m.ks * maxChannel(m.specularColor)) * il;
+    at.spread = extent / d;
+    // (cos α)^n falls to half at α = acos(2^(-1/n)); R turns as L does, the
+    // half-vector at half L's rate.
+    const double halfAngle = std::acos(std::pow(0.5, 1.0 / std::max(m.shininess, 1.0)));
+    at.lobeWidth = 2.0 * halfAngle * (scene.render.specular == SpecularModel::Blinn ? 2.0 : 1.0);
+    return at;
+}
+
+double predictAreaLightError(const Scene& scene, const AreaLight& light, int samples, const Object& object) {
+    const AreaLightAtObject at = describeAreaLight(scene, light, object);
+    // The light's angular size: its extent over its distance, up to π for a
+    // light that surrounds the object's nearest point.
+    const double angle = 2.0 * std::atan(at.spread / 2.0);
+    const double m = std::max(samples, 1);
+    auto part = [&](const Calibration::AreaTerm& term, double size) {
+        return term.constant * size * std::pow(angle, term.angleExponent) / std::pow(m, term.samplesExponent);
+    };
+    // Neither the M points nor the integral can exceed the light's whole
+    // contribution at f_rad = 1, so neither can their difference.
+    return std::min(at.whole, part(kCalibration.areaDiffuse, at.diffuse) + part(kCalibration.areaSpecular, at.specular));
 }
 
 }  // namespace phongd

@@ -26,6 +26,20 @@ struct LightAtObject {
     double attenuationRate = 0.0;  // |d f_rad/dd| / f_rad: the relative change of f_rad per world unit
     double spotExponent = 0.0;     // spot lights: e of (cos α)^e
     double spotEdgeJump = 0.0;     // the step at the cone's edge where it crosses the object, else 0
+    // How far the light is behind the object as the eye sees it: −cos of the
+    // angle between the directions to the light and to the eye at its
+    // centre, 0 where the light is on the eye's side. A light from behind
+    // lights only the rim, where the view grazes the surface.
+    double behind = 0.0;
+    // The highlight's step where N·L crosses 0 (the reference and the GL
+    // path both drop the specular term there): ks·Os·Il·f_rad·(R·V)^n at the
+    // terminator, as large as a light from behind makes it (0: area lights,
+    // whose terminator is smeared over the light).
+    double terminatorStep = 0.0;
+    // An area light whose own plane cuts the object: the object's diffuse
+    // from it, since the emitter's cosine max(0, n_e·(−L)) has its kink
+    // there, which per-vertex shading of a flat face misses to first order.
+    double emitterKink = 0.0;
     int light = 0;                 // its index in scene.lights
 };
 
@@ -83,6 +97,17 @@ double predictObjectError(const ObjectAtView& view, const Object& object, Shadin
 // How far M points of the area light stray from the light's integral at a
 // visible object.
 double predictAreaLightError(const Scene& scene, const AreaLight& light, int samples, const Object& object);
+
+// The sizes predictAreaLightError scales, at the object's nearest point to
+// the light's centre (bench/area_light_sweep.py fits its constants on them).
+struct AreaLightAtObject {
+    double diffuse = 0.0;    // kd·Od·Il·f_rad: the most the diffuse part can be
+    double specular = 0.0;   // ks·Os·Il·f_rad: the highlight's height
+    double whole = 0.0;      // (kd·Od + ks·Os)·Il at f_rad = 1: no error can exceed it
+    double spread = 0.0;     // the light's extent over its distance: its angular size, radians
+    double lobeWidth = 0.0;  // the highlight lobe's angular width as the light's points see it
+};
+AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, const Object& object);
 
 // The narrowest visible highlight on the object against one triangle of it at
 // this level, in the same units: radians of normal turn on a curved surface or

@@ -56,9 +56,8 @@ TEST_P(AutoPromiseGLTest, NoPromisedCaseMeasuresOverItsBudget) {
     const long end = GetParam() == Backend::Egl ? firstSeed + half : firstSeed + cases;
     GLRenderer& renderer = rendererFor(GetParam());
 
-    std::string broken, objectBroken, falseAlarms, areaBroken;
+    std::string broken, objectBroken, falseAlarms;
     int brokenCount = 0, objectBrokenCount = 0, falseAlarmCount = 0, promisedCount = 0, darkCount = 0;
-    int areaBrokenCount = 0;
     double planningMs = 0.0, frameMs = 0.0, referenceMs = 0.0;
     const bool verbose = environmentNumber("PHONGD_PROPERTY_VERBOSE", 0) != 0;
     std::set<std::string> objectKinds, lightKinds;
@@ -84,18 +83,7 @@ TEST_P(AutoPromiseGLTest, NoPromisedCaseMeasuresOverItsBudget) {
             std::ofstream(std::string(std::getenv("PHONGD_PROPERTY_DUMP")) + "/seed-" + std::to_string(seed) + ".json")
                 << result.scene.json;
         }
-        // Scenes with an area light are counted apart and not asserted: the
-        // area-light term (M^-3/4 × the light's angular size squared, fitted on
-        // two catalogue scenes) still under-predicts near and large lights by
-        // up to ~10× on random scenes, which docs/error-budget.md says under
-        // "What the model leaves out" (render.verify measures such a frame).
-        // Everything else is held to the promise.
-        const bool areaLit = std::any_of(result.scene.lightKinds.begin(), result.scene.lightKinds.end(),
-                                         [](const std::string& kind) { return kind.rfind("area-", 0) == 0; });
-        if (areaLit && (result.brokenPromise() || result.objectOverPromise >= 0)) {
-            ++areaBrokenCount;
-            areaBroken += "  " + result.line() + "\n";
-        } else if (result.brokenPromise()) {
+        if (result.brokenPromise()) {
             ++brokenCount;
             broken += "  " + result.line() + "\n";
         } else if (result.objectOverPromise >= 0) {
@@ -116,8 +104,6 @@ TEST_P(AutoPromiseGLTest, NoPromisedCaseMeasuresOverItsBudget) {
     std::printf("[ property ] per case: planning %.3f ms, GL frame %.2f ms, reference %.1f ms\n", planningMs / double(ran),
                 frameMs / double(ran), referenceMs / double(ran));
     if (falseAlarmCount) std::printf("[ property ] false alarms (warned, measured within the budget):\n%s", falseAlarms.c_str());
-    std::printf("[ property ] %d area-lit cases over a promise (not asserted: the area-light term's open gap)\n%s",
-                areaBrokenCount, areaBroken.c_str());
 
     // The generator's own promise: every kind is drawn, and the scenes show something.
     if (ran >= 50) {

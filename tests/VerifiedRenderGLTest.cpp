@@ -17,14 +17,14 @@ using test::rendererFor;
 
 class VerifiedRenderGLTest : public testing::TestWithParam<Backend> {};
 
-// A frame the model gets wrong: random scene 50 (tests/RandomScenes.h), a
-// sphere and a cylinder under a point light and a disk light near them, where
-// the area-light term under-predicts the sampling error (promised 8/255 at 4
-// points, measured 22.5/255). The loop must find it and add samples. (The
-// spot over a two-triangle quad, once this test's scene, the model now gets
-// right: MeshTermsGLTest.)
+// A frame the model gets wrong: random scene 502900 (tests/RandomScenes.h),
+// a sphere and two OBJ meshes under a point light, where the sphere's chord
+// terms under-predict at the level the plan picks (promised 2/255 at
+// phong/39, measured 5.2/255). The loop must find it and draw finer. (Scene
+// 50, once this test's scene, is now predicted right: its broad highlight
+// lit from behind steps at the terminator, a term of its own.)
 TEST_P(VerifiedRenderGLTest, AWrongPredictionIsEscalatedUntilItMeetsTheBudget) {
-    Scene scene = test::sceneFrom(test::randomScene(50).json);
+    Scene scene = test::sceneFrom(test::randomScene(502900).json);
     const double budget = scene.render.maxError;
     const ReferenceFrame reference = renderReference(scene);
     const std::vector<bool> mask = reference.notInteriorMask();
