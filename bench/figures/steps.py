@@ -433,6 +433,11 @@ def measure_stability(ctx):
     ctx.run("stability", ["bench/stability_catalogue.sh", "--no-build"])
 
 
+def measure_auto_promise(ctx):
+    env = {"PHONGD_BENCH_QUICK": "1"} if ctx.quick else {}
+    ctx.run("auto-promise", ["bench/auto_promise.sh", "--cases", "3000", "--cost-scenes", "30"], env=env)
+
+
 def measure_pictures(ctx):
     ctx.run("pictures", ["python3", "bench/doc_pictures.py"])
 
@@ -520,6 +525,8 @@ STEPS = [
          collect_nothing, writes_docs=True),
     Step("area-lights", "bench/area_light_samples.sh egl", measure_area_lights, collect_area_lights),
     Step("budget", "bench/budget_calibration.py, phongd_budget_bench", measure_budget, collect_budget),
+    Step("auto-promise", "bench/auto_promise.sh: auto on 3000 fresh random scenes: docs/error-budget.md",
+         measure_auto_promise, collect_nothing, writes_docs=True),
     Step("mesh-file", "phongd_mesh_file_bench: a mesh inline, as .glb, .gltf and OBJ", measure_mesh_file,
          collect_mesh_file),
     Step("mesh-path", "bench/mesh_path_speed.py: primitive, inline, .glb, uploaded, served", measure_mesh_path,
