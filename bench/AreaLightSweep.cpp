@@ -13,7 +13,7 @@
 #include "RandomScenes.h"
 #include "SceneComparison.h"
 #include "SceneParser.h"
-#include "reference/ReferenceRenderer.h"
+#include "ReferenceRenderer.h"
 
 #include <nlohmann/json.hpp>
 
