@@ -78,9 +78,10 @@ TEST_P(VerifiedRenderGLTest, TheSceneRendererReportsTheMeasuredError) {
 
 // What `phongd compare` reports for a verified scene: the comparison of the
 // frame the loop ends on, so its interior max is the loop's measured error,
-// within the budget, and its plan is the escalated one, not the first.
+// within the budget, and its plan is the escalated one, not the first. The
+// scene is the one the model gets wrong above.
 TEST_P(VerifiedRenderGLTest, TheComparisonIsTheLastFramesAgainstTheReference) {
-    Scene scene = test::sceneFrom(test::randomScene(50).json);
+    Scene scene = test::sceneFrom(test::randomScene(502900).json);
     scene.render.verify = true;
     GLRenderer& renderer = rendererFor(GetParam());
     const std::string firstPlan = renderMethodForComparison(renderer, scene).plan.header();
