@@ -21,7 +21,7 @@ enum class Encoding { Linear, Srgb };
 enum class Projection { Perspective, Orthographic };
 // Reference: the exact ray caster, for the whole scene (render.shading only).
 // Auto: the planner picks flat, Gouraud or Phong per object, the cheapest
-// that keeps the object within render.max_error (renderer/Planner.h).
+// that keeps the object within render.max_error (plan/Planner.h).
 enum class ShadingMethod { Flat, Gouraud, Phong, Reference, Auto };
 enum class SpecularModel { Phong, Blinn };
 

@@ -1,7 +1,7 @@
 #pragma once
 // A base-colour texture, and how a renderer reads it: the specification both
 // renderers follow. The GL path sets its sampler to these rules
-// (renderer/GpuTexture.cpp); the reference calls sampleTexture(). A test
+// (gl/GpuTexture.cpp); the reference calls sampleTexture(). A test
 // draws one against the other (tests/TextureGLTest.cpp).
 //
 // The rules are GL's, for the base level alone (no mipmaps):

@@ -4,7 +4,7 @@
 // decoded to 8-bit sRGB and taken to linear RGB (Texture.h).
 //
 // api/ holds no image decoder: the program installs one at start
-// (renderer/TextureDecoder.h installs OpenImageIO's, through its plugin), so
+// (image/OpenImageIOPlugin.h installs OpenImageIO's, through its plugin), so
 // the parser stays free of image libraries. Without one, a texture is refused.
 #include "Limits.h"
 #include "Texture.h"

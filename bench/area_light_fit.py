@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Fits the area-light term of renderer/ErrorModel.cpp on the sweep of
+"""Fits the area-light term of plan/ErrorModel.cpp on the sweep of
 build/bench/phongd_area_light_sweep (JSON lines: per object and sample count,
 the sizes describeAreaLight gives and the measured interior max error).
 

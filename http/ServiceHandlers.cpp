@@ -122,7 +122,7 @@ void HttpService::Impl::scrapeMetrics(const httplib::Request&, httplib::Response
     res.set_content(metrics.scrape(now), "text/plain; version=0.0.4; charset=utf-8");
 }
 
-// The playground page and its files (server/Playground.h): revalidated on
+// The playground page and its files (http/Playground.h): revalidated on
 // every load, so a new binary's page is never mixed with an old script.
 void HttpService::Impl::playground(const httplib::Request& req, httplib::Response& res) {
     const auto file = playgroundFile(req.path);

@@ -1,6 +1,6 @@
 // EGL's and OSMesa's renderers in one process, taking turns on one thread:
 // each draws its own frames, whichever drew last, and a renderer made after
-// the other backend drew works too (renderer/context/GLContext.h,
+// the other backend drew works too (gl/context/GLContext.h,
 // switchThreadBackend, says why that needs care). Renderers of its own, made
 // here in a fixed order, so that the test does not depend on which tests ran
 // before it in the process.

@@ -1,4 +1,4 @@
-// The route table (server/Routes.h) against api/openapi.json: every route in
+// The route table (http/Routes.h) against api/openapi.json: every route in
 // the table is a path of the document answering the same methods, and every
 // path of the document is a route; and the Allow each route gives.
 #include "Routes.h"

@@ -1,4 +1,4 @@
-// ServerCore (server/ServerCore.h), phongd's hold on cpp-httplib's insides,
+// ServerCore (http/ServerCore.h), phongd's hold on cpp-httplib's insides,
 // pinned: httplib still hands each accepted socket to the overridden private
 // virtual, on the accepting thread through the task queue, and the protected
 // process_request() still serves one request on phongd's own stream, with the
