@@ -243,6 +243,9 @@ MUTATIONS = [
 # agreement runs in the ctest stage, one process per scene.
 GL_TESTS = "build/tests/phongd_gl_tests"
 STAGES = [
+    ("core", ["build/tests/phongd_core_tests"]),
+    ("plan", ["build/tests/phongd_plan_tests"]),
+    ("reference", ["build/tests/phongd_reference_tests"]),
     ("unit", ["build/tests/phongd_unit_tests"]),
     ("gl-egl", [GL_TESTS, "--gtest_filter=-*osmesa*:Scenes/BackendAgreementGLTest.*"]),
     ("gl-osmesa", [GL_TESTS, "--gtest_filter=*osmesa*"]),
@@ -250,7 +253,7 @@ STAGES = [
                "-E", "LibFuzzer"]),
     ("cli", ["build/tests/phongd_cli_tests"]),
 ]
-TARGETS = ["phongd", "phongd_oiio", "phongd_unit_tests", "phongd_gl_tests", "phongd_http_tests", "phongd_cli_tests"]
+TARGETS = ["phongd", "phongd_oiio", "phongd_core_tests", "phongd_plan_tests", "phongd_reference_tests", "phongd_unit_tests", "phongd_gl_tests", "phongd_http_tests", "phongd_cli_tests"]
 
 
 def run(command, cwd, timeout, log):

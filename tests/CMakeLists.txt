@@ -34,25 +34,23 @@ if(PHONGD_TEST_BROWSER AND NOT NODE_PROGRAM)
   message(FATAL_ERROR "PHONGD_TEST_BROWSER needs node")
 endif()
 
-add_executable(phongd_unit_tests
+# The stages below the drawing, tested with what they link and nothing more:
+# the scene model, its parsers and mesh loaders, the geometry, the planner and
+# the reference (no GL, no image plugin, no service). The sanitizer build in
+# .ci/run builds these alone, so that it compiles a third of phongd.
+add_executable(phongd_core_tests
   SceneParserTest.cpp
   FastArraysTest.cpp
   TessellationTest.cpp
   TransformTest.cpp
-  ImageEncoderTest.cpp
-  ReferenceRendererTest.cpp
   AreaLightTest.cpp
   AreaLightIntegralTest.cpp
   SceneParserFuzzTest.cpp
   CostControlTest.cpp
   FrameMemoryTest.cpp
-  BenchRowsTest.cpp
   MeshFileTest.cpp
   MeshFileHardeningTest.cpp
-  FileSetTest.cpp
   MeshPartsTest.cpp
-  TextureTest.cpp
-  ObjTextureTest.cpp
   CameraFitTest.cpp
   WorkBudgetTest.cpp
   GltfDataUrisTest.cpp
@@ -63,12 +61,30 @@ add_executable(phongd_unit_tests
   RandomScenes.cpp
   LimitTableTest.cpp
   SceneNamesTest.cpp
-  RouteTableTest.cpp
-  ServerCoreTest.cpp
   CreasedNormalsTest.cpp)
-# No phongd::cli: the unit tests need none of the command line (and their
-# sanitizer build in .ci/run stays smaller); the bench rows are a library apart.
-# ServerCoreTest and RouteTableTest drive the service's own pieces and httplib's Server.
+target_link_libraries(phongd_core_tests PRIVATE phongd::plan phongd::reference GTest::gtest_main phongd_warnings)
+target_include_directories(phongd_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(phongd_core_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                     PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget"
+                                                     PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
+                                                     PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
+                                                     PHONGD_README="${PROJECT_SOURCE_DIR}/README.md")
+phongd_add_gtest_shards(NAME CoreTests TARGET phongd_core_tests SHARDS 2)
+
+# The unit tests of the stages above: image encoding and comparison, the
+# textures through OpenImageIO's plugin, the bench rows, the service's route
+# table and its connection seam.
+add_executable(phongd_unit_tests
+  ImageEncoderTest.cpp
+  ReferenceRendererTest.cpp
+  BenchRowsTest.cpp
+  FileSetTest.cpp
+  TextureTest.cpp
+  ObjTextureTest.cpp
+  RouteTableTest.cpp
+  ServerCoreTest.cpp)
+# No phongd::cli: the bench rows are a library apart. ServerCoreTest and
+# RouteTableTest drive the service's own pieces and httplib's Server.
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::http phongd_bench_rows phongd_httplib
                       GTest::gtest_main PkgConfig::OIIO phongd_warnings)
 target_include_directories(phongd_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -77,7 +93,7 @@ target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_
                                                      PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
                                                      PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
                                                      PHONGD_README="${PROJECT_SOURCE_DIR}/README.md")
-phongd_add_gtest_shards(NAME UnitTests TARGET phongd_unit_tests SHARDS 3)
+phongd_add_gtest_shards(NAME UnitTests TARGET phongd_unit_tests SHARDS 2)
 
 # Stages linked alone, with what cmake/LinkRules.cmake lets them link and
 # nothing above: the planner without a GL stack, the reference without the
