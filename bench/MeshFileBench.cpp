@@ -32,14 +32,6 @@ double msSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-template <typename T>
-std::string joined(const std::vector<T>& values) {
-    std::ostringstream out;
-    out.precision(9);  // float round trip
-    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
-    return out.str();
-}
-
 std::string sceneWith(const std::string& meshFields) {
     return R"({"image": {"width": 512, "height": 512},
         "camera": {"position": [1.2, 1.5, 3.0]},
@@ -71,8 +63,8 @@ int main(int argc, char** argv) {
     const test::MeshGeometry sphere = test::uvSphere(stacks);
     const tinygltf::Model model = test::gltfModel(sphere);
     const std::vector<Form> forms = {
-        {"inline JSON (baseline)", sceneWith("\"positions\": [" + joined(sphere.positions) + "], \"normals\": [" +
-                                             joined(sphere.normals) + "], \"indices\": [" + joined(sphere.indices) + "]")},
+        {"inline JSON (baseline)", sceneWith("\"positions\": [" + test::jsonNumbers(sphere.positions) + "], \"normals\": [" +
+                                             test::jsonNumbers(sphere.normals) + "], \"indices\": [" + test::jsonNumbers(sphere.indices) + "]")},
         {"glTF binary (.glb, base64)", sceneWith("\"gltf\": \"" + encodeBase64(test::glbOf(model)) + "\"")},
         {"glTF (.gltf, data: URI, base64)", sceneWith("\"gltf\": \"" + encodeBase64(test::gltfTextOf(model)) + "\"")},
         {"OBJ text", sceneWith("\"obj\": " + test::jsonString(test::objOf(sphere)))},

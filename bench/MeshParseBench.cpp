@@ -50,14 +50,6 @@ double medianMs(int repeats, Read read) {
     return times[times.size() / 2];
 }
 
-template <typename T>
-std::string joined(const std::vector<T>& values) {
-    std::ostringstream out;
-    out.precision(9);  // float round trip
-    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
-    return out.str();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -70,8 +62,8 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--plan-stacks") && i + 1 < argc) planStacks = std::max(2, std::atoi(argv[++i]));
     }
     auto sceneOf = [](const test::MeshGeometry& mesh) {
-        return R"({"objects": [{"type": "mesh", "positions": [)" + joined(mesh.positions) + "], \"normals\": [" +
-               joined(mesh.normals) + "], \"indices\": [" + joined(mesh.indices) + "]}]}";
+        return R"({"objects": [{"type": "mesh", "positions": [)" + test::jsonNumbers(mesh.positions) + "], \"normals\": [" +
+               test::jsonNumbers(mesh.normals) + "], \"indices\": [" + test::jsonNumbers(mesh.indices) + "]}]}";
     };
     const test::MeshGeometry sphere = test::uvSphere(stacks);
     const std::string scene = sceneOf(sphere);

@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace phongd::test {
 
@@ -122,6 +123,16 @@ inline GltfFiles gltfWithBufferFile(const tinygltf::Model& model, const std::str
     files.gltf.replace(start, end + 1 - start, "\"" + uri + "\"");
     files.bin.assign(model.buffers[0].data.begin(), model.buffers[0].data.end());
     return files;
+}
+
+// The numbers of a JSON array, comma-separated (an inline mesh's positions,
+// normals or indices), floats to 9 digits so that they read back exactly.
+template <typename T>
+std::string jsonNumbers(const std::vector<T>& values) {
+    std::ostringstream out;
+    out.precision(9);
+    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
+    return out.str();
 }
 
 // OBJ text: "v" lines, optional "vn" lines, "f" lines (1-based, v//vn where
