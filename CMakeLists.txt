@@ -54,14 +54,19 @@ if(PHONGD_HTTPLIB_VERSION VERSION_LESS PHONGD_HTTPLIB_MIN_VERSION)
                       "${PHONGD_HTTPLIB_MIN_VERSION} or newer (run scripts/setup.sh)")
 endif()
 message(STATUS "cpp-httplib ${PHONGD_HTTPLIB_VERSION} from ${PHONGD_HTTPLIB_DIR}")
-add_library(phongd_httplib INTERFACE)
-target_include_directories(phongd_httplib SYSTEM INTERFACE "${PHONGD_HTTPLIB_DIR}")
-target_link_libraries(phongd_httplib INTERFACE Threads::Threads)
+# Its declarations in a header, its implementation compiled once
+# (cmake/HttplibSplit.cmake says why and how).
+include(cmake/HttplibSplit.cmake)
+set(_httplib_split "${CMAKE_BINARY_DIR}/httplib-split")
+phongd_split_httplib("${PHONGD_HTTPLIB_DIR}/httplib.h" "${_httplib_split}")
+add_library(phongd_httplib STATIC "${_httplib_split}/httplib.cc")
+target_include_directories(phongd_httplib SYSTEM PUBLIC "${_httplib_split}")
+target_link_libraries(phongd_httplib PUBLIC Threads::Threads)
 # httplib listens with a backlog of 5: a burst of connections past it waits
 # for SYN retries (1 s, 3 s, ...) before phongd even sees it. The kernel caps
-# it at net.core.somaxconn. Set for every user of the header, so that its
-# inline functions are the same in each (the service and its tests).
-target_compile_definitions(phongd_httplib INTERFACE CPPHTTPLIB_LISTEN_BACKLOG=1024)
+# it at net.core.somaxconn. Public, so that every user of the header sees the
+# same configuration as its compiled implementation.
+target_compile_definitions(phongd_httplib PUBLIC CPPHTTPLIB_LISTEN_BACKLOG=1024)
 
 # A frame's stages, one library each (README.md, "Layout").
 add_subdirectory(api)

@@ -84,6 +84,7 @@ add_library(phongd_http STATIC
   RenderHandlers.cpp
   ServiceHandlers.cpp
   ServerCore.cpp
+  SocketAddress.cpp
   Log.cpp
   MetricLabels.cpp
   Metrics.cpp

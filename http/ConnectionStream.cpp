@@ -1,5 +1,7 @@
 #include "ConnectionStream.h"
 
+#include "SocketAddress.h"
+
 #include <poll.h>
 #include <sys/socket.h>
 
@@ -187,11 +189,11 @@ ssize_t ConnectionStream::write(const char* ptr, size_t size) {
 }
 
 void ConnectionStream::get_remote_ip_and_port(std::string& ip, int& port) const {
-    httplib::detail::get_remote_ip_and_port(m_fd, ip, port);
+    peerAddress(m_fd, ip, port);
 }
 
 void ConnectionStream::get_local_ip_and_port(std::string& ip, int& port) const {
-    httplib::detail::get_local_ip_and_port(m_fd, ip, port);
+    localAddress(m_fd, ip, port);
 }
 
 time_t ConnectionStream::duration() const {

@@ -4,6 +4,7 @@
 #include "HttpProblem.h"
 #include "HttpServiceImpl.h"
 #include "Log.h"
+#include "SocketAddress.h"
 
 #include <sys/socket.h>
 #include <unistd.h>
@@ -39,7 +40,7 @@ void HttpService::Impl::accepted(int fd) {
     ConnectionGuard::Id id;
     std::string peer;
     int peerPort = 0;
-    httplib::detail::get_remote_ip_and_port(fd, peer, peerPort);
+    peerAddress(fd, peer, peerPort);
     if (!connections.admit(fd, peer, id)) {
         refuse(fd, problem(503, "the service has no room for another connection", "urn:phongd:problem:busy"),
                RejectReason::kConnections);

@@ -8,6 +8,20 @@
 #include <nlohmann/json.hpp>
 
 namespace phongd {
+namespace {
+
+// Every byte of text onto the stream, or false at its first failed write.
+bool writeAll(httplib::Stream& stream, const std::string& text) {
+    std::size_t offset = 0;
+    while (offset < text.size()) {
+        const ssize_t written = stream.write(text.data() + offset, text.size() - offset);
+        if (written < 0) return false;
+        offset += static_cast<std::size_t>(written);
+    }
+    return true;
+}
+
+}  // namespace
 
 using nlohmann::json;
 
@@ -71,7 +85,7 @@ void HttpService::Impl::finishRequest(RequestRecord& record, ConnectionStream& s
             std::string text = "HTTP/1.1 " + std::to_string(p.status) + reason +
                                "\r\nContent-Type: " + kProblemContentType + "\r\nContent-Length: " +
                                std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body;
-            sent = httplib::detail::write_data(stream, text.data(), text.size());
+            sent = writeAll(stream, text);
             line = {{"msg", "request"}, {"method", nullptr}, {"path", nullptr}, {"status", p.status},
                     {"bytes", body.size()}, {"peer", peer}};
         } else {

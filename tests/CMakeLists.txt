@@ -4,6 +4,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 include(GTestShards.cmake)
 
+# The test code itself at -O1 in a Release build (what they test, phongd's
+# libraries, stays at the build type's -O3). A test file is mostly GoogleTest's
+# macros and nlohmann-json's templates, which -O3 takes twice as long to compile
+# as -O1 (SceneParserTest.cpp: 8.4 s of a core against 4.5 s) for no time the
+# tests would notice: their time is phongd's and llvmpipe's.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O1)
+endif()
+
 # The tests that drive tools besides the compiler and the libraries: each is
 # added where its tool is found (scripts/setup.sh installs them all), and the
 # two that take longest may be turned off by hand.

@@ -15,8 +15,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PHONGD_FUZZ_OUTPUT_DIR}")
 
 # Every object: coverage for libFuzzer (its main comes at the link),
 # ASan, UBSan that stops at the first report; optimised a little, with the
-# frames a report names.
-add_compile_options(-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
+# frames a report names: line tables alone (file and line of each frame, what
+# a report prints), not full debug information, which made these objects take
+# 40 % longer to compile.
+add_compile_options(-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
                     -fno-sanitize-recover=undefined)
 add_link_options(-fsanitize=fuzzer,address,undefined)
 set(api "${PHONGD_SOURCE_DIR}/api")
