@@ -2,6 +2,8 @@
 
 #include "SceneComparison.h"
 #include "ReferenceRenderer.h"
+#include "Admission.h"
+#include "CostEstimate.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -68,19 +70,26 @@ std::string verifiedHeader(const VerifiedFrame& frame, double maxError) {
     return header;
 }
 
-VerifiedComparison compareVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits, int referenceThreads,
-                                   const RenderControl& control) {
+ReferenceFrame renderVerifyingReference(const Scene& scene, const Limits& limits, int referenceThreads,
+                                        const RenderControl& control) {
+    // What is admitted is the whole first round: a frame and the reference
+    // beside it (escalations are not predicted: the deadline stops them).
+    const CostEstimate cost = estimateCost(scene, limits, referenceThreads);
+    refuseIfHopeless(cost.glMs + cost.referenceMs, cost.referenceMs > cost.glMs ? cost.referencePointer : cost.glPointer,
+                     control, "the verified render");
+    // The budget changes nothing the reference draws: one frame for every step.
+    return renderReference(scene, 0, referenceThreads, control, referenceWork(cost));
+}
+
+VerifiedComparison compareVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits,
+                                   const ReferenceFrame& reference, const RenderControl& control) {
     VerifiedComparison result;
     VerifiedFrame& frame = result.frame;
-    // The budget changes nothing the reference draws: one frame for every step.
-    const ReferenceFrame reference = renderReference(scene, 0, referenceThreads, control,
-                                                     referenceWork(estimateCost(scene, limits, referenceThreads)));
     frame.referenceMs = reference.renderMs;
     Scene current = scene;
     for (;;) {
         Comparison comparison = renderMethodForComparison(renderer, current, control);
         measureAgainstReference(comparison, reference);
-        comparison.referenceMs = reference.renderMs;
         ++frame.frames;
         frame.glMs += comparison.methodMs;
         frame.measuredError = comparison.interior.maxError;
@@ -91,6 +100,12 @@ VerifiedComparison compareVerified(GLRenderer& renderer, const Scene& scene, con
         if (!escalate(current, result.comparison, limits)) break;  // escalate reads the frame's plan
     }
     return result;
+}
+
+VerifiedComparison compareVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits, int referenceThreads,
+                                   const RenderControl& control) {
+    return compareVerified(renderer, scene, limits, renderVerifyingReference(scene, limits, referenceThreads, control),
+                           control);
 }
 
 VerifiedFrame renderVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits, int referenceThreads,

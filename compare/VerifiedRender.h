@@ -48,4 +48,18 @@ std::string verifiedHeader(const VerifiedFrame& frame, double maxError);
 VerifiedComparison compareVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits,
                                    int referenceThreads = 0, const RenderControl& control = {});
 
+// The loop's two halves apart, for a service that casts the reference's rays
+// on its own pool and draws the GL frames on a GL worker:
+// the reference, on any thread, with `referenceThreads` threads (0: every
+// core), refused up front (Admission.h) when the first frame and the
+// reference together, priced with these limits, cannot meet the control's
+// deadline;
+ReferenceFrame renderVerifyingReference(const Scene& scene, const Limits& limits, int referenceThreads,
+                                        const RenderControl& control = {});
+// then the GL frames, on the renderer's thread, each measured against that
+// reference (of this scene), until one meets the budget or the limits say no;
+// the control is checked before each frame.
+VerifiedComparison compareVerified(GLRenderer& renderer, const Scene& scene, const Limits& limits,
+                                   const ReferenceFrame& reference, const RenderControl& control = {});
+
 }  // namespace phongd

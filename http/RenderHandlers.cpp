@@ -297,6 +297,8 @@ void HttpService::Impl::compare(const httplib::Request& req, httplib::Response& 
     if (!outcome) return;
     const Comparison& comparison = *outcome->comparison;
     json body = comparisonJson(comparison);
+    // With render.verify: the comparison is the loop's last frame's, as `phongd compare` answers it.
+    if (outcome->verified) body["verify"] = verificationJson(*outcome->verified, outcome->maxError);
     const std::string heatmap = req.get_param_value("heatmap");
     if (heatmap == "1" || heatmap == "true") {
         const std::vector<std::uint8_t> png = heatmapPng(comparison);
@@ -305,8 +307,10 @@ void HttpService::Impl::compare(const httplib::Request& req, httplib::Response& 
             encodeBase64(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
     }
     char timing[200];
+    // Verified, render is every frame the loop drew.
     std::snprintf(timing, sizeof timing, "parse;dur=%.3f, queue;dur=%.3f, render;dur=%.3f, reference;dur=%.3f",
-                  context.parseMs, outcome->queuedMs, comparison.methodMs, comparison.referenceMs);
+                  context.parseMs, outcome->queuedMs, outcome->verified ? outcome->verified->glMs : comparison.methodMs,
+                  comparison.referenceMs);
     if (pastDeadline(res, context)) return;
     res.set_header("Server-Timing", timing);
     res.set_header("Cache-Control", "no-store");

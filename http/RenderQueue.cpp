@@ -22,6 +22,11 @@ constexpr auto kWedgedAfter = std::chrono::seconds(60);
 // How long after the last of a run of deadline misses /v1/ready stays 503.
 constexpr auto kMissWindowAtLeast = std::chrono::seconds(5);
 
+// render.verify on a GL method: the reference first, the frames after (VerifiedRender.h).
+bool verifying(const Scene& scene) {
+    return scene.render.verify && scene.render.shading != ShadingMethod::Reference;
+}
+
 }  // namespace
 
 RenderQueue::RenderQueue(const ServiceConfig& config) : m_config(config) {
@@ -126,15 +131,18 @@ std::optional<GLInfo> RenderQueue::info() const {
 std::optional<RenderTicket> RenderQueue::submit(Scene scene, SteadyClock::time_point deadline, JobKind kind) {
     RenderTicket ticket;
     ticket.cancelled = std::make_shared<std::atomic<bool>>(false);
-    // A reference render needs no GL: straight to the reference pool.
-    const bool onCpu = kind == JobKind::Render && scene.render.shading == ShadingMethod::Reference;
+    // A reference render needs no GL: straight to the reference pool. A
+    // verified one (render or compare) casts its reference there first, and
+    // draws its GL frames against it afterwards.
+    const bool reference = scene.render.shading == ShadingMethod::Reference;
+    const bool onCpu = (kind == JobKind::Render && reference) || verifying(scene);
     {
         std::lock_guard<std::mutex> lock(m_mutex);
         std::deque<Job>& jobs = onCpu ? m_cpuJobs : m_glJobs;
         if (m_stopping || m_started == 0 || jobs.size() >= static_cast<std::size_t>(m_config.queueCapacity)) {
             return std::nullopt;
         }
-        jobs.push_back(Job{std::move(scene), kind, SteadyClock::now(), deadline, ticket.cancelled, {}, {}, 0.0});
+        jobs.push_back(Job{std::move(scene), kind, SteadyClock::now(), deadline, ticket.cancelled, {}, {}, {}, 0.0});
         ticket.outcome = jobs.back().promise.get_future();
     }
     (onCpu ? m_cpuAvailable : m_glAvailable).notify_one();
@@ -226,7 +234,21 @@ void RenderQueue::glWork(int index) {
 
 void RenderQueue::cpuWork(int index) {
     Job job;
-    while (take(m_cpuJobs, m_cpuAvailable, m_cpuStopping, job, index)) finish(job, runReference(job), index);
+    while (take(m_cpuJobs, m_cpuAvailable, m_cpuStopping, job, index)) {
+        bool handedOn = false;
+        RenderOutcome outcome = runReference(job, handedOn);
+        if (!handedOn) finish(job, std::move(outcome), index);
+    }
+}
+
+void RenderQueue::handOn(Job& job, double queuedMs, std::deque<Job>& to, std::condition_variable& available) {
+    job.earlierQueuedMs = queuedMs;
+    job.submitted = SteadyClock::now();
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        to.push_back(std::move(job));
+    }
+    available.notify_one();
 }
 
 RenderOutcome RenderQueue::outcomeOf(const std::exception_ptr& error) {
@@ -278,17 +300,27 @@ RenderOutcome RenderQueue::attempt(Job& job, const std::function<void(RenderOutc
 
 RenderOutcome RenderQueue::runGL(SceneRenderer& renderer, Job& job, bool& handedOn) {
     return attempt(job, [&](RenderOutcome& outcome, const RenderControl& control) {
+        if (job.reference) {
+            // render.verify, its reference cast: the loop's GL frames, measured against it.
+            VerifiedComparison verified = compareVerified(renderer.gl(), job.scene, m_config.limits, *job.reference, control);
+            outcome.maxError = job.scene.render.maxError;
+            if (job.kind == JobKind::Compare) {
+                outcome.comparison = std::move(verified.comparison);
+                outcome.verified = std::move(verified.frame);
+            } else {
+                outcome.image = std::move(verified.comparison.methodImage);
+                outcome.plan = verified.frame.plan;
+                outcome.verifiedHeader = verifiedHeader(verified.frame, outcome.maxError);
+                outcome.timings = FrameTimings{verified.frame.glMs + verified.frame.referenceMs, 0.0};
+            }
+            outcome.status = RenderOutcome::Status::Rendered;
+            return;
+        }
         if (job.kind == JobKind::Compare) {
             // The GL half here; the rays on the reference pool, whatever its queue holds.
             job.comparison = renderMethodForComparison(renderer.gl(), job.scene, control);
-            job.earlierQueuedMs = outcome.queuedMs;
-            job.submitted = SteadyClock::now();
-            {
-                std::lock_guard<std::mutex> lock(m_mutex);
-                m_cpuJobs.push_back(std::move(job));
-            }
+            handOn(job, outcome.queuedMs, m_cpuJobs, m_cpuAvailable);
             handedOn = true;
-            m_cpuAvailable.notify_one();
             return;
         }
         outcome.image = renderer.render(job.scene, Readback::ForOutput, &outcome.timings, control);
@@ -298,8 +330,17 @@ RenderOutcome RenderQueue::runGL(SceneRenderer& renderer, Job& job, bool& handed
     });
 }
 
-RenderOutcome RenderQueue::runReference(Job& job) {
+RenderOutcome RenderQueue::runReference(Job& job, bool& handedOn) {
     return attempt(job, [&](RenderOutcome& outcome, const RenderControl& control) {
+        if (verifying(job.scene)) {
+            // The reference on this one thread, admitted with the first GL frame's
+            // cost beside it; then to a GL worker for the frames (runGL).
+            job.reference = std::make_shared<const ReferenceFrame>(
+                renderVerifyingReference(job.scene, m_config.limits, 1, control));
+            handOn(job, outcome.queuedMs, m_glJobs, m_glAvailable);
+            handedOn = true;
+            return;
+        }
         if (job.comparison) {
             completeComparison(*job.comparison, job.scene, 1, control);
             outcome.comparison = std::move(job.comparison);

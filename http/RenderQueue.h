@@ -5,13 +5,16 @@
 // its programs warmed at start) for its whole life; no other thread touches GL.
 // The reference pool is a fixed set of CPU threads, sized once at start, that
 // cast the reference's rays (a "reference" render, and the reference half of a
-// compare, whose short GL half runs on a GL worker first); each job casts on
-// one thread, so N jobs never start more than N threads.
+// compare, whose short GL half runs on a GL worker first; with render.verify,
+// the reference first, then the GL frames measured against it on a GL
+// worker); each job casts on one thread, so N jobs never start more than N
+// threads.
 // submit() may be called from any thread (the HTTP threads); it never blocks:
 // a full queue answers at once, so the caller can say 503.
 #include "SceneComparison.h"
 #include "SceneRenderer.h"
 #include "ServiceConfig.h"
+#include "VerifiedRender.h"
 
 #include <atomic>
 #include <chrono>
@@ -44,6 +47,8 @@ struct RenderOutcome {
     FrameTimings timings;
     std::optional<ScenePlan> plan;        // Render with a GL method: what the planner chose
     std::string verifiedHeader;           // Render with render.verify: Phongd-Verified-Error
+    std::optional<VerifiedFrame> verified;  // Compare with render.verify: the loop (its image in comparison)
+    double maxError = 0.0;                // with render.verify: the budget it was measured against
     double queuedMs = 0.0;
     std::string pointer;  // SceneError: the field
     std::string detail;   // SceneError: for the client; otherwise for the log only
@@ -106,6 +111,7 @@ private:
         std::shared_ptr<std::atomic<bool>> cancelled;
         std::promise<RenderOutcome> promise;
         std::optional<Comparison> comparison;  // Compare: the GL half, done
+        std::shared_ptr<const ReferenceFrame> reference;  // render.verify: the reference, cast, for the GL frames
         double earlierQueuedMs = 0.0;          // Compare: its wait for a GL worker
     };
     // What a worker runs now, for readiness and for cancelAll().
@@ -124,7 +130,9 @@ private:
     // Runs body unless the job is past its deadline; what it throws becomes the outcome.
     RenderOutcome attempt(Job& job, const std::function<void(RenderOutcome&, const RenderControl&)>& body);
     RenderOutcome runGL(SceneRenderer& renderer, Job& job, bool& handedOn);
-    RenderOutcome runReference(Job& job);
+    RenderOutcome runReference(Job& job, bool& handedOn);
+    // Moves a job on to the other queue (m_mutex not held): its wait so far counts as queued.
+    void handOn(Job& job, double queuedMs, std::deque<Job>& to, std::condition_variable& available);
     static RenderOutcome outcomeOf(const std::exception_ptr& error);
     void noteDeadlineMiss();  // m_mutex held
 

@@ -168,7 +168,7 @@ phongd_add_gtest_shards(NAME CliGLTests TARGET phongd_cli_tests SHARDS 3)
 if(CURL_PROGRAM)
 add_executable(phongd_http_tests HttpGLTest.cpp HttpContractGLTest.cpp LoadGLTest.cpp QueueGLTest.cpp HttpLimitsGLTest.cpp MetricsGLTest.cpp UnreadyGLTest.cpp
                ServerProcess.cpp CliProcess.cpp HighlightWarningGLTest.cpp ServeStartGLTest.cpp FileSetGLTest.cpp
-               AssetCorpusGLTest.cpp)
+               AssetCorpusGLTest.cpp VerifyHttpGLTest.cpp RandomScenes.cpp)
 target_link_libraries(phongd_http_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO
                       phongd::api phongd_warnings)  # api: the mesh files the tests write
 target_include_directories(phongd_http_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -197,7 +197,7 @@ set_tests_properties(ParseBudgetGLTest PROPERTIES TIMEOUT 120)
 foreach(suite HttpApiGLTest HttpContractGLTest HttpConcurrencyGLTest HttpDeadlineGLTest LoadSlowClientsGLTest
               LoadCancelGLTest LoadProtocolGLTest LoadShutdownGLTest HttpQueueGLTest HttpLimitsGLTest
               MetricsGLTest LoadUnreadyGLTest HighlightWarningGLTest ServeStartGLTest FileSetHttpGLTest
-              FileSetCliGLTest AssetCorpusGLTest)
+              FileSetCliGLTest AssetCorpusGLTest VerifyHttpGLTest VerifyDeadlineHttpGLTest)
   add_test(NAME ${suite} COMMAND phongd_http_tests --gtest_filter=${suite}.*)
   set_tests_properties(${suite} PROPERTIES TIMEOUT 300)
 endforeach()
