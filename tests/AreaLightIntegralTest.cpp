@@ -12,8 +12,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <random>
+#include <sstream>
 
 namespace phongd {
 namespace {
@@ -313,6 +316,64 @@ TEST(AreaLightIntegral, CubatureAndBoundaryIntegralAgreeOnASmoothIntegrand) {
     // degree-5 error estimate is pessimistic, and it spends some 2000 points here.
     EXPECT_LT(boundary.evaluations, 100);
     EXPECT_GT(cubature.evaluations, 10 * boundary.evaluations);
+}
+
+
+// The sweep that guards the integral's speed-ups: 600 seeded configurations
+// (rectangles and disks, near and far, the three falloffs, Phong and Blinn
+// highlights from broad to sharp, a third of the lit points looking into the
+// highlight), each lit point's I as the integral gave it before they were
+// made, kept in tests/area_light/sweep.txt. A faster integral must give the
+// same light to within what both promise: each part (diffuse, specular)
+// within kPromised of the truth, before as now, so 4 × kPromised apart at
+// most. PHONGD_WRITE_AREA_LIGHT_SWEEP=path writes the file afresh from the
+// integral as it is (how the kept one was made, before the speed-ups).
+TEST(AreaLightIntegral, AgreesWithTheIntegralBeforeItsSpeedUpsOnASweep) {
+    std::mt19937 random(2304);
+    const Attenuation falloffs[3] = {{1.0, 0.0, 0.0}, {0.2, 0.5, 0.7}, {1.0, 0.0, 1.0}};
+    const double shininess[6] = {1.0, 8.0, 24.0, 90.0, 400.0, 0.0};
+    std::ostringstream written;
+    std::vector<glm::dvec3> now;
+    for (int i = 0; i < 600; ++i) {
+        Configuration c = randomConfiguration(random, i % 2 == 1, falloffs[i % 3], 0.3);
+        c.scene.render.specular = (i / 2) % 2 == 0 ? SpecularModel::Phong : SpecularModel::Blinn;
+        Material m;
+        m.ka = 0.0;
+        m.kd = 0.7;
+        m.ks = 0.4;
+        m.color = {0.9, 0.6, 0.3};
+        m.shininess = shininess[(i / 4) % 6];
+        if (i % 3 == 0) {
+            const glm::dvec3 toCentre = glm::normalize(std::get<AreaLight>(c.scene.lights[0]).center - c.P);
+            c.V = glm::normalize(2.0 * glm::dot(c.N, toCentre) * c.N - toCentre);
+        }
+        if (glm::dot(c.V, c.N) <= 0.0) c.V = c.N;
+        const glm::dvec3 I = reference::illuminate(c.scene, m, c.P, c.N, c.V);
+        now.push_back(I);
+        char line[96];
+        std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", I.x, I.y, I.z);
+        written << line;
+    }
+    if (const char* path = std::getenv("PHONGD_WRITE_AREA_LIGHT_SWEEP")) {
+        std::ofstream(path) << written.str();
+        GTEST_SKIP() << "wrote " << path;
+    }
+    std::ifstream kept(PHONGD_AREA_LIGHT_SWEEP);
+    ASSERT_TRUE(kept) << PHONGD_AREA_LIGHT_SWEEP;
+    double worst = 0.0;
+    int lit = 0;
+    for (std::size_t i = 0; i < now.size(); ++i) {
+        glm::dvec3 before;
+        ASSERT_TRUE(kept >> before.x >> before.y >> before.z) << "line " << i + 1;
+        for (int channel = 0; channel < 3; ++channel) {
+            EXPECT_NEAR(now[i][channel], before[channel], 4.0 * kPromised) << "configuration " << i;
+            worst = std::max(worst, std::fabs(now[i][channel] - before[channel]));
+        }
+        if (before.x > 1e-3) ++lit;
+    }
+    EXPECT_GT(lit, 300);  // most points see the light: the sweep measures something
+    RecordProperty("worst_difference", std::to_string(worst));
+    std::printf("worst difference from the integral before its speed-ups: %.2g\n", worst);
 }
 
 }  // namespace

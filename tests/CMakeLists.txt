@@ -64,6 +64,7 @@ add_executable(phongd_core_tests
   CreasedNormalsTest.cpp)
 target_link_libraries(phongd_core_tests PRIVATE phongd::plan phongd::reference GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(phongd_core_tests PRIVATE PHONGD_AREA_LIGHT_SWEEP="${CMAKE_CURRENT_SOURCE_DIR}/area_light/sweep.txt")
 target_compile_definitions(phongd_core_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget"
                                                      PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
