@@ -171,21 +171,36 @@ Cut horizon(const glm::dvec3& P, const glm::dvec3& N) { return {N, glm::dot(N, P
 // onto the triangle (or, for an arc, the sector-like fan) between them, with
 // the weight that makes its integral a share of the mean over the emitter:
 // x = O + a·(p0 − O) + a·b·(p1 − p0) (Duffy's map, the side a = 0 collapsed
-// onto O), or x = O + a·(rim(φ) − O), φ = φ0 + b·(φ1 − φ0).
+// onto O), or x = O + a·(rim(φ) − O), φ = φ0 + b·(φ1 − φ0). Both are
+// x = O + a·(end(b) − O) with weight a·w(b): the points of a cubature cell
+// that share b share end(b) and w(b) (a disk's sine and cosine among them),
+// which are worked out once for them (FanEnd).
 struct Mapped {
     glm::dvec3 x;
     double weight;
 };
 
-Mapped mapPiece(const AreaLight& light, const Region& region, const glm::dvec3& O, const Piece& piece, double a, double b) {
+struct FanEnd {
+    glm::dvec3 end;  // end(b) − O
+    double weight;   // w(b)
+};
+
+FanEnd fanEnd(const AreaLight& light, const Region& region, const glm::dvec3& O, const Piece& piece, double b) {
     if (!piece.arc) {
         const glm::dvec3 side = piece.p0 - O, edge = piece.p1 - piece.p0;
-        return {O + a * side + a * b * edge, a * std::fabs(glm::dot(glm::cross(side, edge), region.n)) / region.area};
+        return {side + b * edge, std::fabs(glm::dot(glm::cross(side, edge), region.n)) / region.area};
     }
     const double span = piece.phi1 - piece.phi0, phi = piece.phi0 + b * span;
-    const glm::dvec3 rim = region.rim(light, phi);
-    const glm::dvec3 tangent = light.radius * (-std::sin(phi) * region.e + std::cos(phi) * region.f);
-    return {O + a * (rim - O), a * span * std::fabs(glm::dot(glm::cross(rim - O, tangent), region.n)) / region.area};
+    const double c = std::cos(phi), s = std::sin(phi);
+    const glm::dvec3 rim = light.center + light.radius * (c * region.e + s * region.f);
+    const glm::dvec3 tangent = light.radius * (-s * region.e + c * region.f);
+    return {rim - O, span * std::fabs(glm::dot(glm::cross(rim - O, tangent), region.n)) / region.area};
+}
+
+Mapped mapped(const glm::dvec3& O, const FanEnd& end, double a) { return {O + a * end.end, a * end.weight}; }
+
+Mapped mapPiece(const AreaLight& light, const Region& region, const glm::dvec3& O, const Piece& piece, double a, double b) {
+    return mapped(O, fanEnd(light, region, O, piece, b), a);
 }
 
 // Genz and Malik's degree-7 rule on a square, with its embedded degree-5 rule
@@ -230,25 +245,30 @@ EmitterIntegral meanOverEmitter(const AreaLight& light, const glm::dvec3& P, con
     for (const Piece& piece : region.pieces) {
         if (!polygon || (piece.p0 != apex && piece.p1 != apex)) fans.push_back(&piece);
     }
-    auto value = [&](int fan, double a, double b) {
-        const Mapped m = mapPiece(light, region, apex, *fans[std::size_t(fan)], a, b);
+    auto value = [&](const FanEnd& end, double a) {
+        const Mapped m = mapped(apex, end, a);
         ++result.evaluations;
         return m.weight * f(m.x);
     };
     auto evaluate = [&](Cell& cell) {
-        const int patch = cell.patch;
+        const Piece& piece = *fans[std::size_t(cell.patch)];
         const double ca = 0.5 * (cell.a0 + cell.a1), cb = 0.5 * (cell.b0 + cell.b1);
         const double ha = 0.5 * (cell.a1 - cell.a0), hb = 0.5 * (cell.b1 - cell.b0);
-        const glm::dvec3 f0 = value(patch, ca, cb);
-        const glm::dvec3 a2p = value(patch, ca + kLambda2 * ha, cb), a2m = value(patch, ca - kLambda2 * ha, cb);
-        const glm::dvec3 b2p = value(patch, ca, cb + kLambda2 * hb), b2m = value(patch, ca, cb - kLambda2 * hb);
-        const glm::dvec3 a4p = value(patch, ca + kLambda4 * ha, cb), a4m = value(patch, ca - kLambda4 * ha, cb);
-        const glm::dvec3 b4p = value(patch, ca, cb + kLambda4 * hb), b4m = value(patch, ca, cb - kLambda4 * hb);
+        // The rule's seven values of b, each fan end once.
+        auto endAt = [&](double b) { return fanEnd(light, region, apex, piece, b); };
+        const FanEnd at0 = endAt(cb), at2p = endAt(cb + kLambda2 * hb), at2m = endAt(cb - kLambda2 * hb);
+        const FanEnd at4[2] = {endAt(cb - kLambda4 * hb), endAt(cb + kLambda4 * hb)};
+        const FanEnd at5[2] = {endAt(cb - kLambda5 * hb), endAt(cb + kLambda5 * hb)};
+        const glm::dvec3 f0 = value(at0, ca);
+        const glm::dvec3 a2p = value(at0, ca + kLambda2 * ha), a2m = value(at0, ca - kLambda2 * ha);
+        const glm::dvec3 b2p = value(at2p, ca), b2m = value(at2m, ca);
+        const glm::dvec3 a4p = value(at0, ca + kLambda4 * ha), a4m = value(at0, ca - kLambda4 * ha);
+        const glm::dvec3 b4p = value(at4[1], ca), b4m = value(at4[0], ca);
         glm::dvec3 sum4(0.0), sum5(0.0);
         for (const double sa : {-1.0, 1.0}) {
-            for (const double sb : {-1.0, 1.0}) {
-                sum4 += value(patch, ca + sa * kLambda4 * ha, cb + sb * kLambda4 * hb);
-                sum5 += value(patch, ca + sa * kLambda5 * ha, cb + sb * kLambda5 * hb);
+            for (int sb = 0; sb < 2; ++sb) {
+                sum4 += value(at4[sb], ca + sa * kLambda4 * ha);
+                sum5 += value(at5[sb], ca + sa * kLambda5 * ha);
             }
         }
         const glm::dvec3 sum2 = a2p + a2m + b2p + b2m, sum3 = a4p + a4m + b4p + b4m;
