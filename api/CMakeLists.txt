@@ -28,3 +28,5 @@ add_library(phongd::api ALIAS phongd_api)
 target_sources(phongd_api PRIVATE GltfDataUris.cpp)
 # Normals for the OBJ files that carry none, kept apart across hard edges.
 target_sources(phongd_api PRIVATE CreasedNormals.cpp)
+# An inline mesh's numbers, each read in one pass to nlohmann's value (FastArrays.cpp).
+target_sources(phongd_api PRIVATE JsonNumber.cpp)

@@ -1,5 +1,6 @@
 #include "FastArrays.h"
 
+#include "JsonNumber.h"
 #include "JsonStringScan.h"
 #include "WorkBudget.h"
 
@@ -15,7 +16,6 @@ namespace phongd {
 namespace {
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 float floatBits(double value) {
     if (std::fabs(value) > double(std::numeric_limits<float>::max())) {
@@ -30,68 +30,17 @@ std::uint32_t cellOf(float value) {
     return cell;
 }
 
-// One JSON number at text[i]: its end, whether nlohmann would call it an
-// index (an integer in [0, 2^32)), and its value; 0 where it is no valid
-// number or one to leave to nlohmann.
-std::size_t readNumber(std::string_view text, std::size_t i, bool& isIndex, double& value) {
-    const std::size_t start = i, n = text.size();
-    const bool negative = i < n && text[i] == '-';
-    if (negative) ++i;
-    if (i < n && text[i] == '0') {
-        ++i;
-    } else if (i < n && isDigit(text[i])) {
-        while (i < n && isDigit(text[i])) ++i;
-    } else {
-        return 0;
-    }
-    bool integer = true;
-    if (i < n && text[i] == '.') {
-        ++i;
-        if (i >= n || !isDigit(text[i])) return 0;
-        while (i < n && isDigit(text[i])) ++i;
-        integer = false;
-    }
-    if (i < n && (text[i] == 'e' || text[i] == 'E')) {
-        ++i;
-        if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
-        if (i >= n || !isDigit(text[i])) return 0;
-        while (i < n && isDigit(text[i])) ++i;
-        integer = false;
-    }
-    const char* first = text.data() + start;
-    const char* last = text.data() + i;
-    if (integer && negative) {  // nlohmann: number_integer; "-0" is 0, an index
-        std::int64_t v = 0;
-        const auto [end, error] = std::from_chars(first, last, v);
-        if (error != std::errc() || end != last) return 0;
-        isIndex = v >= 0;
-        value = double(v);
-    } else if (integer) {  // number_unsigned
-        std::uint64_t v = 0;
-        const auto [end, error] = std::from_chars(first, last, v);
-        if (error != std::errc() || end != last) return 0;  // past 64 bits: nlohmann reads it as a float
-        isIndex = v <= UINT32_MAX;
-        value = double(v);
-    } else {  // number_float: correctly rounded, as strtod
-        const auto [end, error] = std::from_chars(first, last, value);
-        if (error != std::errc() || end != last || !std::isfinite(value)) return 0;
-        isIndex = false;
-    }
-    return i;
-}
-
 // The array at text[i] ('['), numbers only: its end (one past ']'), or 0.
 std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packed) {
     const std::size_t n = text.size();
     ++i;
     while (i < n && isSpace(text[i])) ++i;
     while (true) {
-        bool isIndex = false;
-        double value = 0.0;
         checkWorkBudget();  // a unit of the request's work, as each number the plain reader reads is
-        i = readNumber(text, i, isIndex, value);
-        if (i == 0) return 0;
-        appendPacked(packed, isIndex, value);
+        const JsonNumber number = readJsonNumber(text, i);
+        if (number.end == 0) return 0;
+        i = number.end;
+        appendPacked(packed, number.isIndex, number.value);
         while (i < n && isSpace(text[i])) ++i;
         if (i >= n) return 0;
         if (text[i] == ']') return i + 1;

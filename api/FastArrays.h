@@ -1,9 +1,9 @@
 #pragma once
 // The long number arrays of a JSON document (mesh positions, normals,
-// indices) read straight into packed cells with std::from_chars, before
-// nlohmann's SAX reader sees the document: its lexer copies every number's
-// characters into a token and calls strtod on it, which made it most of the
-// cost of an inline mesh.
+// indices) read straight into packed cells (each number by readJsonNumber,
+// JsonNumber.h), before nlohmann's SAX reader sees the document: its lexer
+// copies every number's characters into a token and calls strtod on it,
+// which made it most of the cost of an inline mesh.
 //
 // Each array taken here is one nlohmann would have packed (CompactJson.h):
 // more than kInlineElements elements, numbers only, every one valid JSON and
