@@ -16,7 +16,10 @@ parse and render, and the server's CPU time per request (all its threads,
 llvmpipe's included) with its ratio to the primitive's. With --write it puts the table into docs/speed.md between
 <!-- figures:mesh-path-speed:begin --> and <!-- figures:mesh-path-speed:end -->.
 
-    bench/mesh_path_speed.py [--alternations 5] [--requests 20] [--write]
+    bench/mesh_path_speed.py [--alternations 5] [--requests 20] [--phongd build/phongd] [--write]
+
+--phongd serves with another build's binary, so that two builds are measured
+by the same command, one after the other (the table's commit is this checkout's).
 """
 import argparse, hashlib, http.client, json, math, os, re, statistics, struct, subprocess, sys, time
 
@@ -174,8 +177,7 @@ def measure(port, body, kind, requests, pid=None):
     return requests / seconds, statistics.median(parse), statistics.median(render), cpu
 
 
-def table(alternations, requests):
-    binary = os.path.join(ROOT, "build", "phongd")
+def table(alternations, requests, binary):
     cases, triangles, sphere_glb = forms()
     rates = {name: [] for name, _, _ in cases}
     parse = {name: [] for name, _, _ in cases}
@@ -232,9 +234,12 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--alternations", type=int, default=5)
     parser.add_argument("--requests", type=int, default=20)
+    parser.add_argument("--phongd", default=os.path.join(ROOT, "build", "phongd"), help="the binary to serve with")
     parser.add_argument("--write", action="store_true", help="put the table into docs/speed.md")
     args = parser.parse_args()
-    text = table(args.alternations, args.requests)
+    if args.write and os.path.realpath(args.phongd) != os.path.realpath(os.path.join(ROOT, "build", "phongd")):
+        sys.exit("--write measures this checkout's build/phongd only")
+    text = table(args.alternations, args.requests, args.phongd)
     sys.stdout.write(text)
     if args.write:
         write(text)
