@@ -2,6 +2,7 @@
 
 #include <openssl/evp.h>
 
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
@@ -23,13 +24,17 @@ public:
         add(&size, sizeof size);
         add(text.data(), text.size());
     }
-    std::string hex() {
-        unsigned char digest[EVP_MAX_MD_SIZE];
+    Sha256Bytes bytes() {
+        Sha256Bytes digest{};
         unsigned int length = 0;
-        EVP_DigestFinal_ex(m_context.get(), digest, &length);
+        EVP_DigestFinal_ex(m_context.get(), digest.data(), &length);
+        return digest;
+    }
+    std::string hex() {
+        const Sha256Bytes digest = bytes();
         static const char* digits = "0123456789abcdef";
         std::string text;
-        for (unsigned int i = 0; i < length; ++i) {
+        for (std::size_t i = 0; i < digest.size(); ++i) {
             text += digits[digest[i] >> 4];
             text += digits[digest[i] & 15];
         }
@@ -42,19 +47,35 @@ private:
 
 }  // namespace
 
-std::string sceneDigest(const CompactDocument& document, std::string_view context) {
+std::vector<Sha256Bytes> packedDigests(const CompactDocument& document) {
+    std::vector<Sha256Bytes> digests;
+    digests.reserve(document.packed.size());
+    for (const PackedNumbers& packed : document.packed) {
+        Sha256 sha;
+        // The cells' bytes in one update: hashing cell by cell would cost more than the hash.
+        sha.add(packed.cells.data(), packed.cells.size() * sizeof(packed.cells[0]));
+        digests.push_back(sha.bytes());
+    }
+    return digests;
+}
+
+std::string sceneDigest(const CompactDocument& document, const std::vector<Sha256Bytes>& packed,
+                        std::string_view context) {
     Sha256 sha;
     // nlohmann keeps an object's members in key order: dump() is canonical.
     // A packed array stands in it as a binary placeholder naming its index.
     sha.add(document.root.dump());
-    for (const PackedNumbers& packed : document.packed) {
-        const std::uint64_t header[2] = {packed.asIndices ? 1u : 0u, packed.size()};
+    for (std::size_t i = 0; i < document.packed.size(); ++i) {
+        const std::uint64_t header[2] = {document.packed[i].asIndices ? 1u : 0u, document.packed[i].size()};
         sha.add(header, sizeof header);
-        // The cells' bytes in one update: the same bytes as cell by cell, so the same digest.
-        sha.add(packed.cells.data(), packed.cells.size() * sizeof(packed.cells[0]));
+        sha.add(packed.at(i).data(), packed[i].size());
     }
     sha.add(context);
     return sha.hex();
+}
+
+std::string sceneDigest(const CompactDocument& document, std::string_view context) {
+    return sceneDigest(document, packedDigests(document), context);
 }
 
 std::string sha256Hex(std::string_view bytes) {
@@ -63,13 +84,37 @@ std::string sha256Hex(std::string_view bytes) {
     return sha.hex();
 }
 
-std::string meshDigest(const TriangleMesh& mesh) {
+namespace {
+
+// The SHA-256 of an array's bytes: a packed array's where the bytes are the
+// same (compared, never assumed), else hashed.
+template <typename T>
+Sha256Bytes arrayDigest(const std::vector<T>& values, const CompactDocument* document,
+                        const std::vector<Sha256Bytes>* packed) {
+    static_assert(sizeof(T) == sizeof(std::uint32_t), "a packed array's cells are 4 bytes");
+    if (document && packed && !values.empty()) {
+        for (std::size_t i = 0; i < document->packed.size() && i < packed->size(); ++i) {
+            const std::vector<std::uint32_t>& cells = document->packed[i].cells;
+            if (cells.size() == values.size() &&
+                std::memcmp(cells.data(), values.data(), values.size() * sizeof(T)) == 0) {
+                return (*packed)[i];
+            }
+        }
+    }
     Sha256 sha;
-    // One update per array, length first: hashing element by element would cost more than the hash.
+    sha.add(values.data(), values.size() * sizeof(T));
+    return sha.bytes();
+}
+
+std::string meshDigestOf(const TriangleMesh& mesh, const CompactDocument* document,
+                         const std::vector<Sha256Bytes>* packed) {
+    Sha256 sha;
+    // Each array as its length and its bytes' own digest.
     auto add = [&](const auto& values) {
         const std::uint64_t size = values.size();
         sha.add(&size, sizeof size);
-        sha.add(values.data(), values.size() * sizeof(values[0]));
+        const Sha256Bytes digest = arrayDigest(values, document, packed);
+        sha.add(digest.data(), digest.size());
     };
     add(mesh.positions);
     add(mesh.normals);
@@ -78,6 +123,15 @@ std::string meshDigest(const TriangleMesh& mesh) {
     // differ is another mesh, though its positions be the same.
     add(mesh.texcoords);
     return sha.hex();
+}
+
+}  // namespace
+
+std::string meshDigest(const TriangleMesh& mesh) { return meshDigestOf(mesh, nullptr, nullptr); }
+
+std::string meshDigest(const TriangleMesh& mesh, const CompactDocument& document,
+                       const std::vector<Sha256Bytes>& packed) {
+    return meshDigestOf(mesh, &document, &packed);
 }
 
 }  // namespace phongd

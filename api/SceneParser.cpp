@@ -856,14 +856,17 @@ ParseResult parseScene(std::string_view text, const Limits& limits, std::string_
     readScene(parsed.document->root, scene, limits, problems);
     if (problems.empty()) {
         // Each mesh's digest, once: the GL mesh cache and the planner's mesh
-        // facts are keyed by it (an uploaded mesh comes with its own).
+        // facts are keyed by it (an uploaded mesh comes with its own). The
+        // long arrays are hashed once, for the scene's digest and its inline
+        // meshes' digests both.
+        const std::vector<Sha256Bytes> packed = packedDigests(*parsed.document);
         for (Object& object : scene.objects) {
             auto* mesh = std::get_if<TriangleMesh>(&object.shape);
-            if (mesh && mesh->contentDigest.empty()) mesh->contentDigest = meshDigest(*mesh);
+            if (mesh && mesh->contentDigest.empty()) mesh->contentDigest = meshDigest(*mesh, *parsed.document, packed);
         }
         result.scene = std::move(scene);
         if (!digestContext.empty()) {
-            result.digest = sceneDigest(*parsed.document, std::string(digestContext) + recorded.digests());
+            result.digest = sceneDigest(*parsed.document, packed, std::string(digestContext) + recorded.digests());
         }
     } else {
         result.problems = problems.list();

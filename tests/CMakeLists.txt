@@ -65,6 +65,8 @@ add_executable(phongd_core_tests
 target_link_libraries(phongd_core_tests PRIVATE phongd::plan phongd::reference GTest::gtest_main phongd_warnings)
 # One number read to nlohmann's value (JsonNumber.h).
 target_sources(phongd_core_tests PRIVATE JsonNumberTest.cpp)
+# The scene's and its inline meshes' digests, their long arrays hashed once (SceneDigest.h).
+target_sources(phongd_core_tests PRIVATE SceneDigestTest.cpp)
 target_include_directories(phongd_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_core_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                                                      PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget"
