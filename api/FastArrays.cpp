@@ -30,6 +30,23 @@ std::uint32_t cellOf(float value) {
     return cell;
 }
 
+// The first element that is no index: every cell becomes a float. Once an
+// array, so kept out of the per-number path.
+__attribute__((noinline)) void cellsBecomeFloats(PackedNumbers& packed) {
+    for (std::uint32_t& cell : packed.cells) cell = cellOf(static_cast<float>(cell));
+    packed.asIndices = false;
+}
+
+// appendPacked, inlined into the read of each number.
+inline void appendCell(PackedNumbers& packed, bool isIndex, double asDouble) {
+    if (packed.asIndices && !isIndex) cellsBecomeFloats(packed);
+    if (!isIndex) {
+        if (packed.nonIndices.size() < 64) packed.nonIndices.push_back(packed.cells.size());
+        ++packed.nonIndexCount;
+    }
+    packed.cells.push_back(packed.asIndices ? static_cast<std::uint32_t>(asDouble) : cellOf(floatBits(asDouble)));
+}
+
 // The array at text[i] ('['), numbers only: its end (one past ']'), or 0.
 std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packed) {
     const std::size_t n = text.size();
@@ -40,7 +57,7 @@ std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packe
         const JsonNumber number = readJsonNumber(text, i);
         if (number.end == 0) return 0;
         i = number.end;
-        appendPacked(packed, number.isIndex, number.value);
+        appendCell(packed, number.isIndex, number.value);
         while (i < n && isSpace(text[i])) ++i;
         if (i >= n) return 0;
         if (text[i] == ']') return i + 1;
@@ -52,18 +69,7 @@ std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packe
 
 }  // namespace
 
-void appendPacked(PackedNumbers& packed, bool isIndex, double asDouble) {
-    if (packed.asIndices && !isIndex) {
-        // The first element that is no index: every cell becomes a float.
-        for (std::uint32_t& cell : packed.cells) cell = cellOf(static_cast<float>(cell));
-        packed.asIndices = false;
-    }
-    if (!isIndex) {
-        if (packed.nonIndices.size() < 64) packed.nonIndices.push_back(packed.cells.size());
-        ++packed.nonIndexCount;
-    }
-    packed.cells.push_back(packed.asIndices ? static_cast<std::uint32_t>(asDouble) : cellOf(floatBits(asDouble)));
-}
+void appendPacked(PackedNumbers& packed, bool isIndex, double asDouble) { appendCell(packed, isIndex, asDouble); }
 
 std::optional<std::size_t> placeholderIndex(const std::string& text) {
     if (text.size() < 2 || text[0] != '\0') return std::nullopt;
