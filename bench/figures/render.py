@@ -561,7 +561,8 @@ the mesh-facts cache instead of walking its triangles. A `.glb` sent with each s
 cpp-httplib's reading of the multipart body, two SHA-256 passes (the file's bytes for the
 scene's digest, the mesh's arrays for its content digest), copies of the file, and tinygltf's
 reading of it (below). An inline mesh adds the reading of its decimal numbers, the most of
-any form. The wall-time ratios move with the machine's load far more than the CPU ratios:
+any form, and one SHA-256 pass over its arrays (the scene's digest and the mesh's content
+digest share it). The wall-time ratios move with the machine's load far more than the CPU ratios:
 on a busy machine a request's wall time is mostly a wait for a core.
 
 The same mesh read alone, and a frame of a larger one planned, in thread CPU time: the JSON by
