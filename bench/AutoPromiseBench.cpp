@@ -3,7 +3,10 @@
 // frame costs against the cheapest fixed single setting that meets the same
 // budget. Prints one JSON document.
 //
-//   build/bench/phongd_auto_promise_bench [--cases 3000] [--seed S] [--cost-scenes 50] [--repeats 5]
+//   build/bench/phongd_auto_promise_bench [--cases 3000] [--seed S] [--cost-scenes 50] [--repeats 5] [--dump DIR]
+//
+// --dump DIR writes each promised-and-over case's scene there as seed-<n>.json
+// (`phongd compare DIR/seed-<n>.json` measures it alone, `phongd plan` shows its terms).
 //
 // Without --seed the first seed is drawn from the clock (and printed), so each
 // run tries scenes no earlier run tuned anything to. PHONGD_BACKEND picks the backend.
@@ -29,6 +32,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <optional>
 #include <vector>
 
@@ -135,14 +139,16 @@ int main(int argc, char** argv) {
     retainFreedFrameMemory();
     long cases = 3000, costScenes = 50;
     int repeats = 5;
+    std::string dumpDirectory;
     std::uint64_t firstSeed = std::uint64_t(std::chrono::system_clock::now().time_since_epoch().count()) % 1000000000u;
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--cases")) cases = std::max(1L, std::atol(argv[i + 1]));
         else if (!std::strcmp(argv[i], "--seed")) firstSeed = std::strtoull(argv[i + 1], nullptr, 10);
         else if (!std::strcmp(argv[i], "--cost-scenes")) costScenes = std::max(0L, std::atol(argv[i + 1]));
         else if (!std::strcmp(argv[i], "--repeats")) repeats = std::max(1, std::atoi(argv[i + 1]));
+        else if (!std::strcmp(argv[i], "--dump")) dumpDirectory = argv[i + 1];
         else {
-            std::fprintf(stderr, "usage: %s [--cases N] [--seed S] [--cost-scenes N] [--repeats N]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--cases N] [--seed S] [--cost-scenes N] [--repeats N] [--dump DIR]\n", argv[0]);
             return 2;
         }
     }
@@ -173,6 +179,9 @@ int main(int argc, char** argv) {
         if (result.brokenPromise()) {
             ++broken;
             if (brokenCases.size() < 20) brokenCases.push_back(result.line());
+            if (!dumpDirectory.empty()) {
+                std::ofstream(dumpDirectory + "/seed-" + std::to_string(result.scene.seed) + ".json") << result.scene.json;
+            }
         } else if (result.objectOverPromise >= 0) {
             ++objectBroken;
         }
