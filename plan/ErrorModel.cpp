@@ -31,26 +31,38 @@ struct TermConstants {
 };
 struct Calibration {
     // Every method on a curved surface: the rasterised point lies on the
-    // chord, up to θ²/8 of the radius inside the true surface; seen at a
-    // grazing angle that turns the normal the pixel sees. The interior stops
-    // a pixel or so short of the silhouette, where the grazing factor would be
-    // √(radius in pixels); the sweep measures the error growing as its square
-    // root instead, (radius in pixels)^¼, since the worst pixels are not the
-    // most grazing ones.
-    TermConstants chord{0.2347, 0.06425};
-    // A cylinder's normal turns one way only, around its axis: its chord errs
-    // less than a sphere's or a torus's at the same turn (the factor on the
-    // chord's constants for a cylinder).
-    double cylinderChord = 0.39;
+    // chord, inside the true surface. Derived, not fitted: a triangle whose
+    // vertex normals turn by θ along an edge spans √2·θ along its diagonal,
+    // so its smallest enclosing circle is √2·θ/2 of arc across and the chord
+    // lies up to 1 − cos(√2·θ/2) ≈ θ²/4 of the radius inside. A pixel's ray
+    // meets it a depth δ in, where the true surface's normal has turned by
+    // δ/r · tan φ from the one drawn (φ the angle between normal and view;
+    // Phong's normals, interpolated and renormalised, point from the centre
+    // through the point drawn). The grazing factor tan φ is in errorTerms.
+    // (The sweep's fitted 0.23·θ²·(radius in pixels)^¼ fell short by up to
+    // 1.8× on random spheres at the rim: bench/auto_promise.sh, seed 999172149.)
+    TermConstants chord{0.25, 0.25};
+    // A cylinder's normal turns one way only, around its axis: its strips
+    // lie 1 − cos(θ/2) ≈ θ²/8 of the radius inside, half a sphere's.
+    double cylinderChord = 0.5;
     // Gouraud: intensity interpolated linearly across a triangle misses its
     // curvature (θ²); and where max(N·L, 0) has its kink, the terminator, its slope (θ).
     TermConstants gouraud{0.3656, 0.2365};  // diffuse: the terminator's kink; specular: the curvature
     // Flat: one value per triangle misses the first derivative across it.
     TermConstants flatSlope{0.8854, 0.8977};
     // The same on planar faces, from the variation of L, V, f_rad and the
-    // spot falloff across a cell of h world units.
-    TermConstants gouraudPlanar{0.09301, 0.07165};
-    TermConstants flatPlanar{0.3721, 0.2195};
+    // spot falloff across a cell of h world units. Derived, not fitted: a
+    // cell is two right triangles of legs h, the smallest circle holding one
+    // has radius R = h/√2, and linear interpolation over a triangle errs by at
+    // most R²/2 times the largest second derivative along the face (the
+    // curvature the rates bound), h²/4. Flat shading lights the centroid,
+    // √5·h/3 from the farthest corner: at most that times the largest slope.
+    // (A mesh triangle of longest edge h is held by a circle of radius at most
+    // h/√3, its centroid within h/√3 of every corner: the same bounds hold.)
+    // The fitted 0.093 and 0.072 of h² broke on random floors drawn per
+    // vertex at 2 … 7 cells (bench/auto_promise.sh, seed 999172149: 17 of its 30).
+    TermConstants gouraudPlanar{0.25, 0.25};
+    TermConstants flatPlanar{0.7454, 0.7454};
     // Per-fragment shading of a planar face: only float rounding remains.
     double phongPlanar = 0.05 / 255.0;
     // Area lights: M Hammersley points against the light's integral, a
@@ -221,7 +233,17 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
                            [&](const AreaLight& a) { return a.center - bound.center; }},
                 light);
             if (glm::length(toEye) > 0.0 && glm::length(toLight) > 0.0) {
-                at.behind = std::max(0.0, -glm::dot(glm::normalize(toEye), glm::normalize(toLight)));
+                const double cosine = glm::dot(glm::normalize(toEye), glm::normalize(toLight));
+                at.behind = std::max(0.0, -cosine);
+                // Off the centre, L and V turn by at most the angle the bound
+                // subtends from the light and from the eye.
+                auto subtended = [&](const glm::dvec3& to, bool atInfinity) {
+                    return atInfinity ? 0.0 : std::asin(std::min(1.0, bound.radius / glm::length(to)));
+                };
+                const double widest = std::acos(std::clamp(cosine, -1.0, 1.0)) +
+                                      subtended(toLight, std::holds_alternative<DirectionalLight>(light)) +
+                                      subtended(toEye, view.orthographic);
+                at.leastFacing = std::cos(std::min(kPi, widest));
             }
             if (!std::holds_alternative<AreaLight>(light)) {
                 // At N·L = 0, R = −L, so R·V = −L·V, the light's "behind"; N·H
@@ -242,6 +264,10 @@ namespace {
 struct IntensityRates {
     double slopeAngle[2] = {}, curvatureAngle[2] = {}, slopeWorld[2] = {}, curvatureWorld[2] = {};
     double edgeJump = 0.0, brightest = 0.0;
+    // The lobe max(R·V, 0)^n at n = 1 has a kink where R·V = 0, a jump of
+    // its slope that linear interpolation misses to first order, as at the
+    // terminator: per radian of normal turn and per world unit across a face.
+    double lobeKinkAngle = 0.0, lobeKinkWorld = 0.0;
 };
 
 // Per vertex, across a cell of h world units: where a light is nearer than
@@ -293,6 +319,14 @@ IntensityRates intensityRates(const ObjectAtView& view) {
                                lit * light.spotExponent * light.lightRate * light.lightRate;
         r.curvatureWorld[1] += n * highlightRate * highlightRate * light.specular;
         r.edgeJump += light.spotEdgeJump;
+        if (view.shininess == 1.0) {
+            r.lobeKinkAngle += normalWeight * light.specular;
+            r.lobeKinkWorld += highlightRate * light.specular;
+        } else if (view.shininess > 0.0 && view.shininess < 1.0) {
+            // Below 1 the lobe's slope at R·V = 0 is unbounded: per-vertex
+            // shading may miss its whole height there, as a cone's edge.
+            r.edgeJump += light.specular;
+        }
     }
     return r;
 }
@@ -339,7 +373,8 @@ ErrorTerms meshTerms(const ObjectAtView& view, ShadingMethod method, bool calibr
                               k(c.gouraudPlanar.diffuse) * h * h * r.curvatureWorld[0] +
                               k(c.flatPlanar.diffuse) * h * (emitterKinkSlope(view) + clampKinkSlope(view, r));
         terms.methodSpecular = k(c.gouraud.specular) * theta * theta * r.curvatureAngle[1] +
-                               k(c.gouraudPlanar.specular) * h * h * r.curvatureWorld[1];
+                               k(c.gouraudPlanar.specular) * h * h * r.curvatureWorld[1] +
+                               k(c.gouraud.diffuse) * theta * r.lobeKinkAngle + k(c.flatPlanar.specular) * h * r.lobeKinkWorld;
     } else {
         terms.methodDiffuse = k(c.flatSlope.diffuse) * theta * r.slopeAngle[0] + k(c.flatPlanar.diffuse) * h * r.slopeWorld[0];
         terms.methodSpecular =
@@ -361,7 +396,7 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
     const Calibration& c = kCalibration;
     if (view.form == ObjectAtView::Form::Mesh) return meshTerms(view, method, calibrated);
     const IntensityRates rates = intensityRates(view);
-    const auto& [slopeAngle, curvatureAngle, slopeWorld, curvatureWorld, edgeJump, brightest] = rates;
+    const auto& [slopeAngle, curvatureAngle, slopeWorld, curvatureWorld, edgeJump, brightest, lobeKinkAngle, lobeKinkWorld] = rates;
 
     if (view.form == ObjectAtView::Form::Planar) {
         const double cell = view.worldScale / std::max(level, 1);
@@ -370,7 +405,8 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         case ShadingMethod::Gouraud:
             terms.methodDiffuse = k(c.gouraudPlanar.diffuse) * cell * cell * curvatureWorld[0] +
                                   k(c.flatPlanar.diffuse) * cell * (emitterKinkSlope(view) + clampKinkSlope(view, rates));
-            terms.methodSpecular = k(c.gouraudPlanar.specular) * cell * cell * curvatureWorld[1];
+            terms.methodSpecular = k(c.gouraudPlanar.specular) * cell * cell * curvatureWorld[1] +
+                                   k(c.flatPlanar.specular) * cell * lobeKinkWorld;
             terms.fixed = edgeJump + nearLightBound(view, cell);
             break;
         default:
@@ -389,15 +425,27 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         return terms;
     }
     const double theta = normalTurn(object.shape, level);
-    // The grazing factor per light: (radius in pixels)^¼ as fitted, rising
-    // toward the rim's √(radius in pixels) as the light moves behind the
-    // object and lights only the rim (tests/AutoPromiseGLTest's seed 12450).
+    // The grazing factor tan φ: the interior's outermost pixel centres lie a
+    // pixel inside the true silhouette, and at or above the silhouette's
+    // level the chord's own silhouette is within half a pixel of that, so a
+    // point drawn is at least half a pixel inside it: tan φ ≤ √(R / (2 · ½))
+    // for a silhouette of R pixels' radius of curvature (its bound's, which is
+    // larger). N·L moves by at most the normal's turn there, so the diffuse
+    // takes the rim's factor whatever the light (the rim is lit on its side).
+    // The highlight R·V = 2(N·L)(N·V) − L·V is 0 where N·V ≤ L·V/2 (N·L ≤ 1):
+    // where L·V ≥ c > 0 all over the object, it lies where cos φ > c/2, at
+    // tan φ < √(1 − c²/4)/(c/2), away from the rim (Blinn's N·H reaches it).
     double grazedSlope[2] = {};
     const double n = std::max(view.shininess, 1.0);
+    const double rim = std::sqrt(std::max(view.radiusPixels, 1.0));
     for (const LightAtObject& light : view.lights) {
-        const double grazing = std::pow(std::max(view.radiusPixels, 1.0), 0.25 * (1.0 + light.behind));
-        grazedSlope[0] += grazing * light.diffuse;
-        grazedSlope[1] += grazing * lobeSlope(n) * (view.blinn ? 1.0 : 2.0) * light.specular;
+        double highlightGrazing = rim;
+        if (!view.blinn && light.leastFacing > 0.0) {
+            const double half = light.leastFacing / 2.0;
+            highlightGrazing = std::min(rim, std::sqrt(1.0 - half * half) / half);
+        }
+        grazedSlope[0] += rim * light.diffuse;
+        grazedSlope[1] += highlightGrazing * lobeSlope(n) * (view.blinn ? 1.0 : 2.0) * light.specular;
     }
     const double shape = std::holds_alternative<Cylinder>(object.shape) ? k(c.cylinderChord) : 1.0;
     terms.chordDiffuse = shape * k(c.chord.diffuse) * theta * theta * grazedSlope[0];
@@ -415,7 +463,8 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
     case ShadingMethod::Phong: break;
     case ShadingMethod::Gouraud:
         terms.methodDiffuse = k(c.gouraud.diffuse) * theta * slopeAngle[0];
-        terms.methodSpecular = k(c.gouraud.specular) * theta * theta * curvatureAngle[1];
+        terms.methodSpecular = k(c.gouraud.specular) * theta * theta * curvatureAngle[1] +
+                               k(c.gouraud.diffuse) * theta * lobeKinkAngle;
         break;
     default:
         terms.methodDiffuse = k(c.flatSlope.diffuse) * theta * slopeAngle[0];

@@ -17,14 +17,14 @@ using test::rendererFor;
 
 class VerifiedRenderGLTest : public testing::TestWithParam<Backend> {};
 
-// A frame the model gets wrong: random scene 502900 (tests/RandomScenes.h),
-// a sphere and two OBJ meshes under a point light, where the sphere's chord
-// terms under-predict at the level the plan picks (promised 2/255 at
-// phong/39, measured 5.2/255). The loop must find it and draw finer. (Scene
-// 50, once this test's scene, is now predicted right: its broad highlight
-// lit from behind steps at the terminator, a term of its own.)
+// A frame the model gets wrong: random scene 472480179 (tests/RandomScenes.h),
+// an OBJ mesh, a sphere and a mesh quad under a spot and a point light,
+// promised 8/255 at phong/39 for the sphere and measured 43/255. The loop
+// must find it and draw finer. (Scenes 50 and 502900, once this test's, are
+// now predicted right: the terminator's highlight step, and the chord's
+// grazing factor bounded at the rim.)
 TEST_P(VerifiedRenderGLTest, AWrongPredictionIsEscalatedUntilItMeetsTheBudget) {
-    Scene scene = test::sceneFrom(test::randomScene(502900).json);
+    Scene scene = test::sceneFrom(test::randomScene(472480179).json);
     const double budget = scene.render.maxError;
     const ReferenceFrame reference = renderReference(scene);
     const std::vector<bool> mask = reference.notInteriorMask();
@@ -81,7 +81,7 @@ TEST_P(VerifiedRenderGLTest, TheSceneRendererReportsTheMeasuredError) {
 // within the budget, and its plan is the escalated one, not the first. The
 // scene is the one the model gets wrong above.
 TEST_P(VerifiedRenderGLTest, TheComparisonIsTheLastFramesAgainstTheReference) {
-    Scene scene = test::sceneFrom(test::randomScene(502900).json);
+    Scene scene = test::sceneFrom(test::randomScene(472480179).json);
     scene.render.verify = true;
     GLRenderer& renderer = rendererFor(GetParam());
     const std::string firstPlan = renderMethodForComparison(renderer, scene).plan.header();
