@@ -119,6 +119,30 @@ TEST_P(AutoPromiseGLTest, NoPromisedCaseMeasuresOverItsBudget) {
 INSTANTIATE_TEST_SUITE_P(Backends, AutoPromiseGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
                          test::backendName);
 
+// Seeds of the generator that once broke a promise, each the case that
+// catches one bound of the model when it is planted wrong (scripts/mutate.py):
+//   999172604  a floor under a point light drawn Gouraud at 5 cells: the cell's
+//              h²/4 (planar_cell_bound_fitted: 0.093·h² promises 8/255, measures 9.4)
+//   999172761  a cylinder through a box under a directional light, Phong at
+//              level 7: the chord's grazing factor at the rim (chord_grazing_fitted)
+using SeedParam = std::tuple<long, Backend>;
+class AutoPromiseSeedGLTest : public testing::TestWithParam<SeedParam> {};
+
+TEST_P(AutoPromiseSeedGLTest, KeepsThePromise) {
+    const auto& [seed, backend] = GetParam();
+    const PromiseCase result = runPromiseCase(rendererFor(backend), test::randomScene(std::uint64_t(seed)));
+    ASSERT_TRUE(result.parsed) << result.line();
+    EXPECT_FALSE(result.brokenPromise()) << result.line();
+    EXPECT_LT(result.objectOverPromise, 0) << result.line();
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, AutoPromiseSeedGLTest,
+                         testing::Combine(testing::Values(999172604L, 999172761L),
+                                          testing::Values(Backend::Egl, Backend::OsMesa)),
+                         [](const testing::TestParamInfo<SeedParam>& p) {
+                             return std::to_string(std::get<0>(p.param)) + "_" + toString(std::get<1>(p.param));
+                         });
+
 // Named regressions: a spot whose cone falls between the vertices of a
 // surface. Over a two-triangle mesh quad no vertex is lit, so per-vertex
 // shading loses the lit disc entirely; over a plane the planner tessellates.
