@@ -16,11 +16,12 @@ using nlohmann::json;
 using test::HttpAnswer;
 using test::ServerProcess;
 
-// Random scene 502900 (tests/RandomScenes.h): a sphere and two OBJ meshes
-// under a point light, which the model promises within 2/255 and which
-// measures 5.2/255 unverified (VerifiedRenderGLTest has it too).
+// Random scene 472480179 (tests/RandomScenes.h): an OBJ mesh, a sphere and a
+// mesh quad under a spot and a point light, which the model promises within
+// 8/255 and which measures 43/255 unverified (VerifiedRenderGLTest has it
+// too, and says which scenes it had before the model learnt them).
 std::string wronglyPredictedScene(bool verify) {
-    json scene = json::parse(test::randomScene(502900).json);
+    json scene = json::parse(test::randomScene(472480179).json);
     if (verify) scene["render"]["verify"] = "full";
     return scene.dump();
 }

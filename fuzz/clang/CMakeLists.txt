@@ -56,6 +56,7 @@ add_executable(phongd_scene_fuzzer
   "${api}/CompactJson.cpp"
   "${api}/FastArrays.cpp"
   "${api}/FieldReader.cpp"
+  "${api}/JsonNumber.cpp"
   "${api}/MeshStore.cpp"
   "${api}/Problems.cpp"
   "${api}/SceneDigest.cpp"
