@@ -19,7 +19,7 @@ hang counts as caught by that stage.
 
     scripts/mutate.py                 # every mutation
     scripts/mutate.py --list          # their names
-    scripts/mutate.py rotation_order_reversed queue_never_full
+    scripts/mutate.py rotation_order_reversed queue_never_full   # these two, in this order
     scripts/mutate.py --full --keep   # every stage for every mutation; keep the scratch copy
     scripts/mutate.py --define PHONGD_TEST_CONTAINERS=OFF spot_exponent_floored  # without the container test
     scripts/mutate.py --stages unit,ctest --ctest-regex HttpContractGLTest digest_ignores_packed_numbers
@@ -76,9 +76,9 @@ MUTATIONS = [
       "submit() never refuses, so never 503"),
     # --- Shading terms ---
     m("ambient_ignores_Ia", "shaders/lighting.glsl",
-      "vec3 I = u_ka * u_ambient * u_color;", "vec3 I = u_ka * u_color;", "ambient without Ia"),
+      "vec3 I = u_ka * u_ambient * SURFACE_COLOR;", "vec3 I = u_ka * SURFACE_COLOR;", "ambient without Ia"),
     m("diffuse_ignores_Od", "shaders/lighting.glsl",
-      "result = u_kd * u_color * NdotL;", "result = u_kd * NdotL * vec3(1.0);", "diffuse without the colour"),
+      "result = u_kd * SURFACE_COLOR * NdotL;", "result = u_kd * NdotL * vec3(1.0);", "diffuse without the colour"),
     m("specular_exponent_plus_one", "shaders/lighting.glsl",
       "float S = specularPower(max(dot(R, V), 0.0), u_shininess);",
       "float S = specularPower(max(dot(R, V), 0.0), u_shininess + 1.0);", "Phong's n off by one"),
@@ -88,7 +88,7 @@ MUTATIONS = [
       "float S = specularPower(max(dot(R, V), 0.0), u_shininess);",
       "float S = specularPower(abs(dot(R, V)), u_shininess);", "|R·V| instead of max(R·V, 0)"),
     m("reference_diffuse_drops_kd", "reference/Illumination.cpp",
-      "const glm::dvec3 diffuse = m.kd * m.color * NdotL;", "const glm::dvec3 diffuse = m.color * NdotL;",
+      "return m.kd * m.color * NdotL + m.ks", "return m.color * NdotL + m.ks",
       "the reference's diffuse without kd"),
     # --- Attenuation and spots ---
     m("attenuation_linear_term_squared", "shaders/lighting.glsl",
@@ -112,8 +112,9 @@ MUTATIONS = [
       "float emitterCosine = max(dot(emitterNormal, -L), 0.0);", "float emitterCosine = 1.0;",
       "no emitter cosine on the GL path"),
     m("reference_area_cosine_dropped", "reference/Illumination.cpp",
-      "return point.weight * std::max(glm::dot(normal, -L), 0.0) * lit;", "return point.weight * lit;",
-      "no emitter cosine in the reference"),
+      "radialAttenuation(light.attenuation, d) * std::max(glm::dot(normal, -L), 0.0) *",
+      "radialAttenuation(light.attenuation, d) *",
+      "no emitter cosine in the reference's area-light highlight"),
     # --- Transforms ---
     m("translate_negated", "api/SceneParser.cpp",
       "worldFromObject = glm::translate(worldFromObject, translate);",
@@ -122,7 +123,8 @@ MUTATIONS = [
       'scale = glm::dvec3(reader.number("scale", 1.0, Range::any()));',
       'scale = glm::dvec3(reader.number("scale", 1.0, Range::any()) * 0.0 + 1.0);', "\"scale\": 2 does nothing"),
     m("gl_normals_not_inverse_transpose", "gl/GLRenderer.cpp",
-      "glm::mat3(glm::transpose(glm::inverse(linear)))", "glm::mat3(linear)", "normals by M, not M⁻ᵀ"),
+      "const glm::dmat3 inverseTranspose = glm::transpose(glm::inverse(linear));",
+      "const glm::dmat3 inverseTranspose = linear;", "normals by M, not M⁻ᵀ"),
     m("reference_normals_not_inverse_transpose", "reference/RayGeometry.cpp",
       "glm::transpose(glm::inverse(glm::dmat3(object.worldFromObject)))", "glm::dmat3(object.worldFromObject)",
       "the reference's normals by M"),
@@ -177,7 +179,8 @@ MUTATIONS = [
       "422 pointers without ~0 / ~1 escapes"),
     # --- Where the data was thin: each of these survived every test once ---
     m("digest_ignores_packed_numbers", "api/SceneDigest.cpp",
-      "block[filled++] = cell;", "block[filled++] = 0 * cell;",
+      "sha.add(packed.cells.data(), packed.cells.size() * sizeof(packed.cells[0]));",
+      "sha.add(packed.cells.data(), 0);",
       "the ETag ignores what every array over 16 numbers holds"),
     m("gltf_normals_not_inverse_transpose", "api/GltfLoader.cpp",
       "glm::transpose(glm::inverse(glm::dmat3(instance.world)))", "glm::dmat3(instance.world)",
@@ -192,9 +195,9 @@ MUTATIONS = [
       "return power(cosAlpha, spot.exponent)", "return power(cosAlpha, std::floor(spot.exponent))",
       "the reference's e = 2.5 as 2"),
     # --- Planner ---
-    m("mesh_normal_turn_halved", "plan/ErrorModel.cpp",
-      "summary.normalTurn = zeroNormal ? kPi : std::acos(smallestCos);",
-      "summary.normalTurn = zeroNormal ? kPi : 0.5 * std::acos(smallestCos);",
+    m("mesh_normal_turn_halved", "plan/MeshFacts.cpp",
+      "facts.normalTurn = zeroNormal ? glm::pi<double>() : std::acos(smallestCos);",
+      "facts.normalTurn = zeroNormal ? glm::pi<double>() : 0.5 * std::acos(smallestCos);",
       "a mesh's normals predicted to turn half as far"),
     m("planner_takes_the_dearest", "plan/Planner.cpp",
       "(meets && (!bestMeets || cost < bestCost))", "(meets && (!bestMeets || cost > bestCost))",
@@ -232,8 +235,8 @@ MUTATIONS = [
       "if (false && cell * std::max(light.lightRate, light.attenuationRate) > kNearLightCell)",
       "a light nearer than a cell trusted to the Taylor terms"),
     m("cone_edges_not_left_out", "reference/ReferenceRenderer.cpp",
-      "edge = conesAtCentre[static_cast<std::size_t>(ny) * w + nx] != conesAtCentre[here];",
-      "edge = false;",
+      "{ return conesAtCentre[there] != conesAtCentre[here]; }",
+      "{ return false && conesAtCentre[there] != conesAtCentre[here]; }",
       "compare's interior keeps the pixels on a spot cone's edge"),
 ]
 
@@ -364,11 +367,13 @@ def main():
         for mutation in MUTATIONS:
             print(f"{mutation['name']:40} {mutation['file']:36} {mutation['why']}")
         return 0
-    chosen = [x for x in MUTATIONS if not args.names or x["name"] in args.names]
     unknown = set(args.names) - {x["name"] for x in MUTATIONS}
     if unknown:
         print("unknown mutations: " + ", ".join(sorted(unknown)), file=sys.stderr)
         return 2
+    # In the order given, so that a run cut short has done the ones asked for first.
+    by_name = {x["name"]: x for x in MUTATIONS}
+    chosen = [by_name[name] for name in dict.fromkeys(args.names)] if args.names else MUTATIONS
 
     scratch = args.scratch or tempfile.mkdtemp(prefix="phongd-mutate-")
     logs = os.path.join(scratch, "mutation-logs")
