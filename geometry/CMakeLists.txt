@@ -4,6 +4,7 @@ add_library(phongd_geometry STATIC
   AreaLightSampling.cpp
   DepthMapping.cpp
   FaceCulling.cpp
+  ShapeTraits.cpp
   Tessellation.cpp
   ViewTransform.cpp)
 target_include_directories(phongd_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

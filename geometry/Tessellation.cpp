@@ -1,13 +1,13 @@
 #include "Tessellation.h"
 
 #include "Overloaded.h"
+#include "ShapeTraits.h"
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace phongd {
 
@@ -50,11 +50,6 @@ struct MeshBuilder {
         }
     }
 };
-
-int sphereStacks(int level) { return std::max(level, 2); }
-int aroundSegments(int level) { return std::max(2 * level, 3); }
-int cylinderRows(int level) { return std::max(level / 2, 1); }
-int torusMinorSegments(int level) { return std::max(level, 3); }
 
 // Unit sphere: latitude stacks × longitude slices, one triangle per cell at the poles.
 MeshData unitSphere(int level) {
@@ -233,34 +228,9 @@ glm::dmat4 shapeFromUnit(const Shape& shape) {
         shape);
 }
 
-SurfaceKind surfaceKind(const Shape& shape) {
-    return std::visit(Overloaded{[](const Sphere&) { return SurfaceKind::Curved; },
-                                 [](const Plane&) { return SurfaceKind::FlatFaced; },
-                                 [](const Box&) { return SurfaceKind::FlatFaced; },
-                                 [](const Cylinder&) { return SurfaceKind::Curved; },
-                                 [](const Torus&) { return SurfaceKind::Curved; },
-                                 [](const TriangleMesh&) { return SurfaceKind::Mesh; }},
-                      shape);
-}
-
 BoundingSphere worldBoundingSphere(const Object& object) {
-    // In the unit frame of tessellate(): each primitive's own bound.
-    const BoundingSphere unit = std::visit(
-        Overloaded{[](const Sphere&) { return BoundingSphere{glm::dvec3(0.0), 1.0}; },
-                   [](const Plane&) { return BoundingSphere{glm::dvec3(0.0), std::sqrt(0.5)}; },     // corner of [-½, ½]²
-                   [](const Box&) { return BoundingSphere{glm::dvec3(0.0), std::sqrt(0.75)}; },      // corner of [-½, ½]³
-                   [](const Cylinder&) { return BoundingSphere{glm::dvec3(0.0), std::sqrt(1.25)}; }, // rim at y = ±½
-                   [](const Torus& torus) { return BoundingSphere{glm::dvec3(0.0), 1.0 + torus.minorRadius / torus.majorRadius}; },
-                   [](const TriangleMesh& mesh) {
-                       glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-                       for (std::size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
-                           const glm::dvec3 p(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]);
-                           lo = glm::min(lo, p);
-                           hi = glm::max(hi, p);
-                       }
-                       return BoundingSphere{(lo + hi) / 2.0, glm::length(hi - lo) / 2.0};
-                   }},
-        object.shape);
+    // In the unit frame of tessellate(): each primitive's own bound (ShapeTraits.h).
+    const BoundingSphere unit = unitBound(object.shape);
     const glm::dmat4 worldFromUnit = object.worldFromObject * shapeFromUnit(object.shape);
     const glm::dmat3 linear(worldFromUnit);
     // No vector is stretched by more than the largest singular value of the
@@ -275,23 +245,6 @@ BoundingSphere worldBoundingSphere(const Object& object) {
     }
     const double bound = std::sqrt(largestRowSum);
     return {glm::dvec3(worldFromUnit * glm::dvec4(unit.center, 1.0)), unit.radius * bound};
-}
-
-long long triangleCount(const Shape& shape, int level) {
-    const long long L = std::max(level, 1);
-    return std::visit(Overloaded{[&](const Sphere&) {
-                                     const long long stacks = sphereStacks(level), slices = aroundSegments(level);
-                                     return slices * (2 * stacks - 2);
-                                 },
-                                 [&](const Plane&) { return 2 * L * L; },
-                                 [&](const Box&) { return 12 * L * L; },
-                                 [&](const Cylinder&) {
-                                     const long long slices = aroundSegments(level), rows = cylinderRows(level);
-                                     return 2 * slices * rows + 2 * (slices + 2 * slices * (rows - 1));
-                                 },
-                                 [&](const Torus&) { return 2LL * aroundSegments(level) * torusMinorSegments(level); },
-                                 [&](const TriangleMesh& mesh) { return static_cast<long long>(mesh.indices.size() / 3); }},
-                      shape);
 }
 
 MeshData flatten(const MeshData& mesh) { return flatten(mesh, 0, mesh.triangleCount()); }
@@ -386,7 +339,7 @@ int autoTessellationLevel(const Object& object, const Camera& camera, int imageH
     const double radiusPixels = std::clamp(curveRadius * pixelsPerUnit, 1.0, maxPixels);
 
     double level;
-    if (surfaceKind(object.shape) == SurfaceKind::FlatFaced) {
+    if (shapeForm(object.shape) == ShapeForm::Planar) {
         // Flat faces are exact at any level; cells of about 32 pixels give
         // per-vertex (Gouraud) lighting somewhere to vary.
         level = std::ceil(std::min(2.0 * scale * pixelsPerUnit, maxPixels) / 32.0);

@@ -28,12 +28,6 @@ MeshData tessellate(const Shape& shape, int level);
 // radius, size, the plane's normal).
 glm::dmat4 shapeFromUnit(const Shape& shape);
 
-// How a shape's surface meets its tessellation: curved (a primitive the mesh
-// only approximates), flat-faced (a plane or box: exact at any level), or a
-// mesh drawn as given.
-enum class SurfaceKind { Curved, FlatFaced, Mesh };
-SurfaceKind surfaceKind(const Shape& shape);
-
 // A sphere in world space that holds the whole object: for culling.
 struct BoundingSphere {
     glm::dvec3 center{0.0};
@@ -46,7 +40,8 @@ BoundingSphere worldBoundingSphere(const Object& object);
 // are the same on every renderer.
 glm::dvec3 perpendicular(const glm::dvec3& n);
 
-// What tessellate() will produce, without producing it: for limits.
+// What tessellate() will produce, without producing it: for limits (each
+// shape's ShapeTraits<S>::triangles, ShapeTraits.h).
 long long triangleCount(const Shape& shape, int level);
 
 // Each triangle with its own three vertices, the face normal and the centroid.

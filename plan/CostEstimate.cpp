@@ -5,6 +5,7 @@
 #include "RenderError.h"
 #include "AreaLightSampling.h"
 #include "MeshFacts.h"
+#include "ShapeTraits.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
 
@@ -215,8 +216,7 @@ CostEstimate estimateCost(const Scene& scene, const FrameAnalysis& analysis, con
             heaviestVertexMs = cost.objectVertexMs[i];
             heaviestObject = i;
         }
-        const auto* mesh = std::get_if<TriangleMesh>(&object.shape);
-        rayObjectNs += kRayObjectNs * (mesh ? 2.0 * std::log2(double(std::max<long long>(triangles, 2))) : 1.0);
+        rayObjectNs += kRayObjectNs * rayTests(object.shape, triangles);
     }
     cost.glMs = cost.glFragmentMs + cost.glVertexMs + cost.glPartMs + cost.pixels * kPixelNs * 1e-6;
 

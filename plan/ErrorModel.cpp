@@ -100,18 +100,6 @@ double nearestDistance(const Object& object, const BoundingSphere& bound, const 
 
 }  // namespace
 
-double normalTurn(const Shape& shape, int level) {
-    const double L = std::max(level, 1);
-    return std::visit(
-        Overloaded{[&](const Sphere&) { return std::max(kPi / std::max(L, 2.0), 2.0 * kPi / std::max(2.0 * L, 3.0)); },
-                   [](const Plane&) { return 0.0; },
-                   [](const Box&) { return 0.0; },
-                   [&](const Cylinder&) { return 2.0 * kPi / std::max(2.0 * L, 3.0); },
-                   [&](const Torus&) { return std::max(2.0 * kPi / std::max(L, 3.0), 2.0 * kPi / std::max(2.0 * L, 3.0)); },
-                   [](const TriangleMesh&) { return 0.0; }},  // as given: its own normals, MeshSummary
-        shape);
-}
-
 ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLevel) {
     return describeObject(scene, object, makeViewTransform(scene.camera, scene.image.width, scene.image.height),
                           worldBoundingSphere(object), maxLevel);
@@ -120,18 +108,13 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLev
 ObjectAtView describeObject(const Scene& scene, const Object& object, const ViewTransform& transform,
                             const BoundingSphere& bound, int maxLevel) {
     ObjectAtView view;
-    std::visit(Overloaded{[](const Sphere&) {}, [](const Cylinder&) {}, [](const Torus&) {},  // Form::Curved
-                          [&](const Plane&) { view.form = ObjectAtView::Form::Planar; },
-                          [&](const Box&) { view.form = ObjectAtView::Form::Planar; },
-                          [&](const TriangleMesh& mesh) {
-                              view.form = ObjectAtView::Form::Mesh;
-                              // Measured once per mesh and kept (MeshFacts.h).
-                              const MeshFacts facts =
-                                  worldMeshFacts(MeshFactsCache::shared().facts(mesh), mesh, object.worldFromObject);
-                              view.meshNormalTurn = facts.normalTurn;
-                              view.meshEdge = facts.longestEdge;
-                          }},
-               object.shape);
+    view.form = shapeForm(object.shape);
+    if (const auto* mesh = std::get_if<TriangleMesh>(&object.shape)) {
+        // Its own normals and edges, measured once per mesh and kept (MeshFacts.h).
+        const MeshFacts facts = worldMeshFacts(MeshFactsCache::shared().facts(*mesh), *mesh, object.worldFromObject);
+        view.meshNormalTurn = facts.normalTurn;
+        view.meshEdge = facts.longestEdge;
+    }
     view.visible = transform.mayBeVisible(bound.center, bound.radius);
     view.worldScale = largestScale(object);
     // Every part's terms at once, each at its largest (ObjectMaterials.h).
@@ -364,7 +347,7 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
     const auto& [slopeAngle, curvatureAngle, slopeWorld, curvatureWorld, edgeJump, brightest] = rates;
 
     if (view.form == ObjectAtView::Form::Planar) {
-        const double cell = view.worldScale / std::max(level, 1);
+        const double cell = cellSize(object.shape, view.worldScale, level);
         switch (method) {
         case ShadingMethod::Phong: terms.fixed = c.phongPlanar; break;
         case ShadingMethod::Gouraud:
@@ -399,7 +382,7 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         grazedSlope[0] += grazing * light.diffuse;
         grazedSlope[1] += grazing * lobeSlope(n) * (view.blinn ? 1.0 : 2.0) * light.specular;
     }
-    const double shape = std::holds_alternative<Cylinder>(object.shape) ? k(c.cylinderChord) : 1.0;
+    const double shape = curvesOneWay(object.shape) ? k(c.cylinderChord) : 1.0;
     terms.chordDiffuse = shape * k(c.chord.diffuse) * theta * theta * grazedSlope[0];
     terms.chordSpecular = shape * k(c.chord.specular) * theta * theta * grazedSlope[1];
     // Per-vertex shading draws the cone's edge in its triangles' shape. Per
@@ -444,7 +427,7 @@ HighlightResolution highlightResolution(const ObjectAtView& view, const Object& 
         const double width = 2.0 * halfAngle / rate;
         if (resolution.highlightWidth == 0.0 || width < resolution.highlightWidth) resolution.highlightWidth = width;
     }
-    if (planar) resolution.triangleSpan = view.worldScale / std::max(level, 1);
+    if (planar) resolution.triangleSpan = cellSize(object.shape, view.worldScale, level);
     else if (view.form == ObjectAtView::Form::Mesh) resolution.triangleSpan = view.meshNormalTurn;
     else resolution.triangleSpan = normalTurn(object.shape, level);
     return resolution;

@@ -10,6 +10,7 @@
 // constant calibrated against the reference (docs/error-budget.md; the sweep
 // that measures them is bench/budget_calibration.py).
 #include "Scene.h"
+#include "ShapeTraits.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
 
@@ -46,11 +47,7 @@ struct LightAtObject {
 // An object as the model sees it: its shape class, its size on screen, and
 // the lights at it.
 struct ObjectAtView {
-    enum class Form {
-        Curved,  // sphere, cylinder, torus: the normal turns across every triangle
-        Planar,  // plane, box: a constant normal per face
-        Mesh,    // inline: as given, its level ignored
-    };
+    using Form = ShapeForm;  // curved, planar or mesh: its shape's ShapeTraits<S>::form
     Form form = Form::Curved;
     bool visible = false;
     double pixelsPerUnit = 0.0;  // at the object's nearest point
@@ -121,8 +118,7 @@ struct HighlightResolution {
 };
 HighlightResolution highlightResolution(const ObjectAtView& view, const Object& object, int level);
 
-// The largest angle (radians) the normal turns across one triangle of the
-// primitive at this level (0 for plane and box).
-double normalTurn(const Shape& shape, int level);
+// normalTurn(shape, level), the largest angle the normal turns across one
+// triangle of a primitive at a level, is ShapeTraits.h's.
 
 }  // namespace phongd

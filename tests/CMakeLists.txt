@@ -42,6 +42,7 @@ add_executable(phongd_core_tests
   SceneParserTest.cpp
   FastArraysTest.cpp
   TessellationTest.cpp
+  ShapeTraitsTest.cpp
   TransformTest.cpp
   AreaLightTest.cpp
   AreaLightIntegralTest.cpp
