@@ -14,6 +14,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #ifndef PHONGD_OPENAPI_DOCUMENT
 #error "PHONGD_OPENAPI_DOCUMENT must name api/openapi.json"
@@ -53,6 +54,47 @@ TEST(SceneNamesTest, TheOpenApiDocumentListsEachTablesNames) {
     wrong.at(nlohmann::ordered_json::json_pointer("/components/schemas/ImageOptions/properties/format/enum")) = {"png"};
     applyNamesToOpenApi(wrong);
     EXPECT_TRUE(wrong == document);
+}
+
+// The other way round: every "enum" api/openapi.json holds is one a table
+// sets (so none is a list of names kept by hand beside the parser's), but for
+// the image's samples, numbers the parser checks itself: it accepts exactly
+// those the enum lists.
+TEST(SceneNamesTest, EveryEnumOfTheDocumentComesFromTheParser) {
+    const nlohmann::ordered_json document = openApiDocument();
+    std::set<std::string> patched;
+    for (const NamesInSchema& entry : namesInSchema()) patched.insert(entry.pointer);
+    const std::string samples = "/components/schemas/ImageOptions/properties/samples/enum";
+    std::vector<std::string> found;
+    std::function<void(const nlohmann::ordered_json&, const std::string&)> walk =
+        [&](const nlohmann::ordered_json& node, const std::string& at) {
+            if (node.is_array()) {
+                for (std::size_t i = 0; i < node.size(); ++i) walk(node[i], at + "/" + std::to_string(i));
+            }
+            if (!node.is_object()) return;
+            for (const auto& [key, value] : node.items()) {
+                std::string token;  // the key as a JSON Pointer token
+                for (char c : key) token += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+                if (key == "enum") found.push_back(at + "/" + token);
+                walk(value, at + "/" + token);
+            }
+        };
+    walk(document, "");
+    for (const std::string& pointer : found) {
+        if (pointer != samples) {
+            EXPECT_EQ(patched.count(pointer), 1u) << pointer << " lists values no table sets";
+        }
+    }
+    EXPECT_EQ(found.size(), patched.size() + 1) << "every table's enum, and the samples'";
+
+    // The samples: with the limit out of the way, accepted where listed and nowhere else.
+    const std::set<int> listed = document.at(nlohmann::ordered_json::json_pointer(samples)).get<std::set<int>>();
+    Limits limits;
+    limits.maxSamples = 64;
+    for (int n = 0; n <= 64; ++n) {
+        const json scene = {{"image", {{"samples", n}}}, {"objects", json::array({{{"type", "sphere"}}})}};
+        EXPECT_EQ(parseScene(scene.dump(), limits).ok(), listed.count(n) == 1) << "samples " << n;
+    }
 }
 
 // Each light and object type has its own branch in the schema (Light's and
