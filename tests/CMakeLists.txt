@@ -62,6 +62,7 @@ add_executable(phongd_core_tests
   RandomScenes.cpp
   LimitTableTest.cpp
   SceneNamesTest.cpp
+  SceneDigestTest.cpp
   CreasedNormalsTest.cpp)
 target_link_libraries(phongd_core_tests PRIVATE phongd::plan phongd::reference GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
