@@ -31,6 +31,7 @@ import argparse
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -260,10 +261,16 @@ TARGETS = ["phongd", "phongd_oiio", "phongd_core_tests", "phongd_plan_tests", "p
 
 
 def run(command, cwd, timeout, log):
+    # In a process group of its own, killed whole on a timeout: killing the
+    # command alone would leave its children (make's compilers, ctest's tests)
+    # running on into the next build in the same folder.
     with open(log, "w") as out:
+        process = subprocess.Popen(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
         try:
-            return subprocess.run(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, timeout=timeout).returncode
+            return process.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
             return "timeout"
 
 
