@@ -39,7 +39,9 @@ import time
 import xml.etree.ElementTree as ET
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-JOBS = os.environ.get("PHONGD_MUTATE_JOBS", "2")
+# Taken out of the environment the stages inherit: phongd warns on stderr of
+# every PHONGD_ variable it does not know, and the CLI tests compare stderr.
+JOBS = os.environ.pop("PHONGD_MUTATE_JOBS", "2")
 
 
 def m(name, path, original, replacement, why):
