@@ -1,11 +1,14 @@
-// The digests an inline mesh's scene is keyed by (SceneDigest.h): its long
-// arrays are hashed once, and a mesh's digest taken from those hashes is the
-// digest of its own bytes, whatever arrays the document holds beside.
+// The digests an inline mesh's scene is keyed by (SceneDigest.h, the ETag and
+// the cache key): its long arrays are hashed once, and a mesh's digest taken
+// from those hashes is the digest of its own bytes, whatever arrays the
+// document holds beside; and every number of a scene is in its digest, the long
+// arrays the parser packs included. No GL.
 #include "CompactJson.h"
 #include "SceneDigest.h"
 #include "SceneParser.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <string>
 #include <variant>
@@ -110,6 +113,32 @@ TEST(SceneDigest, TheScenesDigestFollowsItsLongArrays) {
     std::vector<std::string> floats(30, "1.0");  // the same value, another kind of packed array
     EXPECT_NE(digestOf(a + numbers(integers) + tail), digestOf(a + numbers(floats) + tail));
     EXPECT_NE(base, sceneDigest(*parseCompactJson(a + numbers(values) + tail).document, "another context"));
+}
+
+// A scene with one inline mesh, a fan of 7 triangles in z = 0 whose last
+// vertex sits at (x, 1, 0): 27 positions and 21 indices, over 16 numbers, so
+// both arrays are packed (CompactJson.h's kInlineElements).
+std::string meshScene(double x) {
+    nlohmann::json positions = nlohmann::json::array(), indices = nlohmann::json::array();
+    for (int v = 0; v < 8; ++v) positions.insert(positions.end(), {0.1 * v, 0.05 * v * v, 0.0});
+    positions.insert(positions.end(), {x, 1.0, 0.0});
+    for (int t = 0; t < 7; ++t) indices.insert(indices.end(), {0, t + 1, t + 2});
+    return nlohmann::json{{"objects", {{{"type", "mesh"}, {"positions", positions}, {"indices", indices}}}}}.dump();
+}
+
+std::string sceneDigestOf(const std::string& text) {
+    const ParseResult result = parseScene(text, Limits{}, "context");
+    EXPECT_TRUE(result.ok()) << text;
+    return result.digest;
+}
+
+TEST(SceneDigestTest, APackedArraysNumbersAreInTheDigest) {
+    const std::string a = sceneDigestOf(meshScene(0.5)), b = sceneDigestOf(meshScene(0.75));
+    ASSERT_FALSE(a.empty());
+    EXPECT_NE(a, b) << "two meshes of the same size, one vertex apart, share a digest";
+    EXPECT_EQ(a, sceneDigestOf(meshScene(0.5))) << "the same scene, another digest";
+    // The same numbers written otherwise are the same scene.
+    EXPECT_EQ(a, sceneDigestOf(nlohmann::json::parse(meshScene(0.5)).dump(2)));
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include "CliProcess.h"
 
+#include <gtest/gtest.h>
+
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <signal.h>
@@ -105,9 +107,21 @@ ServerProcess::ServerProcess(std::vector<std::string> flags) {
 
 ServerProcess::~ServerProcess() {
     if (m_pid > 0) {
+        // Bounded: a server that does not stop on SIGTERM fails the test that
+        // started it, with its log, instead of holding the suite until ctest's
+        // timeout (one such hang was seen once, at a load of 10, and not again).
         kill(m_pid, SIGTERM);
         int status = 0;
-        waitpid(m_pid, &status, 0);
+        const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (waitpid(m_pid, &status, WNOHANG) == 0) {
+            if (std::chrono::steady_clock::now() > giveUp) {
+                kill(m_pid, SIGABRT);  // its stacks in the core, where cores are kept
+                waitpid(m_pid, &status, 0);
+                ADD_FAILURE() << "phongd serve did not exit within 60 s of SIGTERM; its log:\n" << readFile(m_logPath);
+                break;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
     }
     std::system(("rm -rf " + shellQuote(m_scratch)).c_str());
 }
