@@ -68,6 +68,7 @@ add_executable(phongd_scene_fuzzer
   "${plan}/FrameAnalysis.cpp"
   "${plan}/MeshFacts.cpp"
   "${plan}/Planner.cpp"
+  "${geometry}/ShapeTraits.cpp"
   "${geometry}/Tessellation.cpp"
   "${geometry}/ViewTransform.cpp")
 target_link_libraries(phongd_scene_fuzzer PRIVATE fuzz_loaders fuzz_texture_decoding crypto)
