@@ -130,15 +130,19 @@ TEST_F(VerifyHttpGLTest, ABadVerifyValueIs422AtItsField) {
 // work (422 at what makes it costly), and one that is only slow stops at the
 // deadline (504) and frees the workers for the next request.
 TEST(VerifyDeadlineHttpGLTest, AVerifiedJobIsAdmittedAndStoppedOnItsReference) {
-    ServerProcess server({"--workers", "1", "--deadline-ms", "1500"});
+    // 6 s, not less: the last request, a small verified compare, must fit its
+    // deadline on a loaded 2-core machine too (at 1.5 s it once did not, at a
+    // load of 4), so the slow scene is sized to overrun 6 s instead.
+    ServerProcess server({"--workers", "1", "--deadline-ms", "6000"});
     // 67 million rays, each hit integrating an area light: many minutes.
     const HttpAnswer hopeless = server.render(R"({"objects": [{"type": "sphere"}], "lights": [{"type": "area"}],
         "render": {"verify": "full", "reference_samples": 16}})", "/v1/compare");
     EXPECT_EQ(hopeless.status, 422) << hopeless.body;
     EXPECT_NE(hopeless.body.find("/render/reference_samples"), std::string::npos) << hopeless.body;
-    // 256² pixels × 16² rays on one reference thread: predicted under 3× the
-    // deadline, so admitted, and longer than it (HttpDeadlineGLTest's).
-    const HttpAnswer slow = server.render(R"({"image": {"width": 256, "height": 256}, "objects": [{"type": "sphere"}],
+    // 512² pixels × 16² rays on one reference thread: predicted under 3× the
+    // deadline, so admitted, and longer than it (HttpDeadlineGLTest's scene,
+    // at four times its pixels).
+    const HttpAnswer slow = server.render(R"({"image": {"width": 512, "height": 512}, "objects": [{"type": "sphere"}],
         "render": {"verify": "full", "reference_samples": 16}})", "/v1/compare");
     EXPECT_EQ(slow.status, 504) << slow.body;
     const HttpAnswer next = server.render(
