@@ -32,9 +32,6 @@ struct LightAtObject {
     // centre, 0 where the light is on the eye's side. A light from behind
     // lights only the rim, where the view grazes the surface.
     double behind = 0.0;
-    // The least L·V anywhere on the object's bound (negative where the light
-    // may be behind): where it is positive, a Phong highlight keeps off the rim.
-    double leastFacing = -1.0;
     // The highlight's step where N·L crosses 0 (the reference and the GL
     // path both drop the specular term there): ks·Os·Il·f_rad·(R·V)^n at the
     // terminator, as large as a light from behind makes it (0: area lights,
