@@ -140,6 +140,7 @@ add_executable(phongd_gl_tests
   NumericalStabilityGLTest.cpp
   FramePlanGLTest.cpp
   MeshTermsGLTest.cpp
+  PlanarTermsGLTest.cpp
   AutoPromiseGLTest.cpp
   AutoPromiseCase.cpp
   VerifiedRenderGLTest.cpp

@@ -1,0 +1,94 @@
+// The error model's planar terms on a scene where one of them alone decides:
+// the kink of the lobe max(R·V, 0)^n at n = 1. Where R·V crosses 0 inside a
+// cell, per-vertex shading interpolates across the kink and misses its slope
+// to first order; the h²/4 cell bound sees only the lobe's curvature, which
+// falls with h²: without the kink's term the floor below is predicted
+// 0.45/255 at level 8 and measures 2.5/255 (with it, 12.9/255). The
+// prediction for a floor drawn Gouraud must cover the measurement, and "auto"
+// must keep its promise on it (the planar_lobe_kink_dropped case of scripts/mutate.py).
+#include "GLTestSupport.h"
+#include "SceneComparison.h"
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+namespace phongd {
+namespace {
+
+using test::rendererFor;
+using test::sceneFrom;
+
+// A 2 × 2 floor seen from above and behind, under a directional light that
+// travels along +x, 27° below the horizon: R = (0.894, 0.447, 0) is the same
+// everywhere, and V turns across the floor, so R·V = 0 on the line x = 1
+// (the camera 2 above the floor: R·V ∝ 0.894 (1 − x)). The floor spans x in
+// 0.17 … 2.17 so that the line crosses its cells: on a floor centred at
+// x = 1 it would run along a row of vertices at every even level. The light is directional
+// and the diffuse term constant on the floor: the highlight is all that varies.
+std::string kinkedFloor(const std::string& render) {
+    return R"({"image": {"width": 128, "height": 96},
+        "camera": {"position": [0, 2, 3], "target": [1, 0, 0], "fov_y": 50}, "ambient": 0.1,
+        "lights": [{"type": "directional", "direction": [0.894, -0.447, 0]}],
+        "render": )" + render + R"(,
+        "objects": [{"type": "plane", "center": [1.17, 0, 0.1], "size": [2, 2],
+                     "material": {"ka": 0.2, "kd": 0.4, "ks": 0.6, "shininess": 1}}]})";
+}
+
+class PlanarTermsGLTest : public testing::TestWithParam<Backend> {};
+
+TEST_P(PlanarTermsGLTest, LobeKinkAtShininessOneIsForeseen) {
+    GLRenderer& renderer = rendererFor(GetParam());
+    // The reference draws the exact plane whatever the method or the level: one frame for all.
+    const ReferenceFrame reference = renderReference(sceneFrom(kinkedFloor(R"({"shading": "gouraud"})")));
+
+    auto gouraudAt = [&](int level) {
+        const Scene scene = sceneFrom(kinkedFloor(R"({"shading": "gouraud", "tessellation": )" + std::to_string(level) + "}"));
+        Comparison comparison = renderMethodForComparison(renderer, scene);
+        measureAgainstReference(comparison, reference);
+        return comparison;
+    };
+    const Comparison at8 = gouraudAt(8);
+    const Comparison at16 = gouraudAt(16);
+    // About 1600 interior pixels of the floor, lit (0.26 … 0.6).
+    ASSERT_GT(at8.interior.pixels, 1000);
+    float peak = 0.0f;
+    for (float value : reference.image.floats) peak = std::max(peak, value);
+    ASSERT_GT(peak, 0.4f) << "the floor's highlight must be in the reference";
+    // The scene is what it says: a first-order error, halving when the cell
+    // halves (2.5/255 at level 8, 1.3/255 at 16), where the lobe's curvature
+    // alone would fall to a quarter. (0.35 lies between the two.)
+    EXPECT_GT(at8.interior.maxError, 1.0 / 255.0) << "the kink should be visible at level 8";
+    EXPECT_GT(at16.interior.maxError, 0.35 * at8.interior.maxError)
+        << "the error should fall as the cell, not as its square: measured " << at8.interior.maxError * 255.0
+        << "/255 at level 8, " << at16.interior.maxError * 255.0 << "/255 at 16";
+    for (const Comparison* forced : {&at8, &at16}) {
+        EXPECT_GE(forced->plan.predictedError, forced->interior.maxError)
+            << "predicted " << forced->plan.predictedError * 255.0 << "/255, measured "
+            << forced->interior.maxError * 255.0 << "/255; plan " << forced->plan.header();
+    }
+
+    // On auto, a plan that promises the budget must meet it: a cell bound
+    // blind to the kink promises Gouraud at a coarse level (level 4 at
+    // 2/255, which measures 5.2/255).
+    for (double steps : {0.5, 2.0}) {
+        SCOPED_TRACE("max_error " + std::to_string(steps) + "/255");
+        const Scene scene =
+            sceneFrom(kinkedFloor(R"({"shading": "auto", "tessellation": "auto", "max_error": )" + std::to_string(steps / 255.0) + "}"));
+        Comparison comparison = renderMethodForComparison(renderer, scene);
+        measureAgainstReference(comparison, reference);
+        if (comparison.plan.withinBudget) {
+            EXPECT_LE(comparison.interior.maxError, scene.render.maxError)
+                << "promised " << comparison.plan.predictedError * 255.0 << "/255, measured "
+                << comparison.interior.maxError * 255.0 << "/255; plan " << comparison.plan.header();
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, PlanarTermsGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
+                         test::backendName);
+
+}  // namespace
+}  // namespace phongd
