@@ -5,6 +5,7 @@
 // and a client still sending the rest of its body at the deadline may send it
 // and read its answer, instead of meeting a reset, through the real `phongd serve`.
 #include "ServerProcess.h"
+#include "SharedServerTest.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -29,22 +30,15 @@ std::string head(std::size_t length) {
            std::to_string(length) + "\r\n\r\n";
 }
 
-class BodyDeadlineGLTest : public testing::Test {
-protected:
+class BodyDeadlineGLTest : public test::SharedServerTest<BodyDeadlineGLTest> {
+public:
     // The request timeout (20 s) far past the render deadline (1 s): which of
     // the two ended the read shows in the answer.
-    static void SetUpTestSuite() {
-        server = new ServerProcess({"--workers", "1", "--deadline-ms", "1000", "--request-timeout-ms", "20000",
-                                    "--max-body-bytes", std::to_string(kLimit)});
+    static std::vector<std::string> serverFlags() {
+        return {"--workers", "1", "--deadline-ms", "1000", "--request-timeout-ms", "20000",
+                "--max-body-bytes", std::to_string(kLimit)};
     }
-    static void TearDownTestSuite() {
-        delete server;
-        server = nullptr;
-    }
-    static ServerProcess* server;
 };
-
-ServerProcess* BodyDeadlineGLTest::server = nullptr;
 
 TEST_F(BodyDeadlineGLTest, ABodyStillArrivingAtTheRenderDeadlineIs504) {
     // 100 bytes of a declared 1,000, and then nothing: the client stays (a

@@ -3,6 +3,7 @@
 // expectations, absolute-form targets, bare LFs, NUL bytes) answered as the
 // RFCs say, at once, with the next request unaffected.
 #include "ServerProcess.h"
+#include "SharedServerTest.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -54,13 +55,11 @@ bool isUtf8(const std::string& text) {
     return true;
 }
 
-class HardeningGLTest : public testing::Test {
+class HardeningGLTest : public test::SharedServerTest<HardeningGLTest> {
+public:
+    static std::vector<std::string> serverFlags() { return {"--workers", "1"}; }
+
 protected:
-    static void SetUpTestSuite() { server = new ServerProcess({"--workers", "1"}); }
-    static void TearDownTestSuite() {
-        delete server;
-        server = nullptr;
-    }
     static HttpAnswer post(const std::string& body, const std::vector<std::string>& headers = {}) {
         std::vector<std::string> arguments{"-X", "POST", "-H", "Content-Type: application/json", "--data-binary", body};
         for (const std::string& header : headers) {
@@ -74,10 +73,7 @@ protected:
         const HttpAnswer health = server->curl({server->url("/v1/health")});
         EXPECT_EQ(health.status, 200) << health.body;
     }
-    static ServerProcess* server;
 };
-
-ServerProcess* HardeningGLTest::server = nullptr;
 
 // --- Metrics: a closed set of label values --------------------------------
 

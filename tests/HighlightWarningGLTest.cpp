@@ -3,6 +3,7 @@
 // /v1/render says it in Phongd-Warning, /v1/compare in its plan's "warning";
 // nothing is said where phongd chooses, or where Phong shading keeps the highlight.
 #include "ServerProcess.h"
+#include "SharedServerTest.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -19,7 +20,6 @@ namespace {
 
 using nlohmann::json;
 using test::HttpAnswer;
-using test::ServerProcess;
 
 constexpr const char* kWarning = "highlight narrower than a triangle at /objects/0";
 
@@ -34,17 +34,10 @@ std::string lostHighlight(const json& render) {
     return scene.dump();
 }
 
-class HighlightWarningGLTest : public testing::Test {
-protected:
-    static void SetUpTestSuite() { server = new ServerProcess({"--workers", "1"}); }
-    static void TearDownTestSuite() {
-        delete server;
-        server = nullptr;
-    }
-    static ServerProcess* server;
+class HighlightWarningGLTest : public test::SharedServerTest<HighlightWarningGLTest> {
+public:
+    static std::vector<std::string> serverFlags() { return {"--workers", "1"}; }
 };
-
-ServerProcess* HighlightWarningGLTest::server = nullptr;
 
 TEST_F(HighlightWarningGLTest, RenderWarnsWhereAForcedMethodCanLoseTheHighlight) {
     const HttpAnswer gouraud = server->render(lostHighlight({{"shading", "gouraud"}, {"tessellation", 8}}));

@@ -2,6 +2,7 @@
 // is read and judged as a scene; one byte more is refused with 413 from its
 // Content-Length alone, before any of it is read or a 100 Continue invites it.
 #include "ServerProcess.h"
+#include "SharedServerTest.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -28,17 +29,10 @@ std::string headers(std::size_t length, const std::string& extra = "") {
            std::to_string(length) + "\r\n" + extra + "\r\n";
 }
 
-class HttpLimitsGLTest : public testing::Test {
-protected:
-    static void SetUpTestSuite() { server = new ServerProcess({"--workers", "1", "--max-body-bytes", std::to_string(kLimit)}); }
-    static void TearDownTestSuite() {
-        delete server;
-        server = nullptr;
-    }
-    static ServerProcess* server;
+class HttpLimitsGLTest : public test::SharedServerTest<HttpLimitsGLTest> {
+public:
+    static std::vector<std::string> serverFlags() { return {"--workers", "1", "--max-body-bytes", std::to_string(kLimit)}; }
 };
-
-ServerProcess* HttpLimitsGLTest::server = nullptr;
 
 TEST_F(HttpLimitsGLTest, ABodyOfExactlyTheLimitIsRead) {
     const std::string body = documentOf(kLimit);

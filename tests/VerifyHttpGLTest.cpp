@@ -5,6 +5,7 @@
 // stops at its deadline like any other.
 #include "RandomScenes.h"
 #include "ServerProcess.h"
+#include "SharedServerTest.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -41,17 +42,10 @@ json parsed(const HttpAnswer& answer) {
     return body.is_discarded() ? json::object() : body;
 }
 
-class VerifyHttpGLTest : public testing::Test {
-protected:
-    static void SetUpTestSuite() { server = new ServerProcess({"--workers", "1"}); }
-    static void TearDownTestSuite() {
-        delete server;
-        server = nullptr;
-    }
-    static ServerProcess* server;
+class VerifyHttpGLTest : public test::SharedServerTest<VerifyHttpGLTest> {
+public:
+    static std::vector<std::string> serverFlags() { return {"--workers", "1"}; }
 };
-
-ServerProcess* VerifyHttpGLTest::server = nullptr;
 
 TEST_F(VerifyHttpGLTest, CompareEscalatesAWrongPredictionUntilItMeetsTheBudget) {
     // Unverified: the plan promises the budget and the frame is over it, or
