@@ -1,9 +1,8 @@
-# The libFuzzer target of the scene parser, built with clang, ASan and UBSan
-# from its own few sources (the parser and the mesh-file loaders, with the
-# glTF and OBJ libraries' own code, the planner, the cost estimate and what
-# they use),
-# whatever compiler builds the rest. Without clang++ and its libFuzzer, the
-# target is not built and the ctest test reports itself skipped.
+# The libFuzzer targets (the scene parser with the planner, the mesh-file
+# loaders, the texture decoders), built with clang, ASan and UBSan from the
+# sources of the libraries they fuzz, whatever compiler builds the rest.
+# Without clang++ and its libFuzzer, the targets are not built and their
+# ctest tests report themselves skipped.
 find_program(PHONGD_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
 set(_fuzz_ok FALSE)
 if(PHONGD_CLANGXX)
@@ -21,6 +20,37 @@ set(PHONGD_MESH_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_mesh_file_fuzzer")
 set(PHONGD_TEXTURE_FUZZER "${CMAKE_CURRENT_BINARY_DIR}/phongd_texture_fuzzer")
 if(_fuzz_ok)
   message(STATUS "libFuzzer target: ${PHONGD_CLANGXX}")
+  # The libraries' sources as their own targets list them (add_library and
+  # target_sources in api/, frame/, geometry/, plan/, image/), for the clang
+  # build to compile again with its sanitizers: one list per library, kept in
+  # one place. Written to a file the clang build includes, rewritten only when
+  # a list changes. This file is read after those folders, so the lists are whole.
+  function(phongd_library_sources target out)
+    get_target_property(sources ${target} SOURCES)
+    get_target_property(folder ${target} SOURCE_DIR)
+    set(paths "")
+    foreach(source IN LISTS sources)
+      if(source MATCHES "^\\$<TARGET_OBJECTS:([A-Za-z0-9_]+)>$")
+        set(objects_of "${CMAKE_MATCH_1}")
+        phongd_library_sources(${objects_of} objects)
+        list(APPEND paths ${objects})
+      elseif(source MATCHES "^\\$<")
+        message(FATAL_ERROR "fuzz/CMakeLists.txt: ${target} lists ${source}, which the clang build cannot follow")
+      elseif(source MATCHES "\\.cpp$")
+        cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY "${folder}" NORMALIZE)
+        list(APPEND paths "${source}")
+      endif()
+    endforeach()
+    set(${out} "${paths}" PARENT_SCOPE)
+  endfunction()
+  set(_sources "# Written by fuzz/CMakeLists.txt from the libraries' targets.\n")
+  foreach(_library phongd_api phongd_frame phongd_geometry phongd_plan phongd_oiio)
+    phongd_library_sources(${_library} _paths)
+    string(TOUPPER "${_library}" _variable)
+    string(APPEND _sources "set(${_variable}_SOURCES \"${_paths}\")\n")
+  endforeach()
+  set(PHONGD_LIBRARY_SOURCES "${CMAKE_CURRENT_BINARY_DIR}/library_sources.cmake")
+  file(CONFIGURE OUTPUT "${PHONGD_LIBRARY_SOURCES}" CONTENT "${_sources}" @ONLY)
   # The targets and their sources: fuzz/clang/CMakeLists.txt, configured
   # with clang at build time and built as a step of this build (BUILD_ALWAYS:
   # its own build decides what is out of date).
@@ -32,6 +62,7 @@ if(_fuzz_ok)
                -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                -DPHONGD_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                -DPHONGD_FUZZ_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}
+               -DPHONGD_LIBRARY_SOURCES=${PHONGD_LIBRARY_SOURCES}
     INSTALL_COMMAND ""
     BUILD_ALWAYS TRUE
     BUILD_BYPRODUCTS "${PHONGD_FUZZER}" "${PHONGD_MESH_FUZZER}" "${PHONGD_TEXTURE_FUZZER}")

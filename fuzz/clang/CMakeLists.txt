@@ -1,10 +1,10 @@
 # The libFuzzer targets, a project of their own so that clang builds them
 # whatever compiler builds the rest of phongd: fuzz/CMakeLists.txt adds it as
 # an external project (its build folder is build/fuzz/clang) and gives it
-# PHONGD_SOURCE_DIR and PHONGD_FUZZ_OUTPUT_DIR. Each source is its own
-# compile step, so the sources build in parallel with the rest of phongd
-# (make's jobs), a compiler launcher such as ccache applies, and the sources
-# the targets share compile once.
+# PHONGD_SOURCE_DIR, PHONGD_FUZZ_OUTPUT_DIR and PHONGD_LIBRARY_SOURCES. Each
+# source is its own compile step, so the sources build in parallel with the
+# rest of phongd (make's jobs), a compiler launcher such as ccache applies,
+# and the sources the targets share compile once.
 cmake_minimum_required(VERSION 3.20)
 project(phongd_fuzzers LANGUAGES CXX)
 
@@ -21,63 +21,36 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PHONGD_FUZZ_OUTPUT_DIR}")
 add_compile_options(-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
                     -fno-sanitize-recover=undefined)
 add_link_options(-fsanitize=fuzzer,address,undefined)
-set(api "${PHONGD_SOURCE_DIR}/api")
-set(frame "${PHONGD_SOURCE_DIR}/frame")
-set(geometry "${PHONGD_SOURCE_DIR}/geometry")
-set(plan "${PHONGD_SOURCE_DIR}/plan")
-set(image "${PHONGD_SOURCE_DIR}/image")
-include_directories("${api}" "${frame}" "${geometry}" "${plan}" "${image}")
 
-# Texture files: the decoding interface (all three targets).
-add_library(fuzz_texture_decoding OBJECT "${api}/Texture.cpp" "${api}/TextureDecoding.cpp")
-
-# The mesh-file loaders and what they use (the scene and mesh-file targets).
-add_library(fuzz_loaders OBJECT
-  "${api}/Base64.cpp"
-  "${api}/BudgetedObjReader.cpp"
-  "${api}/CreasedNormals.cpp"
-  "${api}/FileSet.cpp"
-  "${api}/GltfBufferUse.cpp"
-  "${api}/GltfDataUris.cpp"
-  "${api}/GltfLoader.cpp"
-  "${api}/GltfTextures.cpp"
-  "${api}/MaterialMapping.cpp"
-  "${api}/MeshFileLibraries.cpp"
-  "${api}/ObjLoader.cpp"
-  "${api}/ObjNumbers.cpp"
-  "${api}/ObjTextures.cpp"
-  "${api}/ObjectMaterials.cpp"
-  "${api}/WorkBudget.cpp")
+# The libraries' sources, each list as its target in the main build has it
+# (fuzz/CMakeLists.txt writes them from there): a source added to a library
+# is fuzzed with it. Each library is a static archive here, so that a target
+# links the objects it uses and no more.
+if(NOT EXISTS "${PHONGD_LIBRARY_SOURCES}")
+  message(FATAL_ERROR "PHONGD_LIBRARY_SOURCES names no file: build the fuzzers through phongd's own build "
+                      "(-DPHONGD_BUILD_FUZZ=ON), which writes it")
+endif()
+include("${PHONGD_LIBRARY_SOURCES}")
+foreach(folder api frame geometry plan image)
+  include_directories("${PHONGD_SOURCE_DIR}/${folder}")
+endforeach()
+add_library(fuzz_api STATIC ${PHONGD_API_SOURCES})
+target_link_libraries(fuzz_api PUBLIC crypto)  # SHA-256 (SceneDigest.cpp)
+add_library(fuzz_frame STATIC ${PHONGD_FRAME_SOURCES})
+add_library(fuzz_geometry STATIC ${PHONGD_GEOMETRY_SOURCES})
+target_link_libraries(fuzz_geometry PUBLIC fuzz_api)
+add_library(fuzz_plan STATIC ${PHONGD_PLAN_SOURCES})
+target_link_libraries(fuzz_plan PUBLIC fuzz_geometry fuzz_frame fuzz_api)
 
 # The scene parser, with the planner, the cost estimate and what they use.
-add_executable(phongd_scene_fuzzer
-  "${PHONGD_SOURCE_DIR}/fuzz/SceneFuzzer.cpp"
-  "${api}/CameraFit.cpp"
-  "${api}/CompactJson.cpp"
-  "${api}/FastArrays.cpp"
-  "${api}/FieldReader.cpp"
-  "${api}/JsonNumber.cpp"
-  "${api}/MeshStore.cpp"
-  "${api}/Problems.cpp"
-  "${api}/SceneDigest.cpp"
-  "${api}/SceneParser.cpp"
-  "${geometry}/AreaLightSampling.cpp"
-  "${plan}/CostEstimate.cpp"
-  "${geometry}/DepthMapping.cpp"
-  "${plan}/ErrorModel.cpp"
-  "${plan}/FrameAnalysis.cpp"
-  "${plan}/MeshFacts.cpp"
-  "${plan}/Planner.cpp"
-  "${geometry}/ShapeTraits.cpp"
-  "${geometry}/Tessellation.cpp"
-  "${geometry}/ViewTransform.cpp")
-target_link_libraries(phongd_scene_fuzzer PRIVATE fuzz_loaders fuzz_texture_decoding crypto)
+add_executable(phongd_scene_fuzzer "${PHONGD_SOURCE_DIR}/fuzz/SceneFuzzer.cpp")
+target_link_libraries(phongd_scene_fuzzer PRIVATE fuzz_plan)
 
 # The mesh-file loaders alone, fuzzed at request sizes (MeshFileFuzzer.cpp).
 add_executable(phongd_mesh_file_fuzzer "${PHONGD_SOURCE_DIR}/fuzz/MeshFileFuzzer.cpp")
-target_link_libraries(phongd_mesh_file_fuzzer PRIVATE fuzz_loaders fuzz_texture_decoding)
+target_link_libraries(phongd_mesh_file_fuzzer PRIVATE fuzz_api)
 
-# Texture files: the decoding interface and OpenImageIO's readers behind it.
-add_executable(phongd_texture_fuzzer "${PHONGD_SOURCE_DIR}/fuzz/TextureFuzzer.cpp"
-               "${image}/oiio/OiioPlugin.cpp")
-target_link_libraries(phongd_texture_fuzzer PRIVATE fuzz_texture_decoding OpenImageIO OpenImageIO_Util)
+# Texture files: the decoding interface and OpenImageIO's readers behind it
+# (the plugin's sources, linked in rather than loaded).
+add_executable(phongd_texture_fuzzer "${PHONGD_SOURCE_DIR}/fuzz/TextureFuzzer.cpp" ${PHONGD_OIIO_SOURCES})
+target_link_libraries(phongd_texture_fuzzer PRIVATE fuzz_api OpenImageIO OpenImageIO_Util)
