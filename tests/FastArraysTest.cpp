@@ -35,7 +35,9 @@ void expectSameReading(const std::string& text) {
         EXPECT_EQ(fast.error->message, slow.error->message);
     }
     ASSERT_EQ(fast.problem.has_value(), slow.problem.has_value());
-    if (slow.problem) EXPECT_EQ(fast.problem->pointer, slow.problem->pointer);
+    if (slow.problem) {
+        EXPECT_EQ(fast.problem->pointer, slow.problem->pointer);
+    }
     ASSERT_EQ(fast.document.has_value(), slow.document.has_value());
     if (!slow.document) return;
     EXPECT_EQ(fast.document->root.dump(), slow.document->root.dump());

@@ -188,7 +188,9 @@ TEST(LoadCancelGLTest, ReadyIs503WhileTheQueueIsFullAnd200WhenItsJobsLeave) {
     for (int i = 0; i < 3; ++i) {  // one running, one queued: the queue is full (a third may be refused)
         fds.push_back(server.connectSocket(20000));
         ASSERT_TRUE(sendAll(fds.back(), post(kExpensiveReference)));
-        if (i == 0) ASSERT_TRUE(server.waitForMetric("phongd_workers_busy", 1)) << "the thread takes the first";
+        if (i == 0) {
+            ASSERT_TRUE(server.waitForMetric("phongd_workers_busy", 1)) << "the thread takes the first";
+        }
     }
     int ready = 0;
     for (int i = 0; i < 100 && ready != 503; ++i) {

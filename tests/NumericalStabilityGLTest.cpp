@@ -146,8 +146,8 @@ INSTANTIATE_TEST_SUITE_P(
                                      "grazing_light", "degenerate_triangles", "camera_inside_sphere",
                                      "emitter_crossing_surface"),
                      testing::Values(Backend::Egl, Backend::OsMesa)),
-    [](const testing::TestParamInfo<NumericalCaseGLTest::ParamType>& info) {
-        std::string name = std::string(std::get<0>(info.param)) + "_" + toString(std::get<1>(info.param));
+    [](const testing::TestParamInfo<NumericalCaseGLTest::ParamType>& p) {
+        std::string name = std::string(std::get<0>(p.param)) + "_" + toString(std::get<1>(p.param));
         for (char& c : name) {
             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
         }

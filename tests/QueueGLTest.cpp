@@ -51,7 +51,9 @@ TEST(HttpQueueGLTest, AFullQueueAnswers503WithRetryAfter) {
             if (i == 0 ? ready.status == 200 : ready.body.find(wanted) != std::string::npos) break;
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
         }
-        if (i == 0) ASSERT_TRUE(server.waitForMetric("phongd_workers_busy", 1)) << "the thread takes the first";
+        if (i == 0) {
+            ASSERT_TRUE(server.waitForMetric("phongd_workers_busy", 1)) << "the thread takes the first";
+        }
     }
     ASSERT_NE(server.curl({"--max-time", "20", server.url("/v1/ready")}).body.find("the queue is full"),
               std::string::npos);
