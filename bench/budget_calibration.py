@@ -17,7 +17,9 @@ what is left of the measured error, after the terms fitted before it, to the
 term's size with a unit constant, over the cases the term explains; times
 the margin of 1.25. The chord's constants come from Phong shading of curved
 surfaces (diffuse from the matte cases), then Gouraud's and flat shading's
-from what the chord leaves.
+from what the chord leaves. The planar cells' constants (gouraudPlanar,
+flatPlanar) are derived from a cell's geometry, not fitted: --fit prints
+them as they are, and says so.
 """
 import argparse
 import concurrent.futures
@@ -25,6 +27,7 @@ import copy
 import glob
 import json
 import os
+import re
 import subprocess
 import tempfile
 
@@ -106,10 +109,15 @@ def fit(todo, results):
     chord = lambda c: (cf if c["shape"] == "cylinder" else 1.0) * (cd * c["chord_diffuse"] + cs * c["chord_specular"])
     pair("gouraud", [c for c in cases if c["form"] == "curved" and c["method"] == "gouraud"], "method", chord)
     pair("flatSlope", [c for c in cases if c["form"] == "curved" and c["method"] == "flat"], "method", chord)
-    pair("gouraudPlanar", [c for c in cases if c["form"] == "planar" and c["method"] == "gouraud"], "method", lambda c: 0.0)
-    pair("flatPlanar", [c for c in cases if c["form"] == "planar" and c["method"] == "flat"], "method", lambda c: 0.0)
     for name, (d, s) in constants.items():
         print("TermConstants %s{%.4g, %.4g};" % (name, d, s))
+    # A planar cell's bounds follow from its shape (plan/ErrorModel.cpp says
+    # how): h²/4 per vertex, √5/3 of h flat. A fit would give the sweep's
+    # envelope, which random floors break; they are printed as the model has them.
+    source = open(os.path.join(ROOT, "plan", "ErrorModel.cpp")).read()
+    for name in ("gouraudPlanar", "flatPlanar"):
+        found = re.search(r"TermConstants %s\{[^}]*\};" % name, source)
+        print("%s  // derived from a cell's geometry, not fitted" % (found.group(0) if found else name + ": not found"))
 
     # The area lights' constant, as a factor on the one the sweep ran with:
     # what the object's fitted terms leave of the measured error, over the
