@@ -26,8 +26,9 @@ using test::sceneFrom;
 // everywhere, and V turns across the floor, so R·V = 0 on the line x = 1
 // (the camera 2 above the floor: R·V ∝ 0.894 (1 − x)). The floor spans x in
 // 0.17 … 2.17 so that the line crosses its cells: on a floor centred at
-// x = 1 it would run along a row of vertices at every even level. The light is directional
-// and the diffuse term constant on the floor: the highlight is all that varies.
+// x = 1 it would run along a row of vertices at every even level. The light
+// being directional, the diffuse term is constant on the floor: the highlight
+// is all that varies.
 std::string kinkedFloor(const std::string& render) {
     return R"({"image": {"width": 128, "height": 96},
         "camera": {"position": [0, 2, 3], "target": [1, 0, 0], "fov_y": 50}, "ambient": 0.1,
