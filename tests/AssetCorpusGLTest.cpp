@@ -30,7 +30,7 @@ using nlohmann::json;
 
 const fs::path kCorpus = PHONGD_ASSET_CORPUS;
 
-std::string lower(std::string text) {
+std::string lowercase(std::string text) {
     std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     return text;
 }
@@ -40,7 +40,7 @@ std::vector<fs::path> corpusModels() {
     std::vector<fs::path> models;
     for (const char* top : {"glTF2", "OBJ"}) {
         for (const auto& entry : fs::recursive_directory_iterator(kCorpus / top)) {
-            const std::string extension = lower(entry.path().extension().string());
+            const std::string extension = lowercase(entry.path().extension().string());
             if (entry.is_regular_file() && (extension == ".gltf" || extension == ".glb" || extension == ".obj")) {
                 models.push_back(entry.path());
             }
@@ -69,7 +69,7 @@ int litPixels(const std::string& png) {
     return lit;
 }
 
-std::string readFile(const fs::path& path) {
+std::string readBinary(const fs::path& path) {
     std::ifstream file(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
 }
@@ -155,7 +155,7 @@ TEST(AssetCorpusGLTest, EveryModelRendersOrIsRefusedForAReasonNeverForItsOtherFi
                                                             "", (scratch / "cli.out").string(),
                                                             (scratch / "cli.err").string()));
         if (row.cliExit == 0) {
-            EXPECT_GT(litPixels(readFile(scratch / "cli.png")), 0) << row.model << ": the CLI's image is blank";
+            EXPECT_GT(litPixels(readBinary(scratch / "cli.png")), 0) << row.model << ": the CLI's image is blank";
         }
 
         EXPECT_TRUE(row.status == 200 || row.status == 422) << row.model << ": HTTP " << row.status << " " << answer.body;
@@ -176,7 +176,7 @@ TEST(AssetCorpusGLTest, EveryModelRendersOrIsRefusedForAReasonNeverForItsOtherFi
             EXPECT_GT(row.lit, 0) << row.model << ": a blank image";
         }
         EXPECT_EQ(row.cliExit, row.status == 200 ? 0 : 2)
-            << row.model << ": the CLI and HTTP disagree: " << readFile(scratch / "cli.err");
+            << row.model << ": the CLI and HTTP disagree: " << readBinary(scratch / "cli.err");
         rows.push_back(row);
     }
     EXPECT_TRUE(server.alive());

@@ -22,7 +22,7 @@ using nlohmann::json;
 using test::HttpAnswer;
 using test::ServerProcess;
 
-constexpr std::size_t kLimit = 16 << 20;  // room for a body larger than the sockets' buffers
+constexpr std::size_t kBodyLimit = 16 << 20;  // room for a body larger than the sockets' buffers
 
 std::string head(std::size_t length) {
     return "POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: " +
@@ -35,7 +35,7 @@ protected:
     // the two ended the read shows in the answer.
     static void SetUpTestSuite() {
         server = new ServerProcess({"--workers", "1", "--deadline-ms", "1000", "--request-timeout-ms", "20000",
-                                    "--max-body-bytes", std::to_string(kLimit)});
+                                    "--max-body-bytes", std::to_string(kBodyLimit)});
     }
     static void TearDownTestSuite() {
         delete server;
@@ -68,7 +68,7 @@ TEST_F(BodyDeadlineGLTest, ALengthOverTheLimitIsRefusedBeforeTheBodyIsSent) {
     // No Expect: 100-continue, and no body at all, the sending side shut: a
     // server that read the body first would find it cut short (400); the
     // length alone says 413.
-    const HttpAnswer answer = server->raw(head(kLimit + 1), 10000);
+    const HttpAnswer answer = server->raw(head(kBodyLimit + 1), 10000);
     EXPECT_EQ(answer.status, 413) << answer.body.substr(0, 300);
 }
 

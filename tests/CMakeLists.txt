@@ -287,3 +287,24 @@ if(PHONGD_TEST_CONTAINERS)
   add_test(NAME ContainerImageGLTest COMMAND ${PROJECT_SOURCE_DIR}/docker/test/container_image.sh $<TARGET_FILE:phongd>)
   set_tests_properties(ContainerImageGLTest PROPERTIES TIMEOUT 1500 COST 100000)
 endif()
+
+# Every test program compiled in batches of test files, one translation unit
+# each (CMake's unity build). A test file is mostly GoogleTest's and
+# nlohmann-json's templates: compiled one file at a time, each file parses the
+# same headers and emits the same instantiations again. Six core test files
+# take 20.7 s of a core one by one and 7.9 s as one unit (GCC 12, -O1). The
+# price: a batch is one namespace, so two test files may not both define the
+# same name at file scope, anonymous namespace included (the compiler says so
+# when they do: give one of them a name of its own, or share it through a
+# header); and a file that forgets an include may compile only in its batch
+# (-DPHONGD_TEST_UNITY_BUILD=OFF compiles the files one by one, and finds it).
+option(PHONGD_TEST_UNITY_BUILD "Compile the test programs in batches of files (faster builds)" ON)
+if(PHONGD_TEST_UNITY_BUILD)
+  get_property(_phongd_test_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS _phongd_test_targets)
+    get_target_property(_type ${target} TYPE)
+    if(_type STREQUAL "EXECUTABLE")
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    endif()
+  endforeach()
+endif()

@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kSphere = R"({"image": {"width": 16, "height": 16}, "objects": [{"type": "sphere"}]})";
+const char* const kTinySphere = R"({"image": {"width": 16, "height": 16}, "objects": [{"type": "sphere"}]})";
 
 // A shininess-5000 highlight on a plane drawn with forced Gouraud shading at
 // level 8: narrower than a triangle, so the plan warns that it may be lost.
@@ -93,7 +93,7 @@ TEST_F(CliMessagesGLTest, AnUnreadableSceneSaysWhy) {
     EXPECT_EQ(run({"render", path("missing.json"), "-o", path("x.png")}), 66);
     EXPECT_EQ(err(), "phongd: cannot read " + path("missing.json") + ": No such file or directory\n");
     // A path through a file, as a typo makes one.
-    const std::string file = write("s.json", kSphere);
+    const std::string file = write("s.json", kTinySphere);
     EXPECT_EQ(run({"plan", file + "/x.json"}), 66);
     EXPECT_EQ(err(), "phongd: cannot read " + file + "/x.json: Not a directory\n");
     if (geteuid() == 0) GTEST_SKIP() << "root reads a file whatever its mode: the permission case needs another user";
@@ -105,23 +105,23 @@ TEST_F(CliMessagesGLTest, AnUnreadableSceneSaysWhy) {
 TEST_F(CliMessagesGLTest, AnOutputThatCannotBeWrittenSaysWhyAndLeavesNothing) {
     const std::string folder = path("out-folder");
     fs::create_directories(folder);
-    EXPECT_EQ(run({"render", write("s.json", kSphere), "-o", folder}), 73);
+    EXPECT_EQ(run({"render", write("s.json", kTinySphere), "-o", folder}), 73);
     EXPECT_NE(err().find("phongd: cannot write " + folder + ": Is a directory\n"), std::string::npos) << err();
     EXPECT_FALSE(fs::exists(folder + ".partial")) << "no partial file is left";
-    EXPECT_EQ(run({"render", write("s.json", kSphere), "-o", path("no/such/folder/x.png")}), 73);
+    EXPECT_EQ(run({"render", write("s.json", kTinySphere), "-o", path("no/such/folder/x.png")}), 73);
     EXPECT_NE(err().find(": No such file or directory\n"), std::string::npos) << err();
 }
 
 // --- The plan and its warnings ---
 
 TEST_F(CliMessagesGLTest, RenderPrintsThePlanSummaryAndVerboseEachObject) {
-    EXPECT_EQ(run({"render", write("s.json", kSphere), "-o", path("s.png")}), 0) << err();
+    EXPECT_EQ(run({"render", write("s.json", kTinySphere), "-o", path("s.png")}), 0) << err();
     EXPECT_EQ(err().rfind("phongd: plan: max_error ", 0), 0u) << err();
     EXPECT_NE(err().find("1 object drawn"), std::string::npos) << err();
     EXPECT_EQ(err().find("object 0 (sphere)"), std::string::npos) << "per object only with -v: " << err();
     EXPECT_EQ(err().find("warning"), std::string::npos) << err();
 
-    EXPECT_EQ(run({"render", write("s.json", kSphere), "-o", path("s.png"), "-v"}), 0) << err();
+    EXPECT_EQ(run({"render", write("s.json", kTinySphere), "-o", path("s.png"), "-v"}), 0) << err();
     EXPECT_NE(err().find("phongd:   object 0 (sphere): phong (chosen), level "), std::string::npos) << err();
 }
 
@@ -201,17 +201,17 @@ TEST_F(CliMessagesGLTest, AnEnvironmentVariableIsNamedInItsError) {
         EXPECT_EQ(err().find("PHONGD_PORT"), std::string::npos) << err();
     }
     const ScopedVariable backend("PHONGD_BACKEND", "vulkan");
-    EXPECT_EQ(run({"render", write("s.json", kSphere), "-o", path("s.png")}), 64);
+    EXPECT_EQ(run({"render", write("s.json", kTinySphere), "-o", path("s.png")}), 64);
     EXPECT_EQ(err().rfind("phongd: PHONGD_BACKEND", 0), 0u) << err();
 }
 
 TEST_F(CliMessagesGLTest, AnUnknownPhongdVariableIsWarnedAbout) {
     const ScopedVariable typo("PHONGD_WORKER", "2");
-    EXPECT_EQ(run({"plan", write("s.json", kSphere)}), 0) << err();
+    EXPECT_EQ(run({"plan", write("s.json", kTinySphere)}), 0) << err();
     EXPECT_NE(err().find("phongd: warning: PHONGD_WORKER is not a phongd variable"), std::string::npos) << err();
     // A variable phongd reads is not warned about.
     const ScopedVariable known("PHONGD_WORKERS", "2");
-    EXPECT_EQ(run({"plan", write("s.json", kSphere)}), 0);
+    EXPECT_EQ(run({"plan", write("s.json", kTinySphere)}), 0);
     EXPECT_EQ(err().find("PHONGD_WORKERS "), std::string::npos) << err();
 }
 

@@ -32,7 +32,7 @@ std::string cubeScene(const std::string& meshFields) {
   "objects": [{"type": "mesh", )" + meshFields + R"(, "shading": "flat"}]})";
 }
 
-std::string readFile(const fs::path& path) {
+std::string readBytes(const fs::path& path) {
     std::ifstream file(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
 }
@@ -220,14 +220,14 @@ protected:
             {"render", (m_folder / "scene" / "scene.json").string(), "-o", (m_folder / "out.png").string()}, "",
             (m_folder / "stdout").string(), (m_folder / "stderr").string()));
     }
-    std::string err() const { return readFile(m_folder / "stderr"); }
+    std::string err() const { return readBytes(m_folder / "stderr"); }
 
     fs::path m_folder;
 };
 
 TEST_F(FileSetCliGLTest, ReadsTheFilesBesideTheScene) {
     ASSERT_EQ(render(R"("file": "parts/cube.gltf")"), 0) << err();
-    const std::string png = readFile(m_folder / "out.png");
+    const std::string png = readBytes(m_folder / "out.png");
     const test::DecodedImage image = test::decodeImage(png.data(), png.size(), "png");
     ASSERT_TRUE(image.ok);
     EXPECT_GT(litPixels(image), 400);

@@ -22,7 +22,7 @@ namespace {
 constexpr int kPixels = 128;                        // the image is kPixels × kPixels
 constexpr double kViewHeight = 3.0;                 // world units across the image
 constexpr double kPixel = kViewHeight / kPixels;    // one pixel in world units
-constexpr double kPi = glm::pi<double>();
+constexpr double kHalfTurn = glm::pi<double>();
 
 struct ExpectedCoverage {
     const char* name;
@@ -39,7 +39,7 @@ struct ExpectedCoverage {
 // from the true curve, so the GL path's polygon is the shape to far below
 // one pixel, and what is left is the pixel grid's own sampling.
 const ExpectedCoverage kCases[] = {
-    {"sphere", R"({"type": "sphere", "center": [0.2, -0.1, 0], "radius": 0.8})", kPi * 0.64, {0.2, -0.1},
+    {"sphere", R"({"type": "sphere", "center": [0.2, -0.1, 0], "radius": 0.8})", kHalfTurn * 0.64, {0.2, -0.1},
      {-0.6, -0.9}, {1.0, 0.7}, false, 2},
     // size [w, h] = [2, 1] facing +z: w runs along normalize(x̂ × n) = −ŷ, h
     // along (−ŷ) × ẑ = −x̂ (the plane's edges, docs/scene-format.md).
@@ -52,14 +52,14 @@ const ExpectedCoverage kCases[] = {
      false, 2},
     // Turned 90° about x, its axis points at the camera: a disk of radius r.
     {"cylinder_end_on", R"({"type": "cylinder", "radius": 0.6, "height": 1.4, "transform": {"rotate": [90, 0, 0]}})",
-     kPi * 0.36, {0, 0}, {-0.6, -0.6}, {0.6, 0.6}, false, 2},
+     kHalfTurn * 0.36, {0, 0}, {-0.6, -0.6}, {0.6, 0.6}, false, 2},
     // Axis along y, seen edge-on: discs of radius r along a segment of 2R, a
     // stadium of area 2R·2r + πr².
-    {"torus", R"({"type": "torus", "major_radius": 0.9, "minor_radius": 0.3})", 4 * 0.9 * 0.3 + kPi * 0.09, {0, 0},
+    {"torus", R"({"type": "torus", "major_radius": 0.9, "minor_radius": 0.3})", 4 * 0.9 * 0.3 + kHalfTurn * 0.09, {0, 0},
      {-1.2, -0.3}, {1.2, 0.3}, false, 2},
     // Axis at the camera: an annulus, π((R + r)² − (R − r)²) = 4πRr.
     {"torus_from_above", R"({"type": "torus", "major_radius": 0.9, "minor_radius": 0.3, "transform": {"rotate": [90, 0, 0]}})",
-     4 * kPi * 0.9 * 0.3, {0, 0}, {-1.2, -1.2}, {1.2, 1.2}, false, 4},
+     4 * kHalfTurn * 0.9 * 0.3, {0, 0}, {-1.2, -1.2}, {1.2, 1.2}, false, 4},
     {"mesh", R"({"type": "mesh", "positions": [-1, -1, 0, 1, -1, 0, 0, 1, 0]})", 2.0, {0, -1.0 / 3.0},
      {-1, -1}, {1, 1}, true, 2},
     // Half sizes (0.6, 0.2, 0.4). Rx(90°) first: x 0.6, y 0.4 (z's), z 0.2;
@@ -76,7 +76,7 @@ const ExpectedCoverage kCases[] = {
      {-0.5580127, -0.4665064}, {0.5580127, 0.4665064}, true, 2},
     // A sphere of radius 0.7 scaled [1.5, 0.5, 1]: an ellipse of semi-axes 1.05 and 0.35.
     {"sphere_scaled", R"({"type": "sphere", "radius": 0.7, "transform": {"scale": [1.5, 0.5, 1]}})",
-     kPi * 1.05 * 0.35, {0, 0}, {-1.05, -0.35}, {1.05, 0.35}, false, 2},
+     kHalfTurn * 1.05 * 0.35, {0, 0}, {-1.05, -0.35}, {1.05, 0.35}, false, 2},
 };
 
 std::string sceneJson(const ExpectedCoverage& c) {

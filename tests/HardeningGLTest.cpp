@@ -27,7 +27,7 @@ using nlohmann::json;
 using test::HttpAnswer;
 using test::ServerProcess;
 
-const char* const kScene = R"({"image": {"width": 32, "height": 32}, "objects": [{"type": "sphere"}]})";
+const char* const kSmallSphere = R"({"image": {"width": 32, "height": 32}, "objects": [{"type": "sphere"}]})";
 
 // Whether text is well-formed UTF-8 (RFC 3629: no overlong forms, no
 // surrogates, nothing past U+10FFFF), as a scraper requires of an exposition.
@@ -145,7 +145,7 @@ TEST_F(HardeningGLTest, ANulByteEndsNoDocument) {
     const json problem = json::parse(answer.body);
     EXPECT_EQ(problem.value("byte", -1), 14) << answer.body;  // 0-based: the NUL's own byte
     EXPECT_NE(problem.value("detail", "").find("NUL"), std::string::npos) << answer.body;
-    EXPECT_EQ(post(kScene).status, 200);
+    EXPECT_EQ(post(kSmallSphere).status, 200);
 }
 
 TEST_F(HardeningGLTest, AnEscapedNulInAKeyStaysInItsPointer) {
@@ -159,13 +159,13 @@ TEST_F(HardeningGLTest, AnEscapedNulInAKeyStaysInItsPointer) {
 // --- The request's head ---------------------------------------------------
 
 TEST_F(HardeningGLTest, AnExpectationOtherThanContinueIs417) {
-    HttpAnswer answer = post(kScene, {"Expect: 200-ok"});
+    HttpAnswer answer = post(kSmallSphere, {"Expect: 200-ok"});
     EXPECT_EQ(answer.status, 417) << answer.body;
     EXPECT_EQ(answer.header("content-type"), "application/problem+json");
     // 100-continue (in any case) is met as before.
-    answer = post(kScene, {"Expect: 100-Continue"});
+    answer = post(kSmallSphere, {"Expect: 100-Continue"});
     EXPECT_EQ(answer.status, 200) << answer.body;
-    answer = post(kScene, {"Expect: 100-continue"});
+    answer = post(kSmallSphere, {"Expect: 100-continue"});
     EXPECT_EQ(answer.status, 200) << answer.body;
 }
 

@@ -53,7 +53,7 @@ std::string meshScene(int stacks, double tilt, const std::string& transform = ""
            R"(], "indices": [)" + joined(indices) + "]" + transform + "}]}";
 }
 
-Scene parsed(const std::string& text) {
+Scene parsedScene(const std::string& text) {
     ParseResult result = parseScene(text, Limits{});
     EXPECT_TRUE(result.ok()) << (result.problems.empty() ? "" : result.problems[0].pointer + " " + result.problems[0].detail);
     return std::move(*result.scene);
@@ -68,13 +68,13 @@ void expectSameFacts(const MeshFacts& kept, const MeshFacts& fresh) {
 }
 
 TEST(MeshFacts, AParsedMeshCarriesItsDigest) {
-    const Scene scene = parsed(meshScene(6, 0.1));
+    const Scene scene = parsedScene(meshScene(6, 0.1));
     EXPECT_EQ(meshOf(scene).contentDigest, meshDigest(meshOf(scene)));
 }
 
 TEST(MeshFacts, KeptFactsAreAFreshWalksOfTheSameMesh) {
     MeshFactsCache cache(8);
-    const Scene scene = parsed(meshScene(12, 0.1));
+    const Scene scene = parsedScene(meshScene(12, 0.1));
     const MeshFacts fresh = measureMesh(meshOf(scene));
     EXPECT_GT(fresh.normalTurn, 0.0);
     EXPECT_GT(fresh.longestEdge, 0.0);
@@ -89,8 +89,8 @@ TEST(MeshFacts, KeptFactsAreAFreshWalksOfTheSameMesh) {
 // normals, must not be given the first one's facts.
 TEST(MeshFacts, AnotherMeshIsNeverGivenAKeptEntry) {
     MeshFactsCache cache(8);
-    const Scene first = parsed(meshScene(12, 0.1));
-    const Scene second = parsed(meshScene(12, 0.4));
+    const Scene first = parsedScene(meshScene(12, 0.1));
+    const Scene second = parsedScene(meshScene(12, 0.4));
     ASSERT_EQ(meshOf(first).positions, meshOf(second).positions);
     const MeshFacts firstFacts = cache.facts(meshOf(first));
     const MeshFacts secondFacts = cache.facts(meshOf(second));
@@ -105,7 +105,7 @@ TEST(MeshFacts, AnotherMeshIsNeverGivenAKeptEntry) {
 }
 
 TEST(MeshFacts, WorldFactsFollowTheTransform) {
-    const Scene scene = parsed(meshScene(12, 0.1));
+    const Scene scene = parsedScene(meshScene(12, 0.1));
     const TriangleMesh& mesh = meshOf(scene);
     const MeshFacts own = measureMesh(mesh);
     glm::dmat4 similar = glm::translate(glm::dmat4(1.0), glm::dvec3(3, -2, 7));
@@ -128,7 +128,7 @@ TEST(MeshFacts, WorldFactsFollowTheTransform) {
 // covered pixels from the shared cache, and they are what a fresh walk gives
 // (the same scene, its digest removed, is walked every time).
 TEST(MeshFacts, ARepeatedFrameIsAnalysedAlikeWithoutAWalk) {
-    const Scene scene = parsed(meshScene(16, 0.2, R"(, "transform": {"rotate": [10, 20, 0], "scale": 1.5})"));
+    const Scene scene = parsedScene(meshScene(16, 0.2, R"(, "transform": {"rotate": [10, 20, 0], "scale": 1.5})"));
     Scene unnamed = scene;
     std::get<TriangleMesh>(unnamed.objects[0].shape).contentDigest.clear();
     const Limits limits;

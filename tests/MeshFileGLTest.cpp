@@ -60,9 +60,9 @@ std::string sceneWith(const std::string& meshFields, const std::string& objectEx
         "render": {"shading": "phong"}})";
 }
 
-using Param = std::tuple<FileKind, Backend>;
+using FileParam = std::tuple<FileKind, Backend>;
 
-class MeshFileGLTest : public testing::TestWithParam<Param> {};
+class MeshFileGLTest : public testing::TestWithParam<FileParam> {};
 
 // The UV sphere's vertex normals are the whole geometry: the reference
 // interpolates the same normals barycentrically, so Phong shading matches it
@@ -91,7 +91,7 @@ TEST_P(MeshFileGLTest, RendersWithinTheInlineMeshBoundsOfTheReference) {
 INSTANTIATE_TEST_SUITE_P(Files, MeshFileGLTest,
                          testing::Combine(testing::Values(FileKind::Glb, FileKind::Gltf, FileKind::Obj),
                                           testing::Values(Backend::Egl, Backend::OsMesa)),
-                         [](const testing::TestParamInfo<Param>& p) {
+                         [](const testing::TestParamInfo<FileParam>& p) {
                              return std::string(toString(std::get<0>(p.param))) + "_" +
                                     phongd::toString(std::get<1>(p.param));
                          });

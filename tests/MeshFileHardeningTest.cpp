@@ -18,7 +18,7 @@ namespace {
 using test::jsonString;
 using test::pointersOf;
 
-std::string objScene(const std::string& obj, const std::string& extra = "") {
+std::string objFileScene(const std::string& obj, const std::string& extra = "") {
     return R"({"objects": [{"type": "mesh", "obj": )" + jsonString(obj) + extra + "}]}";
 }
 
@@ -46,7 +46,7 @@ FieldProblem onlyProblem(const ParseResult& result) {
 TEST(MeshFileHardening, AFaceOfManyCornersIsRefusedByItsCountedWork) {
     // 32,000 corners: tinyobjloader's ear clipper took about 4 s on it (and
     // 256,000 corners minutes); the count of the work, 32,000², refuses it first.
-    const FieldProblem problem = onlyProblem(parseScene(objScene(circleFace(32'000)), Limits{}));
+    const FieldProblem problem = onlyProblem(parseScene(objFileScene(circleFace(32'000)), Limits{}));
     EXPECT_EQ(problem.pointer, "/objects/0/obj");
     EXPECT_NE(problem.detail.find("sum to 1024000000 (the largest face has 32000 corners), at most " +
                                   std::to_string(kMaxObjClippingWork)),
@@ -57,15 +57,15 @@ TEST(MeshFileHardening, AFaceOfManyCornersIsRefusedByItsCountedWork) {
 TEST(MeshFileHardening, ManyFacesAddTheirWorkUp) {
     // Two faces of 9,000 corners: each alone within the bound, together past it.
     std::string obj = circleFace(9'000);
-    ASSERT_TRUE(parseScene(objScene(obj), Limits{}).ok());
+    ASSERT_TRUE(parseScene(objFileScene(obj), Limits{}).ok());
     obj += "f";
     for (int i = 9'000; i >= 1; --i) obj += " " + std::to_string(i);
-    const FieldProblem problem = onlyProblem(parseScene(objScene(obj + "\n"), Limits{}));
+    const FieldProblem problem = onlyProblem(parseScene(objFileScene(obj + "\n"), Limits{}));
     EXPECT_NE(problem.detail.find("sum to 162000000"), std::string::npos) << problem.detail;
 }
 
 TEST(MeshFileHardening, AFaceWithinTheWorkIsCutIntoItsTriangles) {
-    const ParseResult result = parseScene(objScene(circleFace(2'000)), Limits{});
+    const ParseResult result = parseScene(objFileScene(circleFace(2'000)), Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);
     EXPECT_EQ(std::get<TriangleMesh>(result.scene->objects[0].shape).indices.size(), 3u * 1'998);
 }
@@ -83,7 +83,7 @@ const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 const std::string kMtlPrefix = "mtllib m.mtl\nusemtl m\n";
 
 std::string mtlScene(const std::string& mtl) {
-    return objScene(kMtlPrefix + kTriangle + "f 1 2 3\n", ", \"mtl\": " + jsonString(mtl));
+    return objFileScene(kMtlPrefix + kTriangle + "f 1 2 3\n", ", \"mtl\": " + jsonString(mtl));
 }
 
 std::string gltfWith(const char* accessorField, double value) {
@@ -97,23 +97,23 @@ std::string gltfWith(const char* accessorField, double value) {
 }
 
 const BadNumber kBadNumbers[] = {
-    {"VertexNan", objScene("v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "/objects/0/obj",
+    {"VertexNan", objFileScene("v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "/objects/0/obj",
      "line 1: v value \"nan\" is not a finite number"},
-    {"VertexInf", objScene("v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n"), "/objects/0/obj", "line 2: v value \"inf\""},
-    {"VertexPastFloat", objScene("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n"), "/objects/0/obj", "\"1e39\""},
-    {"VertexWord", objScene("v 0 0 0\nv one 0 0\nv 0 1 0\nf 1 2 3\n"), "/objects/0/obj", "\"one\""},
-    {"NormalNan", objScene(kTriangle + "vn nan 0 1\nf 1//1 2//1 3//1\n"), "/objects/0/obj",
+    {"VertexInf", objFileScene("v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n"), "/objects/0/obj", "line 2: v value \"inf\""},
+    {"VertexPastFloat", objFileScene("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n"), "/objects/0/obj", "\"1e39\""},
+    {"VertexWord", objFileScene("v 0 0 0\nv one 0 0\nv 0 1 0\nf 1 2 3\n"), "/objects/0/obj", "\"one\""},
+    {"NormalNan", objFileScene(kTriangle + "vn nan 0 1\nf 1//1 2//1 3//1\n"), "/objects/0/obj",
      "line 4: vn value \"nan\""},
-    {"TexCoordInf", objScene(kTriangle + "vt -inf 0\nf 1/1 2/1 3/1\n"), "/objects/0/obj", "vt value \"-inf\""},
-    {"IndexOverflow", objScene(kTriangle + "f 1 2 99999999999999999999\n"), "/objects/0/obj",
+    {"TexCoordInf", objFileScene(kTriangle + "vt -inf 0\nf 1/1 2/1 3/1\n"), "/objects/0/obj", "vt value \"-inf\""},
+    {"IndexOverflow", objFileScene(kTriangle + "f 1 2 99999999999999999999\n"), "/objects/0/obj",
      "line 4: face corner \"99999999999999999999\" is not nonzero integer indices"},
-    {"NormalIndexOverflow", objScene(kTriangle + "vn 0 0 1\nf 1//1 2//1 3//4294967297\n"), "/objects/0/obj",
+    {"NormalIndexOverflow", objFileScene(kTriangle + "vn 0 0 1\nf 1//1 2//1 3//4294967297\n"), "/objects/0/obj",
      "\"3//4294967297\""},
     // Found by the scene fuzzer: tinyobjloader converted the joint id to int.
-    {"VertexWeightJointPastInt", objScene(kTriangle + "vw 1 1e30 0.5\nf 1 2 3\n"), "/objects/0/obj",
+    {"VertexWeightJointPastInt", objFileScene(kTriangle + "vw 1 1e30 0.5\nf 1 2 3\n"), "/objects/0/obj",
      "line 4: vw value \"1e30\" is not a finite number within a 32-bit int"},
-    {"IndexZero", objScene(kTriangle + "f 0 1 2\n"), "/objects/0/obj", "face corner \"0\""},
-    {"IndexWord", objScene(kTriangle + "f 1 2 x\n"), "/objects/0/obj", "face corner \"x\""},
+    {"IndexZero", objFileScene(kTriangle + "f 0 1 2\n"), "/objects/0/obj", "face corner \"0\""},
+    {"IndexWord", objFileScene(kTriangle + "f 1 2 x\n"), "/objects/0/obj", "face corner \"x\""},
     {"MtlKdNan", mtlScene("newmtl m\nKd nan 0 0\n"), "/objects/0/mtl", "line 2: Kd value \"nan\""},
     {"MtlNsInf", mtlScene("newmtl m\nNs inf\n"), "/objects/0/mtl", "Ns value \"inf\""},
     {"GltfNegativeByteOffset", gltfWith("byteOffset", -12), "/objects/0/gltf",
@@ -137,7 +137,7 @@ TEST(MeshFileHardening, GoodNumbersInEveryFormStillRead) {
     // Signs, exponents, relative indices, texture coordinates, comments, CRLF.
     const std::string obj = "v -0.5 +0 0 # a comment\r\nv 1.5e0 0 0\nv 0 1E0 -0.\nvt 0 0\nvn 0 0 1\n"
                             "f -3/1/1 -2/1/1 -1/1/1\n";
-    const ParseResult result = parseScene(objScene(obj), Limits{});
+    const ParseResult result = parseScene(objFileScene(obj), Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);
     EXPECT_EQ(std::get<TriangleMesh>(result.scene->objects[0].shape).indices.size(), 3u);
     ASSERT_TRUE(parseScene(mtlScene("newmtl m\nKa 0.1 0.1 0.1\nKd 0.8 0.4 0.2\nNs 20\nd 1\nillum 2\n"), Limits{}).ok());

@@ -18,11 +18,11 @@ namespace {
 using test::jsonString;
 using test::pointersOf;
 
-std::string gltfScene(const std::string& bytes, const std::string& extra = "") {
+std::string gltfPartsScene(const std::string& bytes, const std::string& extra = "") {
     return R"({"objects": [{"type": "mesh", "gltf": ")" + encodeBase64(bytes) + "\"" + extra + "}]}";
 }
 
-const TriangleMesh& meshOf(const ParseResult& result) { return std::get<TriangleMesh>(result.scene->objects[0].shape); }
+const TriangleMesh& partedMesh(const ParseResult& result) { return std::get<TriangleMesh>(result.scene->objects[0].shape); }
 
 // The unit cube's 12 triangles as two primitives of one mesh: the first four
 // triangles (−z, +z) in material 0, the other eight in material 1.
@@ -58,9 +58,9 @@ tinygltf::Material metallicRoughness(std::vector<double> base, double metallic, 
 TEST(MeshParts, EachGltfPrimitiveKeepsItsMaterial) {
     const auto model = twoMaterialCube(metallicRoughness({0.8, 0.1, 0.1, 1}, 0.0, 0.5),
                                        metallicRoughness({0.1, 0.2, 0.9, 1}, 1.0, 0.5));
-    const ParseResult result = parseScene(gltfScene(test::glbOf(model)), Limits{});
+    const ParseResult result = parseScene(gltfPartsScene(test::glbOf(model)), Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);
-    const TriangleMesh& mesh = meshOf(result);
+    const TriangleMesh& mesh = partedMesh(result);
     ASSERT_EQ(mesh.parts.size(), 2u);
     EXPECT_EQ(mesh.parts[0].firstTriangle, 0u);
     EXPECT_EQ(mesh.parts[0].triangleCount, 4u);
@@ -93,15 +93,15 @@ TEST(MeshParts, KhrMaterialsSpecularScalesTheDielectricF0) {
         tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(1.0), tinygltf::Value(0.5), tinygltf::Value(0.25)});
     tinted.extensions["KHR_materials_specular"] = tinygltf::Value(extension);
     const auto model = twoMaterialCube(tinted, metallicRoughness({1, 1, 1, 1}, 0.0, 1.0));
-    const ParseResult result = parseScene(gltfScene(test::glbOf(model)), Limits{});
+    const ParseResult result = parseScene(gltfPartsScene(test::glbOf(model)), Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);
-    const Material& m = meshOf(result).parts[0].material;
+    const Material& m = partedMesh(result).parts[0].material;
     // F0 = 0.04·[1, 0.5, 0.25]·0.5 = [0.02, 0.01, 0.005]; ks = 0.02·38/8 = 0.095.
     EXPECT_NEAR(m.ks, 0.095, 1e-9);
     EXPECT_NEAR(m.specularColor.y, 0.5, 1e-9);
     EXPECT_NEAR(m.specularColor.z, 0.25, 1e-9);
     // Roughness 1: α = 1, n = 0 (S = 1 wherever N·L > 0), ks = 0.04·8/8.
-    const Material& rough = meshOf(result).parts[1].material;
+    const Material& rough = partedMesh(result).parts[1].material;
     EXPECT_NEAR(rough.shininess, 0.0, 1e-12);
     EXPECT_NEAR(rough.ks, 0.04, 1e-12);
 }
@@ -109,7 +109,7 @@ TEST(MeshParts, KhrMaterialsSpecularScalesTheDielectricF0) {
 TEST(MeshParts, AFactorOutOfRangeIsAProblemNamingTheMaterial) {
     const auto model = twoMaterialCube(metallicRoughness({1, 1, 1, 1}, 0.0, 0.5),
                                        metallicRoughness({1, 1, 1, 1}, 1.5, 0.5));
-    const ParseResult result = parseScene(gltfScene(test::glbOf(model)), Limits{});
+    const ParseResult result = parseScene(gltfPartsScene(test::glbOf(model)), Limits{});
     ASSERT_FALSE(result.ok());
     ASSERT_EQ(result.problems.size(), 1u);
     EXPECT_EQ(result.problems[0].pointer, "/objects/0/gltf");
@@ -120,26 +120,26 @@ TEST(MeshParts, AFactorOutOfRangeIsAProblemNamingTheMaterial) {
 TEST(MeshParts, TheScenesMaterialOverridesWhatItGivesInEveryPart) {
     const auto model = twoMaterialCube(metallicRoughness({0.8, 0.1, 0.1, 1}, 0.0, 0.5),
                                        metallicRoughness({0.1, 0.2, 0.9, 1}, 0.0, 0.5));
-    ParseResult result = parseScene(gltfScene(test::glbOf(model), R"(, "material": {"ks": 0.0, "ka": 0.3})"), Limits{});
+    ParseResult result = parseScene(gltfPartsScene(test::glbOf(model), R"(, "material": {"ks": 0.0, "ka": 0.3})"), Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);
-    for (const MeshPart& part : meshOf(result).parts) {
+    for (const MeshPart& part : partedMesh(result).parts) {
         EXPECT_DOUBLE_EQ(part.material.ks, 0.0);
         EXPECT_DOUBLE_EQ(part.material.ka, 0.3);
     }
-    EXPECT_EQ(meshOf(result).parts[0].material.color, glm::dvec3(0.8, 0.1, 0.1)) << "not given: the file's";
-    EXPECT_EQ(meshOf(result).parts[1].material.color, glm::dvec3(0.1, 0.2, 0.9));
-    result = parseScene(gltfScene(test::glbOf(model), R"(, "material": {"color": [0, 1, 0]})"), Limits{});
+    EXPECT_EQ(partedMesh(result).parts[0].material.color, glm::dvec3(0.8, 0.1, 0.1)) << "not given: the file's";
+    EXPECT_EQ(partedMesh(result).parts[1].material.color, glm::dvec3(0.1, 0.2, 0.9));
+    result = parseScene(gltfPartsScene(test::glbOf(model), R"(, "material": {"color": [0, 1, 0]})"), Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);
-    for (const MeshPart& part : meshOf(result).parts) EXPECT_EQ(part.material.color, glm::dvec3(0, 1, 0));
+    for (const MeshPart& part : partedMesh(result).parts) EXPECT_EQ(part.material.color, glm::dvec3(0, 1, 0));
 }
 
 TEST(MeshParts, PrimitivesOfOneMaterialAreOnePart) {
     const tinygltf::Material same = metallicRoughness({0.3, 0.6, 0.9, 1}, 0.0, 0.5);
     tinygltf::Model model = twoMaterialCube(same, same);
     model.meshes[0].primitives[1].material = 0;
-    const ParseResult result = parseScene(gltfScene(test::glbOf(model)), Limits{});
+    const ParseResult result = parseScene(gltfPartsScene(test::glbOf(model)), Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);
-    EXPECT_TRUE(meshOf(result).parts.empty()) << "one material: the object's own";
+    EXPECT_TRUE(partedMesh(result).parts.empty()) << "one material: the object's own";
     EXPECT_EQ(result.scene->objects[0].material.color, glm::dvec3(0.3, 0.6, 0.9));
 }
 
@@ -153,7 +153,7 @@ TEST(MeshParts, ObjUsemtlGroupsAreRegroupedIntoParts) {
     const ParseResult result = parseScene(
         R"({"objects": [{"type": "mesh", "obj": )" + jsonString(obj) + ", \"mtl\": " + jsonString(mtl) + "}]}", Limits{});
     ASSERT_TRUE(result.ok()) << pointersOf(result);
-    const TriangleMesh& mesh = meshOf(result);
+    const TriangleMesh& mesh = partedMesh(result);
     ASSERT_EQ(mesh.parts.size(), 3u);
     EXPECT_EQ(mesh.parts[0].triangleCount, 2u) << "both red faces, first";
     EXPECT_EQ(mesh.parts[1].triangleCount, 1u);
@@ -181,7 +181,7 @@ TEST(MeshParts, TheErrorModelTakesEachTermAtItsLargestPart) {
     const auto model = twoMaterialCube(metallicRoughness({0.8, 0.1, 0.1, 1}, 0.0, 1.0),
                                        metallicRoughness({0.1, 0.2, 0.9, 1}, 1.0, 0.3));
     const std::string camera = R"(, "camera": {"position": [1.5, 1.2, 2.5]}})";
-    Scene scene = *parseScene(gltfScene(test::glbOf(model)).substr(0, gltfScene(test::glbOf(model)).size() - 1) + camera,
+    Scene scene = *parseScene(gltfPartsScene(test::glbOf(model)).substr(0, gltfPartsScene(test::glbOf(model)).size() - 1) + camera,
                               Limits{}).scene;
     Object& object = scene.objects[0];
     TriangleMesh& mesh = std::get<TriangleMesh>(object.shape);

@@ -48,8 +48,8 @@ const char* kHardSpotScene = R"({"image": {"width": 96, "height": 72},
 // floor whose L and V turn by over a radian between its vertices.
 const std::string kHighlight = R"({"type": "point", "position": [0, 3, -3], "attenuation": [1, 0, 0]})";
 
-using Param = std::tuple<std::string, Backend>;
-class MeshTermsGLTest : public testing::TestWithParam<Param> {};
+using TermsParam = std::tuple<std::string, Backend>;
+class MeshTermsGLTest : public testing::TestWithParam<TermsParam> {};
 
 TEST_P(MeshTermsGLTest, AutoKeepsWhatLiesBetweenTheVertices) {
     const auto& [name, backend] = GetParam();
@@ -81,7 +81,7 @@ TEST_P(MeshTermsGLTest, AutoKeepsWhatLiesBetweenTheVertices) {
 INSTANTIATE_TEST_SUITE_P(Lights, MeshTermsGLTest,
                          testing::Combine(testing::Values("steep_spot", "hard_spot", "highlight"),
                                           testing::Values(Backend::Egl, Backend::OsMesa)),
-                         [](const testing::TestParamInfo<Param>& p) {
+                         [](const testing::TestParamInfo<TermsParam>& p) {
                              return std::get<0>(p.param) + "_" + toString(std::get<1>(p.param));
                          });
 

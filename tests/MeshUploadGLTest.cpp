@@ -29,7 +29,7 @@ using test::HttpAnswer;
 using test::ServerProcess;
 
 // A 64×64 view of a unit cube, turned so three faces show, lit from the front.
-std::string cubeScene(const std::string& meshFields) {
+std::string uploadedCubeScene(const std::string& meshFields) {
     return R"({"image": {"width": 64, "height": 64},
   "camera": {"position": [2, 1.5, 2.5]},
   "lights": [{"type": "directional", "direction": [-1, -1.5, -2]}],
@@ -38,7 +38,7 @@ std::string cubeScene(const std::string& meshFields) {
 
 std::string meshField(const std::string& id) { return "\"mesh\": \"" + id + "\""; }
 
-int litPixels(const test::DecodedImage& image) {
+int litPixelCount(const test::DecodedImage& image) {
     int lit = 0;
     for (int y = 0; y < image.spec.height; ++y) {
         for (int x = 0; x < image.spec.width; ++x) lit += image.at(x, y, 0) > 0.02f;
@@ -46,7 +46,7 @@ int litPixels(const test::DecodedImage& image) {
     return lit;
 }
 
-bool hasPointer(const json& problem, const std::string& pointer, const std::string& detailPart) {
+bool hasProblemAt(const json& problem, const std::string& pointer, const std::string& detailPart) {
     for (const json& e : problem.value("errors", json::array())) {
         if (e.value("pointer", "") == pointer && e.value("detail", "").find(detailPart) != std::string::npos) return true;
     }
@@ -133,10 +133,10 @@ ServerProcess* MeshUploadGLTest::small = nullptr;
 fs::path MeshUploadGLTest::folder;
 
 TEST_F(MeshUploadGLTest, AGlbUploadedOnceIsNamedByItsSha256AndDrawsAsTheFileDoes) {
-    write("scene.json", cubeScene(R"("file": "cube.glb")"));
+    write("scene.json", uploadedCubeScene(R"("file": "cube.glb")"));
     const test::DecodedImage sent = cubeSentWithTheScene();
     ASSERT_TRUE(sent.ok);
-    ASSERT_GT(litPixels(sent), 400) << "a 64×64 view of the cube covers some 900 pixels";
+    ASSERT_GT(litPixelCount(sent), 400) << "a 64×64 view of the cube covers some 900 pixels";
 
     const HttpAnswer first = put(*server, "cube.glb", "model/gltf-binary");
     ASSERT_EQ(first.status, 201) << first.body;
@@ -149,31 +149,31 @@ TEST_F(MeshUploadGLTest, AGlbUploadedOnceIsNamedByItsSha256AndDrawsAsTheFileDoes
     EXPECT_EQ(again.status, 200) << "held already: " << again.body;
     EXPECT_EQ(idOf(again), id);
 
-    const test::DecodedImage named = imageOf(server->render(cubeScene(meshField(id))));
+    const test::DecodedImage named = imageOf(server->render(uploadedCubeScene(meshField(id))));
     ASSERT_TRUE(named.ok);
     EXPECT_EQ(named.pixels, sent.pixels) << "the same triangles, the same pixels";
     // Another mesh is another id, and other pixels (not the first one's GPU mesh again).
     const std::string movedId = idOf(put(*server, "moved.glb", "model/gltf-binary"));
     ASSERT_NE(movedId, id);
-    const test::DecodedImage moved = imageOf(server->render(cubeScene(meshField(movedId))));
+    const test::DecodedImage moved = imageOf(server->render(uploadedCubeScene(meshField(movedId))));
     ASSERT_TRUE(moved.ok);
     EXPECT_NE(moved.pixels, named.pixels);
     // The scene's material still overrides the file's, as for a "file".
     const test::DecodedImage red =
-        imageOf(server->render(cubeScene(meshField(id) + R"(, "material": {"color": [1, 0, 0]})")));
+        imageOf(server->render(uploadedCubeScene(meshField(id) + R"(, "material": {"color": [1, 0, 0]})")));
     ASSERT_TRUE(red.ok);
     EXPECT_NE(red.pixels, named.pixels);
 }
 
 TEST_F(MeshUploadGLTest, AnInlineMeshAndAFileSetUploadDrawTheSameCube) {
-    write("scene.json", cubeScene(R"("file": "cube.glb")"));
+    write("scene.json", uploadedCubeScene(R"("file": "cube.glb")"));
     const test::DecodedImage sent = cubeSentWithTheScene();
     const HttpAnswer inline_ = put(*server, "cube.json", "application/json");
     ASSERT_EQ(inline_.status, 201) << inline_.body;
     EXPECT_EQ(idOf(inline_), "sha256:" + sha256Hex(read("cube.json")));
-    const test::DecodedImage fromJson = imageOf(server->render(cubeScene(meshField(idOf(inline_)))));
+    const test::DecodedImage fromJson = imageOf(server->render(uploadedCubeScene(meshField(idOf(inline_)))));
     const std::string object = inlineMesh(test::unitCube()).dump();  // {"indices": …, "normals": …, "positions": …}
-    const test::DecodedImage sentInline = imageOf(server->render(cubeScene(object.substr(1, object.size() - 2))));
+    const test::DecodedImage sentInline = imageOf(server->render(uploadedCubeScene(object.substr(1, object.size() - 2))));
     ASSERT_TRUE(fromJson.ok && sentInline.ok);
     EXPECT_EQ(fromJson.pixels, sentInline.pixels) << "uploaded or inline, one mesh";
 
@@ -183,28 +183,28 @@ TEST_F(MeshUploadGLTest, AnInlineMeshAndAFileSetUploadDrawTheSameCube) {
     ASSERT_EQ(set.status, 201) << set.body;
     const std::string lines = sha256Hex(read("cube.bin")) + "  cube.bin\n" + sha256Hex(read("cube.gltf")) + "  cube.gltf\n";
     EXPECT_EQ(idOf(set), "sha256:" + sha256Hex(lines));
-    const test::DecodedImage fromSet = imageOf(server->render(cubeScene(meshField(idOf(set)))));
+    const test::DecodedImage fromSet = imageOf(server->render(uploadedCubeScene(meshField(idOf(set)))));
     ASSERT_TRUE(fromSet.ok);
     EXPECT_EQ(fromSet.pixels, sent.pixels);
 }
 
 TEST_F(MeshUploadGLTest, AMeshNeverUploadedOrDroppedForRoomIs422UploadIt) {
     const double missesBefore = metric(*small, "phongd_mesh_store_misses_total");
-    const HttpAnswer never = small->render(cubeScene(meshField("sha256:" + std::string(64, '0'))));
+    const HttpAnswer never = small->render(uploadedCubeScene(meshField("sha256:" + std::string(64, '0'))));
     ASSERT_EQ(never.status, 422) << never.body;
-    EXPECT_TRUE(hasPointer(problemOf(never), "/objects/0/mesh", "unknown mesh, upload it")) << never.body;
+    EXPECT_TRUE(hasProblemAt(problemOf(never), "/objects/0/mesh", "unknown mesh, upload it")) << never.body;
 
     const std::string cube = idOf(put(*small, "cube.glb", "model/gltf-binary"));
-    ASSERT_EQ(small->render(cubeScene(meshField(cube))).status, 200);
+    ASSERT_EQ(small->render(uploadedCubeScene(meshField(cube))).status, 200);
     const HttpAnswer second = put(*small, "moved.glb", "model/gltf-binary");
     const std::string moved = idOf(second);
     ASSERT_FALSE(moved.empty()) << second.body;
     EXPECT_EQ(metric(*small, "phongd_mesh_store_entries"), 1) << second.body;
     // --mesh-store-bytes 800 holds one cube: the first was dropped for the second.
-    const HttpAnswer dropped = small->render(cubeScene(meshField(cube)));
+    const HttpAnswer dropped = small->render(uploadedCubeScene(meshField(cube)));
     ASSERT_EQ(dropped.status, 422) << dropped.body;
-    EXPECT_TRUE(hasPointer(problemOf(dropped), "/objects/0/mesh", "unknown mesh, upload it")) << dropped.body;
-    EXPECT_EQ(small->render(cubeScene(meshField(moved))).status, 200);
+    EXPECT_TRUE(hasProblemAt(problemOf(dropped), "/objects/0/mesh", "unknown mesh, upload it")) << dropped.body;
+    EXPECT_EQ(small->render(uploadedCubeScene(meshField(moved))).status, 200);
     EXPECT_EQ(metric(*small, "phongd_mesh_store_evictions_total"), 1);
     EXPECT_EQ(metric(*small, "phongd_mesh_uploads_total"), 2);
     EXPECT_EQ(metric(*small, "phongd_mesh_store_hits_total"), 2);
@@ -215,46 +215,46 @@ TEST_F(MeshUploadGLTest, AMeshNeverUploadedOrDroppedForRoomIs422UploadIt) {
     EXPECT_LE(bytes, 800);
     // Uploaded again, it is back.
     EXPECT_EQ(put(*small, "cube.glb", "model/gltf-binary").status, 201);
-    EXPECT_EQ(small->render(cubeScene(meshField(cube))).status, 200);
+    EXPECT_EQ(small->render(uploadedCubeScene(meshField(cube))).status, 200);
 }
 
 TEST_F(MeshUploadGLTest, ABadUploadIsRefusedStoresNothingAndTheServerGoesOn) {
     const double entries = metric(*server, "phongd_mesh_store_entries");
     HttpAnswer answer = put(*server, "garbage.glb", "model/gltf-binary");
     ASSERT_EQ(answer.status, 422) << answer.body;
-    EXPECT_TRUE(hasPointer(problemOf(answer), "", "mesh.glb is a .glb")) << answer.body;
+    EXPECT_TRUE(hasProblemAt(problemOf(answer), "", "mesh.glb is a .glb")) << answer.body;
 
     write("extra.json", R"({"positions": [0, 0, 0, 1, 0, 0, 0, 1, 0], "material": {"color": 1}})");
     answer = put(*server, "extra.json", "application/json");
     ASSERT_EQ(answer.status, 422) << answer.body;
-    EXPECT_TRUE(hasPointer(problemOf(answer), "/material", "is not a field of an uploaded mesh")) << answer.body;
+    EXPECT_TRUE(hasProblemAt(problemOf(answer), "/material", "is not a field of an uploaded mesh")) << answer.body;
 
     write("short.json", R"({"positions": [0, 0, 0, 1, 0, 0, 0, 1, 0], "indices": [0, 1, 5]})");
     answer = put(*server, "short.json", "application/json");
     ASSERT_EQ(answer.status, 422) << answer.body;
-    EXPECT_TRUE(hasPointer(problemOf(answer), "/indices/2", "must be < the vertex count 3")) << answer.body;
+    EXPECT_TRUE(hasProblemAt(problemOf(answer), "/indices/2", "must be < the vertex count 3")) << answer.body;
 
     write("malformed.json", R"({"positions": [0, 0)");
     EXPECT_EQ(put(*server, "malformed.json", "application/json").status, 400);
     EXPECT_EQ(put(*server, "cube.glb", "image/png").status, 415);
     answer = server->curl({"-X", "PUT", "-F", "cube.bin=@" + (folder / "cube.bin").string(), server->url("/v1/meshes")});
     ASSERT_EQ(answer.status, 422) << answer.body;
-    EXPECT_TRUE(hasPointer(problemOf(answer), "", "one part named as a .gltf, .glb or .obj")) << answer.body;
+    EXPECT_TRUE(hasProblemAt(problemOf(answer), "", "one part named as a .gltf, .glb or .obj")) << answer.body;
 
     // An id that is no id, and an id beside inline triangles.
-    answer = server->render(cubeScene(R"("mesh": "sha256:XYZ")"));
+    answer = server->render(uploadedCubeScene(R"("mesh": "sha256:XYZ")"));
     ASSERT_EQ(answer.status, 422) << answer.body;
-    EXPECT_TRUE(hasPointer(problemOf(answer), "/objects/0/mesh", "must be the id of an uploaded mesh")) << answer.body;
-    answer = server->render(cubeScene(meshField("sha256:" + std::string(64, 'a')) + R"(, "positions": [0, 0, 0])"));
+    EXPECT_TRUE(hasProblemAt(problemOf(answer), "/objects/0/mesh", "must be the id of an uploaded mesh")) << answer.body;
+    answer = server->render(uploadedCubeScene(meshField("sha256:" + std::string(64, 'a')) + R"(, "positions": [0, 0, 0])"));
     ASSERT_EQ(answer.status, 422) << answer.body;
-    EXPECT_TRUE(hasPointer(problemOf(answer), "/objects/0/positions", "cannot be combined with mesh")) << answer.body;
+    EXPECT_TRUE(hasProblemAt(problemOf(answer), "/objects/0/positions", "cannot be combined with mesh")) << answer.body;
 
     EXPECT_EQ(metric(*server, "phongd_mesh_store_entries"), entries) << "nothing was stored";
     ASSERT_TRUE(server->alive());
     const std::string id = idOf(put(*server, "cube.glb", "model/gltf-binary"));
-    const test::DecodedImage image = imageOf(server->render(cubeScene(meshField(id))));
+    const test::DecodedImage image = imageOf(server->render(uploadedCubeScene(meshField(id))));
     ASSERT_TRUE(image.ok);
-    EXPECT_GT(litPixels(image), 400);
+    EXPECT_GT(litPixelCount(image), 400);
 }
 
 }  // namespace

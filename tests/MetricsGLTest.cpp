@@ -21,7 +21,7 @@ namespace {
 using test::HttpAnswer;
 using test::ServerProcess;
 
-const std::string& kTextbookSphere = test::textbookSphereScene();
+const std::string& kSphereScene = test::textbookSphereScene();
 
 // One sample line of the exposition: name{label="value",...} number.
 struct Sample {
@@ -102,14 +102,14 @@ TEST(MetricsGLTest, RendersMoveEveryCountByExactlyTheirNumber) {
     EXPECT_GE(valueOf(before, "phongd_workers"), 1.0);
 
     const std::map<std::string, std::string> rendered{{"route", "/v1/render"}, {"method", "POST"}, {"status", "200"}};
-    ASSERT_EQ(postRender(server, kTextbookSphere).status, 200);
+    ASSERT_EQ(postRender(server, kSphereScene).status, 200);
     const std::vector<Sample> afterOne = scrape(server);
     const double trianglesPerFrame =
         valueOf(afterOne, "phongd_triangles_drawn_total") - valueOf(before, "phongd_triangles_drawn_total");
     EXPECT_GT(trianglesPerFrame, 100.0) << "a tessellated sphere";
 
     constexpr int kRenders = 7;
-    for (int i = 0; i < kRenders; ++i) ASSERT_EQ(postRender(server, kTextbookSphere).status, 200);
+    for (int i = 0; i < kRenders; ++i) ASSERT_EQ(postRender(server, kSphereScene).status, 200);
     // A request the service does not route, and a bad scene: counted under their own labels.
     EXPECT_EQ(server.curl({server.url("/no/such/path")}).status, 404);
     EXPECT_EQ(postRender(server, "{\"objects\": 3}").status, 422);
@@ -153,7 +153,7 @@ TEST(MetricsGLTest, RendersMoveEveryCountByExactlyTheirNumber) {
 TEST(MetricsGLTest, APastDeadlineIsCountedAs504) {
     ServerProcess server({"--workers", "1", "--deadline-ms", "1", "--cache-bytes", "0"});
     const std::vector<Sample> before = scrape(server);
-    EXPECT_EQ(postRender(server, kTextbookSphere).status, 504);
+    EXPECT_EQ(postRender(server, kSphereScene).status, 504);
     const std::vector<Sample> after = scrape(server);
     EXPECT_EQ(valueOf(after, "phongd_deadline_exceeded_total") - valueOf(before, "phongd_deadline_exceeded_total"), 1);
     EXPECT_EQ(valueOf(after, "phongd_http_requests_total", {{"route", "/v1/render"}, {"status", "504"}}), 1);
@@ -231,12 +231,12 @@ TEST(MetricsGLTest, TheProcessFiguresAreTheProcesss) {
 TEST(MetricsGLTest, EveryRequestIsTimedWithWhatBecameOfIt) {
     ServerProcess server({"--workers", "1"});  // the image cache on (the default)
     const std::vector<Sample> before = scrape(server);
-    const HttpAnswer first = postRender(server, kTextbookSphere);  // rendered: a miss
+    const HttpAnswer first = postRender(server, kSphereScene);  // rendered: a miss
     ASSERT_EQ(first.status, 200);
-    ASSERT_EQ(postRender(server, kTextbookSphere).status, 200);  // from the cache
+    ASSERT_EQ(postRender(server, kSphereScene).status, 200);  // from the cache
     const HttpAnswer notModified =
         server.curl({"-X", "POST", "-H", "Content-Type: application/json", "-H", "If-None-Match: " + first.header("etag"),
-                     "--data-binary", kTextbookSphere, server.url("/v1/render")});
+                     "--data-binary", kSphereScene, server.url("/v1/render")});
     ASSERT_EQ(notModified.status, 304);
     EXPECT_EQ(postRender(server, "{\"objects\": 3}").status, 422);
     const HttpAnswer compared = server.curl({"-X", "POST", "-H", "Content-Type: application/json", "--data-binary",

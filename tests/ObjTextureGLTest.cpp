@@ -45,7 +45,7 @@ Scene texturedSquare(const std::string& obj, const std::string& shading, MemoryF
 }
 
 // Pixel (x, row from the top) of a float RGBA frame whose rows are bottom-up.
-glm::dvec3 pixel(const Image& image, int x, int rowFromTop) {
+glm::dvec3 pixelAt(const Image& image, int x, int rowFromTop) {
     const std::size_t at = 4 * (std::size_t(image.height - 1 - rowFromTop) * std::size_t(image.width) + std::size_t(x));
     return glm::dvec3(image.floats[at], image.floats[at + 1], image.floats[at + 2]);
 }
@@ -94,7 +94,7 @@ TEST_P(ObjTextureGLTest, TheMapIsTheRightWayUp) {
     // corner texels (u, v' ≈ 1/8 and 7/8), where the bilinear lookup is the
     // texel's own value (10 of 255 is 0.003 linear; 190 is 0.51). The
     // neighbouring texels (70, 130 of 255: 0.06, 0.22) are told apart.
-    const glm::dvec3 topLeft = pixel(image, 18, 18), bottomRight = pixel(image, 77, 77);
+    const glm::dvec3 topLeft = pixelAt(image, 18, 18), bottomRight = pixelAt(image, 77, 77);
     EXPECT_LT(topLeft.g, 0.03) << "top row: green " << topLeft.g;
     EXPECT_LT(topLeft.r, 0.03) << "left column: red " << topLeft.r;
     EXPECT_GT(bottomRight.g, 0.4) << "bottom row: green " << bottomRight.g;

@@ -24,12 +24,12 @@ using test::HttpAnswer;
 using test::ServerProcess;
 
 // Minutes of ray casting on one thread: a job only a cancel ends early.
-const std::string kLongReference = R"({"image": {"width": 1024, "height": 1024},
+const std::string kSlowReference = R"({"image": {"width": 1024, "height": 1024},
     "objects": [{"type": "sphere"}], "render": {"shading": "reference", "reference_samples": 16}})";
-const std::string kSmallReference = R"({"image": {"width": 16, "height": 16},
+const std::string kQuickReference = R"({"image": {"width": 16, "height": 16},
     "objects": [{"type": "sphere"}], "render": {"shading": "reference"}})";
 
-std::string post(const std::string& scene) {
+std::string postScene(const std::string& scene) {
     return "POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: " +
            std::to_string(scene.size()) + "\r\n\r\n" + scene;
 }
@@ -41,7 +41,7 @@ TEST(HttpQueueGLTest, AFullQueueAnswers503WithRetryAfter) {
     for (int i = 0; i < 2; ++i) {  // the first runs, the second waits in the queue: it is full
         const int fd = server.connectSocket(20000);
         ASSERT_GE(fd, 0);
-        const std::string request = post(kLongReference);
+        const std::string request = postScene(kSlowReference);
         ASSERT_EQ(send(fd, request.data(), request.size(), MSG_NOSIGNAL), static_cast<ssize_t>(request.size()));
         clients.push_back(fd);
         // Until /v1/ready sees the job where it should be: running, then queued.
@@ -57,7 +57,7 @@ TEST(HttpQueueGLTest, AFullQueueAnswers503WithRetryAfter) {
               std::string::npos);
 
     const HttpAnswer refused = server.curl({"--max-time", "20", "-X", "POST", "-H", "Content-Type: application/json",
-                                            "--data-binary", kSmallReference, server.url("/v1/render")});
+                                            "--data-binary", kQuickReference, server.url("/v1/render")});
     EXPECT_EQ(refused.status, 503) << refused.body;
     EXPECT_EQ(refused.header("retry-after"), "1");
     EXPECT_EQ(refused.header("content-type"), "application/problem+json");
@@ -69,7 +69,7 @@ TEST(HttpQueueGLTest, AFullQueueAnswers503WithRetryAfter) {
     HttpAnswer after;
     for (int tries = 0; tries < 200 && after.status != 200; ++tries) {
         after = server.curl({"--max-time", "20", "-X", "POST", "-H", "Content-Type: application/json",
-                             "--data-binary", kSmallReference, server.url("/v1/render")});
+                             "--data-binary", kQuickReference, server.url("/v1/render")});
         if (after.status != 200) std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     EXPECT_EQ(after.status, 200) << "the queue has room once its jobs are gone";

@@ -46,7 +46,7 @@ std::string stripScene(int quads, const std::string& normalZ, const std::string&
     return R"({"objects": [)" + stripObject(quads, normalZ, lift) + "]}";
 }
 
-const TriangleMesh& meshOf(const ParseResult& result) {
+const TriangleMesh& digestedMesh(const ParseResult& result) {
     return std::get<TriangleMesh>(result.scene->objects.at(0).shape);
 }
 
@@ -81,8 +81,8 @@ TEST(SceneDigest, MeshesThatDifferInOneArrayDifferInDigest) {
     const ParseResult down = parseScene(stripScene(8, "-1", "0.5"), Limits{}, "context");
     const ParseResult lifted = parseScene(stripScene(8, "1", "0.75"), Limits{}, "context");
     ASSERT_TRUE(up.ok() && down.ok() && lifted.ok());
-    EXPECT_NE(meshOf(up).contentDigest, meshOf(down).contentDigest);
-    EXPECT_NE(meshOf(up).contentDigest, meshOf(lifted).contentDigest);
+    EXPECT_NE(digestedMesh(up).contentDigest, digestedMesh(down).contentDigest);
+    EXPECT_NE(digestedMesh(up).contentDigest, digestedMesh(lifted).contentDigest);
     EXPECT_NE(up.digest, down.digest);
     EXPECT_NE(up.digest, lifted.digest);
 }

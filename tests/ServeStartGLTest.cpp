@@ -24,7 +24,7 @@ namespace {
 using test::HttpAnswer;
 using test::ServerProcess;
 
-std::string readFile(const std::string& path) {
+std::string readLog(const std::string& path) {
     std::ifstream file(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
 }
@@ -50,8 +50,8 @@ TEST(ServeStartGLTest, ASecondServeOnABusyPortExitsSixtyNine) {
                                             "--workers", "1"},
                                            "", "/dev/null", log);
     // Its workers start (a GL context each) before it binds: seconds on a loaded machine.
-    EXPECT_EQ(exitStatusWithin(second, 60000), 69) << readFile(log);
-    const std::string text = readFile(log);
+    EXPECT_EQ(exitStatusWithin(second, 60000), 69) << readLog(log);
+    const std::string text = readLog(log);
     EXPECT_NE(text.find("\"msg\":\"cannot listen\""), std::string::npos) << text;
     EXPECT_EQ(text.find("\"msg\":\"listening\""), std::string::npos) << text;
     std::remove(log.c_str());

@@ -116,9 +116,9 @@ std::string readGolden(const std::string& name) {
     return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
 }
 
-using Param = std::tuple<std::string, Backend>;
+using ProgramParam = std::tuple<std::string, Backend>;
 
-class SpecialisedGoldenGLTest : public testing::TestWithParam<Param> {};
+class SpecialisedGoldenGLTest : public testing::TestWithParam<ProgramParam> {};
 
 // At the silhouette's level of each object, as these scenes were drawn before
 // the error budget: at the finer levels it may choose, triangles get smaller
@@ -141,7 +141,7 @@ TEST_P(SpecialisedGoldenGLTest, MatchesTheGeneralProgram) {
 INSTANTIATE_TEST_SUITE_P(Catalogue, SpecialisedGoldenGLTest,
                          testing::Combine(testing::ValuesIn(goldenScenes()),
                                           testing::Values(Backend::Egl, Backend::OsMesa)),
-                         [](const testing::TestParamInfo<Param>& p) {
+                         [](const testing::TestParamInfo<ProgramParam>& p) {
                              return std::get<0>(p.param) + "_" + toString(std::get<1>(p.param));
                          });
 

@@ -14,12 +14,12 @@ glm::dvec3 vertexAt(const std::vector<float>& data, std::uint32_t index) {
     return {data[3 * index], data[3 * index + 1], data[3 * index + 2]};
 }
 
-std::vector<Shape> primitives() {
+std::vector<Shape> primitiveShapes() {
     return {Sphere{}, Plane{}, Box{}, Cylinder{}, Torus{}};
 }
 
 TEST(Tessellation, TriangleCountPredictsTheMesh) {
-    for (const Shape& shape : primitives()) {
+    for (const Shape& shape : primitiveShapes()) {
         for (int level : {1, 2, 3, 8, 31}) {
             const MeshData mesh = tessellate(shape, level);
             EXPECT_EQ(static_cast<long long>(mesh.triangleCount()), triangleCount(shape, level))
@@ -31,7 +31,7 @@ TEST(Tessellation, TriangleCountPredictsTheMesh) {
 
 TEST(Tessellation, TrianglesWindCounterClockwiseAroundTheirNormals) {
     // The front face, and so two-sided lighting, depends on it.
-    for (const Shape& shape : primitives()) {
+    for (const Shape& shape : primitiveShapes()) {
         const MeshData mesh = tessellate(shape, 6);
         for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
             const std::uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1], c = mesh.indices[3 * t + 2];

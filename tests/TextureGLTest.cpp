@@ -56,9 +56,9 @@ std::string texturedQuad(int wrap, int filter) {
     return encodeBase64(test::glbOf(model));
 }
 
-using Param = std::tuple<int, int, Backend>;  // wrap, filter, backend
+using SamplerParam = std::tuple<int, int, Backend>;  // wrap, filter, backend
 
-class TextureGLTest : public testing::TestWithParam<Param> {
+class TextureGLTest : public testing::TestWithParam<SamplerParam> {
 protected:
     // The scene is parsed before any renderer (which installs it) is made.
     void SetUp() override { installTextureDecoder(); }
@@ -113,7 +113,7 @@ INSTANTIATE_TEST_SUITE_P(
                                      TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT),
                      testing::Values(TINYGLTF_TEXTURE_FILTER_NEAREST, TINYGLTF_TEXTURE_FILTER_LINEAR),
                      testing::Values(Backend::Egl, Backend::OsMesa)),
-    [](const testing::TestParamInfo<Param>& p) {
+    [](const testing::TestParamInfo<SamplerParam>& p) {
         const int wrapMode = std::get<0>(p.param);
         const int filterMode = std::get<1>(p.param);
         return std::string(wrapMode == TINYGLTF_TEXTURE_WRAP_REPEAT ? "repeat"

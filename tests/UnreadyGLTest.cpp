@@ -15,7 +15,7 @@ namespace {
 using test::HttpAnswer;
 using test::ServerProcess;
 
-const std::string& kTextbookSphere = test::textbookSphereScene();
+const std::string& kTextbook = test::textbookSphereScene();
 
 TEST(LoadUnreadyGLTest, SigtermTurnsReadyTo503WhileStillServing) {
     // Long enough for the few requests below on a busy machine; nothing here
@@ -28,7 +28,7 @@ TEST(LoadUnreadyGLTest, SigtermTurnsReadyTo503WhileStillServing) {
     EXPECT_EQ(ready.status, 503) << ready.body;
     EXPECT_NE(ready.body.find("the service is stopping"), std::string::npos) << ready.body;
     // Still accepting, still rendering, still alive.
-    EXPECT_EQ(server.render(kTextbookSphere).status, 200);
+    EXPECT_EQ(server.render(kTextbook).status, 200);
     EXPECT_EQ(server.curl({server.url("/v1/health")}).status, 200);
     EXPECT_TRUE(server.alive());
     // A second signal ends the wait at once, as it ends a drain.
