@@ -4,12 +4,17 @@
 #include "JsonStringScan.h"
 #include "WorkBudget.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <system_error>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace phongd {
 
@@ -41,29 +46,96 @@ __attribute__((noinline)) void cellsBecomeFloats(PackedNumbers& packed) {
 inline void appendCell(PackedNumbers& packed, bool isIndex, double asDouble) {
     if (packed.asIndices && !isIndex) cellsBecomeFloats(packed);
     if (!isIndex) {
-        if (packed.nonIndices.size() < 64) packed.nonIndices.push_back(packed.cells.size());
+        if (packed.nonIndexCount < 64) packed.nonIndices.push_back(packed.cells.size());  // nonIndices.size() < 64
         ++packed.nonIndexCount;
     }
     packed.cells.push_back(packed.asIndices ? static_cast<std::uint32_t>(asDouble) : cellOf(floatBits(asDouble)));
 }
 
+// Each number is a unit of the request's work, as each number the plain
+// reader reads is; they are counted this many at a time, ahead of reading
+// them, a call per number costing more than a short number's read.
+constexpr std::uint64_t kNumbersPerBudgetCheck = 64;
+
+// Where the elements of an array of numbers end: its separators (',' and
+// ']') found 64 bytes at a time. Each number's read then starts where the
+// last separator was found, not where the last number's read ended, so that
+// the reads of successive numbers need not wait for each other (the
+// processor runs several at once); each read is checked to end at the
+// separator, or at white space before it.
+class SeparatorScan {
+public:
+    explicit SeparatorScan(std::string_view text) : m_text(text) {}
+
+    // The first ',' or ']' at or after `at`, or the text's size.
+    std::size_t next(std::size_t at) {
+        while (at < m_text.size()) {
+            const std::size_t block = at & ~std::size_t(63);
+            if (block != m_block || !m_loaded) load(block);
+            const std::uint64_t ahead = m_mask >> (at - block);
+            if (ahead) return at + std::size_t(__builtin_ctzll(ahead));
+            at = block + 64;
+        }
+        return m_text.size();
+    }
+
+private:
+    void load(std::size_t block) {
+        m_block = block;
+        m_loaded = true;
+        m_mask = 0;
+        const char* bytes = m_text.data() + block;
+#if defined(__SSE2__)
+        if (block + 64 <= m_text.size()) {
+            for (int part = 0; part < 4; ++part) {
+                const __m128i chunk = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + 16 * part));
+                const __m128i hits = _mm_or_si128(_mm_cmpeq_epi8(chunk, _mm_set1_epi8(',')),
+                                                  _mm_cmpeq_epi8(chunk, _mm_set1_epi8(']')));
+                m_mask |= std::uint64_t(std::uint32_t(_mm_movemask_epi8(hits)) & 0xffffu) << (16 * part);
+            }
+            return;
+        }
+#endif
+        const std::size_t end = std::min(block + 64, m_text.size());
+        for (std::size_t k = block; k < end; ++k) {
+            if (m_text[k] == ',' || m_text[k] == ']') m_mask |= std::uint64_t(1) << (k - block);
+        }
+    }
+
+    std::string_view m_text;
+    std::size_t m_block = 0;
+    bool m_loaded = false;
+    std::uint64_t m_mask = 0;  // bit k: text[m_block + k] is a separator
+};
+
 // The array at text[i] ('['), numbers only: its end (one past ']'), or 0.
 std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packed) {
     const std::size_t n = text.size();
+    SeparatorScan separators(text);
     ++i;
     while (i < n && isSpace(text[i])) ++i;
+    std::uint64_t counted = 0;  // numbers counted in the budget and not read yet
     while (true) {
-        checkWorkBudget();  // a unit of the request's work, as each number the plain reader reads is
+        if (counted == 0) {
+            checkWorkBudget(kNumbersPerBudgetCheck);
+            counted = kNumbersPerBudgetCheck;
+        }
+        --counted;
+        const std::size_t separator = separators.next(i);
+        if (separator >= n) return 0;
         const JsonNumber number = readJsonNumber(text, i);
         if (number.end == 0) return 0;
-        i = number.end;
+        if (number.end != separator) {  // white space, else something that makes the array no numbers-only one
+            std::size_t after = number.end;
+            while (after < separator && isSpace(text[after])) ++after;
+            if (after != separator) return 0;
+        }
         appendCell(packed, number.isIndex, number.value);
-        while (i < n && isSpace(text[i])) ++i;
-        if (i >= n) return 0;
-        if (text[i] == ']') return i + 1;
-        if (text[i] != ',') return 0;
-        ++i;
-        while (i < n && isSpace(text[i])) ++i;
+        if (text[separator] == ']') return separator + 1;
+        i = separator + 1;
+        if (i < n && isSpace(text[i])) {
+            while (i < n && isSpace(text[i])) ++i;
+        }
     }
 }
 

@@ -12,6 +12,8 @@
 // double, bit for bit. Every other number goes to std::from_chars, which is
 // correctly rounded as well.
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <string_view>
 
 namespace phongd {
@@ -26,6 +28,193 @@ struct JsonNumber {
 // digits on both sides of '.'). end is 0 where the text is no number, where
 // an integer does not fit nlohmann's 64 bits (it reads it as a float), and
 // where a float is not finite: nlohmann refuses or reads those itself.
+//
+// Defined here, inline, so that the array loop that calls it keeps the
+// number in registers: a call per number, its answer returned through
+// memory, cost more than reading the number.
 JsonNumber readJsonNumber(std::string_view text, std::size_t i);
+
+namespace jsonNumber {
+
+inline bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+// 10^0 … 10^22: every one exact as a double (5^22 < 2^53).
+inline constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                   1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+inline constexpr std::uint64_t kExactSignificand = std::uint64_t(1) << 53;
+inline constexpr int kMaxDigits = 19;  // 10^19 − 1 < 2^64: the gathered digits cannot wrap
+inline constexpr std::uint64_t kIntegerPowersOfTen[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+
+// Eight bytes of text as one word, the first byte lowest, each XORed with
+// '0': a digit's byte becomes its value 0…9, any other byte something else.
+inline std::uint64_t digitValuesAt(const char* bytes) {
+    std::uint64_t word;
+    std::memcpy(&word, bytes, sizeof word);
+    return word ^ 0x3030303030303030u;
+}
+
+// How many of the word's bytes, from the first, are digits: a byte is one
+// where its value is below 10, i.e. where adding 0x76 to its low seven bits
+// leaves the top bit clear and that bit was clear already (no carry leaves a
+// byte: 0x7f + 0x76 < 0x100).
+inline int leadingDigits(std::uint64_t values) {
+    const std::uint64_t notDigit =
+        (((values & 0x7f7f7f7f7f7f7f7fu) + 0x7676767676767676u) | values) & 0x8080808080808080u;
+    return notDigit ? __builtin_ctzll(notDigit) / 8 : 8;
+}
+
+// The number written by eight digit values, the first the most significant
+// (leading zeros allowed): pairs, then fours, then all eight, each step one
+// multiplication of the whole word (the SWAR conversion simdjson uses).
+inline std::uint64_t eightDigitsValue(std::uint64_t values) {
+    values = (values * 10) + (values >> 8);  // each byte pair: 10·first + second
+    values = (((values & 0x000000ff000000ffu) * (100 + (1000000ull << 32))) +
+              (((values >> 16) & 0x000000ff000000ffu) * (1 + (10000ull << 32)))) >>
+             32;
+    return values & 0xffffffffu;
+}
+
+// Steps over the digits that start at text[i], eight at a time where eight
+// bytes are left: adds their count to `count`, and their value to `digits`
+// while the count stays within kMaxDigits (past it the digits are never
+// used: such a number goes to from_chars). Returns the index after them.
+inline std::size_t digitRun(std::string_view text, std::size_t i, std::uint64_t& digits, int& count) {
+    const std::size_t n = text.size();
+    while (i + 8 <= n) {
+        const std::uint64_t values = digitValuesAt(text.data() + i);
+        const int run = leadingDigits(values);
+        if (run == 0) return i;
+        // Shifted up, the bytes past the run drop off and the run reads as
+        // eight digits with leading zeros.
+        if (count + run <= kMaxDigits) digits = digits * kIntegerPowersOfTen[run] + eightDigitsValue(values << (8 * (8 - run)));
+        count += run;
+        i += run;
+        if (run < 8) return i;
+    }
+    for (; i < n && isDigit(text[i]); ++i, ++count) {
+        if (count < kMaxDigits) digits = digits * 10 + std::uint64_t(text[i] - '0');
+    }
+    return i;
+}
+
+// The number text[first, last) as nlohmann would read it, by std::from_chars:
+// what the one-operation path leaves (past 19 digits, 2^53 or 10^±22).
+JsonNumber readByFromChars(const char* first, const char* last, bool integer, bool negative, JsonNumber number);
+
+// The bytes readShortNumber may look at from the number's first.
+inline constexpr std::size_t kShortNumberBytes = 17;
+
+// The common short number, [-]d{1,7}[.d{1,7}] with no exponent, read with
+// one eight-byte look at each of its digit runs and no loop: what a mesh's
+// writer spells nearly every number as. The same operations as the general
+// reading below, so the same double. false leaves the number to that
+// reading (a longer run, an exponent, a leading zero, no digit, …).
+inline bool readShortNumber(const char* text, std::size_t i, JsonNumber& number) {
+    const char* p = text + i;
+    const bool negative = *p == '-';
+    p += negative;
+    const std::uint64_t integerValues = digitValuesAt(p);
+    const int integerRun = leadingDigits(integerValues);
+    if (integerRun == 0 || integerRun == 8 || (integerRun > 1 && *p == '0')) return false;
+    // One digit (a coordinate's "0." or "-1."), else the run shifted up: the
+    // bytes past it drop off and it reads as eight digits with leading zeros.
+    const std::uint64_t integerPart =
+        integerRun == 1 ? (integerValues & 0xff) : eightDigitsValue(integerValues << (8 * (8 - integerRun)));
+    p += integerRun;
+    if (*p != '.') {
+        if ((*p | 0x20) == 'e') return false;
+        number.end = std::size_t(p - text);
+        if (negative) {  // number_integer; "-0" is 0, an index
+            const std::int64_t v = -std::int64_t(integerPart);
+            number.isIndex = v >= 0;
+            number.value = double(v);
+        } else {  // number_unsigned, at most 7 digits: an index
+            number.isIndex = true;
+            number.value = double(integerPart);
+        }
+        return true;
+    }
+    ++p;
+    const std::uint64_t fractionValues = digitValuesAt(p);
+    const int fractionRun = leadingDigits(fractionValues);
+    if (fractionRun == 0 || fractionRun == 8 || (p[fractionRun] | 0x20) == 'e') return false;
+    // At most 14 digits: below 2^53, and the scale within 10^-7, as Clinger's path wants.
+    const std::uint64_t digits = integerPart * kIntegerPowersOfTen[fractionRun] +
+                                 eightDigitsValue(fractionValues << (8 * (8 - fractionRun)));
+    const double magnitude = double(digits) / kPowersOfTen[fractionRun];
+    number.end = std::size_t(p + fractionRun - text);
+    number.isIndex = false;
+    number.value = negative ? -magnitude : magnitude;
+    return true;
+}
+
+}  // namespace jsonNumber
+
+inline JsonNumber readJsonNumber(std::string_view text, std::size_t i) {
+    using namespace jsonNumber;
+    const std::size_t start = i, n = text.size();
+    if (i + kShortNumberBytes <= n) {
+        JsonNumber number;
+        if (readShortNumber(text.data(), i, number)) return number;
+    }
+    const bool negative = i < n && text[i] == '-';
+    if (negative) ++i;
+    std::uint64_t digits = 0;  // every digit of the number, integer part and fraction, while at most kMaxDigits
+    int digitCount = 0;
+    if (i < n && text[i] == '0') {
+        ++i;
+        ++digitCount;
+    } else if (i < n && isDigit(text[i])) {
+        i = digitRun(text, i, digits, digitCount);
+    } else {
+        return {};
+    }
+    bool integer = true;
+    int fractionDigits = 0;
+    if (i < n && text[i] == '.') {
+        ++i;
+        if (i >= n || !isDigit(text[i])) return {};
+        const int before = digitCount;
+        i = digitRun(text, i, digits, digitCount);
+        fractionDigits = digitCount - before;
+        integer = false;
+    }
+    int exponent = 0;
+    if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+        ++i;
+        const bool negativeExponent = i < n && text[i] == '-';
+        if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+        if (i >= n || !isDigit(text[i])) return {};
+        for (; i < n && isDigit(text[i]); ++i) {
+            if (exponent < 100000) exponent = exponent * 10 + (text[i] - '0');  // far past any double's range
+        }
+        if (negativeExponent) exponent = -exponent;
+        integer = false;
+    }
+
+    JsonNumber number;
+    number.end = i;
+    if (digitCount <= kMaxDigits) {
+        if (integer && !negative) {  // number_unsigned: the digits are the value
+            number.isIndex = digits <= UINT32_MAX;
+            number.value = double(digits);
+            return number;
+        }
+        if (integer && digitCount < kMaxDigits) {  // number_integer, well inside int64's range
+            const std::int64_t v = -std::int64_t(digits);
+            number.isIndex = v >= 0;  // "-0"
+            number.value = double(v);
+            return number;
+        }
+        const int scale = exponent - fractionDigits;  // the value is ±digits · 10^scale
+        if (!integer && digits <= kExactSignificand && scale >= -22 && scale <= 22) {
+            const double significand = double(digits);  // exact
+            const double magnitude = scale < 0 ? significand / kPowersOfTen[-scale] : significand * kPowersOfTen[scale];
+            number.value = negative ? -magnitude : magnitude;
+            return number;
+        }
+    }
+    return readByFromChars(text.data() + start, text.data() + i, integer, negative, number);
+}
 
 }  // namespace phongd

@@ -28,12 +28,31 @@ void WorkBudget::check() {
     if (m_spent) throw WorkBudgetSpent(*m_spent);
 }
 
+void WorkBudget::check(std::uint64_t units) {
+    while (units > 0) {
+        const std::uint64_t untilStride = kStride - m_checks % kStride;
+        if (units < untilStride) {
+            if (m_spent) throw WorkBudgetSpent(*m_spent);
+            m_checks += units;
+            return;
+        }
+        // Up to the stride's last unit, which check() counts and looks at the clock for.
+        m_checks += untilStride - 1;
+        units -= untilStride;
+        check();
+    }
+}
+
 WorkBudget::Scope::Scope(WorkBudget& budget) : m_previous(t_budget) { t_budget = &budget; }
 
 WorkBudget::Scope::~Scope() { t_budget = m_previous; }
 
 void checkWorkBudget() {
     if (t_budget) t_budget->check();
+}
+
+void checkWorkBudget(std::uint64_t units) {
+    if (t_budget) t_budget->check(units);
 }
 
 }  // namespace phongd

@@ -34,6 +34,9 @@ public:
     // Throws WorkBudgetSpent once the deadline has passed or the client has
     // gone. Cheap: it reads the clock only every kStride calls.
     void check();
+    // `units` units at once, as that many calls of check() would count them:
+    // the clock is read at each stride's last unit, as there.
+    void check(std::uint64_t units);
     // The units of work counted by check(), for tests that assert by work.
     std::uint64_t checks() const { return m_checks; }
 
@@ -65,5 +68,8 @@ private:
 
 // One unit of work of the current thread's budget, if it has one.
 void checkWorkBudget();
+// `units` units at once: for a loop whose units are too small to pay a call
+// each (an inline mesh's numbers).
+void checkWorkBudget(std::uint64_t units);
 
 }  // namespace phongd

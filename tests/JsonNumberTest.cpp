@@ -67,6 +67,32 @@ void expectAsNlohmann(const std::string& text) {
     if (parsed.is_number_float()) {  // and strtod's double, what nlohmann calls
         EXPECT_EQ(bitsOf(number.value), bitsOf(std::strtod(text.c_str(), nullptr)));
     }
+    // Inside an array, with text after it: short numbers then take the
+    // one-look path, longer ones are read eight bytes at a time, a digit run
+    // ending anywhere in such a word, digits among the bytes that follow the
+    // number included, and the bytes either side of the digits in ASCII ('/'
+    // and ':') ending it.
+    const bool hasExponent = text.find_first_of("eE") != std::string::npos;
+    const bool hasFraction = text.find('.') != std::string::npos;
+    for (const char* after : {",", "]", ", 12345678", "]12345678901234567890", "/1234567890123456",
+                              ":1234567890123456", "e", "e,1234567890123456", "E]1234567890123456", ".",
+                              ".]1234567890123456"}) {
+        const std::string inArray = "[" + text + after;
+        const JsonNumber within = readJsonNumber(inArray, 1);
+        // An 'e' after a number without one is an exponent without digits, a
+        // '.' after an integer a fraction without digits: no number.
+        if ((after[0] == 'e' || after[0] == 'E') && !hasExponent) {
+            EXPECT_EQ(within.end, 0u) << inArray;
+            continue;
+        }
+        if (after[0] == '.' && !hasExponent && !hasFraction) {
+            EXPECT_EQ(within.end, 0u) << inArray;
+            continue;
+        }
+        EXPECT_EQ(within.end, 1 + text.size()) << inArray;
+        EXPECT_EQ(bitsOf(within.value), bitsOf(number.value)) << inArray;
+        EXPECT_EQ(within.isIndex, number.isIndex) << inArray;
+    }
 }
 
 std::string digitsOf(std::mt19937_64& random, int count, bool leadingZeroAllowed) {

@@ -61,6 +61,34 @@ TEST(WorkBudget, APassedDeadlineStopsTheJsonReaderAtItsFirstStride) {
     EXPECT_EQ(budget.checks(), WorkBudget::kStride);
 }
 
+// Units counted many at once (an inline mesh's numbers, 64 at a time) are
+// counted as that many single units: the clock is read at the same unit, the
+// stride's last, and a budget spent stops there.
+TEST(WorkBudget, UnitsCountedAtOnceCountAsSingleUnits) {
+    WorkBudget single(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    WorkBudget batched(Clock::now() - std::chrono::milliseconds(1), nullptr);
+    std::uint64_t singleUnits = 0, batchedUnits = 0;  // checks that returned
+    try {
+        for (; singleUnits < 10 * WorkBudget::kStride; ++singleUnits) single.check();  // bounded: a bug must not hang
+    } catch (const WorkBudgetSpent&) {
+    }
+    try {
+        batched.check(3);  // off the stride's grid, then in batches across its end
+        for (; batchedUnits < 10 * WorkBudget::kStride; batchedUnits += 100) batched.check(100);
+    } catch (const WorkBudgetSpent&) {
+    }
+    EXPECT_EQ(single.checks(), WorkBudget::kStride);
+    EXPECT_EQ(batched.checks(), WorkBudget::kStride);
+    EXPECT_EQ(singleUnits, WorkBudget::kStride - 1);
+    // Once spent, spent: the next batch throws at once and counts nothing.
+    EXPECT_THROW(batched.check(5), WorkBudgetSpent);
+    EXPECT_EQ(batched.checks(), WorkBudget::kStride);
+
+    WorkBudget ample(Clock::now() + std::chrono::hours(1), nullptr);
+    ample.check(3 * WorkBudget::kStride + 17);
+    EXPECT_EQ(ample.checks(), 3 * WorkBudget::kStride + 17);
+}
+
 TEST(WorkBudget, APassedDeadlineStopsTheObjPassesAtTheirFirstStride) {
     WorkBudget budget(Clock::now() - std::chrono::milliseconds(1), nullptr);
     // The JSON holds a handful of values; the 100,000 lines are the OBJ passes' work.
