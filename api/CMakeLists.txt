@@ -30,3 +30,5 @@ target_sources(phongd_api PRIVATE GltfDataUris.cpp)
 target_sources(phongd_api PRIVATE CreasedNormals.cpp)
 # An inline mesh's numbers, each read in one pass to nlohmann's value (FastArrays.cpp).
 target_sources(phongd_api PRIVATE JsonNumber.cpp)
+# The content digests of meshes read from a scene's files, by what they were read from.
+target_sources(phongd_api PRIVATE MeshDigestMemo.cpp)

@@ -7,6 +7,8 @@
 #include "FieldReader.h"
 #include "GltfLoader.h"
 #include "JsonStringScan.h"
+#include "LimitTable.h"
+#include "MeshDigestMemo.h"
 #include "MeshStore.h"
 #include "ObjLoader.h"
 #include "SceneNames.h"
@@ -70,7 +72,11 @@ public:
 
     const std::string* find(std::string_view name, std::string& problem) const override {
         const std::string* bytes = m_files.find(name, problem);
-        if (bytes && !m_read.count(name)) m_read.emplace(std::string(name), sha256Hex(*bytes));
+        if (bytes) {
+            auto read = m_read.find(name);
+            if (read == m_read.end()) read = m_read.emplace(std::string(name), sha256Hex(*bytes)).first;
+            m_lookups += "\n" + read->first + "\n" + read->second;
+        }
         return bytes;
     }
     // Names and digests of the files read, in name order.
@@ -79,11 +85,17 @@ public:
         for (const auto& [name, digest] : m_read) text += "\n" + name + "\n" + digest;
         return text;
     }
+    // Every lookup that found a file, in order, as its name and digest: from
+    // a mark taken before a mesh file is read, what that mesh was read from.
+    std::size_t lookupMark() const { return m_lookups.size(); }
+    std::string lookupsSince(std::size_t mark) const { return m_lookups.substr(mark); }
 
 private:
     const FileSet& m_files;
     mutable std::map<std::string, std::string, std::less<>> m_read;
+    mutable std::string m_lookups;
 };
+thread_local const RecordedFileSet* t_recorded = nullptr;  // t_files, where parseScene set it
 
 // Nesting is checked before parsing, so a hostile document of a million '['
 // costs one linear scan and never reaches a recursive structure.
@@ -582,6 +594,7 @@ TriangleMesh readNamedMeshFile(FieldReader& reader, const Limits& limits, Materi
         return {};
     }
     const FileSet& files = t_files ? *t_files : static_cast<const FileSet&>(kNoFiles);
+    const std::size_t lookupMark = t_recorded ? t_recorded->lookupMark() : 0;
     std::string why;
     const std::string* bytes = files.find(name, why);
     if (!bytes) {
@@ -611,6 +624,19 @@ TriangleMesh readNamedMeshFile(FieldReader& reader, const Limits& limits, Materi
         return {};
     }
     if (loaded.material) material = *loaded.material;
+    if (t_recorded) {
+        // The file's bytes were hashed for the scene's digest: a mesh read
+        // from the same files before keeps the content digest its arrays had
+        // then (MeshDigestMemo.h), instead of their being hashed again.
+        const std::string key =
+            sha256Hex(name + "\n" + t_recorded->lookupsSince(lookupMark) + "\n" + limitsDigestContext(limits));
+        if (std::optional<std::string> remembered = rememberedMeshDigest(key)) {
+            loaded.mesh.contentDigest = std::move(*remembered);
+        } else {
+            loaded.mesh.contentDigest = meshDigest(loaded.mesh);
+            rememberMeshDigest(key, loaded.mesh.contentDigest);
+        }
+    }
     return std::move(loaded.mesh);
 }
 
@@ -850,8 +876,14 @@ ParseResult parseScene(std::string_view text, const Limits& limits, std::string_
     } scope(*parsed.document);
     const RecordedFileSet recorded(files);
     struct FilesScope {
-        explicit FilesScope(const FileSet& f) { t_files = &f; }
-        ~FilesScope() { t_files = nullptr; }
+        explicit FilesScope(const RecordedFileSet& f) {
+            t_files = &f;
+            t_recorded = &f;
+        }
+        ~FilesScope() {
+            t_files = nullptr;
+            t_recorded = nullptr;
+        }
     } filesScope(recorded);
     readScene(parsed.document->root, scene, limits, problems);
     if (problems.empty()) {

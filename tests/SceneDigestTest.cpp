@@ -4,6 +4,8 @@
 // document holds beside; and every number of a scene is in its digest, the long
 // arrays the parser packs included. No GL.
 #include "CompactJson.h"
+#include "FileSet.h"
+#include "MeshFileWriters.h"
 #include "SceneDigest.h"
 #include "SceneParser.h"
 
@@ -48,6 +50,32 @@ std::string stripScene(int quads, const std::string& normalZ, const std::string&
 
 const TriangleMesh& meshOf(const ParseResult& result) {
     return std::get<TriangleMesh>(result.scene->objects.at(0).shape);
+}
+
+// A mesh read from a scene's file: its content digest is that of its arrays
+// however often the file comes (from the second time on it is remembered, not
+// hashed, MeshDigestMemo.h), and other bytes under the same name are read as
+// the other mesh they are.
+TEST(SceneDigest, AFileMeshsDigestIsThatOfItsArraysEachTimeItComes) {
+    const std::string scene = R"({"objects": [{"type": "mesh", "file": "m.glb"}]})";
+    auto parseWith = [&](const std::string& bytes) {
+        MemoryFileSet files{Limits{}};
+        EXPECT_FALSE(files.add("m.glb", bytes));
+        return parseScene(scene, Limits{}, "context", files);
+    };
+    const std::string sphere = test::glbOf(test::gltfModel(test::uvSphere(6)));
+    const std::string cube = test::glbOf(test::gltfModel(test::unitCube()));
+    for (int time = 0; time < 2; ++time) {
+        SCOPED_TRACE(time);
+        const ParseResult a = parseWith(sphere);
+        ASSERT_TRUE(a.ok());
+        EXPECT_EQ(meshOf(a).contentDigest, meshDigest(meshOf(a)));
+        const ParseResult b = parseWith(cube);
+        ASSERT_TRUE(b.ok());
+        EXPECT_EQ(meshOf(b).contentDigest, meshDigest(meshOf(b)));
+        EXPECT_NE(meshOf(a).contentDigest, meshOf(b).contentDigest);
+        EXPECT_NE(a.digest, b.digest);
+    }
 }
 
 // The digest parseScene gives an inline mesh (its arrays' hashes taken from
