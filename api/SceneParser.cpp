@@ -447,6 +447,18 @@ bool readPackedArray(FieldReader& reader, const std::string& pointer, const Pack
         out.assign(packed.cells.begin(), packed.cells.end());
         return true;
     } else {
+        if (!packed.asIndices) {
+            // Float bits already, most often all finite (an exponent not all
+            // ones): one copy, instead of a conversion of each element.
+            bool allFinite = true;
+            for (const std::uint32_t cell : packed.cells) allFinite &= (cell & 0x7f800000u) != 0x7f800000u;
+            if (allFinite) {
+                static_assert(sizeof(T) == sizeof(std::uint32_t), "a float array's element is a packed cell");
+                out.resize(packed.size());
+                std::memcpy(out.data(), packed.cells.data(), packed.size() * sizeof(T));
+                return true;
+            }
+        }
         out.reserve(packed.size());
         bool ok = true;
         for (std::size_t i = 0; i < packed.size(); ++i) {
