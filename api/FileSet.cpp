@@ -105,7 +105,7 @@ ResolvedName resolveUriReference(std::string_view from, std::string_view uri) {
     return resolveReference(from, decoded);
 }
 
-std::optional<MemoryFileSet::Refusal> MemoryFileSet::add(std::string name, std::string bytes) {
+std::optional<MemoryFileSet::Refusal> MemoryFileSet::refusal(const std::string& name, std::size_t bytes) const {
     if (auto problem = fileNameProblem(name)) return Refusal{"has a file name that " + *problem, false};
     if (m_files.count(name)) return Refusal{"is a second file of the name \"" + name + "\"", false};
     if (m_files.size() >= static_cast<std::size_t>(m_limits.maxFiles)) {
@@ -113,23 +113,36 @@ std::optional<MemoryFileSet::Refusal> MemoryFileSet::add(std::string name, std::
                            " files",
                        false};
     }
-    if (bytes.size() > m_limits.maxFileBytes) {
-        return Refusal{"has " + std::to_string(bytes.size()) + " bytes: a file may have at most " +
+    if (bytes > m_limits.maxFileBytes) {
+        return Refusal{"has " + std::to_string(bytes) + " bytes: a file may have at most " +
                            std::to_string(m_limits.maxFileBytes),
                        true};
     }
-    if (bytes.size() > m_limits.maxFileSetBytes - m_totalBytes) {
+    if (bytes > m_limits.maxFileSetBytes - m_totalBytes) {
         return Refusal{"takes the scene's files past " + std::to_string(m_limits.maxFileSetBytes) + " bytes in all",
                        true};
     }
+    return std::nullopt;
+}
+
+std::optional<MemoryFileSet::Refusal> MemoryFileSet::add(std::string name, std::string bytes) {
+    if (auto refused = refusal(name, bytes.size())) return refused;
+    m_owned.push_back(std::move(bytes));
+    m_totalBytes += m_owned.back().size();
+    m_files.emplace(std::move(name), &m_owned.back());
+    return std::nullopt;
+}
+
+std::optional<MemoryFileSet::Refusal> MemoryFileSet::addView(std::string name, const std::string& bytes) {
+    if (auto refused = refusal(name, bytes.size())) return refused;
     m_totalBytes += bytes.size();
-    m_files.emplace(std::move(name), std::move(bytes));
+    m_files.emplace(std::move(name), &bytes);
     return std::nullopt;
 }
 
 const std::string* MemoryFileSet::find(std::string_view name, std::string&) const {
     const auto it = m_files.find(name);
-    return it == m_files.end() ? nullptr : &it->second;
+    return it == m_files.end() ? nullptr : it->second;
 }
 
 }  // namespace phongd

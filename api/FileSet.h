@@ -14,6 +14,7 @@
 #include "Limits.h"
 
 #include <cstddef>
+#include <list>
 #include <map>
 #include <optional>
 #include <string>
@@ -69,6 +70,10 @@ public:
     };
     // nullopt: added.
     std::optional<Refusal> add(std::string name, std::string bytes);
+    // The same for bytes that stay the caller's (a request's body or part,
+    // which outlives the set): not copied, a request's files being up to the
+    // body limit.
+    std::optional<Refusal> addView(std::string name, const std::string& bytes);
 
     const std::string* find(std::string_view name, std::string& problem) const override;
 
@@ -76,8 +81,11 @@ public:
     std::size_t totalBytes() const { return m_totalBytes; }
 
 private:
+    std::optional<Refusal> refusal(const std::string& name, std::size_t bytes) const;
+
     Limits m_limits;
-    std::map<std::string, std::string, std::less<>> m_files;
+    std::map<std::string, const std::string*, std::less<>> m_files;
+    std::list<std::string> m_owned;  // the bytes add() took; a list, so that they never move
     std::size_t m_totalBytes = 0;
 };
 

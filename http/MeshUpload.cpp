@@ -66,7 +66,7 @@ std::optional<Problem> readFileSet(const httplib::Request& req, MemoryFileSet& f
     std::string lines;  // what `sha256sum` prints for the parts, in name order
     std::vector<std::string> models;
     for (const auto& [name, content] : parts) {
-        if (auto why = files.add(*name, *content)) {
+        if (auto why = files.addView(*name, *content)) {  // the part stays in the request
             Problem p = refusal(why->overSize ? 413 : 422, "the part \"" + name->substr(0, 200) + "\" " + why->detail,
                                 why->overSize ? "about:blank" : kInvalidMesh);
             p.errors.push_back({"", p.detail});
@@ -138,7 +138,7 @@ MeshUploadAnswer uploadMesh(const httplib::Request& req, MeshStore& store, const
         if (auto problem = readInlineMesh(req.body, upload)) return refused(std::move(*problem));
     } else if (type == "model/gltf-binary" || type == "model/gltf+json" || type == "model/obj" || type == "text/plain") {
         const std::string name = type == "model/gltf-binary" ? "mesh.glb" : type == "model/gltf+json" ? "mesh.gltf" : "mesh.obj";
-        if (auto why = files.add(name, req.body)) {
+        if (auto why = files.addView(name, req.body)) {  // the body stays in the request
             return refused(refusal(why->overSize ? 413 : 422, "the mesh file " + why->detail));
         }
         upload.id = "sha256:" + sha256Hex(req.body);

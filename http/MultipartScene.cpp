@@ -33,7 +33,7 @@ std::optional<Problem> readMultipartScene(const httplib::MultipartFormData& form
             sceneText = content;
             continue;
         }
-        if (auto refused = files.add(*name, *content)) {
+        if (auto refused = files.addView(*name, *content)) {  // the part stays in the request
             return partProblem(refused->overSize ? 413 : 422, *name, refused->detail);
         }
     }

@@ -14,7 +14,8 @@
 namespace phongd {
 
 // Fills `files` from the form's parts and points `sceneText` at the scene
-// part's bytes (they live in `form`). nullopt: done; else the problem to
+// part's bytes (they live in `form`, and so do the files': `form` must
+// outlive `files`). nullopt: done; else the problem to
 // answer: 413 for a file over a size limit, 422 for a missing scene part, a
 // bad or repeated name, or too many files.
 std::optional<Problem> readMultipartScene(const httplib::MultipartFormData& form, MemoryFileSet& files,

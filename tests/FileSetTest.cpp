@@ -89,6 +89,29 @@ TEST(MemoryFileSet, RefusesBadNamesDuplicatesAndWhatPassesItsLimits) {
     EXPECT_EQ(files.find("c", problem), nullptr);
 }
 
+// Bytes added as a view (a request's parts) are the caller's own, not a copy,
+// and are held to the same names and limits as bytes added by value.
+TEST(MemoryFileSet, AViewIsTheCallersBytesUnderTheSameRules) {
+    Limits limits;
+    limits.maxFiles = 2;
+    limits.maxFileBytes = 10;
+    limits.maxFileSetBytes = 15;
+    MemoryFileSet files(limits);
+    const std::string part = "0123456789", big = "01234567890", rest = "012345", fits = "01234";
+    EXPECT_TRUE(files.addView("../a", part));
+    EXPECT_FALSE(files.addView("a", part));
+    EXPECT_TRUE(files.addView("a", fits)) << "a second file of one name";
+    EXPECT_TRUE(files.addView("b", big)->overSize) << "over the per-file limit";
+    EXPECT_TRUE(files.add("b", rest)->overSize) << "over the per-set limit, the view counted";
+    EXPECT_FALSE(files.add("b", fits));
+    EXPECT_FALSE(files.addView("c", fits)->overSize) << "over the file count";
+    EXPECT_EQ(files.totalBytes(), 15u);
+    std::string problem;
+    EXPECT_EQ(files.find("a", problem), &part);
+    ASSERT_NE(files.find("b", problem), nullptr);
+    EXPECT_EQ(*files.find("b", problem), "01234");
+}
+
 TEST(GltfFileSet, ABufferInItsOwnFileIsReadFromTheSet) {
     const test::MeshGeometry cube = unitCube();
     const test::GltfFiles asset = test::gltfWithBufferFile(gltfModel(cube), "cube%20data.bin");
