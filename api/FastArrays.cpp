@@ -42,6 +42,17 @@ __attribute__((noinline)) void cellsBecomeFloats(PackedNumbers& packed) {
     packed.asIndices = false;
 }
 
+// The same for cells read into a buffer of the array's own (readArray).
+__attribute__((noinline)) void cellsBecomeFloats(std::uint32_t* cells, std::size_t count) {
+    for (std::size_t k = 0; k < count; ++k) cells[k] = cellOf(static_cast<float>(cells[k]));
+}
+
+// Room for more cells: twice as many (a vector's growth), their storage.
+__attribute__((noinline)) std::uint32_t* moreCells(std::vector<std::uint32_t>& cells) {
+    cells.resize(std::max<std::size_t>(2 * kInlineElements, 2 * cells.size()));
+    return cells.data();
+}
+
 // appendPacked, inlined into the read of each number.
 inline void appendCell(PackedNumbers& packed, bool isIndex, double asDouble) {
     if (packed.asIndices && !isIndex) cellsBecomeFloats(packed);
@@ -115,6 +126,14 @@ std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packe
     ++i;
     while (i < n && isSpace(text[i])) ++i;
     std::uint64_t counted = 0;  // numbers counted in the budget and not read yet
+    // The cells are written through these locals, kept in registers, and
+    // handed to `packed` at the array's end (appendCell, once per number):
+    // a push_back's store of the vector's end made each number wait on the
+    // last one's. While reading, cells.size() is the room, `count` the cells.
+    std::vector<std::uint32_t>& cells = packed.cells;
+    std::uint32_t* out = cells.data();
+    std::size_t count = 0, room = cells.size(), nonIndexCount = 0;
+    bool asIndices = true;
     while (true) {
         if (counted == 0) {
             checkWorkBudget(kNumbersPerBudgetCheck);
@@ -130,8 +149,25 @@ std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packe
             while (after < separator && isSpace(text[after])) ++after;
             if (after != separator) return 0;
         }
-        appendCell(packed, number.isIndex, number.value);
-        if (text[separator] == ']') return separator + 1;
+        if (!number.isIndex) {
+            if (asIndices) {
+                cellsBecomeFloats(out, count);
+                asIndices = false;
+            }
+            if (nonIndexCount < 64) packed.nonIndices.push_back(count);
+            ++nonIndexCount;
+        }
+        if (count == room) {
+            out = moreCells(cells);
+            room = cells.size();
+        }
+        out[count++] = asIndices ? static_cast<std::uint32_t>(number.value) : cellOf(floatBits(number.value));
+        if (text[separator] == ']') {
+            cells.resize(count);
+            packed.asIndices = asIndices;
+            packed.nonIndexCount = nonIndexCount;
+            return separator + 1;
+        }
         i = separator + 1;
         if (i < n && isSpace(text[i])) {
             while (i < n && isSpace(text[i])) ++i;
