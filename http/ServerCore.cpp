@@ -2,14 +2,24 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 
 namespace phongd {
 
 bool ServerCore::processRequest(httplib::Stream& stream, const std::string& remoteAddr, int remotePort,
                                 const std::string& localAddr, int localPort, bool closeConnection,
                                 bool& connectionClosed) {
-    return process_request(stream, remoteAddr, remotePort, localAddr, localPort, closeConnection,
-                           connectionClosed, originForm);
+    return process_request(stream, remoteAddr, remotePort, localAddr, localPort, closeConnection, connectionClosed,
+                           [this](httplib::Request& req) {
+                               originForm(req);
+                               reserveDeclaredBody(req, payload_max_length_);
+                           });
+}
+
+void ServerCore::reserveDeclaredBody(httplib::Request& req, std::size_t maxBodyBytes) {
+    if (req.is_multipart_form_data()) return;
+    const std::uint64_t declared = req.get_header_value_u64("Content-Length");
+    if (declared > 0 && declared <= maxBodyBytes) req.body.reserve(static_cast<std::size_t>(declared));
 }
 
 void ServerCore::originForm(httplib::Request& req) {

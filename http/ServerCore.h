@@ -17,6 +17,7 @@
 // compile (override); should it stop calling the hook, ServerCoreTest fails.
 #include <httplib.h>
 
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -37,6 +38,13 @@ public:
     // to a proxy) names the same resource as its path: RFC 9112 §3.2.2 says a
     // server must accept it, and that its authority replaces Host.
     static void originForm(httplib::Request& req);
+
+    // httplib appends a body to req.body as it arrives, 16 KiB at a time:
+    // grown as it came, a 1.6 MB inline mesh was copied about twice over on
+    // its way in. Its declared Content-Length is reserved before it is read,
+    // where it is within maxBodyBytes (one over it is refused unread); a
+    // multipart body goes to its parts instead, and a chunked one has no length.
+    static void reserveDeclaredBody(httplib::Request& req, std::size_t maxBodyBytes);
 
 private:
     // httplib's accept loop hands each accepted socket here (through the task

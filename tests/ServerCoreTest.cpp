@@ -89,5 +89,32 @@ TEST(ServerCoreTest, AnAcceptedSocketComesToTheHookAndIsServedOnPhongdsStream) {
     EXPECT_NE(answer.find("\r\n\r\nhost=example.test"), std::string::npos) << answer;
 }
 
+// A body's declared length is room in req.body before httplib appends to it;
+// one over the limit (refused unread), a multipart one (read into its parts)
+// and a chunked one (no length) get none.
+TEST(ServerCoreTest, ABodysDeclaredLengthIsReservedBeforeItIsRead) {
+    const std::size_t limit = std::size_t(1) << 20;
+    httplib::Request plain;
+    plain.headers.emplace("Content-Length", "100000");
+    ServerCore::reserveDeclaredBody(plain, limit);
+    EXPECT_GE(plain.body.capacity(), 100000u);
+
+    httplib::Request over;
+    over.headers.emplace("Content-Length", std::to_string(limit + 1));
+    ServerCore::reserveDeclaredBody(over, limit);
+    EXPECT_LT(over.body.capacity(), 100000u);
+
+    httplib::Request form;
+    form.headers.emplace("Content-Length", "100000");
+    form.headers.emplace("Content-Type", "multipart/form-data; boundary=x");
+    ServerCore::reserveDeclaredBody(form, limit);
+    EXPECT_LT(form.body.capacity(), 100000u);
+
+    httplib::Request chunked;
+    chunked.headers.emplace("Transfer-Encoding", "chunked");
+    ServerCore::reserveDeclaredBody(chunked, limit);
+    EXPECT_LT(chunked.body.capacity(), 100000u);
+}
+
 }  // namespace
 }  // namespace phongd
