@@ -575,6 +575,16 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
     const std::size_t vertices = instance.positions.count;
     const glm::dmat3 normalFromMesh = glm::transpose(glm::inverse(glm::dmat3(instance.world)));
     const double floatMax = double(std::numeric_limits<float>::max());
+    // The arrays' room for this primitive at once (grown by push_back, a
+    // large mesh's arrays were copied about once more over), still growing
+    // geometrically across a mesh of many primitives.
+    auto roomFor = [](auto& values, std::size_t more) {
+        if (values.capacity() - values.size() < more) values.reserve(std::max(2 * values.capacity(), values.size() + more));
+    };
+    roomFor(mesh.positions, 3 * vertices);
+    if (instance.normals.count > 0) roomFor(mesh.normals, 3 * vertices);
+    if (m_anyTexcoords) roomFor(mesh.texcoords, 2 * vertices);
+    roomFor(mesh.indices, 3 * instance.triangles);
     for (std::size_t i = 0; i < vertices; ++i) {
         checkWorkBudget();
         const unsigned char* at = instance.positions.data + i * instance.positions.stride;
