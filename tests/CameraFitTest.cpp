@@ -50,16 +50,16 @@ Extent extentOf(const Scene& scene, glm::dvec3 lo, glm::dvec3 hi) {
     return extent;
 }
 
-struct Case {
+struct FitCase {
     const char* name;
     std::string objects;  // the scene's "objects" array
     glm::dvec3 lo, hi;    // the objects' world bounds
 };
 
-class CameraFitScales : public testing::TestWithParam<Case> {};
+class CameraFitScales : public testing::TestWithParam<FitCase> {};
 
 TEST_P(CameraFitScales, EveryObjectIsInViewAndFillsTheFrame) {
-    const Case& c = GetParam();
+    const FitCase& c = GetParam();
     for (const char* camera : {R"({"fit": true})", R"({"fit": 0.25, "projection": "orthographic"})",
                                R"({"fit": true, "position": [1, 5, 1], "target": [0, 0, 0]})"}) {
         const Scene scene = parsed(R"({"image": {"width": 64, "height": 48}, "camera": )" + std::string(camera) +
@@ -82,19 +82,19 @@ INSTANTIATE_TEST_SUITE_P(
     Scales, CameraFitScales,
     testing::Values(
         // A 4 mm sphere 1 cm off the origin (a part modelled in metres, seen at millimetres).
-        Case{"Millimetres", R"([{"type": "sphere", "center": [0.01, 0, 0], "radius": 0.002}])",
+        FitCase{"Millimetres", R"([{"type": "sphere", "center": [0.01, 0, 0], "radius": 0.002}])",
              {0.008, -0.002, -0.002}, {0.012, 0.002, 0.002}},
         // A 5 km box 20 km away, and a mesh of kilometre coordinates beside it.
-        Case{"Kilometres",
+        FitCase{"Kilometres",
              R"([{"type": "box", "center": [20000, 0, 10000], "size": 5000},
                  {"type": "mesh", "positions": [17500, -2500, 7500, 22500, -2500, 7500, 20000, 2500, 12500]}])",
              {17500, -2500, 7500}, {22500, 2500, 12500}},
         // A mesh moved by its transform: the bounds are the placed ones.
-        Case{"Transformed",
+        FitCase{"Transformed",
              R"([{"type": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 1, 0, 1],
                   "transform": {"translate": [100, 0, 0], "scale": 10}}])",
              {100, 0, 0}, {110, 10, 10}}),
-    [](const testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
+    [](const testing::TestParamInfo<FitCase>& param) { return std::string(param.param.name); });
 
 TEST(CameraFit, WithoutAPositionLooksAlongTheDefaultDirection) {
     const Scene scene = parsed(R"({"camera": {"fit": true}, "objects": [{"type": "sphere", "center": [5, 5, 5]}]})");

@@ -69,11 +69,11 @@ TEST(SceneDigest, AFileMeshsDigestIsThatOfItsArraysEachTimeItComes) {
         SCOPED_TRACE(time);
         const ParseResult a = parseWith(sphere);
         ASSERT_TRUE(a.ok());
-        EXPECT_EQ(meshOf(a).contentDigest, meshDigest(meshOf(a)));
+        EXPECT_EQ(digestedMesh(a).contentDigest, meshDigest(digestedMesh(a)));
         const ParseResult b = parseWith(cube);
         ASSERT_TRUE(b.ok());
-        EXPECT_EQ(meshOf(b).contentDigest, meshDigest(meshOf(b)));
-        EXPECT_NE(meshOf(a).contentDigest, meshOf(b).contentDigest);
+        EXPECT_EQ(digestedMesh(b).contentDigest, meshDigest(digestedMesh(b)));
+        EXPECT_NE(digestedMesh(a).contentDigest, digestedMesh(b).contentDigest);
         EXPECT_NE(a.digest, b.digest);
     }
 }
