@@ -141,16 +141,20 @@ int main(int argc, char** argv) {
     int repeats = 5;
     std::string dumpDirectory;
     std::uint64_t firstSeed = std::uint64_t(std::chrono::system_clock::now().time_since_epoch().count()) % 1000000000u;
-    for (int i = 1; i + 1 < argc; i += 2) {
+    const auto usage = [&] {
+        std::fprintf(stderr, "usage: %s [--cases N] [--seed S] [--cost-scenes N] [--repeats N] [--dump DIR]\n", argv[0]);
+        return 2;
+    };
+    // Every flag takes a value: a flag without one (a lone --help) is a usage
+    // error, not the whole default run.
+    for (int i = 1; i < argc; i += 2) {
+        if (i + 1 == argc) return usage();
         if (!std::strcmp(argv[i], "--cases")) cases = std::max(1L, std::atol(argv[i + 1]));
         else if (!std::strcmp(argv[i], "--seed")) firstSeed = std::strtoull(argv[i + 1], nullptr, 10);
         else if (!std::strcmp(argv[i], "--cost-scenes")) costScenes = std::max(0L, std::atol(argv[i + 1]));
         else if (!std::strcmp(argv[i], "--repeats")) repeats = std::max(1, std::atoi(argv[i + 1]));
         else if (!std::strcmp(argv[i], "--dump")) dumpDirectory = argv[i + 1];
-        else {
-            std::fprintf(stderr, "usage: %s [--cases N] [--seed S] [--cost-scenes N] [--repeats N] [--dump DIR]\n", argv[0]);
-            return 2;
-        }
+        else return usage();
     }
     ContextOptions options;
     if (const char* name = std::getenv("PHONGD_BACKEND")) options.backend = parseBackend(name).value_or(Backend::Auto);
