@@ -284,10 +284,14 @@ EmitterIntegral meanOverEmitter(const AreaLight& light, const glm::dvec3& P, con
         cell.splitAxis = fourthB > fourthA ? 1 : 0;
     };
 
-    // First, cells small enough near the lobe's axis that some of a cell's
-    // points fall on the lobe: a cell whose angular radius seen from P is over
-    // the lobe's half width and that reaches within 4 half widths of its axis
-    // (where (cos α)^n has fallen to 2^-16 of its peak) is quartered.
+    // First, every fan quartered: a whole fan's degree-7 and degree-5 rules
+    // can agree by chance while both are off by ten times the tolerance (a
+    // broad highlight cut at R·V = 0 on a far rectangle; AreaLightIntegralTest,
+    // HoldsItsToleranceWhereTheFirstCellsAgreeByChance), and then nothing is
+    // refined. Then cells small enough near the lobe's axis that some of a
+    // cell's points fall on the lobe: a cell whose angular radius seen from P
+    // is over the lobe's half width and that reaches within 4 half widths of
+    // its axis (where (cos α)^n has fallen to 2^-16 of its peak) is quartered.
     std::vector<Cell> cells;
     const glm::dvec3 axis = lobe.halfWidth > 0.0 ? glm::normalize(lobe.axis) : glm::dvec3(0.0);
     std::vector<std::pair<Cell, int>> pending;
@@ -296,8 +300,8 @@ EmitterIntegral meanOverEmitter(const AreaLight& light, const glm::dvec3& P, con
     while (!pending.empty()) {
         auto [cell, depth] = pending.back();
         pending.pop_back();
-        bool split = false;
-        if (lobe.halfWidth > 0.0 && depth < kMaxLobeDepth) {
+        bool split = depth == 0;
+        if (!split && lobe.halfWidth > 0.0 && depth < kMaxLobeDepth) {
             const Piece& piece = *fans[std::size_t(cell.patch)];
             const glm::dvec3 centre = mapPiece(light, region, apex, piece, 0.5 * (cell.a0 + cell.a1), 0.5 * (cell.b0 + cell.b1)).x;
             double radius = 0.0;

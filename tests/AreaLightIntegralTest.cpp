@@ -318,6 +318,45 @@ TEST(AreaLightIntegral, CubatureAndBoundaryIntegralAgreeOnASmoothIntegrand) {
     EXPECT_GT(cubature.evaluations, 10 * boundary.evaluations);
 }
 
+// The first cells of the cubature, before any refinement, can agree with
+// their embedded degree-5 rule by chance: on the lit floor of
+// docs/scenes/light-rect.json (a broad Phong highlight, n = 8, cut where
+// R·V = 0; f_rad = 1/(1 + d²)), far from the light, the two rules on the
+// whole cut rectangle's two or three fans agreed within 3e-7 while both were
+// 3e-6 to 1e-5 off. Each fan is quartered before its estimate is trusted; these
+// points, found so, are held to the tolerance against the brute force.
+TEST(AreaLightIntegral, HoldsItsToleranceWhereTheFirstCellsAgreeByChance) {
+    AreaLight light;
+    light.center = {0.0, 1.0, 0.0};
+    light.u = {1.5, 0.0, 0.0};
+    light.v = {0.0, 0.0, 0.5};  // u × v points down
+    light.attenuation = {1.0, 0.0, 1.0};
+    const glm::dvec3 eye(0.0, 3.0, 3.0), N(0.0, 1.0, 0.0), emitterNormal(0.0, -1.0, 0.0);
+    const double shininess = 8.0, tolerance = 1e-6;
+    const glm::dvec3 points[] = {{-1.00738, 0.0, 1.71522}, {0.513566, 0.0, 1.5728}, {0.878332, 0.0, 1.10668},
+                                 {-1.11825, 0.0, 0.55474}, {-1.00947, 0.0, 1.74874}};
+    for (const glm::dvec3& P : points) {
+        const glm::dvec3 V = glm::normalize(eye - P);
+        reference::SpecularLobe lobe;
+        lobe.axis = 2.0 * glm::dot(N, V) * N - V;
+        lobe.halfWidth = std::acos(std::pow(0.5, 1.0 / shininess));
+        lobe.support = lobe.axis;
+        // f_rad · n_e·(−L) · (R·V)^n, zero where N·L ≤ 0 or R·V ≤ 0.
+        const auto specular = [&](const glm::dvec3& x) {
+            const double d = glm::length(x - P);
+            const glm::dvec3 L = (x - P) / d;
+            const double NdotL = glm::dot(N, L), RdotV = glm::dot(2.0 * NdotL * N - L, V);
+            if (NdotL <= 0.0 || RdotV <= 0.0) return glm::dvec3(0.0);
+            return glm::dvec3(std::max(glm::dot(emitterNormal, -L), 0.0) * std::pow(RdotV, shininess) / (1.0 + d * d));
+        };
+        const reference::EmitterIntegral cubature = reference::meanOverEmitter(light, P, N, lobe, tolerance, specular);
+        // The midpoint sum's own error here, smooth and far from kinks, is under 1e-8 at 1024².
+        const double expected = bruteForceMean(light, specular, 1024).x;
+        ASSERT_GT(expected, 1e-3);
+        EXPECT_NEAR(cubature.mean.x, expected, tolerance) << "at " << P.x << ", " << P.z;
+    }
+}
+
 
 // The sweep that guards the integral's speed-ups: 600 seeded configurations
 // (rectangles and disks, near and far, the three falloffs, Phong and Blinn
@@ -327,7 +366,11 @@ TEST(AreaLightIntegral, CubatureAndBoundaryIntegralAgreeOnASmoothIntegrand) {
 // same light to within what both promise: each part (diffuse, specular)
 // within kPromised of the truth, before as now, so 4 × kPromised apart at
 // most. PHONGD_WRITE_AREA_LIGHT_SWEEP=path writes the file afresh from the
-// integral as it is (how the kept one was made, before the speed-ups).
+// integral as it is (how the kept one was made, before the speed-ups). It was
+// written afresh once since, when every fan came to be quartered before its
+// estimate is trusted (HoldsItsToleranceWhereTheFirstCellsAgreeByChance): the
+// old values were up to 9.7e-6 off at configuration 547 (and 3.4e-6 at 427,
+// 1.9e-6 at 462), where the new ones are within 1e-8 of a 3000² brute force.
 TEST(AreaLightIntegral, AgreesWithTheIntegralBeforeItsSpeedUpsOnASweep) {
     std::mt19937 random(2304);
     const Attenuation falloffs[3] = {{1.0, 0.0, 0.0}, {0.2, 0.5, 0.7}, {1.0, 0.0, 1.0}};
