@@ -199,9 +199,38 @@ FanEnd fanEnd(const AreaLight& light, const Region& region, const glm::dvec3& O,
 
 Mapped mapped(const glm::dvec3& O, const FanEnd& end, double a) { return {O + a * end.end, a * end.weight}; }
 
-Mapped mapPiece(const AreaLight& light, const Region& region, const glm::dvec3& O, const Piece& piece, double a, double b) {
-    return mapped(O, fanEnd(light, region, O, piece, b), a);
+// fanEnd at b = centre + offsets[i]·half for each i, and at the centre: for
+// an arc, the rim's cosine and sine at the centre rotated by each offset's
+// angle (cos(φ ± δ) = cos φ·cos δ ∓ sin φ·sin δ), four sincos, not seven, a
+// cubature cell; the same ends to rounding.
+constexpr int kFanOffsets = 3;
+
+void fanEnds(const AreaLight& light, const Region& region, const glm::dvec3& O, const Piece& piece, double centre,
+             double half, const double (&offsets)[kFanOffsets], FanEnd& atCentre, FanEnd (&minus)[kFanOffsets],
+             FanEnd (&plus)[kFanOffsets]) {
+    if (!piece.arc) {
+        atCentre = fanEnd(light, region, O, piece, centre);
+        for (int i = 0; i < kFanOffsets; ++i) {
+            minus[i] = fanEnd(light, region, O, piece, centre - offsets[i] * half);
+            plus[i] = fanEnd(light, region, O, piece, centre + offsets[i] * half);
+        }
+        return;
+    }
+    const double span = piece.phi1 - piece.phi0, phi = piece.phi0 + centre * span;
+    const double c = std::cos(phi), s = std::sin(phi);
+    auto end = [&](double cosine, double sine) {
+        const glm::dvec3 rim = light.center + light.radius * (cosine * region.e + sine * region.f);
+        const glm::dvec3 tangent = light.radius * (-sine * region.e + cosine * region.f);
+        return FanEnd{rim - O, span * std::fabs(glm::dot(glm::cross(rim - O, tangent), region.n)) / region.area};
+    };
+    atCentre = end(c, s);
+    for (int i = 0; i < kFanOffsets; ++i) {
+        const double delta = offsets[i] * half * span, cd = std::cos(delta), sd = std::sin(delta);
+        minus[i] = end(c * cd + s * sd, s * cd - c * sd);
+        plus[i] = end(c * cd - s * sd, s * cd + c * sd);
+    }
 }
+
 
 // Genz and Malik's degree-7 rule on a square, with its embedded degree-5 rule
 // (A. C. Genz, A. A. Malik, J. Comput. Appl. Math. 6 (1980)), for two
@@ -254,22 +283,20 @@ EmitterIntegral meanOverEmitter(const AreaLight& light, const glm::dvec3& P, con
         const Piece& piece = *fans[std::size_t(cell.patch)];
         const double ca = 0.5 * (cell.a0 + cell.a1), cb = 0.5 * (cell.b0 + cell.b1);
         const double ha = 0.5 * (cell.a1 - cell.a0), hb = 0.5 * (cell.b1 - cell.b0);
-        // The rule's seven values of b, each fan end once.
-        auto endAt = [&](double b) { return fanEnd(light, region, apex, piece, b); };
-        const FanEnd at0 = endAt(cb), at2p = endAt(cb + kLambda2 * hb), at2m = endAt(cb - kLambda2 * hb);
-        const FanEnd at4[2] = {endAt(cb - kLambda4 * hb), endAt(cb + kLambda4 * hb)};
-        const FanEnd at5[2] = {endAt(cb - kLambda5 * hb), endAt(cb + kLambda5 * hb)};
+        // The rule's seven values of b, each fan end once: the centre, and
+        // ± λ2, λ4, λ5 half widths.
+        static const double offsets[kFanOffsets] = {kLambda2, kLambda4, kLambda5};
+        FanEnd at0, minus[kFanOffsets], plus[kFanOffsets];
+        fanEnds(light, region, apex, piece, cb, hb, offsets, at0, minus, plus);
         const glm::dvec3 f0 = value(at0, ca);
         const glm::dvec3 a2p = value(at0, ca + kLambda2 * ha), a2m = value(at0, ca - kLambda2 * ha);
-        const glm::dvec3 b2p = value(at2p, ca), b2m = value(at2m, ca);
+        const glm::dvec3 b2p = value(plus[0], ca), b2m = value(minus[0], ca);
         const glm::dvec3 a4p = value(at0, ca + kLambda4 * ha), a4m = value(at0, ca - kLambda4 * ha);
-        const glm::dvec3 b4p = value(at4[1], ca), b4m = value(at4[0], ca);
+        const glm::dvec3 b4p = value(plus[1], ca), b4m = value(minus[1], ca);
         glm::dvec3 sum4(0.0), sum5(0.0);
         for (const double sa : {-1.0, 1.0}) {
-            for (int sb = 0; sb < 2; ++sb) {
-                sum4 += value(at4[sb], ca + sa * kLambda4 * ha);
-                sum5 += value(at5[sb], ca + sa * kLambda5 * ha);
-            }
+            for (const FanEnd* at : {&minus[1], &plus[1]}) sum4 += value(*at, ca + sa * kLambda4 * ha);
+            for (const FanEnd* at : {&minus[2], &plus[2]}) sum5 += value(*at, ca + sa * kLambda5 * ha);
         }
         const glm::dvec3 sum2 = a2p + a2m + b2p + b2m, sum3 = a4p + a4m + b4p + b4m;
         const double volume = 4.0 * ha * hb;
@@ -303,12 +330,12 @@ EmitterIntegral meanOverEmitter(const AreaLight& light, const glm::dvec3& P, con
         bool split = depth == 0;
         if (!split && lobe.halfWidth > 0.0 && depth < kMaxLobeDepth) {
             const Piece& piece = *fans[std::size_t(cell.patch)];
-            const glm::dvec3 centre = mapPiece(light, region, apex, piece, 0.5 * (cell.a0 + cell.a1), 0.5 * (cell.b0 + cell.b1)).x;
+            const FanEnd ends[3] = {fanEnd(light, region, apex, piece, cell.b0), fanEnd(light, region, apex, piece, 0.5 * (cell.b0 + cell.b1)),
+                                    fanEnd(light, region, apex, piece, cell.b1)};
+            const glm::dvec3 centre = mapped(apex, ends[1], 0.5 * (cell.a0 + cell.a1)).x;
             double radius = 0.0;
             for (const double a : {cell.a0, cell.a1}) {
-                for (const double b : {cell.b0, cell.b1}) {
-                    radius = std::max(radius, glm::length(mapPiece(light, region, apex, piece, a, b).x - centre));
-                }
+                for (const FanEnd* end : {&ends[0], &ends[2]}) radius = std::max(radius, glm::length(mapped(apex, *end, a).x - centre));
             }
             const double distance = glm::length(centre - P);
             // The maps bend a cell's sides a little: a quarter more than its corners say.
