@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace phongd {
 
@@ -468,6 +470,45 @@ double predictObjectError(const ObjectAtView& view, const Object& object, Shadin
     return errorTerms(view, object, method, level).total();
 }
 
+namespace {
+
+// Whether some point of the object can have the light straddle its horizon
+// (N·L = 0 somewhere on the light), where the highlight is dropped: a step in
+// the integrand wherever the lobe is. On a flat face N·L at any of its points
+// is the light point's signed distance from the face's plane, so the light
+// wholly on one side of every face's plane keeps N·L's sign over the whole
+// light; a curved surface turns its normal through the light's directions
+// somewhere, so it is taken to straddle.
+bool horizonMayCrossLight(const Object& object, const AreaLight& light) {
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> faces;  // (point, normal) in the object's frame
+    if (const auto* plane = std::get_if<Plane>(&object.shape)) {
+        faces.emplace_back(plane->center, plane->normal);
+    } else if (const auto* box = std::get_if<Box>(&object.shape)) {
+        for (int axis = 0; axis < 3; ++axis) {
+            for (double sign : {-1.0, 1.0}) {
+                glm::dvec3 normal(0.0);
+                normal[axis] = sign;
+                faces.emplace_back(box->center + 0.5 * box->size[axis] * normal, normal);
+            }
+        }
+    } else {
+        return true;
+    }
+    const glm::dmat3 normalFromObject = glm::transpose(glm::inverse(glm::dmat3(object.worldFromObject)));
+    for (const auto& [point, normal] : faces) {
+        const glm::dvec3 n = glm::normalize(normalFromObject * normal);
+        const glm::dvec3 p = glm::dvec3(object.worldFromObject * glm::dvec4(point, 1.0));
+        // How far the light reaches along n either side of its centre.
+        const double reach = light.shape == AreaLight::Shape::Rect
+                                 ? 0.5 * (std::abs(glm::dot(n, light.u)) + std::abs(glm::dot(n, light.v)))
+                                 : light.radius * std::sqrt(std::max(0.0, 1.0 - std::pow(glm::dot(n, glm::normalize(light.normal)), 2.0)));
+        if (std::abs(glm::dot(n, light.center - p)) <= reach * (1.0 + 1e-9) + 1e-9) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
 AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, const Object& object) {
     const BoundingSphere bound = worldBoundingSphere(object);
     const double d = nearestDistance(object, bound, light.center);
@@ -484,7 +525,23 @@ AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, 
     // (cos α)^n falls to half at α = acos(2^(-1/n)); R turns as L does, the
     // half-vector at half L's rate.
     const double halfAngle = std::acos(std::pow(0.5, 1.0 / std::max(m.shininess, 1.0)));
-    at.lobeWidth = 2.0 * halfAngle * (scene.render.specular == SpecularModel::Blinn ? 2.0 : 1.0);
+    const bool blinn = scene.render.specular == SpecularModel::Blinn;
+    at.lobeWidth = 2.0 * halfAngle * (blinn ? 2.0 : 1.0);
+    // The points' error on an integrand is at most its variation over the
+    // light times the points' discrepancy (Koksma–Hlawka), so it scales with
+    // how far the integrand changes across the light. The fitted specular
+    // part is the error of a highlight that rises and falls within the light
+    // (its whole height); a lobe wider than the light changes across it by at
+    // most its steepest slope (per radian L turns: the half-vector turns at
+    // half L's rate) times the widest angle L turns across the light, its
+    // diagonal's. That holds only where no point sees the light cross its
+    // horizon, whose dropped highlight is a step of up to its whole height.
+    const double diagonal = light.shape == AreaLight::Shape::Rect
+                                ? std::max(glm::length(light.u + light.v), glm::length(light.u - light.v))
+                                : 2.0 * light.radius;
+    const double across = 2.0 * std::atan(diagonal / d / 2.0);
+    const double slope = lobeSlope(std::max(m.shininess, 1.0)) * (blinn ? 0.5 : 1.0);
+    at.lobeChange = horizonMayCrossLight(object, light) ? 1.0 : std::min(1.0, slope * across);
     return at;
 }
 
@@ -499,7 +556,8 @@ double predictAreaLightError(const Scene& scene, const AreaLight& light, int sam
     };
     // Neither the M points nor the integral can exceed the light's whole
     // contribution at f_rad = 1, so neither can their difference.
-    return std::min(at.whole, part(kCalibration.areaDiffuse, at.diffuse) + part(kCalibration.areaSpecular, at.specular));
+    return std::min(at.whole, part(kCalibration.areaDiffuse, at.diffuse) +
+                                  part(kCalibration.areaSpecular, at.specular) * at.lobeChange);
 }
 
 }  // namespace phongd

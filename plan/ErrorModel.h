@@ -103,6 +103,10 @@ struct AreaLightAtObject {
     double whole = 0.0;      // (kd·Od + ks·Os)·Il at f_rad = 1: no error can exceed it
     double spread = 0.0;     // the light's extent over its distance: its angular size, radians
     double lobeWidth = 0.0;  // the highlight lobe's angular width as the light's points see it
+    // The most the highlight can change across the light, its height a unit:
+    // 1 where some point of the object sees the light cross its horizon or
+    // the lobe is narrower than the light; the specular part scales with it.
+    double lobeChange = 1.0;
 };
 AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, const Object& object);
 

@@ -141,6 +141,7 @@ add_executable(phongd_gl_tests
   FramePlanGLTest.cpp
   MeshTermsGLTest.cpp
   AutoPromiseGLTest.cpp
+  AreaLightLobeGLTest.cpp
   AutoPromiseCase.cpp
   VerifiedRenderGLTest.cpp
   RandomScenes.cpp)
