@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
                             {"whole", at.whole},
                             {"spread", at.spread},
                             {"lobe_width", at.lobeWidth},
+                            {"lobe_change", at.lobeChange},
                             {"method_error", comparison.plan.objects[o].predictedError - comparison.plan.objects[o].areaLightError},
                             {"predicted", predictAreaLightError(parsed, light, samples, parsed.objects[o])},
                             {"measured", measured}};

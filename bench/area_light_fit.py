@@ -5,9 +5,11 @@ the sizes describeAreaLight gives and the measured interior max error).
 
 The term is, per object and area light of M points,
 
-    min(whole, c_d · diffuse · a^p_d / M^q_d + c_s · specular · a^p_s / M^q_s)
+    min(whole, c_d · diffuse · a^p_d / M^q_d + c_s · specular · g · a^p_s / M^q_s)
 
-with a = 2·atan(spread / 2) the light's angular size at the object. The
+with a = 2·atan(spread / 2) the light's angular size at the object and g
+its lobe_change (the most the highlight can change across the light, 1 where
+the horizon may cross it; not fitted: describeAreaLight derives it). The
 samples exponent is the median slope of log(error) against log(M) over the
 cases, each against itself; the angle exponents come from a least-squares
 fit of log(error · M^q) (diffuse-only cases for the diffuse part, then what
@@ -50,6 +52,10 @@ def part(size, row, p, q):
     return size * angle(row) ** p / row["samples"] ** q
 
 
+def specular(row):
+    return row["specular"] * row.get("lobe_change", 1.0)
+
+
 def samples_exponent(rows):
     """The median over (scene, object) of the slope of log(error) against
     log(M): each case against itself, so that the floor, which keeps more of
@@ -80,16 +86,16 @@ def fit(rows, all_rows):
     left = [(r, r["measured"] - part(r["diffuse"], r, p_d, q) * c_d / MARGIN) for r in shiny]
     central = [(r, x) for r, x in left if x > FLOOR]
     c = least_squares([[1.0, math.log(angle(r))] for r, _ in central],
-                      [math.log(x * r["samples"] ** q / r["specular"]) for r, x in central])
+                      [math.log(x * r["samples"] ** q / specular(r)) for r, x in central])
     p_s = round(c[1], 2)
-    c_s = MARGIN * max(max(x, 0.0) / part(r["specular"], r, p_s, q) for r, x in left)
+    c_s = MARGIN * max(max(x, 0.0) / part(specular(r), r, p_s, q) for r, x in left)
     return {"diffuse": (c_d, p_d, q), "specular": (c_s, p_s, q)}
 
 
 def predict(model, row):
     c_d, p_d, q_d = model["diffuse"]
     c_s, p_s, q_s = model["specular"]
-    return min(row["whole"], c_d * part(row["diffuse"], row, p_d, q_d) + c_s * part(row["specular"], row, p_s, q_s))
+    return min(row["whole"], c_d * part(row["diffuse"], row, p_d, q_d) + c_s * part(specular(row), row, p_s, q_s))
 
 
 def report(model, rows, label):
