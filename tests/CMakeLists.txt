@@ -142,6 +142,7 @@ add_executable(phongd_gl_tests
   MeshTermsGLTest.cpp
   PlanarTermsGLTest.cpp
   AutoPromiseGLTest.cpp
+  AreaLightLobeGLTest.cpp
   AutoPromiseCase.cpp
   VerifiedRenderGLTest.cpp
   RandomScenes.cpp)
