@@ -68,12 +68,17 @@ TEST(FileSetReferences, TraversalSchemesAndAbsolutePathsAreRefused) {
     EXPECT_TRUE(resolveUriReference("a.gltf", "a%2").problem) << "a '%' without two hex digits";
 }
 
-TEST(MemoryFileSet, RefusesBadNamesDuplicatesAndWhatPassesItsLimits) {
+// Two files of at most 10 bytes, 15 in all: small enough to pass each limit in turn.
+Limits smallFileSetLimits() {
     Limits limits;
     limits.maxFiles = 2;
     limits.maxFileBytes = 10;
     limits.maxFileSetBytes = 15;
-    MemoryFileSet files(limits);
+    return limits;
+}
+
+TEST(MemoryFileSet, RefusesBadNamesDuplicatesAndWhatPassesItsLimits) {
+    MemoryFileSet files(smallFileSetLimits());
     EXPECT_TRUE(files.add("../a", "x"));
     EXPECT_FALSE(files.add("a", "0123456789"));
     EXPECT_TRUE(files.add("a", "x")) << "a second file of one name";
@@ -92,11 +97,7 @@ TEST(MemoryFileSet, RefusesBadNamesDuplicatesAndWhatPassesItsLimits) {
 // Bytes added as a view (a request's parts) are the caller's own, not a copy,
 // and are held to the same names and limits as bytes added by value.
 TEST(MemoryFileSet, AViewIsTheCallersBytesUnderTheSameRules) {
-    Limits limits;
-    limits.maxFiles = 2;
-    limits.maxFileBytes = 10;
-    limits.maxFileSetBytes = 15;
-    MemoryFileSet files(limits);
+    MemoryFileSet files(smallFileSetLimits());
     const std::string part = "0123456789", big = "01234567890", rest = "012345", fits = "01234";
     EXPECT_TRUE(files.addView("../a", part));
     EXPECT_FALSE(files.addView("a", part));
