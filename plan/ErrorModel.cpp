@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -478,8 +480,10 @@ namespace {
 // is the light point's signed distance from the face's plane, so the light
 // wholly on one side of every face's plane keeps N·L's sign over the whole
 // light; a curved surface turns its normal through the light's directions
-// somewhere, so it is taken to straddle.
-bool horizonMayCrossLight(const Object& object, const AreaLight& light) {
+// somewhere, so it is taken to straddle. Where none straddles, the least gap
+// between the light and a face's plane: no point of the object is nearer
+// the light than that.
+std::optional<double> lightClearOfFacePlanes(const Object& object, const AreaLight& light) {
     std::vector<std::pair<glm::dvec3, glm::dvec3>> faces;  // (point, normal) in the object's frame
     if (const auto* plane = std::get_if<Plane>(&object.shape)) {
         faces.emplace_back(plane->center, plane->normal);
@@ -492,8 +496,9 @@ bool horizonMayCrossLight(const Object& object, const AreaLight& light) {
             }
         }
     } else {
-        return true;
+        return std::nullopt;
     }
+    double clearance = std::numeric_limits<double>::infinity();
     const glm::dmat3 normalFromObject = glm::transpose(glm::inverse(glm::dmat3(object.worldFromObject)));
     for (const auto& [point, normal] : faces) {
         const glm::dvec3 n = glm::normalize(normalFromObject * normal);
@@ -502,9 +507,40 @@ bool horizonMayCrossLight(const Object& object, const AreaLight& light) {
         const double reach = light.shape == AreaLight::Shape::Rect
                                  ? 0.5 * (std::abs(glm::dot(n, light.u)) + std::abs(glm::dot(n, light.v)))
                                  : light.radius * std::sqrt(std::max(0.0, 1.0 - std::pow(glm::dot(n, glm::normalize(light.normal)), 2.0)));
-        if (std::abs(glm::dot(n, light.center - p)) <= reach * (1.0 + 1e-9) + 1e-9) return true;
+        const double gap = std::abs(glm::dot(n, light.center - p)) - reach;
+        if (gap <= reach * 1e-9 + 1e-9) return std::nullopt;
+        clearance = std::min(clearance, gap);
     }
-    return false;
+    return clearance;
+}
+
+// The most the diffuse integrand kd·Od·Il·f_rad·(N·L)·cos θ_e can change
+// across the light as one point of a flat face sees it, where the light is
+// wholly in front of the face's plane, in units of the diffuse part's size
+// (its height at d, the object's distance from the light's centre). Neither
+// cosine reaches 0 within the light: N·L keeps its sign by that, and the
+// emitter's cosine n_e·(p − y)/|p − y| has the point's fixed height over the
+// light's plane as its numerator. Each is the cosine of L's angle to a fixed
+// direction, so each changes by at most the angle L turns across the light,
+// 2·atan(diagonal / 2r) at the nearest distance r any light point has from
+// the object. f_rad falls with distance at the relative rate
+// (a1 + 2·a2·s)/(a0 + a1·s + a2·s²), every coefficient ≥ 0: over the
+// distances s = r … r + diagonal the light's points span, at most the
+// numerator at the far end over the denominator at the near one, and at
+// most 2/s (the numerator is at most twice a1·s + a2·s², over s); so f_rad
+// changes by at most its value times the lesser of that rate times the
+// diagonal and 2·ln(1 + diagonal / r). A product of such factors changes by
+// at most the sum, times the largest f_rad, f_rad(r).
+double diffuseChangeAcross(const AreaLight& light, double d, double diagonal, double clearance) {
+    const double r = std::max(clearance, d - 0.5 * diagonal);
+    if (!(r > 0.0)) return 1.0;
+    const double turn = 2.0 * std::atan(diagonal / r / 2.0);
+    const Attenuation& a = light.attenuation;
+    const bool attenuated = a.linear > 0.0 || a.quadratic > 0.0;
+    const double steepest = (a.linear + 2.0 * a.quadratic * (r + diagonal)) / (a.constant + a.linear * r + a.quadratic * r * r);
+    const double falloff = attenuated ? std::min(steepest * diagonal, 2.0 * std::log1p(diagonal / r)) : 0.0;
+    const double height = attenuationAt(a, r) / attenuationAt(a, d);
+    return std::min(1.0, height * (2.0 * turn + falloff));
 }
 
 }  // namespace
@@ -541,7 +577,9 @@ AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, 
                                 : 2.0 * light.radius;
     const double across = 2.0 * std::atan(diagonal / d / 2.0);
     const double slope = lobeSlope(std::max(m.shininess, 1.0)) * (blinn ? 0.5 : 1.0);
-    at.lobeChange = horizonMayCrossLight(object, light) ? 1.0 : std::min(1.0, slope * across);
+    const std::optional<double> clearance = lightClearOfFacePlanes(object, light);
+    at.lobeChange = !clearance ? 1.0 : std::min(1.0, slope * across);
+    at.diffuseChange = !clearance ? 1.0 : diffuseChangeAcross(light, d, diagonal, *clearance);
     return at;
 }
 
@@ -556,7 +594,7 @@ double predictAreaLightError(const Scene& scene, const AreaLight& light, int sam
     };
     // Neither the M points nor the integral can exceed the light's whole
     // contribution at f_rad = 1, so neither can their difference.
-    return std::min(at.whole, part(kCalibration.areaDiffuse, at.diffuse) +
+    return std::min(at.whole, part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange +
                                   part(kCalibration.areaSpecular, at.specular) * at.lobeChange);
 }
 

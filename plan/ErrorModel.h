@@ -107,6 +107,10 @@ struct AreaLightAtObject {
     // 1 where some point of the object sees the light cross its horizon or
     // the lobe is narrower than the light; the specular part scales with it.
     double lobeChange = 1.0;
+    // The same for the diffuse integrand (N·L, the emitter's cosine and f_rad
+    // across the light): below 1 only on flat faces with the light wholly in
+    // front of every face's plane; the diffuse part scales with it.
+    double diffuseChange = 1.0;
 };
 AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, const Object& object);
 

@@ -143,6 +143,7 @@ add_executable(phongd_gl_tests
   PlanarTermsGLTest.cpp
   AutoPromiseGLTest.cpp
   AreaLightLobeGLTest.cpp
+  AreaLightDiffuseGLTest.cpp
   AutoPromiseCase.cpp
   VerifiedRenderGLTest.cpp
   RandomScenes.cpp)
