@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
                             {"spread", at.spread},
                             {"lobe_width", at.lobeWidth},
                             {"lobe_change", at.lobeChange},
+                            {"diffuse_change", at.diffuseChange},
                             {"method_error", comparison.plan.objects[o].predictedError - comparison.plan.objects[o].areaLightError},
                             {"predicted", predictAreaLightError(parsed, light, samples, parsed.objects[o])},
                             {"measured", measured}};

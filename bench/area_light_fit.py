@@ -5,11 +5,12 @@ the sizes describeAreaLight gives and the measured interior max error).
 
 The term is, per object and area light of M points,
 
-    min(whole, c_d · diffuse · a^p_d / M^q_d + c_s · specular · g · a^p_s / M^q_s)
+    min(whole, c_d · diffuse · h · a^p_d / M^q_d + c_s · specular · g · a^p_s / M^q_s)
 
-with a = 2·atan(spread / 2) the light's angular size at the object and g
+with a = 2·atan(spread / 2) the light's angular size at the object, g
 its lobe_change (the most the highlight can change across the light, 1 where
-the horizon may cross it; not fitted: describeAreaLight derives it). The
+the horizon may cross it) and h its diffuse_change (the same for the diffuse
+integrand); neither is fitted: describeAreaLight derives them. The
 samples exponent is the median slope of log(error) against log(M) over the
 cases, each against itself; the angle exponents come from a least-squares
 fit of log(error · M^q) (diffuse-only cases for the diffuse part, then what
@@ -56,6 +57,10 @@ def specular(row):
     return row["specular"] * row.get("lobe_change", 1.0)
 
 
+def diffuse(row):
+    return row["diffuse"] * row.get("diffuse_change", 1.0)
+
+
 def samples_exponent(rows):
     """The median over (scene, object) of the slope of log(error) against
     log(M): each case against itself, so that the floor, which keeps more of
@@ -79,11 +84,11 @@ def fit(rows, all_rows):
     q = samples_exponent(all_rows)
     diffuse_only = [r for r in rows if r["specular"] <= 0.0]
     c = least_squares([[1.0, math.log(angle(r))] for r in diffuse_only],
-                      [math.log(r["measured"] * r["samples"] ** q / r["diffuse"]) for r in diffuse_only])
+                      [math.log(r["measured"] * r["samples"] ** q / diffuse(r)) for r in diffuse_only])
     p_d = round(c[1], 2)
-    c_d = MARGIN * max(r["measured"] / part(r["diffuse"], r, p_d, q) for r in diffuse_only)
+    c_d = MARGIN * max(r["measured"] / part(diffuse(r), r, p_d, q) for r in diffuse_only)
     shiny = [r for r in rows if r["specular"] > 0.0]
-    left = [(r, r["measured"] - part(r["diffuse"], r, p_d, q) * c_d / MARGIN) for r in shiny]
+    left = [(r, r["measured"] - part(diffuse(r), r, p_d, q) * c_d / MARGIN) for r in shiny]
     central = [(r, x) for r, x in left if x > FLOOR]
     c = least_squares([[1.0, math.log(angle(r))] for r, _ in central],
                       [math.log(x * r["samples"] ** q / specular(r)) for r, x in central])
@@ -95,7 +100,7 @@ def fit(rows, all_rows):
 def predict(model, row):
     c_d, p_d, q_d = model["diffuse"]
     c_s, p_s, q_s = model["specular"]
-    return min(row["whole"], c_d * part(row["diffuse"], row, p_d, q_d) + c_s * part(specular(row), row, p_s, q_s))
+    return min(row["whole"], c_d * part(diffuse(row), row, p_d, q_d) + c_s * part(specular(row), row, p_s, q_s))
 
 
 def report(model, rows, label):
