@@ -6,6 +6,7 @@
 // backends.
 #include "ErrorModel.h"
 #include "GLTestSupport.h"
+#include "PromiseChecks.h"
 #include "ReferenceRenderer.h"
 #include "SceneComparison.h"
 #include "TestSupport.h"
@@ -55,12 +56,7 @@ TEST_P(AreaLightDiffuseGLTest, MatteFloorUnderASmallLightIsPromisedAndKept) {
     float peak = 0.0f;
     for (float value : reference.image.floats) peak = std::max(peak, value);
     ASSERT_GT(peak, 0.5f);
-    const ScenePlan& plan = comparison.plan;
-    EXPECT_TRUE(plan.withinBudget) << "predicted " << plan.predictedError * 255.0 << "/255; plan " << plan.header();
-    EXPECT_LE(comparison.interior.maxError, scene.render.maxError) << plan.header();
-    EXPECT_GE(plan.predictedError, comparison.interior.maxError)
-        << "predicted " << plan.predictedError * 255.0 << "/255, measured " << comparison.interior.maxError * 255.0
-        << "/255; plan " << plan.header();
+    test::expectPromisedAndKept(comparison, scene.render.maxError);
 }
 
 // Where the face's plane cuts the light, its points see the light cross

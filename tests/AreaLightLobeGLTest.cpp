@@ -6,6 +6,7 @@
 // horizon, where the dropped highlight is a step. Both on both backends.
 #include "ErrorModel.h"
 #include "GLTestSupport.h"
+#include "PromiseChecks.h"
 #include "RandomScenes.h"
 #include "ReferenceRenderer.h"
 #include "SceneComparison.h"
@@ -49,12 +50,7 @@ TEST_P(AreaLightLobeGLTest, BroadHighlightUnderASmallLightIsPromisedAndKept) {
     float peak = 0.0f;
     for (float value : reference.image.floats) peak = std::max(peak, value);
     ASSERT_GT(peak, 0.1f);
-    const ScenePlan& plan = comparison.plan;
-    EXPECT_TRUE(plan.withinBudget) << "predicted " << plan.predictedError * 255.0 << "/255; plan " << plan.header();
-    EXPECT_LE(comparison.interior.maxError, scene.render.maxError) << plan.header();
-    EXPECT_GE(plan.predictedError, comparison.interior.maxError)
-        << "predicted " << plan.predictedError * 255.0 << "/255, measured " << comparison.interior.maxError * 255.0
-        << "/255; plan " << plan.header();
+    test::expectPromisedAndKept(comparison, scene.render.maxError);
 }
 
 // Where the horizon crosses the light the factor must not apply. Seed 700283
