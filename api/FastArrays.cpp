@@ -35,14 +35,8 @@ std::uint32_t cellOf(float value) {
     return cell;
 }
 
-// The first element that is no index: every cell becomes a float. Once an
+// The first element that is no index: every cell so far becomes a float. Once an
 // array, so kept out of the per-number path.
-__attribute__((noinline)) void cellsBecomeFloats(PackedNumbers& packed) {
-    for (std::uint32_t& cell : packed.cells) cell = cellOf(static_cast<float>(cell));
-    packed.asIndices = false;
-}
-
-// The same for cells read into a buffer of the array's own (readArray).
 __attribute__((noinline)) void cellsBecomeFloats(std::uint32_t* cells, std::size_t count) {
     for (std::size_t k = 0; k < count; ++k) cells[k] = cellOf(static_cast<float>(cells[k]));
 }
@@ -51,16 +45,6 @@ __attribute__((noinline)) void cellsBecomeFloats(std::uint32_t* cells, std::size
 __attribute__((noinline)) std::uint32_t* moreCells(std::vector<std::uint32_t>& cells) {
     cells.resize(std::max<std::size_t>(2 * kInlineElements, 2 * cells.size()));
     return cells.data();
-}
-
-// appendPacked, inlined into the read of each number.
-inline void appendCell(PackedNumbers& packed, bool isIndex, double asDouble) {
-    if (packed.asIndices && !isIndex) cellsBecomeFloats(packed);
-    if (!isIndex) {
-        if (packed.nonIndexCount < 64) packed.nonIndices.push_back(packed.cells.size());  // nonIndices.size() < 64
-        ++packed.nonIndexCount;
-    }
-    packed.cells.push_back(packed.asIndices ? static_cast<std::uint32_t>(asDouble) : cellOf(floatBits(asDouble)));
 }
 
 // Each number is a unit of the request's work, as each number the plain
@@ -127,8 +111,8 @@ std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packe
     while (i < n && isSpace(text[i])) ++i;
     std::uint64_t counted = 0;  // numbers counted in the budget and not read yet
     // The cells are written through these locals, kept in registers, and
-    // handed to `packed` at the array's end (appendCell, once per number):
-    // a push_back's store of the vector's end made each number wait on the
+    // handed to `packed` at the array's end, not appended one by one
+    // (appendPacked): a push_back's store of the vector's end made each number wait on the
     // last one's. While reading, cells.size() is the room, `count` the cells.
     std::vector<std::uint32_t>& cells = packed.cells;
     std::uint32_t* out = cells.data();
@@ -177,7 +161,19 @@ std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packe
 
 }  // namespace
 
-void appendPacked(PackedNumbers& packed, bool isIndex, double asDouble) { appendCell(packed, isIndex, asDouble); }
+// One number at a time (CompactJson's reader); readArray does the same with
+// its cells in a buffer of its own.
+void appendPacked(PackedNumbers& packed, bool isIndex, double asDouble) {
+    if (packed.asIndices && !isIndex) {
+        cellsBecomeFloats(packed.cells.data(), packed.cells.size());
+        packed.asIndices = false;
+    }
+    if (!isIndex) {
+        if (packed.nonIndexCount < 64) packed.nonIndices.push_back(packed.cells.size());  // nonIndices.size() < 64
+        ++packed.nonIndexCount;
+    }
+    packed.cells.push_back(packed.asIndices ? static_cast<std::uint32_t>(asDouble) : cellOf(floatBits(asDouble)));
+}
 
 std::optional<std::size_t> placeholderIndex(const std::string& text) {
     if (text.size() < 2 || text[0] != '\0') return std::nullopt;
