@@ -268,6 +268,10 @@ endif()
 if(Python3_EXECUTABLE)
   add_test(NAME FiguresRenderTest COMMAND ${Python3_EXECUTABLE} -m unittest tests/FiguresRenderTest.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The docs' figures at two git revisions side by side (bench/figures/compare.py),
+  # read from a small git repository the test makes.
+  add_test(NAME FiguresCompareTest COMMAND ${Python3_EXECUTABLE} -m unittest tests/FiguresCompareTest.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # The Server every bench program starts phongd with (bench/figures/server.py).
   add_test(NAME FiguresServerGLTest COMMAND ${Python3_EXECUTABLE} -m unittest tests/FiguresServerGLTest.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

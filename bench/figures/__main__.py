@@ -8,6 +8,7 @@ days, loads or commits are not comparable; ratios within one run are.
     python3 -m bench.figures render [RESULTS]     rewrite the docs from a results file
     python3 -m bench.figures collect RAW          a results file again from a kept raw folder (--keep)
     python3 -m bench.figures steps                list the steps
+    python3 -m bench.figures compare BEFORE AFTER every figure the docs hold at two git revisions, side by side
 
 Measuring writes a results file (--results, default build/figures/results.json):
 every run with its command and units, the commit, the machine (CPU model, cores,
@@ -22,6 +23,7 @@ bounded in time; every server is stopped on exit, whatever happens."""
 import argparse, datetime, os, shutil, subprocess, sys, tempfile, time
 
 from . import blocks as doc_blocks
+from . import compare
 from . import render
 from .results import Results
 from .server import Server
@@ -229,6 +231,13 @@ def main(argv):
     collect_parser.add_argument("raw")
     collect_parser.add_argument("--results", default="build/figures/results.json")
     commands.add_parser("steps", help="list the steps")
+    compare_parser = commands.add_parser("compare", help="every figure the docs hold at two git revisions, side by side",
+                                         description=compare.__doc__,
+                                         formatter_class=argparse.RawDescriptionHelpFormatter)
+    compare_parser.add_argument("before")
+    compare_parser.add_argument("after")
+    compare_parser.add_argument("--changed-only", action="store_true",
+                                help="print only the lines that differ, and only the blocks that hold one")
     measuring_options(parser)
     writing_options(parser)
     args = parser.parse_args(argv)
@@ -238,6 +247,9 @@ def main(argv):
             notes = [n for n, on in (("writes docs/", step.writes_docs), ("podman", step.containers),
                                      ("only with --only", not step.default)) if on]
             print(f"{step.name:16} {step.what}" + (f" [{'; '.join(notes)}]" if notes else ""))
+        return 0
+    if args.command == "compare":
+        sys.stdout.write(compare.report(args.before, args.after, args.changed_only))
         return 0
     if args.command == "render":
         write_docs(Results.load(args.results), not args.no_write)
