@@ -13,7 +13,8 @@
 //
 // The cost ratio is over the scenes where auto measures within its budget and
 // some fixed setting of {flat, gouraud, phong} × levels {8 … 128} (× area
-// samples {16, 64, 256}) does too; each of its coarsest levels is timed.
+// samples {16, 64, 256}) does too; each of its coarsest levels is timed, and
+// the cheapest timed again beside auto, frame by frame in turn.
 //
 // Over-prediction is predicted ÷ measured interior max over the promised
 // cases, the measured value taken as at least 0.01/255 (a frame that matches
@@ -57,14 +58,43 @@ Json summary(const std::vector<double>& values) {
             {"count", values.size()}};
 }
 
+double frameMs(GLRenderer& renderer, const Scene& scene) {
+    FrameTimings timings;
+    renderer.render(scene, Readback::ForOutput, &timings);
+    return timings.drawMs + timings.readbackMs;
+}
+
 double medianFrameMs(GLRenderer& renderer, const Scene& scene, int repeats) {
     std::vector<double> times;
-    for (int i = 0; i < repeats; ++i) {
-        FrameTimings timings;
-        renderer.render(scene, Readback::ForOutput, &timings);
-        times.push_back(timings.drawMs + timings.readbackMs);
-    }
+    for (int i = 0; i < repeats; ++i) times.push_back(frameMs(renderer, scene));
     return quantile(times, 0.5);
+}
+
+// How long each side of the final comparison draws, at the least: most random
+// scenes draw in a tenth of a millisecond, where a handful of frames measures
+// the machine's moment more than the frame.
+constexpr double kComparedMs = 60.0;
+constexpr int kMostComparedFrames = 400;
+
+// Auto's frame and the fixed setting's, timed in turn, one frame each, until
+// each side has drawn for kComparedMs and at least `repeats` frames: two
+// medians of one alternated run, so that a load that comes and goes falls on
+// both alike. The cheapest setting is picked on medians of its own, and the
+// least of several noisy medians is biased low: timing the winner again,
+// beside auto, keeps that bias out of the ratio.
+std::pair<double, double> alternatedMedianMs(GLRenderer& renderer, const Scene& a, const Scene& b, int repeats) {
+    frameMs(renderer, a);  // each program and mesh ready before the clock starts
+    frameMs(renderer, b);
+    std::vector<double> first, second;
+    double firstTotal = 0.0, secondTotal = 0.0;
+    while (int(first.size()) < kMostComparedFrames &&
+           (int(first.size()) < repeats || firstTotal < kComparedMs || secondTotal < kComparedMs)) {
+        first.push_back(frameMs(renderer, a));
+        second.push_back(frameMs(renderer, b));
+        firstTotal += first.back();
+        secondTotal += second.back();
+    }
+    return {quantile(first, 0.5), quantile(second, 0.5)};
 }
 
 // One method, one level and (with area lights) one sample count for the whole scene.
@@ -123,13 +153,15 @@ Json costCase(GLRenderer& renderer, const test::RandomScene& random, int repeats
             }
         }
     }
-    const double autoMs = medianFrameMs(renderer, scene, repeats);
-    row["auto_ms"] = autoMs;
-    if (best) {
-        row["fixed"] = bestName;
-        row["fixed_ms"] = bestMs;
-        row["ratio"] = autoMs / bestMs;
+    if (!best) {
+        row["auto_ms"] = medianFrameMs(renderer, scene, repeats);
+        return row;
     }
+    const auto [autoMs, fixedMs] = alternatedMedianMs(renderer, scene, *best, repeats);
+    row["auto_ms"] = autoMs;
+    row["fixed"] = bestName;
+    row["fixed_ms"] = fixedMs;
+    row["ratio"] = autoMs / fixedMs;
     return row;
 }
 
