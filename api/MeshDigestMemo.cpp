@@ -1,9 +1,8 @@
 #include "MeshDigestMemo.h"
 
-#include <list>
+#include "LruMap.h"
+
 #include <mutex>
-#include <unordered_map>
-#include <utility>
 
 namespace phongd {
 
@@ -13,27 +12,19 @@ class Memo {
 public:
     std::optional<std::string> find(const std::string& key) {
         const std::lock_guard<std::mutex> lock(m_mutex);
-        const auto found = m_byKey.find(key);
-        if (found == m_byKey.end()) return std::nullopt;
-        m_order.splice(m_order.begin(), m_order, found->second);
-        return found->second->second;
+        const std::string* digest = m_digests.find(key);
+        return digest ? std::optional<std::string>(*digest) : std::nullopt;
     }
 
+    // Two requests that read the same file at once make the same digest: the first is kept.
     void insert(const std::string& key, const std::string& digest) {
         const std::lock_guard<std::mutex> lock(m_mutex);
-        if (m_byKey.count(key)) return;  // two requests read it at once: the same digest
-        m_order.emplace_front(key, digest);
-        m_byKey.emplace(key, m_order.begin());
-        if (m_order.size() > kMeshDigestMemoEntries) {
-            m_byKey.erase(m_order.back().first);
-            m_order.pop_back();
-        }
+        m_digests.insert(key, digest);
     }
 
 private:
     std::mutex m_mutex;
-    std::list<std::pair<std::string, std::string>> m_order;  // most recently used first
-    std::unordered_map<std::string, std::list<std::pair<std::string, std::string>>::iterator> m_byKey;
+    LruMap<std::string, std::string> m_digests{kMeshDigestMemoEntries};  // a cost of 1 an entry
 };
 
 Memo& memo() {

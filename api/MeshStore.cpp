@@ -37,45 +37,34 @@ bool isMeshId(std::string_view id) {
 }
 
 bool MeshStore::insert(const std::string& id, std::shared_ptr<const StoredMesh> mesh) {
-    if (!mesh || mesh->bytes > m_limit) return false;
+    if (!mesh) return false;
+    const std::size_t bytes = mesh->bytes;
     std::lock_guard<std::mutex> lock(m_mutex);
-    if (const auto held = m_byId.find(id); held != m_byId.end()) {
-        m_order.splice(m_order.begin(), m_order, held->second);
-        return true;
-    }
-    while (m_bytes + mesh->bytes > m_limit && !m_order.empty()) {
-        m_bytes -= m_order.back().mesh->bytes;
-        m_byId.erase(m_order.back().id);
-        m_order.pop_back();
-        ++m_evictions;
-    }
-    m_bytes += mesh->bytes;
-    m_order.push_front(Entry{id, std::move(mesh)});
-    m_byId[id] = m_order.begin();
-    ++m_uploads;
-    return true;
+    const auto inserted = m_meshes.insert(id, std::move(mesh), bytes);
+    m_uploads += inserted.added;
+    m_evictions += inserted.evicted;
+    return inserted.value != nullptr;  // held now, whether just kept or kept before
 }
 
 std::shared_ptr<const StoredMesh> MeshStore::find(const std::string& id) {
     std::lock_guard<std::mutex> lock(m_mutex);
-    const auto found = m_byId.find(id);
-    if (found == m_byId.end()) {
+    const std::shared_ptr<const StoredMesh>* held = m_meshes.find(id);
+    if (!held) {
         ++m_misses;
         return nullptr;
     }
     ++m_hits;
-    m_order.splice(m_order.begin(), m_order, found->second);
-    return found->second->mesh;
+    return *held;
 }
 
 bool MeshStore::contains(const std::string& id) const {
     std::lock_guard<std::mutex> lock(m_mutex);
-    return m_byId.count(id) != 0;
+    return m_meshes.peek(id) != nullptr;
 }
 
 MeshStoreStats MeshStore::stats() const {
     std::lock_guard<std::mutex> lock(m_mutex);
-    return {m_uploads, m_hits, m_misses, m_evictions, m_order.size(), m_bytes, m_limit};
+    return {m_uploads, m_hits, m_misses, m_evictions, m_meshes.size(), m_meshes.cost(), m_meshes.limit()};
 }
 
 MeshStore::Use::Use(MeshStore& store) : m_previous(t_store) { t_store = &store; }

@@ -11,17 +11,16 @@
 // refused at the field, "unknown mesh, upload it". Thread: any.
 #include "FieldReader.h"
 #include "Limits.h"
+#include "LruMap.h"
 #include "Scene.h"
 
 #include <cstddef>
 #include <cstdint>
-#include <list>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 
 namespace phongd {
 
@@ -51,7 +50,7 @@ bool isMeshId(std::string_view id);
 
 class MeshStore {
 public:
-    explicit MeshStore(std::size_t limitBytes) : m_limit(limitBytes) {}
+    explicit MeshStore(std::size_t limitBytes) : m_meshes(limitBytes) {}
 
     // Keeps the mesh under `id` unless it alone is over the limit (false:
     // not kept). A second upload of an id held only makes it the most recent.
@@ -76,16 +75,8 @@ public:
     };
 
 private:
-    struct Entry {
-        std::string id;
-        std::shared_ptr<const StoredMesh> mesh;
-    };
-
-    const std::size_t m_limit;
     mutable std::mutex m_mutex;
-    std::list<Entry> m_order;  // most recently used first
-    std::unordered_map<std::string, std::list<Entry>::iterator> m_byId;
-    std::size_t m_bytes = 0;
+    LruMap<std::string, std::shared_ptr<const StoredMesh>> m_meshes;  // costs in bytes (StoredMesh::bytes)
     std::uint64_t m_uploads = 0, m_hits = 0, m_misses = 0, m_evictions = 0;
 };
 

@@ -3,14 +3,13 @@
 // the same build and GL renderer always draws the same bytes, so the second
 // request for it is answered from here without a render. Least recently used
 // entries go first once the bytes held pass the limit. Thread: any.
+#include "LruMap.h"
+
 #include <cstddef>
 #include <cstdint>
-#include <list>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace phongd {
@@ -34,7 +33,7 @@ struct ImageCacheStats {
 
 class ImageCache {
 public:
-    explicit ImageCache(std::size_t limitBytes) : m_limit(limitBytes) {}
+    explicit ImageCache(std::size_t limitBytes) : m_images(limitBytes) {}
 
     // A hit moves the entry to the front; a miss is counted.
     std::shared_ptr<const CachedImage> find(const std::string& digest);
@@ -43,17 +42,10 @@ public:
     ImageCacheStats stats() const;
 
 private:
-    struct Entry {
-        std::string digest;
-        std::shared_ptr<const CachedImage> image;
-    };
-    static std::size_t cost(const Entry& entry);
+    static std::size_t cost(const std::string& digest, const CachedImage& image);
 
-    const std::size_t m_limit;
     mutable std::mutex m_mutex;
-    std::list<Entry> m_order;  // most recently used first
-    std::unordered_map<std::string, std::list<Entry>::iterator> m_byDigest;
-    std::size_t m_bytes = 0;
+    LruMap<std::string, std::shared_ptr<const CachedImage>> m_images;  // costs in bytes
     std::uint64_t m_hits = 0, m_misses = 0, m_evictions = 0;
 };
 

@@ -94,35 +94,25 @@ MeshFactsCache& MeshFactsCache::shared() {
 }
 
 MeshFactsCache::Entry* MeshFactsCache::find(const TriangleMesh& mesh) {
-    const auto found = m_byDigest.find(mesh.contentDigest);
-    if (found == m_byDigest.end()) return nullptr;
-    Entry& entry = *found->second;
-    if (entry.positions != mesh.positions.size() || entry.normals != mesh.normals.size() ||
-        entry.indices != mesh.indices.size()) {
+    const Entry* held = m_entries.peek(mesh.contentDigest);
+    if (!held) return nullptr;
+    if (held->positions != mesh.positions.size() || held->normals != mesh.normals.size() ||
+        held->indices != mesh.indices.size()) {
         // Not the mesh it was measured from: dropped, measured again.
-        m_order.erase(found->second);
-        m_byDigest.erase(found);
+        m_entries.erase(mesh.contentDigest);
         return nullptr;
     }
-    m_order.splice(m_order.begin(), m_order, found->second);
-    return &entry;
+    return m_entries.find(mesh.contentDigest);
 }
 
 MeshFactsCache::Entry& MeshFactsCache::insert(const TriangleMesh& mesh, const MeshFacts& facts) {
     if (Entry* held = find(mesh)) return *held;  // measured meanwhile on another thread
     Entry entry;
-    entry.digest = mesh.contentDigest;
     entry.positions = mesh.positions.size();
     entry.normals = mesh.normals.size();
     entry.indices = mesh.indices.size();
     entry.facts = facts;
-    m_order.push_front(std::move(entry));
-    m_byDigest[mesh.contentDigest] = m_order.begin();
-    while (m_order.size() > m_maxEntries) {
-        m_byDigest.erase(m_order.back().digest);
-        m_order.pop_back();
-    }
-    return m_order.front();
+    return *m_entries.insert(mesh.contentDigest, std::move(entry)).value;
 }
 
 MeshFacts MeshFactsCache::facts(const TriangleMesh& mesh) {
@@ -174,7 +164,7 @@ double MeshFactsCache::coveredPixels(const TriangleMesh& mesh, const glm::dmat4&
 MeshFactsStats MeshFactsCache::stats() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     MeshFactsStats stats = m_stats;
-    stats.entries = m_order.size();
+    stats.entries = m_entries.size();
     return stats;
 }
 

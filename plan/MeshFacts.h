@@ -11,18 +11,18 @@
 // A mesh with no content digest (a scene built in code) is walked each time:
 // nothing names it, so nothing can be kept for it. Plain data, no GL.
 // Thread: any.
+#include "LruMap.h"
 #include "Scene.h"
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <list>
 #include <mutex>
 #include <string>
-#include <unordered_map>
 
 namespace phongd {
 
@@ -58,7 +58,8 @@ struct MeshFactsStats {
 
 class MeshFactsCache {
 public:
-    explicit MeshFactsCache(std::size_t maxEntries) : m_maxEntries(maxEntries) {}
+    // At least one entry: facts() returns what insert() keeps.
+    explicit MeshFactsCache(std::size_t maxEntries) : m_entries(std::max<std::size_t>(maxEntries, 1)) {}
 
     // The one every frame's analysis uses.
     static MeshFactsCache& shared();
@@ -87,7 +88,6 @@ private:
         double pixels = 0.0;
     };
     struct Entry {
-        std::string digest;
         std::size_t positions = 0, normals = 0, indices = 0;
         MeshFacts facts;
         std::array<View, kViews> views{};
@@ -99,10 +99,8 @@ private:
     Entry* find(const TriangleMesh& mesh);
     Entry& insert(const TriangleMesh& mesh, const MeshFacts& facts);
 
-    const std::size_t m_maxEntries;
     mutable std::mutex m_mutex;
-    std::list<Entry> m_order;  // most recently used first
-    std::unordered_map<std::string, std::list<Entry>::iterator> m_byDigest;
+    LruMap<std::string, Entry> m_entries;  // by content digest, a cost of 1 an entry
     MeshFactsStats m_stats;
 };
 
