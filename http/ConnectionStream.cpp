@@ -14,6 +14,10 @@ namespace phongd {
 namespace {
 
 constexpr std::size_t kReadAhead = 16 * 1024;
+// A read of at least this many bytes, of a body, with nothing read ahead, is
+// received into the caller's buffer (httplib asks for a body 16 KiB at a
+// time, for a head's line one byte at a time).
+constexpr std::size_t kDirectRead = 4 * 1024;
 
 // poll() for one event, again after a signal; > 0 ready, 0 timeout, < 0 error.
 int pollFor(int fd, short events, int timeoutMs) {
@@ -29,7 +33,6 @@ int pollFor(int fd, short events, int timeoutMs) {
 
 ConnectionStream::ConnectionStream(int fd, int readTimeoutSeconds, int writeTimeoutSeconds)
     : m_fd(fd), m_readTimeoutSeconds(readTimeoutSeconds), m_writeTimeoutSeconds(writeTimeoutSeconds) {
-    m_buffer.reserve(kReadAhead);
 }
 
 void ConnectionStream::beginRequest(Clock::time_point start, Clock::time_point deadline) {
@@ -53,7 +56,7 @@ void ConnectionStream::limitReadsTo(Clock::time_point deadline) {
 }
 
 void ConnectionStream::discardUntilClosed(std::chrono::milliseconds bound) {
-    m_buffer.clear();
+    m_filled = 0;
     m_offset = 0;
     ::shutdown(m_fd, SHUT_WR);
     const Clock::time_point end = Clock::now() + bound;
@@ -121,29 +124,57 @@ bool ConnectionStream::is_peer_alive() const {
     return n > 0 || (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK));
 }
 
+ssize_t ConnectionStream::receive(char* into, std::size_t size) {
+    // The deadline holds whether or not bytes are waiting: a client that
+    // keeps sending is cut at it as one that stops.
+    if (m_readDeadline && Clock::now() >= *m_readDeadline) {
+        m_deadlinePassed = true;
+        error_ = httplib::Error::Timeout;
+        return -1;
+    }
+    // Bytes that are there already are taken without a poll first: a large
+    // body comes in many pieces, and each wait was a system call more.
+    for (;;) {
+        const ssize_t n = ::recv(m_fd, into, size, MSG_DONTWAIT);
+        if (n > 0) return n;
+        if (n == 0) {
+            error_ = httplib::Error::ConnectionClosed;
+            return 0;
+        }
+        if (errno == EINTR) continue;
+        if (errno != EAGAIN && errno != EWOULDBLOCK) {
+            error_ = httplib::Error::Read;
+            return -1;
+        }
+        if (!wait_readable()) {
+            error_ = httplib::Error::Timeout;
+            return -1;
+        }
+    }
+}
+
 ssize_t ConnectionStream::read(char* ptr, size_t size) {
     if (m_bareLineFeed) {
         error_ = httplib::Error::Read;
         return -1;
     }
-    if (!hasReadAhead()) {
-        if (!wait_readable()) {
-            error_ = httplib::Error::Timeout;
-            return -1;
-        }
-        m_buffer.resize(kReadAhead);
-        ssize_t n;
-        do {
-            n = ::recv(m_fd, m_buffer.data(), m_buffer.size(), 0);
-        } while (n < 0 && errno == EINTR);
-        m_buffer.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
-        m_offset = 0;
-        if (n <= 0) {
-            error_ = n == 0 ? httplib::Error::ConnectionClosed : httplib::Error::Read;
-            return n;
-        }
+    if (!hasReadAhead() && m_headEnded && size >= kDirectRead) {
+        // A body's bytes, asked for in large pieces: received straight into
+        // the caller's buffer, not into the read-ahead and copied again.
+        const ssize_t n = receive(ptr, size);
+        if (n <= 0) return n;
+        m_requestBytes += static_cast<std::size_t>(n);
+        return n;
     }
-    std::size_t count = std::min(size, m_buffer.size() - m_offset);
+    if (!hasReadAhead()) {
+        // Only grown, never shrunk to what came: each resize back up zero-filled it.
+        if (m_buffer.size() < kReadAhead) m_buffer.resize(kReadAhead);
+        const ssize_t n = receive(m_buffer.data(), kReadAhead);
+        m_filled = n > 0 ? static_cast<std::size_t>(n) : 0;
+        m_offset = 0;
+        if (n <= 0) return n;
+    }
+    std::size_t count = std::min(size, m_filled - m_offset);
     count = headBytes(m_buffer.data() + m_offset, count);
     if (count == 0) {
         error_ = httplib::Error::Read;

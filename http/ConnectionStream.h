@@ -42,7 +42,7 @@ public:
     // Waits for the first byte of the next request; false at the timeout, at
     // the end of the stream or on an error.
     bool waitForRequest(std::chrono::milliseconds timeout) const;
-    bool hasReadAhead() const { return m_offset < m_buffer.size(); }
+    bool hasReadAhead() const { return m_offset < m_filled; }
     // Bytes of the client not read yet, here or in the socket.
     bool hasUnread() const;
 
@@ -77,7 +77,12 @@ private:
     int m_fd;
     int m_readTimeoutSeconds;
     int m_writeTimeoutSeconds;
-    std::vector<char> m_buffer;
+    // Received into the next bytes (the read-ahead, or a body's caller's
+    // buffer); 0 or less as read() answers, with error_ set.
+    ssize_t receive(char* into, std::size_t size);
+
+    std::vector<char> m_buffer;  // the read-ahead: m_buffer[m_offset, m_filled) not handed over yet
+    std::size_t m_filled = 0;
     std::size_t m_offset = 0;
     Clock::time_point m_start;
     std::optional<Clock::time_point> m_readDeadline;

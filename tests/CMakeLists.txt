@@ -107,6 +107,8 @@ target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_
                                                      PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
                                                      PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
                                                      PHONGD_README="${PROJECT_SOURCE_DIR}/README.md")
+# A connection's stream over a socket pair: its reads of a body.
+target_sources(phongd_unit_tests PRIVATE ConnectionStreamTest.cpp)
 phongd_add_gtest_shards(NAME UnitTests TARGET phongd_unit_tests SHARDS 2)
 
 # Stages linked alone, with what cmake/LinkRules.cmake lets them link and
