@@ -298,6 +298,11 @@ private:
     bool accessor(int index, int type, std::initializer_list<int> componentTypes, std::size_t maxCount,
                   const std::string& limit, const std::string& role, AccessorView& view);
     bool emit(const Instance& instance, TriangleMesh& mesh);
+    // emit's two most common cases, without its per-element work: vertices
+    // whose node does not move them (and no texture coordinates), and a
+    // triangle list by indices, not mirrored.
+    bool emitUnplacedVertices(const Instance& instance, const glm::dmat3& normalFromMesh, TriangleMesh& mesh);
+    bool emitListedTriangles(const Instance& instance, std::size_t base, TriangleMesh& mesh);
     bool material(LoadedMesh& loaded);
     bool baseColorTexture(int materialIndex, Material& material);
 
@@ -585,6 +590,12 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
     if (instance.normals.count > 0) roomFor(mesh.normals, 3 * vertices);
     if (m_anyTexcoords) roomFor(mesh.texcoords, 2 * vertices);
     roomFor(mesh.indices, 3 * instance.triangles);
+    // A primitive its node leaves where it is (most files: no transform, or
+    // an identity one) is read without placing each position: the same
+    // floats, a float made a double and back being itself.
+    if (instance.world == glm::dmat4(1.0) && !m_anyTexcoords) {
+        if (!emitUnplacedVertices(instance, normalFromMesh, mesh)) return false;
+    } else {
     for (std::size_t i = 0; i < vertices; ++i) {
         checkWorkBudget();
         const unsigned char* at = instance.positions.data + i * instance.positions.stride;
@@ -619,6 +630,7 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
             mesh.texcoords.insert(mesh.texcoords.end(), {uv[0], uv[1]});
         }
     }
+    }
     auto corner = [&](std::size_t i, std::uint32_t& out) {
         const std::uint32_t index = instance.indices.count > 0 ? readIndex(instance.indices, i) : static_cast<std::uint32_t>(i);
         if (index >= vertices) {
@@ -631,6 +643,9 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
     // A mirroring node transform turns the winding inside out; swapping two
     // corners keeps the file's front faces in front.
     const bool mirrored = glm::determinant(glm::dmat3(instance.world)) < 0.0;
+    if (instance.primitive->mode == TINYGLTF_MODE_TRIANGLES && instance.indices.count > 0 && !mirrored) {
+        return emitListedTriangles(instance, base, mesh);
+    }
     for (std::size_t t = 0; t < instance.triangles; ++t) {
         std::size_t c[3];
         switch (instance.primitive->mode) {
@@ -646,6 +661,87 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
         }
         if (mirrored) std::swap(v[1], v[2]);
         mesh.indices.insert(mesh.indices.end(), {v[0], v[1], v[2]});
+    }
+    return true;
+}
+
+bool GltfMesh::emitUnplacedVertices(const Instance& instance, const glm::dmat3& normalFromMesh, TriangleMesh& mesh) {
+    const std::size_t vertices = instance.positions.count;
+    const std::size_t first = mesh.positions.size();
+    const bool withNormals = instance.normals.count > 0;
+    mesh.positions.resize(first + 3 * vertices);
+    if (withNormals) mesh.normals.resize(first + 3 * vertices);
+    float* positions = mesh.positions.data() + first;
+    float* normals = withNormals ? mesh.normals.data() + first : nullptr;
+    // The budget counted as emit's loop counts it, a unit a vertex, in blocks.
+    constexpr std::size_t kBlock = 1024;
+    for (std::size_t start = 0; start < vertices; start += kBlock) {
+        const std::size_t end = std::min(vertices, start + kBlock);
+        checkWorkBudget(end - start);
+        for (std::size_t i = start; i < end; ++i) {
+            const unsigned char* at = instance.positions.data + i * instance.positions.stride;
+            for (int c = 0; c < 3; ++c) {
+                const float p = readFloat(at + 4 * c);
+                if (!std::isfinite(p)) {
+                    return fail(instance.where + " POSITION " + std::to_string(i) +
+                                " is not finite as a 32-bit float once placed by its node");
+                }
+                // + 0: a -0 placed by the identity matrix is +0 (its last term,
+                // 0 · 1, is), and so it is here.
+                positions[3 * i + c] = p + 0.0f;
+            }
+            if (withNormals) {
+                const unsigned char* n = instance.normals.data + i * instance.normals.stride;
+                // Through its matrix as emit's loop does (the identity's inverse
+                // has signed zeros): the same floats.
+                glm::dvec3 normal = normalFromMesh * glm::dvec3(readFloat(n), readFloat(n + 4), readFloat(n + 8));
+                const double length = glm::length(normal);
+                if (!std::isfinite(length)) {
+                    return fail(instance.where + " NORMAL " + std::to_string(i) + " is not finite");
+                }
+                if (length > 0.0) normal /= length;  // a zero normal stays zero: it faces the viewer
+                for (int c = 0; c < 3; ++c) normals[3 * i + c] = static_cast<float>(normal[c]);
+            }
+        }
+    }
+    return true;
+}
+
+bool GltfMesh::emitListedTriangles(const Instance& instance, std::size_t base, TriangleMesh& mesh) {
+    const std::size_t vertices = instance.positions.count;
+    const std::size_t corners = 3 * instance.triangles;
+    const std::size_t first = mesh.indices.size();
+    mesh.indices.resize(first + corners);
+    std::uint32_t* out = mesh.indices.data() + first;
+    std::size_t bad = corners;  // the first corner past the vertices, if any
+    auto copy = [&](auto read) {
+        for (std::size_t i = 0; i < corners; ++i) {
+            const std::uint32_t index = read(instance.indices.data + i * instance.indices.stride);
+            if (index >= vertices && bad == corners) bad = i;
+            out[i] = static_cast<std::uint32_t>(base + index);
+        }
+    };
+    switch (instance.indices.componentType) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: copy([](const unsigned char* at) { return std::uint32_t(*at); }); break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        copy([](const unsigned char* at) {
+            std::uint16_t value;
+            std::memcpy(&value, at, sizeof value);
+            return std::uint32_t(value);
+        });
+        break;
+    default:
+        copy([](const unsigned char* at) {
+            std::uint32_t value;
+            std::memcpy(&value, at, sizeof value);
+            return value;
+        });
+        break;
+    }
+    if (bad != corners) {
+        return fail(instance.where + " indices: element " + std::to_string(bad) + " is " +
+                    std::to_string(readIndex(instance.indices, bad)) + ", past the primitive's " +
+                    std::to_string(vertices) + " vertices");
     }
     return true;
 }

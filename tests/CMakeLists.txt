@@ -76,6 +76,8 @@ add_executable(phongd_core_tests
 target_link_libraries(phongd_core_tests PRIVATE phongd::plan phongd::reference GTest::gtest_main phongd_warnings)
 # One number read to nlohmann's value (JsonNumber.h).
 target_sources(phongd_core_tests PRIVATE JsonNumberTest.cpp)
+# A glTF primitive its node leaves in place, read to the same floats.
+target_sources(phongd_core_tests PRIVATE GltfEmitTest.cpp)
 target_include_directories(phongd_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_core_tests PRIVATE PHONGD_AREA_LIGHT_SWEEP="${CMAKE_CURRENT_SOURCE_DIR}/area_light/sweep.txt")
 target_compile_definitions(phongd_core_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
