@@ -5,12 +5,15 @@
 #include "WorkBudget.h"
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <exception>
 #include <system_error>
+#include <thread>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -183,11 +186,107 @@ std::optional<std::size_t> placeholderIndex(const std::string& text) {
     return index;
 }
 
+namespace {
+
+// Where text[begin, end) is an array that may be all numbers: '[', then
+// neither string nor array nor object before its ']'.
+struct Candidate {
+    std::size_t begin;
+    std::size_t end;
+};
+
+// The first '[', ']', '{' or '"' at or after `at`, or the text's size.
+std::size_t firstStructural(std::string_view text, std::size_t at) {
+    const std::size_t n = text.size();
+#if defined(__SSE2__)
+    for (; at + 16 <= n; at += 16) {
+        const __m128i chunk = _mm_loadu_si128(reinterpret_cast<const __m128i*>(text.data() + at));
+        const __m128i hits = _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(chunk, _mm_set1_epi8('[')),
+                                                       _mm_cmpeq_epi8(chunk, _mm_set1_epi8(']'))),
+                                          _mm_or_si128(_mm_cmpeq_epi8(chunk, _mm_set1_epi8('{')),
+                                                       _mm_cmpeq_epi8(chunk, _mm_set1_epi8('"'))));
+        const int mask = _mm_movemask_epi8(hits);
+        if (mask) return at + std::size_t(__builtin_ctz(unsigned(mask)));
+    }
+#endif
+    for (; at < n; ++at) {
+        const char c = text[at];
+        if (c == '[' || c == ']' || c == '{' || c == '"') return at;
+    }
+    return n;
+}
+
+// One candidate read: its end (0 where it is no array of numbers) and cells.
+struct ReadCandidate {
+    std::size_t end = 0;
+    PackedNumbers packed;
+};
+
+// Candidates of more bytes than this, together, are read by more than one
+// thread: an inline mesh's positions, normals and indices are three arrays,
+// each read in the time the others are. Below it a thread costs more than it saves.
+constexpr std::size_t kParallelBytes = 256 * 1024;
+constexpr unsigned kMaxHelpers = 3;
+
+// Reads every candidate, in any order, on this thread and on helpers that
+// take the next unread one until none is left. The helpers have no work
+// budget (a thread's own, WorkBudget.h): the deadline and the client's going
+// are checked by this thread's reads, and a helper's read is bounded by the
+// body's size; where this thread's budget is spent, the helpers stop at their
+// next candidate and the exception is thrown once they have.
+std::vector<ReadCandidate> readCandidates(std::string_view text, const std::vector<Candidate>& candidates) {
+    std::vector<ReadCandidate> read(candidates.size());
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t k = next.fetch_add(1); k < candidates.size(); k = next.fetch_add(1)) {
+            read[k].end = readArray(text, candidates[k].begin, read[k].packed);
+        }
+    };
+    std::size_t bytes = 0;
+    for (const Candidate& candidate : candidates) bytes += candidate.end - candidate.begin;
+    unsigned helpers = 0;
+    if (bytes >= kParallelBytes && candidates.size() > 1) {
+        const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+        helpers = std::min<unsigned>({cores - 1, kMaxHelpers, unsigned(candidates.size() - 1)});
+    }
+    std::vector<std::exception_ptr> failures(helpers + 1);
+    std::vector<std::thread> threads;
+    threads.reserve(helpers);
+    for (unsigned h = 0; h < helpers; ++h) {
+        try {
+            threads.emplace_back([&work, &failure = failures[h + 1]] {
+                try {
+                    work();
+                } catch (...) {
+                    failure = std::current_exception();
+                }
+            });
+        } catch (const std::system_error&) {
+            break;  // no thread to be had: this one reads what is left
+        }
+    }
+    try {
+        work();
+    } catch (...) {
+        failures[0] = std::current_exception();
+        next = candidates.size();  // the helpers take no more
+    }
+    for (std::thread& thread : threads) thread.join();
+    for (const std::exception_ptr& failure : failures) {
+        if (failure) std::rethrow_exception(failure);
+    }
+    return read;
+}
+
+}  // namespace
+
 std::optional<PrepackedText> prepackNumberArrays(std::string_view text) {
     if (text.find("\\u0000") != std::string_view::npos) return std::nullopt;
-    PrepackedText result;
+    // First where the arrays that may be all numbers are, then their reads
+    // (readCandidates, on more than one thread where they are large), then
+    // the text with those that are replaced by their placeholders.
+    std::vector<Candidate> candidates;
     const std::size_t n = text.size();
-    std::size_t copied = 0;  // text[0, copied) is in result.text
     char previous = 0;       // the last character outside strings and white space
     SteppedBytes stepped;    // the request's work: every byte of the body
     for (std::size_t i = 0; i < n;) {
@@ -199,21 +298,29 @@ std::optional<PrepackedText> prepackNumberArrays(std::string_view text) {
         }
         stepped.step(1);
         if (c == '[' && previous == ':') {
-            PackedNumbers packed;
-            const std::size_t end = readArray(text, i, packed);
-            const std::string placeholder = "\"\\u0000" + std::to_string(result.arrays.size()) + "\"";
-            if (end != 0 && packed.size() > kInlineElements) {
-                result.text.append(text.substr(copied, i - copied));
-                result.text.append(placeholder);
-                copied = end;
-                result.arrays.push_back(std::move(packed));
-                i = end;
+            // No string, array or object before its ']': its bytes hold no
+            // other candidate and no string, and are stepped over at once.
+            const std::size_t close = firstStructural(text, i + 1);
+            if (close < n && text[close] == ']') {
+                candidates.push_back({i, close + 1});
+                stepped.step(close - i);
+                i = close + 1;
                 previous = ']';
                 continue;
             }
         }
         if (!isSpace(c)) previous = c;
         ++i;
+    }
+    std::vector<ReadCandidate> read = readCandidates(text, candidates);
+    PrepackedText result;
+    std::size_t copied = 0;  // text[0, copied) is in result.text
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+        if (read[k].end == 0 || read[k].packed.size() <= kInlineElements) continue;
+        result.text.append(text.substr(copied, candidates[k].begin - copied));
+        result.text.append("\"\\u0000" + std::to_string(result.arrays.size()) + "\"");
+        copied = read[k].end;
+        result.arrays.push_back(std::move(read[k].packed));
     }
     if (result.arrays.empty()) return std::nullopt;
     result.text.append(text.substr(copied));

@@ -13,6 +13,11 @@
 // bits), is left in the text for nlohmann to read and to refuse, as before;
 // and a document refused is read again without this (parseCompactJson), so
 // that every error and problem is word for word what it was.
+//
+// The arrays are found first (a '[' after ':' with no string, array or
+// object before its ']'), then read: where they are large together (an
+// inline mesh's positions, normals and indices), on helper threads as well
+// as the caller's, each array by one thread, so that the result is the same.
 #include "CompactJson.h"
 
 #include <optional>

@@ -131,5 +131,49 @@ TEST(FastArrays, AnArrayReadAheadTakesAtMostTwiceItsCells) {
     }
 }
 
+// Where an array may be all numbers is found before any is read: a bracket
+// or brace in a string of an array before it does not end that array, and
+// the strings after it are still strings.
+TEST(FastArrays, BracketsInStringsOfAnArrayDoNotEndIt) {
+    const std::string numbers = arrayWith("17.5");
+    for (const std::string& before : {R"(["x]", 5])", R"(["[", 5])", R"(["{", "]"])", R"([5, "]"])"}) {
+        const std::string text = R"({"s": )" + before + R"(, "a": )" + numbers + "}";
+        const std::optional<PrepackedText> prepacked = prepackNumberArrays(text);
+        ASSERT_TRUE(prepacked) << text;
+        EXPECT_EQ(prepacked->arrays.size(), 1u) << text;
+        expectSameReading(text);
+    }
+}
+
+// Arrays of more than 256 KiB together are read by several threads: each is
+// read alike, and taken, wherever and in whatever order it was read; the
+// arrays around them that are no numbers-only ones (a string with brackets
+// in it, a nested array, a word, too few elements) are left as they were.
+TEST(FastArrays, LargeArraysReadOnSeveralThreadsReadAlike) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+    std::string text = R"({"s": ["x]", "[y", "{"], "objects": [)";
+    std::size_t taken = 0;
+    for (int object = 0; object < 6; ++object) {
+        std::vector<std::string> floats, indices;
+        for (int i = 0; i < 12000; ++i) {
+            char number[40];
+            std::snprintf(number, sizeof number, "%.6f", coordinate(random));
+            floats.push_back(number);
+            indices.push_back(std::to_string((i * 7919 + object) % 12000));
+        }
+        text += (object ? ", " : "") + std::string(R"({"type": "mesh", "name": "a [b] \"c\" {d}", "positions": [)") +
+                elements(floats) + R"(], "indices": [)" + elements(indices) + R"(], "small": [1, 2, 3])" +
+                R"(, "nested": [[1, 2], [3]], "word": [1, 2, true, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18]})";
+        taken += 2;
+    }
+    text += "]}";
+    ASSERT_GT(text.size(), std::size_t(256 * 1024));
+    const std::optional<PrepackedText> prepacked = prepackNumberArrays(text);
+    ASSERT_TRUE(prepacked);
+    EXPECT_EQ(prepacked->arrays.size(), taken) << "each mesh's positions and indices, and nothing else";
+    expectSameReading(text);
+}
+
 }  // namespace
 }  // namespace phongd
