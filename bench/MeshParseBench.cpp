@@ -1,8 +1,9 @@
 // The reading of one large mesh, no GL: its JSON text by nlohmann alone (the
 // baseline: parseCompactJson(text, false)) and with the long number arrays
 // read ahead (FastArrays.h), the whole parseScene of that scene, and
-// loadGltf of the same mesh as a .glb. Thread CPU time, median of --repeats,
-// so that a busy machine's waits for a core are not counted; each read's
+// loadGltf of the same mesh as a .glb. The process's CPU time (every thread's:
+// the read-ahead reads large arrays on helper threads too), median of
+// --repeats, so that a busy machine's waits for a core are not counted; each read's
 // MB/s, and the read-ahead's speed-up over the baseline, measured in the same run.
 // Then the planning of a frame of a larger mesh (planFrame: the analysis, the
 // plan and its cost), the mesh not seen before (its facts measured,
@@ -29,9 +30,9 @@ namespace {
 
 using namespace phongd;
 
-double threadCpuMs() {
+double processCpuMs() {
     timespec now;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
     return double(now.tv_sec) * 1e3 + double(now.tv_nsec) / 1e6;
 }
 
@@ -39,12 +40,12 @@ template <typename Read>
 double medianMs(int repeats, Read read) {
     std::vector<double> times;
     for (int r = 0; r <= repeats; ++r) {  // r = 0: a warm-up, not counted
-        const double start = threadCpuMs();
+        const double start = processCpuMs();
         if (!read()) {
             std::fprintf(stderr, "a read failed\n");
             std::exit(1);
         }
-        if (r > 0) times.push_back(threadCpuMs() - start);
+        if (r > 0) times.push_back(processCpuMs() - start);
     }
     std::sort(times.begin(), times.end());
     return times[times.size() / 2];
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
     const double binary = medianMs(repeats, [&] { return loadGltf(glb, limits).ok(); });
     auto rate = [](std::size_t bytes, double ms) { return double(bytes) / 1e3 / ms; };
 
-    std::printf("%zu triangles, %zu vertices; thread CPU time, median of %d\n\n", sphere.indices.size() / 3,
+    std::printf("%zu triangles, %zu vertices; CPU time of all its threads, median of %d\n\n", sphere.indices.size() / 3,
                 sphere.positions.size() / 3, repeats);
     std::printf("| read | bytes | CPU time | MB/s | ÷ nlohmann alone |\n|---|---|---|---|---|\n");
     std::printf("| inline JSON, nlohmann alone | %zu | %.2f ms | %.0f | 1 |\n", scene.size(), plain,

@@ -565,7 +565,7 @@ any form, and one SHA-256 pass over its arrays (the scene's digest and the mesh'
 digest share it). The wall-time ratios move with the machine's load far more than the CPU ratios:
 on a busy machine a request's wall time is mostly a wait for a core.
 
-The same mesh read alone, and a frame of a larger one planned, in thread CPU time: the JSON by
+The same mesh read alone, and a frame of a larger one planned, in CPU time (all its threads): the JSON by
 nlohmann's reader alone, and with its long number arrays read ahead; the whole `parseScene`
 (its depth check, the arrays' conversion and the mesh's digest besides); `loadGltf` of the
 same mesh as a `.glb`; `planFrame` with the mesh not seen before (its facts measured) and seen
