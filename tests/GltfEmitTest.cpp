@@ -45,7 +45,9 @@ TEST(GltfUnplacedPrimitive, GivesTheFilesFloatsAndUnitNormals) {
     for (std::size_t i = 0; i < quad.positions.size(); ++i) {
         EXPECT_EQ(mesh.positions[i], quad.positions[i]) << "coordinate " << i;
         // Placed by the identity, a -0 is +0 (its sum ends with 0 · 1): the same bits either way.
-        if (quad.positions[i] == 0.0f) EXPECT_FALSE(std::signbit(mesh.positions[i])) << "coordinate " << i;
+        if (quad.positions[i] == 0.0f) {
+            EXPECT_FALSE(std::signbit(mesh.positions[i])) << "coordinate " << i;
+        }
     }
     ASSERT_EQ(mesh.normals.size(), quad.normals.size());
     for (std::size_t v = 0; v < 4; ++v) {
