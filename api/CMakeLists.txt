@@ -30,5 +30,7 @@ target_sources(phongd_api PRIVATE GltfDataUris.cpp)
 target_sources(phongd_api PRIVATE CreasedNormals.cpp)
 # An inline mesh's numbers, each read in one pass to nlohmann's value (FastArrays.cpp).
 target_sources(phongd_api PRIVATE JsonNumber.cpp)
+# Those arrays read and hashed on helper threads as well, where they are large.
+target_sources(phongd_api PRIVATE HelperThreads.cpp)
 # The content digests of meshes read from a scene's files, by what they were read from.
 target_sources(phongd_api PRIVATE MeshDigestMemo.cpp)

@@ -1,19 +1,17 @@
 #include "FastArrays.h"
 
+#include "HelperThreads.h"
 #include "JsonNumber.h"
 #include "JsonStringScan.h"
 #include "WorkBudget.h"
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <exception>
 #include <system_error>
-#include <thread>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -222,59 +220,16 @@ struct ReadCandidate {
     PackedNumbers packed;
 };
 
-// Candidates of more bytes than this, together, are read by more than one
-// thread: an inline mesh's positions, normals and indices are three arrays,
-// each read in the time the others are. Below it a thread costs more than it saves.
-constexpr std::size_t kParallelBytes = 256 * 1024;
-constexpr unsigned kMaxHelpers = 3;
-
-// Reads every candidate, in any order, on this thread and on helpers that
-// take the next unread one until none is left. The helpers have no work
-// budget (a thread's own, WorkBudget.h): the deadline and the client's going
-// are checked by this thread's reads, and a helper's read is bounded by the
-// body's size; where this thread's budget is spent, the helpers stop at their
-// next candidate and the exception is thrown once they have.
+// Every candidate read, on this thread and, where they are large together
+// (an inline mesh's positions, normals and indices), on helpers too: each
+// array read in the time the others are (HelperThreads.h).
 std::vector<ReadCandidate> readCandidates(std::string_view text, const std::vector<Candidate>& candidates) {
     std::vector<ReadCandidate> read(candidates.size());
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t k = next.fetch_add(1); k < candidates.size(); k = next.fetch_add(1)) {
-            read[k].end = readArray(text, candidates[k].begin, read[k].packed);
-        }
-    };
     std::size_t bytes = 0;
     for (const Candidate& candidate : candidates) bytes += candidate.end - candidate.begin;
-    unsigned helpers = 0;
-    if (bytes >= kParallelBytes && candidates.size() > 1) {
-        const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-        helpers = std::min<unsigned>({cores - 1, kMaxHelpers, unsigned(candidates.size() - 1)});
-    }
-    std::vector<std::exception_ptr> failures(helpers + 1);
-    std::vector<std::thread> threads;
-    threads.reserve(helpers);
-    for (unsigned h = 0; h < helpers; ++h) {
-        try {
-            threads.emplace_back([&work, &failure = failures[h + 1]] {
-                try {
-                    work();
-                } catch (...) {
-                    failure = std::current_exception();
-                }
-            });
-        } catch (const std::system_error&) {
-            break;  // no thread to be had: this one reads what is left
-        }
-    }
-    try {
-        work();
-    } catch (...) {
-        failures[0] = std::current_exception();
-        next = candidates.size();  // the helpers take no more
-    }
-    for (std::thread& thread : threads) thread.join();
-    for (const std::exception_ptr& failure : failures) {
-        if (failure) std::rethrow_exception(failure);
-    }
+    shareWork(candidates.size(), helpersFor(bytes, candidates.size()), [&](std::size_t k) {
+        read[k].end = readArray(text, candidates[k].begin, read[k].packed);
+    });
     return read;
 }
 

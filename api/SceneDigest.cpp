@@ -1,5 +1,7 @@
 #include "SceneDigest.h"
 
+#include "HelperThreads.h"
+
 #include <openssl/evp.h>
 
 #include <cstring>
@@ -48,14 +50,17 @@ private:
 }  // namespace
 
 std::vector<Sha256Bytes> packedDigests(const CompactDocument& document) {
-    std::vector<Sha256Bytes> digests;
-    digests.reserve(document.packed.size());
-    for (const PackedNumbers& packed : document.packed) {
+    std::vector<Sha256Bytes> digests(document.packed.size());
+    std::size_t bytes = 0;
+    for (const PackedNumbers& packed : document.packed) bytes += packed.cells.size() * sizeof(packed.cells[0]);
+    // An inline mesh's arrays hashed side by side where they are large (HelperThreads.h).
+    shareWork(digests.size(), helpersFor(bytes, digests.size()), [&](std::size_t i) {
+        const std::vector<std::uint32_t>& cells = document.packed[i].cells;
         Sha256 sha;
         // The cells' bytes in one update: hashing cell by cell would cost more than the hash.
-        sha.add(packed.cells.data(), packed.cells.size() * sizeof(packed.cells[0]));
-        digests.push_back(sha.bytes());
-    }
+        sha.add(cells.data(), cells.size() * sizeof(cells[0]));
+        digests[i] = sha.bytes();
+    });
     return digests;
 }
 

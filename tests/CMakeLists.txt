@@ -78,6 +78,8 @@ target_link_libraries(phongd_core_tests PRIVATE phongd::plan phongd::reference G
 target_sources(phongd_core_tests PRIVATE JsonNumberTest.cpp)
 # A glTF primitive its node leaves in place, read to the same floats.
 target_sources(phongd_core_tests PRIVATE GltfEmitTest.cpp)
+# Work shared with helper threads: the long arrays' reads and hashes.
+target_sources(phongd_core_tests PRIVATE HelperThreadsTest.cpp)
 target_include_directories(phongd_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_core_tests PRIVATE PHONGD_AREA_LIGHT_SWEEP="${CMAKE_CURRENT_SOURCE_DIR}/area_light/sweep.txt")
 target_compile_definitions(phongd_core_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

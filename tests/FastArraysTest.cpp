@@ -136,8 +136,8 @@ TEST(FastArrays, AnArrayReadAheadTakesAtMostTwiceItsCells) {
 // the strings after it are still strings.
 TEST(FastArrays, BracketsInStringsOfAnArrayDoNotEndIt) {
     const std::string numbers = arrayWith("17.5");
-    for (const std::string& before : {R"(["x]", 5])", R"(["[", 5])", R"(["{", "]"])", R"([5, "]"])"}) {
-        const std::string text = R"({"s": )" + before + R"(, "a": )" + numbers + "}";
+    for (const char* before : {R"(["x]", 5])", R"(["[", 5])", R"(["{", "]"])", R"([5, "]"])"}) {
+        const std::string text = R"({"s": )" + std::string(before) + R"(, "a": )" + numbers + "}";
         const std::optional<PrepackedText> prepacked = prepackNumberArrays(text);
         ASSERT_TRUE(prepacked) << text;
         EXPECT_EQ(prepacked->arrays.size(), 1u) << text;
