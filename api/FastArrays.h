@@ -16,8 +16,9 @@
 //
 // The arrays are found first (a '[' after ':' with no string, array or
 // object before its ']'), then read: where they are large together (an
-// inline mesh's positions, normals and indices), on helper threads as well
-// as the caller's, each array by one thread, so that the result is the same.
+// inline mesh's positions, normals and indices) and cores are idle, on helper
+// threads as well as the caller's (HelperThreads.h), each array by one
+// thread, so that the result is the same.
 #include "CompactJson.h"
 
 #include <optional>

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <exception>
 #include <system_error>
 #include <thread>
@@ -14,12 +15,27 @@ namespace {
 constexpr std::size_t kParallelBytes = 256 * 1024;
 constexpr unsigned kMaxHelpers = 3;
 
+// The cores no thread is waiting for now: the cores less the threads the
+// kernel has runnable (/proc/loadavg's fourth field, the caller included).
+// None where it cannot be read.
+unsigned idleCores() {
+    std::FILE* file = std::fopen("/proc/loadavg", "r");
+    if (!file) return 0;
+    double averages[3];
+    unsigned runnable = 0, threads = 0;
+    const int read = std::fscanf(file, "%lf %lf %lf %u/%u", &averages[0], &averages[1], &averages[2], &runnable, &threads);
+    std::fclose(file);
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    return read == 5 && runnable < cores ? cores - runnable : 0;
+}
+
 }  // namespace
 
 unsigned helpersFor(std::size_t bytes, std::size_t items) {
     if (bytes < kParallelBytes || items < 2) return 0;
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    return static_cast<unsigned>(std::min<std::size_t>({cores - 1, kMaxHelpers, items - 1}));
+    // A helper waiting for a core would make the caller wait at the join:
+    // on a busy machine the caller does it all, as it did alone.
+    return static_cast<unsigned>(std::min<std::size_t>({idleCores(), kMaxHelpers, items - 1}));
 }
 
 void shareWork(std::size_t count, unsigned helpers, const std::function<void(std::size_t)>& work) {

@@ -10,7 +10,9 @@ namespace phongd {
 
 // How many helpers to start for `items` pieces of work of `bytes` together:
 // none below 256 KiB (a thread costs more than it saves) or for one piece,
-// else one fewer than the cores, at most three and one fewer than the pieces.
+// else as many as there are idle cores now (none on a busy machine, where a
+// helper waiting for a core would keep the caller waiting), at most three and
+// one fewer than the pieces.
 unsigned helpersFor(std::size_t bytes, std::size_t items);
 
 // work(k) for every k in [0, count), each once, on this thread and on

@@ -145,8 +145,9 @@ TEST(FastArrays, BracketsInStringsOfAnArrayDoNotEndIt) {
     }
 }
 
-// Arrays of more than 256 KiB together are read by several threads: each is
-// read alike, and taken, wherever and in whatever order it was read; the
+// Arrays of more than 256 KiB together are read by several threads where
+// cores are idle (HelperThreadsTest holds the sharing itself): each is read
+// alike, and taken, wherever and in whatever order it was read; the
 // arrays around them that are no numbers-only ones (a string with brackets
 // in it, a nested array, a word, too few elements) are left as they were.
 TEST(FastArrays, LargeArraysReadOnSeveralThreadsReadAlike) {

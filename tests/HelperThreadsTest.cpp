@@ -20,9 +20,10 @@ namespace {
 TEST(HelperThreads, FewOrSmallPiecesGetNoHelpers) {
     EXPECT_EQ(helpersFor(100 * 1024, 3), 0u) << "below 256 KiB";
     EXPECT_EQ(helpersFor(100 * 1024 * 1024, 1), 0u) << "one piece";
+    // Large: as many as the cores idle now (none on a busy machine), one fewer than the pieces, three at most.
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    EXPECT_EQ(helpersFor(100 * 1024 * 1024, 2), std::min(cores - 1, 1u));
-    EXPECT_LE(helpersFor(100 * 1024 * 1024, 100), 3u);
+    EXPECT_LE(helpersFor(100 * 1024 * 1024, 2), std::min(cores - 1, 1u));
+    EXPECT_LE(helpersFor(100 * 1024 * 1024, 100), std::min(cores - 1, 3u));
 }
 
 TEST(HelperThreads, EveryPieceIsDoneOnce) {
