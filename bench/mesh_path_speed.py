@@ -16,12 +16,14 @@ parse and render, and the server's CPU time per request (all its threads,
 llvmpipe's included) with its ratio to the primitive's. With --write it puts the table into docs/speed.md between
 <!-- figures:mesh-path-speed:begin --> and <!-- figures:mesh-path-speed:end -->.
 
-    bench/mesh_path_speed.py [--alternations 5] [--requests 20] [--phongd build/phongd] [--write]
+    bench/mesh_path_speed.py [--alternations 5] [--requests 20] [--phongd build/phongd] [--baseline OTHER] [--write]
 
---phongd serves with another build's binary, so that two builds are measured
-by the same command, one after the other (the table's commit is this checkout's).
+--phongd serves with another build's binary (the table's commit is this
+checkout's); --baseline BINARY serves a second build beside it, each
+alternation measuring the baseline's forms and then --phongd's, and prints
+the baseline's table first: a before and after under the same load.
 """
-import argparse, hashlib, http.client, json, math, os, re, statistics, struct, subprocess, sys, time
+import argparse, contextlib, hashlib, http.client, json, math, os, re, statistics, struct, subprocess, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from figures.server import Server as PhongdServer  # noqa: E402
@@ -177,47 +179,57 @@ def measure(port, body, kind, requests, pid=None):
     return requests / seconds, statistics.median(parse), statistics.median(render), cpu
 
 
-def table(alternations, requests, binary):
+def table(alternations, requests, binary, baseline=None):
+    """The table of `binary`'s forms; with a baseline binary, each alternation
+    measures the baseline's forms and then binary's, two servers side by side,
+    and the baseline's table comes first, so that before and after share the
+    machine's load."""
     cases, triangles, sphere_glb = forms()
-    rates = {name: [] for name, _, _ in cases}
-    parse = {name: [] for name, _, _ in cases}
-    render = {name: [] for name, _, _ in cases}
-    cpu = {name: [] for name, _, _ in cases}
-    with PhongdServer(binary, "--workers", "1") as server:
-        upload(server.port, sphere_glb)
-        for name, body, kind in cases:  # one warm-up request each: programs compiled, meshes cached
-            measure(server.port, body, kind, 1)
+    binaries = ([baseline] if baseline else []) + [binary]
+    runs = {b: {key: {name: [] for name, _, _ in cases} for key in ("rate", "parse", "render", "cpu")}
+            for b in binaries}
+    with contextlib.ExitStack() as stack:
+        servers = {b: stack.enter_context(PhongdServer(b, "--workers", "1")) for b in binaries}
+        for server in servers.values():
+            upload(server.port, sphere_glb)
+            for name, body, kind in cases:  # one warm-up request each: programs compiled, meshes cached
+                measure(server.port, body, kind, 1)
         for _ in range(alternations):
-            for name, body, kind in cases:
-                rate, p, r, c = measure(server.port, body, kind, requests, server.pid)
-                rates[name].append(rate)
-                parse[name].append(p)
-                render[name].append(r)
-                cpu[name].append(c)
+            for b, server in servers.items():
+                for name, body, kind in cases:
+                    rate, p, r, c = measure(server.port, body, kind, requests, server.pid)
+                    for key, value in (("rate", rate), ("parse", p), ("render", r), ("cpu", c)):
+                        runs[b][key][name].append(value)
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
                             text=True).stdout.strip()
-    base = statistics.median(rates[cases[0][0]])
-    def cpu_per_request(name):
-        return sum(cpu[name]) / (alternations * requests)
-    base_cpu = cpu_per_request(cases[0][0])
-    lines = [f"`bench/mesh_path_speed.py --alternations {alternations} --requests {requests}` at {commit}: "
-             f"{triangles:,} triangles, 512×512, Phong, `phongd serve --workers 1 --cache-bytes 0`, one kept-alive "
-             f"connection per form, {alternations} alternations of {requests} requests each; req/s is the median "
-             f"over the alternations, the ratio is the form's time per request over the primitive's "
-             f"(the target: at most 1.3), parse and render are Server-Timing's medians; server CPU is the "
-             f"CPU time of all the server's threads (llvmpipe's included) per request, over all the "
-             f"alternations, and its ratio to the primitive's: what a request costs, where a busy machine "
-             f"makes wall time mostly a wait for a core.",
-             "",
-             "| form | bytes | req/s | time ÷ primitive | parse | render | server CPU | CPU ÷ primitive |",
-             "|---|---|---|---|---|---|---|---|"]
-    for name, body, _ in cases:
-        rate = statistics.median(rates[name])
-        used = cpu_per_request(name)
-        lines.append(f"| {name} | {len(body):,} | {rate:.1f} | {base / rate:.2f} | "
-                     f"{statistics.median(parse[name]):.1f} ms | {statistics.median(render[name]):.1f} ms | "
-                     f"{used:.1f} ms | {used / base_cpu:.2f} |")
-    return "\n".join(lines) + "\n"
+    texts = []
+    for b in binaries:
+        rates, parse, render, cpu = (runs[b][key] for key in ("rate", "parse", "render", "cpu"))
+        base = statistics.median(rates[cases[0][0]])
+
+        def cpu_per_request(name):
+            return sum(cpu[name]) / (alternations * requests)
+        base_cpu = cpu_per_request(cases[0][0])
+        served = f" (served by {b}, alternated with {binary if b == baseline else baseline})" if baseline else ""
+        lines = [f"`bench/mesh_path_speed.py --alternations {alternations} --requests {requests}` at {commit}{served}: "
+                 f"{triangles:,} triangles, 512×512, Phong, `phongd serve --workers 1 --cache-bytes 0`, one kept-alive "
+                 f"connection per form, {alternations} alternations of {requests} requests each; req/s is the median "
+                 f"over the alternations, the ratio is the form's time per request over the primitive's "
+                 f"(the target: at most 1.3), parse and render are Server-Timing's medians; server CPU is the "
+                 f"CPU time of all the server's threads (llvmpipe's included) per request, over all the "
+                 f"alternations, and its ratio to the primitive's: what a request costs, where a busy machine "
+                 f"makes wall time mostly a wait for a core.",
+                 "",
+                 "| form | bytes | req/s | time ÷ primitive | parse | render | server CPU | CPU ÷ primitive |",
+                 "|---|---|---|---|---|---|---|---|"]
+        for name, body, _ in cases:
+            rate = statistics.median(rates[name])
+            used = cpu_per_request(name)
+            lines.append(f"| {name} | {len(body):,} | {rate:.1f} | {base / rate:.2f} | "
+                         f"{statistics.median(parse[name]):.1f} ms | {statistics.median(render[name]):.1f} ms | "
+                         f"{used:.1f} ms | {used / base_cpu:.2f} |")
+        texts.append("\n".join(lines) + "\n")
+    return "\n".join(texts)
 
 
 def write(text):
@@ -235,11 +247,15 @@ def main():
     parser.add_argument("--alternations", type=int, default=5)
     parser.add_argument("--requests", type=int, default=20)
     parser.add_argument("--phongd", default=os.path.join(ROOT, "build", "phongd"), help="the binary to serve with")
+    parser.add_argument("--baseline", help="another build's binary, alternated with --phongd's in the same run: "
+                                               "its table first (a before and after under one load)")
     parser.add_argument("--write", action="store_true", help="put the table into docs/speed.md")
     args = parser.parse_args()
     if args.write and os.path.realpath(args.phongd) != os.path.realpath(os.path.join(ROOT, "build", "phongd")):
         sys.exit("--write measures this checkout's build/phongd only")
-    text = table(args.alternations, args.requests, args.phongd)
+    if args.write and args.baseline:
+        sys.exit("--write takes one binary's table: no --baseline")
+    text = table(args.alternations, args.requests, args.phongd, args.baseline)
     sys.stdout.write(text)
     if args.write:
         write(text)
