@@ -558,11 +558,15 @@ worker's draw calls and the PNG encoding. A mesh uploaded once (`PUT /v1/meshes`
 the same: its request is a 403-byte scene, its GL buffers are the mesh cache's, and the planner
 takes its facts (normal turn, longest edge, area, and the pixels it covered in this view) from
 the mesh-facts cache instead of walking its triangles. A `.glb` sent with each scene adds
-cpp-httplib's reading of the multipart body, two SHA-256 passes (the file's bytes for the
-scene's digest, the mesh's arrays for its content digest), copies of the file, and tinygltf's
-reading of it (below). An inline mesh adds the reading of its decimal numbers, the most of
-any form, and one SHA-256 pass over its arrays (the scene's digest and the mesh's content
-digest share it). The wall-time ratios move with the machine's load far more than the CPU ratios:
+cpp-httplib's reading of the multipart body (its search for the parts' boundary, byte by
+byte, the largest share), one SHA-256 pass over the file's bytes for the scene's digest (a
+file sent again keeps the content digest its mesh had then), and tinygltf's reading of it
+(below); a node that leaves its mesh in place costs no transform of each vertex. An inline
+mesh adds the reading of its decimal numbers, the most of any form, and one SHA-256 pass over
+its arrays (the scene's digest and the mesh's content digest share it); where cores are idle,
+its long arrays are read, and hashed, side by side on helper threads, and on a busy machine
+on the request's thread alone. Either body is received straight into cpp-httplib's buffer.
+The wall-time ratios move with the machine's load far more than the CPU ratios:
 on a busy machine a request's wall time is mostly a wait for a core.
 
 The same mesh read alone, and a frame of a larger one planned, in CPU time (all its threads): the JSON by
