@@ -76,10 +76,6 @@ add_executable(phongd_core_tests
 target_link_libraries(phongd_core_tests PRIVATE phongd::plan phongd::reference GTest::gtest_main phongd_warnings)
 # One number read to nlohmann's value (JsonNumber.h).
 target_sources(phongd_core_tests PRIVATE JsonNumberTest.cpp)
-# A glTF primitive its node leaves in place, read to the same floats.
-target_sources(phongd_core_tests PRIVATE GltfEmitTest.cpp)
-# Work shared with helper threads: the long arrays' reads and hashes.
-target_sources(phongd_core_tests PRIVATE HelperThreadsTest.cpp)
 target_include_directories(phongd_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_core_tests PRIVATE PHONGD_AREA_LIGHT_SWEEP="${CMAKE_CURRENT_SOURCE_DIR}/area_light/sweep.txt")
 target_compile_definitions(phongd_core_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -87,6 +83,10 @@ target_compile_definitions(phongd_core_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_
                                                      PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
                                                      PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
                                                      PHONGD_README="${PROJECT_SOURCE_DIR}/README.md")
+# A glTF primitive its node leaves in place, read to the same floats.
+target_sources(phongd_core_tests PRIVATE GltfEmitTest.cpp)
+# Work shared with helper threads: the long arrays' reads and hashes.
+target_sources(phongd_core_tests PRIVATE HelperThreadsTest.cpp)
 phongd_add_gtest_shards(NAME CoreTests TARGET phongd_core_tests SHARDS 2)
 
 # The unit tests of the stages above: image encoding and comparison, the
