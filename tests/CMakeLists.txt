@@ -85,6 +85,10 @@ target_compile_definitions(phongd_core_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_
                                                      PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
                                                      PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
                                                      PHONGD_README="${PROJECT_SOURCE_DIR}/README.md")
+# A glTF primitive its node leaves in place, read to the same floats.
+target_sources(phongd_core_tests PRIVATE GltfEmitTest.cpp)
+# Work shared with helper threads: the long arrays' reads and hashes.
+target_sources(phongd_core_tests PRIVATE HelperThreadsTest.cpp)
 phongd_add_gtest_shards(NAME CoreTests TARGET phongd_core_tests SHARDS 2)
 
 # The unit tests of the stages above: image encoding and comparison, the
@@ -109,6 +113,8 @@ target_compile_definitions(phongd_unit_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_
                                                      PHONGD_STABILITY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/stability"
                                                      PHONGD_OPENAPI_DOCUMENT="${PROJECT_SOURCE_DIR}/api/openapi.json"
                                                      PHONGD_README="${PROJECT_SOURCE_DIR}/README.md")
+# A connection's stream over a socket pair: its reads of a body.
+target_sources(phongd_unit_tests PRIVATE ConnectionStreamTest.cpp)
 phongd_add_gtest_shards(NAME UnitTests TARGET phongd_unit_tests SHARDS 2)
 
 # Stages linked alone, with what cmake/LinkRules.cmake lets them link and
