@@ -348,6 +348,14 @@ int autoTessellationLevel(const Object& object, const Camera& camera, int imageH
         // from it; k = π / acos(1 − ½/r) keeps that at half a pixel.
         const double segments = kPi / std::acos(std::max(1.0 - 0.5 / radiusPixels, -1.0));
         level = std::holds_alternative<Torus>(object.shape) ? std::ceil(segments) : std::ceil(segments / 2.0);
+        if (auto torus = std::get_if<Torus>(&object.shape)) {
+            // A torus's outline is its tube's chord (L segments, r pixels) and
+            // the outer circle's (2L segments, R + r pixels) at once, each
+            // straying at most r·(π/L)²/2 and (R + r)·(π/2L)²/2: the sum stays
+            // within half a pixel from L = π·√(r + (R + r)/4).
+            const double outerPixels = std::min(scale * (1.0 + torus->minorRadius / torus->majorRadius) * pixelsPerUnit, maxPixels);
+            level = std::max(level, std::ceil(kPi * std::sqrt(radiusPixels + outerPixels / 4.0)));
+        }
     }
     // Clamped as a double: converting a NaN or an out-of-range double to int
     // is undefined (a NaN gets the coarsest level).
