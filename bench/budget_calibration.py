@@ -15,9 +15,9 @@ at most 1; docs/error-budget.md gives the table this script printed.
 --fit fits each constant of the model to the sweep: the largest ratio of
 what is left of the measured error, after the terms fitted before it, to the
 term's size with a unit constant, over the cases the term explains; times
-the margin of 1.25. The chord's constants come from Phong shading of curved
-surfaces (diffuse from the matte cases), then Gouraud's and flat shading's
-from what the chord leaves. The planar cells' constants (gouraudPlanar,
+the margin of 1.25. The chord is derived from the geometry, not fitted
+(plan/ChordError.cpp); Gouraud's and flat shading's constants are fitted to
+what the chord leaves. The planar cells' constants (gouraudPlanar,
 flatPlanar) are derived from a cell's geometry, not fitted: --fit prints
 them as they are, and says so.
 """
@@ -99,14 +99,11 @@ def fit(todo, results):
         constants[name] = (d, s)
         return d, s
 
-    cd, cs = pair("chord", [c for c in cases if c["shape"] in ("sphere", "torus") and c["method"] == "phong"], "chord",
-                  lambda c: 0.0)
-    # A cylinder's chord: one factor on both constants.
-    cylinder = [c["left"] / (cd * c["chord_diffuse"] + cs * c["chord_specular"]) for c in cases
-                if c["shape"] == "cylinder" and c["method"] == "phong" and c["left"] > NOISE and c["chord_diffuse"] > 0]
-    cf = max(cylinder, default=1.0) * MARGIN
-    print("double cylinderChord = %.3g;" % cf)
-    chord = lambda c: (cf if c["shape"] == "cylinder" else 1.0) * (cd * c["chord_diffuse"] + cs * c["chord_specular"])
+    # The chord is derived, not fitted (plan/ChordError.cpp): its sizes are
+    # the bound itself, calibrated or not.
+    cd, cs = 1.0, 1.0
+    print("chord: derived from the geometry (plan/ChordError.cpp), not fitted")
+    chord = lambda c: c["chord_diffuse"] + c["chord_specular"]
     pair("gouraud", [c for c in cases if c["form"] == "curved" and c["method"] == "gouraud"], "method", chord)
     pair("flatSlope", [c for c in cases if c["form"] == "curved" and c["method"] == "flat"], "method", chord)
     for name, (d, s) in constants.items():

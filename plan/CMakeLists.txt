@@ -4,6 +4,7 @@
 add_library(phongd_plan STATIC
   CostEstimate.cpp
   DepthRisk.cpp
+  ChordError.cpp
   ErrorModel.cpp
   FrameAnalysis.cpp
   MeshFacts.cpp

@@ -3,6 +3,7 @@
 #include "ObjectMaterials.h"
 
 #include "AreaLightSampling.h"
+#include "ChordError.h"
 #include "MeshFacts.h"
 #include "Overloaded.h"
 #include "ViewTransform.h"
@@ -34,25 +35,8 @@ struct TermConstants {
     double specular;
 };
 struct Calibration {
-    // Every method on a curved surface: the rasterised point lies on the
-    // chord, up to θ²/8 of the radius inside the true surface; seen at a
-    // grazing angle that turns the normal the pixel sees. The interior stops
-    // a pixel or so short of the silhouette, where the grazing factor would be
-    // √(radius in pixels); the sweep measures the error growing as its square
-    // root instead, (radius in pixels)^¼, since the worst pixels are not the
-    // most grazing ones.
-    TermConstants chord{0.2347, 0.06425};
-    // (A bound derived for the worst pixel, θ²/4 of the radius seen at the
-    // rim's grazing factor √(radius in pixels), keeps the promise on the random
-    // spheres this fit misses at the rim, by up to 1.8× (bench/auto_promise.sh,
-    // seed 999172149), but predicts 15× this fit on the textbook sphere and
-    // draws it at level 320 instead of 95, at 3.5× the frame's cost, where
-    // level 95 measures within the budget: the fit stays until a bound is
-    // found that is tight away from the rim.)
-    // A cylinder's normal turns one way only, around its axis: its chord errs
-    // less than a sphere's or a torus's at the same turn (the factor on the
-    // chord's constants for a cylinder).
-    double cylinderChord = 0.39;
+    // (Every method on a curved surface errs by its chord: ChordError.h,
+    // derived from the geometry, with no constant to fit.)
     // Gouraud: intensity interpolated linearly across a triangle misses its
     // curvature (θ²); and where max(N·L, 0) has its kink, the terminator, its slope (θ).
     TermConstants gouraud{0.3656, 0.2365};  // diffuse: the terminator's kink; specular: the curvature
@@ -159,6 +143,7 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
         viewDistance = std::max(glm::length(bound.center - transform.eye) - bound.radius, scene.camera.nearPlane);
     }
     view.radiusPixels = std::min(bound.radius * view.pixelsPerUnit, 4.0 * imageHeight);
+    view.grazingPixels = grazingRadiusPixels(object, transform, bound, view.radiusPixels);
     const double imagePixels = double(scene.image.width) * scene.image.height;
     view.coveredPixels = std::min(kPi * view.radiusPixels * view.radiusPixels, imagePixels);
 
@@ -226,10 +211,24 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
             if (glm::length(toEye) > 0.0 && glm::length(toLight) > 0.0) {
                 at.behind = std::max(0.0, -glm::dot(glm::normalize(toEye), glm::normalize(toLight)));
             }
+            const double lightRadius = std::visit(
+                Overloaded{[](const AreaLight& a) {
+                               return a.shape == AreaLight::Shape::Rect
+                                          ? 0.5 * std::max(glm::length(a.u + a.v), glm::length(a.u - a.v))
+                                          : a.radius;
+                           },
+                           [](const auto&) { return 0.0; }},
+                light);
+            at.widestLightEye = widestLightEyeAngle(toEye, view.orthographic ? 0.0 : glm::length(toEye), toLight,
+                                       std::holds_alternative<DirectionalLight>(light) ? 0.0 : glm::length(toLight),
+                                       lightRadius, bound.radius);
             if (!std::holds_alternative<AreaLight>(light)) {
                 // At N·L = 0, R = −L, so R·V = −L·V, the light's "behind"; N·H
-                // is at most sin of half the angle between L and V.
-                const double atTerminator = view.blinn ? std::sqrt((1.0 + at.behind) / 2.0) : at.behind;
+                // is at most sin of half the angle between L and V. Both at
+                // their largest over the object, where the terminator may lie
+                // (a broad lobe lit from the side: tests/AutoPromiseGLTest's seed 179506850).
+                const double behindMost = std::max(0.0, -std::cos(at.widestLightEye));
+                const double atTerminator = view.blinn ? std::sin(at.widestLightEye / 2.0) : behindMost;
                 at.terminatorStep = at.specular * std::pow(atTerminator, std::max(view.shininess, 1.0));
             }
         }
@@ -406,19 +405,11 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         return terms;
     }
     const double theta = normalTurn(object.shape, level);
-    // The grazing factor per light: (radius in pixels)^¼ as fitted, rising
-    // toward the rim's √(radius in pixels) as the light moves behind the
-    // object and lights only the rim (tests/AutoPromiseGLTest's seed 12450).
-    double grazedSlope[2] = {};
-    const double n = std::max(view.shininess, 1.0);
-    for (const LightAtObject& light : view.lights) {
-        const double grazing = std::pow(std::max(view.radiusPixels, 1.0), 0.25 * (1.0 + light.behind));
-        grazedSlope[0] += grazing * light.diffuse;
-        grazedSlope[1] += grazing * lobeSlope(n) * (view.blinn ? 1.0 : 2.0) * light.specular;
-    }
-    const double shape = curvesOneWay(object.shape) ? k(c.cylinderChord) : 1.0;
-    terms.chordDiffuse = shape * k(c.chord.diffuse) * theta * theta * grazedSlope[0];
-    terms.chordSpecular = shape * k(c.chord.specular) * theta * theta * grazedSlope[1];
+    // The chord's error is derived, not fitted (ChordError.cpp): it holds
+    // calibrated or not.
+    const ChordError chord = chordError(view, object.shape, level);
+    terms.chordDiffuse = chord.diffuse;
+    terms.chordSpecular = chord.specular;
     // Per-vertex shading draws the cone's edge in its triangles' shape. Per
     // fragment, the chord moves it by what it moves the silhouette, under half
     // a pixel at these levels: onto the pixels next to the edge, which the

@@ -32,6 +32,10 @@ struct LightAtObject {
     // centre, 0 where the light is on the eye's side. A light from behind
     // lights only the rim, where the view grazes the surface.
     double behind = 0.0;
+    // The widest angle between L and V over the object's bound, as they turn
+    // across it (ChordError.h's widestLightEyeAngle): where the chord's bound,
+    // which must hold at every pixel, can find a highlight.
+    double widestLightEye = 0.0;
     // The highlight's step where N·L crosses 0 (the reference and the GL
     // path both drop the specular term there): ks·Os·Il·f_rad·(R·V)^n at the
     // terminator, as large as a light from behind makes it (0: area lights,
@@ -60,6 +64,9 @@ struct ObjectAtView {
     bool blinn = false;
     bool orthographic = false;
     int silhouetteLevel = 1;  // the coarsest level whose silhouette is within half a pixel
+    // How grazing its interior can be seen, as a sphere's radius in pixels
+    // (ChordError.h's grazingRadiusPixels): what the chord's error grows with.
+    double grazingPixels = 0.0;
     // Mesh: a bound that holds for each of its triangles, as drawn (computed
     // normals included, MeshSummary): the largest angle between two of a
     // triangle's vertex normals, and its longest edge in world units.

@@ -123,10 +123,17 @@ INSTANTIATE_TEST_SUITE_P(Backends, AutoPromiseGLTest, testing::Values(Backend::E
 // catches one bound of the model when it is planted wrong (scripts/mutate.py):
 //   999172604  a floor under a point light drawn Gouraud at 5 cells: the cell's
 //              h²/4 (planar_cell_bound_fitted: 0.093·h² promises 8/255, measures 9.4)
-// (999172761, a cylinder through a box under a directional light, Phong at
-// level 7, is not among them: the chord's fitted grazing factor promises
-// 1.3/255 there and it measures 11/255, and the bound that met it drew every
-// sphere at 3.5× its cost; docs/error-budget.md lists it.)
+//   424500     a shiny sphere lit from behind, its highlight's flank at the
+//              grazing rim: the chord's bound at the most grazing interior
+//              pixel (the fitted grazing law it replaced promised 7.3/255 at
+//              level 17, measured 9.0; the bound's own parts are planted in
+//              tests/ChordErrorTest.cpp's terms)
+//   424323     a torus wholly outside a spot's cone, drawn flat: its outline's
+//              level counts the outer circle's chord with the tube's
+//              (torus_outline_tube_only: level 7, predicted 0, measured 16/255)
+//   179506850  a sphere of shininess 1 lit from the side: the highlight's step
+//              at the terminator as large as anywhere on it
+//              (terminator_step_at_centre: promised at level 20, measured 12.5/255)
 using SeedParam = std::tuple<long, Backend>;
 class AutoPromiseSeedGLTest : public testing::TestWithParam<SeedParam> {};
 
@@ -139,7 +146,7 @@ TEST_P(AutoPromiseSeedGLTest, KeepsThePromise) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, AutoPromiseSeedGLTest,
-                         testing::Combine(testing::Values(999172604L),
+                         testing::Combine(testing::Values(999172604L, 424500L, 424323L, 179506850L),
                                           testing::Values(Backend::Egl, Backend::OsMesa)),
                          [](const testing::TestParamInfo<SeedParam>& p) {
                              return std::to_string(std::get<0>(p.param)) + "_" + toString(std::get<1>(p.param));
