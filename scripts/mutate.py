@@ -247,6 +247,23 @@ MUTATIONS = [
       "{ return conesAtCentre[there] != conesAtCentre[here]; }",
       "{ return false && conesAtCentre[there] != conesAtCentre[here]; }",
       "compare's interior keeps the pixels on a spot cone's edge"),
+    # --- s7-A ---
+    m("chord_grazing_dropped", "plan/ChordError.cpp",
+      "const double lowest = R > 1.0 ? std::sqrt(2.0 / R - 1.0 / (R * R)) : 1.0;", "const double lowest = 1.0;",
+      "the chord's bound taken where the view is head-on, never at the grazing rim"),
+    m("chord_lobe_ignores_light_behind", "plan/ChordError.cpp",
+      "const double psi = light.widestLightEye;", "const double psi = 0.0;",
+      "the chord's bound finds no highlight at the rim, as if every light were at the eye"),
+    m("cylinder_grazing_as_sphere", "plan/ChordError.cpp",
+      "return std::min(tube / std::max(sine * sine, 1e-12), 1e9);", "return R;",
+      "a cylinder seen toward its axis taken as grazing as a sphere its size"),
+    m("torus_outline_tube_only", "geometry/Tessellation.cpp",
+      "level = std::max(level, std::ceil(kPi * std::sqrt(radiusPixels + outerPixels / 4.0)));", "(void)outerPixels;",
+      "a torus's outline level counting the tube's chord alone"),
+    m("terminator_step_at_centre", "plan/ErrorModel.cpp",
+      "const double atTerminator = view.blinn ? std::sin(at.widestLightEye / 2.0) : behindMost;",
+      "const double atTerminator = view.blinn ? std::sqrt((1.0 + at.behind) / 2.0) : std::min(behindMost, at.behind);",
+      "the highlight's step at the terminator taken at the object's centre only"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
