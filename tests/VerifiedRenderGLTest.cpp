@@ -17,14 +17,16 @@ using test::rendererFor;
 
 class VerifiedRenderGLTest : public testing::TestWithParam<Backend> {};
 
-// A frame the model gets wrong: random scene 472480179 (tests/RandomScenes.h),
-// an OBJ mesh, a sphere and a mesh quad under a spot and a point light,
-// promised 8/255 at phong/39 for the sphere and measured 43/255. The loop
-// must find it and draw finer. (Scenes 50 and 502900, once this test's, are
-// now predicted right: the terminator's highlight step, and the chord's
-// grazing factor bounded at the rim.)
+// A frame the model gets wrong: random scene 500003267 (tests/RandomScenes.h),
+// two mesh quads and a sphere under a directional light, promised 8/255 at
+// phong/9 for the sphere and measured 49/255 on a pixel of the image's bottom
+// row over the sphere's outline (the interior cannot see that pixel's
+// neighbours outside the image). The loop must find it and draw finer.
+// (Scenes 50, 502900 and 472480179, once this test's, are now predicted
+// right: the terminator's highlight step, at its widest over the object, and
+// the chord's bound at the rim.)
 TEST_P(VerifiedRenderGLTest, AWrongPredictionIsEscalatedUntilItMeetsTheBudget) {
-    Scene scene = test::sceneFrom(test::randomScene(472480179).json);
+    Scene scene = test::sceneFrom(test::randomScene(500003267).json);
     const double budget = scene.render.maxError;
     const ReferenceFrame reference = renderReference(scene);
     const std::vector<bool> mask = reference.notInteriorMask();
@@ -81,7 +83,7 @@ TEST_P(VerifiedRenderGLTest, TheSceneRendererReportsTheMeasuredError) {
 // within the budget, and its plan is the escalated one, not the first. The
 // scene is the one the model gets wrong above.
 TEST_P(VerifiedRenderGLTest, TheComparisonIsTheLastFramesAgainstTheReference) {
-    Scene scene = test::sceneFrom(test::randomScene(472480179).json);
+    Scene scene = test::sceneFrom(test::randomScene(500003267).json);
     scene.render.verify = true;
     GLRenderer& renderer = rendererFor(GetParam());
     const std::string firstPlan = renderMethodForComparison(renderer, scene).plan.header();

@@ -17,12 +17,12 @@ using nlohmann::json;
 using test::HttpAnswer;
 using test::ServerProcess;
 
-// Random scene 472480179 (tests/RandomScenes.h): an OBJ mesh, a sphere and a
-// mesh quad under a spot and a point light, which the model promises within
-// 8/255 and which measures 43/255 unverified (VerifiedRenderGLTest has it
+// Random scene 500003267 (tests/RandomScenes.h): two mesh quads and a sphere
+// under a directional light, which the model promises within 8/255 and which
+// measures 49/255 unverified (VerifiedRenderGLTest has it
 // too, and says which scenes it had before the model learnt them).
 std::string wronglyPredictedScene(bool verify) {
-    json scene = json::parse(test::randomScene(472480179).json);
+    json scene = json::parse(test::randomScene(500003267).json);
     if (verify) scene["render"]["verify"] = "full";
     return scene.dump();
 }
