@@ -177,8 +177,12 @@ MUTATIONS = [
       "bool AcceptingThreadQueue::enqueue(std::function<void()> fn) {\n    fn();",
       "bool AcceptingThreadQueue::enqueue(std::function<void()> fn) {\n    std::thread(fn).detach();",
       "the accept hook run on a thread of its own"),
+    # Planted in finish(), where a client's own key names the pointer: pointerOf()
+    # is only ever given the parser's literal field names, none with a ~ or a /,
+    # so dropping its escape changed nothing a test could see.
     m("pointer_tokens_unescaped", "api/FieldReader.cpp",
-      'return m_pointer + "/" + escapePointerToken(key);', 'return m_pointer + "/" + key;',
+      'm_problems.add(m_pointer + "/" + escapePointerToken(item.key()), "unknown field");',
+      'm_problems.add(m_pointer + "/" + item.key(), "unknown field");',
       "422 pointers without ~0 / ~1 escapes"),
     # --- Where the data was thin: each of these survived every test once ---
     m("digest_ignores_packed_numbers", "api/SceneDigest.cpp",
@@ -224,8 +228,9 @@ MUTATIONS = [
       "k(c.flatPlanar.specular) * cell * lobeKinkWorld;", "0.0 * cell * lobeKinkWorld;",
       "a face's Gouraud cells blind to the kink of max(R·V, 0) at shininess 1"),
     m("area_specular_part_dropped", "plan/ErrorModel.cpp",
-      "part(kCalibration.areaDiffuse, at.diffuse) + part(kCalibration.areaSpecular, at.specular)",
-      "part(kCalibration.areaDiffuse, at.diffuse)",
+      "part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange +\n"
+      "                                  part(kCalibration.areaSpecular, at.specular) * at.lobeChange);",
+      "part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange);",
       "an area light's M points predicted to miss nothing of the highlight"),
     m("area_samples_exponent_doubled", "plan/ErrorModel.cpp",
       "AreaTerm areaDiffuse{0.1797, 0.51, 0.72};", "AreaTerm areaDiffuse{0.1797, 0.51, 1.44};",
