@@ -7,6 +7,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 namespace phongd {
 namespace {
 
@@ -73,6 +77,50 @@ TEST(Tessellation, PlaneFrameFacesTheGivenNormal) {
     EXPECT_EQ(glm::dvec3(m * glm::dvec4(0, 0, 0, 1)), glm::dvec3(1, 1, 1));
     EXPECT_NEAR(glm::length(glm::dvec3(m[0])), 4.0, 1e-12);  // the unit square's x edge
     EXPECT_NEAR(glm::length(glm::dvec3(m[2])), 2.0, 1e-12);  // and its z edge
+}
+
+// shapeFromUnit() takes each unit mesh onto the shape the scene names, which
+// is the surface the reference intersects exactly: a vertex off it is an
+// outline the GL path draws where the reference does not. Shapes of uneven
+// sizes, off the origin, so that no dimension can stand in for another.
+TEST(Tessellation, EachPrimitiveIsPlacedOnTheSurfaceTheSceneNames) {
+    constexpr double kTolerance = 1e-5;  // the mesh is float
+    auto placed = [](const Shape& shape, int level) {
+        const MeshData mesh = tessellate(shape, level);
+        const glm::dmat4 m = shapeFromUnit(shape);
+        std::vector<glm::dvec3> points;
+        for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v) points.emplace_back(m * glm::dvec4(vertexAt(mesh.positions, v), 1.0));
+        return points;
+    };
+    const Sphere sphere{{1, -2, 0.5}, 1.5};
+    for (const glm::dvec3& p : placed(sphere, 9)) ASSERT_NEAR(glm::length(p - sphere.center), 1.5, kTolerance);
+
+    const Box box{{-1, 0.5, 2}, {1, 2, 3}};
+    for (const glm::dvec3& p : placed(box, 4)) {
+        const glm::dvec3 q = glm::abs(p - box.center) / (box.size / 2.0);
+        ASSERT_NEAR(std::max({q.x, q.y, q.z}), 1.0, kTolerance) << "a box's vertex off its faces";
+    }
+
+    // Radius 0.7, height 2.5: the side at distance 0.7 from the axis, the caps
+    // at y = ±1.25 within it, and the caps' rims reach it.
+    const Cylinder cylinder{{0.5, 1, -1}, 0.7, 2.5};
+    double widest = 0.0;
+    for (const glm::dvec3& p : placed(cylinder, 9)) {
+        const glm::dvec3 q = p - cylinder.center;
+        const double axial = std::sqrt(q.x * q.x + q.z * q.z);
+        widest = std::max(widest, axial);
+        ASSERT_LE(std::abs(q.y), 1.25 + kTolerance);
+        const bool onSide = std::abs(axial - 0.7) < kTolerance, onCap = std::abs(std::abs(q.y) - 1.25) < kTolerance;
+        ASSERT_TRUE(onSide || (onCap && axial <= 0.7 + kTolerance)) << "a cylinder's vertex at " << axial << " from its axis";
+    }
+    EXPECT_NEAR(widest, 0.7, kTolerance);
+
+    const Torus torus{{2, 0, 1}, 2.0, 0.5};
+    for (const glm::dvec3& p : placed(torus, 7)) {
+        const glm::dvec3 q = p - torus.center;
+        const double ring = std::sqrt(q.x * q.x + q.z * q.z) - 2.0;
+        ASSERT_NEAR(std::sqrt(ring * ring + q.y * q.y), 0.5, kTolerance);
+    }
 }
 
 TEST(Tessellation, AreaWeightedNormalsFavourTheLargerFace) {
