@@ -43,6 +43,20 @@ const char* kHardSpotScene = R"({"image": {"width": 96, "height": 72},
     "objects": [{"type": "mesh", "positions": [-0.35, 0, -0.35, 0.35, 0, -0.35, 0.35, 0, 0.35, -0.35, 0, 0.35],
         "normals": [0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0], "indices": [0, 2, 1, 0, 3, 2],
         "material": {"ka": 0.1, "kd": 0.8, "ks": 0}}]})";
+// A far spot of steep falloff over a matte quad: f_ang = cos^250 α falls to
+// exp(−250 · 0.094² / 2) ≈ 0.33 of its peak at the corners (α = atan(2.83 / 30)),
+// the disc's peak of 0.8 · 1 between them. The light is 27.2 from the quad's
+// bound, its diagonal 5.66 (5.66 / 27.2 = 0.21, under the 0.25 at which the
+// near-light bound would take over); the cone, 20° from its axis, holds the
+// whole quad (6° from the light), so no edge crosses it; the floor is matte.
+// Only the falloff's curvature across the triangles, e · (1/d)² per world
+// unit squared, says what per-vertex shading loses.
+const char* kFarSteepSpotScene = R"({"image": {"width": 96, "height": 72},
+    "camera": {"position": [0, 3, 3], "target": [0, 0, 0], "fov_y": 50}, "ambient": 0.2,
+    "lights": [{"type": "spot", "position": [0.3, 30, 0.2], "direction": [0, -1, 0], "cutoff": 20, "exponent": 250}],
+    "objects": [{"type": "mesh", "positions": [-2, 0, -2, 2, 0, -2, 2, 0, 2, -2, 0, 2],
+        "normals": [0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0], "indices": [0, 2, 1, 0, 3, 2],
+        "material": {"ka": 0.1, "kd": 0.8, "ks": 0}}]})";
 // A highlight of shininess 200 from a directional light, seen where R·V peaks
 // in the middle of the floor: about 0.17 rad wide at half height, against a
 // floor whose L and V turn by over a radian between its vertices.
@@ -53,8 +67,9 @@ class MeshTermsGLTest : public testing::TestWithParam<TermsParam> {};
 
 TEST_P(MeshTermsGLTest, AutoKeepsWhatLiesBetweenTheVertices) {
     const auto& [name, backend] = GetParam();
-    const Scene scene =
-        sceneFrom(name == "hard_spot" ? std::string(kHardSpotScene) : floorUnder(name == "steep_spot" ? kSteepSpot : kHighlight));
+    const Scene scene = sceneFrom(name == "hard_spot"         ? std::string(kHardSpotScene)
+                                  : name == "far_steep_spot" ? std::string(kFarSteepSpotScene)
+                                                             : floorUnder(name == "steep_spot" ? kSteepSpot : kHighlight));
     const Comparison comparison = compareWithReference(rendererFor(backend), scene);
     float peak = 0.0f;
     for (float value : comparison.referenceImage.floats) peak = std::max(peak, value);
@@ -79,7 +94,7 @@ TEST_P(MeshTermsGLTest, AutoKeepsWhatLiesBetweenTheVertices) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lights, MeshTermsGLTest,
-                         testing::Combine(testing::Values("steep_spot", "hard_spot", "highlight"),
+                         testing::Combine(testing::Values("steep_spot", "hard_spot", "far_steep_spot", "highlight"),
                                           testing::Values(Backend::Egl, Backend::OsMesa)),
                          [](const testing::TestParamInfo<TermsParam>& p) {
                              return std::get<0>(p.param) + "_" + toString(std::get<1>(p.param));
