@@ -24,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -189,6 +190,57 @@ INSTANTIATE_TEST_SUITE_P(Scenes, AutoPromiseNamedGLTest,
                          [](const testing::TestParamInfo<NamedParam>& p) {
                              return std::get<0>(p.param) + "_" + toString(std::get<1>(p.param));
                          });
+
+// The highlight's step at the terminator (docs/error-budget.md): both
+// renderers drop the specular term where N·L ≤ 0, so a broad highlight lit
+// from behind ends in a step where N·L = 0. There R = −L, R·V = −L·V, and the
+// step is ks · Il · (−L·V)^n: a unit sphere seen from +z, a directional light
+// from behind and to the right, L = (1, 0, −1)/√2, −L·V = 1/√2, n = 1, ks 0.8:
+// 0.8/√2 = 0.566. A chord that moves the terminator across a pixel's centre
+// flips that pixel by the step; at level 16 some pixels flip, and an
+// error model blind to the step promises 8/255 there (with the step: 151.7/255,
+// measured 170.7/255 at the rim, where the chord's grazing terms fall short
+// of what it moves; not asserted here).
+std::string litFromBehind(const std::string& render) {
+    return R"({"image": {"width": 128, "height": 96},
+        "camera": {"position": [0, 0, 4], "target": [0, 0, 0], "fov_y": 40}, "ambient": 0.1,
+        "lights": [{"type": "directional", "direction": [-1, 0, 1]}],
+        "render": )" + render + R"(,
+        "objects": [{"type": "sphere", "radius": 1, "material": {"ka": 0.2, "kd": 0.2, "ks": 0.8, "shininess": 1}}]})";
+}
+
+class TerminatorStepGLTest : public testing::TestWithParam<Backend> {};
+
+TEST_P(TerminatorStepGLTest, TheHighlightsStepAtTheTerminatorIsForeseen) {
+    GLRenderer& renderer = rendererFor(GetParam());
+    // The reference draws the exact sphere whatever the method or the level: one frame for all.
+    const ReferenceFrame reference = renderReference(test::sceneFrom(litFromBehind(R"({"shading": "phong"})")));
+    const double step = 0.8 * std::pow(1.0 / std::sqrt(2.0), 1.0);
+
+    Comparison coarse = renderMethodForComparison(renderer, test::sceneFrom(litFromBehind(R"({"shading": "phong", "tessellation": 16})")));
+    measureAgainstReference(coarse, reference);
+    // The scene is what it says: pixels beside the terminator flip by the step.
+    ASSERT_GT(coarse.interior.maxError, step) << "the terminator's step should be in the frame at level 16";
+    EXPECT_GE(coarse.plan.predictedError, step) << "predicted " << coarse.plan.predictedError * 255.0 << "/255; plan "
+                                                << coarse.plan.header();
+
+    // On auto, a plan that promises the budget must meet it.
+    for (double steps : {0.5, 2.0, 8.0}) {
+        SCOPED_TRACE("max_error " + std::to_string(steps) + "/255");
+        const Scene scene = test::sceneFrom(litFromBehind(R"({"shading": "auto", "tessellation": "auto", "max_error": )" +
+                                                          std::to_string(steps / 255.0) + "}"));
+        Comparison comparison = renderMethodForComparison(renderer, scene);
+        measureAgainstReference(comparison, reference);
+        if (comparison.plan.withinBudget) {
+            EXPECT_LE(comparison.interior.maxError, scene.render.maxError)
+                << "promised " << comparison.plan.predictedError * 255.0 << "/255, measured "
+                << comparison.interior.maxError * 255.0 << "/255; plan " << comparison.plan.header();
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, TerminatorStepGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
+                         test::backendName);
 
 }  // namespace
 }  // namespace phongd
