@@ -88,6 +88,35 @@ TEST_P(PlanarTermsGLTest, LobeKinkAtShininessOneIsForeseen) {
     }
 }
 
+// A point light nearer than a cell is wide (near_light_bound_dropped in
+// scripts/mutate.py): 1 above a 2.4 × 2.4 floor drawn Gouraud at level 6, cells
+// of 0.4, the light over a cell's centre. Its f_rad = min(1, 1/r²) is clamped at
+// 1 at the nearest point, so the Taylor terms see only L turning (the planar
+// bound R²/2 · 2/d² · kd·Il = h²/4 · 2 · 0.8 = 0.064), but beyond the clamp
+// the lit intensity falls as (d/r)³: the cell's centre, lit 0.8, is
+// interpolated from corners at r² = 1.08 lit 0.8 · 1.08^−1.5 = 0.71, some
+// 0.087 short. The cell (0.4) is over a quarter of the light's distance:
+// the light's whole contribution bounds it.
+std::string floorNearALight(const std::string& render) {
+    return R"({"image": {"width": 128, "height": 96},
+        "camera": {"position": [0, 2.2, 1.6], "target": [0, 0, 0], "fov_y": 60}, "ambient": 0.1,
+        "lights": [{"type": "point", "position": [0.2, 1, 0.2], "attenuation": [0, 0, 1]}],
+        "render": )" + render + R"(,
+        "objects": [{"type": "plane", "size": [2.4, 2.4], "material": {"ka": 0.2, "kd": 0.8, "ks": 0}}]})";
+}
+
+TEST_P(PlanarTermsGLTest, ALightNearerThanACellIsBoundedByItsWholeContribution) {
+    const Scene scene = sceneFrom(floorNearALight(R"({"shading": "gouraud", "tessellation": 6})"));
+    const Comparison comparison = compareWithReference(rendererFor(GetParam()), scene);
+    const double taylorBound = 0.4 * 0.4 / 4.0 * 2.0 * 0.8;
+    // The scene is what it says: more is lost than the Taylor terms bound.
+    ASSERT_GT(comparison.interior.maxError, taylorBound)
+        << "measured " << comparison.interior.maxError * 255.0 << "/255; plan " << comparison.plan.header();
+    EXPECT_GE(comparison.plan.predictedError, comparison.interior.maxError)
+        << "predicted " << comparison.plan.predictedError * 255.0 << "/255, measured "
+        << comparison.interior.maxError * 255.0 << "/255; plan " << comparison.plan.header();
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, PlanarTermsGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
                          test::backendName);
 
