@@ -96,7 +96,10 @@ TEST_P(PlanarTermsGLTest, LobeKinkAtShininessOneIsForeseen) {
 // the lit intensity falls as (d/r)³: the cell's centre, lit 0.8, is
 // interpolated from corners at r² = 1.08 lit 0.8 · 1.08^−1.5 = 0.71, some
 // 0.087 short. The cell (0.4) is over a quarter of the light's distance:
-// the light's whole contribution bounds it.
+// the light's whole contribution bounds it. (Finer, under that quarter, the
+// Taylor terms alone decide and fall short here: at level 10, cells of 0.24,
+// predicted 5.9/255 and measured 7.7/255, because f_rad's rate is taken as 0
+// where it is clamped at the nearest point; not asserted here.)
 std::string floorNearALight(const std::string& render) {
     return R"({"image": {"width": 128, "height": 96},
         "camera": {"position": [0, 2.2, 1.6], "target": [0, 0, 0], "fov_y": 60}, "ambient": 0.1,
