@@ -241,9 +241,13 @@ MUTATIONS = [
     m("emitter_kink_dropped", "plan/ErrorModel.cpp",
       "if (std::abs(side) < bound.radius) at.emitterKink = at.diffuse;", "",
       "an area light's plane cutting a floor predicted smooth there"),
-    m("clamp_kink_dropped", "plan/ErrorModel.cpp",
-      "return view.ambient + rates.brightest > 1.0 ? rates.slopeWorld[0] : 0.0;", "return 0.0;",
-      "a floor lit past 1 predicted smooth at the clamp"),
+    # clamp_kink_dropped ("return 0.0;" for clampKinkSlope's slope) is left
+    # out: no promise can see it. The GL path interpolates unclamped vertex
+    # colours and clamps each fragment (shaders/surface.frag), and min(1, I) is
+    # 1-Lipschitz, so the clamp adds nothing to what interpolation misses: on a
+    # floor saturated under a point light (kd 0.8, Il 2, 2 above a 4 × 4 plane)
+    # Gouraud measures 1.29, 0.32, 0.07/255 at levels 8, 16, 32, falling as h²,
+    # while the plan, the term in it, predicts 88.8, 41.2, 19.8/255 (first order).
     m("near_light_bound_dropped", "plan/ErrorModel.cpp",
       "if (cell * std::max(light.lightRate, light.attenuationRate) > kNearLightCell)",
       "if (false && cell * std::max(light.lightRate, light.attenuationRate) > kNearLightCell)",
