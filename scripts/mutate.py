@@ -177,8 +177,12 @@ MUTATIONS = [
       "bool AcceptingThreadQueue::enqueue(std::function<void()> fn) {\n    fn();",
       "bool AcceptingThreadQueue::enqueue(std::function<void()> fn) {\n    std::thread(fn).detach();",
       "the accept hook run on a thread of its own"),
+    # Planted in finish(), where a client's own key names the pointer: pointerOf()
+    # is only ever given the parser's literal field names, none with a ~ or a /,
+    # so dropping its escape changed nothing a test could see.
     m("pointer_tokens_unescaped", "api/FieldReader.cpp",
-      'return m_pointer + "/" + escapePointerToken(key);', 'return m_pointer + "/" + key;',
+      'm_problems.add(m_pointer + "/" + escapePointerToken(item.key()), "unknown field");',
+      'm_problems.add(m_pointer + "/" + item.key(), "unknown field");',
       "422 pointers without ~0 / ~1 escapes"),
     # --- Where the data was thin: each of these survived every test once ---
     m("digest_ignores_packed_numbers", "api/SceneDigest.cpp",
@@ -224,8 +228,9 @@ MUTATIONS = [
       "k(c.flatPlanar.specular) * cell * lobeKinkWorld;", "0.0 * cell * lobeKinkWorld;",
       "a face's Gouraud cells blind to the kink of max(R·V, 0) at shininess 1"),
     m("area_specular_part_dropped", "plan/ErrorModel.cpp",
-      "part(kCalibration.areaDiffuse, at.diffuse) + part(kCalibration.areaSpecular, at.specular)",
-      "part(kCalibration.areaDiffuse, at.diffuse)",
+      "part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange +\n"
+      "                                  part(kCalibration.areaSpecular, at.specular) * at.lobeChange);",
+      "part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange);",
       "an area light's M points predicted to miss nothing of the highlight"),
     m("area_samples_exponent_doubled", "plan/ErrorModel.cpp",
       "AreaTerm areaDiffuse{0.1797, 0.51, 0.72};", "AreaTerm areaDiffuse{0.1797, 0.51, 1.44};",
@@ -236,9 +241,13 @@ MUTATIONS = [
     m("emitter_kink_dropped", "plan/ErrorModel.cpp",
       "if (std::abs(side) < bound.radius) at.emitterKink = at.diffuse;", "",
       "an area light's plane cutting a floor predicted smooth there"),
-    m("clamp_kink_dropped", "plan/ErrorModel.cpp",
-      "return view.ambient + rates.brightest > 1.0 ? rates.slopeWorld[0] : 0.0;", "return 0.0;",
-      "a floor lit past 1 predicted smooth at the clamp"),
+    # clamp_kink_dropped ("return 0.0;" for clampKinkSlope's slope) is left
+    # out: no promise can see it. The GL path interpolates unclamped vertex
+    # colours and clamps each fragment (shaders/surface.frag), and min(1, I) is
+    # 1-Lipschitz, so the clamp adds nothing to what interpolation misses: on a
+    # floor saturated under a point light (kd 0.8, Il 2, 2 above a 4 × 4 plane)
+    # Gouraud measures 1.29, 0.32, 0.07/255 at levels 8, 16, 32, falling as h²,
+    # while the plan, the term in it, predicts 88.8, 41.2, 19.8/255 (first order).
     m("near_light_bound_dropped", "plan/ErrorModel.cpp",
       "if (cell * std::max(light.lightRate, light.attenuationRate) > kNearLightCell)",
       "if (false && cell * std::max(light.lightRate, light.attenuationRate) > kNearLightCell)",
