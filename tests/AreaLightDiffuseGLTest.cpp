@@ -91,7 +91,7 @@ TEST_P(AreaLightDiffuseGLTest, TermBoundsTheSamplingWhereTheFacePlaneCutsTheLigh
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, AreaLightDiffuseGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
-                         [](const testing::TestParamInfo<Backend>& p) { return std::string(toString(p.param)); });
+                         test::backendName);
 
 }  // namespace
 }  // namespace phongd

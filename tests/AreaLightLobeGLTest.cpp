@@ -91,7 +91,7 @@ TEST_P(AreaLightLobeGLTest, TermBoundsTheSamplingWhereTheHorizonCrossesTheLight)
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, AreaLightLobeGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
-                         [](const testing::TestParamInfo<Backend>& p) { return std::string(toString(p.param)); });
+                         test::backendName);
 
 }  // namespace
 }  // namespace phongd

@@ -18,6 +18,7 @@
 // The big run (thousands of cases, a fresh seed) is bench/AutoPromiseBench.cpp.
 #include "AutoPromiseCase.h"
 #include "GLTestSupport.h"
+#include "PromiseChecks.h"
 #include "SceneComparison.h"
 #include "TestSupport.h"
 
@@ -238,11 +239,7 @@ TEST_P(TerminatorStepGLTest, TheHighlightsStepAtTheTerminatorIsForeseen) {
                                                           std::to_string(steps / 255.0) + "}"));
         Comparison comparison = renderMethodForComparison(renderer, scene);
         measureAgainstReference(comparison, reference);
-        if (comparison.plan.withinBudget) {
-            EXPECT_LE(comparison.interior.maxError, scene.render.maxError)
-                << "promised " << comparison.plan.predictedError * 255.0 << "/255, measured "
-                << comparison.interior.maxError * 255.0 << "/255; plan " << comparison.plan.header();
-        }
+        test::expectKeptIfPromised(comparison, scene.render.maxError);
     }
 }
 

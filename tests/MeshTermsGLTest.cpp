@@ -3,6 +3,7 @@
 // shading would lose the lit shape whole; auto must see that, choose per-fragment
 // shading (or say the budget cannot be met), and the measurement must agree.
 #include "GLTestSupport.h"
+#include "PromiseChecks.h"
 #include "SceneComparison.h"
 #include "TestSupport.h"
 
@@ -78,11 +79,7 @@ TEST_P(MeshTermsGLTest, AutoKeepsWhatLiesBetweenTheVertices) {
     ASSERT_EQ(plan.objects.size(), 1u);
     EXPECT_NE(plan.objects[0].method, ShadingMethod::Gouraud) << plan.header();
     EXPECT_NE(plan.objects[0].method, ShadingMethod::Flat) << plan.header();
-    if (plan.withinBudget) {
-        EXPECT_LE(comparison.interior.maxError, scene.render.maxError)
-            << "predicted " << plan.predictedError * 255.0 << "/255, measured "
-            << comparison.interior.maxError * 255.0 << "/255; plan " << plan.header();
-    }
+    test::expectKeptIfPromised(comparison, scene.render.maxError);
     // Forced per vertex, the floor loses it: the model must say so too.
     Scene gouraud = scene;
     gouraud.render.shading = ShadingMethod::Gouraud;

@@ -7,6 +7,7 @@
 // prediction for a floor drawn Gouraud must cover the measurement, and "auto"
 // must keep its promise on it (the planar_lobe_kink_dropped case of scripts/mutate.py).
 #include "GLTestSupport.h"
+#include "PromiseChecks.h"
 #include "SceneComparison.h"
 #include "TestSupport.h"
 
@@ -80,11 +81,7 @@ TEST_P(PlanarTermsGLTest, LobeKinkAtShininessOneIsForeseen) {
             sceneFrom(kinkedFloor(R"({"shading": "auto", "tessellation": "auto", "max_error": )" + std::to_string(steps / 255.0) + "}"));
         Comparison comparison = renderMethodForComparison(renderer, scene);
         measureAgainstReference(comparison, reference);
-        if (comparison.plan.withinBudget) {
-            EXPECT_LE(comparison.interior.maxError, scene.render.maxError)
-                << "promised " << comparison.plan.predictedError * 255.0 << "/255, measured "
-                << comparison.interior.maxError * 255.0 << "/255; plan " << comparison.plan.header();
-        }
+        test::expectKeptIfPromised(comparison, scene.render.maxError);
     }
 }
 

@@ -18,4 +18,14 @@ inline void expectPromisedAndKept(const Comparison& comparison, double budget) {
         << "/255; plan " << plan.header();
 }
 
+// Where the plan promised its budget, the frame keeps it: what auto owes a
+// scene whether or not it warns (a warning is judged by its own test).
+inline void expectKeptIfPromised(const Comparison& comparison, double budget) {
+    const ScenePlan& plan = comparison.plan;
+    if (!plan.withinBudget) return;
+    EXPECT_LE(comparison.interior.maxError, budget)
+        << "promised " << plan.predictedError * 255.0 << "/255, measured " << comparison.interior.maxError * 255.0
+        << "/255; plan " << plan.header();
+}
+
 }  // namespace phongd::test
