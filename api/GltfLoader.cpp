@@ -298,6 +298,11 @@ private:
     bool accessor(int index, int type, std::initializer_list<int> componentTypes, std::size_t maxCount,
                   const std::string& limit, const std::string& role, AccessorView& view);
     bool emit(const Instance& instance, TriangleMesh& mesh);
+    // Each vertex placed by its node, with its texture coordinates where the mesh has any.
+    bool emitPlacedVertices(const Instance& instance, const glm::dmat3& normalFromMesh, TriangleMesh& mesh);
+    // Vertex i's normal turned by normalFromMesh and made unit length (a zero
+    // normal stays zero); false, with the problem, where it is not finite.
+    bool placedNormal(const Instance& instance, const glm::dmat3& normalFromMesh, std::size_t i, glm::dvec3& normal);
     // emit's two most common cases, without its per-element work: vertices
     // whose node does not move them (and no texture coordinates), and a
     // triangle list by indices, not mirrored.
@@ -579,7 +584,6 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
     const std::size_t base = mesh.positions.size() / 3;
     const std::size_t vertices = instance.positions.count;
     const glm::dmat3 normalFromMesh = glm::transpose(glm::inverse(glm::dmat3(instance.world)));
-    const double floatMax = double(std::numeric_limits<float>::max());
     // The arrays' room for this primitive at once (grown by push_back, a
     // large mesh's arrays were copied about once more over), still growing
     // geometrically across a mesh of many primitives.
@@ -593,44 +597,10 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
     // A primitive its node leaves where it is (most files: no transform, or
     // an identity one) is read without placing each position: the same
     // floats, a float made a double and back being itself.
-    if (instance.world == glm::dmat4(1.0) && !m_anyTexcoords) {
-        if (!emitUnplacedVertices(instance, normalFromMesh, mesh)) return false;
-    } else {
-    for (std::size_t i = 0; i < vertices; ++i) {
-        checkWorkBudget();
-        const unsigned char* at = instance.positions.data + i * instance.positions.stride;
-        const glm::dvec3 p(readFloat(at), readFloat(at + 4), readFloat(at + 8));
-        const glm::dvec3 placed = glm::dvec3(instance.world * glm::dvec4(p, 1.0));
-        for (int c = 0; c < 3; ++c) {
-            if (!std::isfinite(placed[c]) || std::fabs(placed[c]) > floatMax) {
-                return fail(instance.where + " POSITION " + std::to_string(i) +
-                            " is not finite as a 32-bit float once placed by its node");
-            }
-            mesh.positions.push_back(static_cast<float>(placed[c]));
-        }
-        if (instance.normals.count > 0) {
-            const unsigned char* n = instance.normals.data + i * instance.normals.stride;
-            glm::dvec3 normal = normalFromMesh * glm::dvec3(readFloat(n), readFloat(n + 4), readFloat(n + 8));
-            const double length = glm::length(normal);
-            if (!std::isfinite(length)) {
-                return fail(instance.where + " NORMAL " + std::to_string(i) + " is not finite");
-            }
-            if (length > 0.0) normal /= length;  // a zero normal stays zero: it faces the viewer
-            for (int c = 0; c < 3; ++c) mesh.normals.push_back(static_cast<float>(normal[c]));
-        }
-        if (m_anyTexcoords) {  // a primitive without TEXCOORD_0 reads (0, 0): it has no texture (material())
-            float uv[2] = {0.0f, 0.0f};
-            if (instance.texcoords.count > 0) {
-                const unsigned char* t = instance.texcoords.data + i * instance.texcoords.stride;
-                for (int c = 0; c < 2; ++c) uv[c] = readTexcoord(instance.texcoords.componentType, t, c);
-                if (!std::isfinite(uv[0]) || !std::isfinite(uv[1])) {
-                    return fail(instance.where + " TEXCOORD_0 " + std::to_string(i) + " is not finite");
-                }
-            }
-            mesh.texcoords.insert(mesh.texcoords.end(), {uv[0], uv[1]});
-        }
-    }
-    }
+    const bool placed = instance.world == glm::dmat4(1.0) && !m_anyTexcoords
+                            ? emitUnplacedVertices(instance, normalFromMesh, mesh)
+                            : emitPlacedVertices(instance, normalFromMesh, mesh);
+    if (!placed) return false;
     auto corner = [&](std::size_t i, std::uint32_t& out) {
         const std::uint32_t index = instance.indices.count > 0 ? readIndex(instance.indices, i) : static_cast<std::uint32_t>(i);
         if (index >= vertices) {
@@ -665,6 +635,51 @@ bool GltfMesh::emit(const Instance& instance, TriangleMesh& mesh) {
     return true;
 }
 
+bool GltfMesh::emitPlacedVertices(const Instance& instance, const glm::dmat3& normalFromMesh, TriangleMesh& mesh) {
+    const std::size_t vertices = instance.positions.count;
+    const double floatMax = double(std::numeric_limits<float>::max());
+    for (std::size_t i = 0; i < vertices; ++i) {
+        checkWorkBudget();
+        const unsigned char* at = instance.positions.data + i * instance.positions.stride;
+        const glm::dvec3 p(readFloat(at), readFloat(at + 4), readFloat(at + 8));
+        const glm::dvec3 placed = glm::dvec3(instance.world * glm::dvec4(p, 1.0));
+        for (int c = 0; c < 3; ++c) {
+            if (!std::isfinite(placed[c]) || std::fabs(placed[c]) > floatMax) {
+                return fail(instance.where + " POSITION " + std::to_string(i) +
+                            " is not finite as a 32-bit float once placed by its node");
+            }
+            mesh.positions.push_back(static_cast<float>(placed[c]));
+        }
+        if (instance.normals.count > 0) {
+            glm::dvec3 normal;
+            if (!placedNormal(instance, normalFromMesh, i, normal)) return false;
+            for (int c = 0; c < 3; ++c) mesh.normals.push_back(static_cast<float>(normal[c]));
+        }
+        if (m_anyTexcoords) {  // a primitive without TEXCOORD_0 reads (0, 0): it has no texture (material())
+            float uv[2] = {0.0f, 0.0f};
+            if (instance.texcoords.count > 0) {
+                const unsigned char* t = instance.texcoords.data + i * instance.texcoords.stride;
+                for (int c = 0; c < 2; ++c) uv[c] = readTexcoord(instance.texcoords.componentType, t, c);
+                if (!std::isfinite(uv[0]) || !std::isfinite(uv[1])) {
+                    return fail(instance.where + " TEXCOORD_0 " + std::to_string(i) + " is not finite");
+                }
+            }
+            mesh.texcoords.insert(mesh.texcoords.end(), {uv[0], uv[1]});
+        }
+    }
+    return true;
+}
+
+bool GltfMesh::placedNormal(const Instance& instance, const glm::dmat3& normalFromMesh, std::size_t i,
+                            glm::dvec3& normal) {
+    const unsigned char* n = instance.normals.data + i * instance.normals.stride;
+    normal = normalFromMesh * glm::dvec3(readFloat(n), readFloat(n + 4), readFloat(n + 8));
+    const double length = glm::length(normal);
+    if (!std::isfinite(length)) return fail(instance.where + " NORMAL " + std::to_string(i) + " is not finite");
+    if (length > 0.0) normal /= length;  // a zero normal stays zero: it faces the viewer
+    return true;
+}
+
 bool GltfMesh::emitUnplacedVertices(const Instance& instance, const glm::dmat3& normalFromMesh, TriangleMesh& mesh) {
     const std::size_t vertices = instance.positions.count;
     const std::size_t first = mesh.positions.size();
@@ -691,15 +706,10 @@ bool GltfMesh::emitUnplacedVertices(const Instance& instance, const glm::dmat3& 
                 positions[3 * i + c] = p + 0.0f;
             }
             if (withNormals) {
-                const unsigned char* n = instance.normals.data + i * instance.normals.stride;
-                // Through its matrix as emit's loop does (the identity's inverse
-                // has signed zeros): the same floats.
-                glm::dvec3 normal = normalFromMesh * glm::dvec3(readFloat(n), readFloat(n + 4), readFloat(n + 8));
-                const double length = glm::length(normal);
-                if (!std::isfinite(length)) {
-                    return fail(instance.where + " NORMAL " + std::to_string(i) + " is not finite");
-                }
-                if (length > 0.0) normal /= length;  // a zero normal stays zero: it faces the viewer
+                // Through its matrix as the placed vertices' are (the identity's
+                // inverse has signed zeros): the same floats.
+                glm::dvec3 normal;
+                if (!placedNormal(instance, normalFromMesh, i, normal)) return false;
                 for (int c = 0; c < 3; ++c) normals[3 * i + c] = static_cast<float>(normal[c]);
             }
         }
