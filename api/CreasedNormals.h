@@ -29,8 +29,24 @@ struct CreasedNormals {
 };
 
 // positions: x, y, z per position; cornerPositions: the position of each
-// corner, three per triangle, each below positions.size() / 3.
+// corner, three per triangle, each below positions.size() / 3. Positions at
+// the same place (in one cell of a grid 2^-20 of the mesh's largest extent
+// on a side) are one position: a point repeated in the file (a UV sphere's seam, its poles)
+// joins the faces around it like any other.
 CreasedNormals creasedNormals(const std::vector<float>& positions, const std::vector<std::uint32_t>& cornerPositions,
                               double creaseAngleDegrees = kCreaseAngleDegrees);
+
+// One normal per vertex for a mesh that carries none (an inline mesh, a glTF
+// primitive without NORMAL), creased as above over the corners at each
+// *position*: vertices at the same place (as above) are one there.
+// So the vertices a UV sphere repeats along its seam and at its poles share
+// the normal of all the faces around them instead of each averaging only its
+// own side's: the normals that were two, a step apart, across the seam (a
+// step in the shading that both renderers draw, on either side of which a
+// pixel falls by a rounding) are one. A vertex whose corners fall on both
+// sides of a hard edge (one vertex of a box shared by three faces) takes the
+// area-weighted average of all its faces. x, y, z per vertex; zero for a
+// vertex no face with area uses.
+std::vector<float> computedVertexNormals(const std::vector<float>& positions, const std::vector<std::uint32_t>& indices);
 
 }  // namespace phongd

@@ -1,5 +1,6 @@
 #include "Tessellation.h"
 
+#include "CreasedNormals.h"
 #include "Overloaded.h"
 #include "ShapeTraits.h"
 
@@ -175,7 +176,7 @@ MeshData inlineMesh(const TriangleMesh& source) {
     mesh.indices = source.indices;
     mesh.texcoords = source.texcoords;
     if (source.normals.empty()) {
-        mesh.normals = areaWeightedNormals(mesh.positions, mesh.indices);
+        mesh.normals = computedVertexNormals(mesh.positions, mesh.indices);
     } else {
         mesh.normals = source.normals;
     }
@@ -287,27 +288,6 @@ std::size_t heapBytes(const MeshData& mesh) {
     return (mesh.positions.capacity() + mesh.normals.capacity() + mesh.faceCenters.capacity() +
             mesh.texcoords.capacity()) * sizeof(float) +
            mesh.indices.capacity() * sizeof(std::uint32_t);
-}
-
-std::vector<float> areaWeightedNormals(const std::vector<float>& positions,
-                                       const std::vector<std::uint32_t>& indices) {
-    std::vector<glm::dvec3> sums(positions.size() / 3, glm::dvec3(0.0));
-    auto position = [&](std::uint32_t index) {
-        return glm::dvec3(positions[3 * index], positions[3 * index + 1], positions[3 * index + 2]);
-    };
-    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-        const glm::dvec3 a = position(indices[t]), b = position(indices[t + 1]), c = position(indices[t + 2]);
-        const glm::dvec3 weighted = glm::cross(b - a, c - a);
-        for (std::size_t k = 0; k < 3; ++k) sums[indices[t + k]] += weighted;
-    }
-    std::vector<float> normals;
-    normals.reserve(positions.size());
-    for (const glm::dvec3& sum : sums) {
-        const double length = glm::length(sum);
-        const glm::dvec3 n = length > 0.0 ? sum / length : glm::dvec3(0.0);  // unused or degenerate
-        normals.insert(normals.end(), {float(n.x), float(n.y), float(n.z)});
-    }
-    return normals;
 }
 
 int autoTessellationLevel(const Object& object, const Camera& camera, int imageHeight, int maxLevel) {

@@ -54,11 +54,6 @@ MeshData flatten(const MeshData& mesh, std::size_t firstTriangle, std::size_t co
 // Bytes a MeshData holds on the heap (its vectors' capacities).
 std::size_t heapBytes(const MeshData& mesh);
 
-// Area-weighted vertex normals: each triangle adds its unnormalised cross
-// product (twice its area) to its corners.
-std::vector<float> areaWeightedNormals(const std::vector<float>& positions,
-                                       const std::vector<std::uint32_t>& indices);
-
 // The level "auto" picks for an object: the coarsest whose curved silhouettes
 // stay within half a pixel of the true surface, from the object's projected size.
 int autoTessellationLevel(const Object& object, const Camera& camera, int imageHeight, int maxLevel);

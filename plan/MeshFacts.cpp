@@ -1,5 +1,6 @@
 #include "MeshFacts.h"
 
+#include "CreasedNormals.h"
 #include "Tessellation.h"
 
 #include <glm/gtc/constants.hpp>
@@ -18,7 +19,7 @@ namespace {
 template <typename Position>
 MeshFacts walkTriangles(const TriangleMesh& mesh, Position position) {
     const std::vector<float> computed =
-        mesh.normals.size() == mesh.positions.size() ? std::vector<float>{} : areaWeightedNormals(mesh.positions, mesh.indices);
+        mesh.normals.size() == mesh.positions.size() ? std::vector<float>{} : computedVertexNormals(mesh.positions, mesh.indices);
     const std::vector<float>& normals = computed.empty() ? mesh.normals : computed;
     auto normal = [&](std::uint32_t i) { return glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]); };
     // acos falls as its argument grows, so the largest angle is the acos of the

@@ -1,5 +1,6 @@
 #include "RayGeometry.h"
 
+#include "CreasedNormals.h"
 #include "Overloaded.h"
 
 #include <algorithm>
@@ -198,23 +199,6 @@ std::optional<UnitHit> torusHit(const Torus& torus, const glm::dvec3& o, const g
                      torus.minorRadius / torus.majorRadius, tMin, tMax);
 }
 
-// docs/scene-format.md: a mesh without normals takes area-weighted averages,
-// each triangle adding its unnormalised cross product to its corners.
-std::vector<glm::dvec3> areaWeightedVertexNormals(const std::vector<glm::dvec3>& positions,
-                                                  const std::vector<std::uint32_t>& indices) {
-    std::vector<glm::dvec3> sums(positions.size(), glm::dvec3(0.0));
-    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-        const glm::dvec3& a = positions[indices[t]];
-        const glm::dvec3 weighted = glm::cross(positions[indices[t + 1]] - a, positions[indices[t + 2]] - a);
-        for (std::size_t k = 0; k < 3; ++k) sums[indices[t + k]] += weighted;
-    }
-    for (glm::dvec3& n : sums) {
-        const double length = glm::length(n);
-        n = length > 0.0 ? n / length : glm::dvec3(0.0);
-    }
-    return sums;
-}
-
 }  // namespace
 
 // --- Triangle meshes -------------------------------------------------------
@@ -227,13 +211,12 @@ public:
             m_positions.emplace_back(source.positions[i], source.positions[i + 1], source.positions[i + 2]);
         }
         m_indices = source.indices;
-        if (source.normals.empty()) {
-            m_normals = areaWeightedVertexNormals(m_positions, m_indices);
-        } else {
-            for (std::size_t i = 0; i + 2 < source.normals.size(); i += 3) {
-                m_normals.emplace_back(source.normals[i], source.normals[i + 1], source.normals[i + 2]);
-            }
-        }
+        // A mesh without normals takes the ones the GL path computes
+        // (CreasedNormals.h), as floats: the same surface.
+        const std::vector<float> computed =
+            source.normals.empty() ? computedVertexNormals(source.positions, source.indices) : std::vector<float>{};
+        const std::vector<float>& normals = source.normals.empty() ? computed : source.normals;
+        for (std::size_t i = 0; i + 2 < normals.size(); i += 3) m_normals.emplace_back(normals[i], normals[i + 1], normals[i + 2]);
         for (std::size_t i = 0; i + 1 < source.texcoords.size(); i += 2) {
             m_texcoords.emplace_back(source.texcoords[i], source.texcoords[i + 1]);
         }

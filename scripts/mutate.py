@@ -299,6 +299,16 @@ MUTATIONS = [
       "const double atTerminator = view.blinn ? std::sin(at.widestLightEye / 2.0) : behindMost;",
       "const double atTerminator = view.blinn ? std::sqrt((1.0 + at.behind) / 2.0) : std::min(behindMost, at.behind);",
       "the highlight's step at the terminator taken at the object's centre only"),
+    # --- s8-L ---
+    m("repeated_points_not_welded", "api/CreasedNormals.cpp",
+      "if (place[v] != v) shared[v] = shared[place[v]] = 1;", "(void)place;",
+      "a mesh's computed normals taken over each vertex's own faces, a seam's two sides apart"),
+    m("weld_cells_sided_at_round_numbers", "api/CreasedNormals.cpp",
+      "* perCell + 0.5); };", "* perCell); };",
+      "the weld's cells have their sides at round numbers: a seam at 0 and sin 2π fall apart"),
+    m("faces_of_no_area_claim_edges", "api/CreasedNormals.cpp",
+      "if (direction[t] == glm::dvec3(0.0)) continue;", "(void)0;",
+      "a face of no area meets the faces beside it at a hard edge"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).

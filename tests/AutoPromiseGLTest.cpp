@@ -136,6 +136,13 @@ INSTANTIATE_TEST_SUITE_P(Backends, AutoPromiseGLTest, testing::Values(Backend::E
 //   179506850  a sphere of shininess 1 lit from the side: the highlight's step
 //              at the terminator as large as anywhere on it
 //              (terminator_step_at_centre: promised at level 20, measured 12.5/255)
+//   777216     an inline UV sphere without normals, seen from above its pole:
+//              the pole's points, computed each over its own face, met in a fan
+//              of normals a step apart (faces_of_no_area_claim_edges: measured
+//              10.4/255 where 2/255 was promised)
+//   778808     a .glb UV sphere without normals: its seam's two columns of
+//              points are 1e-16 apart, not equal, and took a normal each
+//              (points_welded_only_when_equal: measured 3.7/255 of 2/255)
 using SeedParam = std::tuple<long, Backend>;
 class AutoPromiseSeedGLTest : public testing::TestWithParam<SeedParam> {};
 
@@ -148,7 +155,7 @@ TEST_P(AutoPromiseSeedGLTest, KeepsThePromise) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, AutoPromiseSeedGLTest,
-                         testing::Combine(testing::Values(999172604L, 424500L, 424323L, 179506850L),
+                         testing::Combine(testing::Values(999172604L, 424500L, 424323L, 179506850L, 777216L, 778808L),
                                           testing::Values(Backend::Egl, Backend::OsMesa)),
                          [](const testing::TestParamInfo<SeedParam>& p) {
                              return std::to_string(std::get<0>(p.param)) + "_" + toString(std::get<1>(p.param));

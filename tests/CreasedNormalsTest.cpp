@@ -1,6 +1,7 @@
-// The normals computed for an OBJ without `vn` (api/CreasedNormals.h): flat
-// across a box's edges, smooth across a fine surface's, what an inline mesh
-// gets where every edge is soft, and the crease angle the docs name.
+// The normals computed for a mesh without them (api/CreasedNormals.h): flat
+// across a box's edges, smooth across a fine surface's, one normal where a
+// mesh repeats a point, the same for an OBJ and an inline mesh, and the
+// crease angle the docs name.
 #include "CreasedNormals.h"
 #include "MeshFileWriters.h"
 #include "ObjLoader.h"
@@ -63,7 +64,7 @@ TEST(CreasedNormals, AFineSurfaceStaysSmoothAsAnInlineMeshWouldBe) {
     ASSERT_TRUE(loaded.ok()) << loaded.problem->detail;
     const TriangleMesh& mesh = loaded.mesh;
     // The normal an inline mesh of the same positions gets, at every corner.
-    const std::vector<float> smooth = areaWeightedNormals(sphere.positions, sphere.indices);
+    const std::vector<float> smooth = computedVertexNormals(sphere.positions, sphere.indices);
     ASSERT_EQ(mesh.indices.size(), sphere.indices.size());
     for (std::size_t k = 0; k < mesh.indices.size(); ++k) {
         SCOPED_TRACE("corner " + std::to_string(k));
@@ -111,6 +112,39 @@ TEST(CreasedNormals, AFaceWithoutAreaTakesItsNeighboursNormals) {
     EXPECT_EQ(result.normals[3 * alone + 0], 0.0f);
     EXPECT_EQ(result.normals[3 * alone + 1], 0.0f);
     EXPECT_EQ(result.normals[3 * alone + 2], 0.0f);
+}
+
+TEST(CreasedNormals, AUvSpheresRepeatedPointsShareOneNormal) {
+    // test::uvSphere repeats the points of its seam (φ = 0 and 2π, where
+    // sin 2π is not 0 in floats: not the same coordinates) and of its poles
+    // (one per slice), and each pole's first face has no area. Computed over
+    // each vertex's own faces, the seam's two sides and the pole's points
+    // each took their own side's faces: normals 11° off the sphere's, a step
+    // in the shading where the two renderers put a pixel on either side.
+    test::MeshGeometry sphere = test::uvSphere(8);
+    const std::vector<float> exact = sphere.normals;
+    const std::vector<float> computed = computedVertexNormals(sphere.positions, sphere.indices);
+    ASSERT_EQ(computed.size(), exact.size());
+    auto vec = [](const std::vector<float>& v, std::size_t i) { return glm::dvec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); };
+    const std::size_t vertices = computed.size() / 3;
+    int repeated = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < vertices; ++i) {
+        SCOPED_TRACE("vertex " + std::to_string(i));
+        worst = std::max(worst, glm::degrees(std::acos(std::min(glm::dot(vec(computed, i), vec(exact, i)), 1.0))));
+        for (std::size_t j = i + 1; j < vertices; ++j) {
+            if (glm::length(vec(sphere.positions, i) - vec(sphere.positions, j)) > 1e-6) continue;
+            ++repeated;
+            EXPECT_EQ(vec(computed, i), vec(computed, j)) << "vertex " << j << " at the same place";
+        }
+    }
+    // A seam pair on each of the 7 rows between the poles, and 17 points at
+    // each pole: 7 + 2·(17·16/2) pairs.
+    EXPECT_EQ(repeated, 7 + 2 * 136);
+    // Area-weighted, the first ring's points lean 4.1° toward the larger
+    // faces below them; a pole point or seam side on its own faces alone
+    // leaned 11°.
+    EXPECT_LT(worst, 4.5);
 }
 
 }  // namespace

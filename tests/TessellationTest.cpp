@@ -1,4 +1,5 @@
 // Tessellation: counts, normals, winding, flat meshes, auto levels. No GL.
+#include "CreasedNormals.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
 
@@ -127,7 +128,7 @@ TEST(Tessellation, AreaWeightedNormalsFavourTheLargerFace) {
     // Two triangles sharing vertex 0: a big one facing +z, a small one facing +x.
     const std::vector<float> positions = {0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 0.1f, 0, 0, 0, 0.1f};
     const std::vector<std::uint32_t> indices = {0, 1, 2, 0, 3, 4};
-    const std::vector<float> normals = areaWeightedNormals(positions, indices);
+    const std::vector<float> normals = computedVertexNormals(positions, indices);
     const glm::dvec3 shared = vertexAt(normals, 0);
     EXPECT_NEAR(glm::length(shared), 1.0, 1e-6);
     // cross products: (0,0,4) and (0.01,0,0): the weights are the areas.
@@ -137,7 +138,7 @@ TEST(Tessellation, AreaWeightedNormalsFavourTheLargerFace) {
 
 TEST(Tessellation, DegenerateTrianglesGetZeroNormalsNotNaN) {
     const std::vector<float> positions = {0, 0, 0, 1, 1, 1, 2, 2, 2};
-    const std::vector<float> normals = areaWeightedNormals(positions, {0, 1, 2});
+    const std::vector<float> normals = computedVertexNormals(positions, {0, 1, 2});
     for (float n : normals) EXPECT_EQ(n, 0.0f);
     TriangleMesh mesh{positions, {}, {0, 1, 2}};
     const MeshData flat = flatten(tessellate(mesh, 1));
