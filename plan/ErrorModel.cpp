@@ -78,11 +78,50 @@ double attenuationAt(const Attenuation& a, double d) {
     return denominator > 0.0 ? std::min(1.0, 1.0 / denominator) : 1.0;
 }
 
-// |f'|/f where f < 1, 0 where f_rad is clamped at 1: the relative rate of change.
-double attenuationRate(const Attenuation& a, double d) {
+// Where f_rad = 1 / max(1, D(d)), D = c + l·d + q·d², is clamped at 1 at
+// the distance d, the farther distance d* at which D reaches 1 and f_rad
+// starts to fall (d itself where it is not clamped there; infinity where it
+// never falls: D ≤ 1 everywhere).
+double clampReleased(const Attenuation& a, double d) {
     const double denominator = a.constant + a.linear * d + a.quadratic * d * d;
-    if (denominator <= 1.0) return 0.0;
-    return (a.linear + 2.0 * a.quadratic * d) / denominator;
+    if (denominator > 1.0) return d;
+    if (a.quadratic > 0.0) {
+        const double l = a.linear, q = a.quadratic;
+        return std::max(d, (std::sqrt(l * l + 4.0 * q * (1.0 - a.constant)) - l) / (2.0 * q));
+    }
+    if (a.linear > 0.0) return std::max(d, (1.0 - a.constant) / a.linear);
+    return std::numeric_limits<double>::infinity();
+}
+
+// The largest relative rate |f'|/f = D'/D of f_rad at any distance from d on
+// (every point of the object is at least d from the light): 0 where f_rad is
+// 1 throughout; from where the clamp releases (clampReleased) where it is
+// clamped at d, since beyond it f_rad falls though at d it is flat. D'/D is
+// not always largest at the nearest distance: with a constant term it rises
+// to a peak at d_s = (√(4qc − l²) − l) / 2q before it falls.
+double attenuationRate(const Attenuation& a, double d) {
+    const double from = clampReleased(a, d);
+    if (!std::isfinite(from)) return 0.0;
+    auto rate = [&](double x) {
+        return (a.linear + 2.0 * a.quadratic * x) / std::max(a.constant + a.linear * x + a.quadratic * x * x, 1.0);
+    };
+    double largest = rate(from);
+    const double l = a.linear, q = a.quadratic, c = a.constant;
+    if (q > 0.0 && 4.0 * q * c > l * l) {
+        const double peak = (std::sqrt(4.0 * q * c - l * l) - l) / (2.0 * q);
+        if (peak > from) largest = std::max(largest, rate(peak));
+    }
+    return largest;
+}
+
+// Where f_rad is clamped at the nearest distance and released farther on, its
+// slope jumps there from 0 to D'(d*) (f_rad = 1 at the release): a kink
+// across the object that linear interpolation misses to first order, as it
+// misses the output's clamp. 0 where f_rad is not clamped at d or never falls.
+double attenuationKink(const Attenuation& a, double d) {
+    const double released = clampReleased(a, d);
+    if (released == d || !std::isfinite(released)) return 0.0;
+    return a.linear + 2.0 * a.quadratic * released;
 }
 
 double largestScale(const Object& object) {
@@ -157,6 +196,7 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
         light.lightRate = 1.0 / d;
         light.viewRate = view.orthographic ? 0.0 : 1.0 / viewDistance;
         light.attenuationRate = attenuationRate(attenuation, d);
+        light.attenuationKink = attenuationKink(attenuation, d);
         return light;
     };
     for (const Light& light : scene.lights) {
@@ -321,6 +361,14 @@ double emitterKinkSlope(const ObjectAtView& view) {
     return slope;
 }
 
+// Where f_rad's clamp releases on the object, its slope jumps
+// (attenuationKink): what it lights there, times the jump.
+double attenuationKinkSlope(const ObjectAtView& view) {
+    double slope = 0.0;
+    for (const LightAtObject& light : view.lights) slope += (light.diffuse + light.specular) * light.attenuationKink;
+    return slope;
+}
+
 // Where the lit intensity may pass 1, the output's clamp min(1, I) has its
 // kink on the face, which linear interpolation misses to first order
 // (tests/AutoPromiseGLTest's seed 44: a floor saturated under a disk light
@@ -351,7 +399,7 @@ ErrorTerms meshTerms(const ObjectAtView& view, ShadingMethod method, bool calibr
     if (method == ShadingMethod::Gouraud) {
         terms.methodDiffuse = k(c.gouraud.diffuse) * theta * r.slopeAngle[0] +
                               k(c.gouraudPlanar.diffuse) * h * h * r.curvatureWorld[0] +
-                              k(c.flatPlanar.diffuse) * h * (emitterKinkSlope(view) + clampKinkSlope(view, r));
+                              k(c.flatPlanar.diffuse) * h * (emitterKinkSlope(view) + clampKinkSlope(view, r) + attenuationKinkSlope(view));
         terms.methodSpecular = k(c.gouraud.specular) * theta * theta * r.curvatureAngle[1] +
                                k(c.gouraudPlanar.specular) * h * h * r.curvatureWorld[1] +
                                k(c.gouraud.diffuse) * theta * r.lobeKinkAngle + k(c.flatPlanar.specular) * h * r.lobeKinkWorld;
@@ -384,7 +432,7 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         case ShadingMethod::Phong: terms.fixed = c.phongPlanar; break;
         case ShadingMethod::Gouraud:
             terms.methodDiffuse = k(c.gouraudPlanar.diffuse) * cell * cell * curvatureWorld[0] +
-                                  k(c.flatPlanar.diffuse) * cell * (emitterKinkSlope(view) + clampKinkSlope(view, rates));
+                                  k(c.flatPlanar.diffuse) * cell * (emitterKinkSlope(view) + clampKinkSlope(view, rates) + attenuationKinkSlope(view));
             terms.methodSpecular = k(c.gouraudPlanar.specular) * cell * cell * curvatureWorld[1] +
                                    k(c.flatPlanar.specular) * cell * lobeKinkWorld;
             terms.fixed = edgeJump + nearLightBound(view, cell);

@@ -24,7 +24,10 @@ struct LightAtObject {
     double specular = 0.0;  // ks·Os·Il·f_rad likewise: the highlight's height
     double lightRate = 0.0;  // how fast L turns per world unit across the object: 1/distance (0: directional)
     double viewRate = 0.0;   // how fast V turns: 1/distance from the eye (0: orthographic)
-    double attenuationRate = 0.0;  // |d f_rad/dd| / f_rad: the relative change of f_rad per world unit
+    double attenuationRate = 0.0;  // |d f_rad/dd| / f_rad: its largest relative change per world unit over the object
+    // Where f_rad is clamped at 1 at the object's nearest point and released
+    // farther on (D = 1 at d*): the jump of its slope there, D'(d*); else 0.
+    double attenuationKink = 0.0;
     double spotExponent = 0.0;     // spot lights: e of (cos α)^e
     double spotEdgeJump = 0.0;     // the step at the cone's edge where it crosses the object, else 0
     // How far the light is behind the object as the eye sees it: −cos of the

@@ -309,6 +309,13 @@ MUTATIONS = [
     m("faces_of_no_area_claim_edges", "api/CreasedNormals.cpp",
       "if (direction[t] == glm::dvec3(0.0)) continue;", "(void)0;",
       "a face of no area meets the faces beside it at a hard edge"),
+    m("attenuation_clamp_seen_as_flat", "plan/ErrorModel.cpp",
+      "    if (denominator > 1.0) return d;\n    if (a.quadratic > 0.0) {",
+      "    if (denominator > 1.0) return d;\n    return std::numeric_limits<double>::infinity();\n    if (a.quadratic > 0.0) {",
+      "f_rad taken as flat over an object wherever it is clamped at 1 at the nearest point"),
+    m("attenuation_kink_dropped", "plan/ErrorModel.cpp",
+      "    if (released == d || !std::isfinite(released)) return 0.0;", "    (void)released;\n    return 0.0;",
+      "f_rad's clamp releasing on a face seen as smooth, not as a kink"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).

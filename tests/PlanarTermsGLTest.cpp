@@ -93,10 +93,8 @@ TEST_P(PlanarTermsGLTest, LobeKinkAtShininessOneIsForeseen) {
 // the lit intensity falls as (d/r)³: the cell's centre, lit 0.8, is
 // interpolated from corners at r² = 1.08 lit 0.8 · 1.08^−1.5 = 0.71, some
 // 0.087 short. The cell (0.4) is over a quarter of the light's distance:
-// the light's whole contribution bounds it. (Finer, under that quarter, the
-// Taylor terms alone decide and fall short here: at level 10, cells of 0.24,
-// predicted 5.9/255 and measured 7.7/255, because f_rad's rate is taken as 0
-// where it is clamped at the nearest point; not asserted here.)
+// the light's whole contribution bounds it. Finer, under that quarter, the
+// Taylor terms alone decide (the next test).
 std::string floorNearALight(const std::string& render) {
     return R"({"image": {"width": 128, "height": 96},
         "camera": {"position": [0, 2.2, 1.6], "target": [0, 0, 0], "fov_y": 60}, "ambient": 0.1,
@@ -112,6 +110,41 @@ TEST_P(PlanarTermsGLTest, ALightNearerThanACellIsBoundedByItsWholeContribution) 
     // The scene is what it says: more is lost than the Taylor terms bound.
     ASSERT_GT(comparison.interior.maxError, taylorBound)
         << "measured " << comparison.interior.maxError * 255.0 << "/255; plan " << comparison.plan.header();
+    EXPECT_GE(comparison.plan.predictedError, comparison.interior.maxError)
+        << "predicted " << comparison.plan.predictedError * 255.0 << "/255, measured "
+        << comparison.interior.maxError * 255.0 << "/255; plan " << comparison.plan.header();
+}
+
+// f_rad's rate where it is clamped at the nearest point (attenuation_rate_zero_where_clamped
+// in scripts/mutate.py): at level 10, cells of 0.24, under a quarter of the
+// light's distance, the Taylor terms decide. With f_rad's rate taken as 0
+// where it is clamped at 1 (at the light's foot, r = 1), they saw L turn alone
+// and predicted 5.9/255 where 7.7/255 is measured: beyond the foot f_rad falls
+// as 1/r² from its first step.
+TEST_P(PlanarTermsGLTest, FRadFallingPastItsClampIsCountedWhereItIsClampedNearest) {
+    const Scene scene = sceneFrom(floorNearALight(R"({"shading": "gouraud", "tessellation": 10})"));
+    const Comparison comparison = compareWithReference(rendererFor(GetParam()), scene);
+    EXPECT_GE(comparison.plan.predictedError, comparison.interior.maxError)
+        << "predicted " << comparison.plan.predictedError * 255.0 << "/255, measured "
+        << comparison.interior.maxError * 255.0 << "/255; plan " << comparison.plan.header();
+}
+
+// f_rad's clamp released inside the floor (attenuation_kink_dropped): with
+// attenuation [0, 0, 0.04] a light 4 above an 8 × 8 floor gives f_rad = 1 out
+// to r = 5, 3 from its foot, and 25/r² beyond, its slope jumping from 0 to
+// 2/5 of f_rad per unit on that circle, which Gouraud's cells (8/24 = 0.33,
+// a twelfth of the light's distance) cut. A kink is missed to first order in
+// the cell: f_rad's rate beyond the release alone (its Taylor terms, second
+// order) predicted 1.89/255 where 2.73/255 is measured; with neither (f_rad
+// seen as flat wherever it is clamped nearest), 0.5/255.
+TEST_P(PlanarTermsGLTest, FRadReleasedFromItsClampOnTheFaceIsAKink) {
+    const std::string json = R"({"image": {"width": 128, "height": 96},
+        "camera": {"position": [0, 9, 7], "target": [0, 0, 0], "fov_y": 60}, "ambient": 0.1,
+        "lights": [{"type": "point", "position": [0.3, 4, 0.2], "attenuation": [0, 0, 0.04]}],
+        "render": {"shading": "gouraud", "tessellation": 24},
+        "objects": [{"type": "plane", "size": [8, 8], "material": {"ka": 0.2, "kd": 0.6, "ks": 0}}]})";
+    const Scene scene = sceneFrom(json);
+    const Comparison comparison = compareWithReference(rendererFor(GetParam()), scene);
     EXPECT_GE(comparison.plan.predictedError, comparison.interior.maxError)
         << "predicted " << comparison.plan.predictedError * 255.0 << "/255, measured "
         << comparison.interior.maxError * 255.0 << "/255; plan " << comparison.plan.header();
