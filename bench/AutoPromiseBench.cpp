@@ -111,6 +111,31 @@ Scene withFixed(Scene scene, ShadingMethod method, int level, int samples) {
     return scene;
 }
 
+// The promise's counts over one class of cases: all of them, or the area-lit ones alone.
+struct PromiseTally {
+    long promised = 0, broken = 0, warned = 0, falseAlarms = 0;
+    std::vector<double> overPrediction;
+    void add(const test::PromiseCase& result) {
+        if (result.promised) {
+            ++promised;
+            overPrediction.push_back(result.predicted / std::max(result.measured, kMeasuredFloor));
+        } else {
+            ++warned;
+        }
+        broken += result.brokenPromise();
+        falseAlarms += result.falseAlarm();
+    }
+    Json json() const {
+        return {{"promised", promised}, {"promised_and_over", broken}, {"warned_cannot_be_met", warned},
+                {"false_cannot_be_met", falseAlarms}, {"over_prediction_promised", summary(overPrediction)}};
+    }
+};
+
+bool areaLit(const test::RandomScene& scene) {
+    return std::any_of(scene.lightKinds.begin(), scene.lightKinds.end(),
+                       [](const std::string& kind) { return kind.rfind("area", 0) == 0; });
+}
+
 bool hasAreaLight(const Scene& scene) {
     return std::any_of(scene.lights.begin(), scene.lights.end(),
                        [](const Light& l) { return std::holds_alternative<AreaLight>(l); });
@@ -195,6 +220,7 @@ int main(int argc, char** argv) {
     long promised = 0, broken = 0, objectBroken = 0, warned = 0, falseAlarms = 0, invalid = 0;
     long underPredicted = 0;
     std::vector<double> overPrediction, planningMs, planningShare;
+    PromiseTally areaLitTally;
     Json brokenCases = Json::array(), falseAlarmCases = Json::array();
     const auto start = std::chrono::steady_clock::now();
     for (long i = 0; i < cases; ++i) {
@@ -203,6 +229,7 @@ int main(int argc, char** argv) {
             ++invalid;
             continue;
         }
+        if (areaLit(result.scene)) areaLitTally.add(result);
         planningMs.push_back(result.planningMs);
         if (result.frameMs > 0.0) planningShare.push_back(result.planningMs / result.frameMs);
         if (result.promised) {
@@ -260,6 +287,7 @@ int main(int argc, char** argv) {
     out["false_cannot_be_met"] = falseAlarms;
     out["over_prediction_promised"] = summary(overPrediction);
     out["under_predicted_promised"] = underPredicted;  // predicted < measured
+    out["area_lit"] = areaLitTally.json();
     out["planning_ms"] = summary(planningMs);
     out["planning_share_of_frame"] = summary(planningShare);
     out["promise_run_seconds"] = promiseSeconds;
