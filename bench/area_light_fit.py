@@ -5,30 +5,45 @@ the sizes describeAreaLight gives and the measured interior max error).
 
 The term is, per object and area light of M points,
 
-    min(whole, c_d · diffuse · h · a^p_d / M^q_d + c_s · specular · g · a^p_s / M^q_s)
+    min(whole, c_d · diffuse · h · a^p_d / M^q + c_s · specular · g · a^p_s / M^q
+               + c_h · specular · j / √M)
 
-with a = 2·atan(spread / 2) the light's angular size at the object, g
-its lobe_change (the most the highlight can change across the light, 1 where
-the horizon may cross it) and h its diffuse_change (the same for the diffuse
-integrand); neither is fitted: describeAreaLight derives them. The
-samples exponent is the median slope of log(error) against log(M) over the
-cases, each against itself; the angle exponents come from a least-squares
-fit of log(error · M^q) (diffuse-only cases for the diffuse part, then what
-it leaves of the shiny cases for the specular part); each constant is then the largest measured ÷ modelled ratio
-of its cases, times a margin of 1.25, so that the term bounds every case of
-the sweep. Cases under 0.3/255 (0.05/255 for the slopes) are left out: Phong shading's own error at
-level 128 is of that size.
+with a = 2·atan(spread / 2) the light's angular size at the object, g its
+lobe_change (the most the smooth highlight can change across the light), h
+its diffuse_change (the same for the diffuse integrand) and j its
+horizon_step (the highlight's step where the light can cross a point's
+horizon, whose error falls as 1/√M at the slowest); none is fitted:
+describeAreaLight derives them.
 
-    build/bench/phongd_area_light_sweep --scenes 300 --seed 200000 > sweep.jsonl
-    bench/area_light_fit.py sweep.jsonl [--check]   # --check: the constants in ErrorModel.cpp against it
+What is fitted is the points' own error: each frame against the same frame
+drawn with the densest pattern the shaders hold (the sweep's "sampling"),
+not against the reference, whose difference also holds Phong's own error at
+level 128 (about 0.3/255 on a curved surface) and so hides the small
+sampling errors of many points, the ones a tight budget is planned on. The
+densest pattern errs too, by about (M/M_dense)^q of the frame's, so each
+difference is divided by 1 − (M/M_dense)^q. The samples exponent q is the
+median slope of log(error) against log(M) over the cases, each against
+itself; the angle exponents come from a least-squares fit of
+log(error · M^q) (diffuse-only cases for the diffuse part, then what it
+leaves of the shiny cases without a step for the specular part; what both
+leave of the cases with a step for the horizon part); each constant is then the
+largest measured ÷ modelled ratio of its cases, times a margin of 1.25, so
+that the term bounds every case of the sweep. Differences under 0.02/255
+(float rounding) are left out.
+
+It then checks the promise on the sweep itself: each object's whole
+prediction (its own terms, Phong at level 128, plus the light's) against its
+error measured against the reference.
+
+    build/bench/phongd_area_light_sweep --scenes 1500 --seed 300000 > sweep.jsonl
+    bench/area_light_fit.py sweep.jsonl [--check CD PD QD CS PS QS]   # --check: those constants against it
 """
 import argparse
 import json
 import math
 
 MARGIN = 1.25
-FLOOR = 0.3 / 255.0
-SLOPE_FLOOR = 0.05 / 255.0
+FLOOR = 0.02 / 255.0
 
 
 def angle(row):
@@ -57,18 +72,29 @@ def specular(row):
     return row["specular"] * row.get("lobe_change", 1.0)
 
 
+def horizon(row):
+    return row["specular"] * row.get("horizon_step", 0.0)
+
+
+def horizon_part(row):
+    return horizon(row) / math.sqrt(row["samples"])
+
+
+STEP_FREE = 1e-3  # a horizon step under this share of the highlight counts as none
+
+
 def diffuse(row):
     return row["diffuse"] * row.get("diffuse_change", 1.0)
 
 
 def samples_exponent(rows):
-    """The median over (scene, object) of the slope of log(error) against
+    """The median over (scene, object) of the slope of log(sampling) against
     log(M): each case against itself, so that the floor, which keeps more of
     the large errors at large M, does not flatten the slope."""
     by_case = {}
     for r in rows:
-        if r["measured"] > SLOPE_FLOOR:
-            by_case.setdefault((r["seed"], r["object"]), []).append((math.log(r["samples"]), math.log(r["measured"])))
+        if r["sampling"] > FLOOR:
+            by_case.setdefault((r["seed"], r["object"]), []).append((math.log(r["samples"]), math.log(r["sampling"])))
     slopes = []
     for points in by_case.values():
         if len(points) < 4:
@@ -80,55 +106,80 @@ def samples_exponent(rows):
     return round(-slopes[len(slopes) // 2], 2)
 
 
-def fit(rows, all_rows):
+def with_targets(rows, q):
+    """Each row's points' error: its difference from the densest pattern,
+    less what that pattern errs by at the same law."""
+    for r in rows:
+        r["measured_sampling"] = r["sampling"] / (1.0 - (r["samples"] / r["densest_samples"]) ** q)
+    return [r for r in rows if r["sampling"] > FLOOR]
+
+
+def fit(all_rows):
     q = samples_exponent(all_rows)
+    rows = with_targets(all_rows, q)
     diffuse_only = [r for r in rows if r["specular"] <= 0.0]
     c = least_squares([[1.0, math.log(angle(r))] for r in diffuse_only],
-                      [math.log(r["measured"] * r["samples"] ** q / diffuse(r)) for r in diffuse_only])
+                      [math.log(r["measured_sampling"] * r["samples"] ** q / diffuse(r)) for r in diffuse_only])
     p_d = round(c[1], 2)
-    c_d = MARGIN * max(r["measured"] / part(diffuse(r), r, p_d, q) for r in diffuse_only)
-    shiny = [r for r in rows if r["specular"] > 0.0]
-    left = [(r, r["measured"] - part(diffuse(r), r, p_d, q) * c_d / MARGIN) for r in shiny]
+    c_d = MARGIN * max(r["measured_sampling"] / part(diffuse(r), r, p_d, q) for r in diffuse_only)
+    shiny = [r for r in rows if r["specular"] > 0.0 and r.get("horizon_step", 0.0) <= STEP_FREE]
+    left = [(r, r["measured_sampling"] - part(diffuse(r), r, p_d, q) * c_d / MARGIN) for r in shiny]
     central = [(r, x) for r, x in left if x > FLOOR]
     c = least_squares([[1.0, math.log(angle(r))] for r, _ in central],
                       [math.log(x * r["samples"] ** q / specular(r)) for r, x in central])
     p_s = round(c[1], 2)
     c_s = MARGIN * max(max(x, 0.0) / part(specular(r), r, p_s, q) for r, x in left)
-    return {"diffuse": (c_d, p_d, q), "specular": (c_s, p_s, q)}
+    stepped = [r for r in rows if r["specular"] > 0.0 and r.get("horizon_step", 0.0) > STEP_FREE]
+    smooth = {"diffuse": (c_d / MARGIN, p_d, q), "specular": (c_s / MARGIN, p_s, q), "horizon": 0.0}
+    c_h = MARGIN * max(max(r["measured_sampling"] - predict(smooth, r), 0.0) / horizon_part(r) for r in stepped)
+    return {"diffuse": (c_d, p_d, q), "specular": (c_s, p_s, q), "horizon": c_h}
 
 
 def predict(model, row):
     c_d, p_d, q_d = model["diffuse"]
     c_s, p_s, q_s = model["specular"]
-    return min(row["whole"], c_d * part(diffuse(row), row, p_d, q_d) + c_s * part(specular(row), row, p_s, q_s))
+    return min(row["whole"], c_d * part(diffuse(row), row, p_d, q_d) + c_s * part(specular(row), row, p_s, q_s) +
+               model["horizon"] * horizon_part(row))
 
 
-def report(model, rows, label):
-    ratios = sorted(r["measured"] / predict(model, r) for r in rows)
-    over = sorted(predict(model, r) / r["measured"] for r in rows)
-    print("%s: %d cases, worst measured ÷ predicted %.2f, under-predicted %d, over-prediction median %.2f× p90 %.2f×"
-          % (label, len(rows), ratios[-1], sum(x > 1.0 for x in ratios), over[len(over) // 2], over[int(0.9 * (len(over) - 1))]))
+def quantile(values, q):
+    values = sorted(values)
+    return values[int(q * (len(values) - 1))]
+
+
+def report(model, all_rows):
+    rows = with_targets(all_rows, model["diffuse"][2])
+    ratios = [r["measured_sampling"] / predict(model, r) for r in rows]
+    over = [predict(model, r) / r["measured_sampling"] for r in rows]
+    print("sampling: %d cases, worst measured ÷ predicted %.2f, under-predicted %d, over-prediction median %.2f× p90 %.2f×"
+          % (len(rows), max(ratios), sum(x > 1.0 for x in ratios), quantile(over, 0.5), quantile(over, 0.9)))
+    # The promise on the sweep: the object's whole prediction against the reference.
+    whole = [(r, r["method_error"] + predict(model, r)) for r in all_rows]
+    broken = [(r, p) for r, p in whole if r["measured"] > p]
+    print("against the reference: %d cases, worst measured ÷ predicted %.2f, under-predicted %d"
+          % (len(whole), max(r["measured"] / p for r, p in whole), len(broken)))
+    for r, p in broken[:10]:
+        print("  seed %d /objects/%d %s M=%d: predicted %.3g/255, measured %.3g/255"
+              % (r["seed"], r["object"], r["kind"], r["samples"], p * 255.0, r["measured"] * 255.0))
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("sweep")
-    parser.add_argument("--check", nargs=6, type=float, metavar=("CD", "PD", "QD", "CS", "PS", "QS"),
+    parser.add_argument("--check", nargs=7, type=float, metavar=("CD", "PD", "QD", "CS", "PS", "QS", "CH"),
                         help="report these constants against the sweep instead of fitting")
     args = parser.parse_args()
     all_rows = [json.loads(line) for line in open(args.sweep) if line.startswith("{")]
-    rows = [r for r in all_rows if r["measured"] > FLOOR]
     if args.check:
-        cd, pd, qd, cs, ps, qs = args.check
-        model = {"diffuse": (cd, pd, qd), "specular": (cs, ps, qs)}
+        cd, pd, qd, cs, ps, qs, ch = args.check
+        model = {"diffuse": (cd, pd, qd), "specular": (cs, ps, qs), "horizon": ch}
     else:
-        model = fit(rows, all_rows)
-        for name, (c, p, q) in model.items():
+        model = fit(all_rows)
+        for name in ("diffuse", "specular"):
+            c, p, q = model[name]
             print("%s: constant %.4g, angle^%.2f, M^-%.2f" % (name, c, p, q))
-    report(model, rows, "sweep")
-    old = sorted(r["measured"] / r["predicted"] for r in rows)
-    print("the sweep's own predictions (the model it ran with): worst measured ÷ predicted %.2f, under-predicted %d"
-          % (old[-1], sum(x > 1.0 for x in old)))
+        print("horizon: constant %.4g, M^-0.5" % model["horizon"])
+    report(model, all_rows)
 
 
 if __name__ == "__main__":

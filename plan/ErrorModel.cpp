@@ -22,6 +22,7 @@ namespace phongd {
 namespace {
 
 constexpr double kPi = glm::pi<double>();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The calibrated constants, one per term of the model: each is the largest
 // measured/modelled ratio of its term over the calibration sweep
@@ -60,13 +61,21 @@ struct Calibration {
     // Area lights: M Hammersley points against the light's integral, a
     // diffuse and a specular part, each c · size · a^p / M^q with a the
     // light's angular size at the object (bench/area_light_fit.py, on
-    // bench/AreaLightSweep.cpp's sweep of random scenes: near and far, small
-    // and large, rect and disk, 4 … 256 points).
+    // bench/AreaLightSweep.cpp's sweep of 1500 random scenes from seed
+    // 300000: near and far, small and large, rect and disk, 4 … 256 points,
+    // the points' own error measured against the densest pattern, so that
+    // Phong's error at level 128 no longer hides the small ones of many points).
     struct AreaTerm {
         double constant, angleExponent, samplesExponent;
     };
-    AreaTerm areaDiffuse{0.1797, 0.51, 0.72};
-    AreaTerm areaSpecular{0.4371, 0.15, 0.72};
+    AreaTerm areaDiffuse{0.3402, 0.62, 0.79};
+    AreaTerm areaSpecular{0.5621, 0.17, 0.79};
+    // The highlight's step where the light crosses a point's horizon: a
+    // discontinuity along a line, which crosses about √M of the M cells
+    // that each hold one point (the pattern is a net), each off by up to the
+    // step: c · step / √M at the most, whatever the light's size. Only the
+    // constant is fitted; the exponent is that worst case's.
+    AreaTerm areaHorizon{0.2092, 0.0, 0.5};
 };
 constexpr Calibration kCalibration;
 
@@ -505,16 +514,14 @@ std::optional<double> lightClearOfFacePlanes(const Object& object, const AreaLig
     return clearance;
 }
 
-// The most the diffuse integrand kd·Od·Il·f_rad·(N·L)·cos θ_e can change
-// across the light as one point of a flat face sees it, where the light is
-// wholly in front of the face's plane, in units of the diffuse part's size
-// (its height at d, the object's distance from the light's centre). Neither
-// cosine reaches 0 within the light: N·L keeps its sign by that, and the
-// emitter's cosine n_e·(p − y)/|p − y| has the point's fixed height over the
-// light's plane as its numerator. Each is the cosine of L's angle to a fixed
-// direction, so each changes by at most the angle L turns across the light,
+// The most the diffuse integrand kd·Od·Il·f_rad·max(N·L, 0)·max(cos θ_e, 0)
+// can change across the light as one point of the object sees it, in units
+// of the diffuse part's size (its height at d, the object's distance from
+// the light's centre). Each cosine is of L's angle to a direction fixed at
+// that point (its normal; the emitter's), and a clamp at 0 changes nothing
+// faster: each changes by at most the angle L turns across the light,
 // 2·atan(diagonal / 2r) at the nearest distance r any light point has from
-// the object. f_rad falls with distance at the relative rate
+// the object, whether the light crosses the point's horizon or not. f_rad falls with distance at the relative rate
 // (a1 + 2·a2·s)/(a0 + a1·s + a2·s²), every coefficient ≥ 0: over the
 // distances s = r … r + diagonal the light's points span, at most the
 // numerator at the far end over the denominator at the near one, and at
@@ -551,26 +558,52 @@ AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, 
     at.spread = extent / d;
     // (cos α)^n falls to half at α = acos(2^(-1/n)); R turns as L does, the
     // half-vector at half L's rate.
-    const double halfAngle = std::acos(std::pow(0.5, 1.0 / std::max(m.shininess, 1.0)));
+    const double n = std::max(m.shininess, 1.0);
+    const double halfAngle = std::acos(std::pow(0.5, 1.0 / n));
     const bool blinn = scene.render.specular == SpecularModel::Blinn;
     at.lobeWidth = 2.0 * halfAngle * (blinn ? 2.0 : 1.0);
     // The points' error on an integrand is at most its variation over the
     // light times the points' discrepancy (Koksma–Hlawka), so it scales with
-    // how far the integrand changes across the light. The fitted specular
-    // part is the error of a highlight that rises and falls within the light
-    // (its whole height); a lobe wider than the light changes across it by at
-    // most its steepest slope (per radian L turns: the half-vector turns at
-    // half L's rate) times the widest angle L turns across the light, its
-    // diagonal's. That holds only where no point sees the light cross its
-    // horizon, whose dropped highlight is a step of up to its whole height.
+    // how far the integrand changes across the light: lobeChange for the
+    // highlight (its whole height where it rises and falls within the
+    // light), diffuseChange for N·L, the emitter's cosine and f_rad. Both are
+    // bounded from the least distance any point of the light has from the
+    // object: its clearance from a flat object's face planes, else its
+    // centre's distance less half its diagonal; across that, L turns by at
+    // most 2·atan(diagonal / 2r).
     const double diagonal = light.shape == AreaLight::Shape::Rect
                                 ? std::max(glm::length(light.u + light.v), glm::length(light.u - light.v))
                                 : 2.0 * light.radius;
-    const double across = 2.0 * std::atan(diagonal / d / 2.0);
-    const double slope = lobeSlope(std::max(m.shininess, 1.0)) * (blinn ? 0.5 : 1.0);
     const std::optional<double> clearance = lightClearOfFacePlanes(object, light);
-    at.lobeChange = !clearance ? 1.0 : std::min(1.0, slope * across);
-    at.diffuseChange = !clearance ? 1.0 : diffuseChangeAcross(light, d, diagonal, *clearance);
+    at.nearest = std::max(clearance.value_or(0.0), d - 0.5 * diagonal);
+    // L and V at their widest apart over the object, for the half-vector's
+    // rate and the highlight's step at the horizon.
+    const ViewTransform transform = makeViewTransform(scene.camera, scene.image.width, scene.image.height);
+    const bool orthographic = scene.camera.projection == Projection::Orthographic;
+    const glm::dvec3 toEye = orthographic ? -transform.viewDirection : transform.eye - bound.center;
+    const glm::dvec3 toLight = light.center - bound.center;
+    const double widest = widestLightEyeAngle(toEye, orthographic ? 0.0 : glm::length(toEye), toLight,
+                                              glm::length(toLight), 0.5 * diagonal, bound.radius);
+    // Where the light can cross the horizon of some point (N·L = 0 inside
+    // it: any curved surface or mesh, whose normals turn through the light's
+    // directions, or a face whose plane cuts the light), the highlight is
+    // dropped there: a step of its value at N·L = 0, where R = −L and R·V =
+    // −L·V, N·H at most sin(ψ/2); at its largest where L and V are widest
+    // apart. A broad lobe lit from behind steps by its whole height, a narrow
+    // one or a light on the eye's side by nothing. N·L's clamp and the
+    // emitter's are kinks, not steps: they change by no more than L turns.
+    at.horizonStep = clearance ? 0.0 : std::pow(blinn ? std::sin(widest / 2.0) : std::max(0.0, -std::cos(widest)), n);
+    at.across = kPi;
+    if (!(at.nearest > 0.0)) return at;  // the light reaches the object: the changes charged in full
+    const double across = at.across = 2.0 * std::atan(diagonal / at.nearest / 2.0);
+    // A lobe changes across the light by at most its steepest slope per
+    // radian of R (or H) times the angle L turns. R turns as L does; H =
+    // normalize(L + V) at |dL| / |L + V|, and |L + V| = 2·cos(ψ/2) at an
+    // angle ψ between L and V.
+    const double halfVectorRate = widest < kPi ? 1.0 / (2.0 * std::cos(widest / 2.0)) : kInfinity;
+    const double lobeTurn = lobeSlope(n) * (blinn ? halfVectorRate : 1.0) * across;
+    at.lobeChange = std::min(1.0, lobeTurn);
+    at.diffuseChange = diffuseChangeAcross(light, d, diagonal, at.nearest);
     return at;
 }
 
@@ -586,7 +619,8 @@ double predictAreaLightError(const Scene& scene, const AreaLight& light, int sam
     // Neither the M points nor the integral can exceed the light's whole
     // contribution at f_rad = 1, so neither can their difference.
     return std::min(at.whole, part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange +
-                                  part(kCalibration.areaSpecular, at.specular) * at.lobeChange);
+                                  part(kCalibration.areaSpecular, at.specular) * at.lobeChange +
+                                  part(kCalibration.areaHorizon, at.specular) * at.horizonStep);
 }
 
 }  // namespace phongd

@@ -110,13 +110,23 @@ struct AreaLightAtObject {
     double whole = 0.0;      // (kd·Od + ks·Os)·Il at f_rad = 1: no error can exceed it
     double spread = 0.0;     // the light's extent over its distance: its angular size, radians
     double lobeWidth = 0.0;  // the highlight lobe's angular width as the light's points see it
-    // The most the highlight can change across the light, its height a unit:
-    // 1 where some point of the object sees the light cross its horizon or
-    // the lobe is narrower than the light; the specular part scales with it.
+    // The least distance any point of the light has from the object (≤ 0:
+    // the light may touch it, and both changes below are 1).
+    double nearest = 0.0;
+    // The widest angle L turns across the light from a point of the object,
+    // 2·atan(diagonal / 2·nearest) (π where the light may touch it).
+    double across = 0.0;
+    // The most the highlight can change across the light, its height a unit,
+    // where it is smooth: the lobe's slope times the angle L turns across
+    // the light, at most 1. The specular part scales with it.
     double lobeChange = 1.0;
+    // The highlight's step where some point sees the light cross its horizon
+    // (N·L = 0 inside the light, where the highlight is dropped), in the same
+    // unit; 0 where no point can. The horizon part scales with it.
+    double horizonStep = 0.0;
     // The same for the diffuse integrand (N·L, the emitter's cosine and f_rad
-    // across the light): below 1 only on flat faces with the light wholly in
-    // front of every face's plane; the diffuse part scales with it.
+    // across the light), which has kinks but no step; the diffuse part
+    // scales with it.
     double diffuseChange = 1.0;
 };
 AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, const Object& object);

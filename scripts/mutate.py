@@ -228,13 +228,12 @@ MUTATIONS = [
       "k(c.flatPlanar.specular) * cell * lobeKinkWorld;", "0.0 * cell * lobeKinkWorld;",
       "a face's Gouraud cells blind to the kink of max(R·V, 0) at shininess 1"),
     m("area_specular_part_dropped", "plan/ErrorModel.cpp",
-      "part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange +\n"
-      "                                  part(kCalibration.areaSpecular, at.specular) * at.lobeChange);",
-      "part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange);",
+      "part(kCalibration.areaSpecular, at.specular) * at.lobeChange +\n",
+      "0.0 * at.lobeChange +\n",
       "an area light's M points predicted to miss nothing of the highlight"),
     m("area_samples_exponent_doubled", "plan/ErrorModel.cpp",
-      "AreaTerm areaDiffuse{0.1797, 0.51, 0.72};", "AreaTerm areaDiffuse{0.1797, 0.51, 1.44};",
-      "an area light's diffuse sampling error predicted to fall as 1/M^1.44"),
+      "AreaTerm areaDiffuse{0.3402, 0.62, 0.79};", "AreaTerm areaDiffuse{0.3402, 0.62, 1.58};",
+      "an area light's diffuse sampling error predicted to fall as 1/M^1.58"),
     m("terminator_step_dropped", "plan/ErrorModel.cpp",
       "for (const LightAtObject& light : view.lights) terms.fixed += light.terminatorStep;", "",
       "a broad highlight lit from behind predicted not to step at the terminator"),
@@ -299,6 +298,17 @@ MUTATIONS = [
       "const double atTerminator = view.blinn ? std::sin(at.widestLightEye / 2.0) : behindMost;",
       "const double atTerminator = view.blinn ? std::sqrt((1.0 + at.behind) / 2.0) : std::min(behindMost, at.behind);",
       "the highlight's step at the terminator taken at the object's centre only"),
+    # --- s8-A ---
+    m("area_horizon_step_dropped", "plan/ErrorModel.cpp",
+      "part(kCalibration.areaHorizon, at.specular) * at.horizonStep);", "0.0 * at.horizonStep);",
+      "an area light crossing a point's horizon predicted to drop no highlight there"),
+    m("area_diffuse_change_one_cosine", "plan/ErrorModel.cpp",
+      "return std::min(1.0, height * (2.0 * turn + falloff));", "return std::min(1.0, height * (turn + falloff));",
+      "an area light's diffuse integrand taken to change by one cosine's turn, not N·L's and the emitter's"),
+    m("area_nearest_from_centre", "plan/ErrorModel.cpp",
+      "at.nearest = std::max(clearance.value_or(0.0), d - 0.5 * diagonal);",
+      "at.nearest = std::max(clearance.value_or(0.0), d);",
+      "an area light's nearest point to the object taken at its centre, the light's own extent forgotten"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).

@@ -152,6 +152,7 @@ add_executable(phongd_gl_tests
   AutoPromiseGLTest.cpp
   AreaLightLobeGLTest.cpp
   AreaLightDiffuseGLTest.cpp
+  AreaLightBoundGLTest.cpp
   AutoPromiseCase.cpp
   VerifiedRenderGLTest.cpp
   RandomScenes.cpp)
