@@ -30,7 +30,7 @@ std::vector<int> levelLadder(int coarsest, int finest) {
 // Area lights get half the budget between them when any is "auto"; the
 // objects what is left at each.
 constexpr double kAreaShare = 0.5;
-// The fewest points an auto area light gets: the model's M^-¾ law was
+// The fewest points an auto area light gets: the model's M^-0.79 law was
 // measured over 4 … 256 points, and below 4 the sampling error of a near or
 // large light is far above it (one point is a point light at its centre).
 constexpr int kFewestAutoSamples = 4;
@@ -176,10 +176,13 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
             }
         }
 
-        // What is left after the area lights; where they take it all (their
-        // samples at the limit), the object still keeps its own share rather
-        // than buying accuracy nobody would see.
-        const double objectTarget = std::max(plan.budget - areaError, plan.budget * (1.0 - kAreaShare));
+        // What is left after the area lights. Where they take more than
+        // their share (their samples at the limit), the object is held to
+        // what is left, so that the frame keeps its budget where any plan of
+        // the object can; only where they take it all does the object keep
+        // its own share, since no accuracy it buys could keep the promise.
+        const double left = plan.budget - areaError;
+        const double objectTarget = left > 0.0 ? left : plan.budget * (1.0 - kAreaShare);
 
         const ShadingMethod given = object.shading.value_or(scene.render.shading);
         entry.methodChosen = given == ShadingMethod::Auto;
