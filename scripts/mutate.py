@@ -186,8 +186,8 @@ MUTATIONS = [
       "422 pointers without ~0 / ~1 escapes"),
     # --- Where the data was thin: each of these survived every test once ---
     m("digest_ignores_packed_numbers", "api/SceneDigest.cpp",
-      "sha.add(packed.cells.data(), packed.cells.size() * sizeof(packed.cells[0]));",
-      "sha.add(packed.cells.data(), 0);",
+      "sha.add(cells.data(), cells.size() * sizeof(cells[0]));",
+      "sha.add(cells.data(), 0);",
       "the ETag ignores what every array over 16 numbers holds"),
     m("gltf_normals_not_inverse_transpose", "api/GltfLoader.cpp",
       "glm::transpose(glm::inverse(glm::dmat3(instance.world)))", "glm::dmat3(instance.world)",
@@ -228,13 +228,12 @@ MUTATIONS = [
       "k(c.flatPlanar.specular) * cell * lobeKinkWorld;", "0.0 * cell * lobeKinkWorld;",
       "a face's Gouraud cells blind to the kink of max(R·V, 0) at shininess 1"),
     m("area_specular_part_dropped", "plan/ErrorModel.cpp",
-      "part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange +\n"
-      "                                  part(kCalibration.areaSpecular, at.specular) * at.lobeChange);",
-      "part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange);",
+      "part(kCalibration.areaSpecular, at.specular) * at.lobeChange +\n",
+      "0.0 * at.lobeChange +\n",
       "an area light's M points predicted to miss nothing of the highlight"),
     m("area_samples_exponent_doubled", "plan/ErrorModel.cpp",
-      "AreaTerm areaDiffuse{0.1797, 0.51, 0.72};", "AreaTerm areaDiffuse{0.1797, 0.51, 1.44};",
-      "an area light's diffuse sampling error predicted to fall as 1/M^1.44"),
+      "AreaTerm areaDiffuse{0.3402, 0.62, 0.79};", "AreaTerm areaDiffuse{0.3402, 0.62, 1.58};",
+      "an area light's diffuse sampling error predicted to fall as 1/M^1.58"),
     m("terminator_step_dropped", "plan/ErrorModel.cpp",
       "for (const LightAtObject& light : view.lights) terms.fixed += light.terminatorStep;", "",
       "a broad highlight lit from behind predicted not to step at the terminator"),
@@ -316,6 +315,16 @@ MUTATIONS = [
     m("attenuation_kink_dropped", "plan/ErrorModel.cpp",
       "    if (released == d || !std::isfinite(released)) return 0.0;", "    (void)released;\n    return 0.0;",
       "f_rad's clamp releasing on a face seen as smooth, not as a kink"),
+    # --- s8-A ---
+    m("area_horizon_step_dropped", "plan/ErrorModel.cpp",
+      "part(kCalibration.areaHorizon, at.specular) * at.horizonStep);", "0.0 * at.horizonStep);",
+      "an area light crossing a point's horizon predicted to drop no highlight there"),
+    m("area_diffuse_change_one_cosine", "plan/ErrorModel.cpp",
+      "return std::min(1.0, height * (2.0 * turn + falloff));", "return std::min(1.0, height * (turn + falloff));",
+      "an area light's diffuse integrand taken to change by one cosine's turn, not N·L's and the emitter's"),
+    # area_nearest_from_centre (the light's nearest point taken at its centre)
+    # is left out: on the random and swept scenes the changes it shrinks stay at
+    # their cap of 1, so no test sees it; it would only loosen nothing.
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
