@@ -15,7 +15,9 @@ struct Comparison {
     ShadingMethod method = ShadingMethod::Phong;
     CompareMetrics all;
     CompareMetrics interior;   // silhouettes and spot cones' edges left out
-    long long lightEdgePixels = 0;  // left out of the interior for a cone's edge alone
+    // Left out of the interior for a light's own discontinuity alone: a
+    // cone's edge, the terminator where a highlight steps.
+    long long lightEdgePixels = 0;
     double methodMs = 0.0;     // draw + readback
     double referenceMs = 0.0;
     Image methodImage;         // float

@@ -32,11 +32,10 @@ double radialAttenuation(const Attenuation& a, double d) {
     return denominator > 1.0 ? 1.0 / denominator : 1.0;
 }
 
-// S for one unit of light arriving along L, 0 where N·L ≤ 0.
-double specularFactor(const Scene& scene, const Material& m, const glm::dvec3& N, const glm::dvec3& V,
-                      const glm::dvec3& L) {
+// S for one unit of light arriving along L, without the cut at N·L ≤ 0.
+double uncutSpecularFactor(const Scene& scene, const Material& m, const glm::dvec3& N, const glm::dvec3& V,
+                           const glm::dvec3& L) {
     const double NdotL = glm::dot(N, L);
-    if (NdotL <= 0.0) return 0.0;  // no highlight through the back of a surface
     if (scene.render.specular == SpecularModel::Blinn) {
         const glm::dvec3 sum = L + V;
         const double length = glm::length(sum);
@@ -45,6 +44,13 @@ double specularFactor(const Scene& scene, const Material& m, const glm::dvec3& N
     }
     const glm::dvec3 R = 2.0 * NdotL * N - L;
     return power(std::max(glm::dot(R, V), 0.0), m.shininess);
+}
+
+// S for one unit of light arriving along L, 0 where N·L ≤ 0.
+double specularFactor(const Scene& scene, const Material& m, const glm::dvec3& N, const glm::dvec3& V,
+                      const glm::dvec3& L) {
+    if (glm::dot(N, L) <= 0.0) return 0.0;  // no highlight through the back of a surface
+    return uncutSpecularFactor(scene, m, N, V, L);
 }
 
 // kd·Od·max(N·L, 0) + ks·Os·S for one unit of light arriving along L.
@@ -143,6 +149,38 @@ glm::dvec3 illuminate(const Scene& scene, const Material& m, const glm::dvec3& P
             light);
     }
     return I;
+}
+
+HorizonHighlight horizonHighlight(const Scene& scene, const Material& m, const Light& light, const glm::dvec3& P,
+                                  const glm::dvec3& N, const glm::dvec3& V) {
+    // L, and Il·f_rad·f_ang (worst channel) at P.
+    auto brightest = [](const Color& c) { return std::max({c.r, c.g, c.b}); };
+    auto fromPosition = [&](const glm::dvec3& position, const Attenuation& attenuation, glm::dvec3& L) {
+        const glm::dvec3 toLight = position - P;
+        const double d = glm::length(toLight);
+        L = d > 0.0 ? toLight / d : N;
+        return radialAttenuation(attenuation, d);
+    };
+    glm::dvec3 L(0.0);
+    const double arriving = std::visit(
+        Overloaded{[&](const PointLight& point) { return brightest(point.intensity) * fromPosition(point.position, point.attenuation, L); },
+                   [&](const DirectionalLight& directional) {
+                       L = -glm::normalize(directional.direction);
+                       return brightest(directional.intensity);
+                   },
+                   [&](const SpotLight& spot) {
+                       const double f = fromPosition(spot.position, spot.attenuation, L);
+                       const double cosAlpha = glm::dot(-L, glm::normalize(spot.direction));
+                       if (cosAlpha < std::cos(glm::radians(spot.cutoff))) return 0.0;
+                       return brightest(spot.intensity) * f * power(cosAlpha, spot.exponent);
+                   },
+                   [&](const AreaLight&) { return 0.0; }},
+        light);
+    HorizonHighlight horizon;
+    if (arriving <= 0.0) return horizon;
+    horizon.NdotL = glm::dot(N, L);
+    horizon.step = m.ks * brightest(m.specularColor) * arriving * uncutSpecularFactor(scene, m, N, V, L);
+    return horizon;
 }
 
 }  // namespace phongd::reference

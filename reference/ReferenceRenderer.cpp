@@ -83,14 +83,39 @@ int partAt(const Scene& scene, const Hit& hit) {
     return mesh && !mesh->parts.empty() ? int(partOf(mesh->parts, hit.triangle)) : 0;
 }
 
-glm::dvec3 shade(const Scene& scene, const RayCamera& camera, const Hit& hit) {
-    const glm::dvec3 V = camera.orthographic ? -camera.forward : glm::normalize(camera.eye - hit.position);
+glm::dvec3 viewerAt(const RayCamera& camera, const Hit& hit) {
+    return camera.orthographic ? -camera.forward : glm::normalize(camera.eye - hit.position);
+}
+
+// N as the lighting sees it at the hit, seen along V.
+glm::dvec3 shadingNormal(const Scene& scene, const Hit& hit, const glm::dvec3& V) {
     // A zero (degenerate) mesh normal faces the viewer, as on the GL path.
     glm::dvec3 N = glm::length(hit.normal) > 0.0 ? hit.normal : V;
     // Seen from its back: two-sided lighting flips N.
     if (scene.render.twoSided && glm::dot(hit.geometricNormal, V) < 0.0) N = -N;
+    return N;
+}
+
+glm::dvec3 shade(const Scene& scene, const RayCamera& camera, const Hit& hit) {
+    const glm::dvec3 V = viewerAt(camera, hit);
     return reference::illuminate(scene, surfaceMaterial(scene.objects[static_cast<std::size_t>(hit.object)], hit),
-                                 hit.position, N, V);
+                                 hit.position, shadingNormal(scene, hit, V), V);
+}
+
+// Which lights (a bit each, the first 64 of scene.lights) are above the
+// hit's horizon, and which of them have a highlight that steps there: the
+// terminator's discontinuity. Like conesHolding, only what the comparison
+// leaves out depends on it.
+void horizonsAt(const Scene& scene, const RayCamera& camera, const Hit& hit, std::uint64_t& lit, std::uint64_t& stepping) {
+    const glm::dvec3 V = viewerAt(camera, hit);
+    const glm::dvec3 N = shadingNormal(scene, hit, V);
+    const Material material = surfaceMaterial(scene.objects[static_cast<std::size_t>(hit.object)], hit);
+    lit = stepping = 0;
+    for (std::size_t i = 0; i < std::min<std::size_t>(scene.lights.size(), 64); ++i) {
+        const reference::HorizonHighlight horizon = reference::horizonHighlight(scene, material, scene.lights[i], hit.position, N, V);
+        if (horizon.NdotL > 0.0) lit |= std::uint64_t(1) << i;
+        if (horizon.step > 0.0) stepping |= std::uint64_t(1) << i;
+    }
 }
 
 // Which spot lights' cones hold the point, a bit per spot light in the
@@ -140,10 +165,17 @@ std::vector<bool> edgeMask(int w, int h, Alone alone, Differs differs) {
 }  // namespace
 
 std::vector<bool> ReferenceFrame::lightEdgeMask() const {
-    if (conesAtCentre.empty()) return std::vector<bool>(static_cast<std::size_t>(image.width) * image.height, false);
+    if (conesAtCentre.empty() && litAtCentre.empty()) {
+        return std::vector<bool>(static_cast<std::size_t>(image.width) * image.height, false);
+    }
     return edgeMask(
         image.width, image.height, [](std::size_t) { return false; },
-        [&](std::size_t here, std::size_t there) { return conesAtCentre[there] != conesAtCentre[here]; });
+        [&](std::size_t here, std::size_t there) {
+            if (!conesAtCentre.empty() && conesAtCentre[there] != conesAtCentre[here]) return true;
+            // A light on whose horizon the two lie, with a highlight that steps on one of them.
+            return !litAtCentre.empty() && ((litAtCentre[there] ^ litAtCentre[here]) &
+                                            (horizonStepAtCentre[there] | horizonStepAtCentre[here])) != 0;
+        });
 }
 
 std::vector<bool> ReferenceFrame::notInteriorMask() const {
@@ -192,6 +224,12 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
     const bool spotLights = std::any_of(scene.lights.begin(), scene.lights.end(),
                                         [](const Light& light) { return std::holds_alternative<SpotLight>(light); });
     if (spotLights) frame.conesAtCentre.assign(static_cast<std::size_t>(w) * h, 0);
+    const bool horizonLights = std::any_of(scene.lights.begin(), scene.lights.end(),
+                                           [](const Light& light) { return !std::holds_alternative<AreaLight>(light); });
+    if (horizonLights) {
+        frame.litAtCentre.assign(static_cast<std::size_t>(w) * h, 0);
+        frame.horizonStepAtCentre.assign(static_cast<std::size_t>(w) * h, 0);
+    }
 
     auto trace = [&](double px, double py) {
         const Ray ray = camera.ray(2.0 * px / w - 1.0, 1.0 - 2.0 * py / h);
@@ -211,6 +249,10 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
         if (centre) frame.normalAtCentre[static_cast<std::size_t>(row) * w + x] = glm::vec3(centre->geometricNormal);
         if (centre) frame.partAtCentre[static_cast<std::size_t>(row) * w + x] = partAt(scene, *centre);
         if (centre && spotLights) frame.conesAtCentre[static_cast<std::size_t>(row) * w + x] = conesHolding(scene, centre->position);
+        if (centre && horizonLights) {
+            const std::size_t at = static_cast<std::size_t>(row) * w + x;
+            horizonsAt(scene, camera, *centre, frame.litAtCentre[at], frame.horizonStepAtCentre[at]);
+        }
         glm::dvec3 I;
         if (n == 1) {
             I = sample(centre);

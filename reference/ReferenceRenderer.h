@@ -22,6 +22,12 @@ struct ReferenceFrame {
     // Per pixel, rows top-down: the spot lights whose cone holds the centre's
     // surface point, a bit each (empty: the scene has no spot light).
     std::vector<std::uint64_t> conesAtCentre;
+    // Per pixel, rows top-down: the point, directional and spot lights (the
+    // first 64 of scene.lights, a bit each) above the surface's horizon at
+    // the centre (N·L > 0), and those whose highlight steps from its height
+    // to 0 as N·L crosses 0 there (Illumination.h's horizonHighlight).
+    // Empty: the scene has no such light.
+    std::vector<std::uint64_t> litAtCentre, horizonStepAtCentre;
     double renderMs = 0.0;
 
     // True where the pixel sees no object at its centre, or one of its 8
@@ -30,11 +36,13 @@ struct ReferenceFrame {
     // or another part of the same mesh (a material's edge):
     // coverage, not shading, decides there. The rest is the surfaces' interior.
     std::vector<bool> silhouetteMask() const;
-    // True where one of the 8 neighbours is lit by another set of spot cones:
-    // on a light's own discontinuity, the cone's edge, where a pixel's centre
-    // falls inside the cone on one path and outside on the other by a float
-    // rounding, a whole step apart. Left out of the interior like silhouettes,
-    // and counted (docs/error-budget.md).
+    // True where one of the 8 neighbours is lit by another set of spot cones,
+    // or lies across the horizon of a light whose highlight steps there: on
+    // a light's own discontinuity, the cone's edge or the terminator under a
+    // highlight, where a pixel's centre falls on one side on one path and on
+    // the other side on the other (by a float rounding, or by the chord's
+    // normal), a whole step apart. Left out of the interior like
+    // silhouettes, and counted (docs/error-budget.md).
     std::vector<bool> lightEdgeMask() const;
     // Both: what `phongd compare`'s interior leaves out.
     std::vector<bool> notInteriorMask() const;

@@ -132,6 +132,51 @@ TEST(ReferenceRenderer, LightEdgeMaskIsTheRingOfTheSpotsConeEdge) {
     for (bool masked : renderReference(unlit).lightEdgeMask()) EXPECT_FALSE(masked);
 }
 
+// A unit sphere seen orthographically along −z, lit from behind and to the
+// side (L = (1, 0, −1)/√2): its terminator N·L = 0 is where x = z, the
+// ellipse 2x² + y² = 1 on screen, and the highlight steps there by
+// ks·(−L·V)^n. The mask is exactly the pixels with an 8-neighbour across it;
+// lit from the front (R·V = −L·V < 0 at the terminator) or without a
+// highlight, nothing steps and nothing is left out.
+TEST(ReferenceRenderer, LightEdgeMaskIsTheTerminatorUnderAHighlight) {
+    auto sphereLit = [](const std::string& direction, double ks) {
+        return sceneFrom(R"({"image": {"width": 64, "height": 64},
+            "camera": {"projection": "orthographic", "position": [0, 0, 3], "target": [0, 0, 0], "height": 2.2},
+            "lights": [{"type": "directional", "direction": )" + direction + R"(}],
+            "objects": [{"type": "sphere", "radius": 1,
+                         "material": {"kd": 0.5, "ks": )" + std::to_string(ks) + R"(, "shininess": 1}}]})");
+    };
+    const ReferenceFrame frame = renderReference(sphereLit("[-1, 0, 1]", 0.5));
+    const std::vector<bool> edges = frame.lightEdgeMask();
+    const std::vector<bool> silhouette = frame.silhouetteMask();
+    // N·L·√2 = x − z at the pixel's centre, on the sphere; NaN off it.
+    auto side = [](int x, int row) {
+        const double X = (x + 0.5 - 32.0) / 32.0 * 1.1, Y = (32.0 - row - 0.5) / 32.0 * 1.1;
+        const double zz = 1.0 - X * X - Y * Y;
+        return zz > 0.0 ? X - std::sqrt(zz) : std::nan("");
+    };
+    int onTerminator = 0;
+    for (int row = 1; row < 63; ++row) {
+        for (int x = 1; x < 63; ++x) {
+            const double here = side(x, row);
+            if (std::isnan(here) || silhouette[std::size_t(row) * 64 + x]) continue;
+            bool across = false;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const double there = side(x + dx, row + dy);
+                    across = across || (!std::isnan(there) && (there > 0.0) != (here > 0.0));
+                }
+            }
+            EXPECT_EQ(edges[std::size_t(row) * 64 + x], across) << "at (" << x << ", " << row << ")";
+            onTerminator += across;
+        }
+    }
+    // Two pixels wide along the half-ellipse on the sphere's face (about 2.4 radii, 35 pixels each).
+    EXPECT_GT(onTerminator, 2 * 60);
+    for (bool masked : renderReference(sphereLit("[1, 0, -1]", 0.5)).lightEdgeMask()) EXPECT_FALSE(masked);
+    for (bool masked : renderReference(sphereLit("[-1, 0, 1]", 0.0)).lightEdgeMask()) EXPECT_FALSE(masked);
+}
+
 TEST(ImageCompare, MetricsFollowTheirDefinitions) {
     Image a, b;
     a.width = b.width = 4;
