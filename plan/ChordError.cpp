@@ -158,6 +158,40 @@ double widestLightEyeAngle(const glm::dvec3& toEye, double eyeDistance, const gl
     return std::min(kPi, atCentre + spread(eyeDistance, 0.0) + spread(lightDistance, lightRadius));
 }
 
+double terminatorShiftPixels(const ObjectAtView& view, const Object& object, int level, const LightAtObject& light) {
+    const ChordShape chord = chordShape(object.shape, level);
+    const glm::dmat3 linear(object.worldFromObject);
+    const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+    // The radius of curvature across the terminator (world units), and the
+    // one the chord's depth is in units of.
+    double across = 0.0, depthUnit = 0.0;
+    std::visit(Overloaded{
+                   [&](const Sphere& sphere) { across = depthUnit = sphere.radius * scale; },
+                   [&](const Cylinder& cylinder) { across = depthUnit = cylinder.radius * scale; },
+                   [&](const Torus& torus) {
+                       const double r = torus.minorRadius, R = torus.majorRadius;
+                       across = r * scale;
+                       depthUnit = std::max(std::min(r, R - r), 1e-3 * r) * scale;
+                   },
+                   [&](const auto&) {},
+               },
+               object.shape);
+    // The pixel's ray meets the triangles at P', at most D = d·ρ under the
+    // surface. On a sphere and a cylinder the normal it is shaded with is the
+    // true normal at q, the point of the surface radially over P': within D
+    // of P', so on screen within D of the pixel. The GL path's terminator is
+    // the reference's moved by no more than that, plus what L turns between
+    // P' and q (β = D/distance, moving the terminator by β radii). On a torus
+    // the normal also strays from q's by the centre circle's sagitta over
+    // the tube (chord.interpolation), mostly across the tube: ι tube radii,
+    // taken twice over for what strays along it.
+    const double depth = chord.depth * depthUnit;
+    const double turn = depth * light.lightRate + 2.0 * chord.interpolation;
+    return (depth + turn * across) * view.pixelsPerUnit;
+}
+
+double terminatorEdgePixels(const ObjectAtView& view) { return view.multisampled ? 0.25 : 0.5; }
+
 ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
     ChordError error;
     const ChordShape chord = chordShape(shape, level);

@@ -19,6 +19,22 @@ struct ChordError {
 };
 ChordError chordError(const ObjectAtView& view, const Shape& shape, int level);
 
+// How far, in pixels on screen, the chord can move a light's terminator
+// (where N·L = 0) on the object at this level, shaded per fragment: the GL
+// path shades a pixel with the true normal of a point of the surface near
+// the one the reference sees there (ChordError.cpp). Where that is under
+// terminatorEdgePixels, every pixel on which the two sides of the
+// terminator disagree lies beside the terminator the reference sees, which
+// the comparison leaves out with a light's own discontinuities
+// (ReferenceFrame::lightEdgeMask): the highlight's step there is no error
+// of the interior.
+double terminatorShiftPixels(const ObjectAtView& view, const Object& object, int level, const LightAtObject& light);
+// The comparison leaves out the pixels within one pixel of the terminator
+// (an 8-neighbour across it): half a pixel leaves the other half to the
+// terminator's curve on screen; a multisampled pixel reaches √½ from its
+// centre, which leaves a quarter.
+double terminatorEdgePixels(const ObjectAtView& view);
+
 // The largest angle (radians) between the normal a pixel is shaded with on
 // the triangles and the true normal where the same ray meets the surface, at
 // a pixel whose true normal has N·V = elevation, for triangles that lie up to

@@ -128,6 +128,7 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
     view.background = maxChannel(scene.image.background);
     view.blinn = scene.render.specular == SpecularModel::Blinn;
     view.orthographic = scene.camera.projection == Projection::Orthographic;
+    view.multisampled = scene.image.samples > 1;
     view.silhouetteLevel = autoTessellationLevel(object, scene.camera, scene.image.height, maxLevel);
 
     // Pixels per world unit at the nearest point, as autoTessellationLevel.
@@ -415,10 +416,18 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
     // a pixel at these levels: onto the pixels next to the edge, which the
     // comparison leaves out (ReferenceFrame::lightEdgeMask).
     terms.fixed = theta > 0.0 && method != ShadingMethod::Phong ? edgeJump : 0.0;
-    // The highlight's step at the terminator: the chord moves the terminator
-    // as it moves a cone's edge, and a pixel beside it flips between the
-    // highlight and nothing (a low shininess lit from behind: seeds 50, 212).
-    for (const LightAtObject& light : view.lights) terms.fixed += light.terminatorStep;
+    // The highlight's step at the terminator: a pixel beside it flips between
+    // the highlight and nothing (a low shininess lit from behind: seeds 50,
+    // 212). Per vertex the step is spread over the triangles across the
+    // terminator. Per fragment the chord moves the terminator; once it moves
+    // it by under terminatorEdgePixels, it flips only pixels the
+    // comparison leaves out beside the light's discontinuity
+    // (ReferenceFrame::lightEdgeMask), as at a cone's edge.
+    for (const LightAtObject& light : view.lights) {
+        if (method != ShadingMethod::Phong || terminatorShiftPixels(view, object, level, light) > terminatorEdgePixels(view)) {
+            terms.fixed += light.terminatorStep;
+        }
+    }
     switch (method) {
     case ShadingMethod::Phong: break;
     case ShadingMethod::Gouraud:

@@ -63,6 +63,7 @@ struct ObjectAtView {
     double background = 0.0;  // the image's background, worst channel
     bool blinn = false;
     bool orthographic = false;
+    bool multisampled = false;  // the image's samples > 1: a pixel is its footprint, not its centre
     int silhouetteLevel = 1;  // the coarsest level whose silhouette is within half a pixel
     // How grazing its interior can be seen, as a sphere's radius in pixels
     // (ChordError.h's grazingRadiusPixels): what the chord's error grows with.

@@ -17,6 +17,7 @@
 //
 // The big run (thousands of cases, a fresh seed) is bench/AutoPromiseBench.cpp.
 #include "AutoPromiseCase.h"
+#include "ImageCompare.h"
 #include "GLTestSupport.h"
 #include "PromiseChecks.h"
 #include "SceneComparison.h"
@@ -29,6 +30,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <set>
+#include <vector>
 
 namespace phongd {
 namespace {
@@ -219,27 +221,48 @@ std::string litFromBehind(const std::string& render) {
 
 class TerminatorStepGLTest : public testing::TestWithParam<Backend> {};
 
-TEST_P(TerminatorStepGLTest, TheHighlightsStepAtTheTerminatorIsForeseen) {
+// The highlight's step where N·L crosses 0 is a discontinuity of the
+// equation: the comparison leaves the pixels beside it out of the interior
+// (ReferenceFrame::lightEdgeMask) and counts them. The step is there, on
+// those pixels; the model never predicts less than the interior measures at
+// any level; and once the chord moves the terminator by under half a pixel
+// the step is not charged, so auto promises the budgets a fine level meets.
+TEST_P(TerminatorStepGLTest, TheHighlightsStepAtTheTerminatorIsALightEdge) {
     GLRenderer& renderer = rendererFor(GetParam());
     // The reference draws the exact sphere whatever the method or the level: one frame for all.
     const ReferenceFrame reference = renderReference(test::sceneFrom(litFromBehind(R"({"shading": "phong"})")));
     const double step = 0.8 * std::pow(1.0 / std::sqrt(2.0), 1.0);
 
-    Comparison coarse = renderMethodForComparison(renderer, test::sceneFrom(litFromBehind(R"({"shading": "phong", "tessellation": 16})")));
-    measureAgainstReference(coarse, reference);
-    // The scene is what it says: pixels beside the terminator flip by the step.
-    ASSERT_GT(coarse.interior.maxError, step) << "the terminator's step should be in the frame at level 16";
-    EXPECT_GE(coarse.plan.predictedError, step) << "predicted " << coarse.plan.predictedError * 255.0 << "/255; plan "
-                                                << coarse.plan.header();
+    // Everything but the light's edge: where the step must be.
+    std::vector<bool> allButTheEdge = reference.lightEdgeMask();
+    const std::vector<bool> silhouette = reference.silhouetteMask();
+    for (std::size_t i = 0; i < allButTheEdge.size(); ++i) allButTheEdge[i] = !allButTheEdge[i] || silhouette[i];
+    for (int level : {16, 24, 32, 64}) {
+        SCOPED_TRACE("level " + std::to_string(level));
+        Comparison fixed = renderMethodForComparison(
+            renderer, test::sceneFrom(litFromBehind(R"({"shading": "phong", "tessellation": )" + std::to_string(level) + "}")));
+        measureAgainstReference(fixed, reference);
+        EXPECT_GT(fixed.lightEdgePixels, 50) << "the terminator under the highlight should be a light edge";
+        if (level == 16) {
+            // The scene is what it says: pixels beside the terminator flip by the step.
+            EXPECT_GT(compareImages(fixed.methodImage, reference.image, &allButTheEdge).maxError, 0.9 * step);
+        }
+        EXPECT_GE(fixed.plan.predictedError, fixed.interior.maxError)
+            << "predicted " << fixed.plan.predictedError * 255.0 << "/255, measured " << fixed.interior.maxError * 255.0
+            << "/255; plan " << fixed.plan.header();
+        if (level >= 32) EXPECT_LT(fixed.plan.predictedError, 0.25 * step) << "the step charged at a fine level";
+    }
 
-    // On auto, a plan that promises the budget must meet it.
+    // On auto, a plan that promises the budget must meet it; the coarser
+    // budgets are met at a fine level, and promised.
     for (double steps : {0.5, 2.0, 8.0}) {
         SCOPED_TRACE("max_error " + std::to_string(steps) + "/255");
         const Scene scene = test::sceneFrom(litFromBehind(R"({"shading": "auto", "tessellation": "auto", "max_error": )" +
                                                           std::to_string(steps / 255.0) + "}"));
         Comparison comparison = renderMethodForComparison(renderer, scene);
         measureAgainstReference(comparison, reference);
-        test::expectKeptIfPromised(comparison, scene.render.maxError);
+        if (steps >= 2.0) test::expectPromisedAndKept(comparison, scene.render.maxError);
+        else test::expectKeptIfPromised(comparison, scene.render.maxError);
     }
 }
 
