@@ -44,6 +44,7 @@ PromiseCase runPromiseCase(GLRenderer& renderer, const RandomScene& scene) {
     result.predicted = plan.predictedError;
     result.measured = comparison.interior.maxError;
     result.interiorPixels = comparison.interior.pixels;
+    result.lightEdgePixels = comparison.lightEdgePixels;
     result.planHeader = plan.header();
     result.planningMs = plan.planningMs;
     result.frameMs = comparison.methodMs;

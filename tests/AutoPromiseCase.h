@@ -21,6 +21,7 @@ struct PromiseCase {
     double predicted = 0.0;    // the plan's predicted interior max
     double measured = 0.0;     // the interior max against the reference
     long long interiorPixels = 0;
+    long long lightEdgePixels = 0;  // left out beside a light's own discontinuity: seen, lit, not measured
     double referencePeak = 0.0;  // the brightest interior channel of the reference: 0 is a black case
     // The object that measures worst, and what the plan predicted for it.
     int worstObject = -1;
