@@ -299,6 +299,20 @@ MUTATIONS = [
       "const double atTerminator = view.blinn ? std::sin(at.widestLightEye / 2.0) : behindMost;",
       "const double atTerminator = view.blinn ? std::sqrt((1.0 + at.behind) / 2.0) : std::min(behindMost, at.behind);",
       "the highlight's step at the terminator taken at the object's centre only"),
+    # --- s8-B ---
+    m("terminator_not_a_light_edge", "reference/ReferenceRenderer.cpp",
+      "return !litAtCentre.empty() && ((litAtCentre", "return false && ((litAtCentre",
+      "the pixels beside the terminator under a highlight measured as interior, not left out as a light's edge"),
+    m("terminator_edge_without_highlight", "reference/ReferenceRenderer.cpp",
+      "(horizonStepAtCentre[there] | horizonStepAtCentre[here])) != 0", "~std::uint64_t(0)) != 0",
+      "every terminator left out, a highlight stepping there or not"),
+    m("terminator_move_without_depth", "plan/ChordError.cpp",
+      "return (depth + turn * across) * view.pixelsPerUnit;", "return turn * across * view.pixelsPerUnit;",
+      "the chord's move of the terminator counting L's turn and the torus's sagitta, not the triangles' depth"),
+    m("terminator_step_never_charged_per_fragment", "plan/ErrorModel.cpp",
+      "if (method != ShadingMethod::Phong || terminatorShiftPixels(view, object, level, light) > terminatorEdgePixels(view)) {",
+      "if (method != ShadingMethod::Phong) {",
+      "the terminator's step left out per fragment however far the chord moves the terminator"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).

@@ -3,6 +3,7 @@
 // dependence on how grazing the view and where the light is.
 #include "ChordError.h"
 #include "ErrorModel.h"
+#include "Tessellation.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
@@ -104,6 +105,84 @@ TEST(ChordErrorTest, CylinderSeenTowardItsAxisIsGrazing) {
     EXPECT_GT(endView.grazingPixels, 10.0 * sideView.grazingPixels);
     EXPECT_GT(chordError(endView, endOn.objects[0].shape, 32).diffuse,
               2.0 * chordError(sideView, side.objects[0].shape, 32).diffuse);
+}
+
+// The GL path shades a pixel whose ray meets the triangles at P' with the
+// normal interpolated there, which on a sphere is the true normal of q, the
+// point of the surface radially over P': its terminator is the reference's
+// moved by where q lies on screen against the pixel. Every pixel's ray is
+// shot at the tessellated sphere itself, the interpolated normal taken at
+// its hit, and q's distance from the pixel measured: terminatorShiftPixels
+// bounds it at every level (orthographic, so a unit is the same pixels
+// everywhere), and the step is charged per fragment exactly where that
+// bound is over the pixels the comparison leaves out beside the terminator.
+TEST(ChordErrorTest, TerminatorShiftBoundsWhereEveryPixelsNormalComesFrom) {
+    auto scene = [](int level) {
+        return test::sceneFrom(R"({"image": {"width": 64, "height": 64},
+            "camera": {"projection": "orthographic", "position": [0, 0, 4], "height": 2.2},
+            "lights": [{"type": "directional", "direction": [-1, 0, 1]}],
+            "render": {"shading": "phong", "tessellation": )" + std::to_string(level) + R"(},
+            "objects": [{"type": "sphere", "radius": 1, "material": {"ks": 0.8, "shininess": 1}}]})");
+    };
+    for (int level : {3, 6, 12}) {
+        SCOPED_TRACE("level " + std::to_string(level));
+        const Scene s = scene(level);
+        const ObjectAtView view = describeObject(s, s.objects[0], 512);
+        ASSERT_EQ(view.lights.size(), 1u);
+        const double bound = terminatorShiftPixels(view, s.objects[0], level, view.lights[0]);
+        const MeshData mesh = tessellate(s.objects[0].shape, level);
+        auto vertex = [&](std::uint32_t i, const std::vector<float>& v) { return glm::dvec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); };
+        double worst = 0.0;
+        for (int row = 0; row < 64; ++row) {
+            for (int x = 0; x < 64; ++x) {
+                const glm::dvec3 origin((x + 0.5 - 32.0) / 32.0 * 1.1, (32.0 - row - 0.5) / 32.0 * 1.1, 4.0);
+                // The nearest triangle the ray (0, 0, −1) meets, its hit's barycentrics.
+                double nearest = 1e9;
+                glm::dvec3 normal(0.0), hit(0.0);
+                for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+                    const std::uint32_t* index = &mesh.indices[3 * t];
+                    const glm::dvec3 a = vertex(index[0], mesh.positions), b = vertex(index[1], mesh.positions),
+                                     c = vertex(index[2], mesh.positions);
+                    const glm::dvec2 p(origin), pa(a), pb(b), pc(c);
+                    const double area = (pb.x - pa.x) * (pc.y - pa.y) - (pc.x - pa.x) * (pb.y - pa.y);
+                    if (std::abs(area) < 1e-15) continue;
+                    const double u = ((pb.x - p.x) * (pc.y - p.y) - (pc.x - p.x) * (pb.y - p.y)) / area;
+                    const double v = ((pc.x - p.x) * (pa.y - p.y) - (pa.x - p.x) * (pc.y - p.y)) / area;
+                    const double w = 1.0 - u - v;
+                    if (u < 0.0 || v < 0.0 || w < 0.0) continue;
+                    const glm::dvec3 at = u * a + v * b + w * c;
+                    if (4.0 - at.z >= nearest) continue;
+                    nearest = 4.0 - at.z;
+                    hit = at;
+                    normal = u * vertex(index[0], mesh.normals) + v * vertex(index[1], mesh.normals) +
+                             w * vertex(index[2], mesh.normals);
+                }
+                if (nearest == 1e9 || glm::length(normal) <= 0.0) continue;
+                // q on the unit sphere has the normal the pixel is shaded with.
+                const glm::dvec3 q = glm::normalize(normal);
+                worst = std::max(worst, glm::length(glm::dvec2(q) - glm::dvec2(hit)) * view.pixelsPerUnit);
+            }
+        }
+        EXPECT_LE(worst, bound) << "bound " << bound << " px";
+        // Tight as well as safe: within a few times the worst pixel.
+        EXPECT_GT(worst, 0.5 * bound) << "bound " << bound << " px";
+
+        // Per fragment the step is charged where the move may pass the
+        // pixels left out beside the terminator; per vertex, always.
+        const double step = view.lights[0].terminatorStep;
+        ASSERT_GT(step, 0.1);
+        const bool past = bound > terminatorEdgePixels(view);
+        const ErrorTerms phong = errorTerms(view, s.objects[0], ShadingMethod::Phong, level);
+        const ErrorTerms gouraud = errorTerms(view, s.objects[0], ShadingMethod::Gouraud, level);
+        EXPECT_EQ(phong.fixed >= step, past) << "fixed " << phong.fixed << ", step " << step << ", move " << bound << " px";
+        EXPECT_GE(gouraud.fixed, step);
+    }
+    // The levels above cover both sides of the rule: coarse moves past the edge, fine ones not.
+    const Scene coarse = scene(3), fine = scene(12);
+    const ObjectAtView coarseView = describeObject(coarse, coarse.objects[0], 512);
+    const ObjectAtView fineView = describeObject(fine, fine.objects[0], 512);
+    EXPECT_GT(terminatorShiftPixels(coarseView, coarse.objects[0], 3, coarseView.lights[0]), terminatorEdgePixels(coarseView));
+    EXPECT_LT(terminatorShiftPixels(fineView, fine.objects[0], 12, fineView.lights[0]), terminatorEdgePixels(fineView));
 }
 
 }  // namespace
