@@ -193,7 +193,6 @@ double terminatorShiftPixels(const ObjectAtView& view, const Object& object, int
 double terminatorEdgePixels(const ObjectAtView& view) { return view.multisampled ? 0.25 : 0.5; }
 
 ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
-    ChordError error;
     const ChordShape chord = chordShape(shape, level);
     const double R = std::max(view.grazingPixels, 1.0);
     const double lowest = R > 1.0 ? std::sqrt(2.0 / R - 1.0 / (R * R)) : 1.0;  // N·V one pixel inside the rim
@@ -204,9 +203,13 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
     constexpr int kSteps = 24;
     const double ratio = std::pow(1.0 / lowest, 1.0 / kSteps);
     const double steepest = lobeSlopeUpTo(n, 1.0);
+    // Each interval of elevations bounds every pixel in it: one pixel has
+    // one elevation, so the error is the largest over the intervals of what
+    // every light's diffuse and highlight add there, not the sum of each
+    // part's largest at elevations of its own.
+    ChordError atStep[kSteps];
     for (const LightAtObject& light : view.lights) {
         const double psi = light.widestLightEye;
-        double diffuse = 0.0, specular = 0.0;
         double s = lowest;
         for (int i = 0; i < kSteps; ++i, s *= ratio) {
             const double sHigh = std::min(1.0, s * ratio);
@@ -226,15 +229,23 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
             const double cap = view.blinn ? std::cos(std::max(0.0, fromEye - widest / 2.0))
                                           : 2.0 * nv * std::cos(std::max(0.0, fromEye - widest)) - std::cos(widest);
             const double slope = lobeSlopeUpTo(n, std::min(cap, 1.0));
-            diffuse = std::max(diffuse, light.diffuse * (phi + apart * (light.lightRate + light.attenuationRate)));
-            specular = std::max(specular, light.specular * ((normalWeight * phi + directionWeight * turn) * slope +
-                                                            apart * light.attenuationRate));
+            const double diffuse = light.diffuse * (phi + apart * (light.lightRate + light.attenuationRate));
+            const double specular = light.specular * ((normalWeight * phi + directionWeight * turn) * slope +
+                                                      apart * light.attenuationRate);
             // Once the ray reaches the depth d and the lobe's slope is at its
-            // steepest, only φ falls: no higher s errs more.
-            if (s * s >= twice && (slope >= steepest || light.specular <= 0.0)) break;
+            // steepest, only φ falls: no higher s errs more, and this
+            // interval's bound holds for every one above it.
+            const bool last = s * s >= twice && (slope >= steepest || light.specular <= 0.0);
+            for (int j = i; j < (last ? kSteps : i + 1); ++j) {
+                atStep[j].diffuse += diffuse;
+                atStep[j].specular += specular;
+            }
+            if (last) break;
         }
-        error.diffuse += diffuse;
-        error.specular += specular;
+    }
+    ChordError error;
+    for (const ChordError& step : atStep) {
+        if (step.diffuse + step.specular > error.diffuse + error.specular) error = step;
     }
     return error;
 }

@@ -12,8 +12,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace phongd {
 namespace {
@@ -107,6 +109,38 @@ TEST(ChordErrorTest, CylinderSeenTowardItsAxisIsGrazing) {
               2.0 * chordError(sideView, side.objects[0].shape, 32).diffuse);
 }
 
+// Where the ray (0, 0, −1) from `origin` meets a tessellated mesh first
+// (P'), and the normal interpolated there: what the GL path shades the
+// pixel with. Nothing where it misses.
+struct TriangleHit {
+    glm::dvec3 position, normal;
+};
+std::optional<TriangleHit> shootDown(const MeshData& mesh, const glm::dvec3& origin) {
+    auto vertex = [](std::uint32_t i, const std::vector<float>& v) { return glm::dvec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); };
+    std::optional<TriangleHit> nearest;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const std::uint32_t* index = &mesh.indices[3 * t];
+        const glm::dvec3 a = vertex(index[0], mesh.positions), b = vertex(index[1], mesh.positions),
+                         c = vertex(index[2], mesh.positions);
+        const glm::dvec2 p(origin), pa(a), pb(b), pc(c);
+        const double area = (pb.x - pa.x) * (pc.y - pa.y) - (pc.x - pa.x) * (pb.y - pa.y);
+        if (std::abs(area) < 1e-15) continue;
+        const double u = ((pb.x - p.x) * (pc.y - p.y) - (pc.x - p.x) * (pb.y - p.y)) / area;
+        const double v = ((pc.x - p.x) * (pa.y - p.y) - (pa.x - p.x) * (pc.y - p.y)) / area;
+        const double w = 1.0 - u - v;
+        if (u < 0.0 || v < 0.0 || w < 0.0) continue;
+        const glm::dvec3 at = u * a + v * b + w * c;
+        if (nearest && at.z <= nearest->position.z) continue;
+        const glm::dvec3 normal =
+            u * vertex(index[0], mesh.normals) + v * vertex(index[1], mesh.normals) + w * vertex(index[2], mesh.normals);
+        if (glm::length(normal) > 0.0) nearest = TriangleHit{at, glm::normalize(normal)};
+    }
+    return nearest;
+}
+
+// The pixel centre (x, row) of a 64 × 64 orthographic frame 2.2 units high, at z = 4.
+glm::dvec3 pixelOrigin(int x, int row) { return {(x + 0.5 - 32.0) / 32.0 * 1.1, (32.0 - row - 0.5) / 32.0 * 1.1, 4.0}; }
+
 // The GL path shades a pixel whose ray meets the triangles at P' with the
 // normal interpolated there, which on a sphere is the true normal of q, the
 // point of the surface radially over P': its terminator is the reference's
@@ -131,36 +165,14 @@ TEST(ChordErrorTest, TerminatorShiftBoundsWhereEveryPixelsNormalComesFrom) {
         ASSERT_EQ(view.lights.size(), 1u);
         const double bound = terminatorShiftPixels(view, s.objects[0], level, view.lights[0]);
         const MeshData mesh = tessellate(s.objects[0].shape, level);
-        auto vertex = [&](std::uint32_t i, const std::vector<float>& v) { return glm::dvec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); };
         double worst = 0.0;
         for (int row = 0; row < 64; ++row) {
             for (int x = 0; x < 64; ++x) {
-                const glm::dvec3 origin((x + 0.5 - 32.0) / 32.0 * 1.1, (32.0 - row - 0.5) / 32.0 * 1.1, 4.0);
-                // The nearest triangle the ray (0, 0, −1) meets, its hit's barycentrics.
-                double nearest = 1e9;
-                glm::dvec3 normal(0.0), hit(0.0);
-                for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-                    const std::uint32_t* index = &mesh.indices[3 * t];
-                    const glm::dvec3 a = vertex(index[0], mesh.positions), b = vertex(index[1], mesh.positions),
-                                     c = vertex(index[2], mesh.positions);
-                    const glm::dvec2 p(origin), pa(a), pb(b), pc(c);
-                    const double area = (pb.x - pa.x) * (pc.y - pa.y) - (pc.x - pa.x) * (pb.y - pa.y);
-                    if (std::abs(area) < 1e-15) continue;
-                    const double u = ((pb.x - p.x) * (pc.y - p.y) - (pc.x - p.x) * (pb.y - p.y)) / area;
-                    const double v = ((pc.x - p.x) * (pa.y - p.y) - (pa.x - p.x) * (pc.y - p.y)) / area;
-                    const double w = 1.0 - u - v;
-                    if (u < 0.0 || v < 0.0 || w < 0.0) continue;
-                    const glm::dvec3 at = u * a + v * b + w * c;
-                    if (4.0 - at.z >= nearest) continue;
-                    nearest = 4.0 - at.z;
-                    hit = at;
-                    normal = u * vertex(index[0], mesh.normals) + v * vertex(index[1], mesh.normals) +
-                             w * vertex(index[2], mesh.normals);
-                }
-                if (nearest == 1e9 || glm::length(normal) <= 0.0) continue;
+                const std::optional<TriangleHit> hit = shootDown(mesh, pixelOrigin(x, row));
+                if (!hit) continue;
                 // q on the unit sphere has the normal the pixel is shaded with.
-                const glm::dvec3 q = glm::normalize(normal);
-                worst = std::max(worst, glm::length(glm::dvec2(q) - glm::dvec2(hit)) * view.pixelsPerUnit);
+                const glm::dvec3 q = hit->normal;
+                worst = std::max(worst, glm::length(glm::dvec2(q) - glm::dvec2(hit->position)) * view.pixelsPerUnit);
             }
         }
         EXPECT_LE(worst, bound) << "bound " << bound << " px";
@@ -183,6 +195,71 @@ TEST(ChordErrorTest, TerminatorShiftBoundsWhereEveryPixelsNormalComesFrom) {
     const ObjectAtView fineView = describeObject(fine, fine.objects[0], 512);
     EXPECT_GT(terminatorShiftPixels(coarseView, coarse.objects[0], 3, coarseView.lights[0]), terminatorEdgePixels(coarseView));
     EXPECT_LT(terminatorShiftPixels(fineView, fine.objects[0], 12, fineView.lights[0]), terminatorEdgePixels(fineView));
+}
+
+// The whole chord bound against exact rays: a unit sphere seen
+// orthographically, lit by a directional light from several sides, its
+// diffuse and Phong highlight (§1) evaluated per pixel with the true normal
+// and with the normal the tessellated sphere interpolates where the same ray
+// meets it. Over the interior (every 8-neighbour on the sphere too) and off
+// the terminator's flipped pixels (the comparison leaves them out), no pixel
+// errs more than chordError, and the worst pixel is within a few times of it.
+TEST(ChordErrorTest, WholeBoundHoldsOnExactRaysAtEveryPixel) {
+    auto intensity = [](const glm::dvec3& N, const glm::dvec3& L, double kd, double ks, double n) {
+        const glm::dvec3 V(0.0, 0.0, 1.0);
+        const double NdotL = glm::dot(N, L);
+        if (NdotL <= 0.0) return 0.0;
+        const glm::dvec3 R = 2.0 * NdotL * N - L;
+        return kd * NdotL + ks * std::pow(std::max(glm::dot(R, V), 0.0), n);
+    };
+    auto onSphere = [](int x, int row) {
+        const glm::dvec3 o = pixelOrigin(x, row);
+        return o.x * o.x + o.y * o.y < 1.0;
+    };
+    double closest = 0.0;
+    struct Lit {
+        const char* direction;
+        double kd, ks, n;
+    };
+    // From the eye's side, from the side, from behind (the highlight's flank at the rim).
+    for (const Lit lit : {Lit{"[-1, -1, -1]", 0.6, 0.4, 8.0}, Lit{"[1, 0.3, 0.4]", 0.6, 0.4, 8.0},
+                          Lit{"[-0.2, 0.5, -1]", 0.0, 1.0, 30.0}, Lit{"[-0.6, 0.3, 1]", 0.0, 1.0, 4.0}}) {
+        for (int level : {12, 24, 48}) {
+            SCOPED_TRACE(std::string("light ") + lit.direction + ", level " + std::to_string(level));
+            const Scene s = test::sceneFrom(R"({"image": {"width": 64, "height": 64},
+                "camera": {"projection": "orthographic", "position": [0, 0, 4], "height": 2.2},
+                "lights": [{"type": "directional", "direction": )" + std::string(lit.direction) + R"(}],
+                "objects": [{"type": "sphere", "radius": 1, "material": {"kd": )" + std::to_string(lit.kd) +
+                                            R"(, "ks": )" + std::to_string(lit.ks) + R"(, "shininess": )" +
+                                            std::to_string(lit.n) + "}}]}");
+            const ObjectAtView view = describeObject(s, s.objects[0], 512);
+            const ChordError chord = chordError(view, s.objects[0].shape, level);
+            const double bound = chord.diffuse + chord.specular;
+            const glm::dvec3 L = -glm::normalize(std::get<DirectionalLight>(s.lights[0]).direction);
+            const MeshData mesh = tessellate(s.objects[0].shape, level);
+            double worst = 0.0;
+            for (int row = 1; row < 63; ++row) {
+                for (int x = 1; x < 63; ++x) {
+                    bool interior = true;
+                    for (int dy = -1; dy <= 1; ++dy) {
+                        for (int dx = -1; dx <= 1; ++dx) interior = interior && onSphere(x + dx, row + dy);
+                    }
+                    if (!interior) continue;
+                    const glm::dvec3 o = pixelOrigin(x, row);
+                    const glm::dvec3 N(o.x, o.y, std::sqrt(1.0 - o.x * o.x - o.y * o.y));
+                    const std::optional<TriangleHit> hit = shootDown(mesh, o);
+                    if (!hit || (glm::dot(N, L) > 0.0) != (glm::dot(hit->normal, L) > 0.0)) continue;
+                    worst = std::max(worst, std::abs(intensity(hit->normal, L, lit.kd, lit.ks, lit.n) - intensity(N, L, lit.kd, lit.ks, lit.n)));
+                }
+            }
+            EXPECT_LE(worst, bound) << "bound " << bound * 255.0 << "/255";
+            // Within a few times of the worst pixel everywhere (0.21 … 0.42 of
+            // the bound here): what is left is the worst case met on no one pixel.
+            EXPECT_GT(worst, 0.15 * bound) << "bound " << bound * 255.0 << "/255";
+            closest = std::max(closest, worst / bound);
+        }
+    }
+    EXPECT_GT(closest, 0.3);
 }
 
 }  // namespace
