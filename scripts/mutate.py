@@ -313,6 +313,12 @@ MUTATIONS = [
       "if (method != ShadingMethod::Phong || terminatorShiftPixels(view, object, level, light) > terminatorEdgePixels(view)) {",
       "if (method != ShadingMethod::Phong) {",
       "the terminator's step left out per fragment however far the chord moves the terminator"),
+    m("chord_last_light_only", "plan/ChordError.cpp",
+      "atStep[j].diffuse += diffuse;", "atStep[j].diffuse = diffuse;",
+      "the chord's diffuse part at an elevation the last light's alone, not every light's summed"),
+    m("chord_bound_not_carried_up", "plan/ChordError.cpp",
+      "for (int j = i; j < (last ? kSteps : i + 1); ++j) {", "for (int j = i; j < i + 1; ++j) {",
+      "a light's chord bound left out of the elevations above the one where it stops growing"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
