@@ -189,6 +189,20 @@ TEST(ChordErrorTest, TerminatorShiftBoundsWhereEveryPixelsNormalComesFrom) {
         EXPECT_EQ(phong.fixed >= step, past) << "fixed " << phong.fixed << ", step " << step << ", move " << bound << " px";
         EXPECT_GE(gouraud.fixed, step);
     }
+    // On a sphere of 145 pixels the move passes the edge at the silhouette's
+    // own level, where the step is charged for itself (below it the whole
+    // object is charged), and not at twice that level.
+    const Scene large = test::sceneFrom(R"({"image": {"width": 320, "height": 320},
+        "camera": {"projection": "orthographic", "position": [0, 0, 4], "height": 2.2},
+        "lights": [{"type": "directional", "direction": [-1, 0, 1]}],
+        "objects": [{"type": "sphere", "radius": 1, "material": {"ks": 0.8, "shininess": 1}}]})");
+    const ObjectAtView largeView = describeObject(large, large.objects[0], 512);
+    const int outline = largeView.silhouetteLevel;
+    const double step = largeView.lights[0].terminatorStep;
+    EXPECT_GT(terminatorShiftPixels(largeView, large.objects[0], outline, largeView.lights[0]), terminatorEdgePixels(largeView));
+    EXPECT_GE(errorTerms(largeView, large.objects[0], ShadingMethod::Phong, outline).fixed, step);
+    EXPECT_LT(terminatorShiftPixels(largeView, large.objects[0], 2 * outline, largeView.lights[0]), terminatorEdgePixels(largeView));
+    EXPECT_LT(errorTerms(largeView, large.objects[0], ShadingMethod::Phong, 2 * outline).fixed, step);
     // The levels above cover both sides of the rule: coarse moves past the edge, fine ones not.
     const Scene coarse = scene(3), fine = scene(12);
     const ObjectAtView coarseView = describeObject(coarse, coarse.objects[0], 512);
