@@ -158,8 +158,41 @@ double widestLightEyeAngle(const glm::dvec3& toEye, double eyeDistance, const gl
     return std::min(kPi, atCentre + spread(eyeDistance, 0.0) + spread(lightDistance, lightRadius));
 }
 
+double terminatorShiftPixels(const ObjectAtView& view, const Object& object, int level, const LightAtObject& light) {
+    const ChordShape chord = chordShape(object.shape, level);
+    const glm::dmat3 linear(object.worldFromObject);
+    const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+    // The radius of curvature across the terminator (world units), and the
+    // one the chord's depth is in units of.
+    double across = 0.0, depthUnit = 0.0;
+    std::visit(Overloaded{
+                   [&](const Sphere& sphere) { across = depthUnit = sphere.radius * scale; },
+                   [&](const Cylinder& cylinder) { across = depthUnit = cylinder.radius * scale; },
+                   [&](const Torus& torus) {
+                       const double r = torus.minorRadius, R = torus.majorRadius;
+                       across = r * scale;
+                       depthUnit = std::max(std::min(r, R - r), 1e-3 * r) * scale;
+                   },
+                   [&](const auto&) {},
+               },
+               object.shape);
+    // The pixel's ray meets the triangles at P', at most D = d·ρ under the
+    // surface. On a sphere and a cylinder the normal it is shaded with is the
+    // true normal at q, the point of the surface radially over P': within D
+    // of P', so on screen within D of the pixel. The GL path's terminator is
+    // the reference's moved by no more than that, plus what L turns between
+    // P' and q (β = D/distance, moving the terminator by β radii). On a torus
+    // the normal also strays from q's by the centre circle's sagitta over
+    // the tube (chord.interpolation), mostly across the tube: ι tube radii,
+    // taken twice over for what strays along it.
+    const double depth = chord.depth * depthUnit;
+    const double turn = depth * light.lightRate + 2.0 * chord.interpolation;
+    return (depth + turn * across) * view.pixelsPerUnit;
+}
+
+double terminatorEdgePixels(const ObjectAtView& view) { return view.multisampled ? 0.25 : 0.5; }
+
 ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
-    ChordError error;
     const ChordShape chord = chordShape(shape, level);
     const double R = std::max(view.grazingPixels, 1.0);
     const double lowest = R > 1.0 ? std::sqrt(2.0 / R - 1.0 / (R * R)) : 1.0;  // N·V one pixel inside the rim
@@ -170,9 +203,13 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
     constexpr int kSteps = 24;
     const double ratio = std::pow(1.0 / lowest, 1.0 / kSteps);
     const double steepest = lobeSlopeUpTo(n, 1.0);
+    // Each interval of elevations bounds every pixel in it: one pixel has
+    // one elevation, so the error is the largest over the intervals of what
+    // every light's diffuse and highlight add there, not the sum of each
+    // part's largest at elevations of its own.
+    ChordError atStep[kSteps];
     for (const LightAtObject& light : view.lights) {
         const double psi = light.widestLightEye;
-        double diffuse = 0.0, specular = 0.0;
         double s = lowest;
         for (int i = 0; i < kSteps; ++i, s *= ratio) {
             const double sHigh = std::min(1.0, s * ratio);
@@ -192,15 +229,23 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
             const double cap = view.blinn ? std::cos(std::max(0.0, fromEye - widest / 2.0))
                                           : 2.0 * nv * std::cos(std::max(0.0, fromEye - widest)) - std::cos(widest);
             const double slope = lobeSlopeUpTo(n, std::min(cap, 1.0));
-            diffuse = std::max(diffuse, light.diffuse * (phi + apart * (light.lightRate + light.attenuationRate)));
-            specular = std::max(specular, light.specular * ((normalWeight * phi + directionWeight * turn) * slope +
-                                                            apart * light.attenuationRate));
+            const double diffuse = light.diffuse * (phi + apart * (light.lightRate + light.attenuationRate));
+            const double specular = light.specular * ((normalWeight * phi + directionWeight * turn) * slope +
+                                                      apart * light.attenuationRate);
             // Once the ray reaches the depth d and the lobe's slope is at its
-            // steepest, only φ falls: no higher s errs more.
-            if (s * s >= twice && (slope >= steepest || light.specular <= 0.0)) break;
+            // steepest, only φ falls: no higher s errs more, and this
+            // interval's bound holds for every one above it.
+            const bool last = s * s >= twice && (slope >= steepest || light.specular <= 0.0);
+            for (int j = i; j < (last ? kSteps : i + 1); ++j) {
+                atStep[j].diffuse += diffuse;
+                atStep[j].specular += specular;
+            }
+            if (last) break;
         }
-        error.diffuse += diffuse;
-        error.specular += specular;
+    }
+    ChordError error;
+    for (const ChordError& step : atStep) {
+        if (step.diffuse + step.specular > error.diffuse + error.specular) error = step;
     }
     return error;
 }

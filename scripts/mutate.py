@@ -235,7 +235,7 @@ MUTATIONS = [
       "AreaTerm areaDiffuse{0.3402, 0.62, 0.79};", "AreaTerm areaDiffuse{0.3402, 0.62, 1.58};",
       "an area light's diffuse sampling error predicted to fall as 1/M^1.58"),
     m("terminator_step_dropped", "plan/ErrorModel.cpp",
-      "for (const LightAtObject& light : view.lights) terms.fixed += light.terminatorStep;", "",
+      "            terms.fixed += light.terminatorStep;\n", "",
       "a broad highlight lit from behind predicted not to step at the terminator"),
     m("emitter_kink_dropped", "plan/ErrorModel.cpp",
       "if (std::abs(side) < bound.radius) at.emitterKink = at.diffuse;", "",
@@ -252,8 +252,8 @@ MUTATIONS = [
       "if (false && cell * std::max(light.lightRate, light.attenuationRate) > kNearLightCell)",
       "a light nearer than a cell trusted to the Taylor terms"),
     m("cone_edges_not_left_out", "reference/ReferenceRenderer.cpp",
-      "{ return conesAtCentre[there] != conesAtCentre[here]; }",
-      "{ return false && conesAtCentre[there] != conesAtCentre[here]; }",
+      "if (!conesAtCentre.empty() && conesAtCentre[there] != conesAtCentre[here]) return true;",
+      "if (false && !conesAtCentre.empty() && conesAtCentre[there] != conesAtCentre[here]) return true;",
       "compare's interior keeps the pixels on a spot cone's edge"),
     # --- s7-C ---
     m("body_read_past_its_piece", "http/ConnectionStream.cpp",
@@ -325,6 +325,26 @@ MUTATIONS = [
     # area_nearest_from_centre (the light's nearest point taken at its centre)
     # is left out: on the random and swept scenes the changes it shrinks stay at
     # their cap of 1, so no test sees it; it would only loosen nothing.
+    # --- s8-B ---
+    m("terminator_not_a_light_edge", "reference/ReferenceRenderer.cpp",
+      "return !litAtCentre.empty() && ((litAtCentre", "return false && ((litAtCentre",
+      "the pixels beside the terminator under a highlight measured as interior, not left out as a light's edge"),
+    m("terminator_edge_without_highlight", "reference/ReferenceRenderer.cpp",
+      "(horizonStepAtCentre[there] | horizonStepAtCentre[here])) != 0", "~std::uint64_t(0)) != 0",
+      "every terminator left out, a highlight stepping there or not"),
+    m("terminator_move_without_depth", "plan/ChordError.cpp",
+      "return (depth + turn * across) * view.pixelsPerUnit;", "return turn * across * view.pixelsPerUnit;",
+      "the chord's move of the terminator counting L's turn and the torus's sagitta, not the triangles' depth"),
+    m("terminator_step_never_charged_per_fragment", "plan/ErrorModel.cpp",
+      "if (method != ShadingMethod::Phong || terminatorShiftPixels(view, object, level, light) > terminatorEdgePixels(view)) {",
+      "if (method != ShadingMethod::Phong) {",
+      "the terminator's step left out per fragment however far the chord moves the terminator"),
+    m("chord_last_light_only", "plan/ChordError.cpp",
+      "atStep[j].diffuse += diffuse;", "atStep[j].diffuse = diffuse;",
+      "the chord's diffuse part at an elevation the last light's alone, not every light's summed"),
+    m("chord_bound_not_carried_up", "plan/ChordError.cpp",
+      "for (int j = i; j < (last ? kSteps : i + 1); ++j) {", "for (int j = i; j < i + 1; ++j) {",
+      "a light's chord bound left out of the elevations above the one where it stops growing"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
