@@ -185,16 +185,47 @@ std::vector<bool> ReferenceFrame::notInteriorMask() const {
     return mask;
 }
 
+long ReferenceFrame::ringIndex(int x, int row) const {
+    const int w = image.width, h = image.height;
+    if (x < -1 || x > w || row < -1 || row > h) return -1;
+    if (row == -1) return x + 1;                        // above: w + 2 centres
+    if (row == h) return (w + 2) + (x + 1);             // below
+    if (x == -1) return 2 * (w + 2) + row;              // left: h centres
+    if (x == w) return 2 * (w + 2) + h + row;           // right
+    return -1;
+}
+
 std::vector<bool> ReferenceFrame::silhouetteMask() const {
     const float creaseCosine = 0.9063f;  // cos 25°
-    return edgeMask(
+    auto differs = [&](int object, int part, const glm::vec3& normal, std::size_t here) {
+        return object != objectAtCentre[here] || part != partAtCentre[here] ||
+               glm::dot(normal, normalAtCentre[here]) < creaseCosine;
+    };
+    std::vector<bool> mask = edgeMask(
         image.width, image.height,
         // Background pixels are no surface's interior.
         [&](std::size_t here) { return objectAtCentre[here] < 0; },
         [&](std::size_t here, std::size_t there) {
-            return objectAtCentre[there] != objectAtCentre[here] || partAtCentre[there] != partAtCentre[here] ||
-                   glm::dot(normalAtCentre[there], normalAtCentre[here]) < creaseCosine;
+            return differs(objectAtCentre[there], partAtCentre[there], normalAtCentre[there], here);
         });
+    if (objectBeyondFrame.empty()) return mask;
+    // The frame's border pixels against their neighbours just outside it.
+    const int w = image.width, h = image.height;
+    for (int row = 0; row < h; ++row) {
+        for (int x = 0; x < w; ++x) {
+            if (row != 0 && row != h - 1 && x != 0 && x != w - 1) continue;
+            const std::size_t here = static_cast<std::size_t>(row) * w + x;
+            for (int dy = -1; dy <= 1 && !mask[here]; ++dy) {
+                for (int dx = -1; dx <= 1 && !mask[here]; ++dx) {
+                    const long ring = ringIndex(x + dx, row + dy);
+                    if (ring < 0) continue;
+                    mask[here] = differs(objectBeyondFrame[std::size_t(ring)], partBeyondFrame[std::size_t(ring)],
+                                         normalBeyondFrame[std::size_t(ring)], here);
+                }
+            }
+        }
+    }
+    return mask;
 }
 
 ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threads,
@@ -301,6 +332,22 @@ ReferenceFrame renderReference(const Scene& scene, int samplesPerAxis, int threa
     work();
     for (std::thread& t : pool) t.join();
     if (stopped) control.throwIfStopped("the reference render");
+    // The ring of centres just outside the frame, for the silhouettes there.
+    const std::size_t ring = 2 * (static_cast<std::size_t>(w) + 2) + 2 * static_cast<std::size_t>(h);
+    frame.objectBeyondFrame.assign(ring, -1);
+    frame.partBeyondFrame.assign(ring, 0);
+    frame.normalBeyondFrame.assign(ring, glm::vec3(0.0f));
+    for (int row = -1; row <= h; ++row) {
+        for (int x = -1; x <= w; ++x) {
+            const long at = frame.ringIndex(x, row);
+            if (at < 0) continue;
+            const auto centre = trace(x + 0.5, row + 0.5);
+            if (!centre) continue;
+            frame.objectBeyondFrame[std::size_t(at)] = centre->object;
+            frame.partBeyondFrame[std::size_t(at)] = partAt(scene, *centre);
+            frame.normalBeyondFrame[std::size_t(at)] = glm::vec3(centre->geometricNormal);
+        }
+    }
     frame.renderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return frame;
 }

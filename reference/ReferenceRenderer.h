@@ -19,6 +19,15 @@ struct ReferenceFrame {
     std::vector<int> objectAtCentre;  // per pixel, rows top-down: the object hit at the centre, −1 for none
     std::vector<glm::vec3> normalAtCentre;  // per pixel, rows top-down: the surface's normal there (zero: none)
     std::vector<int> partAtCentre;  // per pixel, rows top-down: the mesh part hit at the centre (0: one part)
+    // The same three for the ring of pixel centres just outside the frame
+    // (a row above and below, a column left and right), in ringIndex's order:
+    // a silhouette just off the frame is within one pixel of the pixels on
+    // its border as much as one inside it.
+    std::vector<int> objectBeyondFrame, partBeyondFrame;
+    std::vector<glm::vec3> normalBeyondFrame;
+    // Where pixel (x, row), one step outside the frame (x = −1 or width, or
+    // row = −1 or height), is in the ring; −1 for any other pixel.
+    long ringIndex(int x, int row) const;
     // Per pixel, rows top-down: the spot lights whose cone holds the centre's
     // surface point, a bit each (empty: the scene has no spot light).
     std::vector<std::uint64_t> conesAtCentre;
@@ -31,7 +40,8 @@ struct ReferenceFrame {
     double renderMs = 0.0;
 
     // True where the pixel sees no object at its centre, or one of its 8
-    // neighbours sees another object (or the background), or a surface turned
+    // neighbours (those just outside the frame too) sees another object (or
+    // the background), or a surface turned
     // more than 25° from this one (a crease: a box's edge, a cylinder's rim),
     // or another part of the same mesh (a material's edge):
     // coverage, not shading, decides there. The rest is the surfaces' interior.

@@ -345,6 +345,9 @@ MUTATIONS = [
     m("chord_bound_not_carried_up", "plan/ChordError.cpp",
       "for (int j = i; j < (last ? kSteps : i + 1); ++j) {", "for (int j = i; j < i + 1; ++j) {",
       "a light's chord bound left out of the elevations above the one where it stops growing"),
+    m("silhouette_beyond_frame_ignored", "reference/ReferenceRenderer.cpp",
+      "    if (objectBeyondFrame.empty()) return mask;", "    if (true || objectBeyondFrame.empty()) return mask;",
+      "a silhouette just outside the frame not left out of the border pixels beside it"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).

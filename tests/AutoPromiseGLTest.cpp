@@ -145,7 +145,11 @@ INSTANTIATE_TEST_SUITE_P(Backends, AutoPromiseGLTest, testing::Values(Backend::E
 //              10.4/255 where 2/255 was promised)
 //   778808     a .glb UV sphere without normals: its seam's two columns of
 //              points are 1e-16 apart, not equal, and took a normal each
-//              (points_welded_only_when_equal: measured 3.7/255 of 2/255)
+//              (weld_cells_sided_at_round_numbers: measured 3.7/255 of 2/255)
+//   1766301529 a sphere at phong/9 beside the image's right edge, its outline
+//              just outside it, and 1766302530, one above its top row: the border
+//              pixels kept in the interior measured 15.9/255 and 21.6/255 where
+//              8/255 was promised (silhouette_beyond_frame_ignored)
 using SeedParam = std::tuple<long, Backend>;
 class AutoPromiseSeedGLTest : public testing::TestWithParam<SeedParam> {};
 
@@ -158,7 +162,7 @@ TEST_P(AutoPromiseSeedGLTest, KeepsThePromise) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, AutoPromiseSeedGLTest,
-                         testing::Combine(testing::Values(999172604L, 424500L, 424323L, 179506850L, 777216L, 778808L),
+                         testing::Combine(testing::Values(999172604L, 424500L, 424323L, 179506850L, 777216L, 778808L, 1766301529L, 1766302530L),
                                           testing::Values(Backend::Egl, Backend::OsMesa)),
                          [](const testing::TestParamInfo<SeedParam>& p) {
                              return std::to_string(std::get<0>(p.param)) + "_" + toString(std::get<1>(p.param));

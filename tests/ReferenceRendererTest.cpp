@@ -101,6 +101,24 @@ TEST(ReferenceRenderer, InteriorMaskLeavesOutBackgroundSilhouettesAndCreases) {
     EXPECT_LT(excludedOnObject, interior);
 }
 
+// A sphere whose rim passes between the frame's last column of pixel
+// centres (x = 0.969) and the next one outside it (x = 1.031): the border
+// pixels there are within a pixel of a silhouette, as much as if it lay in
+// the frame, and left out; the column beside them is not.
+TEST(ReferenceRenderer, SilhouetteJustOutsideTheFrameLeavesItsBorderOut) {
+    const Scene scene = sceneFrom(R"({"image": {"width": 32, "height": 32},
+        "camera": {"projection": "orthographic", "position": [0, 0, 3], "target": [0, 0, 0], "height": 2},
+        "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+        "objects": [{"type": "sphere", "center": [0.3, 0, 0], "radius": 0.73}]})");
+    const ReferenceFrame frame = renderReference(scene);
+    const std::vector<bool> mask = frame.silhouetteMask();
+    for (int row : {15, 16}) {
+        ASSERT_GE(frame.objectAtCentre[std::size_t(row) * 32 + 31], 0) << "the border pixel should see the sphere";
+        EXPECT_TRUE(mask[std::size_t(row) * 32 + 31]) << "row " << row;
+        EXPECT_FALSE(mask[std::size_t(row) * 32 + 30]) << "row " << row;
+    }
+}
+
 TEST(ReferenceRenderer, LightEdgeMaskIsTheRingOfTheSpotsConeEdge) {
     // A spot straight down onto a plane seen from above: the cone meets the
     // plane in a circle of radius 2·tan(20°) ≈ 0.73 around the origin.

@@ -17,25 +17,30 @@ using test::rendererFor;
 
 class VerifiedRenderGLTest : public testing::TestWithParam<Backend> {};
 
-// A frame the model gets wrong: random scene 500003267 (tests/RandomScenes.h),
-// two mesh quads and a sphere under a directional light, promised 8/255 at
-// phong/9 for the sphere and measured 49/255 on a pixel of the image's bottom
-// row over the sphere's outline (the interior cannot see that pixel's
-// neighbours outside the image). The loop must find it and draw finer.
-// (Scenes 50, 502900 and 472480179, once this test's, are now predicted
-// right: the terminator's highlight step, at its widest over the object, and
-// the chord's bound at the rim.)
-TEST_P(VerifiedRenderGLTest, AWrongPredictionIsEscalatedUntilItMeetsTheBudget) {
-    Scene scene = test::sceneFrom(test::randomScene(500003267).json);
+// A frame over its budget: a shiny sphere whose shading and level the scene
+// forces (Gouraud at level 6, its highlight narrower than a triangle: 90/255
+// against 8/255). The loop measures, not predicts, so it raises what the
+// measurement finds over the budget whoever chose it, until the frame meets it.
+// (The loop's premise was once a frame the model gets wrong. The last such
+// scene of the generator, 500003267, a sphere's outline just outside the
+// image's bottom row, is now left out of the interior as a silhouette;
+// 6,000 random cases on two fresh seeds found none other.)
+std::string overItsBudget() {
+    return R"({"image": {"width": 64, "height": 48}, "camera": {"position": [0, 0, 3]},
+        "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
+        "objects": [{"type": "sphere", "shading": "gouraud", "tessellation": 6, "material": {"ks": 0.6, "shininess": 40}}],
+        "render": {"max_error": 0.0314}})";
+}
+
+TEST_P(VerifiedRenderGLTest, AFrameOverItsBudgetIsEscalatedUntilItMeetsIt) {
+    Scene scene = test::sceneFrom(overItsBudget());
     const double budget = scene.render.maxError;
     const ReferenceFrame reference = renderReference(scene);
     const std::vector<bool> mask = reference.notInteriorMask();
     GLRenderer& renderer = rendererFor(GetParam());
 
-    // Unverified, the plan promises the budget and the frame is over it, or
-    // this scene tests nothing.
+    // Unverified, the frame is over the budget, or this scene tests nothing.
     const double unverified = compareImages(renderer.render(scene, Readback::Float), reference.image, &mask).maxError;
-    ASSERT_TRUE(renderer.lastPlan().withinBudget) << renderer.lastPlan().header();
     ASSERT_GT(unverified, 2.0 * budget) << renderer.lastPlan().header();
     const std::string unverifiedPlan = renderer.lastPlan().header();
 
@@ -81,9 +86,9 @@ TEST_P(VerifiedRenderGLTest, TheSceneRendererReportsTheMeasuredError) {
 // What `phongd compare` reports for a verified scene: the comparison of the
 // frame the loop ends on, so its interior max is the loop's measured error,
 // within the budget, and its plan is the escalated one, not the first. The
-// scene is the one the model gets wrong above.
+// scene is the one over its budget above.
 TEST_P(VerifiedRenderGLTest, TheComparisonIsTheLastFramesAgainstTheReference) {
-    Scene scene = test::sceneFrom(test::randomScene(500003267).json);
+    Scene scene = test::sceneFrom(overItsBudget());
     scene.render.verify = true;
     GLRenderer& renderer = rendererFor(GetParam());
     const std::string firstPlan = renderMethodForComparison(renderer, scene).plan.header();

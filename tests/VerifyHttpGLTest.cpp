@@ -3,7 +3,6 @@
 // object, /v1/render its image with Phongd-Verified-Error; a bad value is a
 // 422 at its field; a verified job is admitted on the reference's cost and
 // stops at its deadline like any other.
-#include "RandomScenes.h"
 #include "ServerProcess.h"
 #include "SharedServerTest.h"
 
@@ -17,12 +16,14 @@ using nlohmann::json;
 using test::HttpAnswer;
 using test::ServerProcess;
 
-// Random scene 500003267 (tests/RandomScenes.h): two mesh quads and a sphere
-// under a directional light, which the model promises within 8/255 and which
-// measures 49/255 unverified (VerifiedRenderGLTest has it
-// too, and says which scenes it had before the model learnt them).
-std::string wronglyPredictedScene(bool verify) {
-    json scene = json::parse(test::randomScene(500003267).json);
+// A shiny sphere whose shading and level the scene forces (Gouraud at level
+// 6): 90/255 unverified against its 8/255 (VerifiedRenderGLTest has it too,
+// and says why it is no longer a scene the model predicts wrongly).
+std::string overItsBudgetScene(bool verify) {
+    json scene = json::parse(R"({"image": {"width": 64, "height": 48}, "camera": {"position": [0, 0, 3]},
+        "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
+        "objects": [{"type": "sphere", "shading": "gouraud", "tessellation": 6, "material": {"ks": 0.6, "shininess": 40}}],
+        "render": {"max_error": 0.0314}})");
     if (verify) scene["render"]["verify"] = "full";
     return scene.dump();
 }
@@ -47,18 +48,16 @@ public:
     static std::vector<std::string> serverFlags() { return {"--workers", "1"}; }
 };
 
-TEST_F(VerifyHttpGLTest, CompareEscalatesAWrongPredictionUntilItMeetsTheBudget) {
-    // Unverified: the plan promises the budget and the frame is over it, or
-    // this scene tests nothing.
-    const HttpAnswer plain = server->render(wronglyPredictedScene(false), "/v1/compare");
+TEST_F(VerifyHttpGLTest, CompareEscalatesAFrameOverItsBudgetUntilItMeetsIt) {
+    // Unverified: the frame is over the budget, or this scene tests nothing.
+    const HttpAnswer plain = server->render(overItsBudgetScene(false), "/v1/compare");
     ASSERT_EQ(plain.status, 200) << plain.body;
     const json unverified = parsed(plain);
-    const double budget = json::parse(wronglyPredictedScene(false))["render"]["max_error"].get<double>();
-    ASSERT_TRUE(unverified["plan"].value("within_budget", false)) << unverified["plan"].dump();
+    const double budget = json::parse(overItsBudgetScene(false))["render"]["max_error"].get<double>();
     ASSERT_GT(unverified["interior"]["max_error"].get<double>(), 2.0 * budget);
     EXPECT_FALSE(unverified.contains("verify"));
 
-    const HttpAnswer answer = server->render(wronglyPredictedScene(true), "/v1/compare");
+    const HttpAnswer answer = server->render(overItsBudgetScene(true), "/v1/compare");
     ASSERT_EQ(answer.status, 200) << answer.body;
     EXPECT_EQ(answer.header("content-type"), "application/json");
     const json body = parsed(answer);
@@ -91,13 +90,13 @@ TEST_F(VerifyHttpGLTest, CompareEscalatesAWrongPredictionUntilItMeetsTheBudget) 
 // /v1/render takes the same path (the reference on the pool, then the frames
 // on a GL worker): its header says what was measured.
 TEST_F(VerifyHttpGLTest, RenderAnswersTheMeasuredErrorInItsHeader) {
-    const HttpAnswer answer = server->render(wronglyPredictedScene(true));
+    const HttpAnswer answer = server->render(overItsBudgetScene(true));
     ASSERT_EQ(answer.status, 200) << answer.body;
     EXPECT_EQ(answer.header("content-type"), "image/png");
     const std::string header = answer.header("phongd-verified-error");
     EXPECT_NE(header.find("met=true"), std::string::npos) << header;
     EXPECT_EQ(header.find("frames=1;"), std::string::npos) << "the first frame was over the budget: " << header;
-    EXPECT_FALSE(server->render(wronglyPredictedScene(false)).hasHeader("phongd-verified-error"));
+    EXPECT_FALSE(server->render(overItsBudgetScene(false)).hasHeader("phongd-verified-error"));
 }
 
 TEST_F(VerifyHttpGLTest, ABadVerifyValueIs422AtItsField) {
