@@ -4,13 +4,17 @@
 #   Scene.h, Overloaded.h: the scene model, plain data both paths read.
 #   Texture.h: the scene's textures and how a texel is looked up: a
 #     specification both paths follow (the GL path through its sampler).
+#   CreasedNormals.h: the normals a mesh without them is given (one per place,
+#     creased at 60°: docs/scene-format.md), part of what the scene is, as a
+#     texture's texels are: both paths shade that one surface. The rule is
+#     tested on its own (CreasedNormalsTest), since compare cannot see it.
 #   Image.h: the frame it returns.
 #   RenderControl.h, RenderError.h, Admission.h: when to stop, and in what
 #     chunks to work (a deadline, a cancel, refusing a hopeless scene); none of
 #     them touches a value.
 # Run by ctest as ReferenceSharesNoCodeWithTheGLPath: cmake -DREFERENCE_DIR=… -P this file.
 cmake_minimum_required(VERSION 3.16)  # IN_LIST
-set(allowed Scene.h Overloaded.h Texture.h Image.h RenderControl.h RenderError.h Admission.h
+set(allowed Scene.h Overloaded.h Texture.h CreasedNormals.h Image.h RenderControl.h RenderError.h Admission.h
             Illumination.h RayGeometry.h ReferenceRenderer.h AreaLightIntegral.h)
 file(GLOB sources "${REFERENCE_DIR}/*.h" "${REFERENCE_DIR}/*.cpp")
 if(NOT sources)
