@@ -38,12 +38,12 @@ private:
 // grid 2^-20 of the mesh's largest extent on a side. So a mesh that repeats a
 // point (a UV sphere's seam and poles, split for their texture coordinates,
 // or made of sin and cos, where sin 2π is not 0) has one point there. Equal
-// coordinates are always one place; two points a float's rounding apart fall
+// coordinates are always one place. Two points a float's rounding apart fall
 // on either side of a cell's side with a chance of about 2^20 × their
-// distance ÷ the extent (3 in 100 for two floats a last bit apart half
-// the extent from the lowest point; 10^-9 for sin 2π's 10^-16 beside a 0), the cells' sides being at odd multiples of
-// half a cell, where round numbers are not. One lookup a point: a 1,000,000-vertex mesh costs no more than its
-// vertices.
+// distance ÷ the extent: 3 in 100 for two floats a last bit apart half the
+// extent from the lowest point, 10^-9 for sin 2π's 10^-16 beside a 0, the
+// cells' sides being at odd multiples of half a cell, where round numbers
+// are not. One hash lookup a point.
 std::vector<std::uint32_t> firstAtTheSamePlace(const std::vector<float>& positions) {
     const std::size_t count = positions.size() / 3;
     glm::dvec3 low(std::numeric_limits<double>::max()), high(std::numeric_limits<double>::lowest());

@@ -82,17 +82,20 @@ constexpr Calibration kCalibration;
 
 double maxChannel(const Color& c) { return std::max({c.r, c.g, c.b}); }
 
+// f_rad = 1 / max(1, D(d)): its denominator D = c + l·d + q·d² and D's slope.
+double attenuationDenominator(const Attenuation& a, double d) { return a.constant + a.linear * d + a.quadratic * d * d; }
+double attenuationSlope(const Attenuation& a, double d) { return a.linear + 2.0 * a.quadratic * d; }
+
 double attenuationAt(const Attenuation& a, double d) {
-    const double denominator = a.constant + a.linear * d + a.quadratic * d * d;
+    const double denominator = attenuationDenominator(a, d);
     return denominator > 0.0 ? std::min(1.0, 1.0 / denominator) : 1.0;
 }
 
-// Where f_rad = 1 / max(1, D(d)), D = c + l·d + q·d², is clamped at 1 at
-// the distance d, the farther distance d* at which D reaches 1 and f_rad
-// starts to fall (d itself where it is not clamped there; infinity where it
-// never falls: D ≤ 1 everywhere).
+// Where f_rad is clamped at 1 at the distance d, the farther distance d* at
+// which D reaches 1 and f_rad starts to fall (d itself where it is not
+// clamped there; infinity where it never falls: D ≤ 1 everywhere).
 double clampReleased(const Attenuation& a, double d) {
-    const double denominator = a.constant + a.linear * d + a.quadratic * d * d;
+    const double denominator = attenuationDenominator(a, d);
     if (denominator > 1.0) return d;
     if (a.quadratic > 0.0) {
         const double l = a.linear, q = a.quadratic;
@@ -111,9 +114,7 @@ double clampReleased(const Attenuation& a, double d) {
 double attenuationRate(const Attenuation& a, double d) {
     const double from = clampReleased(a, d);
     if (!std::isfinite(from)) return 0.0;
-    auto rate = [&](double x) {
-        return (a.linear + 2.0 * a.quadratic * x) / std::max(a.constant + a.linear * x + a.quadratic * x * x, 1.0);
-    };
+    auto rate = [&](double x) { return attenuationSlope(a, x) / std::max(attenuationDenominator(a, x), 1.0); };
     double largest = rate(from);
     const double l = a.linear, q = a.quadratic, c = a.constant;
     if (q > 0.0 && 4.0 * q * c > l * l) {
@@ -130,7 +131,7 @@ double attenuationRate(const Attenuation& a, double d) {
 double attenuationKink(const Attenuation& a, double d) {
     const double released = clampReleased(a, d);
     if (released == d || !std::isfinite(released)) return 0.0;
-    return a.linear + 2.0 * a.quadratic * released;
+    return attenuationSlope(a, released);
 }
 
 double largestScale(const Object& object) {
@@ -592,7 +593,7 @@ double diffuseChangeAcross(const AreaLight& light, double d, double diagonal, do
     const double turn = 2.0 * std::atan(diagonal / r / 2.0);
     const Attenuation& a = light.attenuation;
     const bool attenuated = a.linear > 0.0 || a.quadratic > 0.0;
-    const double steepest = (a.linear + 2.0 * a.quadratic * (r + diagonal)) / (a.constant + a.linear * r + a.quadratic * r * r);
+    const double steepest = attenuationSlope(a, r + diagonal) / attenuationDenominator(a, r);
     const double falloff = attenuated ? std::min(steepest * diagonal, 2.0 * std::log1p(diagonal / r)) : 0.0;
     const double height = attenuationAt(a, r) / attenuationAt(a, d);
     return std::min(1.0, height * (2.0 * turn + falloff));
