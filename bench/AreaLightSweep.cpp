@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
                             {"whole", at.whole},
                             {"spread", at.spread},
                             {"lobe_width", at.lobeWidth},
+                            {"highlight_peak", at.highlightPeak},
                             {"nearest", at.nearest},
                             {"across", at.across},
                             {"shininess", envelopeMaterial(parsed.objects[o]).shininess},

@@ -5,11 +5,14 @@ the sizes describeAreaLight gives and the measured interior max error).
 
 The term is, per object and area light of M points,
 
-    min(whole, c_d · diffuse · h · a^p_d / M^q + c_s · specular · g · a^p_s / M^q
-               + c_h · specular · j / √M)
+    min(whole, c_d · diffuse · h · a^p_d / M^q + c_s · specular · k · g · a^p_s / M^q
+               + c_h · specular · k · j / √M)
 
 with a = 2·atan(spread / 2) the light's angular size at the object, g its
-lobe_change (the most the smooth highlight can change across the light), h
+lobe_change (the most the smooth highlight can change across the light), k
+its highlight_peak (the largest share of its height the highlight can reach
+on the object: below 1 on a flat face or a cylinder that can't mirror the
+light toward the eye), h
 its diffuse_change (the same for the diffuse integrand) and j its
 horizon_step (the highlight's step where the light can cross a point's
 horizon, whose error falls as 1/√M at the slowest); none is fitted:
@@ -69,11 +72,11 @@ def part(size, row, p, q):
 
 
 def specular(row):
-    return row["specular"] * row.get("lobe_change", 1.0)
+    return row["specular"] * row.get("highlight_peak", 1.0) * row.get("lobe_change", 1.0)
 
 
 def horizon(row):
-    return row["specular"] * row.get("horizon_step", 0.0)
+    return row["specular"] * row.get("highlight_peak", 1.0) * row.get("horizon_step", 0.0)
 
 
 def horizon_part(row):

@@ -6,7 +6,9 @@ add_library(phongd_plan STATIC
   DepthRisk.cpp
   ChordError.cpp
   ErrorModel.cpp
+  FlatFaces.cpp
   FrameAnalysis.cpp
+  HighlightPeak.cpp
   MeshFacts.cpp
   Planner.cpp)
 target_include_directories(phongd_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,8 @@
 
 #include "AreaLightSampling.h"
 #include "ChordError.h"
+#include "FlatFaces.h"
+#include "HighlightPeak.h"
 #include "MeshFacts.h"
 #include "Overloaded.h"
 #include "ViewTransform.h"
@@ -536,36 +538,22 @@ namespace {
 // (N·L = 0 somewhere on the light), where the highlight is dropped: a step in
 // the integrand wherever the lobe is. On a flat face N·L at any of its points
 // is the light point's signed distance from the face's plane, so the light
-// wholly on one side of every face's plane keeps N·L's sign over the whole
-// light; a curved surface turns its normal through the light's directions
-// somewhere, so it is taken to straddle. Where none straddles, the least gap
-// between the light and a face's plane: no point of the object is nearer
-// the light than that.
+// wholly on one side of every face's plane (a plane's, a box's, a flat
+// mesh's: FlatFaces.h) keeps N·L's sign over the whole light; a curved
+// surface turns its normal through the light's directions somewhere, so it
+// is taken to straddle. Where none straddles, the least gap between the
+// light and a face's plane: no point of the object is nearer the light than that.
 std::optional<double> lightClearOfFacePlanes(const Object& object, const AreaLight& light) {
-    std::vector<std::pair<glm::dvec3, glm::dvec3>> faces;  // (point, normal) in the object's frame
-    if (const auto* plane = std::get_if<Plane>(&object.shape)) {
-        faces.emplace_back(plane->center, plane->normal);
-    } else if (const auto* box = std::get_if<Box>(&object.shape)) {
-        for (int axis = 0; axis < 3; ++axis) {
-            for (double sign : {-1.0, 1.0}) {
-                glm::dvec3 normal(0.0);
-                normal[axis] = sign;
-                faces.emplace_back(box->center + 0.5 * box->size[axis] * normal, normal);
-            }
-        }
-    } else {
-        return std::nullopt;
-    }
+    const std::vector<FlatFace> faces = flatFaces(object);
+    if (faces.empty()) return std::nullopt;
     double clearance = std::numeric_limits<double>::infinity();
-    const glm::dmat3 normalFromObject = glm::transpose(glm::inverse(glm::dmat3(object.worldFromObject)));
-    for (const auto& [point, normal] : faces) {
-        const glm::dvec3 n = glm::normalize(normalFromObject * normal);
-        const glm::dvec3 p = glm::dvec3(object.worldFromObject * glm::dvec4(point, 1.0));
+    for (const FlatFace& face : faces) {
+        const glm::dvec3& n = face.normal;
         // How far the light reaches along n either side of its centre.
         const double reach = light.shape == AreaLight::Shape::Rect
                                  ? 0.5 * (std::abs(glm::dot(n, light.u)) + std::abs(glm::dot(n, light.v)))
                                  : light.radius * std::sqrt(std::max(0.0, 1.0 - std::pow(glm::dot(n, glm::normalize(light.normal)), 2.0)));
-        const double gap = std::abs(glm::dot(n, light.center - p)) - reach;
+        const double gap = std::abs(glm::dot(n, light.center - face.corners[0])) - reach;
         if (gap <= reach * 1e-9 + 1e-9) return std::nullopt;
         clearance = std::min(clearance, gap);
     }
@@ -620,6 +608,7 @@ AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, 
     const double halfAngle = std::acos(std::pow(0.5, 1.0 / n));
     const bool blinn = scene.render.specular == SpecularModel::Blinn;
     at.lobeWidth = 2.0 * halfAngle * (blinn ? 2.0 : 1.0);
+    at.highlightPeak = highlightPeak(scene, light, object);
     // The points' error on an integrand is at most its variation over the
     // light times the points' discrepancy (Koksma–Hlawka), so it scales with
     // how far the integrand changes across the light: lobeChange for the
@@ -676,9 +665,12 @@ double predictAreaLightError(const Scene& scene, const AreaLight& light, int sam
     };
     // Neither the M points nor the integral can exceed the light's whole
     // contribution at f_rad = 1, so neither can their difference.
+    // The highlight's parts are of its height where it can be reached: on a
+    // flat face or a cylinder that can't mirror the light toward the eye,
+    // below its peak.
     return std::min(at.whole, part(kCalibration.areaDiffuse, at.diffuse) * at.diffuseChange +
-                                  part(kCalibration.areaSpecular, at.specular) * at.lobeChange +
-                                  part(kCalibration.areaHorizon, at.specular) * at.horizonStep);
+                                  at.highlightPeak * part(kCalibration.areaSpecular, at.specular) * at.lobeChange +
+                                  at.highlightPeak * part(kCalibration.areaHorizon, at.specular) * at.horizonStep);
 }
 
 }  // namespace phongd

@@ -114,6 +114,11 @@ struct AreaLightAtObject {
     double whole = 0.0;      // (kd·Od + ks·Os)·Il at f_rad = 1: no error can exceed it
     double spread = 0.0;     // the light's extent over its distance: its angular size, radians
     double lobeWidth = 0.0;  // the highlight lobe's angular width as the light's points see it
+    // The largest the highlight can be on the object, lit from anywhere on
+    // the light, as a share of its height (HighlightPeak.h): 1 on a curved
+    // surface or a mesh, less on a flat face that can't mirror the light
+    // toward the eye. The specular and horizon parts scale with it.
+    double highlightPeak = 1.0;
     // The least distance any point of the light has from the object (≤ 0:
     // the light may touch it, and both changes below are 1).
     double nearest = 0.0;
