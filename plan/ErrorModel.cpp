@@ -66,18 +66,20 @@ struct Calibration {
     // bench/AreaLightSweep.cpp's sweep of 1500 random scenes from seed
     // 300000: near and far, small and large, rect and disk, 4 … 256 points,
     // the points' own error measured against the densest pattern, so that
-    // Phong's error at level 128 no longer hides the small ones of many points).
+    // Phong's error at level 128 no longer hides the small ones of many
+    // points). The specular size is the highlight's height where it can be
+    // reached on the object (HighlightPeak.h), fitted as such.
     struct AreaTerm {
         double constant, angleExponent, samplesExponent;
     };
     AreaTerm areaDiffuse{0.3402, 0.62, 0.79};
-    AreaTerm areaSpecular{0.5621, 0.17, 0.79};
+    AreaTerm areaSpecular{0.6018, 0.38, 0.79};
     // The highlight's step where the light crosses a point's horizon: a
     // discontinuity along a line, which crosses about √M of the M cells
     // that each hold one point (the pattern is a net), each off by up to the
     // step: c · step / √M at the most, whatever the light's size. Only the
     // constant is fitted; the exponent is that worst case's.
-    AreaTerm areaHorizon{0.2092, 0.0, 0.5};
+    AreaTerm areaHorizon{0.2431, 0.0, 0.5};
 };
 constexpr Calibration kCalibration;
 
