@@ -610,7 +610,7 @@ AreaLightAtObject describeAreaLight(const Scene& scene, const AreaLight& light, 
     const double halfAngle = std::acos(std::pow(0.5, 1.0 / n));
     const bool blinn = scene.render.specular == SpecularModel::Blinn;
     at.lobeWidth = 2.0 * halfAngle * (blinn ? 2.0 : 1.0);
-    at.highlightPeak = highlightPeak(scene, light, object);
+    if (at.specular > 0.0) at.highlightPeak = highlightPeak(scene, light, object);  // no highlight: nothing to bound
     // The points' error on an integrand is at most its variation over the
     // light times the points' discrepancy (Koksma–Hlawka), so it scales with
     // how far the integrand changes across the light: lobeChange for the

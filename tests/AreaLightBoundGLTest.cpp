@@ -5,9 +5,9 @@
 // for every visible object (its own terms and the light's) is at least what
 // it measures against the reference. The sweep holds curved surfaces and
 // meshes, whose terms are scaled by what the integrand can change across the
-// light and by the highlight's step where the light crosses a point's
-// horizon: a term that charged too little there would fall under the
-// measurement. Both backends.
+// light, by the highlight's step where the light crosses a point's horizon
+// and by the highest the highlight can be on the object: a term that
+// charged too little there would fall under the measurement. Both backends.
 #include "ErrorModel.h"
 #include "GLTestSupport.h"
 #include "RandomScenes.h"
@@ -36,10 +36,13 @@ using Json = nlohmann::json;
 // highlight, whose sampling error is the horizon's step (measured 2.6× and
 // 2.4× what the plan would predict without it); 300643, a smooth mesh under
 // a small far disk, where the diffuse change is a fifth and its measurement
-// within 1.5× of the plan.
+// within 1.5× of the plan; 302141, 700246 and 301561, a box, a cylinder and
+// a faceted cube mesh whose highlight can't reach its height toward the eye
+// (HighlightPeak.h: 0.5, 0 and 0.01 of it), measured at about a third of
+// their plans.
 constexpr std::uint64_t kFirstSeed = 910000;
 constexpr int kSweptScenes = 24;
-const std::uint64_t kNamedSeeds[] = {301248, 302149, 300643};
+const std::uint64_t kNamedSeeds[] = {301248, 302149, 300643, 302141, 700246, 301561};
 const int kSampleCounts[] = {4, 16, 64, 256};
 
 // The random scene's first area light alone, drawn as the sweep draws it;
@@ -68,7 +71,7 @@ TEST_P(AreaLightBoundGLTest, TermBoundsEveryObjectOnASeededSweep) {
     for (std::uint64_t seed = kFirstSeed; int(seeds.size()) < kSweptScenes + int(std::size(kNamedSeeds)); ++seed) {
         if (!sweptScene(seed).is_null()) seeds.push_back(seed);
     }
-    int measuredCases = 0, scaledCases = 0, nearItsMeasurement = 0;
+    int measuredCases = 0, scaledCases = 0, nearItsMeasurement = 0, belowItsPeak = 0;
     for (std::uint64_t seed : seeds) {
         Json json = sweptScene(seed);
         ASSERT_FALSE(json.is_null()) << "seed " << seed << " should have an area light";
@@ -88,20 +91,24 @@ TEST_P(AreaLightBoundGLTest, TermBoundsEveryObjectOnASeededSweep) {
                 const AreaLightAtObject at = describeAreaLight(scene, light, scene.objects[o]);
                 const bool curvedOrMesh = shapeForm(scene.objects[o].shape) != ShapeForm::Planar;
                 scaledCases += curvedOrMesh && (at.lobeChange < 1.0 || at.diffuseChange < 1.0);
+                belowItsPeak += at.highlightPeak < 0.6 && at.specular > 0.0;
                 nearItsMeasurement += measured > 0.5 * entry.predictedError && measured > 1.0 / 255.0;
                 EXPECT_GE(entry.predictedError, measured)
                     << "seed " << seed << " /objects/" << o << " M=" << samples << ": predicted "
                     << entry.predictedError * 255.0 << "/255 (area " << entry.areaLightError * 255.0
                     << "/255, lobe change " << at.lobeChange << ", horizon step " << at.horizonStep
-                    << ", diffuse change " << at.diffuseChange << "), measured " << measured * 255.0 << "/255";
+                    << ", diffuse change " << at.diffuseChange << ", highlight peak " << at.highlightPeak << "), measured "
+                    << measured * 255.0 << "/255";
             }
         }
     }
     // Not a vacuous sweep: curved surfaces and meshes whose terms the
-    // changes scale, and cases within 2× of their prediction, where a term
-    // that charged too little would show.
+    // changes scale, objects whose highlight the peak bounds well below its
+    // height, and cases within 2× of their prediction, where a term that
+    // charged too little would show.
     EXPECT_GT(measuredCases, 150);
     EXPECT_GT(scaledCases, 10);
+    EXPECT_GE(belowItsPeak, 12);
     EXPECT_GE(nearItsMeasurement, 4);
 }
 
