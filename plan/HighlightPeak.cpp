@@ -80,17 +80,19 @@ double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
-// The angle from the direction a to the great-circle arc from b1 to b2
-// (unit vectors, less than π apart).
-double angleToArc(const glm::dvec3& a, const glm::dvec3& b1, const glm::dvec3& b2) {
+// The cosine of the angle from the direction a to the great-circle arc
+// from b1 to b2 (unit vectors, less than π apart): the largest a·x over the
+// arc's points x. Cosines, so that the search takes one acos at its end.
+double cosineToArc(const glm::dvec3& a, const glm::dvec3& b1, const glm::dvec3& b2) {
     const glm::dvec3 m = glm::cross(b1, b2);
-    const double endpoints = std::min(angleBetween(a, b1), angleBetween(a, b2));
+    const double endpoints = std::max(glm::dot(a, b1), glm::dot(a, b2));
     if (!(glm::length(m) > 1e-12)) return endpoints;
     const glm::dvec3 axis = glm::normalize(m);
     const glm::dvec3 foot = a - glm::dot(a, axis) * axis;  // a's projection on the arc's great circle
     const bool onArc = glm::dot(glm::cross(b1, foot), axis) >= 0.0 && glm::dot(glm::cross(foot, b2), axis) >= 0.0 &&
                        glm::dot(foot, b1 + b2) > 0.0;
-    return onArc ? std::min(endpoints, angleBetween(a, foot)) : endpoints;
+    // a·(foot / |foot|) = |foot|, a being unit.
+    return onArc ? std::max(endpoints, glm::length(foot)) : endpoints;
 }
 
 // Whether the direction a lies inside the convex spherical polygon (its
@@ -122,15 +124,15 @@ double leastAngleBetweenPolygons(const std::vector<glm::dvec3>& a, const std::ve
     for (const glm::dvec3& q : b) {
         if (insideSpherical(q, a)) return 0.0;
     }
-    double least = kPi;
+    double nearest = -1.0;  // the cosine of the least angle
     for (std::size_t i = 0; i < a.size(); ++i) {
         for (std::size_t j = 0; j < b.size(); ++j) {
             const glm::dvec3 &a1 = a[i], &a2 = a[(i + 1) % a.size()], &b1 = b[j], &b2 = b[(j + 1) % b.size()];
             if (arcsCross(a1, a2, b1, b2)) return 0.0;
-            least = std::min({least, angleToArc(a1, b1, b2), angleToArc(b1, a1, a2)});
+            nearest = std::max({nearest, cosineToArc(a1, b1, b2), cosineToArc(b1, a1, a2)});
         }
     }
-    return least;
+    return std::acos(std::clamp(nearest, -1.0, 1.0));
 }
 
 // The least deflection δ over the face and the light, where R·V = cos δ at a
