@@ -36,13 +36,12 @@ using Json = nlohmann::json;
 // highlight, whose sampling error is the horizon's step (measured 2.6× and
 // 2.4× what the plan would predict without it); 300643, a smooth mesh under
 // a small far disk, where the diffuse change is a fifth and its measurement
-// within 1.5× of the plan; 302141, 700246 and 301561, a box, a cylinder and
+// within 1.5× of the plan; 700681, 700246 and 301561, a box, a cylinder and
 // a faceted cube mesh whose highlight can't reach its height toward the eye
-// (HighlightPeak.h: 0.5, 0 and 0.01 of it), measured at about a third of
-// their plans.
+// (HighlightPeak.h: 0.2, 0 and 0.01 of it).
 constexpr std::uint64_t kFirstSeed = 910000;
 constexpr int kSweptScenes = 24;
-const std::uint64_t kNamedSeeds[] = {301248, 302149, 300643, 302141, 700246, 301561};
+const std::uint64_t kNamedSeeds[] = {301248, 302149, 300643, 700681, 700246, 301561};
 const int kSampleCounts[] = {4, 16, 64, 256};
 
 // The random scene's first area light alone, drawn as the sweep draws it;
