@@ -347,6 +347,28 @@ MUTATIONS = [
     m("silhouette_beyond_frame_ignored", "reference/ReferenceRenderer.cpp",
       "    if (objectBeyondFrame.empty()) return mask;", "    if (true || objectBeyondFrame.empty()) return mask;",
       "a silhouette just outside the frame not left out of the border pixels beside it"),
+    # --- s9-A ---
+    m("highlight_peak_blinn_full_angle", "plan/HighlightPeak.cpp",
+      "const double cosine = blinn ? std::cos(delta / 2.0) : std::cos(delta);", "const double cosine = std::cos(delta);",
+      "a flat face's Blinn highlight bounded by cos δ, as Phong's, not cos(δ/2)"),
+    m("highlight_peak_arcs_never_cross", "plan/HighlightPeak.cpp",
+      "if (arcsCross(a1, a2, b1, b2)) return 0.0;", "if (false) return 0.0;",
+      "a face and a light whose outlines cross, seen from the mirrored eye, taken as apart"),
+    m("highlight_peak_face_inside_light_missed", "plan/HighlightPeak.cpp",
+      "        if (insideSpherical(p, b)) return 0.0;", "        if (false) return 0.0;",
+      "a face wholly inside the light's outline, seen from the mirrored eye, taken as apart"),
+    m("cylinder_side_blinn_sum_not_halved", "plan/HighlightPeak.cpp",
+      "const double m = least([](double c) { return c; }) / 2.0;", "const double m = least([](double c) { return c; });",
+      "a cylinder side's |H·a| taken as |L·a + V·a|, not half of it"),
+    m("flat_mesh_computed_normals_unchecked", "plan/FlatFaces.cpp",
+      "if (glm::dot(planeNormals[t], planeNormals[0]) < kAlong) return {};", "if (false) return {};",
+      "a small mesh with computed (averaged, turning) normals taken as flat faces"),
+    m("highlight_peak_eye_not_mirrored", "plan/HighlightPeak.cpp",
+      "const glm::dvec3 mirroredEye = view.eye - 2.0 * eyeHeight * n;", "const glm::dvec3 mirroredEye = view.eye;",
+      "a flat face's highlight bounded from the angle seen from the eye, not from its mirror image"),
+    m("highlight_peak_charged_nowhere", "plan/ErrorModel.cpp",
+      "at.highlightPeak = highlightPeak(scene, light, object);", "at.highlightPeak = 0.0;",
+      "an area light's highlight taken to reach no object"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
