@@ -42,12 +42,6 @@ __attribute__((noinline)) void cellsBecomeFloats(std::uint32_t* cells, std::size
     for (std::size_t k = 0; k < count; ++k) cells[k] = cellOf(static_cast<float>(cells[k]));
 }
 
-// Room for more cells: twice as many (a vector's growth), their storage.
-__attribute__((noinline)) std::uint32_t* moreCells(std::vector<std::uint32_t>& cells) {
-    cells.resize(std::max<std::size_t>(2 * kInlineElements, 2 * cells.size()));
-    return cells.data();
-}
-
 // Each number is a unit of the request's work, as each number the plain
 // reader reads is; they are counted this many at a time, ahead of reading
 // them, a call per number costing more than a short number's read.
@@ -104,20 +98,56 @@ private:
     std::uint64_t m_mask = 0;  // bit k: text[m_block + k] is a separator
 };
 
-// The array at text[i] ('['), numbers only: its end (one past ']'), or 0.
-std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packed) {
-    const std::size_t n = text.size();
+// A piece of an array: text[begin, stop), stop being the ',' where the next
+// piece starts, or the array's ']'; its elements go to the array's cells
+// from `first` on, `count` of them (its commas and one: an array that may be
+// all numbers holds no string, so each of its commas is a separator).
+struct Piece {
+    std::size_t candidate;
+    std::size_t begin;
+    std::size_t stop;
+    std::size_t first = 0;
+    std::size_t count = 0;
+    // Read: whether every element was a number, whether each was an index,
+    // and the first few that were not (counted from the piece's start).
+    bool read = false;
+    bool asIndices = true;
+    std::vector<std::size_t> nonIndices{};
+    std::size_t nonIndexCount = 0;
+};
+
+// The commas of text[begin, stop), 16 bytes at a time: each byte's matches
+// summed in a byte lane (a match is −1) for up to 255 blocks, then the lanes
+// added up (no popcount instruction in the baseline x86-64 set).
+std::size_t commasIn(std::string_view text, std::size_t begin, std::size_t stop) {
+    std::size_t commas = 0, at = begin;
+#if defined(__SSE2__)
+    while (at + 16 <= stop) {
+        __m128i lanes = _mm_setzero_si128();
+        for (int block = 0; block < 255 && at + 16 <= stop; ++block, at += 16) {
+            const __m128i chunk = _mm_loadu_si128(reinterpret_cast<const __m128i*>(text.data() + at));
+            lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(chunk, _mm_set1_epi8(',')));
+        }
+        const __m128i sums = _mm_sad_epu8(lanes, _mm_setzero_si128());
+        commas += std::size_t(_mm_cvtsi128_si32(sums)) + std::size_t(_mm_extract_epi16(sums, 4));
+    }
+#endif
+    for (; at < stop; ++at) commas += text[at] == ',';
+    return commas;
+}
+
+// The piece's numbers into out[0, piece.count): true where every element is
+// a number, each followed by at most white space before its separator, and
+// there are exactly piece.count of them.
+bool readPiece(std::string_view text, Piece& piece, std::uint32_t* out) {
     SeparatorScan separators(text);
-    ++i;
-    while (i < n && isSpace(text[i])) ++i;
+    const std::size_t stop = piece.stop, room = piece.count;
+    std::size_t i = piece.begin;
+    while (i < stop && isSpace(text[i])) ++i;
     std::uint64_t counted = 0;  // numbers counted in the budget and not read yet
-    // The cells are written through these locals, kept in registers, and
-    // handed to `packed` at the array's end, not appended one by one
-    // (appendPacked): a push_back's store of the vector's end made each number wait on the
-    // last one's. While reading, cells.size() is the room, `count` the cells.
-    std::vector<std::uint32_t>& cells = packed.cells;
-    std::uint32_t* out = cells.data();
-    std::size_t count = 0, room = cells.size(), nonIndexCount = 0;
+    // Counted and kept in locals, in registers: a store to the piece's
+    // members for each number made each number wait on the last one's.
+    std::size_t count = 0, nonIndexCount = 0;
     bool asIndices = true;
     while (true) {
         if (counted == 0) {
@@ -126,43 +156,36 @@ std::size_t readArray(std::string_view text, std::size_t i, PackedNumbers& packe
         }
         --counted;
         const std::size_t separator = separators.next(i);
-        if (separator >= n) return 0;
+        if (separator > stop || count == room) return false;
         const JsonNumber number = readJsonNumber(text, i);
-        if (number.end == 0) return 0;
+        if (number.end == 0) return false;
         if (number.end != separator) {  // white space, else something that makes the array no numbers-only one
             std::size_t after = number.end;
             while (after < separator && isSpace(text[after])) ++after;
-            if (after != separator) return 0;
+            if (after != separator) return false;
         }
         if (!number.isIndex) {
             if (asIndices) {
                 cellsBecomeFloats(out, count);
                 asIndices = false;
             }
-            if (nonIndexCount < 64) packed.nonIndices.push_back(count);
+            if (nonIndexCount < 64) piece.nonIndices.push_back(count);
             ++nonIndexCount;
         }
-        if (count == room) {
-            out = moreCells(cells);
-            room = cells.size();
-        }
         out[count++] = asIndices ? static_cast<std::uint32_t>(number.value) : cellOf(floatBits(number.value));
-        if (text[separator] == ']') {
-            cells.resize(count);
-            packed.asIndices = asIndices;
-            packed.nonIndexCount = nonIndexCount;
-            return separator + 1;
+        if (separator == stop) {
+            piece.asIndices = asIndices;
+            piece.nonIndexCount = nonIndexCount;
+            return count == room;
         }
         i = separator + 1;
-        if (i < n && isSpace(text[i])) {
-            while (i < n && isSpace(text[i])) ++i;
-        }
+        while (i < stop && isSpace(text[i])) ++i;
     }
 }
 
 }  // namespace
 
-// One number at a time (CompactJson's reader); readArray does the same with
+// One number at a time (CompactJson's reader); readPiece does the same with
 // its cells in a buffer of its own.
 void appendPacked(PackedNumbers& packed, bool isIndex, double asDouble) {
     if (packed.asIndices && !isIndex) {
@@ -220,16 +243,73 @@ struct ReadCandidate {
     PackedNumbers packed;
 };
 
+// A long array is cut into pieces of about this many bytes, at commas, so
+// that the threads reading an inline mesh share its numbers evenly: three
+// arrays whole, of two sizes, kept one thread reading the indices while the
+// other read the positions and then the normals.
+constexpr std::size_t kPieceBytes = 64 * 1024;
+
+// The candidate's pieces: one where it is short; else cut at the first comma
+// at or after each multiple of kPieceBytes.
+void cutIntoPieces(std::string_view text, std::size_t k, const Candidate& candidate, std::vector<Piece>& pieces) {
+    const std::size_t close = candidate.end - 1;  // its ']'
+    std::size_t begin = candidate.begin + 1;
+    while (close - begin > 2 * kPieceBytes) {
+        const void* comma = std::memchr(text.data() + begin + kPieceBytes, ',', close - begin - kPieceBytes);
+        if (!comma) break;
+        const std::size_t stop = std::size_t(static_cast<const char*>(comma) - text.data());
+        pieces.push_back({k, begin, stop});
+        begin = stop + 1;
+    }
+    pieces.push_back({k, begin, close});
+}
+
 // Every candidate read, on this thread and, where they are large together
-// (an inline mesh's positions, normals and indices), on helpers too: each
-// array read in the time the others are (HelperThreads.h).
+// (an inline mesh's positions, normals and indices), on helpers too, piece
+// by piece (HelperThreads.h): first each piece's commas counted, so that
+// each array's cells are made once, at their length, and each piece is read
+// straight into its part of them; the same cells whoever read which piece.
 std::vector<ReadCandidate> readCandidates(std::string_view text, const std::vector<Candidate>& candidates) {
-    std::vector<ReadCandidate> read(candidates.size());
+    std::vector<Piece> pieces;
     std::size_t bytes = 0;
-    for (const Candidate& candidate : candidates) bytes += candidate.end - candidate.begin;
-    shareWork(candidates.size(), helpersFor(bytes, candidates.size()), [&](std::size_t k) {
-        read[k].end = readArray(text, candidates[k].begin, read[k].packed);
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+        cutIntoPieces(text, k, candidates[k], pieces);
+        bytes += candidates[k].end - candidates[k].begin;
+    }
+    const unsigned helpers = helpersFor(bytes, pieces.size());
+    shareWork(pieces.size(), helpers, [&](std::size_t p) {
+        pieces[p].count = commasIn(text, pieces[p].begin, pieces[p].stop) + 1;
     });
+    std::vector<ReadCandidate> read(candidates.size());
+    for (Piece& piece : pieces) {
+        std::vector<std::uint32_t>& cells = read[piece.candidate].packed.cells;
+        piece.first = cells.size();
+        cells.resize(cells.size() + piece.count);
+    }
+    shareWork(pieces.size(), helpers, [&](std::size_t p) {
+        pieces[p].read = readPiece(text, pieces[p], read[pieces[p].candidate].packed.cells.data() + pieces[p].first);
+    });
+    // Each array as one read would have made it: floats throughout where any
+    // piece holds a number that is no index, its first non-indices counted
+    // from its start; or left to nlohmann where any piece is no numbers-only one.
+    for (std::size_t k = 0; k < candidates.size(); ++k) read[k].end = candidates[k].end;
+    for (const Piece& piece : pieces) {
+        ReadCandidate& array = read[piece.candidate];
+        if (!piece.read) array.end = 0;
+        array.packed.asIndices = array.packed.asIndices && piece.asIndices;
+    }
+    for (const Piece& piece : pieces) {
+        PackedNumbers& packed = read[piece.candidate].packed;
+        if (read[piece.candidate].end == 0) continue;
+        if (piece.asIndices && !packed.asIndices) cellsBecomeFloats(packed.cells.data() + piece.first, piece.count);
+        for (std::size_t at : piece.nonIndices) {
+            if (packed.nonIndices.size() < 64) packed.nonIndices.push_back(piece.first + at);
+        }
+        packed.nonIndexCount += piece.nonIndexCount;
+    }
+    for (ReadCandidate& array : read) {
+        if (array.end == 0) array.packed = PackedNumbers();
+    }
     return read;
 }
 

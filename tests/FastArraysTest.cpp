@@ -176,5 +176,43 @@ TEST(FastArrays, LargeArraysReadOnSeveralThreadsReadAlike) {
     expectSameReading(text);
 }
 
+// A long array is read in pieces of about 64 KiB, cut at commas, and joined:
+// the cells, their kind and the first non-indices are those of one read,
+// and a bad element anywhere, the first or last of a piece included, leaves
+// the whole array to nlohmann. The arrays here are 5 to 6 pieces long; the
+// element changed is put at every tenth of the array and beside each cut.
+TEST(FastArrays, AnArrayReadInPiecesReadsAsOneRead) {
+    std::vector<std::string> values;
+    for (int i = 0; i < 60000; ++i) values.push_back(std::to_string((i * 7919) % 100000));
+    std::vector<std::size_t> places;
+    for (std::size_t at = 0; at < values.size(); at += values.size() / 10) places.push_back(at);
+    // Where the cuts fall: the first comma at or after each 64 KiB past the last cut.
+    const std::string plain = "{\"indices\": [" + elements(values) + "]}";
+    std::size_t offset = std::string("{\"indices\": [").size(), element = 0, pieceStart = offset;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const std::size_t after = offset + values[i].size();  // its comma
+        if (after >= pieceStart + 64 * 1024 && i + 1 < values.size()) {
+            places.push_back(i);
+            places.push_back(i + 1);
+            pieceStart = after + 1;
+            ++element;
+        }
+        offset = after + 2;  // ", "
+    }
+    ASSERT_GE(element, 3u) << "the array must be cut";
+    expectSameReading(plain);
+    for (std::size_t at : places) {
+        for (const char* special : {"0.5", "-1", "1e3", "01", "x", "", "1 2", "4294967296"}) {
+            std::vector<std::string> changed = values;
+            changed[at] = special;
+            expectSameReading("{\"indices\": [" + elements(changed) + "]}");
+        }
+    }
+    // More than 64 non-indices spread over the pieces: the first 64 counted from the array's start.
+    std::vector<std::string> mixed = values;
+    for (std::size_t at = 100; at < mixed.size(); at += 500) mixed[at] += ".5";
+    expectSameReading("{\"positions\": [" + elements(mixed) + "]}");
+}
+
 }  // namespace
 }  // namespace phongd
