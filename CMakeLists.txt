@@ -67,6 +67,9 @@ target_link_libraries(phongd_httplib PUBLIC Threads::Threads)
 # it at net.core.somaxconn. Public, so that every user of the header sees the
 # same configuration as its compiled implementation.
 target_compile_definitions(phongd_httplib PUBLIC CPPHTTPLIB_LISTEN_BACKLOG=1024)
+# A body is read in pieces of this size (a buffer on the connection thread's
+# stack, 8 MiB): 16 KiB made an inline mesh's 1.5 MB some hundred reads.
+target_compile_definitions(phongd_httplib PUBLIC "CPPHTTPLIB_RECV_BUFSIZ=size_t(262144u)")
 
 # A frame's stages, one library each (README.md, "Layout").
 add_subdirectory(api)
