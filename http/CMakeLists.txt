@@ -68,6 +68,7 @@ add_library(phongd_http STATIC
   ${PHONGD_PLAYGROUND_SOURCES}
   ApiDocuments.cpp
   MeshUpload.cpp
+  MultipartBody.cpp
   MultipartScene.cpp
   ComparisonJson.cpp
   ConnectionGuard.cpp

@@ -3,6 +3,7 @@
 #include "HttpProblem.h"
 #include "HttpServiceImpl.h"
 #include "Log.h"
+#include "MultipartBody.h"
 #include "RequestChecks.h"
 
 #include <sys/socket.h>
@@ -71,6 +72,16 @@ void HttpService::Impl::install() {
 
     server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
         return checkRequest(req, res);
+    });
+    // A multipart body, received as bytes (ServerCore), read into req.form
+    // before its handler sees it (MultipartBody.h); httplib said 400 to a
+    // body that is not valid, and so does this, with why.
+    server.set_pre_request_handler([this](const httplib::Request& req, httplib::Response& res) {
+        if (auto fault = readHeldMultipart(const_cast<httplib::Request&>(req))) {
+            answer(res, problem(400, "the multipart/form-data body is not valid: " + *fault));
+            return httplib::Server::HandlerResponse::Handled;
+        }
+        return httplib::Server::HandlerResponse::Unhandled;
     });
     // httplib answers "Expect: 100-continue" before routing: refuse there a body
     // that checkRequest would refuse, instead of inviting it.

@@ -1,5 +1,7 @@
 #include "ServerCore.h"
 
+#include "MultipartBody.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -12,12 +14,12 @@ bool ServerCore::processRequest(httplib::Stream& stream, const std::string& remo
     return process_request(stream, remoteAddr, remotePort, localAddr, localPort, closeConnection, connectionClosed,
                            [this](httplib::Request& req) {
                                originForm(req);
+                               holdMultipartType(req);
                                reserveDeclaredBody(req, payload_max_length_);
                            });
 }
 
 void ServerCore::reserveDeclaredBody(httplib::Request& req, std::size_t maxBodyBytes) {
-    if (req.is_multipart_form_data()) return;
     const std::uint64_t declared = req.get_header_value_u64("Content-Length");
     if (declared > 0 && declared <= maxBodyBytes) req.body.reserve(static_cast<std::size_t>(declared));
 }

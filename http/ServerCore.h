@@ -39,11 +39,12 @@ public:
     // server must accept it, and that its authority replaces Host.
     static void originForm(httplib::Request& req);
 
-    // httplib appends a body to req.body as it arrives, 16 KiB at a time:
+    // httplib appends a body to req.body as it arrives, a piece at a time:
     // grown as it came, a 1.6 MB inline mesh was copied about twice over on
     // its way in. Its declared Content-Length is reserved before it is read,
     // where it is within maxBodyBytes (one over it is refused unread); a
-    // multipart body goes to its parts instead, and a chunked one has no length.
+    // chunked one has no length. A multipart body is received so too, its
+    // Content-Type put aside till it is read whole (MultipartBody.h).
     static void reserveDeclaredBody(httplib::Request& req, std::size_t maxBodyBytes);
 
 private:

@@ -102,7 +102,8 @@ add_executable(phongd_unit_tests
   TextureTest.cpp
   ObjTextureTest.cpp
   RouteTableTest.cpp
-  ServerCoreTest.cpp)
+  ServerCoreTest.cpp
+  MultipartBodyTest.cpp)
 # No phongd::cli: the bench rows are a library apart. ServerCoreTest and
 # RouteTableTest drive the service's own pieces and httplib's Server.
 target_link_libraries(phongd_unit_tests PRIVATE phongd::renderer phongd::http phongd_bench_rows phongd_httplib

@@ -6,6 +6,7 @@
 // reshapes either fails to compile ServerCore.cpp; one that stops calling the
 // hook fails here.
 #include "ConnectionStream.h"
+#include "MultipartBody.h"
 #include "ServerCore.h"
 
 #include <gtest/gtest.h>
@@ -89,9 +90,9 @@ TEST(ServerCoreTest, AnAcceptedSocketComesToTheHookAndIsServedOnPhongdsStream) {
     EXPECT_NE(answer.find("\r\n\r\nhost=example.test"), std::string::npos) << answer;
 }
 
-// A body's declared length is room in req.body before httplib appends to it;
-// one over the limit (refused unread), a multipart one (read into its parts)
-// and a chunked one (no length) get none.
+// A body's declared length is room in req.body before httplib appends to it,
+// a multipart one's too (received as bytes, its type put aside: MultipartBody.h);
+// one over the limit (refused unread) and a chunked one (no length) get none.
 TEST(ServerCoreTest, ABodysDeclaredLengthIsReservedBeforeItIsRead) {
     const std::size_t limit = std::size_t(1) << 20;
     httplib::Request plain;
@@ -107,8 +108,23 @@ TEST(ServerCoreTest, ABodysDeclaredLengthIsReservedBeforeItIsRead) {
     httplib::Request form;
     form.headers.emplace("Content-Length", "100000");
     form.headers.emplace("Content-Type", "multipart/form-data; boundary=x");
+    holdMultipartType(form);
+    EXPECT_FALSE(form.is_multipart_form_data()) << "httplib must receive it as bytes";
     ServerCore::reserveDeclaredBody(form, limit);
-    EXPECT_LT(form.body.capacity(), 100000u);
+    EXPECT_GE(form.body.capacity(), 100000u);
+    form.body = "--x\r\nContent-Disposition: form-data; name=\"scene\"\r\n\r\n{}\r\n--x--";
+    EXPECT_FALSE(readHeldMultipart(form));
+    EXPECT_TRUE(form.is_multipart_form_data());
+    EXPECT_EQ(form.form.get_field("scene"), "{}");
+    EXPECT_TRUE(form.body.empty()) << "the part holds its bytes";
+
+    // A client's own header of the name the type is put aside under is dropped, not read.
+    httplib::Request forged;
+    forged.headers.emplace("Content-Type", "application/json");
+    forged.headers.emplace("Phongd-Held-Content-Type", "multipart/form-data; boundary=x");
+    holdMultipartType(forged);
+    EXPECT_FALSE(readHeldMultipart(forged));
+    EXPECT_FALSE(forged.is_multipart_form_data());
 
     httplib::Request chunked;
     chunked.headers.emplace("Transfer-Encoding", "chunked");
