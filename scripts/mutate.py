@@ -347,6 +347,27 @@ MUTATIONS = [
     m("silhouette_beyond_frame_ignored", "reference/ReferenceRenderer.cpp",
       "    if (objectBeyondFrame.empty()) return mask;", "    if (true || objectBeyondFrame.empty()) return mask;",
       "a silhouette just outside the frame not left out of the border pixels beside it"),
+    # --- s9-L ---
+    m("pieces_of_indices_kept_as_indices", "api/FastArrays.cpp",
+      "if (piece.asIndices && !packed.asIndices) cellsBecomeFloats(", "if (false) cellsBecomeFloats(",
+      "a piece of integers in an array of floats keeps its cells as integers"),
+    m("piece_non_indices_counted_from_the_piece", "api/FastArrays.cpp",
+      "packed.nonIndices.push_back(piece.first + at);", "packed.nonIndices.push_back(at);",
+      "the first non-indices of a later piece named from that piece's start, not the array's"),
+    m("piece_cut_inside_a_number", "api/FastArrays.cpp",
+      "const std::size_t stop = std::size_t(static_cast<const char*>(comma) - text.data());",
+      "const std::size_t stop = std::size_t(static_cast<const char*>(comma) - text.data()) - 1;",
+      "a piece cut one byte before its comma, inside the last number"),
+    m("multipart_header_not_checked", "http/MultipartBody.cpp",
+      "    if (!isHeaderLine(line)) return false;", "    if (false) return false;",
+      "a part's header line taken without the checks httplib makes"),
+    m("multipart_boundary_followed_by_anything", "http/MultipartBody.cpp",
+      "if (after != kLineEnd) return", "if (false) return",
+      "a boundary followed by anything but a line's end or -- read on as the next part"),
+    m("multipart_header_names_case_sensitive", "http/MultipartBody.cpp",
+      "if (std::tolower(static_cast<unsigned char>(s[i])) != std::tolower(static_cast<unsigned char>(prefix[i]))) {",
+      "if (s[i] != prefix[i]) {",
+      "a part's content-type: (lower case) not read as its Content-Type"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).

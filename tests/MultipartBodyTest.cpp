@@ -18,14 +18,29 @@
 namespace phongd {
 namespace {
 
+// Bytes as a trace can show them, and the test report's XML can hold them.
+std::string printable(std::string_view bytes) {
+    std::string out;
+    for (const char c : bytes) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\r') out += "\\r";
+        else if (c == '\n') out += "\\n";
+        else if (u < 0x20 || u >= 0x7f || c == '\\') out += "\\x" + std::string(1, "0123456789abcdef"[u >> 4]) + "0123456789abcdef"[u & 15];
+        else out += c;
+    }
+    return out;
+}
+
 // What a form holds, in a form that compares: every field and file as
-// (name, file name, content type, bytes), in name order.
+// (name, file name, content type, bytes), in name order, the bytes printable.
 using Entry = std::tuple<std::string, std::string, std::string, std::string>;
 
 std::vector<Entry> entriesOf(const httplib::MultipartFormData& form) {
     std::vector<Entry> entries;
-    for (const auto& [name, field] : form.fields) entries.emplace_back(name, "", "", field.content);
-    for (const auto& [name, file] : form.files) entries.emplace_back(name, file.filename, file.content_type, file.content);
+    for (const auto& [name, field] : form.fields) entries.emplace_back(name, "", "", printable(field.content));
+    for (const auto& [name, file] : form.files) {
+        entries.emplace_back(name, printable(file.filename), file.content_type, printable(file.content));
+    }
     return entries;
 }
 
@@ -129,7 +144,7 @@ TEST(MultipartBody, RandomBodiesReadAsHttplibReadsThem) {
     for (int c = 0; c < 400; ++c) {
         const std::string boundary = "----phongd" + std::to_string(random() % 100000);
         const std::string body = randomBody(random, boundary);
-        SCOPED_TRACE("case " + std::to_string(c) + ": " + body.substr(0, 400));
+        SCOPED_TRACE("case " + std::to_string(c) + ": " + printable(body.substr(0, 400)));
         const auto theirs = httplib.read(body, boundary);
         const auto ours = readHere(body, boundary);
         ASSERT_EQ(ours.has_value(), theirs.has_value());
