@@ -220,8 +220,8 @@ double cylinderSidePeak(const Object& object, const std::vector<glm::dvec3>& lig
     const double lightDistance = glm::length(lightCentre - bound.center);
     const double nearLight = lightDistance - lightReach - bound.radius;
     if (!(nearLight > 0.0)) return 1.0;
-    const auto [lLo, lHi] = quotientRange(pLo - xHi, pHi - xLo, nearLight, lightDistance + lightReach + bound.radius);
-    double vLo, vHi;
+    double lLo, lHi, vLo, vHi;  // not a structured binding: a lambda below takes them (C++17)
+    std::tie(lLo, lHi) = quotientRange(pLo - xHi, pHi - xLo, nearLight, lightDistance + lightReach + bound.radius);
     if (view.orthographic) {
         vLo = vHi = glm::dot(-view.viewDirection, axis);
     } else {
