@@ -20,6 +20,7 @@
 // cases, the measured value taken as at least 0.01/255 (a frame that matches
 // the reference to 1e-7 would otherwise make any prediction infinitely loose).
 #include "AutoPromiseCase.h"
+#include "FrameAnalysis.h"
 #include "FrameMemory.h"
 #include "ImageCompare.h"
 #include "RenderError.h"
@@ -34,6 +35,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -141,6 +143,77 @@ bool hasAreaLight(const Scene& scene) {
                        [](const Light& l) { return std::holds_alternative<AreaLight>(l); });
 }
 
+// What dominates a promised case's prediction: the worst-predicted object's
+// largest part (ErrorModel.h's ErrorTerms at the plan's method and level, and
+// the area lights' at it), so that the loosest terms can be found by term and
+// by object kind.
+struct DominantTerm {
+    std::string kind, term;
+    std::uint64_t seed = 0;
+    double overPrediction = 0.0;  // the case's predicted ÷ measured
+    double termOverMeasured = 0.0;  // that part alone ÷ the object's own measured interior max
+    bool areaLit = false;
+};
+
+DominantTerm dominantTerm(const test::PromiseCase& result) {
+    const Scene scene = *parseScene(result.scene.json, Limits{}).scene;
+    const FrameAnalysis analysis = analyseFrame(scene, Limits{});
+    const ScenePlan plan = planScene(scene, analysis);
+    std::size_t worst = 0;
+    for (std::size_t o = 0; o < plan.objects.size(); ++o) {
+        if (plan.objects[o].visible && plan.objects[o].predictedError > plan.objects[worst].predictedError) worst = o;
+    }
+    const ObjectPlan& entry = plan.objects[worst];
+    const ErrorTerms terms = errorTerms(analysis.objects[worst].view, scene.objects[worst], entry.method, entry.level);
+    const std::pair<const char*, double> parts[] = {
+        {"chord_diffuse", terms.chordDiffuse},   {"chord_specular", terms.chordSpecular},
+        {"method_diffuse", terms.methodDiffuse}, {"method_specular", terms.methodSpecular},
+        {"fixed", terms.fixed},                  {"area", entry.areaLightError}};
+    const auto* largest = &parts[0];
+    for (const auto& part : parts) largest = part.second > largest->second ? &part : largest;
+    DominantTerm dominant;
+    dominant.kind = result.scene.objectKinds[worst] + "/" + std::string(toString(entry.method));
+    dominant.term = largest->first;
+    dominant.seed = result.scene.seed;
+    dominant.overPrediction = result.predicted / std::max(result.measured, kMeasuredFloor);
+    const double objectMeasured = worst < result.objectMeasured.size() ? result.objectMeasured[worst] : 0.0;
+    dominant.termOverMeasured = largest->second / std::max(objectMeasured, kMeasuredFloor);
+    dominant.areaLit = areaLit(result.scene);
+    return dominant;
+}
+
+// The dominant terms of the cases at or above a quantile of over-prediction,
+// counted by object kind and term, with the median of each group's ratios.
+Json breakdown(const std::vector<DominantTerm>& all, double fromQuantile) {
+    std::vector<double> ratios;
+    for (const DominantTerm& d : all) ratios.push_back(d.overPrediction);
+    const double from = quantile(ratios, fromQuantile);
+    struct Group {
+        std::vector<double> overPrediction, termOverMeasured;
+        std::vector<std::uint64_t> seeds;  // the first few, to look at with `phongd plan` and `compare`
+    };
+    std::map<std::pair<std::string, std::string>, Group> groups;
+    long cases = 0, areaLitCases = 0;
+    for (const DominantTerm& d : all) {
+        if (d.overPrediction < from) continue;
+        ++cases;
+        areaLitCases += d.areaLit;
+        auto& group = groups[{d.kind, d.term}];
+        group.overPrediction.push_back(d.overPrediction);
+        group.termOverMeasured.push_back(d.termOverMeasured);
+        if (group.seeds.size() < 3) group.seeds.push_back(d.seed);
+    }
+    std::vector<Json> rows;
+    for (const auto& [key, group] : groups) {
+        rows.push_back({{"object", key.first}, {"term", key.second}, {"cases", group.overPrediction.size()},
+                        {"over_prediction_median", quantile(group.overPrediction, 0.5)},
+                        {"term_over_measured_median", quantile(group.termOverMeasured, 0.5)},
+                        {"seeds", group.seeds}});
+    }
+    std::sort(rows.begin(), rows.end(), [](const Json& a, const Json& b) { return a["cases"] > b["cases"]; });
+    return {{"from_over_prediction", from}, {"cases", cases}, {"area_lit_cases", areaLitCases}, {"rows", rows}};
+}
+
 // Auto's frame against the cheapest fixed setting within the budget, both timed here.
 Json costCase(GLRenderer& renderer, const test::RandomScene& random, int repeats) {
     const Scene scene = *parseScene(random.json, Limits{}).scene;
@@ -221,6 +294,7 @@ int main(int argc, char** argv) {
     long underPredicted = 0;
     std::vector<double> overPrediction, planningMs, planningShare;
     PromiseTally areaLitTally;
+    std::vector<DominantTerm> dominantTerms;
     Json brokenCases = Json::array(), falseAlarmCases = Json::array();
     const auto start = std::chrono::steady_clock::now();
     for (long i = 0; i < cases; ++i) {
@@ -236,6 +310,7 @@ int main(int argc, char** argv) {
             ++promised;
             overPrediction.push_back(result.predicted / std::max(result.measured, kMeasuredFloor));
             underPredicted += overPrediction.back() < 1.0;
+            dominantTerms.push_back(dominantTerm(result));
         } else {
             ++warned;
         }
@@ -288,6 +363,8 @@ int main(int argc, char** argv) {
     out["over_prediction_promised"] = summary(overPrediction);
     out["under_predicted_promised"] = underPredicted;  // predicted < measured
     out["area_lit"] = areaLitTally.json();
+    out["over_prediction_by_term"] = {{"all", breakdown(dominantTerms, 0.0)}, {"median_and_above", breakdown(dominantTerms, 0.5)},
+                                      {"p90_and_above", breakdown(dominantTerms, 0.9)}};
     out["planning_ms"] = summary(planningMs);
     out["planning_share_of_frame"] = summary(planningShare);
     out["promise_run_seconds"] = promiseSeconds;

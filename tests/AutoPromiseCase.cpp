@@ -57,6 +57,7 @@ PromiseCase runPromiseCase(GLRenderer& renderer, const RandomScene& scene) {
         if (silhouette[row * image.width + pixel % image.width]) continue;
         for (int c = 0; c < 3; ++c) result.referencePeak = std::max(result.referencePeak, double(image.floats[pixel * 4 + c]));
     }
+    result.objectMeasured.assign(comparison.objectInteriorMax.begin(), comparison.objectInteriorMax.end());
     for (std::size_t i = 0; i < comparison.objectInteriorMax.size(); ++i) {
         const double measured = comparison.objectInteriorMax[i];
         if (measured < 0.0 || !plan.objects[i].visible) continue;

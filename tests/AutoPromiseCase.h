@@ -10,6 +10,7 @@
 #include "RandomScenes.h"
 
 #include <string>
+#include <vector>
 
 namespace phongd::test {
 
@@ -30,6 +31,7 @@ struct PromiseCase {
     // An object the plan predicted within the budget that measures over it
     // (-1: none), even where another object's warning made the scene unpromised.
     int objectOverPromise = -1;
+    std::vector<double> objectMeasured;  // per /objects/i, its interior max (< 0: none of its pixels measured)
     std::string planHeader;
     double planningMs = 0.0;
     double frameMs = 0.0;      // GL draw + readback
