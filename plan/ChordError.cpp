@@ -55,8 +55,10 @@ namespace phongd {
 // of s, each at φ of its lowest end and the slope of its highest, which is an
 // upper bound on every s within it).
 //
-// P and P' are also apart by at most (φ + d) radii of curvature, where L, V
-// and f_rad differ a little: the planar terms' rates times that distance.
+// P and P' are also apart by at most (φ + d) radii of curvature, where L and
+// f_rad differ a little: the planar terms' rates times that distance. V does
+// not: P' lies on P's own ray from the eye, so the GL path's V at P' is the
+// reference's at P.
 
 namespace {
 
@@ -109,6 +111,42 @@ ChordShape chordShape(const Shape& shape, int level) {
     return chord;
 }
 
+// The radius of curvature across the terminator (world units), and the one
+// the chord's depth is in units of: the smallest, over which a tangential
+// distance x turns the normal by at most x / depthUnit.
+struct CurvatureRadii {
+    double acrossTerminator = 0.0, depthUnit = 0.0;
+};
+CurvatureRadii curvatureRadii(const Object& object) {
+    const glm::dmat3 linear(object.worldFromObject);
+    const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+    CurvatureRadii radii;
+    std::visit(Overloaded{
+                   [&](const Sphere& sphere) { radii.acrossTerminator = radii.depthUnit = sphere.radius * scale; },
+                   [&](const Cylinder& cylinder) { radii.acrossTerminator = radii.depthUnit = cylinder.radius * scale; },
+                   [&](const Torus& torus) {
+                       const double r = torus.minorRadius, R = torus.majorRadius;
+                       radii.acrossTerminator = r * scale;
+                       radii.depthUnit = std::max(std::min(r, R - r), 1e-3 * r) * scale;
+                   },
+                   [&](const auto&) {},
+               },
+               object.shape);
+    return radii;
+}
+
+// Whether the object's transform keeps angles (its axes orthogonal, of one
+// length), so that its primitive's radii of curvature are its own times that length.
+bool conformal(const glm::dmat3& linear) {
+    const double x = glm::length(linear[0]), y = glm::length(linear[1]), z = glm::length(linear[2]);
+    constexpr double kTolerance = 1e-9;
+    const double largest = std::max({x, y, z});
+    return std::abs(x - y) <= kTolerance * largest && std::abs(x - z) <= kTolerance * largest &&
+           std::abs(glm::dot(linear[0], linear[1])) <= kTolerance * x * y &&
+           std::abs(glm::dot(linear[0], linear[2])) <= kTolerance * x * z &&
+           std::abs(glm::dot(linear[1], linear[2])) <= kTolerance * y * z;
+}
+
 }  // namespace
 
 double chordNormalAngle(double elevation, double depth) {
@@ -123,26 +161,100 @@ double chordNormalAngle(double elevation, double depth) {
     return (s - std::sqrt(s * s - twice)) * margin;
 }
 
-double grazingRadiusPixels(const Object& object, const ViewTransform& transform, const BoundingSphere& bound,
-                           double radiusPixels) {
-    const double R = std::max(radiusPixels, 1.0);
-    const auto* cylinder = std::get_if<Cylinder>(&object.shape);
-    if (!cylinder) return R;
-    // A cylinder of r pixels seen at ψ from its axis has N·V = sin ψ·cos ω
-    // at the angle ω around it from the side's silhouette, k = r·(1 − sin ω)
-    // pixels inside it: a pixel there is as grazing as on a sphere of
-    // r / sin²ψ pixels.
+double chordNormalAngleOnCircle(double elevation, double depth) {
+    const double s = std::clamp(elevation, 0.0, 1.0), c = std::sqrt(1.0 - s * s);
+    // On the unit circle through P (the plane of the ray and P's normal
+    // holds the centre), the ray's point at a distance u past P is
+    // |P − u·V|² = 1 − 2us + u² from the centre: it reaches the depth d at
+    // u = s − √(s² − (2d − d²)), where it has turned atan(u·c / (1 − u·s))
+    // around the centre from P. Its depth grows up to there (u ≤ s), so it
+    // meets the plane, which lies no deeper, no later.
+    const double reach = 2.0 * depth - depth * depth;
+    if (s * s < reach) return 2.0 * std::asin(s);  // as chordNormalAngle: anywhere along the path
+    // u in the form that keeps its digits where s² ≫ 2d.
+    const double u = reach / (s + std::sqrt(s * s - reach));
+    return std::atan2(u * c, 1.0 - u * s);
+}
+
+namespace {
+
+// A cylinder whose cross-section is a circle (its radius axes orthogonal to
+// each other and to its axis, of one length): its chord error is the
+// cross-section's, seen at the ray's elevation within that plane.
+bool circularCylinder(const Object& object) {
+    if (!std::holds_alternative<Cylinder>(object.shape)) return false;
     const glm::dmat3 linear(object.worldFromObject);
-    const double across = cylinder->radius * std::max(glm::length(linear[0]), glm::length(linear[2]));
-    const double tube = std::max(radiusPixels * std::min(1.0, across / std::max(bound.radius, 1e-12)), 1.0);
+    const double x = glm::length(linear[0]), y = glm::length(linear[1]), z = glm::length(linear[2]);
+    constexpr double kTolerance = 1e-9;
+    return std::abs(x - z) <= kTolerance * std::max(x, z) &&
+           std::abs(glm::dot(linear[0], linear[1])) <= kTolerance * x * y &&
+           std::abs(glm::dot(linear[0], linear[2])) <= kTolerance * x * z &&
+           std::abs(glm::dot(linear[1], linear[2])) <= kTolerance * y * z;
+}
+
+// The least sin ψ over the directions from the eye to the object's bound,
+// ψ the angle between a view ray and the cylinder's axis.
+double leastAxisSine(const Object& object, const ViewTransform& transform, const BoundingSphere& bound) {
+    const glm::dmat3 linear(object.worldFromObject);
     const glm::dvec3 axis = glm::normalize(linear * glm::dvec3(0.0, 1.0, 0.0));
     const glm::dvec3 toCentre = bound.center - transform.eye;
     const double distance = glm::length(toCentre);
     const glm::dvec3 view = transform.orthographic || distance <= 0.0 ? transform.viewDirection : toCentre / distance;
     const double psi = std::acos(std::min(1.0, std::abs(glm::dot(view, axis))));
     const double spread = transform.orthographic ? 0.0 : std::asin(std::min(1.0, bound.radius / std::max(distance, 1e-12)));
-    const double sine = std::sin(std::max(0.0, psi - spread));
+    return std::sin(std::max(0.0, psi - spread));
+}
+
+// The cylinder's tube: its radius in pixels across the axis, which the view
+// does not foreshorten.
+double tubePixels(const Object& object, const BoundingSphere& bound, double radiusPixels) {
+    const auto& cylinder = std::get<Cylinder>(object.shape);
+    const glm::dmat3 linear(object.worldFromObject);
+    const double across = cylinder.radius * std::max(glm::length(linear[0]), glm::length(linear[2]));
+    return std::max(radiusPixels * std::min(1.0, across / std::max(bound.radius, 1e-12)), 1.0);
+}
+
+}  // namespace
+
+double grazingRadiusPixels(const Object& object, const ViewTransform& transform, const BoundingSphere& bound,
+                           double radiusPixels) {
+    const double R = std::max(radiusPixels, 1.0);
+    if (!std::holds_alternative<Cylinder>(object.shape)) return R;
+    const double tube = tubePixels(object, bound, radiusPixels);
+    // A circular cylinder's side is straight along its axis and its
+    // triangles are strips parallel to it, so the ray, the surface and the
+    // triangles meet as their projections on the cross-section do: a circle
+    // of r pixels (the view does not shorten it across the axis) and its
+    // chords. A pixel at the angle ω around from the side's silhouette lies
+    // r·(1 − cos ω) pixels inside it, and its ray's elevation within the
+    // cross-section is sin ω, as on a sphere of r pixels: the chord's normal
+    // turn is that sphere's, however grazing the view along the axis
+    // (N·V = sin ψ·sin ω is smaller, which the bound's cap on the highlight
+    // may take at sin ω). Only the path between P and P' is longer in space
+    // than in the cross-section (chordPathUnit).
+    if (circularCylinder(object)) return tube;
+    // An elliptic or sheared cylinder, as a whole: seen at ψ from its axis
+    // it has N·V = sin ψ·cos ω at the angle ω around it from the side's
+    // silhouette, k = r·(1 − sin ω) pixels inside it: a pixel there is as
+    // grazing as on a sphere of r / sin²ψ pixels.
+    const double sine = leastAxisSine(object, transform, bound);
     return std::min(tube / std::max(sine * sine, 1e-12), 1e9);
+}
+
+bool chordOnCircle(const Object& object) {
+    return circularCylinder(object) ||
+           (std::holds_alternative<Sphere>(object.shape) && conformal(glm::dmat3(object.worldFromObject)));
+}
+
+double chordPathUnit(const Object& object, const ViewTransform& transform, const BoundingSphere& bound,
+                     double worldScale) {
+    // Where the transform keeps angles the depth's unit is the primitive's
+    // smallest radius of curvature in the world; else its largest axis,
+    // the form's unit radius stretched most.
+    const double unit = conformal(glm::dmat3(object.worldFromObject)) ? curvatureRadii(object).depthUnit : worldScale;
+    if (!circularCylinder(object)) return unit;
+    // The ray's path from P to P' projects onto the cross-section at sin ψ of its length.
+    return unit / std::max(leastAxisSine(object, transform, bound), 1e-9);
 }
 
 double widestLightEyeAngle(const glm::dvec3& toEye, double eyeDistance, const glm::dvec3& toLight,
@@ -160,22 +272,8 @@ double widestLightEyeAngle(const glm::dvec3& toEye, double eyeDistance, const gl
 
 double terminatorShiftPixels(const ObjectAtView& view, const Object& object, int level, const LightAtObject& light) {
     const ChordShape chord = chordShape(object.shape, level);
-    const glm::dmat3 linear(object.worldFromObject);
-    const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
-    // The radius of curvature across the terminator (world units), and the
-    // one the chord's depth is in units of.
-    double across = 0.0, depthUnit = 0.0;
-    std::visit(Overloaded{
-                   [&](const Sphere& sphere) { across = depthUnit = sphere.radius * scale; },
-                   [&](const Cylinder& cylinder) { across = depthUnit = cylinder.radius * scale; },
-                   [&](const Torus& torus) {
-                       const double r = torus.minorRadius, R = torus.majorRadius;
-                       across = r * scale;
-                       depthUnit = std::max(std::min(r, R - r), 1e-3 * r) * scale;
-                   },
-                   [&](const auto&) {},
-               },
-               object.shape);
+    const CurvatureRadii radii = curvatureRadii(object);
+    const double across = radii.acrossTerminator, depthUnit = radii.depthUnit;
     // The pixel's ray meets the triangles at P', at most D = d·ρ under the
     // surface. On a sphere and a cylinder the normal it is shaded with is the
     // true normal at q, the point of the surface radially over P': within D
@@ -207,6 +305,14 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
     // one elevation, so the error is the largest over the intervals of what
     // every light's diffuse and highlight add there, not the sum of each
     // part's largest at elevations of its own.
+    // The normal turn at an elevation: exact on a circle of curvature (a
+    // sphere, a circular cylinder's cross-section), else to second order
+    // with a margin; below the elevation whose ray just reaches the depth,
+    // anywhere along the path.
+    const double reach = view.chordOnCircle ? 2.0 * chord.depth - chord.depth * chord.depth : 2.0 * chord.depth;
+    auto normalAngle = [&](double elevation) {
+        return view.chordOnCircle ? chordNormalAngleOnCircle(elevation, chord.depth) : chordNormalAngle(elevation, chord.depth);
+    };
     ChordError atStep[kSteps];
     for (const LightAtObject& light : view.lights) {
         const double psi = light.widestLightEye;
@@ -215,12 +321,14 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
             const double sHigh = std::min(1.0, s * ratio);
             // φ falls with s where the ray reaches the depth d, and rises with
             // it (2·asin s) below that: the interval's largest either way.
-            const double twice = 2.0 * chord.depth;
-            const double phi = std::max(chordNormalAngle(s, chord.depth),
-                                        s * s < twice ? 2.0 * std::asin(std::min(sHigh, std::sqrt(twice))) : 0.0) +
+            const double phi = std::max(normalAngle(s), s * s < reach ? 2.0 * std::asin(std::min(sHigh, std::sqrt(reach))) : 0.0) +
                                chord.interpolation;
-            const double apart = (phi + chord.depth) * view.worldScale;  // P to P', world units
-            const double turn = apart * (light.lightRate + light.viewRate);  // of L and V between P and P'
+            // P to P', world units: (φ + d) radii of curvature, across a
+            // cylinder's axis and as much longer along it as the ray runs
+            // (chordPathUnit), which no path through the object's bound can be.
+            const double apart = std::min((phi + chord.depth) * view.chordPathUnit, 2.0 * view.boundRadius);
+            // L turns between P and P'; V does not: P' lies on P's ray from the eye.
+            const double turn = apart * light.lightRate;
             // The largest R·V (or N·H) a pixel at N·V ≤ sHigh can have, its
             // shading normal up to φ away and L and V up to `turn`.
             const double nv = std::min(1.0, sHigh + phi);
@@ -235,7 +343,7 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
             // Once the ray reaches the depth d and the lobe's slope is at its
             // steepest, only φ falls: no higher s errs more, and this
             // interval's bound holds for every one above it.
-            const bool last = s * s >= twice && (slope >= steepest || light.specular <= 0.0);
+            const bool last = s * s >= reach && (slope >= steepest || light.specular <= 0.0);
             for (int j = i; j < (last ? kSteps : i + 1); ++j) {
                 atStep[j].diffuse += diffuse;
                 atStep[j].specular += specular;

@@ -40,14 +40,35 @@ double terminatorEdgePixels(const ObjectAtView& view);
 // a pixel whose true normal has N·V = elevation, for triangles that lie up to
 // `depth` inside the surface (in units of its smallest radius of curvature).
 double chordNormalAngle(double elevation, double depth);
+// The same where the surface is a circle in the plane of the ray and the
+// normal (a sphere; a circular cylinder's cross-section, at the ray's
+// elevation within it): exact, so that a ray steep to the surface, whose
+// point under it moves little along it, is charged that little (the
+// general bound takes the whole path as tangential).
+double chordNormalAngleOnCircle(double elevation, double depth);
 
-// How grazing the interior of a curved primitive can be seen, as the radius
-// in pixels of the sphere that would be seen as grazing a pixel inside its
-// silhouette (N·V = √(2/R − 1/R²) there): the object's own radius in pixels
-// for a sphere, more for a cylinder seen toward its axis, whose whole side
-// is then seen at a grazing angle.
+// Whether chordNormalAngleOnCircle holds for the object: a sphere under a
+// transform that keeps angles, or a circular cylinder.
+bool chordOnCircle(const Object& object);
+
+// How grazing the interior of a curved primitive can be seen, as the chord
+// sees it: the radius in pixels of the sphere whose most grazing interior
+// pixel, one inside its silhouette, has the same elevation s = √(2/R − 1/R²)
+// over the surface the chord lies in. The object's own radius in pixels for
+// a sphere or torus; for a circular cylinder its tube's, since its chords
+// lie across the axis and the elevation that counts is the ray's within the
+// cross-section, however grazing the view along the axis; for an elliptic
+// or sheared one, r / sin²ψ seen at ψ from its axis.
 double grazingRadiusPixels(const Object& object, const ViewTransform& transform, const BoundingSphere& bound,
                            double radiusPixels);
+
+// The world length of one unit of the chord's depth (a radius of curvature)
+// along a ray's path from the surface to the triangles: the primitive's
+// smallest radius of curvature where its transform keeps angles (else
+// worldScale, its largest axis), times 1/sin ψ for a circular cylinder seen
+// at ψ from its axis, whose cross-section holds only the path's projection.
+double chordPathUnit(const Object& object, const ViewTransform& transform, const BoundingSphere& bound,
+                     double worldScale);
 
 // The widest angle between L and V at any point of the object's bound, for
 // a light toward `toLight` from its centre (`lightDistance` 0: a direction;

@@ -194,6 +194,9 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
     }
     view.radiusPixels = std::min(bound.radius * view.pixelsPerUnit, 4.0 * imageHeight);
     view.grazingPixels = grazingRadiusPixels(object, transform, bound, view.radiusPixels);
+    view.chordPathUnit = chordPathUnit(object, transform, bound, view.worldScale);
+    view.chordOnCircle = chordOnCircle(object);
+    view.boundRadius = bound.radius;
     const double imagePixels = double(scene.image.width) * scene.image.height;
     view.coveredPixels = std::min(kPi * view.radiusPixels * view.radiusPixels, imagePixels);
 

@@ -71,6 +71,9 @@ struct ObjectAtView {
     // How grazing its interior can be seen, as a sphere's radius in pixels
     // (ChordError.h's grazingRadiusPixels): what the chord's error grows with.
     double grazingPixels = 0.0;
+    double chordPathUnit = 0.0;     // world units: ChordError.h's chordPathUnit
+    bool chordOnCircle = false;     // ChordError.h's chordOnCircle
+    double boundRadius = 0.0;       // of its world bound: no path through it is longer than twice that
     // Mesh: a bound that holds for each of its triangles, as drawn (computed
     // normals included, MeshSummary): the largest angle between two of a
     // triangle's vertex normals, and its longest edge in world units.

@@ -28,7 +28,7 @@ namespace {
 TEST(ChordErrorTest, NormalAngleBoundsEveryRayThroughASphereAndAChord) {
     std::mt19937_64 random(7);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    double worstShare = 0.0;
+    double worstShare = 0.0, worstOnCircle = 0.0, steepShare = 0.0;
     long checked = 0;
     for (int i = 0; i < 200000; ++i) {
         const double d = std::pow(10.0, -4.0 + 2.5 * unit(random));  // depth: 1e-4 … 0.03 of the radius
@@ -54,11 +54,21 @@ TEST(ChordErrorTest, NormalAngleBoundsEveryRayThroughASphereAndAChord) {
         const double bound = chordNormalAngle(s, d);
         ASSERT_LE(angle, bound * (1.0 + 1e-9)) << "s " << s << ", d " << d << ", angle " << angle;
         worstShare = std::max(worstShare, angle / bound);
+        // The exact form on the sphere's great circle through the ray.
+        const double onCircle = chordNormalAngleOnCircle(s, d);
+        ASSERT_LE(angle, onCircle * (1.0 + 1e-9)) << "s " << s << ", d " << d << ", angle " << angle;
+        worstOnCircle = std::max(worstOnCircle, angle / onCircle);
+        // Steep rays move their point under the surface little along it:
+        // there the exact form charges a fraction of the general one.
+        if (s > 0.9) steepShare = std::max(steepShare, onCircle / bound);
         ++checked;
     }
     EXPECT_GT(checked, 10000);
-    // Tight as well as safe: some ray comes within a few percent of it.
+    // Tight as well as safe: some ray comes within a few percent of it, and
+    // of the exact form within rounding.
     EXPECT_GT(worstShare, 0.9);
+    EXPECT_GT(worstOnCircle, 0.999);
+    EXPECT_LT(steepShare, 0.5);
 }
 
 Scene sphereScene(const std::string& light, double radius = 1.0) {
@@ -89,24 +99,6 @@ TEST(ChordErrorTest, GrowsWithTheSphereOnScreen) {
     const ChordError a = chordError(describeObject(small, small.objects[0], 512), small.objects[0].shape, 32);
     const ChordError b = chordError(describeObject(large, large.objects[0], 512), large.objects[0].shape, 32);
     EXPECT_GT(b.specular, a.specular);
-}
-
-// A cylinder seen toward its axis is seen grazing all over its side.
-TEST(ChordErrorTest, CylinderSeenTowardItsAxisIsGrazing) {
-    auto cylinder = [](double tilt) {
-        return test::sceneFrom(R"({"image": {"width": 256, "height": 256},
-            "camera": {"position": [0, 0, 4]},
-            "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
-            "objects": [{"type": "cylinder", "radius": 0.5, "height": 1,
-                         "transform": {"rotate": [)" + std::to_string(tilt) + R"(, 0, 0]},
-                         "material": {"kd": 0.8, "ks": 0.0}}]})");
-    };
-    const Scene side = cylinder(0.0), endOn = cylinder(80.0);
-    const ObjectAtView sideView = describeObject(side, side.objects[0], 512);
-    const ObjectAtView endView = describeObject(endOn, endOn.objects[0], 512);
-    EXPECT_GT(endView.grazingPixels, 10.0 * sideView.grazingPixels);
-    EXPECT_GT(chordError(endView, endOn.objects[0].shape, 32).diffuse,
-              2.0 * chordError(sideView, side.objects[0].shape, 32).diffuse);
 }
 
 // Where the ray (0, 0, −1) from `origin` meets a tessellated mesh first
@@ -211,6 +203,15 @@ TEST(ChordErrorTest, TerminatorShiftBoundsWhereEveryPixelsNormalComesFrom) {
     EXPECT_LT(terminatorShiftPixels(fineView, fine.objects[0], 12, fineView.lights[0]), terminatorEdgePixels(fineView));
 }
 
+// Diffuse and Phong highlight (§1) at a normal, seen along +z.
+double intensity(const glm::dvec3& N, const glm::dvec3& L, double kd, double ks, double n) {
+    const glm::dvec3 V(0.0, 0.0, 1.0);
+    const double NdotL = glm::dot(N, L);
+    if (NdotL <= 0.0) return 0.0;
+    const glm::dvec3 R = 2.0 * NdotL * N - L;
+    return kd * NdotL + ks * std::pow(std::max(glm::dot(R, V), 0.0), n);
+}
+
 // The whole chord bound against exact rays: a unit sphere seen
 // orthographically, lit by a directional light from several sides, its
 // diffuse and Phong highlight (§1) evaluated per pixel with the true normal
@@ -219,13 +220,6 @@ TEST(ChordErrorTest, TerminatorShiftBoundsWhereEveryPixelsNormalComesFrom) {
 // the terminator's flipped pixels (the comparison leaves them out), no pixel
 // errs more than chordError, and the worst pixel is within a few times of it.
 TEST(ChordErrorTest, WholeBoundHoldsOnExactRaysAtEveryPixel) {
-    auto intensity = [](const glm::dvec3& N, const glm::dvec3& L, double kd, double ks, double n) {
-        const glm::dvec3 V(0.0, 0.0, 1.0);
-        const double NdotL = glm::dot(N, L);
-        if (NdotL <= 0.0) return 0.0;
-        const glm::dvec3 R = 2.0 * NdotL * N - L;
-        return kd * NdotL + ks * std::pow(std::max(glm::dot(R, V), 0.0), n);
-    };
     auto onSphere = [](int x, int row) {
         const glm::dvec3 o = pixelOrigin(x, row);
         return o.x * o.x + o.y * o.y < 1.0;
@@ -274,6 +268,120 @@ TEST(ChordErrorTest, WholeBoundHoldsOnExactRaysAtEveryPixel) {
         }
     }
     EXPECT_GT(closest, 0.3);
+}
+
+// Where a ray meets a mesh first (Möller–Trumbore), with the normal
+// interpolated there: any direction, in the mesh's own frame.
+std::optional<TriangleHit> shoot(const MeshData& mesh, const glm::dvec3& origin, const glm::dvec3& direction) {
+    auto vertex = [](std::uint32_t i, const std::vector<float>& v) { return glm::dvec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); };
+    std::optional<TriangleHit> nearest;
+    double nearestT = 0.0;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const std::uint32_t* index = &mesh.indices[3 * t];
+        const glm::dvec3 a = vertex(index[0], mesh.positions), b = vertex(index[1], mesh.positions),
+                         c = vertex(index[2], mesh.positions);
+        const glm::dvec3 e1 = b - a, e2 = c - a, p = glm::cross(direction, e2);
+        const double det = glm::dot(e1, p);
+        if (std::abs(det) < 1e-15) continue;
+        const glm::dvec3 q = origin - a;
+        const double v = glm::dot(q, p) / det;
+        const glm::dvec3 r = glm::cross(q, e1);
+        const double w = glm::dot(direction, r) / det;
+        const double along = glm::dot(e2, r) / det;
+        if (v < 0.0 || w < 0.0 || v + w > 1.0 || along <= 0.0 || (nearest && along >= nearestT)) continue;
+        const double u = 1.0 - v - w;
+        const glm::dvec3 normal =
+            u * vertex(index[0], mesh.normals) + v * vertex(index[1], mesh.normals) + w * vertex(index[2], mesh.normals);
+        if (glm::length(normal) <= 0.0) continue;
+        nearest = TriangleHit{origin + along * direction, glm::normalize(normal)};
+        nearestT = along;
+    }
+    return nearest;
+}
+
+// The whole chord bound against exact rays on a cylinder, seen from its
+// side and more and more toward its axis (ψ = 60° … 12° from it), where its
+// side is seen grazing in space: its chords lie across the axis, so the
+// normal a pixel is shaded with strays from the true one only as the
+// ray's projection on the cross-section meets the circle and its chords,
+// at that projection's elevation, which the view along the axis does not
+// make grazing (ChordError.h's grazingRadiusPixels). Every pixel whose
+// 8-neighbours all meet the side, off the terminator's flipped pixels,
+// errs no more than chordError, at every tilt.
+TEST(ChordErrorTest, CylinderBoundHoldsOnExactRaysSeenTowardItsAxis) {
+    constexpr double kRadius = 0.5, kHeight = 1.6;
+    struct Lit {
+        const char* direction;
+        double kd, ks, n;
+    };
+    double closest = 0.0;
+    for (const double tilt : {30.0, 60.0, 78.0}) {
+        for (const Lit lit : {Lit{"[-1, -1, -1]", 0.6, 0.4, 8.0}, Lit{"[0.3, -0.4, -1]", 0.3, 0.7, 20.0},
+                              Lit{"[-1, 0.2, -0.2]", 1.0, 0.0, 1.0}}) {
+            for (const int level : {8, 24}) {
+                SCOPED_TRACE("tilt " + std::to_string(tilt) + ", light " + lit.direction + ", level " + std::to_string(level));
+                const Scene s = test::sceneFrom(R"({"image": {"width": 64, "height": 64},
+                    "camera": {"projection": "orthographic", "position": [0, 0, 4], "height": 2.2},
+                    "lights": [{"type": "directional", "direction": )" + std::string(lit.direction) + R"(}],
+                    "objects": [{"type": "cylinder", "radius": 0.5, "height": 1.6,
+                                 "transform": {"rotate": [)" + std::to_string(tilt) + R"(, 0, 0]},
+                                 "material": {"kd": )" + std::to_string(lit.kd) + R"(, "ks": )" + std::to_string(lit.ks) +
+                                                R"(, "shininess": )" + std::to_string(lit.n) + "}}]}");
+                const Object& object = s.objects[0];
+                const ObjectAtView view = describeObject(s, object, 512);
+                const ChordError chord = chordError(view, object.shape, level);
+                const double bound = chord.diffuse + chord.specular;
+                const glm::dvec3 L = -glm::normalize(std::get<DirectionalLight>(s.lights[0]).direction);
+                const glm::dmat4 objectFromWorld = glm::inverse(object.worldFromObject);
+                const glm::dmat3 rotation(object.worldFromObject);
+                const glm::dvec3 down = glm::normalize(glm::dmat3(objectFromWorld) * glm::dvec3(0.0, 0.0, -1.0));
+                MeshData mesh = tessellate(object.shape, level);
+                const glm::dmat4 placed = shapeFromUnit(object.shape);
+                for (std::size_t v = 0; v < mesh.positions.size(); v += 3) {
+                    const glm::dvec4 p = placed * glm::dvec4(mesh.positions[v], mesh.positions[v + 1], mesh.positions[v + 2], 1.0);
+                    for (int k = 0; k < 3; ++k) mesh.positions[v + std::size_t(k)] = float(p[k]);
+                }
+                // The true surface's first hit in the object's frame: on the
+                // side, its normal; nothing where it meets a cap first or misses.
+                auto side = [&](int x, int row) -> std::optional<glm::dvec3> {
+                    const glm::dvec3 o = glm::dvec3(objectFromWorld * glm::dvec4(pixelOrigin(x, row), 1.0));
+                    const double a = down.x * down.x + down.z * down.z, b = o.x * down.x + o.z * down.z,
+                                 c = o.x * o.x + o.z * o.z - kRadius * kRadius;
+                    if (a <= 0.0 || b * b - a * c <= 0.0) return std::nullopt;
+                    const double t = (-b - std::sqrt(b * b - a * c)) / a;
+                    const glm::dvec3 hit = o + t * down;
+                    if (std::abs(hit.y) > kHeight / 2.0) return std::nullopt;  // past the side: a cap or nothing
+                    return glm::normalize(glm::dvec3(hit.x, 0.0, hit.z));
+                };
+                double worst = 0.0;
+                long pixels = 0;
+                for (int row = 1; row < 63; ++row) {
+                    for (int x = 1; x < 63; ++x) {
+                        bool interior = true;
+                        for (int dy = -1; dy <= 1; ++dy) {
+                            for (int dx = -1; dx <= 1; ++dx) interior = interior && side(x + dx, row + dy).has_value();
+                        }
+                        if (!interior) continue;
+                        const glm::dvec3 N = glm::normalize(rotation * *side(x, row));
+                        const glm::dvec3 o = glm::dvec3(objectFromWorld * glm::dvec4(pixelOrigin(x, row), 1.0));
+                        const std::optional<TriangleHit> hit = shoot(mesh, o, down);
+                        if (!hit || std::abs(hit->normal.y) > 0.5) continue;  // a cap's triangle: beside the rim
+                        const glm::dvec3 shaded = glm::normalize(rotation * hit->normal);
+                        if ((glm::dot(N, L) > 0.0) != (glm::dot(shaded, L) > 0.0)) continue;
+                        ++pixels;
+                        worst = std::max(worst, std::abs(intensity(shaded, L, lit.kd, lit.ks, lit.n) -
+                                                         intensity(N, L, lit.kd, lit.ks, lit.n)));
+                    }
+                }
+                ASSERT_GT(pixels, 100);
+                EXPECT_LE(worst, bound) << "bound " << bound * 255.0 << "/255";
+                closest = std::max(closest, worst / bound);
+            }
+        }
+    }
+    // Within a few times of the worst pixel, most closely at the most
+    // grazing tilt (0.28 of the bound there; 0.01 … 0.2 elsewhere).
+    EXPECT_GT(closest, 0.25);
 }
 
 }  // namespace
