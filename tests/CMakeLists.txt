@@ -68,6 +68,7 @@ add_executable(phongd_core_tests
   HighlightResolutionTest.cpp
   MeshFactsTest.cpp
   RandomScenesTest.cpp
+  LightAddedTest.cpp
   RandomScenes.cpp
   LimitTableTest.cpp
   SceneNamesTest.cpp
