@@ -226,24 +226,34 @@ TEST(ChordErrorTest, WholeBoundHoldsOnExactRaysAtEveryPixel) {
     };
     double closest = 0.0;
     struct Lit {
-        const char* direction;
+        std::vector<std::string> directions;  // one directional light each
         double kd, ks, n;
     };
-    // From the eye's side, from the side, from behind (the highlight's flank at the rim).
-    for (const Lit lit : {Lit{"[-1, -1, -1]", 0.6, 0.4, 8.0}, Lit{"[1, 0.3, 0.4]", 0.6, 0.4, 8.0},
-                          Lit{"[-0.2, 0.5, -1]", 0.0, 1.0, 30.0}, Lit{"[-0.6, 0.3, 1]", 0.0, 1.0, 4.0}}) {
+    // From the eye's side, from the side, from behind (the highlight's flank
+    // at the rim); and two at once whose worst pixels lie at different
+    // elevations (the diffuse's at the rim, the highlight's flank further
+    // in), where each light's part must be charged at every elevation.
+    for (const Lit& lit : {Lit{{"[-1, -1, -1]"}, 0.6, 0.4, 8.0}, Lit{{"[1, 0.3, 0.4]"}, 0.6, 0.4, 8.0},
+                           Lit{{"[-0.2, 0.5, -1]"}, 0.0, 1.0, 30.0}, Lit{{"[-0.6, 0.3, 1]"}, 0.0, 1.0, 4.0},
+                           Lit{{"[1, 0.1, 0.05]", "[-0.3, -0.2, -1]"}, 0.7, 0.6, 12.0}}) {
+        std::string lights, names;
+        for (const std::string& direction : lit.directions) {
+            lights += (lights.empty() ? "" : ", ") + std::string(R"({"type": "directional", "direction": )") + direction + "}";
+            names += " " + direction;
+        }
         for (int level : {12, 24, 48}) {
-            SCOPED_TRACE(std::string("light ") + lit.direction + ", level " + std::to_string(level));
+            SCOPED_TRACE("lights" + names + ", level " + std::to_string(level));
             const Scene s = test::sceneFrom(R"({"image": {"width": 64, "height": 64},
                 "camera": {"projection": "orthographic", "position": [0, 0, 4], "height": 2.2},
-                "lights": [{"type": "directional", "direction": )" + std::string(lit.direction) + R"(}],
+                "lights": [)" + lights + R"(],
                 "objects": [{"type": "sphere", "radius": 1, "material": {"kd": )" + std::to_string(lit.kd) +
                                             R"(, "ks": )" + std::to_string(lit.ks) + R"(, "shininess": )" +
                                             std::to_string(lit.n) + "}}]}");
             const ObjectAtView view = describeObject(s, s.objects[0], 512);
             const ChordError chord = chordError(view, s.objects[0].shape, level);
             const double bound = chord.diffuse + chord.specular;
-            const glm::dvec3 L = -glm::normalize(std::get<DirectionalLight>(s.lights[0]).direction);
+            std::vector<glm::dvec3> toLights;
+            for (const Light& light : s.lights) toLights.push_back(-glm::normalize(std::get<DirectionalLight>(light).direction));
             const MeshData mesh = tessellate(s.objects[0].shape, level);
             double worst = 0.0;
             for (int row = 1; row < 63; ++row) {
@@ -256,12 +266,18 @@ TEST(ChordErrorTest, WholeBoundHoldsOnExactRaysAtEveryPixel) {
                     const glm::dvec3 o = pixelOrigin(x, row);
                     const glm::dvec3 N(o.x, o.y, std::sqrt(1.0 - o.x * o.x - o.y * o.y));
                     const std::optional<TriangleHit> hit = shootDown(mesh, o);
-                    if (!hit || (glm::dot(N, L) > 0.0) != (glm::dot(hit->normal, L) > 0.0)) continue;
-                    worst = std::max(worst, std::abs(intensity(hit->normal, L, lit.kd, lit.ks, lit.n) - intensity(N, L, lit.kd, lit.ks, lit.n)));
+                    if (!hit) continue;
+                    double error = 0.0;
+                    bool flipped = false;
+                    for (const glm::dvec3& L : toLights) {
+                        flipped = flipped || (glm::dot(N, L) > 0.0) != (glm::dot(hit->normal, L) > 0.0);
+                        error += intensity(hit->normal, L, lit.kd, lit.ks, lit.n) - intensity(N, L, lit.kd, lit.ks, lit.n);
+                    }
+                    if (!flipped) worst = std::max(worst, std::abs(error));
                 }
             }
             EXPECT_LE(worst, bound) << "bound " << bound * 255.0 << "/255";
-            // Within a few times of the worst pixel everywhere (0.21 … 0.42 of
+            // Within a few times of the worst pixel everywhere (0.23 … 0.64 of
             // the bound here): what is left is the worst case met on no one pixel.
             EXPECT_GT(worst, 0.15 * bound) << "bound " << bound * 255.0 << "/255";
             closest = std::max(closest, worst / bound);
