@@ -40,6 +40,14 @@ namespace phongd {
 // and a triangle's plane tilted against it may be crossed anywhere along its
 // path through the surface: up to 2·asin s, the whole path.)
 //
+// On a sphere the ray, P and the centre lie in one plane, where the surface is
+// a circle and the point the ray reaches at the depth d is known exactly
+// (chordNormalAngleOnCircle): a steep ray's lies almost straight under P, and
+// its normal turn is d·√(1 − s²)/s, not d/s. A circular cylinder's triangles
+// are strips along its axis, so ray, surface and triangles meet as their
+// projections on the cross-section do: the same circle, at the elevation of
+// the ray's projection (grazingRadiusPixels).
+//
 // What that normal turn φ costs in intensity: the diffuse term max(N·L, 0)
 // changes by at most φ (its slope per radian is at most 1); the specular lobe
 // max(R·V, 0)^n by at most 2φ (R turns twice as fast as N) times the lobe's
