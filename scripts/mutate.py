@@ -326,11 +326,7 @@ MUTATIONS = [
     # is left out: on the random and swept scenes the changes it shrinks stay at
     # their cap of 1, so no test sees it; it would only loosen nothing.
     # --- s8-B ---
-    # chord_last_light_only (a light's part at an elevation the last light's
-    # alone) and chord_bound_not_carried_up (a light left out of the
-    # elevations above its growth) are left out: run, neither is caught,
-    # since the summed bound holds every exact ray with 2.4–5× to spare; a
-    # test that the bound never falls when a light is added would see them.
+    # chord_last_light_only and chord_bound_not_carried_up: see s9-B below.
     m("terminator_not_a_light_edge", "reference/ReferenceRenderer.cpp",
       "return !litAtCentre.empty() && ((litAtCentre", "return false && ((litAtCentre",
       "the pixels beside the terminator under a highlight measured as interior, not left out as a light's edge"),
@@ -347,6 +343,23 @@ MUTATIONS = [
     m("silhouette_beyond_frame_ignored", "reference/ReferenceRenderer.cpp",
       "    if (objectBeyondFrame.empty()) return mask;", "    if (true || objectBeyondFrame.empty()) return mask;",
       "a silhouette just outside the frame not left out of the border pixels beside it"),
+    # --- s9-B ---
+    # chord_bound_not_carried_up (a light left out of the elevations above
+    # its growth) is left out: run, not caught. No test can see it: each
+    # light's part is the same with or without it up to its last elevation,
+    # so an added light still only adds (LightAddedTest), and the largest
+    # sum over elevations it drops is within 2 % of the whole (2.28 against
+    # 2.33/255 on the two-light case of the sphere's exact-ray test).
+    # cylinder_tube_seen_halved (a circular cylinder's cross-section taken
+    # as a tube of half its pixels) is left out: run, not caught, since
+    # the exact rays at a cylinder come to 0.28 of the bound at the most and
+    # halving the tube lowers it by about 1/√2.
+    m("chord_last_light_only", "plan/ChordError.cpp",
+      "atStep[j].diffuse += diffuse;", "atStep[j].diffuse = diffuse;",
+      "the chord's diffuse part at an elevation the last light's alone, not every light's summed"),
+    m("chord_circle_turn_shrunk", "plan/ChordError.cpp",
+      "return std::atan2(u * c, 1.0 - u * s);", "return std::atan2(u * c * c, 1.0 - u * s);",
+      "the exact normal turn on a circle shrunk once more by the cosine of the ray's elevation"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
