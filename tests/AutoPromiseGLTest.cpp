@@ -262,7 +262,9 @@ TEST_P(TerminatorStepGLTest, TheHighlightsStepAtTheTerminatorIsALightEdge) {
         EXPECT_GE(fixed.plan.predictedError, fixed.interior.maxError)
             << "predicted " << fixed.plan.predictedError * 255.0 << "/255, measured " << fixed.interior.maxError * 255.0
             << "/255; plan " << fixed.plan.header();
-        if (level >= 32) EXPECT_LT(fixed.plan.predictedError, 0.25 * step) << "the step charged at a fine level";
+        if (level >= 32) {
+            EXPECT_LT(fixed.plan.predictedError, 0.25 * step) << "the step charged at a fine level";
+        }
     }
 
     // On auto, a plan that promises the budget must meet it; the coarser
