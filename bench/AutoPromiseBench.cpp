@@ -20,6 +20,7 @@
 // cases, the measured value taken as at least 0.01/255 (a frame that matches
 // the reference to 1e-7 would otherwise make any prediction infinitely loose).
 #include "AutoPromiseCase.h"
+#include "FrameAnalysis.h"
 #include "FrameMemory.h"
 #include "ImageCompare.h"
 #include "RenderError.h"
@@ -58,6 +59,9 @@ Json summary(const std::vector<double>& values) {
             {"count", values.size()}};
 }
 
+// A frame's draw and readback: the GL work, the same for auto and a fixed
+// setting that makes the same choices. The plan, made before the clock starts,
+// is timed apart (planning_ms), since auto's search is dearer than a fixed one's.
 double frameMs(GLRenderer& renderer, const Scene& scene) {
     FrameTimings timings;
     renderer.render(scene, Readback::ForOutput, &timings);
@@ -141,6 +145,47 @@ bool hasAreaLight(const Scene& scene) {
                        [](const Light& l) { return std::holds_alternative<AreaLight>(l); });
 }
 
+// The error model's largest term at the object it predicts worst in a plan:
+// "area" (the area lights' at it), or the object's own chord, method or fixed term.
+std::string largestTerm(const Scene& scene, const FrameAnalysis& analysis, const ScenePlan& plan) {
+    std::size_t worst = 0;
+    for (std::size_t o = 0; o < plan.objects.size(); ++o) {
+        if (plan.objects[o].visible && plan.objects[o].predictedError > plan.objects[worst].predictedError) worst = o;
+    }
+    const ObjectPlan& entry = plan.objects[worst];
+    const ErrorTerms terms = errorTerms(analysis.objects[worst].view, scene.objects[worst], entry.method, entry.level);
+    const std::pair<double, const char*> named[] = {
+        {entry.areaLightError, "area"},          {terms.chordDiffuse, "chord_diffuse"},
+        {terms.chordSpecular, "chord_specular"}, {terms.methodDiffuse, "method_diffuse"},
+        {terms.methodSpecular, "method_specular"}, {terms.fixed, "fixed"}};
+    const auto largest = std::max_element(std::begin(named), std::end(named));
+    return "/objects/" + std::to_string(worst) + " " + largest->second;
+}
+
+// Why auto costs more than the fixed setting, where it does by over 1.25×:
+//  (d) "noise": timed again, in turn, the ratio is within 1.25×;
+//  (a) "error_model": the fixed setting's own prediction is over the budget, so
+//      auto could not choose it (the term named is the largest at the worst object);
+//  (b) "cost_model": the estimate ranks auto's plan cheaper than the fixed one;
+//  (c) "planner": the fixed setting is predicted within the budget and
+//      estimated cheaper, and auto chose a dearer plan all the same.
+// Predicted errors and estimates are the planner's own (planFrame).
+void explainRatio(GLRenderer& renderer, const Scene& scene, const Scene& fixed, double budget, int repeats, Json& row) {
+    const PlannedFrame autoFrame = planFrame(scene, Limits{});
+    const PlannedFrame fixedFrame = planFrame(fixed, Limits{});
+    row["auto_planning_ms"] = autoFrame.plan.planningMs;
+    row["auto_estimate_ms"] = autoFrame.cost.glMs;
+    row["fixed_estimate_ms"] = fixedFrame.cost.glMs;
+    row["fixed_predicted_255"] = fixedFrame.plan.predictedError * 255.0;
+    if (row["ratio"].get<double>() <= 1.25) return;
+    const auto [autoMs, fixedMs] = alternatedMedianMs(renderer, scene, fixed, repeats);
+    row["ratio_again"] = autoMs / fixedMs;
+    if (autoMs / fixedMs <= 1.25) row["why"] = "noise";
+    else if (fixedFrame.plan.predictedError > budget) row["why"] = "error_model " + largestTerm(fixed, fixedFrame.analysis, fixedFrame.plan);
+    else if (autoFrame.cost.glMs < fixedFrame.cost.glMs) row["why"] = "cost_model";
+    else row["why"] = "planner";
+}
+
 // Auto's frame against the cheapest fixed setting within the budget, both timed here.
 Json costCase(GLRenderer& renderer, const test::RandomScene& random, int repeats) {
     const Scene scene = *parseScene(random.json, Limits{}).scene;
@@ -187,6 +232,7 @@ Json costCase(GLRenderer& renderer, const test::RandomScene& random, int repeats
     row["fixed"] = bestName;
     row["fixed_ms"] = fixedMs;
     row["ratio"] = autoMs / fixedMs;
+    explainRatio(renderer, scene, *best, random.budget, repeats, row);
     return row;
 }
 
@@ -259,6 +305,7 @@ int main(int argc, char** argv) {
     Json cost = Json::array();
     std::vector<double> ratios;
     long over125 = 0, noFixed = 0, autoOver = 0;
+    Json reasons = Json::object();  // the over-1.25× scenes by explainRatio's class
     for (long i = 0; i < costScenes; ++i) {
         Json row = costCase(renderer, test::randomScene(firstSeed + std::uint64_t(i)), repeats);
         // Only where auto meets its budget: a frame that breaks it is cheap for the wrong reason.
@@ -268,6 +315,10 @@ int main(int argc, char** argv) {
         } else if (row.contains("ratio")) {
             ratios.push_back(row["ratio"].get<double>());
             over125 += ratios.back() > 1.25;
+            if (row.contains("why")) {
+                const std::string why = row["why"].get<std::string>();
+                reasons[why.substr(0, why.find(' '))] = reasons.value(why.substr(0, why.find(' ')), 0) + 1;
+            }
         } else {
             ++noFixed;
         }
@@ -294,7 +345,7 @@ int main(int argc, char** argv) {
     out["first_broken"] = brokenCases;
     out["first_false_alarms"] = falseAlarmCases;
     out["cost"] = {{"scenes", costScenes}, {"auto_over_its_budget", autoOver}, {"no_fixed_setting_meets", noFixed},
-                   {"auto_over_cheapest_fixed", summary(ratios)}, {"over_1_25x", over125}, {"rows", cost}};
+                   {"auto_over_cheapest_fixed", summary(ratios)}, {"over_1_25x", over125}, {"over_1_25x_why", reasons}, {"rows", cost}};
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
 }
