@@ -20,6 +20,7 @@
 // cases, the measured value taken as at least 0.01/255 (a frame that matches
 // the reference to 1e-7 would otherwise make any prediction infinitely loose).
 #include "AutoPromiseCase.h"
+#include "FixedSetting.h"
 #include "FrameAnalysis.h"
 #include "FrameMemory.h"
 #include "ImageCompare.h"
@@ -99,20 +100,6 @@ std::pair<double, double> alternatedMedianMs(GLRenderer& renderer, const Scene& 
         secondTotal += second.back();
     }
     return {quantile(first, 0.5), quantile(second, 0.5)};
-}
-
-// One method, one level and (with area lights) one sample count for the whole scene.
-Scene withFixed(Scene scene, ShadingMethod method, int level, int samples) {
-    scene.render.shading = method;
-    scene.render.tessellation = level;
-    for (Object& o : scene.objects) {
-        o.shading.reset();
-        o.tessellation.reset();
-    }
-    for (Light& light : scene.lights) {
-        if (auto* area = std::get_if<AreaLight>(&light)) area->samples = samples;
-    }
-    return scene;
 }
 
 // The promise's counts over one class of cases: all of them, or the area-lit ones alone.
@@ -205,7 +192,7 @@ Json costCase(GLRenderer& renderer, const test::RandomScene& random, int repeats
         for (int m : samples) {
             // The coarsest level that meets the budget: finer ones cost more.
             for (int level : kLevels) {
-                Scene fixed = withFixed(scene, method, level, m);
+                Scene fixed = bench::withFixedSetting(scene, method, level, m);
                 double error = 0.0;
                 try {
                     error = compareImages(renderer.render(fixed, Readback::Float), reference.image, &mask).maxError;

@@ -60,6 +60,12 @@ add_executable(phongd_auto_promise_bench AutoPromiseBench.cpp ${PROJECT_SOURCE_D
 target_link_libraries(phongd_auto_promise_bench PRIVATE phongd::renderer phongd_warnings)
 target_include_directories(phongd_auto_promise_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
+# The GL cost model's calibration frames (bench/cost_fit.py fits plan/GlCostConstants.h on them).
+# Run: build/bench/phongd_cost_fit_bench [--scenes 40] [--seed S] [--repeats 5] > frames.jsonl
+add_executable(phongd_cost_fit_bench CostFitBench.cpp ${PROJECT_SOURCE_DIR}/tests/RandomScenes.cpp)
+target_link_libraries(phongd_cost_fit_bench PRIVATE phongd::renderer phongd_warnings)
+target_include_directories(phongd_cost_fit_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
 # The area-light term's calibration sweep over random scenes (bench/area_light_fit.py fits on it).
 # Run: build/bench/phongd_area_light_sweep [--scenes 200] [--seed S] > sweep.jsonl
 add_executable(phongd_area_light_sweep AreaLightSweep.cpp ${PROJECT_SOURCE_DIR}/tests/RandomScenes.cpp)

@@ -1,6 +1,7 @@
 #include "CostEstimate.h"
 
 #include "FrameAnalysis.h"
+#include "GlCostConstants.h"
 
 #include "RenderError.h"
 #include "AreaLightSampling.h"
@@ -19,22 +20,6 @@
 namespace phongd {
 
 namespace {
-
-// Measured on a 2-core llvmpipe machine (LLVM 15, 256-bit; docs/programs.md
-// has the scenes and how): one render worker, LP_NUM_THREADS = 2.
-constexpr double kFragmentNs = 12.0;       // a shaded, depth-tested pixel-layer, lights aside
-constexpr double kFragmentLightNs = 7.0;   // one light evaluation in a Phong fragment
-constexpr double kVertexLightNs = 3.0;     // one light evaluation at a Gouraud or flat vertex
-constexpr double kTriangleNs = 45.0;       // set-up, binning and the vertex shader's fixed part
-constexpr double kPixelNs = 8.0;           // clear, resolve and readback of a pixel
-// A mesh's parts and textures (measured with bench/CostBench.cpp on OBJ file
-// sets, docs/programs.md): a draw call and its uniforms per part after the
-// first; a textured part's texture uploaded (the GL path uploads it for each
-// part, each frame), per texel; a fragment that samples a texture, beyond an
-// untextured one's.
-constexpr double kPartNs = 2000.0;
-constexpr double kTexelUploadNs = 1.0;
-constexpr double kTexturedFragmentNs = 2.0;
 
 // The reference, per core: a pixel's fixed cost (its centre ray, the
 // silhouette data), a ray's, its test against one primitive (a mesh: per BVH
@@ -138,13 +123,60 @@ int lightEvaluations(const Light& light, std::size_t index, const ScenePlan& pla
     return std::holds_alternative<AreaLight>(light) ? plan.areaSamples(index) : 1;
 }
 
+GlWork objectGlWork(double pixels, ShadingMethod method, long long triangles, double evaluations) {
+    GlWork work;
+    work.draws = 1.0;
+    work.fragments = pixels;
+    work.triangles = double(triangles);
+    // Vertex shader runs: a flat form has three vertices of its own a
+    // triangle; a shared one about one for two triangles, but llvmpipe's
+    // vertex cache spares few re-runs: on the calibration frames Gouraud at
+    // level 128 under a 64-point light costs 0.21 to 0.78 (median 0.37) of
+    // flat's, about one run a triangle.
+    work.vertices = (method == ShadingMethod::Flat ? 3.0 : 1.0) * double(triangles);
+    if (method == ShadingMethod::Phong) {
+        work.fragmentLightEvaluations = pixels * evaluations;
+        // The fragments a triangle's edges add, where it covers pixels at all
+        // (a triangle smaller than a pixel mostly covers none): about its front
+        // half of the triangles, at most one for each pixel.
+        work.triangleLightEvaluations = std::min(double(triangles) / 2.0, pixels) * evaluations;
+    } else {
+        work.vertexLightEvaluations = work.vertices * evaluations;
+    }
+    return work;
+}
+
+double glWorkNs(const GlWork& work) {
+    return kFrameNs * work.frames + kPixelNs * work.pixels + kDrawNs * work.draws + kFragmentNs * work.fragments +
+           kFragmentLightNs * work.fragmentLightEvaluations + kTriangleLightNs * work.triangleLightEvaluations +
+           kTriangleNs * work.triangles + kVertexNs * work.vertices + kVertexLightNs * work.vertexLightEvaluations;
+}
+
+GlWork& GlWork::operator+=(const GlWork& other) {
+    frames += other.frames;
+    pixels += other.pixels;
+    draws += other.draws;
+    fragments += other.fragments;
+    fragmentLightEvaluations += other.fragmentLightEvaluations;
+    triangleLightEvaluations += other.triangleLightEvaluations;
+    triangles += other.triangles;
+    vertices += other.vertices;
+    vertexLightEvaluations += other.vertexLightEvaluations;
+    return *this;
+}
+
 ObjectCost objectGlCost(const Object& object, double pixels, ShadingMethod method, long long triangles,
                         double evaluations) {
-    const bool perFragment = method == ShadingMethod::Phong;
-    const double fragmentNs = pixels * (kFragmentNs + (perFragment ? kFragmentLightNs * evaluations : 0.0));
-    const double vertexNs = double(triangles) * (kTriangleNs + (perFragment ? 0.0 : 3.0 * kVertexLightNs * evaluations));
+    const GlWork work = objectGlWork(pixels, method, triangles, evaluations);
+    // The fragment side (with the draw call's fixed part) and the vertex side,
+    // apart: a frame drawn in bands redoes the vertex side in each (GLRenderer.cpp).
+    const double fragmentNs = kDrawNs * work.draws + kFragmentNs * work.fragments +
+                              kFragmentLightNs * work.fragmentLightEvaluations +
+                              kTriangleLightNs * work.triangleLightEvaluations;
+    const double vertexNs = kTriangleNs * work.triangles + kVertexNs * work.vertices + kVertexLightNs * work.vertexLightEvaluations;
     const double partNs = partsAndTexturesNs(object, pixels);
     ObjectCost cost;
+    cost.work = work;
     cost.vertexMs = vertexNs * 1e-6;
     cost.fragmentMs = fragmentNs * 1e-6;
     cost.partMs = partNs * 1e-6;
@@ -207,6 +239,7 @@ CostEstimate estimateCost(const Scene& scene, const FrameAnalysis& analysis, con
         coverage += std::min(pixels / cost.pixels, 1.0);
 
         const ObjectCost drawn = objectGlCost(object, pixels, plan.objects[i].method, triangles, evaluations);
+        cost.work += drawn.work;
         cost.objectVertexMs[i] = drawn.vertexMs;
         cost.objectGlMs[i] = drawn.totalMs;
         cost.glPartMs += drawn.partMs;
@@ -218,7 +251,9 @@ CostEstimate estimateCost(const Scene& scene, const FrameAnalysis& analysis, con
         }
         rayObjectNs += kRayObjectNs * rayTests(object.shape, triangles);
     }
-    cost.glMs = cost.glFragmentMs + cost.glVertexMs + cost.glPartMs + cost.pixels * kPixelNs * 1e-6;
+    cost.work.frames = 1.0;
+    cost.work.pixels = cost.pixels;
+    cost.glMs = glWorkNs(cost.work) * 1e-6 + cost.glPartMs;
 
     // The pointer names what to reduce: the triangles where they dominate,
     // else the area light with the most samples where lights dominate the

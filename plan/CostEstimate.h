@@ -8,8 +8,9 @@
 //    beyond kHopelessFactor × the time left), before any work is done;
 //  - sizing the chunks a frame is drawn in, so that a render checks its
 //    control about every kChunkMs however heavy the scene.
-// An estimate, not a promise: it errs low rather than high, so an ordinary
-// scene is never refused, and the chunks bound a scene it underrates.
+// An estimate, not a promise: fitted on measured frames to err as often low
+// as high (GlCostConstants.h); the refusal's factor and floor keep an
+// ordinary scene far from refused, and the chunks bound a scene it underrates.
 #include "Admission.h"
 #include "Limits.h"
 #include "Planner.h"
@@ -23,6 +24,29 @@
 
 namespace phongd {
 
+// The GL work of a frame or of one object in it, counted: what the cost
+// model's constants (GlCostConstants.h) price, and what bench/cost_fit.py
+// fits them on. Evaluations count an area light's samples.
+struct GlWork {
+    double frames = 0.0;
+    double pixels = 0.0;  // the image's: cleared, resolved, read back
+    double draws = 0.0;   // objects drawn
+    double fragments = 0.0;
+    double fragmentLightEvaluations = 0.0;  // Phong: fragments × light evaluations
+    // Phong: light evaluations in the fragments triangles' edges add.
+    // llvmpipe shades whole 2×2 quads, so each triangle that covers pixels
+    // shades more than it covers: a sphere's Phong frame at level 128 costs
+    // some 3 to 4 times its level-4 one under a 64-point light, on the same pixels.
+    double triangleLightEvaluations = 0.0;
+    double triangles = 0.0;
+    double vertices = 0.0;                // vertex shader runs
+    double vertexLightEvaluations = 0.0;  // flat and Gouraud: vertices × light evaluations
+    GlWork& operator+=(const GlWork& other);
+};
+
+// The nanoseconds the constants give `work` (parts and textures aside).
+double glWorkNs(const GlWork& work);
+
 // Work predicted for one frame. GL figures are one worker's wall time on
 // llvmpipe; the reference figure is for `threads` cores.
 struct CostEstimate {
@@ -30,6 +54,7 @@ struct CostEstimate {
     double fragments = 0.0;      // rasterised pixel-layers: pixels × overdraw, MSAA not counted
     double lightEvaluations = 0.0;  // per lit point: point, directional, spot lights count 1, an area light its samples
     long long triangles = 0;
+    GlWork work;  // what glMs prices, parts and textures aside
 
     double glFragmentMs = 0.0;
     double glVertexMs = 0.0;
@@ -68,6 +93,7 @@ int lightEvaluations(const Light& light, std::size_t index, const ScenePlan& pla
 // parts and textures; `lightEvaluations` counts an area light's samples. The
 // planner prices its choices with it, estimateCost sums it.
 struct ObjectCost {
+    GlWork work;
     double vertexMs = 0.0;
     double totalMs = 0.0;  // vertex, fragment, parts
     double partMs = 0.0;
@@ -75,6 +101,8 @@ struct ObjectCost {
 };
 ObjectCost objectGlCost(const Object& object, double pixels, ShadingMethod method, long long triangles,
                         double lightEvaluations);
+// The work objectGlCost prices, parts and textures aside.
+GlWork objectGlWork(double pixels, ShadingMethod method, long long triangles, double lightEvaluations);
 
 // Pixels the object may cover, each layer counted: from its bounding
 // sphere's projection (the whole image where the camera is in it or near),

@@ -89,6 +89,8 @@ target_compile_definitions(phongd_core_tests PRIVATE PHONGD_GOLDEN_DIR="${CMAKE_
 target_sources(phongd_core_tests PRIVATE GltfEmitTest.cpp)
 # Work shared with helper threads: the long arrays' reads and hashes.
 target_sources(phongd_core_tests PRIVATE HelperThreadsTest.cpp)
+# The GL cost estimate's order of a frame's choices, as measured (CostEstimate.h).
+target_sources(phongd_core_tests PRIVATE CostRankingTest.cpp)
 phongd_add_gtest_shards(NAME CoreTests TARGET phongd_core_tests SHARDS 2)
 
 # The unit tests of the stages above: image encoding and comparison, the

@@ -80,12 +80,16 @@ TEST(CostControlTest, TheEstimateGrowsWithPixelsLightsAndTriangles) {
         "render": {"tessellation": 512, "shading": "gouraud"}})");
     const Limits limits;
     const CostEstimate base = estimateCost(small, limits);
-    EXPECT_GT(estimateCost(large, limits).glMs, 32 * base.glMs);
+    // 64 times the pixels; the frame's fixed part and the sphere's 2,048
+    // triangles, which do not grow with the image, are about half of the
+    // small frame (plan/GlCostConstants.h), so over 16 times, not 64.
+    EXPECT_GT(estimateCost(large, limits).glMs, 16 * base.glMs);
     EXPECT_GT(estimateCost(lit, limits).glMs, 10 * base.glMs);
     EXPECT_EQ(estimateCost(lit, limits).glPointer, "/lights/0/samples");
     EXPECT_GT(estimateCost(fine, limits).glMs, 10 * base.glMs);
     EXPECT_EQ(estimateCost(fine, limits).glPointer, "/objects/0");
-    EXPECT_EQ(base.glPointer, "/image");
+    // At 2048² the pixels dominate (at 256² the sphere's triangles are as dear).
+    EXPECT_EQ(estimateCost(large, limits).glPointer, "/image");
     // Nothing in view costs nothing but the image itself.
     const Scene behind = test::sceneFrom(R"({"objects": [{"type": "sphere", "center": [0, 0, 10]}]})");
     EXPECT_EQ(estimateCost(behind, limits).triangles, 0);
