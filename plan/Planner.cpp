@@ -61,6 +61,74 @@ void warnAboutHighlight(ScenePlan& plan, const ObjectAtView& view, const Object&
     plan.warnings.push_back(text);
 }
 
+// The area lights were given half the budget before the objects were
+// planned; where the objects took less than the other half, each auto area
+// light is halved while every visible object, its own predicted error kept,
+// stays within the budget with all the area lights' errors at it. Fewer
+// points are cheaper for every method, and no object's choice changes.
+void returnUnusedBudgetToAreaLights(const Scene& scene, const FrameAnalysis& analysis, ScenePlan& plan) {
+    const bool anyChosen = std::any_of(plan.areaLights.begin(), plan.areaLights.end(),
+                                       [](const AreaLightPlan& area) { return area.chosen; });
+    if (!plan.withinBudget || !anyChosen) return;
+    Scene planned = scene;
+    for (const AreaLightPlan& area : plan.areaLights) std::get<AreaLight>(planned.lights[area.light]).samples = area.samples;
+    auto withinBudget = [&] {
+        for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+            if (!analysis.objects[o].visible) continue;
+            double error = plan.objects[o].predictedError - plan.objects[o].areaLightError;
+            for (const AreaLightPlan& area : plan.areaLights) {
+                const AreaLight& light = std::get<AreaLight>(planned.lights[area.light]);
+                error += predictAreaLightError(planned, light, *light.samples, scene.objects[o]);
+            }
+            if (error > plan.budget) return false;
+        }
+        return true;
+    };
+    for (bool halved = true; halved;) {
+        halved = false;
+        for (AreaLightPlan& area : plan.areaLights) {
+            auto& light = std::get<AreaLight>(planned.lights[area.light]);
+            if (!area.chosen || *light.samples / 2 < kFewestAutoSamples) continue;
+            light.samples = *light.samples / 2;
+            if (withinBudget()) {
+                halved = true;
+            } else {
+                light.samples = *light.samples * 2;
+            }
+        }
+    }
+    // The plan's errors and costs at the samples kept.
+    double evaluations = 0.0;
+    for (AreaLightPlan& area : plan.areaLights) {
+        const AreaLight& light = std::get<AreaLight>(planned.lights[area.light]);
+        area.samples = *light.samples;
+        double worst = 0.0;
+        for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+            if (analysis.objects[o].visible) worst = std::max(worst, predictAreaLightError(planned, light, area.samples, scene.objects[o]));
+        }
+        area.predictedError = worst;
+    }
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) evaluations += lightEvaluations(scene.lights[i], i, plan);
+    plan.predictedError = 0.0;
+    plan.predictedCostMs = 0.0;
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+        ObjectPlan& entry = plan.objects[o];
+        if (!analysis.objects[o].visible) continue;
+        double areaError = 0.0;
+        for (const AreaLightPlan& area : plan.areaLights) {
+            const AreaLight& light = std::get<AreaLight>(planned.lights[area.light]);
+            areaError += predictAreaLightError(planned, light, area.samples, scene.objects[o]);
+        }
+        entry.predictedError += areaError - entry.areaLightError;
+        entry.areaLightError = areaError;
+        entry.predictedCostMs = objectGlCost(scene.objects[o], analysis.objects[o].pixels, entry.method,
+                                             triangleCount(scene.objects[o].shape, entry.level), evaluations)
+                                    .totalMs;
+        plan.predictedCostMs += entry.predictedCostMs;
+        plan.predictedError = std::max(plan.predictedError, entry.predictedError);
+    }
+}
+
 }  // namespace
 
 int ScenePlan::areaSamples(std::size_t light) const {
@@ -238,6 +306,7 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
         }
         plan.objects.push_back(entry);
     }
+    returnUnusedBudgetToAreaLights(scene, analysis, plan);
     plan.planningMs = millisecondsBetween(start, std::chrono::steady_clock::now());
     return plan;
 }

@@ -67,6 +67,30 @@ TEST(PlannerTest, AreaLightSamplesFollowTheBudget) {
     EXPECT_LE(tight.areaLights[0].samples, Limits{}.maxAreaLightSamples);
 }
 
+// An auto area light takes what budget the objects leave: a plane drawn
+// Phong at level 1 predicts almost no error of its own, so the light gets
+// the fewest points whose error, with the plane's, is within the budget;
+// half as many would not be, the plane's choice kept.
+TEST(PlannerTest, AreaLightsTakeTheBudgetTheObjectsLeave) {
+    for (double budget255 : {2.0, 8.0}) {  // at 0.5/255 the light's most points are not enough
+        Scene scene = sceneFrom(readScene("area_rect_plane"));
+        scene.render.maxError = budget255 / 255.0;
+        const ScenePlan plan = planScene(scene, Limits{});
+        ASSERT_EQ(plan.areaLights.size(), 1u);
+        ASSERT_TRUE(plan.withinBudget) << budget255;
+        EXPECT_LE(plan.predictedError, scene.render.maxError) << budget255;
+        const int samples = plan.areaLights[0].samples;
+        ASSERT_GE(samples / 2, 4) << budget255 << ": no fewer points to try";
+        for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+            scene.objects[o].shading = plan.objects[o].method;
+            scene.objects[o].tessellation = TessellationLevel{plan.objects[o].level};
+        }
+        std::get<AreaLight>(scene.lights[std::size_t(plan.areaLights[0].light)]).samples = samples / 2;
+        EXPECT_GT(planScene(scene, Limits{}).predictedError, scene.render.maxError)
+            << budget255 << "/255: " << samples / 2 << " points would do";
+    }
+}
+
 // A mesh with its own normals is planned on the largest angle between two
 // vertex normals of one triangle: the error terms and the highlight's
 // resolution are sized by it, so the prediction must be that angle, not a
