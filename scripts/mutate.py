@@ -347,6 +347,21 @@ MUTATIONS = [
     m("silhouette_beyond_frame_ignored", "reference/ReferenceRenderer.cpp",
       "    if (objectBeyondFrame.empty()) return mask;", "    if (true || objectBeyondFrame.empty()) return mask;",
       "a silhouette just outside the frame not left out of the border pixels beside it"),
+    # --- s9-C ---
+    m("cost_phong_lights_once_a_fragment", "plan/CostEstimate.cpp",
+      "work.fragmentLightEvaluations = pixels * evaluations;", "work.fragmentLightEvaluations = pixels;",
+      "the GL estimate counts one light evaluation a Phong fragment, whatever the lights and area points"),
+    m("cost_edge_quads_left_out", "plan/CostEstimate.cpp",
+      "work.triangleLightEvaluations = std::min(double(triangles) / 2.0, pixels) * evaluations;",
+      "work.triangleLightEvaluations = 0.0;",
+      "the GL estimate leaves out the fragments a Phong triangle's edges add"),
+    m("cost_triangles_free", "plan/CostEstimate.cpp",
+      "kTriangleNs * work.triangles + kVertexNs * work.vertices + kVertexLightNs * work.vertexLightEvaluations;\n}",
+      "kVertexNs * work.vertices + kVertexLightNs * work.vertexLightEvaluations;\n}",
+      "the GL estimate of a frame leaves its triangles' set-up out"),
+    m("area_budget_not_returned", "plan/Planner.cpp",
+      "    returnUnusedBudgetToAreaLights(scene, analysis, plan);\n", "",
+      "auto area lights keep the points half the budget gave them, whatever the objects leave"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).

@@ -52,9 +52,9 @@ INSTANTIATE_TEST_SUITE_P(
     Measured, CostRankingTest,
     ::testing::Values(
         // Phong's light evaluations per fragment: one plane, 480,000 pixels
-        // lit 64 times, against 512 triangles lit at their vertices.
-        RankedPair{"plane_area_phong_over_gouraud16", scene(kPlane, kArea, "phong", 1),
-                   scene(kPlane, kArea, "gouraud", 16), 246.0},
+        // lit 64 times, against 8,192 triangles lit at their vertices.
+        RankedPair{"plane_area_phong_over_gouraud64", scene(kPlane, kArea, "phong", 1),
+                   scene(kPlane, kArea, "gouraud", 64), 23.0},
         // Triangles: Gouraud's 65,024 against Phong's 48 under one point light.
         RankedPair{"sphere_point_gouraud128_over_phong4", scene(kSphere, kPoint, "gouraud", 128),
                    scene(kSphere, kPoint, "phong", 4), 3.1},
