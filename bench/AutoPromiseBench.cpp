@@ -20,6 +20,7 @@
 // cases, the measured value taken as at least 0.01/255 (a frame that matches
 // the reference to 1e-7 would otherwise make any prediction infinitely loose).
 #include "AutoPromiseCase.h"
+#include "FixedSetting.h"
 #include "FrameAnalysis.h"
 #include "FrameMemory.h"
 #include "ImageCompare.h"
@@ -60,6 +61,9 @@ Json summary(const std::vector<double>& values) {
             {"count", values.size()}};
 }
 
+// A frame's draw and readback: the GL work, the same for auto and a fixed
+// setting that makes the same choices. The plan, made before the clock starts,
+// is timed apart (planning_ms), since auto's search is dearer than a fixed one's.
 double frameMs(GLRenderer& renderer, const Scene& scene) {
     FrameTimings timings;
     renderer.render(scene, Readback::ForOutput, &timings);
@@ -99,20 +103,6 @@ std::pair<double, double> alternatedMedianMs(GLRenderer& renderer, const Scene& 
     return {quantile(first, 0.5), quantile(second, 0.5)};
 }
 
-// One method, one level and (with area lights) one sample count for the whole scene.
-Scene withFixed(Scene scene, ShadingMethod method, int level, int samples) {
-    scene.render.shading = method;
-    scene.render.tessellation = level;
-    for (Object& o : scene.objects) {
-        o.shading.reset();
-        o.tessellation.reset();
-    }
-    for (Light& light : scene.lights) {
-        if (auto* area = std::get_if<AreaLight>(&light)) area->samples = samples;
-    }
-    return scene;
-}
-
 // The promise's counts over one class of cases: all of them, or the area-lit ones alone.
 struct PromiseTally {
     long promised = 0, broken = 0, warned = 0, falseAlarms = 0;
@@ -143,22 +133,16 @@ bool hasAreaLight(const Scene& scene) {
                        [](const Light& l) { return std::holds_alternative<AreaLight>(l); });
 }
 
-// What dominates a promised case's prediction: the worst-predicted object's
-// largest part (ErrorModel.h's ErrorTerms at the plan's method and level, and
-// the area lights' at it), so that the loosest terms can be found by term and
-// by object kind.
-struct DominantTerm {
-    std::string kind, term;
-    std::uint64_t seed = 0;
-    double overPrediction = 0.0;  // the case's predicted ÷ measured
-    double termOverMeasured = 0.0;  // that part alone ÷ the object's own measured interior max
-    bool areaLit = false;
+// The object a plan predicts worst, and the largest part of its predicted
+// error (ErrorModel.h's ErrorTerms at the plan's method and level, or the area
+// lights' at it).
+struct LargestPart {
+    std::size_t object = 0;
+    const char* term = "";
+    double value = 0.0;
 };
 
-DominantTerm dominantTerm(const test::PromiseCase& result) {
-    const Scene scene = *parseScene(result.scene.json, Limits{}).scene;
-    const FrameAnalysis analysis = analyseFrame(scene, Limits{});
-    const ScenePlan plan = planScene(scene, analysis);
+LargestPart largestPart(const Scene& scene, const FrameAnalysis& analysis, const ScenePlan& plan) {
     std::size_t worst = 0;
     for (std::size_t o = 0; o < plan.objects.size(); ++o) {
         if (plan.objects[o].visible && plan.objects[o].predictedError > plan.objects[worst].predictedError) worst = o;
@@ -171,13 +155,31 @@ DominantTerm dominantTerm(const test::PromiseCase& result) {
         {"fixed", terms.fixed},                  {"area", entry.areaLightError}};
     const auto* largest = &parts[0];
     for (const auto& part : parts) largest = part.second > largest->second ? &part : largest;
+    return {worst, largest->first, largest->second};
+}
+
+// What dominates a promised case's prediction: its largest part, so that the
+// loosest terms can be found by term and by object kind.
+struct DominantTerm {
+    std::string kind, term;
+    std::uint64_t seed = 0;
+    double overPrediction = 0.0;  // the case's predicted ÷ measured
+    double termOverMeasured = 0.0;  // that part alone ÷ the object's own measured interior max
+    bool areaLit = false;
+};
+
+DominantTerm dominantTerm(const test::PromiseCase& result) {
+    const Scene scene = *parseScene(result.scene.json, Limits{}).scene;
+    const FrameAnalysis analysis = analyseFrame(scene, Limits{});
+    const ScenePlan plan = planScene(scene, analysis);
+    const LargestPart largest = largestPart(scene, analysis, plan);
     DominantTerm dominant;
-    dominant.kind = result.scene.objectKinds[worst] + "/" + std::string(toString(entry.method));
-    dominant.term = largest->first;
+    dominant.kind = result.scene.objectKinds[largest.object] + "/" + std::string(toString(plan.objects[largest.object].method));
+    dominant.term = largest.term;
     dominant.seed = result.scene.seed;
     dominant.overPrediction = result.predicted / std::max(result.measured, kMeasuredFloor);
-    const double objectMeasured = worst < result.objectMeasured.size() ? result.objectMeasured[worst] : 0.0;
-    dominant.termOverMeasured = largest->second / std::max(objectMeasured, kMeasuredFloor);
+    const double objectMeasured = largest.object < result.objectMeasured.size() ? result.objectMeasured[largest.object] : 0.0;
+    dominant.termOverMeasured = largest.value / std::max(objectMeasured, kMeasuredFloor);
     dominant.areaLit = areaLit(result.scene);
     return dominant;
 }
@@ -214,6 +216,36 @@ Json breakdown(const std::vector<DominantTerm>& all, double fromQuantile) {
     return {{"from_over_prediction", from}, {"cases", cases}, {"area_lit_cases", areaLitCases}, {"rows", rows}};
 }
 
+// Why auto costs more than the fixed setting, where it does by over 1.25×:
+//  (d) "noise": timed again, in turn, the ratio is within 1.25×;
+//  (a) "error_model": the fixed setting's own prediction is over the budget, so
+//      auto could not choose it (the term named is the largest at the worst object);
+//  (b) "cost_model": the estimate ranks auto's plan cheaper than the fixed one;
+//  (c) "planner": the fixed setting is predicted within the budget and
+//      estimated cheaper, and auto chose a dearer plan all the same.
+// Predicted errors and estimates are the planner's own (planFrame).
+void explainRatio(GLRenderer& renderer, const Scene& scene, const Scene& fixed, double budget, int repeats, Json& row) {
+    const PlannedFrame autoFrame = planFrame(scene, Limits{});
+    const PlannedFrame fixedFrame = planFrame(fixed, Limits{});
+    row["auto_planning_ms"] = autoFrame.plan.planningMs;
+    row["auto_estimate_ms"] = autoFrame.cost.glMs;
+    row["fixed_estimate_ms"] = fixedFrame.cost.glMs;
+    row["fixed_predicted_255"] = fixedFrame.plan.predictedError * 255.0;
+    if (row["ratio"].get<double>() <= 1.25) return;
+    const auto [autoMs, fixedMs] = alternatedMedianMs(renderer, scene, fixed, repeats);
+    row["ratio_again"] = autoMs / fixedMs;
+    if (autoMs / fixedMs <= 1.25) {
+        row["why"] = "noise";
+    } else if (fixedFrame.plan.predictedError > budget) {
+        const LargestPart largest = largestPart(fixed, fixedFrame.analysis, fixedFrame.plan);
+        row["why"] = "error_model /objects/" + std::to_string(largest.object) + " " + largest.term;
+    } else if (autoFrame.cost.glMs < fixedFrame.cost.glMs) {
+        row["why"] = "cost_model";
+    } else {
+        row["why"] = "planner";
+    }
+}
+
 // Auto's frame against the cheapest fixed setting within the budget, both timed here.
 Json costCase(GLRenderer& renderer, const test::RandomScene& random, int repeats) {
     const Scene scene = *parseScene(random.json, Limits{}).scene;
@@ -233,7 +265,7 @@ Json costCase(GLRenderer& renderer, const test::RandomScene& random, int repeats
         for (int m : samples) {
             // The coarsest level that meets the budget: finer ones cost more.
             for (int level : kLevels) {
-                Scene fixed = withFixed(scene, method, level, m);
+                Scene fixed = bench::withFixedSetting(scene, method, level, m);
                 double error = 0.0;
                 try {
                     error = compareImages(renderer.render(fixed, Readback::Float), reference.image, &mask).maxError;
@@ -260,6 +292,7 @@ Json costCase(GLRenderer& renderer, const test::RandomScene& random, int repeats
     row["fixed"] = bestName;
     row["fixed_ms"] = fixedMs;
     row["ratio"] = autoMs / fixedMs;
+    explainRatio(renderer, scene, *best, random.budget, repeats, row);
     return row;
 }
 
@@ -334,6 +367,7 @@ int main(int argc, char** argv) {
     Json cost = Json::array();
     std::vector<double> ratios;
     long over125 = 0, noFixed = 0, autoOver = 0;
+    Json reasons = Json::object();  // the over-1.25× scenes by explainRatio's class
     for (long i = 0; i < costScenes; ++i) {
         Json row = costCase(renderer, test::randomScene(firstSeed + std::uint64_t(i)), repeats);
         // Only where auto meets its budget: a frame that breaks it is cheap for the wrong reason.
@@ -343,6 +377,10 @@ int main(int argc, char** argv) {
         } else if (row.contains("ratio")) {
             ratios.push_back(row["ratio"].get<double>());
             over125 += ratios.back() > 1.25;
+            if (row.contains("why")) {
+                const std::string why = row["why"].get<std::string>();
+                reasons[why.substr(0, why.find(' '))] = reasons.value(why.substr(0, why.find(' ')), 0) + 1;
+            }
         } else {
             ++noFixed;
         }
@@ -371,7 +409,7 @@ int main(int argc, char** argv) {
     out["first_broken"] = brokenCases;
     out["first_false_alarms"] = falseAlarmCases;
     out["cost"] = {{"scenes", costScenes}, {"auto_over_its_budget", autoOver}, {"no_fixed_setting_meets", noFixed},
-                   {"auto_over_cheapest_fixed", summary(ratios)}, {"over_1_25x", over125}, {"rows", cost}};
+                   {"auto_over_cheapest_fixed", summary(ratios)}, {"over_1_25x", over125}, {"over_1_25x_why", reasons}, {"rows", cost}};
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
 }
