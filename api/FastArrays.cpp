@@ -276,17 +276,16 @@ std::vector<ReadCandidate> readCandidates(std::string_view text, const std::vect
         cutIntoPieces(text, k, candidates[k], pieces);
         bytes += candidates[k].end - candidates[k].begin;
     }
-    const unsigned helpers = helpersFor(bytes, pieces.size());
-    shareWork(pieces.size(), helpers, [&](std::size_t p) {
-        pieces[p].count = commasIn(text, pieces[p].begin, pieces[p].stop) + 1;
-    });
+    // The commas counted on this thread: a helper costs about as much to start
+    // as counting them all takes.
+    for (Piece& piece : pieces) piece.count = commasIn(text, piece.begin, piece.stop) + 1;
     std::vector<ReadCandidate> read(candidates.size());
     for (Piece& piece : pieces) {
         std::vector<std::uint32_t>& cells = read[piece.candidate].packed.cells;
         piece.first = cells.size();
         cells.resize(cells.size() + piece.count);
     }
-    shareWork(pieces.size(), helpers, [&](std::size_t p) {
+    shareWork(pieces.size(), helpersFor(bytes, pieces.size()), [&](std::size_t p) {
         pieces[p].read = readPiece(text, pieces[p], read[pieces[p].candidate].packed.cells.data() + pieces[p].first);
     });
     // Each array as one read would have made it: floats throughout where any

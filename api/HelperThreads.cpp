@@ -1,5 +1,8 @@
 #include "HelperThreads.h"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -15,6 +18,31 @@ namespace {
 constexpr std::size_t kParallelBytes = 256 * 1024;
 constexpr unsigned kMaxHelpers = 3;
 
+// The cores this process may run on (a container's cpuset, taskset), else
+// the machine's.
+unsigned allowedCores() {
+    cpu_set_t allowed;
+    if (sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_COUNT(&allowed) > 0) {
+        return static_cast<unsigned>(CPU_COUNT(&allowed));
+    }
+    return std::max(1u, std::thread::hardware_concurrency());
+}
+
+// A helper is sent to a core other than the caller's. Left to the scheduler, a
+// thread started while the other core sleeps waits on the caller's own core
+// until the caller's time slice ends or a balancing pass moves it: 1 to 3 ms
+// on a 2-core virtual machine after 20 ms idle (the caller busy meanwhile), so
+// that a 2 ms read had no help at all; sent to the other core, it starts in
+// about 0.23 ms (the time to wake that core). Where no other core is allowed,
+// it stays where it is.
+void sendToAnotherCore(std::thread& helper) {
+    cpu_set_t others;
+    if (sched_getaffinity(0, sizeof others, &others) != 0) return;
+    const int current = sched_getcpu();
+    if (current >= 0 && current < CPU_SETSIZE) CPU_CLR(current, &others);
+    if (CPU_COUNT(&others) > 0) pthread_setaffinity_np(helper.native_handle(), sizeof others, &others);
+}
+
 // The cores no thread is waiting for now: the cores less the threads the
 // kernel has runnable (/proc/loadavg's fourth field, the caller included).
 // None where it cannot be read.
@@ -25,7 +53,7 @@ unsigned idleCores() {
     unsigned runnable = 0, threads = 0;
     const int read = std::fscanf(file, "%lf %lf %lf %u/%u", &averages[0], &averages[1], &averages[2], &runnable, &threads);
     std::fclose(file);
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned cores = allowedCores();
     return read == 5 && runnable < cores ? cores - runnable : 0;
 }
 
@@ -54,6 +82,7 @@ void shareWork(std::size_t count, unsigned helpers, const std::function<void(std
     for (unsigned h = 0; h < helpers; ++h) {
         try {
             threads.emplace_back(share, std::ref(failures[h + 1]));
+            sendToAnotherCore(threads.back());
         } catch (const std::system_error&) {
             break;  // no thread to be had: the others do its share
         }
