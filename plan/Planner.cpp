@@ -61,6 +61,32 @@ void warnAboutHighlight(ScenePlan& plan, const ObjectAtView& view, const Object&
     plan.warnings.push_back(text);
 }
 
+// Every area light's predicted error at an object, each at the samples
+// `planned` gives it.
+double areaLightsErrorAt(const Scene& planned, const Object& object) {
+    double error = 0.0;
+    for (const Light& light : planned.lights) {
+        if (auto area = std::get_if<AreaLight>(&light)) error += predictAreaLightError(planned, *area, *area->samples, object);
+    }
+    return error;
+}
+
+// One area light's largest predicted error over the visible objects.
+double worstAreaLightError(const Scene& scene, const AreaLight& light, int samples, const FrameAnalysis& analysis) {
+    double worst = 0.0;
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+        if (analysis.objects[o].visible) worst = std::max(worst, predictAreaLightError(scene, light, samples, scene.objects[o]));
+    }
+    return worst;
+}
+
+// Every light is evaluated once a lit point, an area light at each of its planned samples.
+double lightEvaluationsOf(const Scene& scene, const ScenePlan& plan) {
+    double evaluations = 0.0;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) evaluations += lightEvaluations(scene.lights[i], i, plan);
+    return evaluations;
+}
+
 // The area lights were given half the budget before the objects were
 // planned; where the objects took less than the other half, each auto area
 // light is halved while every visible object, its own predicted error kept,
@@ -75,11 +101,8 @@ void returnUnusedBudgetToAreaLights(const Scene& scene, const FrameAnalysis& ana
     auto withinBudget = [&] {
         for (std::size_t o = 0; o < scene.objects.size(); ++o) {
             if (!analysis.objects[o].visible) continue;
-            double error = plan.objects[o].predictedError - plan.objects[o].areaLightError;
-            for (const AreaLightPlan& area : plan.areaLights) {
-                const AreaLight& light = std::get<AreaLight>(planned.lights[area.light]);
-                error += predictAreaLightError(planned, light, *light.samples, scene.objects[o]);
-            }
+            const double error = plan.objects[o].predictedError - plan.objects[o].areaLightError +
+                                 areaLightsErrorAt(planned, scene.objects[o]);
             if (error > plan.budget) return false;
         }
         return true;
@@ -98,27 +121,18 @@ void returnUnusedBudgetToAreaLights(const Scene& scene, const FrameAnalysis& ana
         }
     }
     // The plan's errors and costs at the samples kept.
-    double evaluations = 0.0;
     for (AreaLightPlan& area : plan.areaLights) {
         const AreaLight& light = std::get<AreaLight>(planned.lights[area.light]);
         area.samples = *light.samples;
-        double worst = 0.0;
-        for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-            if (analysis.objects[o].visible) worst = std::max(worst, predictAreaLightError(planned, light, area.samples, scene.objects[o]));
-        }
-        area.predictedError = worst;
+        area.predictedError = worstAreaLightError(planned, light, area.samples, analysis);
     }
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) evaluations += lightEvaluations(scene.lights[i], i, plan);
+    const double evaluations = lightEvaluationsOf(scene, plan);
     plan.predictedError = 0.0;
     plan.predictedCostMs = 0.0;
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         ObjectPlan& entry = plan.objects[o];
         if (!analysis.objects[o].visible) continue;
-        double areaError = 0.0;
-        for (const AreaLightPlan& area : plan.areaLights) {
-            const AreaLight& light = std::get<AreaLight>(planned.lights[area.light]);
-            areaError += predictAreaLightError(planned, light, area.samples, scene.objects[o]);
-        }
+        const double areaError = areaLightsErrorAt(planned, scene.objects[o]);
         entry.predictedError += areaError - entry.areaLightError;
         entry.areaLightError = areaError;
         entry.predictedCostMs = objectGlCost(scene.objects[o], analysis.objects[o].pixels, entry.method,
@@ -195,13 +209,6 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
                                 : std::min(limits.maxAreaLightSamples,
                                            (limits.maxAreaSamplesTotal - fixedSamples) / int(autoAreaLights.size()));
     const double areaShare = autoAreaLights.empty() ? 0.0 : plan.budget * kAreaShare / double(autoAreaLights.size());
-    auto worstAtObjects = [&](const AreaLight& light, int samples) {
-        double worst = 0.0;
-        for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-            if (viewOf(o).visible) worst = std::max(worst, predictAreaLightError(scene, light, samples, scene.objects[o]));
-        }
-        return worst;
-    };
     Scene planned = scene;  // lights only: the objects' descriptions see the planned samples
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         auto area = std::get_if<AreaLight>(&planned.lights[i]);
@@ -214,20 +221,18 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
         } else {
             entry.samples = std::max(sampleLimit, 1);
             for (int samples = std::min(kFewestAutoSamples, std::max(sampleLimit, 1)); samples <= sampleLimit; samples *= 2) {
-                if (worstAtObjects(*area, samples) <= areaShare) {
+                if (worstAreaLightError(scene, *area, samples, analysis) <= areaShare) {
                     entry.samples = samples;
                     break;
                 }
             }
             area->samples = entry.samples;
         }
-        entry.predictedError = worstAtObjects(*area, entry.samples);
+        entry.predictedError = worstAreaLightError(scene, *area, entry.samples, analysis);
         plan.areaLights.push_back(entry);
     }
 
-    // Every light is evaluated once a lit point, an area light at each of its planned samples.
-    double evaluations = 0.0;
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) evaluations += lightEvaluations(scene.lights[i], i, plan);
+    const double evaluations = lightEvaluationsOf(scene, plan);
 
     // Then each object: the cheapest method and level within what is left.
     const long long triangleShare = limits.maxTriangles / std::max(visibleObjects, 1);
@@ -237,12 +242,7 @@ ScenePlan planScene(const Scene& scene, const FrameAnalysis& analysis) {
         const double pixels = analysis.objects[o].pixels;
         ObjectPlan entry;
         entry.visible = view.visible;
-        double areaError = 0.0;
-        for (std::size_t i = 0; i < planned.lights.size(); ++i) {
-            if (auto area = std::get_if<AreaLight>(&planned.lights[i]); area && view.visible) {
-                areaError += predictAreaLightError(planned, *area, *area->samples, object);
-            }
-        }
+        const double areaError = view.visible ? areaLightsErrorAt(planned, object) : 0.0;
 
         // What is left after the area lights. Where they take more than
         // their share (their samples at the limit), the object is held to
