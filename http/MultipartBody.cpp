@@ -1,6 +1,7 @@
 #include "MultipartBody.h"
 
 #include <cctype>
+#include <optional>
 #include <vector>
 
 namespace phongd {
@@ -19,12 +20,6 @@ constexpr std::string_view kLineEnd = "\r\n";
 
 bool isSpaceOrTab(char c) { return c == ' ' || c == '\t'; }
 
-std::string_view trimmed(std::string_view s) {
-    while (!s.empty() && isSpaceOrTab(s.front())) s.remove_prefix(1);
-    while (!s.empty() && isSpaceOrTab(s.back())) s.remove_suffix(1);
-    return s;
-}
-
 std::string_view unquoted(std::string_view s) {
     return s.size() >= 2 && s.front() == '"' && s.back() == '"' ? s.substr(1, s.size() - 2) : s;
 }
@@ -39,57 +34,24 @@ bool startsWithNoCase(std::string_view s, std::string_view prefix) {
     return true;
 }
 
-// RFC 9110's token, a field's name.
-bool isToken(std::string_view s) {
-    if (s.empty()) return false;
-    for (const char c : s) {
-        const auto u = static_cast<unsigned char>(c);
-        if (!std::isalnum(u) && std::string_view("!#$%&'*+-.^_`|~").find(c) == std::string_view::npos) return false;
-    }
-    return true;
-}
-
-// A field's value: no control character but tab.
-bool isFieldValue(std::string_view s) {
-    for (const char c : s) {
-        const auto u = static_cast<unsigned char>(c);
-        if ((u < 0x20 && c != '\t') || u == 0x7f) return false;
-    }
-    return true;
-}
-
-// "name: value" as a header line must be (httplib's parse_header).
+// "name: value" as a header line must be: httplib's parse_header, by its
+// own checks of a field's name and value.
 bool isHeaderLine(std::string_view line) {
     while (!line.empty() && isSpaceOrTab(line.back())) line.remove_suffix(1);
     const std::size_t colon = line.find(':');
-    if (colon == std::string_view::npos || !isToken(line.substr(0, colon))) return false;
-    return isFieldValue(trimmed(line.substr(colon + 1)));
+    if (colon == std::string_view::npos) return false;
+    std::string_view value = line.substr(colon + 1);
+    while (!value.empty() && isSpaceOrTab(value.front())) value.remove_prefix(1);
+    return httplib::detail::fields::is_field_name(std::string(line.substr(0, colon))) &&
+           httplib::detail::fields::is_field_value(std::string(value));
 }
 
-// The pieces of `s` between `separator`s, each trimmed, empty ones left out
-// (httplib's split, which reads the disposition's parameters).
+// The pieces of `s` between `separator`s, each trimmed, empty ones left out:
+// httplib's split, which reads the disposition's parameters.
 std::vector<std::string_view> pieces(std::string_view s, char separator) {
     std::vector<std::string_view> out;
-    while (true) {
-        const std::size_t at = s.find(separator);
-        const std::string_view piece = trimmed(s.substr(0, at));
-        if (!piece.empty()) out.push_back(piece);
-        if (at == std::string_view::npos) return out;
-        s.remove_prefix(at + 1);
-    }
-}
-
-std::string percentDecoded(std::string_view s) {
-    std::string out;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
-            std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
-            out += static_cast<char>(std::stoi(std::string(s.substr(i + 1, 2)), nullptr, 16));
-            i += 2;
-        } else {
-            out += s[i];
-        }
-    }
+    httplib::detail::split(s.data(), s.data() + s.size(), separator,
+                           [&](const char* begin, const char* end) { out.emplace_back(begin, std::size_t(end - begin)); });
     return out;
 }
 
@@ -106,7 +68,7 @@ bool readHeaderLine(std::string_view line, PartHead& head) {
     constexpr std::string_view kType = "Content-Type:";
     constexpr std::string_view kDisposition = "Content-Disposition:";
     if (startsWithNoCase(line, kType)) {
-        head.contentType = std::string(trimmed(line.substr(kType.size())));
+        head.contentType = httplib::detail::trim_copy(std::string(line.substr(kType.size())));
         return true;
     }
     if (!startsWithNoCase(line, kDisposition)) return true;  // another header: checked, not kept
@@ -132,7 +94,7 @@ bool readHeaderLine(std::string_view line, PartHead& head) {
     if (extended) {
         constexpr std::string_view kUtf8 = "UTF-8''";  // RFC 5987: only UTF-8
         if (extended->size() <= kUtf8.size() || !startsWithNoCase(*extended, kUtf8)) return false;
-        head.filename = percentDecoded(extended->substr(kUtf8.size()));
+        head.filename = httplib::decode_path_component(std::string(extended->substr(kUtf8.size())));
     }
     return true;
 }
