@@ -11,6 +11,7 @@
 // (Phong, the silhouette's level, 16 area samples: phongd's old default) and
 // after (auto): time and interior max error.
 #include "AreaLightSampling.h"
+#include "FixedSetting.h"
 #include "FrameMemory.h"
 #include "GLRenderer.h"
 #include "ImageCompare.h"
@@ -90,19 +91,6 @@ struct Fixed {
     double error;
 };
 
-Scene withFixed(Scene scene, const Fixed& f) {
-    scene.render.shading = f.method;
-    scene.render.tessellation = f.level;
-    for (Object& o : scene.objects) {
-        o.shading.reset();
-        o.tessellation.reset();
-    }
-    for (Light& light : scene.lights) {
-        if (auto area = std::get_if<AreaLight>(&light)) area->samples = f.samples;
-    }
-    return scene;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -131,7 +119,7 @@ int main(int argc, char** argv) {
                 for (int m : samples) {
                     Fixed f{method, level, m, 0.0};
                     try {
-                        f.error = interiorMax(renderer, withFixed(scene, f), reference, mask);
+                        f.error = interiorMax(renderer, bench::withFixedSetting(scene, f.method, f.level, f.samples), reference, mask);
                     } catch (const RenderError&) {
                         continue;  // over a limit (the triangles of two boxes at 512): not a setting
                     }
@@ -160,7 +148,7 @@ int main(int argc, char** argv) {
             }
             autoMs = medianFrameMs(renderer, automatic, repeats);
             for (const Fixed& f : candidates) {
-                const double ms = medianFrameMs(renderer, withFixed(scene, f), repeats);
+                const double ms = medianFrameMs(renderer, bench::withFixedSetting(scene, f.method, f.level, f.samples), repeats);
                 if (!best || ms < bestMs) {
                     best = f;
                     bestMs = ms;
