@@ -26,10 +26,10 @@ namespace phongd {
 // The elements of one packed number array.
 struct PackedNumbers {
     // uint32 while asIndices, else float bits. Contiguous, so that the digest
-    // hashes it in one call and a mesh's array is one copy of it. It grows as
-    // a vector does: its capacity at most twice the 4 bytes a cell that the
-    // memory budget counts (counting the commas ahead to reserve it exactly
-    // cost a fifth of the read).
+    // hashes it in one call and a mesh's array is one copy of it. Read ahead
+    // (FastArrays.h) it is made once, at the length its commas say; read by
+    // nlohmann it grows as a vector does: either way its capacity is at most
+    // twice the 4 bytes a cell that the memory budget counts.
     std::vector<std::uint32_t> cells;
     bool asIndices = true;           // every element an integer literal in [0, 2^32)
     // Where asIndices is false: the first few elements that were not such an
