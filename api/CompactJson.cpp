@@ -2,9 +2,11 @@
 
 #include "BudgetedChars.h"
 #include "FastArrays.h"
+#include "JsonStringScan.h"
 #include "WorkBudget.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 
@@ -238,12 +240,60 @@ private:
 
 }  // namespace
 
-CompactParse parseCompactJson(std::string_view text, bool readArraysAhead) {
+namespace {
+
+// 16 bytes of text that hold no quote, backslash or bracket: nothing in them
+// changes the depth scan's state, in a string or out of one. Most of a mesh's
+// text (its numbers) is such blocks, so the scan steps over them 16 at a time.
+bool plainBlock(const char* bytes) {
+    using Block = unsigned char __attribute__((vector_size(16)));
+    Block b;
+    std::memcpy(&b, bytes, sizeof b);
+    const auto hits = (b == '"') | (b == '\\') | (b == '[') | (b == ']') | (b == '{') | (b == '}');
+    std::uint64_t halves[2];
+    std::memcpy(halves, &hits, sizeof halves);
+    return (halves[0] | halves[1]) == 0;
+}
+
+// The byte of the first '[' or '{' that nests deeper than maxDepth, else
+// npos. In a prepacked text (FastArrays.h) a string that starts with \u0000
+// is an array's placeholder: one level deeper than where it stands.
+std::size_t firstTooDeep(std::string_view text, int maxDepth, bool placeholders) {
+    int depth = 0;
+    SteppedBytes stepped;  // the request's work: every byte of the text
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        while (i + 16 <= text.size() && plainBlock(text.data() + i)) i += 16;
+        if (i >= text.size()) break;
+        const char c = text[i];
+        stepped.step(1);
+        if (c == '"') {
+            if (placeholders && depth + 1 > maxDepth && text.compare(i + 1, 6, "\\u0000") == 0) return i;
+            i = jsonStringEnd(text, i + 1, stepped);  // at its closing quote
+        } else if (c == '[' || c == '{') {
+            if (++depth > maxDepth) return i;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return std::string_view::npos;
+}
+
+}  // namespace
+
+CompactParse parseCompactJson(std::string_view text, bool readArraysAhead, int maxDepth) {
     CompactParse result;
+    auto tooDeep = [&](std::size_t at) {
+        result.error = CompactParseError{at + 1, "nesting deeper than " + std::to_string(maxDepth) + " levels"};
+        return result;
+    };
     // nlohmann's lexer takes a NUL byte for the end of the input, so that
     // '{"objects":[]}\0junk' would read as the scene before it. JSON has no
-    // raw NUL anywhere (in a string it is written \u0000).
+    // raw NUL anywhere (in a string it is written \u0000). (Nesting is said
+    // first, as for any other document.)
     if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+        if (maxDepth > 0) {
+            if (const std::size_t at = firstTooDeep(text, maxDepth, false); at != std::string_view::npos) return tooDeep(at);
+        }
         result.error = CompactParseError{nul + 1, "a NUL byte is not JSON (write \\u0000 inside a string)"};
         return result;
     }
@@ -251,6 +301,16 @@ CompactParse parseCompactJson(std::string_view text, bool readArraysAhead) {
     // The long number arrays read ahead; nlohmann reads the rest, each array a short placeholder.
     std::optional<PrepackedText> prepacked = readArraysAhead ? prepackNumberArrays(text) : std::nullopt;
     const std::string_view input = prepacked ? std::string_view(prepacked->text) : text;
+    // Nesting is checked before nlohmann reads a byte, so that a hostile
+    // document of a million '[' costs one linear scan. Where the long arrays
+    // were read ahead, in the short text they left (each placeholder a
+    // level), and only where that is too deep in the whole text again, for
+    // the place: the arrays' bytes are scanned once, by the read-ahead.
+    if (maxDepth > 0) {
+        std::size_t at = firstTooDeep(input, maxDepth, prepacked.has_value());
+        if (at != std::string_view::npos && prepacked) at = firstTooDeep(text, maxDepth, false);
+        if (at != std::string_view::npos) return tooDeep(at);
+    }
     CompactBuilder builder(document, kBudgetFactor * text.size() + kBudgetSlack, prepacked ? &prepacked->arrays : nullptr);
     const bool ok = json::sax_parse(budgetedBegin(input), budgetedEnd(input), &builder);
     if (prepacked && (!ok || builder.error() || builder.problem())) {

@@ -68,6 +68,9 @@ struct CompactParse {
 
 // readArraysAhead: the long number arrays read first (FastArrays.h); false
 // leaves them all to nlohmann, the baseline that path is tested against.
-CompactParse parseCompactJson(std::string_view text, bool readArraysAhead = true);
+// maxDepth: a document whose arrays and objects nest deeper is refused
+// before nlohmann reads it, with the error "nesting deeper than maxDepth
+// levels" at the first bracket past it; 0: not checked.
+CompactParse parseCompactJson(std::string_view text, bool readArraysAhead = true, int maxDepth = 0);
 
 }  // namespace phongd

@@ -6,7 +6,6 @@
 #include "SceneDigest.h"
 #include "FieldReader.h"
 #include "GltfLoader.h"
-#include "JsonStringScan.h"
 #include "LimitTable.h"
 #include "MeshDigestMemo.h"
 #include "MeshStore.h"
@@ -96,44 +95,6 @@ private:
     mutable std::string m_lookups;
 };
 thread_local const RecordedFileSet* t_recorded = nullptr;  // t_files, where parseScene set it
-
-// Nesting is checked before parsing, so a hostile document of a million '['
-// costs one linear scan and never reaches a recursive structure.
-// 16 bytes of text that hold no quote, backslash or bracket: nothing in them
-// changes the scan's state, in a string or out of one. Most of a mesh's text
-// (its numbers) is such blocks, so the scan steps over them 16 at a time.
-bool plainBlock(const char* bytes) {
-    using Block = unsigned char __attribute__((vector_size(16)));
-    Block b;
-    std::memcpy(&b, bytes, sizeof b);
-    const auto hits = (b == '"') | (b == '\\') | (b == '[') | (b == ']') | (b == '{') | (b == '}');
-    std::uint64_t halves[2];
-    std::memcpy(halves, &hits, sizeof halves);
-    return (halves[0] | halves[1]) == 0;
-}
-
-std::optional<SyntaxError> checkDepth(std::string_view text, int maxDepth) {
-    int depth = 0;
-    SteppedBytes stepped;  // the request's work: every byte of the body
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        while (i + 16 <= text.size() && plainBlock(text.data() + i)) i += 16;
-        if (i >= text.size()) break;
-        const char c = text[i];
-        stepped.step(1);
-        if (c == '"') i = jsonStringEnd(text, i + 1, stepped);  // at its closing quote
-        else if (c == '[' || c == '{') {
-            if (++depth > maxDepth) {
-                SyntaxError error;
-                error.message = "nesting deeper than " + std::to_string(maxDepth) + " levels";
-                locate(text, i, error);
-                return error;
-            }
-        } else if (c == ']' || c == '}') {
-            --depth;
-        }
-    }
-    return std::nullopt;
-}
 
 TessellationLevel readTessellation(FieldReader& reader, const char* key, const Limits& limits,
                                    TessellationLevel fallback) {
@@ -863,11 +824,7 @@ ParseResult parseScene(std::string_view text, const Limits& limits, std::string_
 ParseResult parseScene(std::string_view text, const Limits& limits, std::string_view digestContext,
                        const FileSet& files) {
     ParseResult result;
-    if (auto tooDeep = checkDepth(text, limits.maxJsonDepth)) {
-        result.syntax = std::move(tooDeep);
-        return result;
-    }
-    CompactParse parsed = parseCompactJson(text);
+    CompactParse parsed = parseCompactJson(text, true, limits.maxJsonDepth);
     if (parsed.error) {
         SyntaxError syntax;
         syntax.message = parsed.error->message;

@@ -114,6 +114,30 @@ TEST(SceneParser, NestingIsCountedWhereverAnEscapeOrABracketFalls) {
     }
 }
 
+// A long number array read ahead (FastArrays.h) is left in the text as a
+// placeholder string: it still counts as the level it is, and a document too
+// deep only by it is refused at its '[' as the plain scan would say.
+TEST(SceneParser, ALongArrayReadAheadCountsAsALevel) {
+    Limits limits;
+    limits.maxJsonDepth = 8;
+    std::string numbers;
+    for (int i = 0; i < 40; ++i) numbers += (i ? "," : "") + std::to_string(i) + ".5";
+    for (int arrays = 5; arrays <= 6; ++arrays) {
+        SCOPED_TRACE(std::to_string(arrays) + " arrays around it");
+        // The object, `arrays` arrays, then "n"'s object and the long array.
+        const std::string head = R"({"objects": [], "x": )" + std::string(arrays, '[') + R"({"n": )";
+        const std::string text = head + "[" + numbers + "]}" + std::string(arrays, ']') + "}";
+        ParseResult result = parse(text, limits);
+        if (arrays == 5) {
+            EXPECT_FALSE(result.syntax.has_value()) << result.syntax->message;
+        } else {
+            ASSERT_TRUE(result.syntax.has_value());
+            EXPECT_EQ(result.syntax->byte, head.size()) << "the long array's own '['";
+            EXPECT_NE(result.syntax->message.find("nesting deeper than 8 levels"), std::string::npos);
+        }
+    }
+}
+
 TEST(SceneParser, RootMustBeAnObject) {
     ParseResult result = parse("[1, 2]");
     EXPECT_TRUE(hasProblem(result, "", "JSON object"));
