@@ -16,11 +16,11 @@ target_link_libraries(phongd_mesh_file_libraries PRIVATE nlohmann_json::nlohmann
 
 add_library(phongd_api STATIC Base64.cpp BudgetedObjReader.cpp CameraFit.cpp CompactJson.cpp FastArrays.cpp FieldReader.cpp
             FileSet.cpp FolderFileSet.cpp GltfBufferUse.cpp GltfLoader.cpp GltfTextures.cpp MaterialMapping.cpp MeshStore.cpp
-            ObjLoader.cpp ObjNumbers.cpp ObjTextures.cpp ObjectMaterials.cpp Problems.cpp SceneDigest.cpp SceneParser.cpp
+            CellDigest.cpp ObjLoader.cpp ObjNumbers.cpp ObjTextures.cpp ObjectMaterials.cpp Problems.cpp SceneDigest.cpp SceneParser.cpp
             LimitTable.cpp SceneNames.cpp Texture.cpp TextureDecoding.cpp WorkBudget.cpp $<TARGET_OBJECTS:phongd_mesh_file_libraries>)
 target_include_directories(phongd_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(phongd_api SYSTEM PUBLIC ${PHONGD_TINYGLTF_INCLUDE} ${PHONGD_TINYOBJLOADER_INCLUDE})
-# OpenSSL's libcrypto for SHA-256 (SceneDigest.cpp).
+# OpenSSL's libcrypto for SHA-256 (CellDigest.cpp, SceneDigest.cpp).
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 target_link_libraries(phongd_api PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto phongd_warnings)
 add_library(phongd::api ALIAS phongd_api)

@@ -11,6 +11,7 @@
 //  - counts what the rest of the DOM allocates, and stops, with a problem at
 //    the place it got to, once the whole passes a budget (kBudgetFactor × the
 //    text, plus kBudgetSlack): no valid scene comes near it.
+#include "CellDigest.h"
 #include "Problems.h"
 
 #include <nlohmann/json.hpp>
@@ -36,6 +37,9 @@ struct PackedNumbers {
     // integer (for the "must be an integer" problems), and how many there were.
     std::vector<std::size_t> nonIndices;
     std::size_t nonIndexCount = 0;
+    // The cells' digest (CellDigest.h), where the read-ahead took it as it
+    // read them; else packedDigests (SceneDigest.h) takes it.
+    std::optional<Sha256Bytes> digest;
 
     std::size_t size() const { return cells.size(); }
     float asFloat(std::size_t i) const;  // ±infinity where the value overflows a float

@@ -1,11 +1,13 @@
 #include "FastArrays.h"
 
+#include "CellDigest.h"
 #include "HelperThreads.h"
 #include "JsonNumber.h"
 #include "JsonStringScan.h"
 #include "WorkBudget.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -114,27 +116,10 @@ struct Piece {
     bool asIndices = true;
     std::vector<std::size_t> nonIndices{};
     std::size_t nonIndexCount = 0;
+    // Its cells' digest, taken as it was read where its array is long enough
+    // to be packed: a piece is one of the digest's blocks (CellDigest.h).
+    Sha256Bytes digest{};
 };
-
-// The commas of text[begin, stop), 16 bytes at a time: each byte's matches
-// summed in a byte lane (a match is −1) for up to 255 blocks, then the lanes
-// added up (no popcount instruction in the baseline x86-64 set).
-std::size_t commasIn(std::string_view text, std::size_t begin, std::size_t stop) {
-    std::size_t commas = 0, at = begin;
-#if defined(__SSE2__)
-    while (at + 16 <= stop) {
-        __m128i lanes = _mm_setzero_si128();
-        for (int block = 0; block < 255 && at + 16 <= stop; ++block, at += 16) {
-            const __m128i chunk = _mm_loadu_si128(reinterpret_cast<const __m128i*>(text.data() + at));
-            lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(chunk, _mm_set1_epi8(',')));
-        }
-        const __m128i sums = _mm_sad_epu8(lanes, _mm_setzero_si128());
-        commas += std::size_t(_mm_cvtsi128_si32(sums)) + std::size_t(_mm_extract_epi16(sums, 4));
-    }
-#endif
-    for (; at < stop; ++at) commas += text[at] == ',';
-    return commas;
-}
 
 // The piece's numbers into out[0, piece.count): true where every element is
 // a number, each followed by at most white space before its separator, and
@@ -243,25 +228,52 @@ struct ReadCandidate {
     PackedNumbers packed;
 };
 
-// A long array is cut into pieces of about this many bytes, at commas, so
-// that the threads reading an inline mesh share its numbers evenly: three
-// arrays whole, of two sizes, kept one thread reading the indices while the
-// other read the positions and then the normals.
-constexpr std::size_t kPieceBytes = 64 * 1024;
+// How many of a 16-bit mask's bits are set, by table: the baseline x86-64
+// set has no popcount instruction.
+int bitsSet(unsigned mask) {
+    static constexpr auto kBits = [] {
+        std::array<std::uint8_t, 256> bits{};
+        for (unsigned i = 1; i < 256; ++i) bits[i] = std::uint8_t(bits[i / 2] + (i & 1));
+        return bits;
+    }();
+    return kBits[mask & 0xff] + kBits[(mask >> 8) & 0xff];
+}
 
-// The candidate's pieces: one where it is short; else cut at the first comma
-// at or after each multiple of kPieceBytes.
+// The candidate's pieces: a block of the digest's (kDigestBlockCells
+// elements, CellDigest.h) each, the last the rest, so that each piece is
+// hashed by the thread that read it, and whoever read it the array's digest
+// is the same: cut at every kDigestBlockCells-th comma (an array that may be
+// all numbers holds no string, so each comma is a separator), found 16 bytes
+// at a time; each piece's count is its commas and one, so that each array's
+// cells are made once, at their length.
 void cutIntoPieces(std::string_view text, std::size_t k, const Candidate& candidate, std::vector<Piece>& pieces) {
     const std::size_t close = candidate.end - 1;  // its ']'
-    std::size_t begin = candidate.begin + 1;
-    while (close - begin > 2 * kPieceBytes) {
-        const void* comma = std::memchr(text.data() + begin + kPieceBytes, ',', close - begin - kPieceBytes);
-        if (!comma) break;
-        const std::size_t stop = std::size_t(static_cast<const char*>(comma) - text.data());
-        pieces.push_back({k, begin, stop});
-        begin = stop + 1;
+    std::size_t begin = candidate.begin + 1, at = begin, commas = 0;
+    auto cut = [&](std::size_t comma) {
+        pieces.push_back({k, begin, comma, 0, kDigestBlockCells});
+        begin = at = comma + 1;
+        commas = 0;
+    };
+#if defined(__SSE2__)
+    while (at + 16 <= close) {
+        const __m128i chunk = _mm_loadu_si128(reinterpret_cast<const __m128i*>(text.data() + at));
+        unsigned mask = unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(chunk, _mm_set1_epi8(','))));
+        const std::size_t here = std::size_t(bitsSet(mask));
+        if (commas + here < kDigestBlockCells) {
+            commas += here;
+            at += 16;
+            continue;
+        }
+        // The block's last comma is in this chunk: the (kDigestBlockCells − commas)-th of its commas.
+        for (std::size_t skip = kDigestBlockCells - commas; skip > 1; --skip) mask &= mask - 1;
+        cut(at + std::size_t(__builtin_ctz(mask)));
     }
-    pieces.push_back({k, begin, close});
+#endif
+    while (at < close) {
+        if (text[at] == ',' && ++commas == kDigestBlockCells) cut(at);  // on from the comma's next byte
+        else ++at;
+    }
+    pieces.push_back({k, begin, close, 0, commas + 1});
 }
 
 // Every candidate read, on this thread and, where they are large together
@@ -276,17 +288,19 @@ std::vector<ReadCandidate> readCandidates(std::string_view text, const std::vect
         cutIntoPieces(text, k, candidates[k], pieces);
         bytes += candidates[k].end - candidates[k].begin;
     }
-    // The commas counted on this thread: a helper costs about as much to start
-    // as counting them all takes.
-    for (Piece& piece : pieces) piece.count = commasIn(text, piece.begin, piece.stop) + 1;
     std::vector<ReadCandidate> read(candidates.size());
     for (Piece& piece : pieces) {
         std::vector<std::uint32_t>& cells = read[piece.candidate].packed.cells;
         piece.first = cells.size();
         cells.resize(cells.size() + piece.count);
     }
-    shareWork(pieces.size(), helpersFor(bytes, pieces.size()), [&](std::size_t p) {
-        pieces[p].read = readPiece(text, pieces[p], read[pieces[p].candidate].packed.cells.data() + pieces[p].first);
+    // Only an array that will be packed is hashed (a short one stays in the document).
+    auto packable = [&](const Piece& piece) { return read[piece.candidate].packed.cells.size() > kInlineElements; };
+    shareWorkOnIdleCores(pieces.size(), helpersFor(bytes, pieces.size()), [&](std::size_t p) {
+        Piece& piece = pieces[p];
+        std::uint32_t* cells = read[piece.candidate].packed.cells.data() + piece.first;
+        piece.read = readPiece(text, piece, cells);
+        if (piece.read && packable(piece)) piece.digest = sha256Of(cells, piece.count * sizeof(cells[0]));
     });
     // Each array as one read would have made it: floats throughout where any
     // piece holds a number that is no index, its first non-indices counted
@@ -297,17 +311,28 @@ std::vector<ReadCandidate> readCandidates(std::string_view text, const std::vect
         if (!piece.read) array.end = 0;
         array.packed.asIndices = array.packed.asIndices && piece.asIndices;
     }
-    for (const Piece& piece : pieces) {
+    std::vector<std::vector<Sha256Bytes>> blockDigests(candidates.size());
+    for (Piece& piece : pieces) {
         PackedNumbers& packed = read[piece.candidate].packed;
         if (read[piece.candidate].end == 0) continue;
-        if (piece.asIndices && !packed.asIndices) cellsBecomeFloats(packed.cells.data() + piece.first, piece.count);
+        if (piece.asIndices && !packed.asIndices) {
+            std::uint32_t* cells = packed.cells.data() + piece.first;
+            cellsBecomeFloats(cells, piece.count);
+            if (packable(piece)) piece.digest = sha256Of(cells, piece.count * sizeof(cells[0]));  // its cells changed
+        }
         for (std::size_t at : piece.nonIndices) {
             if (packed.nonIndices.size() < 64) packed.nonIndices.push_back(piece.first + at);
         }
         packed.nonIndexCount += piece.nonIndexCount;
+        blockDigests[piece.candidate].push_back(piece.digest);
     }
-    for (ReadCandidate& array : read) {
-        if (array.end == 0) array.packed = PackedNumbers();
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+        ReadCandidate& array = read[k];
+        if (array.end == 0) {
+            array.packed = PackedNumbers();
+        } else if (array.packed.size() > kInlineElements) {
+            array.packed.digest = cellsDigestOfBlocks(blockDigests[k]);
+        }
     }
     return read;
 }

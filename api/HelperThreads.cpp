@@ -61,12 +61,17 @@ unsigned idleCores() {
 
 unsigned helpersFor(std::size_t bytes, std::size_t items) {
     if (bytes < kParallelBytes || items < 2) return 0;
-    // A helper waiting for a core would make the caller wait at the join:
-    // on a busy machine the caller does it all, as it did alone.
-    return static_cast<unsigned>(std::min<std::size_t>({idleCores(), kMaxHelpers, items - 1}));
+    return static_cast<unsigned>(std::min<std::size_t>({allowedCores() - 1, kMaxHelpers, items - 1}));
 }
 
-void shareWork(std::size_t count, unsigned helpers, const std::function<void(std::size_t)>& work) {
+namespace {
+
+// How often shareWorkOnIdleCores looks for idle cores: before each of the
+// caller's first this many pieces (each a look at /proc/loadavg, some
+// microseconds; a piece of an inline mesh is some hundred).
+constexpr int kIdleLooks = 4;
+
+void shareWork(std::size_t count, unsigned helpers, bool onIdleCores, const std::function<void(std::size_t)>& work) {
     std::atomic<std::size_t> next{0};
     std::vector<std::exception_ptr> failures(helpers + 1);
     auto share = [&](std::exception_ptr& failure) {
@@ -79,19 +84,51 @@ void shareWork(std::size_t count, unsigned helpers, const std::function<void(std
     };
     std::vector<std::thread> threads;
     threads.reserve(helpers);
-    for (unsigned h = 0; h < helpers; ++h) {
+    auto start = [&](unsigned more) {
+        for (unsigned h = 0; h < more && threads.size() < helpers; ++h) {
+            try {
+                threads.emplace_back(share, std::ref(failures[threads.size() + 1]));
+                sendToAnotherCore(threads.back());
+            } catch (const std::system_error&) {
+                return;  // no thread to be had: the others do its share
+            }
+        }
+    };
+    if (!onIdleCores) {
+        start(helpers);
+        share(failures[0]);
+    } else {
+        // The caller's share, looking for idle cores before each of its first
+        // pieces; each helper started there is runnable from then on, so the
+        // next look counts it and starts no more than the cores left idle.
         try {
-            threads.emplace_back(share, std::ref(failures[h + 1]));
-            sendToAnotherCore(threads.back());
-        } catch (const std::system_error&) {
-            break;  // no thread to be had: the others do its share
+            int looks = 0;
+            for (std::size_t k = next.fetch_add(1); k < count; k = next.fetch_add(1)) {
+                if (looks < kIdleLooks && threads.size() < helpers) {
+                    ++looks;
+                    start(idleCores());
+                }
+                work(k);
+            }
+        } catch (...) {
+            failures[0] = std::current_exception();
+            next = count;
         }
     }
-    share(failures[0]);
     for (std::thread& thread : threads) thread.join();
     for (const std::exception_ptr& failure : failures) {
         if (failure) std::rethrow_exception(failure);
     }
+}
+
+}  // namespace
+
+void shareWork(std::size_t count, unsigned helpers, const std::function<void(std::size_t)>& work) {
+    shareWork(count, helpers, false, work);
+}
+
+void shareWorkOnIdleCores(std::size_t count, unsigned helpers, const std::function<void(std::size_t)>& work) {
+    shareWork(count, helpers, true, work);
 }
 
 }  // namespace phongd

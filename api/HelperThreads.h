@@ -8,11 +8,10 @@
 
 namespace phongd {
 
-// How many helpers to start for `items` pieces of work of `bytes` together:
-// none below 256 KiB (a thread costs more than it saves) or for one piece,
-// else as many as there are idle cores now (none on a busy machine, where a
-// helper waiting for a core would keep the caller waiting), at most three and
-// one fewer than the pieces.
+// The most helpers worth starting for `items` pieces of work of `bytes`
+// together: none below 256 KiB (a thread costs more than it saves) or for one
+// piece, else one for each other core this process may run on, at most three
+// and one fewer than the pieces.
 unsigned helpersFor(std::size_t bytes, std::size_t items);
 
 // work(k) for every k in [0, count), each once, on this thread and on
@@ -22,5 +21,14 @@ unsigned helpersFor(std::size_t bytes, std::size_t items);
 // is thrown here once every helper has stopped. A helper that cannot be
 // started leaves its share to the others.
 void shareWork(std::size_t count, unsigned helpers, const std::function<void(std::size_t)>& work);
+
+// The same, with each of the `helpers` started only on a core that is idle
+// (no thread the kernel has runnable waits for it): looked at before each of
+// this thread's first few pieces, not once. On a busy machine a helper
+// waiting for a core would keep this thread waiting at the end for the piece
+// it took; but a thread runnable when the work begins has often stopped by
+// the end of the first piece: a client on the same machine, between writing
+// the last of its request and waiting for the answer.
+void shareWorkOnIdleCores(std::size_t count, unsigned helpers, const std::function<void(std::size_t)>& work);
 
 }  // namespace phongd

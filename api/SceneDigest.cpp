@@ -51,15 +51,21 @@ private:
 
 std::vector<Sha256Bytes> packedDigests(const CompactDocument& document) {
     std::vector<Sha256Bytes> digests(document.packed.size());
+    std::vector<std::size_t> unhashed;  // read one number at a time, not in pieces: no digest yet
     std::size_t bytes = 0;
-    for (const PackedNumbers& packed : document.packed) bytes += packed.cells.size() * sizeof(packed.cells[0]);
-    // An inline mesh's arrays hashed side by side where they are large (HelperThreads.h).
-    shareWork(digests.size(), helpersFor(bytes, digests.size()), [&](std::size_t i) {
-        const std::vector<std::uint32_t>& cells = document.packed[i].cells;
-        Sha256 sha;
-        // The cells' bytes in one update: hashing cell by cell would cost more than the hash.
-        sha.add(cells.data(), cells.size() * sizeof(cells[0]));
-        digests[i] = sha.bytes();
+    for (std::size_t i = 0; i < document.packed.size(); ++i) {
+        const PackedNumbers& packed = document.packed[i];
+        if (packed.digest) {
+            digests[i] = *packed.digest;
+        } else {
+            unhashed.push_back(i);
+            bytes += packed.cells.size() * sizeof(packed.cells[0]);
+        }
+    }
+    // Large ones hashed side by side (HelperThreads.h).
+    shareWork(unhashed.size(), helpersFor(bytes, unhashed.size()), [&](std::size_t k) {
+        const std::vector<std::uint32_t>& cells = document.packed[unhashed[k]].cells;
+        digests[unhashed[k]] = cellsDigest(cells.data(), cells.size());
     });
     return digests;
 }
@@ -91,8 +97,8 @@ std::string sha256Hex(std::string_view bytes) {
 
 namespace {
 
-// The SHA-256 of an array's bytes: a packed array's where the bytes are the
-// same (compared, never assumed), else hashed.
+// The digest of an array's cells (CellDigest.h): a packed array's where the
+// bytes are the same (compared, never assumed), else hashed.
 template <typename T>
 Sha256Bytes arrayDigest(const std::vector<T>& values, const CompactDocument* document,
                         const std::vector<Sha256Bytes>* packed) {
@@ -106,9 +112,7 @@ Sha256Bytes arrayDigest(const std::vector<T>& values, const CompactDocument* doc
             }
         }
     }
-    Sha256 sha;
-    sha.add(values.data(), values.size() * sizeof(T));
-    return sha.bytes();
+    return cellsDigest(reinterpret_cast<const std::uint32_t*>(values.data()), values.size());
 }
 
 std::string meshDigestOf(const TriangleMesh& mesh, const CompactDocument* document,

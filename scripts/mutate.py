@@ -185,9 +185,9 @@ MUTATIONS = [
       'm_problems.add(m_pointer + "/" + item.key(), "unknown field");',
       "422 pointers without ~0 / ~1 escapes"),
     # --- Where the data was thin: each of these survived every test once ---
-    m("digest_ignores_packed_numbers", "api/SceneDigest.cpp",
-      "sha.add(cells.data(), cells.size() * sizeof(cells[0]));",
-      "sha.add(cells.data(), 0);",
+    m("digest_ignores_packed_numbers", "api/FastArrays.cpp",
+      "piece.digest = sha256Of(cells, piece.count * sizeof(cells[0]));\n    });",
+      "piece.digest = sha256Of(cells, 0);\n    });",
       "the ETag ignores what every array over 16 numbers holds"),
     m("gltf_normals_not_inverse_transpose", "api/GltfLoader.cpp",
       "glm::transpose(glm::inverse(glm::dmat3(instance.world)))", "glm::dmat3(instance.world)",
@@ -276,7 +276,7 @@ MUTATIONS = [
       "next = count;  // the others take no more", "// the others take no more",
       "a failed piece leaves the helpers doing all the rest"),
     m("packed_digest_in_the_next_slot", "api/SceneDigest.cpp",
-      "digests[i] = sha.bytes();", "digests[(i + 1) % digests.size()] = sha.bytes();",
+      "digests[i] = *packed.digest;", "digests[(i + 1) % digests.size()] = *packed.digest;",
       "a long array's digest stored as its neighbour's"),
     # --- s7-A ---
     m("chord_grazing_dropped", "plan/ChordError.cpp",
@@ -367,14 +367,14 @@ MUTATIONS = [
       "an area light's highlight taken to reach no object"),
     # --- s9-L ---
     m("pieces_of_indices_kept_as_indices", "api/FastArrays.cpp",
-      "if (piece.asIndices && !packed.asIndices) cellsBecomeFloats(", "if (false) cellsBecomeFloats(",
+      "if (piece.asIndices && !packed.asIndices) {", "if (false) {",
       "a piece of integers in an array of floats keeps its cells as integers"),
     m("piece_non_indices_counted_from_the_piece", "api/FastArrays.cpp",
       "packed.nonIndices.push_back(piece.first + at);", "packed.nonIndices.push_back(at);",
       "the first non-indices of a later piece named from that piece's start, not the array's"),
     m("piece_cut_inside_a_number", "api/FastArrays.cpp",
-      "const std::size_t stop = std::size_t(static_cast<const char*>(comma) - text.data());",
-      "const std::size_t stop = std::size_t(static_cast<const char*>(comma) - text.data()) - 1;",
+      "cut(at + std::size_t(__builtin_ctz(mask)));",
+      "cut(at + std::size_t(__builtin_ctz(mask)) - 1);",
       "a piece cut one byte before its comma, inside the last number"),
     m("multipart_header_not_checked", "http/MultipartBody.cpp",
       "    if (!isHeaderLine(line)) return false;", "    if (false) return false;",
@@ -418,6 +418,17 @@ MUTATIONS = [
     m("area_budget_not_returned", "plan/Planner.cpp",
       "    returnUnusedBudgetToAreaLights(scene, analysis, plan);\n", "",
       "auto area lights keep the points half the budget gave them, whatever the objects leave"),
+    # --- s10-L ---
+    m("depth_placeholders_not_counted", "api/CompactJson.cpp",
+      "firstTooDeep(input, maxDepth, prepacked.has_value())", "firstTooDeep(input, maxDepth, false)",
+      "a long array read ahead no longer counts as a level of nesting"),
+    m("converted_piece_not_rehashed", "api/FastArrays.cpp",
+      "if (packable(piece)) piece.digest = sha256Of(cells, piece.count * sizeof(cells[0]));  // its cells changed",
+      "// not hashed again",
+      "a piece of integers in an array of floats keeps the digest of its integer cells"),
+    m("piece_cut_one_comma_late", "api/FastArrays.cpp",
+      "skip > 1; --skip)", "skip > 0; --skip)",
+      "a piece cut at the comma after its block's last, one element past the digest's block"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).

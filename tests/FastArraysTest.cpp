@@ -1,5 +1,6 @@
 // The long number arrays read ahead of nlohmann (FastArrays.h) give the
 // document, the problems and the errors that nlohmann's reading gives alone.
+#include "CellDigest.h"
 #include "CompactJson.h"
 #include "FastArrays.h"
 
@@ -176,31 +177,34 @@ TEST(FastArrays, LargeArraysReadOnSeveralThreadsReadAlike) {
     expectSameReading(text);
 }
 
-// A long array is read in pieces of about 64 KiB, cut at commas, and joined:
-// the cells, their kind and the first non-indices are those of one read,
-// and a bad element anywhere, the first or last of a piece included, leaves
-// the whole array to nlohmann. The arrays here are 5 to 6 pieces long; the
+// A long array is read in pieces of kDigestBlockCells elements, cut at
+// commas, and joined: the cells, their kind and the first non-indices are
+// those of one read, and a bad element anywhere, the first or last of a piece
+// included, leaves the whole array to nlohmann. The arrays here are 8 pieces long; the
 // element changed is put at every tenth of the array and beside each cut.
 TEST(FastArrays, AnArrayReadInPiecesReadsAsOneRead) {
     std::vector<std::string> values;
     for (int i = 0; i < 60000; ++i) values.push_back(std::to_string((i * 7919) % 100000));
     std::vector<std::size_t> places;
     for (std::size_t at = 0; at < values.size(); at += values.size() / 10) places.push_back(at);
-    // Where the cuts fall: the first comma at or after each 64 KiB past the last cut.
+    // Where the cuts fall: after every kDigestBlockCells-th element (CellDigest.h).
     const std::string plain = "{\"indices\": [" + elements(values) + "]}";
-    std::size_t offset = std::string("{\"indices\": [").size(), element = 0, pieceStart = offset;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-        const std::size_t after = offset + values[i].size();  // its comma
-        if (after >= pieceStart + 64 * 1024 && i + 1 < values.size()) {
-            places.push_back(i);
-            places.push_back(i + 1);
-            pieceStart = after + 1;
-            ++element;
-        }
-        offset = after + 2;  // ", "
+    std::size_t element = 0;
+    for (std::size_t i = kDigestBlockCells; i < values.size(); i += kDigestBlockCells, ++element) {
+        places.push_back(i - 1);
+        places.push_back(i);
     }
     ASSERT_GE(element, 3u) << "the array must be cut";
     expectSameReading(plain);
+    // Read ahead (not left to nlohmann, which would read it alike, only slower),
+    // and hashed piece by piece as it was read: the digest of its cells.
+    const std::optional<PrepackedText> prepacked = prepackNumberArrays(plain);
+    ASSERT_TRUE(prepacked.has_value());
+    ASSERT_EQ(prepacked->arrays.size(), 1u);
+    const PackedNumbers& read = prepacked->arrays[0];
+    ASSERT_EQ(read.size(), values.size());
+    ASSERT_TRUE(read.digest.has_value());
+    EXPECT_EQ(*read.digest, cellsDigest(read.cells.data(), read.size()));
     for (std::size_t at : places) {
         for (const char* special : {"0.5", "-1", "1e3", "01", "x", "", "1 2", "4294967296"}) {
             std::vector<std::string> changed = values;
