@@ -10,6 +10,7 @@ add_library(phongd_plan STATIC
   FrameAnalysis.cpp
   HighlightPeak.cpp
   MeshFacts.cpp
+  PlanarLobe.cpp
   Planner.cpp)
 target_include_directories(phongd_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phongd_plan PUBLIC phongd::geometry phongd::frame phongd::api PRIVATE phongd_warnings)

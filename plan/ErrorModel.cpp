@@ -7,6 +7,7 @@
 #include "FlatFaces.h"
 #include "HighlightPeak.h"
 #include "MeshFacts.h"
+#include "PlanarLobe.h"
 #include "Overloaded.h"
 #include "ViewTransform.h"
 
@@ -155,6 +156,25 @@ double nearestDistance(const Object& object, const BoundingSphere& bound, const 
     return std::max(glm::length(p - bound.center) - bound.radius, 1e-3 * bound.radius);
 }
 
+// The highlight's lobe on an object of flat faces lit by a point, spot or
+// directional light (PlanarLobe.h), at every part's own shininess: with the
+// highlight far from the mirror line a broad lobe is the higher, so the
+// envelope's largest n would not bound it. None where some part's bounds
+// are not known, or the object has no flat faces.
+std::optional<LobeOnFace> lobeOnFaces(const Scene& scene, const Light& light, const Object& object, const ViewTransform& view) {
+    const std::optional<double> delta = leastHighlightDeflection(light, object, view, scene.render.twoSided);
+    if (!delta) return std::nullopt;
+    LobeOnFace largest{0.0, 0.0, 0.0};
+    for (const Material* material : surfaceMaterials(object)) {
+        const std::optional<LobeOnFace> lobe = lobeOnFace(material->shininess, *delta);
+        if (!lobe) return std::nullopt;
+        largest.height = std::max(largest.height, lobe->height);
+        largest.slope = std::max(largest.slope, lobe->slope);
+        largest.curvature = std::max(largest.curvature, lobe->curvature);
+    }
+    return largest;
+}
+
 }  // namespace
 
 ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLevel) {
@@ -288,6 +308,7 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
                 const double behindMost = std::max(0.0, -std::cos(at.widestLightEye));
                 const double atTerminator = view.blinn ? std::sin(at.widestLightEye / 2.0) : behindMost;
                 at.terminatorStep = at.specular * std::pow(atTerminator, std::max(view.shininess, 1.0));
+                if (!view.blinn && view.form != ObjectAtView::Form::Curved) at.faceLobe = lobeOnFaces(scene, light, object, transform);
             }
         }
     }
@@ -351,15 +372,20 @@ IntensityRates intensityRates(const ObjectAtView& view) {
         const double highlightRate = directionWeight * (light.lightRate + light.viewRate);
         r.slopeWorld[0] += light.diffuse * (light.lightRate + light.attenuationRate) +
                            lit * (light.spotExponent > 0.0 ? lobeSlope(light.spotExponent) : 0.0) * light.lightRate;
-        r.slopeWorld[1] += slope * highlightRate * light.specular;
+        // On flat faces whose R·V is bounded (PlanarLobe.h): the lobe's own
+        // slope and curvature over the values it can take there, in place
+        // of its steepest anywhere and its curvature at the peak.
+        const std::optional<LobeOnFace>& onFace = light.faceLobe;
+        r.slopeWorld[1] += (onFace ? onFace->slope : slope) * highlightRate * light.specular;
         r.curvatureWorld[0] += light.diffuse * (2.0 * light.lightRate * light.lightRate +
                                                 2.0 * light.attenuationRate * light.attenuationRate) +
                                lit * light.spotExponent * light.lightRate * light.lightRate;
-        r.curvatureWorld[1] += n * highlightRate * highlightRate * light.specular;
+        r.curvatureWorld[1] += (onFace ? onFace->curvature : n) * highlightRate * highlightRate * light.specular;
         r.edgeJump += light.spotEdgeJump;
         if (view.shininess == 1.0) {
             r.lobeKinkAngle += normalWeight * light.specular;
-            r.lobeKinkWorld += highlightRate * light.specular;
+            // Where R·V stays below 0 on the face there is no highlight, nor its kink.
+            if (!onFace || onFace->height > 0.0) r.lobeKinkWorld += highlightRate * light.specular;
         } else if (view.shininess > 0.0 && view.shininess < 1.0) {
             // Below 1 the lobe's slope at R·V = 0 is unbounded: per-vertex
             // shading may miss its whole height there, as a cone's edge.

@@ -9,11 +9,13 @@
 // diffuse, highlight, spot falloff and attenuation vary across it — times a
 // constant calibrated against the reference (docs/error-budget.md; the sweep
 // that measures them is bench/budget_calibration.py).
+#include "PlanarLobe.h"
 #include "Scene.h"
 #include "ShapeTraits.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
 
+#include <optional>
 #include <vector>
 
 namespace phongd {
@@ -48,6 +50,11 @@ struct LightAtObject {
     // from it, since the emitter's cosine max(0, n_e·(−L)) has its kink
     // there, which per-vertex shading of a flat face misses to first order.
     double emitterKink = 0.0;
+    // On an object of flat faces (FlatFaces.h) lit by a point, spot or
+    // directional light, with Phong's R·V: the highlight's lobe over the
+    // values R·V can take there (PlanarLobe.h), the largest over the
+    // object's parts; none elsewhere, where the lobe's whole peak is charged.
+    std::optional<LobeOnFace> faceLobe;
     int light = 0;                 // its index in scene.lights
 };
 

@@ -2,6 +2,7 @@
 
 #include "FlatFaces.h"
 #include "ObjectMaterials.h"
+#include "Overloaded.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
 
@@ -11,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -117,9 +119,10 @@ bool arcsCross(const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& q1,
 // one point, both within one open hemisphere of it: 0 where they overlap,
 // else the least from a corner of one to an edge of the other (the nearest
 // points of two disjoint convex spherical polygons, one of them a corner).
+// b may be a single direction (a point light's): it holds no corner of a.
 double leastAngleBetweenPolygons(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
     for (const glm::dvec3& p : a) {
-        if (insideSpherical(p, b)) return 0.0;
+        if (b.size() > 1 && insideSpherical(p, b)) return 0.0;
     }
     for (const glm::dvec3& q : b) {
         if (insideSpherical(q, a)) return 0.0;
@@ -183,6 +186,31 @@ double leastDeflection(const FlatFace& face, const std::vector<glm::dvec3>& ligh
     for (const glm::dvec3& c : face.corners) faceDirections.push_back(glm::normalize(c - mirroredEye));
     for (const glm::dvec3& p : lit) lightDirections.push_back(glm::normalize(p - mirroredEye));
     return leastAngleBetweenPolygons(faceDirections, lightDirections);
+}
+
+// The same least deflection from a light at infinity along the unit
+// direction l: with V' from E' through x, δ is the angle between V' and l,
+// so the least angle seen from E' between the face and the direction l
+// (l's point at infinity); with the viewer at infinity too, the one angle
+// between V' and l. With two-sided lighting, l must point to the eye's side
+// of the face's plane, or N·L < 0 and no point has a highlight (π); without
+// it, an l to the other side leaves the hemisphere the polygon's test
+// needs, and nothing tighter is known (0).
+double leastDeflectionFromDirection(const FlatFace& face, const glm::dvec3& l, const ViewTransform& view, bool twoSided) {
+    const glm::dvec3 n = face.normal;
+    const glm::dvec3 v = view.orthographic ? -view.viewDirection : view.eye - face.corners[0];
+    const double eyeSide = glm::dot(v, n) > 0.0 ? 1.0 : -1.0;
+    if (twoSided && !(glm::dot(l, n) * eyeSide > 0.0)) return kPi;
+    if (view.orthographic) {
+        const glm::dvec3 mirrored = 2.0 * glm::dot(n, v) * n - v;  // V', the same everywhere
+        return angleBetween(l, mirrored);
+    }
+    const double eyeHeight = glm::dot(view.eye - face.corners[0], n);
+    if (!(std::abs(eyeHeight) > 1e-9) || !(glm::dot(l, n) * eyeSide > 0.0)) return 0.0;
+    const glm::dvec3 mirroredEye = view.eye - 2.0 * eyeHeight * n;
+    std::vector<glm::dvec3> faceDirections;
+    for (const glm::dvec3& c : face.corners) faceDirections.push_back(glm::normalize(c - mirroredEye));
+    return leastAngleBetweenPolygons(faceDirections, {l});
 }
 
 // The range [lo, hi] of num/den over num in [numLo, numHi] and den in
@@ -267,6 +295,25 @@ double highlightPeak(const Scene& scene, const AreaLight& light, const Object& o
         peak = std::max(peak, cosine > 0.0 ? std::pow(cosine, n) : 0.0);
     }
     return std::min(peak, 1.0);
+}
+
+std::optional<double> leastHighlightDeflection(const Light& light, const Object& object, const ViewTransform& view,
+                                               bool twoSided) {
+    if (std::holds_alternative<AreaLight>(light)) return std::nullopt;  // highlightPeak's, with the whole light
+    const std::vector<FlatFace> faces = flatFaces(object);
+    if (faces.empty()) return std::nullopt;
+    double least = kPi;
+    for (const FlatFace& face : faces) {
+        const double delta = std::visit(
+            Overloaded{[&](const DirectionalLight& d) { return leastDeflectionFromDirection(face, -glm::normalize(d.direction), view, twoSided); },
+                       [&](const PointLight& p) { return leastDeflection(face, {p.position}, view, twoSided); },
+                       [&](const SpotLight& s) { return leastDeflection(face, {s.position}, view, twoSided); },
+                       [](const AreaLight&) { return 0.0; }},
+            light);
+        least = std::min(least, delta);
+        if (least <= 0.0) break;
+    }
+    return least;
 }
 
 }  // namespace phongd

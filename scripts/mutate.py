@@ -418,6 +418,27 @@ MUTATIONS = [
     m("area_budget_not_returned", "plan/Planner.cpp",
       "    returnUnusedBudgetToAreaLights(scene, analysis, plan);\n", "",
       "auto area lights keep the points half the budget gave them, whatever the objects leave"),
+    # --- s10-G ---
+    m("planar_lobe_curvature_at_least_deflection_only", "plan/PlanarLobe.cpp",
+      "    if (from >= falling) return curvatureAt(n, from);",
+      "    if (true || from >= falling) return curvatureAt(n, from);",
+      "the planar lobe's curvature taken at the least deflection alone, not its largest over the flanks beyond"),
+    m("planar_lobe_shininess_one_curvature_dropped", "plan/PlanarLobe.cpp",
+      "lobe.curvature = from <= kFalls ? kLargestK : std::cos(from) + std::sin(from);",
+      "lobe.curvature = from <= kFalls ? 0.0 : 0.0;",
+      "at shininess 1 (f'' = 0) the curvature R·V's own turn gives it left out"),
+    m("directional_deflection_along_travel", "plan/HighlightPeak.cpp",
+      "return leastDeflectionFromDirection(face, -glm::normalize(d.direction), view, twoSided);",
+      "return leastDeflectionFromDirection(face, glm::normalize(d.direction), view, twoSided);",
+      "a directional light's least deflection taken from the way it travels, not L"),
+    m("point_light_held_by_itself", "plan/HighlightPeak.cpp",
+      "if (b.size() > 1 && insideSpherical(p, b)) return 0.0;",
+      "if (insideSpherical(p, b)) return 0.0;",
+      "a point light's single direction taken to hold every face corner: its least deflection always 0"),
+    m("face_lobe_height_for_curvature", "plan/ErrorModel.cpp",
+      "(onFace ? onFace->curvature : n) * highlightRate * highlightRate * light.specular;",
+      "(onFace ? onFace->height * n : n) * highlightRate * highlightRate * light.specular;",
+      "the planar Gouraud term scales the peak's curvature by the lobe's height, not its curvature over the flanks"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).

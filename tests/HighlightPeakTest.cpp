@@ -11,6 +11,8 @@
 #include "AreaLightSampling.h"
 #include "Tessellation.h"
 
+#include "RandomDraw.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -22,17 +24,7 @@
 namespace phongd {
 namespace {
 
-struct Draw {
-    std::mt19937_64 random;
-    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(random); }
-    glm::dvec3 inBox(double a, double b) { return {uniform(a, b), uniform(a, b), uniform(a, b)}; }
-    glm::dvec3 direction() {
-        for (;;) {
-            const glm::dvec3 v = inBox(-1.0, 1.0);
-            if (glm::length(v) > 0.1 && glm::length(v) <= 1.0) return glm::normalize(v);
-        }
-    }
-};
+using Draw = test::RandomDraw;
 
 // S at the point x of a face with unit normal n (flipped toward the eye, as
 // two-sided lighting does) lit from the light point p: 0 where N·L ≤ 0.
@@ -128,11 +120,7 @@ TEST(HighlightPeakTest, BoundsTheHighlightEverywhereOnRandomFacesAndCylinders) {
     int faces = 0, belowHeight = 0, tight = 0;
     for (int trial = 0; trial < 500; ++trial) {
         Scene scene;
-        scene.camera.projection = trial % 4 == 3 ? Projection::Orthographic : Projection::Perspective;
-        glm::dvec3 toEye = draw.direction();
-        while (std::abs(toEye.y) > 0.95) toEye = draw.direction();  // clear of the up vector
-        scene.camera.position = toEye * draw.uniform(2.0, 6.0);
-        scene.camera.target = draw.inBox(-0.3, 0.3);
+        scene.camera = draw.camera(trial % 4 == 3 ? Projection::Orthographic : Projection::Perspective, 2.0, 6.0);
         scene.render.specular = trial % 2 ? SpecularModel::Blinn : SpecularModel::Phong;
         const bool blinn = scene.render.specular == SpecularModel::Blinn;
         Object object;
