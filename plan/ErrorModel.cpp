@@ -60,6 +60,9 @@ struct Calibration {
     TermConstants gouraudPlanar{0.25, 0.25};
     TermConstants flatPlanar{0.7454, 0.7454};
     // Per-fragment shading of a planar face: only float rounding remains.
+    // Per-vertex shading rounds as much on top of what it misses (a floor
+    // whose highlight the face cannot mirror is otherwise predicted at
+    // 1e-7/255 and measured at the 1e-5/255 of float rounding).
     double phongPlanar = 0.05 / 255.0;
     // Area lights: M Hammersley points against the light's integral, a
     // diffuse and a specular part, each c · size · a^p / M^q with a the
@@ -453,7 +456,7 @@ ErrorTerms meshTerms(const ObjectAtView& view, ShadingMethod method, bool calibr
             k(c.flatSlope.specular) * theta * r.slopeAngle[1] + k(c.flatPlanar.specular) * h * r.slopeWorld[1];
     }
     // The cone's edge crosses triangles wherever it crosses the mesh.
-    terms.fixed = r.edgeJump + nearLightBound(view, h);
+    terms.fixed = r.edgeJump + nearLightBound(view, h) + c.phongPlanar;
     return terms;
 }
 
@@ -479,12 +482,12 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
                                   k(c.flatPlanar.diffuse) * cell * (emitterKinkSlope(view) + clampKinkSlope(view, rates) + attenuationKinkSlope(view));
             terms.methodSpecular = k(c.gouraudPlanar.specular) * cell * cell * curvatureWorld[1] +
                                    k(c.flatPlanar.specular) * cell * lobeKinkWorld;
-            terms.fixed = edgeJump + nearLightBound(view, cell);
+            terms.fixed = edgeJump + nearLightBound(view, cell) + c.phongPlanar;
             break;
         default:
             terms.methodDiffuse = k(c.flatPlanar.diffuse) * cell * slopeWorld[0];
             terms.methodSpecular = k(c.flatPlanar.specular) * cell * slopeWorld[1];
-            terms.fixed = edgeJump + nearLightBound(view, cell);
+            terms.fixed = edgeJump + nearLightBound(view, cell) + c.phongPlanar;
             break;
         }
         return terms;
