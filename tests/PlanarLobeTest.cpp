@@ -10,6 +10,7 @@
 #include "ErrorModel.h"
 #include "HighlightPeak.h"
 #include "PlanarLobe.h"
+#include "ShapeTraits.h"
 #include "Tessellation.h"
 
 #include "RandomDraw.h"
@@ -217,7 +218,7 @@ TEST(PlanarLobeTest, BoundsGouraudAndFlatShadingOfTheHighlightOnRandomTriangles)
 // than a cell whole) is never below what the highlight's interpolation
 // misses; and where the eye's mirror image cannot line the light up with
 // the floor, it is far below the lobe's peak curvature that it charged
-// before.
+// before. Both per-vertex terms are the lobe's bounds times the rates.
 TEST(PlanarLobeTest, ThePlanarGouraudTermBoundsTheHighlightsInterpolationOnRandomFloors) {
     Draw draw{std::mt19937_64(1797881153)};
     const std::vector<double> shininesses = {1, 5, 10, 20, 40, 80, 150};
@@ -234,9 +235,9 @@ TEST(PlanarLobeTest, ThePlanarGouraudTermBoundsTheHighlightsInterpolationOnRando
         object.material.ks = 1.0;
         object.material.shininess = shininesses[std::size_t(trial) % shininesses.size()];
         if (trial % 3 == 2) {
-            scene.lights.push_back(DirectionalLight{-glm::normalize(draw.inBox(-1.0, 1.0) + glm::dvec3(0.0, 1.5, 0.0)), Color{1.0}});
+            scene.lights = {DirectionalLight{-glm::normalize(draw.inBox(-1.0, 1.0) + glm::dvec3(0.0, 1.5, 0.0)), Color{1.0}}};
         } else {
-            scene.lights.push_back(PointLight{glm::dvec3(draw.uniform(-3.0, 3.0), draw.uniform(0.5, 4.0), draw.uniform(-3.0, 3.0)), Color{1.0}, Attenuation{}});
+            scene.lights = {PointLight{glm::dvec3(draw.uniform(-3.0, 3.0), draw.uniform(0.5, 4.0), draw.uniform(-3.0, 3.0)), Color{1.0}, Attenuation{}}};
         }
         const int level = 1 + trial % 6;
         const ObjectAtView view = describeObject(scene, object, 512);
@@ -280,6 +281,20 @@ TEST(PlanarLobeTest, ThePlanarGouraudTermBoundsTheHighlightsInterpolationOnRando
                 }
             }
         }
+        // The term is the lobe's curvature over the face's deflections times
+        // the rates, at a quarter of the cell squared (ErrorModel.cpp's
+        // gouraudPlanar; at shininess 1 with the kink's first-order part),
+        // and flat shading's the lobe's slope there: what the two tests
+        // above bound.
+        const LightAtObject& lit = view.lights.at(0);
+        ASSERT_TRUE(lit.faceLobe);
+        const double cell = cellSize(object.shape, view.worldScale, level), rate = lit.lightRate + lit.viewRate;
+        const bool kink = object.material.shininess == 1.0 && lit.faceLobe->height > 0.0;
+        EXPECT_NEAR(terms.methodSpecular,
+                    0.25 * cell * cell * lit.faceLobe->curvature * rate * rate * lit.specular + (kink ? 0.7454 * cell * rate * lit.specular : 0.0),
+                    1e-9 * terms.methodSpecular + 1e-15) << "trial " << trial;
+        EXPECT_NEAR(errorTerms(view, object, ShadingMethod::Flat, level).methodSpecular, 0.7454 * cell * lit.faceLobe->slope * rate * lit.specular,
+                    1e-9 * terms.methodSpecular + 1e-15) << "trial " << trial;
         const double bound = terms.methodSpecular + terms.fixed;
         ASSERT_LE(missed, bound * (1.0 + 1e-6) + 1e-12) << "trial " << trial << " level " << level << " n " << object.material.shininess
                                                         << ": Gouraud misses " << missed << " of the highlight, over the term " << bound;
