@@ -4,6 +4,7 @@
 add_library(phongd_plan STATIC
   CostEstimate.cpp
   DepthRisk.cpp
+  ChordCells.cpp
   ChordError.cpp
   ErrorModel.cpp
   FlatFaces.cpp

@@ -1,5 +1,6 @@
 #include "ChordError.h"
 
+#include "ChordCells.h"
 #include "Overloaded.h"
 #include "ShapeTraits.h"
 #include "Tessellation.h"
@@ -72,15 +73,6 @@ namespace {
 
 constexpr double kPi = glm::pi<double>();
 
-// The steepest slope of (cos α)^n over the lobe's values c = cos α ≤ cap,
-// per radian of α: n·c^(n−1)·√(1 − c²) rises up to c* = √((n − 1)/n).
-double lobeSlopeUpTo(double n, double cap) {
-    if (cap <= 0.0) return 0.0;
-    if (n <= 1.0) return 1.0;
-    const double c = std::min(cap, std::sqrt((n - 1.0) / n));
-    return n * std::pow(c, n - 1.0) * std::sqrt(std::max(0.0, 1.0 - c * c));
-}
-
 // How deep the triangles lie inside the surface (units of its smallest
 // radius of curvature) and how far the interpolated normal strays apart from
 // that (radians), at a level.
@@ -143,8 +135,8 @@ CurvatureRadii curvatureRadii(const Object& object) {
     return radii;
 }
 
-// Whether the object's transform keeps angles (its axes orthogonal, of one
-// length), so that its primitive's radii of curvature are its own times that length.
+}  // namespace
+
 bool conformal(const glm::dmat3& linear) {
     const double x = glm::length(linear[0]), y = glm::length(linear[1]), z = glm::length(linear[2]);
     constexpr double kTolerance = 1e-9;
@@ -155,7 +147,11 @@ bool conformal(const glm::dmat3& linear) {
            std::abs(glm::dot(linear[1], linear[2])) <= kTolerance * y * z;
 }
 
-}  // namespace
+double lobeSlopeOver(double n, double low, double high) {
+    if (high <= 0.0) return 0.0;
+    const double c = std::clamp(std::sqrt(std::max(0.0, (n - 1.0) / n)), std::max(low, 0.0), std::min(high, 1.0));
+    return n * std::pow(c, n - 1.0) * std::sqrt(std::max(0.0, 1.0 - c * c));
+}
 
 double chordNormalAngle(double elevation, double depth) {
     const double s = std::clamp(elevation, 0.0, 1.0), twice = 2.0 * depth;
@@ -182,6 +178,17 @@ double chordNormalAngleOnCircle(double elevation, double depth) {
     // u in the form that keeps its digits where s² ≫ 2d.
     const double u = reach / (s + std::sqrt(s * s - reach));
     return std::atan2(u * c, 1.0 - u * s);
+}
+
+double lowestInteriorElevation(double grazingPixels) {
+    const double R = std::max(grazingPixels, 1.0);
+    return R > 1.0 ? std::sqrt(2.0 / R - 1.0 / (R * R)) : 1.0;
+}
+
+double chordNormalAngleOver(double low, double high, double depth, bool onCircle) {
+    const double reach = onCircle ? 2.0 * depth - depth * depth : 2.0 * depth;
+    const double atLow = onCircle ? chordNormalAngleOnCircle(low, depth) : chordNormalAngle(low, depth);
+    return std::max(atLow, low * low < reach ? 2.0 * std::asin(std::min({high, std::sqrt(reach), 1.0})) : 0.0);
 }
 
 namespace {
@@ -298,17 +305,18 @@ double terminatorShiftPixels(const ObjectAtView& view, const Object& object, int
 
 double terminatorEdgePixels(const ObjectAtView& view) { return view.multisampled ? 0.25 : 0.5; }
 
-ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
-    const ChordShape chord = chordShape(shape, level);
-    const double R = std::max(view.grazingPixels, 1.0);
-    const double lowest = R > 1.0 ? std::sqrt(2.0 / R - 1.0 / (R * R)) : 1.0;  // N·V one pixel inside the rim
+namespace {
+
+// The bound over the whole object at each elevation (the argument above).
+ChordError wholeObjectChordError(const ObjectAtView& view, const ChordShape& chord) {
+    const double lowest = lowestInteriorElevation(view.grazingPixels);  // N·V one pixel inside the rim
     const double n = std::max(view.shininess, 1.0);
     const double normalWeight = view.blinn ? 1.0 : 2.0;
     const double directionWeight = view.blinn ? 0.5 : 1.0;  // the half-vector turns at half L's and V's rate
     // Elevations from the most grazing interior pixel up to 1, geometrically.
     constexpr int kSteps = 24;
     const double ratio = std::pow(1.0 / lowest, 1.0 / kSteps);
-    const double steepest = lobeSlopeUpTo(n, 1.0);
+    const double steepest = lobeSlopeOver(n, 0.0, 1.0);
     // Each interval of elevations bounds every pixel in it: one pixel has
     // one elevation, so the error is the largest over the intervals of what
     // every light's diffuse and highlight add there, not the sum of each
@@ -318,9 +326,6 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
     // with a margin; below the elevation whose ray just reaches the depth,
     // anywhere along the path.
     const double reach = view.chordOnCircle ? 2.0 * chord.depth - chord.depth * chord.depth : 2.0 * chord.depth;
-    auto normalAngle = [&](double elevation) {
-        return view.chordOnCircle ? chordNormalAngleOnCircle(elevation, chord.depth) : chordNormalAngle(elevation, chord.depth);
-    };
     ChordError atStep[kSteps];
     for (const LightAtObject& light : view.lights) {
         const double psi = light.widestLightEye;
@@ -329,8 +334,7 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
             const double sHigh = std::min(1.0, s * ratio);
             // φ falls with s where the ray reaches the depth d, and rises with
             // it (2·asin s) below that: the interval's largest either way.
-            const double phi = std::max(normalAngle(s), s * s < reach ? 2.0 * std::asin(std::min(sHigh, std::sqrt(reach))) : 0.0) +
-                               chord.interpolation;
+            const double phi = chordNormalAngleOver(s, sHigh, chord.depth, view.chordOnCircle) + chord.interpolation;
             // P to P', world units: (φ + d) radii of curvature, across a
             // cylinder's axis and as much longer along it as the ray runs
             // (chordPathUnit), which no path through the object's bound can be.
@@ -344,7 +348,7 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
             const double widest = std::min(psi + turn, kPi);
             const double cap = view.blinn ? std::cos(std::max(0.0, fromEye - widest / 2.0))
                                           : 2.0 * nv * std::cos(std::max(0.0, fromEye - widest)) - std::cos(widest);
-            const double slope = lobeSlopeUpTo(n, std::min(cap, 1.0));
+            const double slope = lobeSlopeOver(n, 0.0, std::min(cap, 1.0));
             const double diffuse = light.diffuse * (phi + apart * (light.lightRate + light.attenuationRate));
             const double specular = light.specular * ((normalWeight * phi + directionWeight * turn) * slope +
                                                       apart * light.attenuationRate);
@@ -364,6 +368,17 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
         if (step.diffuse + step.specular > error.diffuse + error.specular) error = step;
     }
     return error;
+}
+
+}  // namespace
+
+ChordError chordError(const ObjectAtView& view, const Shape& shape, int level) {
+    const ChordShape chord = chordShape(shape, level);
+    const ChordError whole = wholeObjectChordError(view, chord);
+    if (view.chordCells.empty()) return whole;
+    // Both are bounds on every interior pixel: the smaller holds.
+    const ChordError cellwise = cellwiseChordError(view, chord.depth, chord.interpolation);
+    return cellwise.diffuse + cellwise.specular < whole.diffuse + whole.specular ? cellwise : whole;
 }
 
 }  // namespace phongd

@@ -47,9 +47,28 @@ double chordNormalAngle(double elevation, double depth);
 // general bound takes the whole path as tangential).
 double chordNormalAngleOnCircle(double elevation, double depth);
 
+// The largest normal turn over the elevations low … high (high ≥ low): φ
+// falls with the elevation where the ray reaches the depth, and rises with it
+// (2·asin s, the whole path) below that. On a circle of curvature
+// (chordNormalAngleOnCircle) where onCircle, else chordNormalAngle.
+double chordNormalAngleOver(double low, double high, double depth, bool onCircle);
+
+// The steepest slope of the lobe (cos α)^n, n ≥ 1, per radian of α, over the
+// lobe's values c = cos α in low … high: n·c^(n−1)·√(1 − c²) rises up to
+// c* = √((n − 1)/n) and falls after it; 0 where high ≤ 0 (the lobe is clamped at 0).
+double lobeSlopeOver(double n, double low, double high);
+
+// The elevation N·V of the most grazing interior pixel, one inside the rim
+// of a sphere of R = grazingPixels pixels: √(2/R − 1/R²).
+double lowestInteriorElevation(double grazingPixels);
+
 // Whether chordNormalAngleOnCircle holds for the object: a sphere under a
 // transform that keeps angles, or a circular cylinder.
 bool chordOnCircle(const Object& object);
+
+// Whether a transform keeps angles (its axes orthogonal, of one length), so
+// that a primitive's radii of curvature are its own times that length.
+bool conformal(const glm::dmat3& linear);
 
 // How grazing the interior of a curved primitive can be seen, as the chord
 // sees it: the radius in pixels of the sphere whose most grazing interior

@@ -291,6 +291,7 @@ ObjectAtView describeObject(const Scene& scene, const Object& object, const View
             }
         }
     }
+    view.chordCells = chordCells(scene, object, transform, bound, view);
     return view;
 }
 

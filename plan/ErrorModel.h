@@ -9,6 +9,7 @@
 // diffuse, highlight, spot falloff and attenuation vary across it — times a
 // constant calibrated against the reference (docs/error-budget.md; the sweep
 // that measures them is bench/budget_calibration.py).
+#include "ChordCells.h"
 #include "Scene.h"
 #include "ShapeTraits.h"
 #include "Tessellation.h"
@@ -74,6 +75,9 @@ struct ObjectAtView {
     double chordPathUnit = 0.0;     // world units: ChordError.h's chordPathUnit
     bool chordOnCircle = false;     // ChordError.h's chordOnCircle
     double boundRadius = 0.0;       // of its world bound: no path through it is longer than twice that
+    // Its surface in cells, for the chord's bound at one point at a time
+    // (ChordCells.h); none where that bound does not apply.
+    ChordCells chordCells;
     // Mesh: a bound that holds for each of its triangles, as drawn (computed
     // normals included, MeshSummary): the largest angle between two of a
     // triangle's vertex normals, and its longest edge in world units.

@@ -80,13 +80,22 @@ Scene sphereScene(const std::string& light, double radius = 1.0) {
 }
 
 // A highlight's flank can reach the grazing rim only with the light behind
-// the object, where the chord errs most: the specular part must know it.
+// the object, where the chord errs most: the bound over the whole object
+// (its cells left out) must know it. Straight behind, the light reaches no
+// point the eye sees (N·L > 0 only where N·V < 0): the cells know that too.
 TEST(ChordErrorTest, HighlightAtTheRimOnlyWithTheLightBehind) {
     const Scene front = sphereScene(R"({"type": "directional", "direction": [0, 0, -1]})");
     const Scene behind = sphereScene(R"({"type": "directional", "direction": [0, 0, 1]})");
     const Shape& shape = front.objects[0].shape;
-    const ChordError fromFront = chordError(describeObject(front, front.objects[0], 512), shape, 32);
-    const ChordError fromBehind = chordError(describeObject(behind, behind.objects[0], 512), shape, 32);
+    ObjectAtView frontView = describeObject(front, front.objects[0], 512);
+    ObjectAtView behindView = describeObject(behind, behind.objects[0], 512);
+    ASSERT_FALSE(behindView.chordCells.empty());
+    const ChordError behindCells = chordError(behindView, shape, 32);
+    EXPECT_EQ(behindCells.diffuse + behindCells.specular, 0.0);
+    frontView.chordCells = {};
+    behindView.chordCells = {};
+    const ChordError fromFront = chordError(frontView, shape, 32);
+    const ChordError fromBehind = chordError(behindView, shape, 32);
     EXPECT_GT(fromBehind.specular, 3.0 * fromFront.specular);
     EXPECT_GT(fromFront.specular, 0.0);
 }
