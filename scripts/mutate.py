@@ -418,6 +418,15 @@ MUTATIONS = [
     m("area_budget_not_returned", "plan/Planner.cpp",
       "    returnUnusedBudgetToAreaLights(scene, analysis, plan);\n", "",
       "auto area lights keep the points half the budget gave them, whatever the objects leave"),
+    # --- s10-P ---
+    m("chord_cell_light_fixed", "plan/ChordCells.cpp",
+      "return LightSeen{to / distance, std::min(kPi, turnWithin(cell.radius, distance) + own)};",
+      "return LightSeen{to / distance, std::min(kPi, own)};",
+      "the chord's cells take L at a cell's centre for all its points: a near light's turn across the cell is dropped"),
+    m("chord_cell_lobe_normal_once", "plan/ChordCells.cpp",
+      "lobeSpread = 2.0 * cell.normalSpread + light.spread + eyeSpread;",
+      "lobeSpread = cell.normalSpread + light.spread + eyeSpread;",
+      "the chord's cells let R turn only as fast as N over a cell, not twice"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
