@@ -52,11 +52,23 @@ namespace phongd {
 // further between P and P'; so the slopes are their largest over those
 // widened intervals, the diffuse slope 0 and the highlight's 0 where N·L ≤ 0
 // (or R·V ≤ 0) throughout. What f_rad changes between P and P' scales with
-// N·L (or the lobe) at its largest there. A pixel lies in one cell, and the
-// lights add at that pixel: the bound is the largest over the cells of the
-// sum over the lights. Every step is an inequality, none a fit; only the
-// grid's size (how tight, at what cost) is chosen, by the object's size on
-// screen. Only the visible cells count: on a closed surface seen from outside
+// N·L (or the lobe) at its largest there.
+//
+// A pixel lies in one cell and has one elevation, in one of the bands the
+// bound over the whole object steps through; the lights add at that pixel.
+// So the bound is the largest, over the bands, of the band's φ times, summed
+// over the lights, the largest slope of the cells with points in the band.
+// That largest slope needs no pass over the cells per level: the lobe's slope
+// is unimodal in α (steepest at α*, cos α* = √((n − 1)/n)), so over intervals
+// each widened by w it is the slope at the point nearest α*: kept per band
+// as the highest upper end below α*, the lowest lower end above it, and
+// whether one holds it; sin θ rises to 90° (the highest θ), N·L and the lobe
+// are largest at the lowest θ and α. Which cells may be lit at all depends on
+// the widening (a cell at θ > 90° is lit once θ moves past 90°), so a band
+// keeps those extremes per class of widening, each class holding the cells
+// lit at its widening or less, and a level reads the class at or above its
+// own. Every step is an inequality, none a fit; only the grid's size (how
+// tight, at what cost) is chosen, by the object's size on screen. Only the visible cells count: on a closed surface seen from outside
 // (the near plane clear of it) a visible point faces the eye, N·V > 0, and an
 // interior pixel is at least as steep as ChordError.cpp's most grazing one.
 

@@ -1,11 +1,13 @@
 #pragma once
 // The chord's bound cell by cell (ChordCells.cpp has the argument): a curved
-// primitive's surface cut into a coarse grid of cells in its own parameters,
-// and for each cell the ranges its points' elevation and angles to each light
-// and to the eye can have, so that the chord's error is bounded by the
-// largest, over the cells, of what the chord can cost at one point of the
-// cell, not by the most grazing elevation's normal turn times the steepest
-// highlight anywhere on the object (ChordError.cpp's bound over the whole object).
+// primitive's surface cut into a grid of cells in its own parameters, and for
+// each cell the ranges its points' elevation and angles to each light and to
+// the eye can have, so that the chord's error is bounded by what it can cost
+// at the points themselves, not by each elevation's normal turn times the
+// steepest highlight any normal of that elevation could have with L and V at
+// their widest over the object (ChordError.cpp's bound over the whole
+// object). The cells are gathered into bands of elevation once per object,
+// so that each level's bound costs a pass over the bands, not the cells.
 #include "Scene.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"

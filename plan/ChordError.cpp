@@ -68,6 +68,12 @@ namespace phongd {
 // f_rad differ a little: the planar terms' rates times that distance. V does
 // not: P' lies on P's own ray from the eye, so the GL path's V at P' is the
 // reference's at P.
+//
+// That bound takes, per elevation, the steepest lobe any normal of that
+// elevation could have with L and V at their widest apart over the object.
+// ChordCells.cpp bounds the same per-pixel cost point by point instead (each
+// cell of the surface with its own normals, L and V); where it applies both
+// are bounds on every interior pixel, and chordError charges the smaller.
 
 namespace {
 

@@ -155,15 +155,27 @@ TEST(ChordCellsTest, BoundsTheLocalProductAtEverySampledPoint) {
             else lights += R"({"type": "point", "position": )" + vec((1.8 + 4.0 * unit(random)) * direction()) + "}";
         }
         const glm::dvec3 rotate = 90.0 * direction();
-        const Scene scene = test::sceneFrom(
-            R"({"image": {"width": 256, "height": 256},
-                "camera": {"projection": ")" + std::string(orthographic ? "orthographic" : "perspective") +
-            R"(", "position": )" + vec(eye) + R"(, "height": 3},
-                "render": {"specular": ")" + std::string(blinn ? "blinn" : "phong") + R"("},
-                "lights": [)" + lights + R"(],
-                "objects": [{)" + shape + R"(, "transform": {"rotate": )" + vec(rotate) + R"(},
-                             "material": {"kd": )" + std::to_string(unit(random)) + R"(, "ks": )" + std::to_string(unit(random)) +
-            R"(, "shininess": )" + std::to_string(std::pow(200.0, unit(random))) + "}}]}");
+        const std::string material = R"("material": {"kd": )" + std::to_string(unit(random)) + R"(, "ks": )" +
+                                     std::to_string(unit(random)) + R"(, "shininess": )" +
+                                     std::to_string(std::pow(200.0, unit(random))) + "}";
+        auto sceneWith = [&](const std::string& withLights) {
+            return test::sceneFrom(
+                R"({"image": {"width": 256, "height": 256},
+                    "camera": {"projection": ")" + std::string(orthographic ? "orthographic" : "perspective") +
+                R"(", "position": )" + vec(eye) + R"(, "height": 3},
+                    "render": {"specular": ")" + std::string(blinn ? "blinn" : "phong") + R"("},
+                    "lights": [)" + withLights + R"(],
+                    "objects": [{)" + shape + R"(, "transform": {"rotate": )" + vec(rotate) + "}, " + material + "}]}");
+        };
+        // Every other case, a light just off the surface (0.01 … 0.1 from a
+        // point of it): its direction turns across one cell by more than the
+        // cell's normals do.
+        if (c % 2 == 0) {
+            const std::vector<SampledPoint> near = sampledSurface(sceneWith(lights).objects[0], 16, 8);
+            const SampledPoint& at = near[std::size_t(unit(random) * double(near.size())) % near.size()];
+            lights += R"(, {"type": "point", "position": )" + vec(at.position + (0.01 + 0.09 * unit(random)) * at.normal) + "}";
+        }
+        const Scene scene = sceneWith(lights);
         const Object& object = scene.objects[0];
         const ObjectAtView view = describeObject(scene, object, 512);
         SCOPED_TRACE("case " + std::to_string(c) + ": " + kind);
