@@ -423,10 +423,10 @@ MUTATIONS = [
       "return LightSeen{to / distance, std::min(kPi, turnWithin(cell.radius, distance) + own)};",
       "return LightSeen{to / distance, std::min(kPi, own)};",
       "the chord's cells take L at a cell's centre for all its points: a near light's turn across the cell is dropped"),
-    m("chord_cell_lobe_normal_once", "plan/ChordCells.cpp",
-      "lobeSpread = 2.0 * cell.normalSpread + light.spread + eyeSpread;",
-      "lobeSpread = cell.normalSpread + light.spread + eyeSpread;",
-      "the chord's cells let R turn only as fast as N over a cell, not twice"),
+    m("chord_cell_lit_unwidened", "plan/ChordCells.cpp",
+      "const ChordBandLight& seen = cells.at(b, j, wideningClass(moved));",
+      "const ChordBandLight& seen = cells.at(b, j, 0);",
+      "the chord's bands count only the cells lit before the chord moves N and L, not those it may light"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
