@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace phongd {
 
@@ -94,10 +95,26 @@ struct SurfaceCell {
     double normalSpread = 0.0, radius = 0.0, radiusAcross = 0.0;
 };
 
+// The cells across the other parameter, for `around` cells around.
+int sphereRings(int around) { return std::max(around / 4, 4); }
+int cylinderRows(int around) { return std::clamp(around / 4, 4, 16); }
+int torusTubeCells(int around) { return std::clamp(around / 2, 8, 64); }
+
 // Cells around the primitive: more where it covers more pixels, so that a
-// cell's own extent stays small against the chord's terms.
-int cellsAround(double radiusPixels) {
-    return std::clamp(static_cast<int>(std::ceil(12.0 * std::sqrt(std::max(radiusPixels, 1.0)))), 64, 128);
+// cell's own extent stays small against the chord's terms; fewer where the
+// object has many lights, so that a frame of many objects and lights (each
+// cell is visited once per light) stays cheap to plan.
+constexpr long kCellLightBudget = 16384;
+int cellsAround(const Shape& shape, double radiusPixels, std::size_t lights) {
+    int around = std::clamp(static_cast<int>(std::ceil(12.0 * std::sqrt(std::max(radiusPixels, 1.0)))), 64, 128);
+    auto count = [&](int a) {
+        const int across = std::holds_alternative<Sphere>(shape)     ? sphereRings(a)
+                           : std::holds_alternative<Cylinder>(shape) ? cylinderRows(a)
+                                                                     : torusTubeCells(a);
+        return long(a) * across * long(lights);
+    };
+    while (around > 16 && count(around) > kCellLightBudget) around /= 2;
+    return around;
 }
 
 // The least and largest cos v, and the largest |cos v|, over v0 … v1 (within −2π … 2π).
@@ -131,7 +148,7 @@ std::vector<SurfaceCell> sphereCells(const Object& object, const Sphere& sphere,
     const glm::dvec3 pole = transform.orthographic ? -transform.viewDirection : glm::normalize(transform.eye - centre);
     const glm::dvec3 side = std::abs(pole.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
     const glm::dvec3 e1 = glm::normalize(glm::cross(pole, side)), e2 = glm::cross(pole, e1);
-    const int rings = std::max(around / 4, 4);
+    const int rings = sphereRings(around);
     const double du = 2.0 * kPi / around, dv = 0.5 * kPi / rings;
     std::vector<SurfaceCell> cells;
     for (int ring = 0; ring < rings; ++ring) {
@@ -152,7 +169,7 @@ std::vector<SurfaceCell> sphereCells(const Object& object, const Sphere& sphere,
 std::vector<SurfaceCell> cylinderCells(const Object& object, const Cylinder& cylinder, int around) {
     const glm::dmat3 linear(object.worldFromObject);
     const double across = glm::length(linear[0]), along = glm::length(linear[1]);
-    const int rows = std::clamp(around / 4, 4, 16);
+    const int rows = cylinderRows(around);
     const double du = 2.0 * kPi / around, dy = cylinder.height / rows;
     const double radiusAcross = across * cylinder.radius * du / 2.0;
     const double radius = std::hypot(radiusAcross, along * dy / 2.0);
@@ -174,7 +191,7 @@ std::vector<SurfaceCell> torusCells(const Object& object, const Torus& torus, in
     const glm::dmat3 linear(object.worldFromObject);
     const double scale = glm::length(linear[0]);
     const double R = torus.majorRadius, r = torus.minorRadius;
-    const int tube = std::clamp(around / 2, 32, 64);
+    const int tube = torusTubeCells(around);
     const double du = 2.0 * kPi / around, dv = 2.0 * kPi / tube;
     std::vector<SurfaceCell> cells;
     for (int t = 0; t < tube; ++t) {
@@ -242,6 +259,16 @@ int wideningClass(double widening) {
     return k;
 }
 
+// A float no more (or no less) than x.
+float floatDown(double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) <= x ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+float floatUp(double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) >= x ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
+
 // Merges what one cell (or a lower class) can have into a band's record.
 void merge(ChordBandLight& into, const ChordBandLight& from) {
     if (!from.lit) return;
@@ -257,7 +284,7 @@ void merge(ChordBandLight& into, const ChordBandLight& from) {
 
 }  // namespace
 
-double chordWidening(int k) { return k == 0 ? 0.0 : kPi * std::ldexp(1.0, k + 1 - kChordWidenings); }
+double chordWidening(int k) { return kPi * std::ldexp(1.0, k + 1 - kChordWidenings); }
 
 ChordCells chordCells(const Scene& scene, const Object& object, const ViewTransform& transform,
                       const BoundingSphere& bound, const ObjectAtView& view) {
@@ -270,7 +297,7 @@ ChordCells chordCells(const Scene& scene, const Object& object, const ViewTransf
     const double ahead = glm::dot(bound.center - transform.eye, transform.viewDirection) - bound.radius;
     if (!applies || !(ahead > scene.camera.nearPlane)) return cells;
 
-    const int around = cellsAround(view.radiusPixels);
+    const int around = cellsAround(object.shape, view.radiusPixels, view.lights.size());
     const std::vector<SurfaceCell> surface = std::visit(
         Overloaded{[&](const Sphere& s) { return sphereCells(object, s, transform, around); },
                    [&](const Cylinder& c) { return cylinderCells(object, c, around); },
@@ -321,26 +348,28 @@ ChordCells chordCells(const Scene& scene, const Object& object, const ViewTransf
             ChordBandLight seen;
             seen.lit = true;
             const double theta = angleBetween(cell.normal, L), thetaSpread = cell.normalSpread + light.spread;
-            seen.lightLow = std::max(0.0, theta - thetaSpread);
-            seen.lightHigh = std::min(kPi, theta + thetaSpread);
-            seen.lightEyeHigh = std::min(kPi, angleBetween(L, V) + light.spread + eyeSpread);
+            const double lightLow = std::max(0.0, theta - thetaSpread);
+            seen.lightLow = floatDown(lightLow);
+            seen.lightHigh = floatUp(std::min(kPi, theta + thetaSpread));
+            const double lightEyeHigh = std::min(kPi, angleBetween(L, V) + light.spread + eyeSpread);
+            seen.lightEyeHigh = floatUp(lightEyeHigh);
             double lobe, lobeSpread;
             if (view.blinn) {
-                const bool opposite = seen.lightEyeHigh >= kPi || glm::length(L + V) <= 1e-12;
+                const bool opposite = lightEyeHigh >= kPi || glm::length(L + V) <= 1e-12;
                 lobe = opposite ? kPi / 2.0 : angleBetween(cell.normal, glm::normalize(L + V));
-                lobeSpread = opposite ? kPi : cell.normalSpread + (light.spread + eyeSpread) / (2.0 * std::cos(seen.lightEyeHigh / 2.0));
+                lobeSpread = opposite ? kPi : cell.normalSpread + (light.spread + eyeSpread) / (2.0 * std::cos(lightEyeHigh / 2.0));
             } else {
                 const glm::dvec3 R = 2.0 * glm::dot(cell.normal, L) * cell.normal - L;
                 lobe = angleBetween(glm::normalize(R), V);
                 lobeSpread = 2.0 * cell.normalSpread + light.spread + eyeSpread;
             }
             const double lobeLow = std::max(0.0, lobe - lobeSpread), lobeHigh = std::min(kPi, lobe + lobeSpread);
-            seen.lobeLow = lobeLow;
-            if (lobeHigh < steepest) seen.lobeBelow = lobeHigh;
-            else if (lobeLow > steepest) seen.lobeAbove = lobeLow;
+            seen.lobeLow = floatDown(lobeLow);
+            if (lobeHigh < steepest) seen.lobeBelow = floatUp(lobeHigh);
+            else if (lobeLow > steepest) seen.lobeAbove = floatDown(lobeLow);
             else seen.lobeSteepest = true;
             // The least widening of θ that may light some point of the cell.
-            const int widening = wideningClass(seen.lightLow - kPi / 2.0);
+            const int widening = wideningClass(lightLow - kPi / 2.0);
             for (int b = first; b <= last; ++b) {
                 if (cells.edges[std::size_t(b)] > elevationHigh || cells.edges[std::size_t(b) + 1] < std::max(elevationLow, lowest)) continue;
                 cells.occupied[std::size_t(b)] = true;

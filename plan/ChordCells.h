@@ -24,23 +24,25 @@ struct ChordError;
 // elevations, as angles (radians) at those points before the chord moves
 // anything: the cells whose points may be lit once the angles are widened by
 // up to the band's widening class (chordWidening), with the extremes of
-// their angles that the slopes need.
+// their angles that the slopes need. Kept as floats rounded outward (a least
+// down, a largest up), so that a frame of many objects and lights holds
+// little: a float's range is still a range of the angles.
 struct ChordBandLight {
     bool lit = false;                            // some cell may be lit
-    double lightLow = 1e9, lightHigh = -1e9;     // θ = ∠(N, L): least and largest
-    double lobeLow = 1e9;                        // α = ∠(R, V) ("phong") or ∠(N, H) ("blinn"): least
+    float lightLow = 1e9f, lightHigh = -1e9f;    // θ = ∠(N, L): least and largest
+    float lobeLow = 1e9f;                        // α = ∠(R, V) ("phong") or ∠(N, H) ("blinn"): least
     // Of the cells' α intervals, the largest upper end of those wholly below
     // the lobe's steepest angle α*, the least lower end of those wholly above
     // it, and whether one holds it: the slope (unimodal in α) is largest
     // at the point of a widened interval nearest α*.
-    double lobeBelow = -1e9, lobeAbove = 1e9;
+    float lobeBelow = -1e9f, lobeAbove = 1e9f;
     bool lobeSteepest = false;
-    double lightEyeHigh = 0.0;                   // ψ = ∠(L, V) at its widest
+    float lightEyeHigh = 0.0f;                   // ψ = ∠(L, V) at its widest
 };
 
 // The widening classes: a band's record for class k holds every cell that
-// may be lit once θ is widened by chordWidening(k).
-constexpr int kChordWidenings = 12;
+// may be lit once θ is widened by chordWidening(k), π/128 … π doubling.
+constexpr int kChordWidenings = 8;
 double chordWidening(int k);
 
 // The bands of elevation (the one the chord's normal turn depends on: N·V on
