@@ -281,7 +281,7 @@ MUTATIONS = [
       "a long array's digest stored as its neighbour's"),
     # --- s7-A ---
     m("chord_grazing_dropped", "plan/ChordError.cpp",
-      "const double lowest = R > 1.0 ? std::sqrt(2.0 / R - 1.0 / (R * R)) : 1.0;", "const double lowest = 1.0;",
+      "return R > 1.0 ? std::sqrt(2.0 / R - 1.0 / (R * R)) : 1.0;", "return 1.0;",
       "the chord's bound taken where the view is head-on, never at the grazing rim"),
     m("chord_lobe_ignores_light_behind", "plan/ChordError.cpp",
       "const double psi = light.widestLightEye;", "const double psi = 0.0;",
@@ -452,6 +452,15 @@ MUTATIONS = [
       "(onFace ? onFace->curvature : n) * highlightRate * highlightRate * light.specular;",
       "(onFace ? onFace->height * n : n) * highlightRate * highlightRate * light.specular;",
       "the planar Gouraud term scales the peak's curvature by the lobe's height, not its curvature over the flanks"),
+    # --- s10-P ---
+    m("chord_cell_light_fixed", "plan/ChordCells.cpp",
+      "return LightSeen{to / distance, std::min(kPi, turnWithin(cell.radius, distance) + own)};",
+      "return LightSeen{to / distance, std::min(kPi, own)};",
+      "the chord's cells take L at a cell's centre for all its points: a near light's turn across the cell is dropped"),
+    m("chord_cell_lit_unwidened", "plan/ChordCells.cpp",
+      "const ChordBandLight& seen = cells.at(b, j, wideningClass(moved));",
+      "const ChordBandLight& seen = cells.at(b, j, 0);",
+      "the chord's bands count only the cells lit before the chord moves N and L, not those it may light"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
