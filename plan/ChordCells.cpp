@@ -103,8 +103,11 @@ int torusTubeCells(int around) { return std::clamp(around / 2, 8, 64); }
 // Cells around the primitive: more where it covers more pixels, so that a
 // cell's own extent stays small against the chord's terms; fewer where the
 // object has many lights, so that a frame of many objects and lights (each
-// cell is visited once per light) stays cheap to plan.
-constexpr long kCellLightBudget = 16384;
+// cell is visited once per light) stays cheap to plan. At most 256 cells ×
+// lights: the textbook sphere (one light) is planned in 0.17 ms, where 16384
+// took 1.1 ms of its 8 ms frame; on 3000 random scenes the over-prediction's
+// median is 8.11× against 7.88× with 16384 (8.38× without cells).
+constexpr long kCellLightBudget = 256;
 int cellsAround(const Shape& shape, double radiusPixels, std::size_t lights) {
     int around = std::clamp(static_cast<int>(std::ceil(12.0 * std::sqrt(std::max(radiusPixels, 1.0)))), 64, 128);
     auto count = [&](int a) {

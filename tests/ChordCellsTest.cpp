@@ -205,10 +205,13 @@ TEST(ChordCellsTest, BoundsTheLocalProductAtEverySampledPoint) {
     // Tight as well as safe: the cells' own extent costs little where the
     // grid is fine against the object's lights.
     EXPECT_GT(closest, 0.5);
-    // Below the bound over the whole object on most (49 of these 90), not
+    // Below the bound over the whole object on many (44 of these 90), not
     // all: where the most grazing band holds a highlight's flank the two
     // agree, and the whole object's cap on R·V by elevation can be the lower.
-    EXPECT_GT(2 * tighter, cases) << tighter << " of " << cases;
+    // (49 of 90 with 64 times the cells; they are as few as kCellLightBudget
+    // says so that planning a large sphere stays near a tenth of a
+    // millisecond, and fewer cells are wider, so more often no tighter.)
+    EXPECT_GE(5 * tighter, 2 * cases) << tighter << " of " << cases;
 }
 
 }  // namespace
