@@ -74,9 +74,14 @@ constexpr int kIdleLooks = 4;
 void shareWork(std::size_t count, unsigned helpers, bool onIdleCores, const std::function<void(std::size_t)>& work) {
     std::atomic<std::size_t> next{0};
     std::vector<std::exception_ptr> failures(helpers + 1);
-    auto share = [&](std::exception_ptr& failure) {
+    // One thread's share: the next piece not taken yet, till none is left,
+    // each after beforeEach() (the caller's looks for idle cores).
+    auto share = [&](std::exception_ptr& failure, const auto& beforeEach) {
         try {
-            for (std::size_t k = next.fetch_add(1); k < count; k = next.fetch_add(1)) work(k);
+            for (std::size_t k = next.fetch_add(1); k < count; k = next.fetch_add(1)) {
+                beforeEach();
+                work(k);
+            }
         } catch (...) {
             failure = std::current_exception();
             next = count;  // the others take no more
@@ -87,34 +92,25 @@ void shareWork(std::size_t count, unsigned helpers, bool onIdleCores, const std:
     auto start = [&](unsigned more) {
         for (unsigned h = 0; h < more && threads.size() < helpers; ++h) {
             try {
-                threads.emplace_back(share, std::ref(failures[threads.size() + 1]));
+                std::exception_ptr& failure = failures[threads.size() + 1];
+                threads.emplace_back([&share, &failure] { share(failure, [] {}); });
                 sendToAnotherCore(threads.back());
             } catch (const std::system_error&) {
                 return;  // no thread to be had: the others do its share
             }
         }
     };
-    if (!onIdleCores) {
-        start(helpers);
-        share(failures[0]);
-    } else {
-        // The caller's share, looking for idle cores before each of its first
-        // pieces; each helper started there is runnable from then on, so the
-        // next look counts it and starts no more than the cores left idle.
-        try {
-            int looks = 0;
-            for (std::size_t k = next.fetch_add(1); k < count; k = next.fetch_add(1)) {
-                if (looks < kIdleLooks && threads.size() < helpers) {
-                    ++looks;
-                    start(idleCores());
-                }
-                work(k);
-            }
-        } catch (...) {
-            failures[0] = std::current_exception();
-            next = count;
-        }
-    }
+    // On idle cores, the caller looks before each of its first pieces; each
+    // helper started there is runnable from then on, so the next look counts
+    // it and starts no more than the cores left idle.
+    int looks = 0;
+    auto lookForIdleCores = [&] {
+        if (!onIdleCores || looks >= kIdleLooks || threads.size() >= helpers) return;
+        ++looks;
+        start(idleCores());
+    };
+    if (!onIdleCores) start(helpers);
+    share(failures[0], lookForIdleCores);
     for (std::thread& thread : threads) thread.join();
     for (const std::exception_ptr& failure : failures) {
         if (failure) std::rethrow_exception(failure);

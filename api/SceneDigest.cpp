@@ -62,8 +62,8 @@ std::vector<Sha256Bytes> packedDigests(const CompactDocument& document) {
             bytes += packed.cells.size() * sizeof(packed.cells[0]);
         }
     }
-    // Large ones hashed side by side (HelperThreads.h).
-    shareWork(unhashed.size(), helpersFor(bytes, unhashed.size()), [&](std::size_t k) {
+    // Large ones hashed side by side where cores are idle (HelperThreads.h).
+    shareWorkOnIdleCores(unhashed.size(), helpersFor(bytes, unhashed.size()), [&](std::size_t k) {
         const std::vector<std::uint32_t>& cells = document.packed[unhashed[k]].cells;
         digests[unhashed[k]] = cellsDigest(cells.data(), cells.size());
     });
