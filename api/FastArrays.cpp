@@ -50,54 +50,57 @@ __attribute__((noinline)) void cellsBecomeFloats(std::uint32_t* cells, std::size
 constexpr std::uint64_t kNumbersPerBudgetCheck = 64;
 
 // Where the elements of an array of numbers end: its separators (',' and
-// ']') found 64 bytes at a time. Each number's read then starts where the
-// last separator was found, not where the last number's read ended, so that
-// the reads of successive numbers need not wait for each other (the
-// processor runs several at once); each read is checked to end at the
-// separator, or at white space before it.
-class SeparatorScan {
+// ']'), found 64 bytes at a time as a mask and taken from it in order, one
+// per element, each a bit cleared. Each number's read then starts after the
+// last separator and must end at the next one: the reads of successive
+// numbers need not wait for each other (the processor runs several at once),
+// and a number's read needs not find its own end.
+class SeparatorBits {
 public:
-    explicit SeparatorScan(std::string_view text) : m_text(text) {}
+    // The separators at or after `from`.
+    SeparatorBits(std::string_view text, std::size_t from) : m_text(text), m_block(from & ~std::size_t(63)) {
+        m_mask = maskAt(m_block) & (~std::uint64_t(0) << (from - m_block));
+    }
 
-    // The first ',' or ']' at or after `at`, or the text's size.
-    std::size_t next(std::size_t at) {
-        while (at < m_text.size()) {
-            const std::size_t block = at & ~std::size_t(63);
-            if (block != m_block || !m_loaded) load(block);
-            const std::uint64_t ahead = m_mask >> (at - block);
-            if (ahead) return at + std::size_t(__builtin_ctzll(ahead));
-            at = block + 64;
+    // The next separator, or the text's size where none is left.
+    std::size_t next() {
+        while (m_mask == 0) {
+            m_block += 64;
+            if (m_block >= m_text.size()) return m_text.size();
+            m_mask = maskAt(m_block);
         }
-        return m_text.size();
+        const std::size_t at = m_block + std::size_t(__builtin_ctzll(m_mask));
+        m_mask &= m_mask - 1;
+        return at;
     }
 
 private:
-    void load(std::size_t block) {
-        m_block = block;
-        m_loaded = true;
-        m_mask = 0;
+    // Bit k: text[block + k] is a separator.
+    std::uint64_t maskAt(std::size_t block) const {
         const char* bytes = m_text.data() + block;
 #if defined(__SSE2__)
         if (block + 64 <= m_text.size()) {
+            std::uint64_t mask = 0;
             for (int part = 0; part < 4; ++part) {
                 const __m128i chunk = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + 16 * part));
                 const __m128i hits = _mm_or_si128(_mm_cmpeq_epi8(chunk, _mm_set1_epi8(',')),
                                                   _mm_cmpeq_epi8(chunk, _mm_set1_epi8(']')));
-                m_mask |= std::uint64_t(std::uint32_t(_mm_movemask_epi8(hits)) & 0xffffu) << (16 * part);
+                mask |= std::uint64_t(std::uint32_t(_mm_movemask_epi8(hits)) & 0xffffu) << (16 * part);
             }
-            return;
+            return mask;
         }
 #endif
+        std::uint64_t mask = 0;
         const std::size_t end = std::min(block + 64, m_text.size());
         for (std::size_t k = block; k < end; ++k) {
-            if (m_text[k] == ',' || m_text[k] == ']') m_mask |= std::uint64_t(1) << (k - block);
+            if (m_text[k] == ',' || m_text[k] == ']') mask |= std::uint64_t(1) << (k - block);
         }
+        return mask;
     }
 
     std::string_view m_text;
-    std::size_t m_block = 0;
-    bool m_loaded = false;
-    std::uint64_t m_mask = 0;  // bit k: text[m_block + k] is a separator
+    std::size_t m_block;
+    std::uint64_t m_mask;  // the separators of text[m_block, m_block + 64) not taken yet
 };
 
 // A piece of an array: text[begin, stop), stop being the ',' where the next
@@ -122,34 +125,51 @@ struct Piece {
 };
 
 // The piece's numbers into out[0, piece.count): true where every element is
-// a number, each followed by at most white space before its separator, and
-// there are exactly piece.count of them.
-bool readPiece(std::string_view text, Piece& piece, std::uint32_t* out) {
-    SeparatorScan separators(text);
-    const std::size_t stop = piece.stop, room = piece.count;
-    std::size_t i = piece.begin;
-    while (i < stop && isSpace(text[i])) ++i;
-    std::uint64_t counted = 0;  // numbers counted in the budget and not read yet
+// a number, each followed by at most white space before its separator. Its
+// separators are exactly piece.count (its commas, counted when it was cut,
+// and its stop), so the count-th is its stop. A short number that fills its
+// element (no white space: what a compact writer sends) is read by
+// readShortNumberFilling; any other element by readJsonNumber, between white
+// space.
+template <bool kShortNumbersFit>
+bool readPieceNumbers(std::string_view text, Piece& piece, std::uint32_t* out) {
+    SeparatorBits separators(text, piece.begin);
+    std::size_t start = piece.begin;  // the element's first byte
+    std::uint64_t counted = 0;        // numbers counted in the budget and not read yet
     // Counted and kept in locals, in registers: a store to the piece's
     // members for each number made each number wait on the last one's.
-    std::size_t count = 0, nonIndexCount = 0;
+    std::size_t nonIndexCount = 0;
     bool asIndices = true;
-    while (true) {
+    for (std::size_t count = 0; count < piece.count; ++count) {
         if (counted == 0) {
             checkWorkBudget(kNumbersPerBudgetCheck);
             counted = kNumbersPerBudgetCheck;
         }
         --counted;
-        const std::size_t separator = separators.next(i);
-        if (separator > stop || count == room) return false;
-        const JsonNumber number = readJsonNumber(text, i);
-        if (number.end == 0) return false;
-        if (number.end != separator) {  // white space, else something that makes the array no numbers-only one
+        const std::size_t separator = separators.next();
+        bool isIndex;
+        std::uint32_t indexCell = 0;
+        double value;
+        jsonNumber::ShortNumber shortNumber;
+        if (kShortNumbersFit &&
+            jsonNumber::readShortNumberFilling(text.data() + start, text.data() + separator, shortNumber)) {
+            isIndex = shortNumber.isIndex;
+            indexCell = static_cast<std::uint32_t>(shortNumber.integer);
+            value = shortNumber.value;  // below 10^8: a float's range
+        } else {
+            std::size_t i = start;
+            while (i < separator && isSpace(text[i])) ++i;
+            const JsonNumber number = readJsonNumber(text, i);
+            if (number.end == 0) return false;
+            // White space, else something that makes the array no numbers-only one.
             std::size_t after = number.end;
             while (after < separator && isSpace(text[after])) ++after;
             if (after != separator) return false;
+            isIndex = number.isIndex;
+            indexCell = isIndex ? static_cast<std::uint32_t>(number.value) : 0;
+            value = floatBits(number.value);
         }
-        if (!number.isIndex) {
+        if (!isIndex) {
             if (asIndices) {
                 cellsBecomeFloats(out, count);
                 asIndices = false;
@@ -157,15 +177,19 @@ bool readPiece(std::string_view text, Piece& piece, std::uint32_t* out) {
             if (nonIndexCount < 64) piece.nonIndices.push_back(count);
             ++nonIndexCount;
         }
-        out[count++] = asIndices ? static_cast<std::uint32_t>(number.value) : cellOf(floatBits(number.value));
-        if (separator == stop) {
-            piece.asIndices = asIndices;
-            piece.nonIndexCount = nonIndexCount;
-            return count == room;
-        }
-        i = separator + 1;
-        while (i < stop && isSpace(text[i])) ++i;
+        out[count] = asIndices ? indexCell : cellOf(static_cast<float>(value));
+        start = separator + 1;
     }
+    piece.asIndices = asIndices;
+    piece.nonIndexCount = nonIndexCount;
+    return start == piece.stop + 1;  // the last separator was its stop
+}
+
+bool readPiece(std::string_view text, Piece& piece, std::uint32_t* out) {
+    // Where the text goes on kShortNumberBytes past the stop (all but the
+    // document's last few bytes), each element's first byte has them.
+    if (piece.stop + jsonNumber::kShortNumberBytes <= text.size()) return readPieceNumbers<true>(text, piece, out);
+    return readPieceNumbers<false>(text, piece, out);
 }
 
 }  // namespace
@@ -289,11 +313,13 @@ std::vector<ReadCandidate> readCandidates(std::string_view text, const std::vect
         bytes += candidates[k].end - candidates[k].begin;
     }
     std::vector<ReadCandidate> read(candidates.size());
+    std::vector<std::size_t> lengths(candidates.size(), 0);
     for (Piece& piece : pieces) {
-        std::vector<std::uint32_t>& cells = read[piece.candidate].packed.cells;
-        piece.first = cells.size();
-        cells.resize(cells.size() + piece.count);
+        piece.first = lengths[piece.candidate];
+        lengths[piece.candidate] += piece.count;
     }
+    // Once, at their length: grown piece by piece, they were copied as they grew.
+    for (std::size_t k = 0; k < candidates.size(); ++k) read[k].packed.cells.resize(lengths[k]);
     // Only an array that will be packed is hashed (a short one stays in the document).
     auto packable = [&](const Piece& piece) { return read[piece.candidate].packed.cells.size() > kInlineElements; };
     shareWorkOnIdleCores(pieces.size(), helpersFor(bytes, pieces.size()), [&](std::size_t p) {

@@ -104,6 +104,31 @@ JsonNumber readByFromChars(const char* first, const char* last, bool integer, bo
 // The bytes readShortNumber may look at from the number's first.
 inline constexpr std::size_t kShortNumberBytes = 17;
 
+// A short number's sign and integer part, [-]d{1,7} with no leading zero,
+// read with one eight-byte look; p moves past them. false: no such start.
+inline bool readShortInteger(const char*& p, bool& negative, std::uint64_t& integerPart) {
+    negative = *p == '-';
+    p += negative;
+    const std::uint64_t integerValues = digitValuesAt(p);
+    const int integerRun = leadingDigits(integerValues);
+    if (integerRun == 0 || integerRun == 8 || (integerRun > 1 && *p == '0')) return false;
+    // One digit (a coordinate's "0." or "-1."), else the run shifted up: the
+    // bytes past it drop off and it reads as eight digits with leading zeros.
+    integerPart =
+        integerRun == 1 ? (integerValues & 0xff) : eightDigitsValue(integerValues << (8 * (8 - integerRun)));
+    p += integerRun;
+    return true;
+}
+
+// integerPart.fraction, the fraction's `fractionRun` digit values (1 … 8)
+// the first bytes of fractionValues: at most 15 digits, below 2^53, and the
+// scale within 10^-8, so one exact division, correctly rounded (Clinger's path).
+inline double shortFractionMagnitude(std::uint64_t integerPart, std::uint64_t fractionValues, int fractionRun) {
+    const std::uint64_t digits = integerPart * kIntegerPowersOfTen[fractionRun] +
+                                 eightDigitsValue(fractionValues << (8 * (8 - fractionRun)));
+    return double(digits) / kPowersOfTen[fractionRun];
+}
+
 // The common short number, [-]d{1,7}[.d{1,7}] with no exponent, read with
 // one eight-byte look at each of its digit runs and no loop: what a mesh's
 // writer spells nearly every number as. The same operations as the general
@@ -111,16 +136,9 @@ inline constexpr std::size_t kShortNumberBytes = 17;
 // reading (a longer run, an exponent, a leading zero, no digit, …).
 inline bool readShortNumber(const char* text, std::size_t i, JsonNumber& number) {
     const char* p = text + i;
-    const bool negative = *p == '-';
-    p += negative;
-    const std::uint64_t integerValues = digitValuesAt(p);
-    const int integerRun = leadingDigits(integerValues);
-    if (integerRun == 0 || integerRun == 8 || (integerRun > 1 && *p == '0')) return false;
-    // One digit (a coordinate's "0." or "-1."), else the run shifted up: the
-    // bytes past it drop off and it reads as eight digits with leading zeros.
-    const std::uint64_t integerPart =
-        integerRun == 1 ? (integerValues & 0xff) : eightDigitsValue(integerValues << (8 * (8 - integerRun)));
-    p += integerRun;
+    bool negative;
+    std::uint64_t integerPart;
+    if (!readShortInteger(p, negative, integerPart)) return false;
     if (*p != '.') {
         if ((*p | 0x20) == 'e') return false;
         number.end = std::size_t(p - text);
@@ -138,11 +156,45 @@ inline bool readShortNumber(const char* text, std::size_t i, JsonNumber& number)
     const std::uint64_t fractionValues = digitValuesAt(p);
     const int fractionRun = leadingDigits(fractionValues);
     if (fractionRun == 0 || fractionRun == 8 || (p[fractionRun] | 0x20) == 'e') return false;
-    // At most 14 digits: below 2^53, and the scale within 10^-7, as Clinger's path wants.
-    const std::uint64_t digits = integerPart * kIntegerPowersOfTen[fractionRun] +
-                                 eightDigitsValue(fractionValues << (8 * (8 - fractionRun)));
-    const double magnitude = double(digits) / kPowersOfTen[fractionRun];
+    const double magnitude = shortFractionMagnitude(integerPart, fractionValues, fractionRun);
     number.end = std::size_t(p + fractionRun - text);
+    number.isIndex = false;
+    number.value = negative ? -magnitude : magnitude;
+    return true;
+}
+
+// The short number that fills text[first, end) exactly, where an array's
+// reader knows its end already (the separator after it): the same shape as
+// readShortNumber's, and up to 8 fraction digits (15 in all: below 2^53, the
+// scale within 10^-8, still one exact operation), read to the same value,
+// with neither readShortNumber's look for an exponent after it nor its end
+// to work out. An integer keeps its digits as an integer, so that an index
+// needs no conversion. false: anything else (white space, an exponent, a
+// longer run, a leading zero, no number), for readJsonNumber to read or refuse.
+// kShortNumberBytes bytes from `first` must be readable.
+struct ShortNumber {
+    bool isIndex = false;       // a non-negative integer ("-0" too): every one here is below 2^32
+    std::uint64_t integer = 0;  // its value, where isIndex
+    double value = 0.0;         // the number as nlohmann reads it
+};
+
+inline bool readShortNumberFilling(const char* first, const char* end, ShortNumber& number) {
+    const char* p = first;
+    bool negative;
+    std::uint64_t integerPart;
+    if (!readShortInteger(p, negative, integerPart)) return false;
+    if (p == end) {  // number_unsigned, or number_integer: "-0" is 0, an index
+        number.isIndex = !negative || integerPart == 0;
+        number.integer = integerPart;
+        number.value = double(negative ? -std::int64_t(integerPart) : std::int64_t(integerPart));
+        return true;
+    }
+    if (*p != '.') return false;
+    ++p;
+    const std::uint64_t fractionValues = digitValuesAt(p);
+    const int fractionRun = leadingDigits(fractionValues);
+    if (fractionRun == 0 || p + fractionRun != end) return false;
+    const double magnitude = shortFractionMagnitude(integerPart, fractionValues, fractionRun);
     number.isIndex = false;
     number.value = negative ? -magnitude : magnitude;
     return true;

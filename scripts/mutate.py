@@ -431,6 +431,18 @@ MUTATIONS = [
     m("piece_cut_one_comma_late", "api/FastArrays.cpp",
       "skip > 1; --skip)", "skip > 0; --skip)",
       "a piece cut at the comma after its block's last, one element past the digest's block"),
+    # --- s11-L ---
+    m("filling_minus_zero_not_an_index", "api/JsonNumber.h",
+      "number.isIndex = !negative || integerPart == 0;", "number.isIndex = !negative;",
+      "a compact \"-0\" read as a float, where nlohmann reads it as the integer 0"),
+    m("filling_eight_fraction_digits_scaled_by_seven", "api/JsonNumber.h",
+      "return double(digits) / kPowersOfTen[fractionRun];",
+      "return double(digits) / kPowersOfTen[fractionRun < 8 ? fractionRun : 7];",
+      "a compact number of 8 fraction digits scaled by 10^-7"),
+    m("filling_separator_not_its_end", "api/JsonNumber.h",
+      "if (fractionRun == 0 || p + fractionRun != end) return false;",
+      "if (fractionRun == 0) return false;",
+      "a compact number's fraction taken to end at its separator without looking (\"1.5e3,\" read as 1.5)"),
     # --- s10-G ---
     m("planar_lobe_curvature_at_least_deflection_only", "plan/PlanarLobe.cpp",
       "    if (from >= falling) return curvatureAt(n, from);",

@@ -13,17 +13,26 @@
 namespace phongd {
 namespace {
 
-std::string elements(const std::vector<std::string>& values) {
+// The elements as a writer spells them: with a space after each comma, or
+// compact (the way most writers send a mesh, and the only way the reader's
+// shortest path takes: a number that fills its element).
+const char* const kSeparators[] = {", ", ","};
+
+std::string elements(const std::vector<std::string>& values, const char* separator = ", ") {
     std::string text;
-    for (std::size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + values[i];
+    for (std::size_t i = 0; i < values.size(); ++i) text += (i ? separator : "") + values[i];
     return text;
 }
 
+// What may follow an array: the document's end at once, or more of it (the
+// reader's shortest path wants a few bytes past each number to look at).
+const char* const kAfterArray[] = {"}", R"(, "after": "more than the bytes a short number's read looks at"})"};
+
 // 20 elements: `special` at index 17, the rest small integers.
-std::string arrayWith(const std::string& special) {
+std::string arrayWith(const std::string& special, const char* separator = ", ") {
     std::vector<std::string> values;
     for (int i = 0; i < 20; ++i) values.push_back(i == 17 ? special : std::to_string(i));
-    return "[" + elements(values) + "]";
+    return "[" + elements(values, separator) + "]";
 }
 
 void expectSameReading(const std::string& text) {
@@ -57,15 +66,25 @@ TEST(FastArrays, EveryKindOfElementReadsAsNlohmannReadsIt) {
     for (const char* special :
          {"17", "-0", "-17", "0.5", "-0.0", "1e3", "1E+3", "2.5e-3", "4294967295", "4294967296", "-4294967296",
           "18446744073709551615", "18446744073709551616", "123456789012345678901234567890", "1e38", "3.5e38", "-1e39",
-          "1e308", "1e400", "-1e400", "1e-400", "4.9e-324", "0.1", "16777217", "1.00000001"}) {
-        expectSameReading(std::string(R"({"positions": )") + arrayWith(special) + "}");
+          "1e308", "1e400", "-1e400", "1e-400", "4.9e-324", "0.1", "16777217", "1.00000001", "9999999",
+          "-9999999", "10000000", "9999999.9999999", "9999999.99999999", "-0.00000001", "0.123456789", " 5", "5 ",
+          "\n-0.5\t"}) {
+        for (const char* separator : kSeparators) {
+            for (const char* after : kAfterArray) {
+                expectSameReading(std::string(R"({"positions": )") + arrayWith(special, separator) + after);
+            }
+        }
     }
 }
 
 TEST(FastArrays, BadNumbersAndBadArraysAreRefusedWhereNlohmannRefusesThem) {
     for (const char* special : {"01", "1.", ".5", "+1", "1e", "1e+", "-", "--1", "0x10", "1 2", "NaN", "Infinity", "",
-                                "\"7\"", "null", "[1]", "{}", "true"}) {
-        expectSameReading(std::string(R"({"positions": )") + arrayWith(special) + "}");
+                                "\"7\"", "null", "[1]", "{}", "true", "1.5e", "1.5x", "-0x", "00.5", "1..5"}) {
+        for (const char* separator : kSeparators) {
+            for (const char* after : kAfterArray) {
+                expectSameReading(std::string(R"({"positions": )") + arrayWith(special, separator) + after);
+            }
+        }
     }
     // Unclosed, trailing comma, an error after an array read ahead (its position must not move).
     expectSameReading(R"({"positions": [1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18)");
@@ -97,8 +116,10 @@ TEST(FastArrays, ARandomMeshReadsAlike) {
         positions.push_back(text);
         indices.push_back(std::to_string(index(random)));
     }
-    expectSameReading("{\"objects\": [{\"type\": \"mesh\",\n \"positions\": [" + elements(positions) +
-                      "],\n \"indices\": [\n" + elements(indices) + "\n]}]}");
+    for (const char* separator : kSeparators) {
+        expectSameReading("{\"objects\": [{\"type\": \"mesh\",\n \"positions\": [" + elements(positions, separator) +
+                          "],\n \"indices\": [\n" + elements(indices, separator) + "\n]}]}");
+    }
 }
 
 // What is left for nlohmann is the document without the arrays' characters:
@@ -164,8 +185,10 @@ TEST(FastArrays, LargeArraysReadOnSeveralThreadsReadAlike) {
             floats.push_back(number);
             indices.push_back(std::to_string((i * 7919 + object) % 12000));
         }
+        // Every other mesh compact.
+        const char* separator = kSeparators[object % 2];
         text += (object ? ", " : "") + std::string(R"({"type": "mesh", "name": "a [b] \"c\" {d}", "positions": [)") +
-                elements(floats) + R"(], "indices": [)" + elements(indices) + R"(], "small": [1, 2, 3])" +
+                elements(floats, separator) + R"(], "indices": [)" + elements(indices, separator) + R"(], "small": [1, 2, 3])" +
                 R"(, "nested": [[1, 2], [3]], "word": [1, 2, true, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18]})";
         taken += 2;
     }
@@ -209,13 +232,15 @@ TEST(FastArrays, AnArrayReadInPiecesReadsAsOneRead) {
         for (const char* special : {"0.5", "-1", "1e3", "01", "x", "", "1 2", "4294967296"}) {
             std::vector<std::string> changed = values;
             changed[at] = special;
-            expectSameReading("{\"indices\": [" + elements(changed) + "]}");
+            for (const char* separator : kSeparators) {
+                expectSameReading("{\"indices\": [" + elements(changed, separator) + "]}");
+            }
         }
     }
     // More than 64 non-indices spread over the pieces: the first 64 counted from the array's start.
     std::vector<std::string> mixed = values;
     for (std::size_t at = 100; at < mixed.size(); at += 500) mixed[at] += ".5";
-    expectSameReading("{\"positions\": [" + elements(mixed) + "]}");
+    for (const char* separator : kSeparators) expectSameReading("{\"positions\": [" + elements(mixed, separator) + "]}");
 }
 
 }  // namespace
