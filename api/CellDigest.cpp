@@ -3,14 +3,23 @@
 #include <openssl/evp.h>
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 
 namespace phongd {
 
+const EVP_MD* sha256Algorithm() {
+    // Freed at exit before OpenSSL's own clean-up, which the fetch registered first.
+    static const std::unique_ptr<EVP_MD, void (*)(EVP_MD*)> algorithm(EVP_MD_fetch(nullptr, "SHA256", nullptr),
+                                                                       EVP_MD_free);
+    if (!algorithm) throw std::runtime_error("SHA-256 is not available");
+    return algorithm.get();
+}
+
 Sha256Bytes sha256Of(const void* bytes, std::size_t size) {
     Sha256Bytes digest{};
     unsigned int length = 0;
-    if (EVP_Digest(bytes, size, digest.data(), &length, EVP_sha256(), nullptr) != 1) {
+    if (EVP_Digest(bytes, size, digest.data(), &length, sha256Algorithm(), nullptr) != 1) {
         throw std::runtime_error("SHA-256 is not available");
     }
     return digest;

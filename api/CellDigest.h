@@ -8,6 +8,8 @@
 // evenly as the reading. Internal: keys of the caches (the scene's ETag, the
 // GL mesh cache, the planner's mesh facts), never a mesh upload's id, which
 // is the SHA-256 of the uploaded bytes (MeshStore.h).
+#include <openssl/types.h>
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -19,6 +21,12 @@ namespace phongd {
 using Sha256Bytes = std::array<unsigned char, 32>;
 
 constexpr std::size_t kDigestBlockCells = 8192;  // 32 KiB of cells
+
+// OpenSSL's SHA-256, fetched from its default provider once: EVP_sha256()
+// fetches it again on every digest it starts (OpenSSL 3's implicit fetch, a
+// lookup in its method store under a lock), which cost more than hashing a
+// 32 KiB block of cells.
+const EVP_MD* sha256Algorithm();
 
 // SHA-256 of bytes (one block's cells, or the blocks' digests).
 Sha256Bytes sha256Of(const void* bytes, std::size_t size);

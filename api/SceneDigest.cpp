@@ -15,7 +15,7 @@ namespace {
 class Sha256 {
 public:
     Sha256() : m_context(EVP_MD_CTX_new(), EVP_MD_CTX_free) {
-        if (!m_context || EVP_DigestInit_ex(m_context.get(), EVP_sha256(), nullptr) != 1) {
+        if (!m_context || EVP_DigestInit_ex(m_context.get(), sha256Algorithm(), nullptr) != 1) {
             throw std::runtime_error("SHA-256 is not available");
         }
     }
