@@ -366,7 +366,6 @@ std::vector<ReadCandidate> readCandidates(std::string_view text, const std::vect
 }  // namespace
 
 std::optional<PrepackedText> prepackNumberArrays(std::string_view text) {
-    if (text.find("\\u0000") != std::string_view::npos) return std::nullopt;
     // First where the arrays that may be all numbers are, then their reads
     // (readCandidates, on more than one thread where they are large), then
     // the text with those that are replaced by their placeholders.
@@ -377,7 +376,12 @@ std::optional<PrepackedText> prepackNumberArrays(std::string_view text) {
     for (std::size_t i = 0; i < n;) {
         const char c = text[i];
         if (c == '"') {
-            i = jsonStringEnd(text, i + 1, stepped) + 1;
+            const std::size_t end = jsonStringEnd(text, i + 1, stepped);
+            // A NUL spelled in a string of the document's own: then a string
+            // could pass for a placeholder. Outside strings \u0000 is no JSON
+            // at all, and nlohmann refuses it.
+            if (text.substr(i + 1, end - (i + 1)).find("\\u0000") != std::string_view::npos) return std::nullopt;
+            i = end + 1;
             previous = '"';
             continue;
         }

@@ -443,6 +443,10 @@ MUTATIONS = [
       "if (fractionRun == 0 || p + fractionRun != end) return false;",
       "if (fractionRun == 0) return false;",
       "a compact number's fraction taken to end at its separator without looking (\"1.5e3,\" read as 1.5)"),
+    m("nul_in_strings_not_looked_for", "api/FastArrays.cpp",
+      'if (text.substr(i + 1, end - (i + 1)).find("\\\\u0000") != std::string_view::npos) return std::nullopt;',
+      "",
+      "a string spelled as a placeholder (\\u0000 and an index) taken for a packed array"),
     # --- s10-G ---
     m("planar_lobe_curvature_at_least_deflection_only", "plan/PlanarLobe.cpp",
       "    if (from >= falling) return curvatureAt(n, from);",

@@ -138,6 +138,21 @@ TEST(FastArrays, NlohmannIsLeftOnlyTheTextAroundTheArrays) {
     expectSameReading(text);
 }
 
+// A string of the document's own spelled as a placeholder ("\u0000" and an
+// index) is never taken for one: a document that spells a NUL in any string,
+// a key or a value, before or after the arrays, is left to nlohmann whole.
+TEST(FastArrays, AStringSpelledAsAPlaceholderStaysAString) {
+    const std::string a = arrayWith("0.5", ",");
+    for (const std::string& text :
+         {"{\"s\": \"\\u00000\", \"a\": " + a + "}", "{\"a\": " + a + ", \"s\": \"\\u00000\"}",
+          "{\"\\u00000\": 1, \"a\": " + a + "}", "{\"a\": " + a + ", \"b\": [\"x\\u0000\"]}"}) {
+        EXPECT_FALSE(prepackNumberArrays(text).has_value()) << text;
+        expectSameReading(text);
+    }
+    // A backslash outside strings is no JSON: refused as nlohmann refuses it.
+    expectSameReading("{\"a\": " + a + ", \\u0000}");
+}
+
 // An array read ahead takes at most twice what the memory budget counts for
 // it (4 bytes a cell): a vector's growth, no more.
 TEST(FastArrays, AnArrayReadAheadTakesAtMostTwiceItsCells) {
