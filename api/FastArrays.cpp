@@ -186,9 +186,9 @@ bool readPieceNumbers(std::string_view text, Piece& piece, std::uint32_t* out) {
 }
 
 bool readPiece(std::string_view text, Piece& piece, std::uint32_t* out) {
-    // Where the text goes on kShortNumberBytes past the stop (all but the
+    // Where the text goes on kFillingNumberBytes past the stop (all but the
     // document's last few bytes), each element's first byte has them.
-    if (piece.stop + jsonNumber::kShortNumberBytes <= text.size()) return readPieceNumbers<true>(text, piece, out);
+    if (piece.stop + jsonNumber::kFillingNumberBytes <= text.size()) return readPieceNumbers<true>(text, piece, out);
     return readPieceNumbers<false>(text, piece, out);
 }
 

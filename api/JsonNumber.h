@@ -163,15 +163,20 @@ inline bool readShortNumber(const char* text, std::size_t i, JsonNumber& number)
     return true;
 }
 
+// The bytes readShortNumberFilling may look at from the number's first.
+inline constexpr std::size_t kFillingNumberBytes = 25;
+
 // The short number that fills text[first, end) exactly, where an array's
-// reader knows its end already (the separator after it): the same shape as
-// readShortNumber's, and up to 8 fraction digits (15 in all: below 2^53, the
-// scale within 10^-8, still one exact operation), read to the same value,
-// with neither readShortNumber's look for an exponent after it nor its end
-// to work out. An integer keeps its digits as an integer, so that an index
-// needs no conversion. false: anything else (white space, an exponent, a
-// longer run, a leading zero, no number), for readJsonNumber to read or refuse.
-// kShortNumberBytes bytes from `first` must be readable.
+// reader knows its end already (the separator after it): readShortNumber's
+// shape with a fraction of up to 15 digits, and at most 15 digits in all (a
+// float's shortest exact spelling, "-0.123456791", is 10): below 2^53 and the
+// scale within 10^-15, still one exact division. Read to the value
+// readJsonNumber gives it, with neither readShortNumber's look for an
+// exponent after it nor its end to work out. An integer keeps its digits as
+// an integer, so that an index needs no conversion. false: anything else
+// (white space, an exponent, a longer run, a leading zero, no number), for
+// readJsonNumber to read or refuse. kFillingNumberBytes bytes from `first`
+// must be readable.
 struct ShortNumber {
     bool isIndex = false;       // a non-negative integer ("-0" too): every one here is below 2^32
     std::uint64_t integer = 0;  // its value, where isIndex
@@ -193,8 +198,21 @@ inline bool readShortNumberFilling(const char* first, const char* end, ShortNumb
     ++p;
     const std::uint64_t fractionValues = digitValuesAt(p);
     const int fractionRun = leadingDigits(fractionValues);
-    if (fractionRun == 0 || p + fractionRun != end) return false;
-    const double magnitude = shortFractionMagnitude(integerPart, fractionValues, fractionRun);
+    double magnitude;
+    if (fractionRun != 0 && p + fractionRun == end) {
+        magnitude = shortFractionMagnitude(integerPart, fractionValues, fractionRun);
+    } else if (fractionRun == 8) {  // eight fraction digits, and more in the next eight bytes
+        const std::uint64_t moreValues = digitValuesAt(p + 8);
+        const int moreRun = leadingDigits(moreValues);
+        const std::ptrdiff_t integerDigits = (p - 1 - first) - negative;
+        if (moreRun == 0 || p + 8 + moreRun != end || integerDigits + 8 + moreRun > 15) return false;
+        const std::uint64_t digits =
+            (integerPart * kIntegerPowersOfTen[8] + eightDigitsValue(fractionValues)) * kIntegerPowersOfTen[moreRun] +
+            eightDigitsValue(moreValues << (8 * (8 - moreRun)));
+        magnitude = double(digits) / kPowersOfTen[8 + moreRun];
+    } else {
+        return false;
+    }
     number.isIndex = false;
     number.value = negative ? -magnitude : magnitude;
     return true;

@@ -47,6 +47,15 @@ bool leftToNlohmann(const std::string& text) {
     return std::from_chars(first, last, value).ec != std::errc() || !std::isfinite(value);
 }
 
+// How many numbers readShortNumberFilling took, and of them how many had
+// more than eight fraction digits (its second look): the tests below check
+// that its path was walked, not only the general one.
+struct FillingCounts {
+    long taken = 0;
+    long longFractions = 0;
+};
+FillingCounts g_filling;
+
 // The number as nlohmann reads it, and as the packed arrays then keep it.
 void expectAsNlohmann(const std::string& text) {
     SCOPED_TRACE(text);
@@ -92,6 +101,22 @@ void expectAsNlohmann(const std::string& text) {
         EXPECT_EQ(within.end, 1 + text.size()) << inArray;
         EXPECT_EQ(bitsOf(within.value), bitsOf(number.value)) << inArray;
         EXPECT_EQ(within.isIndex, number.isIndex) << inArray;
+        // An array's reader that knows the element ends at its separator:
+        // the same value and kind where the short read takes it (the bytes
+        // it may look at past the number padded).
+        if (after[0] != ',' && after[0] != ']') continue;
+        const std::string padded = inArray + std::string(jsonNumber::kFillingNumberBytes, ' ');
+        jsonNumber::ShortNumber filling;
+        if (!jsonNumber::readShortNumberFilling(padded.data() + 1, padded.data() + 1 + text.size(), filling)) continue;
+        ++g_filling.taken;
+        const std::size_t point = text.find('.');
+        if (point != std::string::npos && text.size() - point - 1 > 8) ++g_filling.longFractions;
+        EXPECT_NE(number.end, 0u) << inArray << ": taken short, refused by the general read";
+        EXPECT_EQ(bitsOf(filling.value), bitsOf(number.value)) << inArray;
+        EXPECT_EQ(filling.isIndex, number.isIndex) << inArray;
+        if (filling.isIndex) {
+            EXPECT_EQ(double(filling.integer), number.value) << inArray;
+        }
     }
 }
 
@@ -127,6 +152,7 @@ TEST(JsonNumber, TheEdgesOfTheExactPathReadAsNlohmannReadsThem) {
 // digits, a fraction or none, an exponent or none (within and past the
 // one-operation path's ±22), each compared with nlohmann's and strtod's.
 TEST(JsonNumber, RandomNumbersReadAsNlohmannReadsThem) {
+    g_filling = {};
     std::mt19937_64 random(2024);
     std::uniform_int_distribution<int> coin(0, 1);
     std::uniform_int_distribution<int> integerDigits(1, 17), fractionDigits(1, 20), exponent(-40, 40);
@@ -147,6 +173,17 @@ TEST(JsonNumber, RandomNumbersReadAsNlohmannReadsThem) {
         expectAsNlohmann(text);
         if (::testing::Test::HasFailure()) return;
     }
+    // Coordinates of a unit mesh as float-exact writers spell them (%.9g: "-0.123456791").
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    for (int i = 0; i < 50000; ++i) {
+        char text[40];
+        std::snprintf(text, sizeof text, "%.9g", double(unit(random)));
+        expectAsNlohmann(text);
+        if (::testing::Test::HasFailure()) return;
+    }
+    // The short read was walked, its second look at a long fraction too.
+    EXPECT_GT(g_filling.taken, 100000);
+    EXPECT_GT(g_filling.longFractions, 20000);
 }
 
 TEST(JsonNumber, TextThatIsNoJsonNumberIsRefused) {
