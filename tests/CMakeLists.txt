@@ -201,7 +201,9 @@ add_executable(phongd_http_tests HttpGLTest.cpp HttpContractGLTest.cpp LoadGLTes
                ServerProcess.cpp CliProcess.cpp HighlightWarningGLTest.cpp ServeStartGLTest.cpp FileSetGLTest.cpp
                AssetCorpusGLTest.cpp VerifyHttpGLTest.cpp RandomScenes.cpp)
 target_link_libraries(phongd_http_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO
-                      phongd::api phongd_warnings)  # api: the mesh files the tests write
+                      phongd::api phongd::plan phongd_warnings)
+# api: the mesh files the tests write; plan: the predictions the deadline
+# tests size their scenes by (AdmissionPrediction.h).
 target_include_directories(phongd_http_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_http_tests PRIVATE PHONGD_BINARY="$<TARGET_FILE:phongd>"
                           PHONGD_TEXTBOOK_SCENE="${PROJECT_SOURCE_DIR}/docs/textbook-sphere.json"

@@ -2,6 +2,7 @@
 // sockets: answers, errors with their pointers, and the attacks that older
 // cpp-httplib releases fell to. After every bad request the server must still
 // render correctly.
+#include "AdmissionPrediction.h"
 #include "DecodedImage.h"
 #include "MeshFileWriters.h"
 #include "ServerProcess.h"
@@ -514,20 +515,26 @@ TEST(HttpDeadlineGLTest, RenderPastTheDeadlineIs504) {
 }
 
 // A reference render longer than the deadline, though not so long that it is
-// refused up front, stops at it and frees its worker: the next request, queued
-// for the same single worker, has its own 1.5 s deadline, which a worker still
-// ray casting would make it miss (504).
+// refused up front, stops at it and frees its thread: the next request, a
+// reference render queued for the same single reference thread, has its own
+// 1 s deadline, which a thread still ray casting would make it miss (504).
 TEST(HttpDeadlineGLTest, ALongReferenceRenderStopsAtTheDeadline) {
-    ServerProcess server({"--workers", "1", "--deadline-ms", "1000"});
-    // 256² pixels × 16² rays on one reference thread: about 17 million rays,
-    // predicted under 3× the deadline (so not refused as hopeless, see the
-    // next test), taking longer than it.
-    const HttpAnswer slow = server.render(R"({"image": {"width": 256, "height": 256}, "objects": [{"type": "sphere"}],
-        "render": {"shading": "reference", "reference_samples": 16}})");
+    ServerProcess server({"--workers", "1", "--reference-threads", "1", "--deadline-ms", "1000"});
+    // 304² pixels × 16² rays on one reference thread: predicted under 3× the
+    // deadline (so not refused as hopeless, see the next test), and over 2.5×
+    // it, so that it outlasts the deadline on a machine 2.5 times faster than
+    // the cost constants say. At 256², predicted 1.8× the deadline, it took
+    // about 1.2 s on a quiet machine: a faster one would have met it.
+    const std::string slowScene = R"({"image": {"width": 304, "height": 304}, "objects": [{"type": "sphere"}],
+        "render": {"shading": "reference", "reference_samples": 16}})";
+    ASSERT_TRUE(test::admittedAndOverrunning(slowScene, 1000.0, 2.5));
+    const HttpAnswer slow = server.render(slowScene);
     EXPECT_EQ(slow.status, 504);
     problemOf(slow);
-    const HttpAnswer next = server.render(closedFormPlane(""));
+    const HttpAnswer next = server.render(R"({"image": {"width": 16, "height": 16}, "objects": [{"type": "sphere"}],
+        "render": {"shading": "reference", "reference_samples": 1}})");
     EXPECT_EQ(next.status, 200) << next.body;
+    EXPECT_EQ(server.render(closedFormPlane("")).status, 200);
 }
 
 // One that could not finish in several times its deadline is refused before

@@ -2,6 +2,7 @@
 // clients, and its signals: each test holds sockets open on purpose. No
 // assertion is on time: the timeouts here only keep a broken server from
 // hanging the suite (curl's 20 s, the sockets' read timeouts).
+#include "AdmissionPrediction.h"
 #include "ServerProcess.h"
 
 #include <gtest/gtest.h>
@@ -29,8 +30,10 @@ const std::string kExpensiveReference = R"({"image": {"width": 1024, "height": 1
 // About a second of ray casting on one thread.
 const std::string kSecondOfReference = R"({"image": {"width": 256, "height": 256},
     "objects": [{"type": "sphere"}], "render": {"shading": "reference", "reference_samples": 16}})";
-// About a third of a second on one thread.
-const std::string kDeadlineMissingReference = R"({"image": {"width": 128, "height": 128},
+// Predicted over 4 times a 200 ms deadline on one thread, and under the 1 s
+// below which nothing is refused (at 128², predicted 2.3 times it, it took a
+// third of a second on a quiet machine: a machine twice as fast would meet it).
+const std::string kDeadlineMissingReference = R"({"image": {"width": 176, "height": 176},
     "objects": [{"type": "sphere"}], "render": {"shading": "reference", "reference_samples": 16}})";
 const std::string kSmallReference = R"({"image": {"width": 16, "height": 16},
     "objects": [{"type": "sphere"}], "render": {"shading": "reference", "reference_samples": 1}})";
@@ -211,8 +214,7 @@ TEST(LoadCancelGLTest, ReadyIs503WhileTheQueueIsFullAnd200WhenItsJobsLeave) {
 TEST(LoadCancelGLTest, ReadyIs503WhileEveryRenderMissesItsDeadline) {
     ServerProcess server({"--workers", "1", "--reference-threads", "1", "--deadline-ms", "200"});
     EXPECT_EQ(server.curl({server.url("/v1/ready")}).status, 200);
-    // Predicted under the 1 s below which nothing is refused as hopeless, and
-    // still several times the 200 ms deadline.
+    ASSERT_TRUE(test::admittedAndOverrunning(kDeadlineMissingReference, 200.0, 4.0));
     for (int i = 0; i < 3; ++i) EXPECT_EQ(server.render(kDeadlineMissingReference).status, 504);
     const HttpAnswer ready = server.curl({server.url("/v1/ready")});
     EXPECT_EQ(ready.status, 503) << "a balancer should stop sending work here";

@@ -3,6 +3,7 @@
 // object, /v1/render its image with Phongd-Verified-Error; a bad value is a
 // 422 at its field; a verified job is admitted on the reference's cost and
 // stops at its deadline like any other.
+#include "AdmissionPrediction.h"
 #include "ServerProcess.h"
 #include "SharedServerTest.h"
 
@@ -121,22 +122,30 @@ TEST_F(VerifyHttpGLTest, ABadVerifyValueIs422AtItsField) {
 // The reference is most of a verified job's cost: a scene whose reference
 // could not finish in several times the deadline is refused before any
 // work (422 at what makes it costly), and one that is only slow stops at the
-// deadline (504) and frees the workers for the next request.
+// deadline (504) and frees the reference thread for the next request.
 TEST(VerifyDeadlineHttpGLTest, AVerifiedJobIsAdmittedAndStoppedOnItsReference) {
     // 6 s, not less: the last request, a small verified compare, must fit its
     // deadline on a loaded 2-core machine too (at 1.5 s it once did not, at a
-    // load of 4), so the slow scene is sized to overrun 6 s instead.
-    ServerProcess server({"--workers", "1", "--deadline-ms", "6000"});
+    // load of 4), so the slow scene is sized to overrun 6 s instead. One
+    // reference thread: the last request's reference waits for the slow one's
+    // thread, which it finds free only if the slow one stopped at its deadline.
+    constexpr double kDeadlineMs = 6000.0;
+    ServerProcess server({"--workers", "1", "--reference-threads", "1", "--deadline-ms", "6000"});
     // 67 million rays, each hit integrating an area light: many minutes.
     const HttpAnswer hopeless = server.render(R"({"objects": [{"type": "sphere"}], "lights": [{"type": "area"}],
         "render": {"verify": "full", "reference_samples": 16}})", "/v1/compare");
     EXPECT_EQ(hopeless.status, 422) << hopeless.body;
     EXPECT_NE(hopeless.body.find("/render/reference_samples"), std::string::npos) << hopeless.body;
-    // 512² pixels × 16² rays on one reference thread: predicted under 3× the
-    // deadline, so admitted, and longer than it (HttpDeadlineGLTest's scene,
-    // at four times its pixels).
-    const HttpAnswer slow = server.render(R"({"image": {"width": 512, "height": 512}, "objects": [{"type": "sphere"}],
-        "render": {"verify": "full", "reference_samples": 16}})", "/v1/compare");
+    // 752² pixels × 16² rays on one reference thread: predicted under 3× the
+    // deadline, so admitted, and over 2.5× it, so that it overruns the
+    // deadline on a machine 2.5 times faster than the cost constants say. At
+    // 512² (predicted 1.2× the deadline) it took 4.8 s of its 6 on a quiet
+    // 2-core machine, and met the deadline; only other tests beside it made
+    // it miss.
+    const std::string slowScene = R"({"image": {"width": 752, "height": 752}, "objects": [{"type": "sphere"}],
+        "render": {"verify": "full", "reference_samples": 16}})";
+    ASSERT_TRUE(test::admittedAndOverrunning(slowScene, kDeadlineMs, 2.5));
+    const HttpAnswer slow = server.render(slowScene, "/v1/compare");
     EXPECT_EQ(slow.status, 504) << slow.body;
     const HttpAnswer next = server.render(
         R"({"image": {"width": 32, "height": 32}, "objects": [{"type": "sphere"}], "render": {"verify": "full"}})",
