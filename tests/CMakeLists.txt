@@ -92,7 +92,7 @@ target_sources(phongd_core_tests PRIVATE GltfEmitTest.cpp)
 target_sources(phongd_core_tests PRIVATE HelperThreadsTest.cpp)
 # The GL cost estimate's order of a frame's choices, as measured (CostEstimate.h).
 target_sources(phongd_core_tests PRIVATE CostRankingTest.cpp)
-phongd_add_gtest_shards(NAME CoreTests TARGET phongd_core_tests SHARDS 2)
+phongd_add_gtest_shards(NAME CoreTests TARGET phongd_core_tests SHARDS 3)
 
 # The unit tests of the stages above: image encoding and comparison, the
 # textures through OpenImageIO's plugin, the bench rows, the service's route
@@ -129,7 +129,14 @@ target_sources(phongd_plan_tests PRIVATE PlanarLobeTest.cpp)
 target_link_libraries(phongd_plan_tests PRIVATE phongd::plan GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_plan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_plan_tests PRIVATE PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
-add_test(NAME PlanAloneTests COMMAND phongd_plan_tests)
+# Three shards, as the core tests: under ASan one process of them all
+# was the sanitizer stage's last minutes, on one core.
+phongd_add_gtest_shards(NAME PlanAloneTests TARGET phongd_plan_tests SHARDS 3)
+# The sampled tests' smaller counts under ASan and UBSan (SampleCount.h).
+if(PHONGD_SANITIZE)
+  target_compile_definitions(phongd_core_tests PRIVATE PHONGD_SANITIZE)
+  target_compile_definitions(phongd_plan_tests PRIVATE PHONGD_SANITIZE)
+endif()
 add_executable(phongd_reference_tests ReferenceAloneTest.cpp)
 target_link_libraries(phongd_reference_tests PRIVATE phongd::reference GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_reference_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

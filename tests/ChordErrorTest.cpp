@@ -3,6 +3,7 @@
 // dependence on how grazing the view and where the light is.
 #include "ChordError.h"
 #include "ErrorModel.h"
+#include "SampleCount.h"
 #include "Tessellation.h"
 #include "TestSupport.h"
 
@@ -250,7 +251,10 @@ TEST(ChordErrorTest, WholeBoundHoldsOnExactRaysAtEveryPixel) {
             lights += (lights.empty() ? "" : ", ") + std::string(R"({"type": "directional", "direction": )") + direction + "}";
             names += " " + direction;
         }
-        for (int level : {12, 24, 48}) {
+        // Not level 48 under the sanitizers (SampleCount.h): its rays, tested
+        // against every triangle, are four fifths of the test's time, and the
+        // bound's code is the same at every level.
+        for (int level : test::kSanitizerBuild ? std::vector<int>{12, 24} : std::vector<int>{12, 24, 48}) {
             SCOPED_TRACE("lights" + names + ", level " + std::to_string(level));
             const Scene s = test::sceneFrom(R"({"image": {"width": 64, "height": 64},
                 "camera": {"projection": "orthographic", "position": [0, 0, 4], "height": 2.2},

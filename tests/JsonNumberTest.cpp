@@ -3,6 +3,7 @@
 // float a packed array keeps of it), the kind (index or not), and the same
 // refusals.
 #include "JsonNumber.h"
+#include "SampleCount.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -130,7 +131,9 @@ TEST(JsonNumber, RandomNumbersReadAsNlohmannReadsThem) {
     std::mt19937_64 random(2024);
     std::uniform_int_distribution<int> coin(0, 1);
     std::uniform_int_distribution<int> integerDigits(1, 17), fractionDigits(1, 20), exponent(-40, 40);
-    for (int i = 0; i < 200000; ++i) {
+    // A tenth of the numbers under the sanitizers (SampleCount.h): each shape
+    // of number (sign, digits, fraction, exponent) is still drawn thousands of times.
+    for (int i = 0; i < test::sampleCount(200000, 20000); ++i) {
         std::string text = coin(random) ? "-" : "";
         text += coin(random) ? "0" : digitsOf(random, integerDigits(random), false);
         const bool fraction = i % 7 != 0;
@@ -141,7 +144,7 @@ TEST(JsonNumber, RandomNumbersReadAsNlohmannReadsThem) {
     }
     // The shortest text of random doubles and floats, as a writer (printf %.17g, %.9g) spells them.
     std::uniform_real_distribution<double> coordinate(-1e3, 1e3);
-    for (int i = 0; i < 100000; ++i) {
+    for (int i = 0; i < test::sampleCount(100000, 10000); ++i) {
         char text[40];
         std::snprintf(text, sizeof text, "%.*g", 1 + i % 17, coordinate(random));
         expectAsNlohmann(text);
