@@ -461,6 +461,11 @@ MUTATIONS = [
       "const ChordBandLight& seen = cells.at(b, j, wideningClass(moved));",
       "const ChordBandLight& seen = cells.at(b, j, 0);",
       "the chord's bands count only the cells lit before the chord moves N and L, not those it may light"),
+    # --- The JSON number reader (JsonNumber.h) ---
+    m("json_number_exact_path_too_wide", "api/JsonNumber.h",
+      "if (!integer && digits <= kExactSignificand && scale >= -22 && scale <= 22) {",
+      "if (!integer && digits <= 2 * kExactSignificand && scale >= -22 && scale <= 22) {",
+      "a number whose digits pass 2^53 is read by the one-operation path, rounded twice"),
 ]
 
 # Cheapest first; a mutation stops at the first that catches it (unless --full).
