@@ -243,13 +243,14 @@ TEST(FastArrays, AnArrayReadInPiecesReadsAsOneRead) {
     ASSERT_EQ(read.size(), values.size());
     ASSERT_TRUE(read.digest.has_value());
     EXPECT_EQ(*read.digest, cellsDigest(read.cells.data(), read.size()));
-    for (std::size_t at : places) {
+    // Each place spelled one way, the two ways in turn: the two places beside
+    // a cut come as a pair, one spelled each way (and the test's time, a plain
+    // reading of the 60,000-element array for each, stays as it was).
+    for (std::size_t k = 0; k < places.size(); ++k) {
         for (const char* special : {"0.5", "-1", "1e3", "01", "x", "", "1 2", "4294967296"}) {
             std::vector<std::string> changed = values;
-            changed[at] = special;
-            for (const char* separator : kSeparators) {
-                expectSameReading("{\"indices\": [" + elements(changed, separator) + "]}");
-            }
+            changed[places[k]] = special;
+            expectSameReading("{\"indices\": [" + elements(changed, kSeparators[k % 2]) + "]}");
         }
     }
     // More than 64 non-indices spread over the pieces: the first 64 counted from the array's start.

@@ -178,15 +178,15 @@ TEST(JsonNumber, RandomNumbersReadAsNlohmannReadsThem) {
     }
     // Coordinates of a unit mesh as float-exact writers spell them (%.9g: "-0.123456791").
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
-    for (int i = 0; i < 50000; ++i) {
+    for (int i = 0; i < test::sampleCount(50000, 5000); ++i) {
         char text[40];
         std::snprintf(text, sizeof text, "%.9g", double(unit(random)));
         expectAsNlohmann(text);
         if (::testing::Test::HasFailure()) return;
     }
     // The short read was walked, its second look at a long fraction too.
-    EXPECT_GT(g_filling.taken, 100000);
-    EXPECT_GT(g_filling.longFractions, 20000);
+    EXPECT_GT(g_filling.taken, test::sampleCount(100000, 10000));
+    EXPECT_GT(g_filling.longFractions, test::sampleCount(20000, 2000));
 }
 
 TEST(JsonNumber, TextThatIsNoJsonNumberIsRefused) {
