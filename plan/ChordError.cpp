@@ -293,8 +293,7 @@ double widestLightEyeAngle(const glm::dvec3& toEye, double eyeDistance, const gl
 
 double terminatorShiftPixels(const ObjectAtView& view, const Object& object, int level, const LightAtObject& light) {
     const ChordShape chord = chordShape(object.shape, level);
-    const CurvatureRadii radii = curvatureRadii(object);
-    const double across = radii.acrossTerminator, depthUnit = radii.depthUnit;
+    const double across = curvatureRadii(object).acrossTerminator;
     // The pixel's ray meets the triangles at P', at most D = d·ρ under the
     // surface. On a sphere and a cylinder the normal it is shaded with is the
     // true normal at q, the point of the surface radially over P': within D
@@ -304,9 +303,13 @@ double terminatorShiftPixels(const ObjectAtView& view, const Object& object, int
     // the normal also strays from q's by the centre circle's sagitta over
     // the tube (chord.interpolation), mostly across the tube: ι tube radii,
     // taken twice over for what strays along it.
-    const double depth = chord.depth * depthUnit;
+    const double depth = chordDepthWorld(object, level);
     const double turn = depth * light.lightRate + 2.0 * chord.interpolation;
     return (depth + turn * across) * view.pixelsPerUnit;
+}
+
+double chordDepthWorld(const Object& object, int level) {
+    return chordShape(object.shape, level).depth * curvatureRadii(object).depthUnit;
 }
 
 double terminatorEdgePixels(const ObjectAtView& view) { return view.multisampled ? 0.25 : 0.5; }

@@ -29,6 +29,11 @@ ChordError chordError(const ObjectAtView& view, const Shape& shape, int level);
 // (ReferenceFrame::lightEdgeMask): the highlight's step there is no error
 // of the interior.
 double terminatorShiftPixels(const ObjectAtView& view, const Object& object, int level, const LightAtObject& light);
+// How far, in world units, the triangles of a curved primitive at this level
+// can lie from its true surface: the chord's depth times the radius it is in
+// units of (the largest axis scale where the transform does not keep angles).
+double chordDepthWorld(const Object& object, int level);
+
 // The comparison leaves out the pixels within one pixel of the terminator
 // (an 8-neighbour across it): half a pixel leaves the other half to the
 // terminator's curve on screen; a multisampled pixel reaches √½ from its
