@@ -12,7 +12,8 @@ add_library(phongd_plan STATIC
   HighlightPeak.cpp
   MeshFacts.cpp
   PlanarLobe.cpp
-  Planner.cpp)
+  Planner.cpp
+  SurfaceCrossings.cpp)
 target_include_directories(phongd_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phongd_plan PUBLIC phongd::geometry phongd::frame phongd::api PRIVATE phongd_warnings)
 add_library(phongd::plan ALIAS phongd_plan)

@@ -494,10 +494,17 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         return terms;
     }
 
+    // Where the surface cuts through another object and the curve they meet
+    // on can stray past the pixel left out beside it, the pixels between the
+    // two curves show the other object: their whole contrast.
+    double crossingStep = 0.0;
+    for (const SurfaceCrossing& crossing : view.crossings) {
+        if (crossingStrays(view, object, crossing, level)) crossingStep = std::max(crossingStep, crossing.contrast);
+    }
     // Below the silhouette's level whole pixels change between object and
     // background: as wrong as the brighter of the two.
     if (view.form == ObjectAtView::Form::Curved && level < view.silhouetteLevel) {
-        terms.fixed = std::max(brightest + view.ambient, view.background);
+        terms.fixed = std::max(brightest + view.ambient, view.background) + crossingStep;
         return terms;
     }
     const double theta = normalTurn(object.shape, level);
@@ -510,7 +517,7 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
     // fragment, the chord moves it by what it moves the silhouette, under half
     // a pixel at these levels: onto the pixels next to the edge, which the
     // comparison leaves out (ReferenceFrame::lightEdgeMask).
-    terms.fixed = theta > 0.0 && method != ShadingMethod::Phong ? edgeJump : 0.0;
+    terms.fixed = (theta > 0.0 && method != ShadingMethod::Phong ? edgeJump : 0.0) + crossingStep;
     // The highlight's step at the terminator: a pixel beside it flips between
     // the highlight and nothing (a low shininess lit from behind: seeds 50,
     // 212). Per vertex the step is spread over the triangles across the
@@ -536,6 +543,27 @@ ErrorTerms errorTerms(const ObjectAtView& view, const Object& object, ShadingMet
         break;
     }
     return terms;
+}
+
+double brightestShading(const ObjectAtView& view) {
+    double brightest = view.ambient;
+    for (const LightAtObject& light : view.lights) brightest += light.diffuse + light.specular;
+    return brightest;
+}
+
+bool crossingStrays(const ObjectAtView& view, const Object& object, const SurfaceCrossing& crossing, int level) {
+    // The interior leaves out the pixels one of whose 8 neighbours shows the
+    // other object in the reference: as at the terminator, half a pixel of
+    // stray (a quarter multisampled) keeps every pixel the two disagree on
+    // among them, the other half left to the curve's own bend on screen.
+    const double allowed = terminatorEdgePixels(view);
+    // Where the surfaces may meet tangentially no level keeps the curve.
+    if (!std::isfinite(crossing.pixelsPerDepth)) return true;
+    const double own = chordDepthWorld(object, level) * crossing.pixelsPerDepth;
+    // Where the other side's level is the planner's, each is held to half:
+    // planned apart, the two stay within it together.
+    const double other = crossing.otherShares ? allowed / 2.0 : crossing.otherDepth * crossing.pixelsPerDepth;
+    return own + other > allowed;
 }
 
 HighlightResolution highlightResolution(const ObjectAtView& view, const Object& object, int level) {

@@ -13,6 +13,7 @@
 #include "PlanarLobe.h"
 #include "Scene.h"
 #include "ShapeTraits.h"
+#include "SurfaceCrossings.h"
 #include "Tessellation.h"
 #include "ViewTransform.h"
 
@@ -91,6 +92,10 @@ struct ObjectAtView {
     double meshNormalTurn = 0.0;
     double meshEdge = 0.0;
     std::vector<LightAtObject> lights;
+    // Where its curved surface cuts through another visible object's
+    // (SurfaceCrossings.h): the frame's analysis fills them in, once every
+    // object is described; none from describeObject alone.
+    std::vector<SurfaceCrossing> crossings;
 };
 
 // The view and the object's world bound as the frame's analysis has them
@@ -98,6 +103,15 @@ struct ObjectAtView {
 ObjectAtView describeObject(const Scene& scene, const Object& object, const ViewTransform& transform,
                             const BoundingSphere& bound, int maxLevel);
 ObjectAtView describeObject(const Scene& scene, const Object& object, int maxLevel);
+
+// The brightest the object can be shaded: its ambient plus every light's
+// diffuse and highlight at their largest over it (a texel is at most 1).
+double brightestShading(const ObjectAtView& view);
+
+// Whether the curve where the object's surface meets the other's in
+// `crossing`, drawn where their triangles meet, can stray past the pixel
+// the interior leaves out beside the exact one at this level.
+bool crossingStrays(const ObjectAtView& view, const Object& object, const SurfaceCrossing& crossing, int level);
 
 // The predicted error in its parts: what the chord (a curved surface's
 // triangles lying inside it) and the method itself add, each for diffuse and

@@ -22,6 +22,15 @@ FrameAnalysis analyseFrame(const Scene& scene, const Limits& limits) {
         entry.view = describeObject(scene, object, analysis.view, entry.bound, limits.maxTessellationLevel);
         analysis.objects.push_back(std::move(entry));
     }
+    // Then the pairs of objects whose surfaces cross, which each object's
+    // description alone cannot see.
+    std::vector<CrossingObject> crossing;
+    crossing.reserve(analysis.objects.size());
+    for (const ObjectAnalysis& entry : analysis.objects) {
+        crossing.push_back({entry.bound, entry.visible, brightestShading(entry.view)});
+    }
+    std::vector<std::vector<SurfaceCrossing>> found = surfaceCrossings(scene, analysis.view, crossing);
+    for (std::size_t o = 0; o < found.size(); ++o) analysis.objects[o].view.crossings = std::move(found[o]);
     return analysis;
 }
 

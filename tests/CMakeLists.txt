@@ -125,7 +125,7 @@ phongd_add_gtest_shards(NAME UnitTests TARGET phongd_unit_tests SHARDS 2)
 # nothing above: the planner without a GL stack, the reference without the
 # planner or GL. A call that reaches past its stage fails to link here.
 add_executable(phongd_plan_tests PlannerTest.cpp DepthRiskTest.cpp ChordErrorTest.cpp ChordCellsTest.cpp HighlightPeakTest.cpp)
-target_sources(phongd_plan_tests PRIVATE PlanarLobeTest.cpp)
+target_sources(phongd_plan_tests PRIVATE PlanarLobeTest.cpp SurfaceCrossingsTest.cpp)
 target_link_libraries(phongd_plan_tests PRIVATE phongd::plan GTest::gtest_main phongd_warnings)
 target_include_directories(phongd_plan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(phongd_plan_tests PRIVATE PHONGD_BUDGET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/budget")
