@@ -150,6 +150,10 @@ INSTANTIATE_TEST_SUITE_P(Backends, AutoPromiseGLTest, testing::Values(Backend::E
 //              just outside it, and 1766302530, one above its top row: the border
 //              pixels kept in the interior measured 15.9/255 and 21.6/255 where
 //              8/255 was promised (silhouette_beyond_frame_ignored)
+//   374549726  a sphere at phong/10 cutting through a mesh UV sphere, and
+//   1797882000 one at phong/21 through an OBJ mesh: the curve where they meet
+//              moved by the sphere's chord over sin θ (measured 9.8/255 and
+//              14.7/255 where 8/255 was promised; crossing_step_dropped)
 using SeedParam = std::tuple<long, Backend>;
 class AutoPromiseSeedGLTest : public testing::TestWithParam<SeedParam> {};
 
@@ -162,7 +166,8 @@ TEST_P(AutoPromiseSeedGLTest, KeepsThePromise) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, AutoPromiseSeedGLTest,
-                         testing::Combine(testing::Values(999172604L, 424500L, 424323L, 179506850L, 777216L, 778808L, 1766301529L, 1766302530L),
+                         testing::Combine(testing::Values(999172604L, 424500L, 424323L, 179506850L, 777216L, 778808L, 1766301529L,
+                                                          1766302530L, 374549726L, 1797882000L),
                                           testing::Values(Backend::Egl, Backend::OsMesa)),
                          [](const testing::TestParamInfo<SeedParam>& p) {
                              return std::to_string(std::get<0>(p.param)) + "_" + toString(std::get<1>(p.param));
@@ -281,6 +286,53 @@ TEST_P(TerminatorStepGLTest, TheHighlightsStepAtTheTerminatorIsALightEdge) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, TerminatorStepGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
+                         test::backendName);
+
+// A curved surface cutting through another object (docs/error-budget.md):
+// the GL path draws the curve where the two meet where the triangles meet.
+// Here a sphere of radius 10 lies 9.95 below a floor, its cap through it: the
+// two normals meet at acos 0.995 (5.7°) on the cap's rim, a circle of radius
+// 1 in front of the eye, and the sphere's chord moves the rim by δ/sin θ,
+// ten times its depth. Planned on the sphere's own terms (phong/37 before the
+// crossing was modelled) it promised 8/255 and measured 118/255, the red cap
+// against the blue floor in a ring of pixels inside the rim; the plan must
+// now refine the sphere until the rim stays within the pixel left out.
+std::string sphereCapThroughFloor() {
+    return R"({"image": {"width": 128, "height": 96},
+        "camera": {"position": [0, 2.2, 3.2], "target": [0, 0.3, 0], "fov_y": 45},
+        "ambient": 0.1, "lights": [{"type": "directional", "direction": [-0.3, -1, -0.4]}],
+        "render": {"max_error": 0.0314},
+        "objects": [{"type": "sphere", "center": [0, -9.95, 0], "radius": 10, "material": {"color": [0.9, 0.3, 0.2], "ks": 0.3}},
+                    {"type": "plane", "center": [0, 0, 0], "normal": [0, 1, 0], "size": 6,
+                     "material": {"color": [0.2, 0.3, 0.9], "ks": 0}}]})";
+}
+
+class SurfaceCrossingGLTest : public testing::TestWithParam<Backend> {};
+
+TEST_P(SurfaceCrossingGLTest, ASphereCapThroughAFloorKeepsThePromise) {
+    GLRenderer& renderer = rendererFor(GetParam());
+    const Scene scene = test::sceneFrom(sphereCapThroughFloor());
+    const ReferenceFrame reference = renderReference(scene);
+    Comparison comparison = renderMethodForComparison(renderer, scene);
+    measureAgainstReference(comparison, reference);
+    test::expectPromisedAndKept(comparison, scene.render.maxError);
+    for (std::size_t o = 0; o < comparison.objectInteriorMax.size(); ++o) {
+        EXPECT_LE(comparison.objectInteriorMax[o], comparison.plan.objects[o].predictedError)
+            << "/objects/" << o << "; plan " << comparison.plan.header();
+    }
+
+    // The scene is what it says: at the level the sphere alone needs, the
+    // rim strays and the ring between shows the floor.
+    Scene coarse = scene;
+    coarse.objects[0].tessellation = TessellationLevel{37};
+    coarse.objects[0].shading = ShadingMethod::Phong;
+    Comparison fixed = renderMethodForComparison(renderer, coarse);
+    measureAgainstReference(fixed, reference);
+    EXPECT_GT(fixed.interior.maxError, 0.2) << "the rim should stray at phong/37";
+    EXPECT_GE(fixed.plan.predictedError, fixed.interior.maxError) << fixed.plan.header();
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, SurfaceCrossingGLTest, testing::Values(Backend::Egl, Backend::OsMesa),
                          test::backendName);
 
 }  // namespace
