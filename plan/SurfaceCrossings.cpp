@@ -375,6 +375,23 @@ Footprint footprintOf(const Scene& scene, const ViewTransform& view) {
     return f;
 }
 
+// A sphere that reaches through a face's plane by e has a cap of radius
+// √(2Re − e²) beyond it, and every pixel on which the two renderers can
+// disagree there lies within the cap (the triangles lie inside the sphere).
+// Where the cap is under a quarter of a pixel at the sphere's nearest depth,
+// those pixels are all beside the reference's curve, which the interior
+// leaves out: a sphere resting on a floor, touching it, is no crossing.
+bool capUnderAPixel(const Object& curved, const LinearBounds& placement, const Footprint& footprint, const WorldFace& face) {
+    const auto* sphere = std::get_if<Sphere>(&curved.shape);
+    if (!sphere || !conformal(placement.linear)) return false;
+    const glm::dvec3 centre(curved.worldFromObject * glm::dvec4(sphere->center, 1.0));
+    const double radius = sphere->radius * placement.stretch;
+    const double through = radius - std::abs(glm::dot(centre - face.corners[0], face.normal));
+    if (through <= 0.0) return true;  // wholly on one side of the plane
+    constexpr double kQuarterPixel = 0.25;
+    return std::sqrt(std::max(0.0, 2.0 * radius * through - through * through)) * footprint.at(centre, radius) < kQuarterPixel;
+}
+
 // A cell is split until the least sine over it is within a quarter of its
 // centre's (splitting further would tighten the bound by less), or at most
 // this many times.
@@ -393,8 +410,10 @@ CrossingSample sampleCrossing(const Scene& scene, const ViewTransform& view, con
     // angles; 0 (no flat face's plane test below) where it does not.
     const double curvatureRadius = conformal(placement.linear) ? leastCurvatureRadius(curved.shape) * placement.stretch : 0.0;
     std::vector<Cell> cells = startingCells(curved.shape), split;
-    std::vector<std::uint32_t> faces(surface.faces.size()), nearFaces;
-    for (std::uint32_t f = 0; f < faces.size(); ++f) faces[f] = f;
+    std::vector<std::uint32_t> faces, nearFaces;
+    for (std::uint32_t f = 0; f < surface.faces.size(); ++f) {
+        if (!capUnderAPixel(curved, placement, footprint, surface.faces[f])) faces.push_back(f);
+    }
     for (Cell& cell : cells) cell.faceCount = std::uint32_t(faces.size());
     for (int depth = 0; !cells.empty(); ++depth) {
         split.clear();

@@ -143,25 +143,43 @@ TEST(SurfaceCrossingsTest, TwoPlannedSpheresShareTheStray) {
     EXPECT_DOUBLE_EQ(crossing.otherDepth, chordDepthWorld(forced.objects[1], 24));
 }
 
-// Near tangent no level keeps the curve: the plan says so.
+// Near tangent no level keeps the curve: the plan says so. A sphere of radius
+// 1000 whose cap rises through the floor at sin θ = 0.001 has a rim of radius
+// 1 (24 pixels), which even level 512's chord (about 0.009 deep) moves by
+// hundreds of pixels.
 TEST(SurfaceCrossingsTest, NearTangentCutCannotBeMet) {
-    const Scene scene = sceneFrom(sceneWith(sphereAt(0.99999999) + "," + kFloor));
+    const double radius = 1000.0, cosine = std::sqrt(1.0 - 1e-6);
+    const Scene scene = sceneFrom(sceneWith(sphereAt(-radius * cosine, radius) + "," + kFloor));
     const ScenePlan plan = planScene(scene, Limits{});
     EXPECT_FALSE(plan.withinBudget) << plan.header();
     EXPECT_EQ(plan.overBudgetObject, 0);
 }
 
+// A sphere resting on a floor touches it at a point, or reaches through it
+// by a cap under a quarter of a pixel: every pixel the two renderers can
+// disagree on lies beside the reference's curve, and no crossing is charged
+// (docs/scenes/light-spot.json's sphere rests on its floor).
+TEST(SurfaceCrossingsTest, ASphereRestingOnAFloorIsNoCrossing) {
+    for (double c : {1.0, 0.99999999}) {
+        const Scene scene = sceneFrom(sceneWith(sphereAt(c) + "," + kFloor));
+        EXPECT_EQ(pixelsPerDepth(scene, 0, 1), 0.0) << c;
+        const ScenePlan plan = planScene(scene, Limits{});
+        EXPECT_TRUE(plan.withinBudget) << c << ": " << plan.header();
+    }
+}
+
 // The cost is bounded: however the surfaces meet, one ordered pair tests at
 // most kMostCrossingCells cells (a sphere lying in a floor at its equator,
-// whose whole rim is a crossing, and one touching it, which splits as deep
-// as it can).
+// whose whole rim is a crossing, a shallow cut, and two that touch it).
 TEST(SurfaceCrossingsTest, CellsPerPairAreBounded) {
-    for (double c : {0.0, 0.99999999, 1.0}) {
+    for (double c : {0.0, 0.995, 0.99999999, 1.0}) {
         const Scene scene = sceneFrom(sceneWith(sphereAt(c) + "," + kMeshFloor));
         const CrossingSample sample = sampleCrossing(
             scene, makeViewTransform(scene.camera, scene.image.width, scene.image.height), scene.objects[0], scene.objects[1]);
         EXPECT_LE(sample.cells, kMostCrossingCells) << c;
-        EXPECT_GT(sample.pixelsPerDepth, 0.0) << c;
+        if (c < 0.999) {
+            EXPECT_GT(sample.pixelsPerDepth, 0.0) << c;
+        }
     }
 }
 
