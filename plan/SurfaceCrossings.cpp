@@ -329,8 +329,7 @@ void primitiveNear(const OtherSurface& surface, const glm::dvec3& p, double radi
                        if (std::abs(distance - t.minorRadius) > reach) return;
                        if (distance <= 0.0) return emit({0.0, 1.0, 0.0}, kPi);
                        // Its principal radii: the tube's, and at least R − r around the axis.
-                       const double curvatureRadius = std::max(std::min(t.minorRadius, t.majorRadius - t.minorRadius), 1e-9);
-                       emit(fromTube / distance, spreadOver(curvatureRadius));
+                       emit(fromTube / distance, spreadOver(std::max(leastCurvatureRadius(*surface.primitive), 1e-9)));
                    },
                    [](const auto&) {},
                },
